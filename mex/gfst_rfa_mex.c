@@ -1,11 +1,88 @@
 /* [A0, A1, A2, D, E, Rd, rcond, iters] = gfst_rfa_mex(k, Q, method, roots, Q0, kc, Qc, W, maxiter, tol)
- * method 0 = Roger, 1 = minimum state; Q0, Qc, W may be empty (no constraint, unit weights). */
+ * method 0 = Roger, 1 = minimum state; Q0, Qc, W may be empty (no constraint, unit weights).
+ * Qfit = gfst_rfa_mex('eval', A0, A1, A2, D, E, Rd, k)             (gfst_rfa_eval)
+ * [A, B, C, Dm] = gfst_rfa_mex('ss', A0, A1, A2, D, E, Rd, V, b, qinf)  (gfst_rfa_ss, Eq. 33)
+ * Rd is the diagonal of rfa.R (ns x 1). */
 #include "gfst_mex.h"
 #include "gfst/rfa.h"
+
+typedef struct fitted {
+    int nr, nc, ns;
+    const double *A0, *A1, *A2, *D, *E, *Rd;
+} fitted;
+
+/* prhs[1..6] = A0, A1, A2, D, E, Rd */
+static fitted get_fitted(const char *fn, const mxArray *prhs[])
+{
+    fitted f;
+    f.nr = (int)mxGetM(prhs[1]);
+    f.nc = (int)mxGetN(prhs[1]);
+    f.ns = (int)mxGetNumberOfElements(prhs[6]);
+    f.A0 = gfst_mex_real(fn, prhs[1], "rfa.A0", GFST_ANY, GFST_ANY);
+    f.A1 = gfst_mex_real(fn, prhs[2], "rfa.A1", f.nr, f.nc);
+    f.A2 = gfst_mex_real(fn, prhs[3], "rfa.A2", f.nr, f.nc);
+    f.D = gfst_mex_real(fn, prhs[4], "rfa.D", f.nr, f.ns);
+    f.E = gfst_mex_real(fn, prhs[5], "rfa.E", f.ns, f.nc);
+    f.Rd = gfst_mex_real(fn, prhs[6], "rfa.R", f.ns, f.ns > 0 ? 1 : GFST_ANY);
+    return f;
+}
+
+static void rfa_eval(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    const char *fn = "gfst_rfa_eval";
+    gfst_mex_nargs(fn, nrhs, 8, 8, nlhs, 1);
+    fitted f = get_fitted(fn, prhs);
+    const double *k = gfst_mex_real(fn, prhs[7], "k", GFST_ANY, GFST_ANY);
+    int nk = (int)mxGetNumberOfElements(prhs[7]);
+    double complex *Q;
+    plhs[0] = gfst_mex_new_complex3((size_t)f.nr, (size_t)f.nc, (size_t)nk, &Q);
+    gfst_err err;
+    gfst_err_clear(&err);
+    if (gfst_rfa_eval(f.nr, f.nc, f.ns, f.A0, f.A1, f.A2, f.D, f.E, f.Rd, nk, k, Q, &err) != GFST_OK)
+        gfst_mex_raise(fn, &err);
+}
+
+static void rfa_ss(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    const char *fn = "gfst_rfa_ss";
+    gfst_mex_nargs(fn, nrhs, 10, 10, nlhs, 4);
+    fitted f = get_fitted(fn, prhs);
+    double V = gfst_mex_scalar(fn, prhs[7], "V"), b = gfst_mex_scalar(fn, prhs[8], "b");
+    double qinf = gfst_mex_scalar(fn, prhs[9], "qinf");
+    double *A, *B, *C, *Dm;
+    mxArray *out[4];
+    out[0] = gfst_mex_new_real((size_t)f.ns, (size_t)f.ns, &A);
+    out[1] = gfst_mex_new_real((size_t)f.ns, 3 * (size_t)f.nc, &B);
+    out[2] = gfst_mex_new_real((size_t)f.nr, (size_t)f.ns, &C);
+    out[3] = gfst_mex_new_real((size_t)f.nr, 3 * (size_t)f.nc, &Dm);
+    gfst_err err;
+    gfst_err_clear(&err);
+    if (gfst_rfa_ss(f.nr, f.nc, f.ns, f.A0, f.A1, f.A2, f.D, f.E, f.Rd, V, b, qinf, A, B, C, Dm, &err) != GFST_OK)
+        gfst_mex_raise(fn, &err);
+    for (int i = 0; i < 4; i++) {
+        if (i < (nlhs > 1 ? nlhs : 1))
+            plhs[i] = out[i];
+        else
+            mxDestroyArray(out[i]);
+    }
+}
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_rfa";
+    if (nrhs > 0 && mxIsChar(prhs[0])) {
+        char mode[8];
+        gfst_mex_string(fn, prhs[0], "mode", mode, sizeof mode);
+        if (nrhs < 7)
+            gfst_mex_error(fn, "gfst:badArgCount", "mode '%s' needs the six fitted matrices", mode);
+        if (mode[0] == 'e')
+            rfa_eval(nlhs, plhs, nrhs, prhs);
+        else if (mode[0] == 's')
+            rfa_ss(nlhs, plhs, nrhs, prhs);
+        else
+            gfst_mex_error(fn, "gfst:badValue", "unknown mode '%s'", mode);
+        return;
+    }
     gfst_mex_nargs(fn, nrhs, 10, 10, nlhs, 8);
     const double *k = gfst_mex_real(fn, prhs[0], "k", GFST_ANY, 1);
     size_t nk = mxGetM(prhs[0]);

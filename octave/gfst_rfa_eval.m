@@ -13,16 +13,7 @@ function Qfit = gfst_rfa_eval (rfa, k)
   end
   check_rfa (fn, rfa);
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector');
-  [nr, nc] = size (rfa.A0);
-  r = diag (rfa.R);
-  Qfit = zeros (nr, nc, numel (k));
-  for j = 1:numel (k)
-    p = 1i * k(j);
-    Qfit(:,:,j) = rfa.A0 + rfa.A1 * p + rfa.A2 * p^2;
-    if ~isempty (r)
-      Qfit(:,:,j) = Qfit(:,:,j) + (rfa.D .* (p ./ (p - r)).') * rfa.E;
-    end
-  end
+  Qfit = gfst_rfa_mex ('eval', rfa.A0, rfa.A1, rfa.A2, rfa.D, rfa.E, diag (rfa.R), k);
 end
 
 function check_rfa (fn, rfa)

@@ -27,15 +27,9 @@ function ss = gfst_rfa_ss (rfa, V, b, qinf)
   gfst_check (fn, 'V', V, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'qinf', qinf, 'real', 'finite', 'scalar', 'nonnegative');
+  [ss.A, ss.B, ss.C, ss.D] = gfst_rfa_mex ('ss', rfa.A0, rfa.A1, rfa.A2, rfa.D, rfa.E, ...
+                                           diag (rfa.R), V, b, qinf);
   [nr, nc] = size (rfa.A0);
-  ns = size (rfa.R, 1);
-  if any (diag (rfa.R) >= 0)
-    error ('gfst:badValue', '%s: the lag roots (diagonal of rfa.R) must be strictly negative', fn);
-  end
-  ss.A = (V / b) * rfa.R;
-  ss.B = [zeros(ns, nc), rfa.E, zeros(ns, nc)];
-  ss.C = qinf * rfa.D;
-  ss.D = qinf * [rfa.A0, (b / V) * rfa.A1, (b / V)^2 * rfa.A2];
   ss.V = V;
   ss.b = b;
   ss.qinf = qinf;

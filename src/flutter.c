@@ -2,6 +2,7 @@
  * RFA aeroelastic state space (paper Eq. 32-33), with mode tracking over V. */
 #include "gfst/flutter.h"
 
+#include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -551,38 +552,48 @@ typedef struct ssctx {
     double rho, b;
     const double *M, *C, *K, *A0, *A1, *A2, *D, *E, *Rd;
     double *Mb, *B, *X, *lu;
+    double *Aa, *Ba, *Ca, *Da;   /* aerodynamic state space of gfst_rfa_ss at V */
     lapack_int *ipiv;
     eigws w;
 } ssctx;
 
+/* M qdd + C qd + K q = f,  f = Ca xa + Da [q; qd; qdd],  xa' = Aa xa + Ba [q; qd; qdd]
+ * (Eq. 33): qdd = Mb^-1 (-(K - Da1) q - (C - Da2) qd + Ca xa) with Mb = M - Da3, and the
+ * lag rows [Ba1 Ba2 Aa] + Ba3 [qdd row]. */
 static int ss_matrix(ssctx *c, double V)
 {
     int n = c->n, ns = c->ns, N = 2 * n + ns;
     size_t nn = (size_t)n * n;
-    double qinf = 0.5 * c->rho * V * V, bv = c->b / V;
+    double qinf = 0.5 * c->rho * V * V;
+    if (gfst_rfa_ss(n, n, ns, c->A0, c->A1, c->A2, c->D, c->E, c->Rd, V, c->b, qinf, c->Aa, c->Ba, c->Ca,
+                    c->Da, NULL) != GFST_OK)
+        return GFST_EARG;
     for (size_t i = 0; i < nn; i++) {
-        c->Mb[i] = c->M[i] - qinf * bv * bv * c->A2[i];
-        c->B[i] = c->K[i] - qinf * c->A0[i];
-        c->B[nn + i] = c->C[i] - qinf * bv * c->A1[i];
+        c->Mb[i] = c->M[i] - c->Da[2 * nn + i];
+        c->B[i] = c->K[i] - c->Da[i];
+        c->B[nn + i] = c->C[i] - c->Da[nn + i];
     }
     for (size_t i = 0; i < (size_t)n * ns; i++)
-        c->B[2 * nn + i] = c->D[i];
+        c->B[2 * nn + i] = -c->Ca[i];
     if (solve_m(n, c->Mb, 2 * n + ns, c->B, c->X, c->lu, c->ipiv) != GFST_OK)
         return GFST_ESINGULAR;
     double *A = c->w.A;
     memset(A, 0, (size_t)N * N * sizeof *A);
     for (int i = 0; i < n; i++)
         A[i + (size_t)N * (n + i)] = 1.0;
-    for (int j = 0; j < 2 * n; j++)
+    for (int j = 0; j < N; j++)
         for (int i = 0; i < n; i++)
             A[n + i + (size_t)N * j] = -c->X[i + (size_t)n * j];
-    for (int j = 0; j < ns; j++) {
-        for (int i = 0; i < n; i++)
-            A[n + i + (size_t)N * (2 * n + j)] = qinf * c->X[i + (size_t)n * (2 * n + j)];
-        for (int i = 0; i < n; i++)
-            A[2 * n + j + (size_t)N * (n + i)] = c->E[j + (size_t)ns * i];
-        A[2 * n + j + (size_t)N * (2 * n + j)] = c->Rd[j] / bv;
-    }
+    if (ns == 0)
+        return eigws_run(&c->w);
+    for (int j = 0; j < 2 * n; j++)
+        for (int i = 0; i < ns; i++)
+            A[2 * n + i + (size_t)N * j] = c->Ba[i + (size_t)ns * j];
+    for (int j = 0; j < ns; j++)
+        for (int i = 0; i < ns; i++)
+            A[2 * n + i + (size_t)N * (2 * n + j)] = c->Aa[i + (size_t)ns * j];
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ns, N, n, 1.0, c->Ba + (size_t)ns * 2 * n, ns,
+                A + n, N, 1.0, A + 2 * n, N);
     return eigws_run(&c->w);
 }
 
@@ -611,15 +622,6 @@ int gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
     size_t nn = (size_t)n * n;
     if (ns < 0)
         return gfst_fail(err, GFST_ESIZE, "rfa", "the number of lag states must be >= 0");
-    if ((rc = gfst_check_finite(nn, A0, "rfa.A0", err)) || (rc = gfst_check_finite(nn, A1, "rfa.A1", err)) ||
-        (rc = gfst_check_finite(nn, A2, "rfa.A2", err)) ||
-        (rc = gfst_check_finite((size_t)n * ns, D, "rfa.D", err)) ||
-        (rc = gfst_check_finite((size_t)n * ns, E, "rfa.E", err)) ||
-        (rc = gfst_check_finite((size_t)ns, Rd, "rfa.R", err)))
-        return rc;
-    for (int j = 0; j < ns; j++)
-        if (!(Rd[j] < 0.0))
-            return gfst_fail(err, GFST_EARG, "rfa.R", "lag roots must be strictly negative");
     ssctx c;
     memset(&c, 0, sizeof c);
     c.n = n; c.ns = ns; c.rho = rho; c.b = b;
@@ -631,14 +633,24 @@ int gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
     c.B = malloc(nb * sizeof *c.B);
     c.X = malloc(nb * sizeof *c.X);
     c.ipiv = malloc((size_t)n * sizeof *c.ipiv);
+    size_t ns1 = ns > 0 ? (size_t)ns : 1;
+    c.Aa = malloc(ns1 * ns1 * sizeof *c.Aa);
+    c.Ba = malloc(ns1 * 3 * n * sizeof *c.Ba);
+    c.Ca = malloc((size_t)n * ns1 * sizeof *c.Ca);
+    c.Da = malloc(3 * nn * sizeof *c.Da);
     double complex *s0 = malloc((size_t)n * sizeof *s0), *pred = malloc((size_t)n * sizeof *pred);
     double *MiKC = malloc(2 * nn * sizeof *MiKC), *KC = malloc(2 * nn * sizeof *KC);
     int *taken = malloc((size_t)N * sizeof *taken), *done_m = malloc((size_t)n * sizeof *done_m);
     int wrc = eigws_init(&c.w, N);
-    if (!c.Mb || !c.lu || !c.B || !c.X || !c.ipiv || !s0 || !pred || !MiKC || !KC || !taken || !done_m || wrc) {
+    if (!c.Mb || !c.lu || !c.B || !c.X || !c.ipiv || !c.Aa || !c.Ba || !c.Ca || !c.Da || !s0 || !pred || !MiKC ||
+        !KC || !taken || !done_m || wrc) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the state-space flutter solution");
         goto done;
     }
+    /* the checks of the RFA (finite, lag roots < 0) */
+    if ((rc = gfst_rfa_ss(n, n, ns, A0, A1, A2, D, E, Rd, V[0], b, 0.5 * rho * V[0] * V[0], c.Aa, c.Ba, c.Ca,
+                          c.Da, err)) != GFST_OK)
+        goto done;
     memcpy(KC, K, nn * sizeof *KC);
     memcpy(KC + nn, C, nn * sizeof *KC);
     if (solve_m(n, M, 2 * n, KC, MiKC, c.lu, c.ipiv) != GFST_OK) {
@@ -705,6 +717,10 @@ done:
     free(c.B);
     free(c.X);
     free(c.ipiv);
+    free(c.Aa);
+    free(c.Ba);
+    free(c.Ca);
+    free(c.Da);
     free(s0);
     free(pred);
     free(MiKC);

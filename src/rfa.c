@@ -10,6 +10,8 @@
  * elements are stacked into one dgels problem for theta. */
 #include "gfst/rfa.h"
 
+#include "gfst/la.h"
+
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -276,6 +278,49 @@ int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
             for (int i = 0; i < nr; i++)
                 Qfit[i + (size_t)nr * j + (size_t)nr * nc * q] =
                     eval_element(nr, nc, ns, A0, A1, A2, D, E, Rd, i, j, k[q]);
+    return GFST_OK;
+}
+
+int gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, const double *A2,
+                const double *D, const double *E, const double *Rd, double V, double b, double qinf,
+                double *A, double *B, double *C, double *Dm, gfst_err *err)
+{
+    if (nr < 1 || nc < 1 || ns < 0)
+        return gfst_fail(err, GFST_ESIZE, "rfa", "the fitted matrices have invalid sizes (%d x %d, %d lag states)",
+                         nr, nc, ns);
+    if (!A0 || !A1 || !A2 || (ns > 0 && (!D || !E || !Rd)) || !Dm || (ns > 0 && (!A || !B || !C)))
+        return gfst_fail(err, GFST_EARG, "rfa", "a matrix pointer is NULL");
+    if (!(V > 0.0) || !isfinite(V))
+        return gfst_fail(err, GFST_EARG, "V", "V must be positive and finite");
+    if (!(b > 0.0) || !isfinite(b))
+        return gfst_fail(err, GFST_EARG, "b", "b must be positive and finite");
+    if (!(qinf >= 0.0) || !isfinite(qinf))
+        return gfst_fail(err, GFST_EARG, "qinf", "qinf must be non-negative and finite");
+    size_t na = (size_t)nr * nc, nd = (size_t)nr * ns, ne = (size_t)ns * nc;
+    int rc;
+    if ((rc = gfst_check_finite(na, A0, "rfa.A0", err)) || (rc = gfst_check_finite(na, A1, "rfa.A1", err)) ||
+        (rc = gfst_check_finite(na, A2, "rfa.A2", err)) || (rc = gfst_check_finite(nd, D, "rfa.D", err)) ||
+        (rc = gfst_check_finite(ne, E, "rfa.E", err)) || (rc = gfst_check_finite((size_t)ns, Rd, "rfa.R", err)))
+        return rc;
+    for (int j = 0; j < ns; j++)
+        if (!(Rd[j] < 0.0))
+            return gfst_fail(err, GFST_EARG, "rfa.R", "the lag roots (diagonal of rfa.R) must be strictly negative");
+    /* Eq. 33: p = s b/V, so A1 p z = (b/V) A1 z', A2 p^2 z = (b/V)^2 A2 z'', and the lag
+     * states x = (I p - R)^-1 E p z obey x' = (V/b) R x + E z'. */
+    double bv = b / V;
+    for (int j = 0; j < ns; j++)
+        for (int i = 0; i < ns; i++)
+            A[i + (size_t)ns * j] = i == j ? Rd[j] / bv : 0.0;
+    for (int j = 0; j < 3 * nc; j++)
+        for (int i = 0; i < ns; i++)
+            B[i + (size_t)ns * j] = j >= nc && j < 2 * nc ? E[i + (size_t)ns * (j - nc)] : 0.0;
+    for (size_t i = 0; i < nd; i++)
+        C[i] = qinf * D[i];
+    for (size_t i = 0; i < na; i++) {
+        Dm[i] = qinf * A0[i];
+        Dm[na + i] = qinf * bv * A1[i];
+        Dm[2 * na + i] = qinf * bv * bv * A2[i];
+    }
     return GFST_OK;
 }
 

@@ -49,6 +49,15 @@ int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
                   const double *A2, const double *D, const double *E, const double *Rd,
                   int nk, const double *k, double complex *Qfit, gfst_err *err);
 
+/* State space of the fitted form at velocity V (paper Eq. 33), force f = qinf Q(s b/V) z:
+ *   x' = A x + B u,  f = C x + Dm u,  u = [z; z'; z''] (3 nc inputs), ns lag states,
+ *   A = (V/b) diag(Rd), B = [0 E 0], C = qinf D, Dm = qinf [A0, (b/V) A1, (b/V)^2 A2].
+ * Requires V > 0, b > 0, qinf >= 0 and Rd < 0.  Outputs caller-allocated (column-major):
+ * A ns x ns, B ns x 3nc, C nr x ns, Dm nr x 3nc.  No allocation. */
+int gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, const double *A2,
+                const double *D, const double *E, const double *Rd, double V, double b, double qinf,
+                double *A, double *B, double *C, double *Dm, gfst_err *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -4,6 +4,8 @@
 #include <math.h>
 #include <string.h>
 
+#include <lapacke.h>
+
 #include "gfst/gfst.h"
 
 enum { NR = 3, NC = 2, NK = 14, NL = 2 };
@@ -142,6 +144,68 @@ static void test_ktable_cubic(void **state)
     assert_int_equal(gfst_ktable_init(&t, 1, 3, kb, Q3, &e), GFST_EARG);
 }
 
+/* Eq. 33: C (sI - A)^-1 B [I; sI; s^2 I] + Dm [I; sI; s^2 I] at s = i k V/b equals
+ * qinf Q(i k); the resolvent by a complex LU solve, not using the diagonal of A. */
+static void test_ss_frequency_response(void **state)
+{
+    (void)state;
+    const double V = 80.0, b = 0.6, qinf = 1234.0;
+    double A[NL * NL], B[NL * 3 * NC], C[NR * NL], Dm[NR * 3 * NC];
+    assert_int_equal(gfst_rfa_ss(NR, NC, NL, A0t, A1t, A2t, Dt, Et, Rt, V, b, qinf, A, B, C, Dm, NULL), GFST_OK);
+    const double kk[4] = {0.0, 0.07, 0.8, 3.0};
+    double complex Qe[NR * NC * 4];
+    assert_int_equal(gfst_rfa_eval(NR, NC, NL, A0t, A1t, A2t, Dt, Et, Rt, 4, kk, Qe, NULL), GFST_OK);
+    for (int q = 0; q < 4; q++) {
+        double complex s = I * kk[q] * V / b, M[NL * NL], X[NL * 3 * NC];
+        lapack_int ipiv[NL];
+        for (int i = 0; i < NL * NL; i++)
+            M[i] = (i % (NL + 1) == 0 ? s : 0.0) - A[i];
+        for (int i = 0; i < NL * 3 * NC; i++)
+            X[i] = B[i];
+        assert_int_equal(LAPACKE_zgesv(LAPACK_COL_MAJOR, NL, 3 * NC, M, NL, ipiv, X, NL), 0);
+        double complex u[3] = {1.0, s, s * s};
+        for (int j = 0; j < NC; j++)
+            for (int i = 0; i < NR; i++) {
+                double complex g = 0.0;
+                for (int blk = 0; blk < 3; blk++) {
+                    int col = blk * NC + j;
+                    double complex h = Dm[i + NR * col];
+                    for (int l = 0; l < NL; l++)
+                        h += C[i + NR * l] * X[l + NL * col];
+                    g += h * u[blk];
+                }
+                assert_cclose(g, qinf * Qe[i + NR * j + NR * NC * q], 1e-10 * qinf);
+            }
+    }
+    /* no lag states: only the feed-through */
+    assert_int_equal(gfst_rfa_ss(NR, NC, 0, A0t, A1t, A2t, NULL, NULL, NULL, V, b, qinf, NULL, NULL, NULL, Dm, NULL),
+                     GFST_OK);
+    assert_close(Dm[NR * NC + 4], qinf * (b / V) * A1t[4], 1e-12);
+}
+
+static void test_ss_bad(void **state)
+{
+    (void)state;
+    double A[NL * NL], B[NL * 3 * NC], C[NR * NL], Dm[NR * 3 * NC];
+    gfst_err e;
+    assert_int_equal(gfst_rfa_ss(NR, NC, NL, A0t, A1t, A2t, Dt, Et, Rt, -1.0, 1.0, 1.0, A, B, C, Dm, &e), GFST_EARG);
+    assert_string_equal(e.arg, "V");
+    assert_int_equal(gfst_rfa_ss(NR, NC, NL, A0t, A1t, A2t, Dt, Et, Rt, 1.0, 0.0, 1.0, A, B, C, Dm, &e), GFST_EARG);
+    assert_string_equal(e.arg, "b");
+    assert_int_equal(gfst_rfa_ss(NR, NC, NL, A0t, A1t, A2t, Dt, Et, Rt, 1.0, 1.0, NAN, A, B, C, Dm, &e), GFST_EARG);
+    assert_string_equal(e.arg, "qinf");
+    const double Rbad[NL] = {-0.2, 0.0};
+    assert_int_equal(gfst_rfa_ss(NR, NC, NL, A0t, A1t, A2t, Dt, Et, Rbad, 1.0, 1.0, 1.0, A, B, C, Dm, &e), GFST_EARG);
+    assert_string_equal(e.arg, "rfa.R");
+    double A1n[NR * NC];
+    memcpy(A1n, A1t, sizeof A1n);
+    A1n[3] = INFINITY;
+    assert_int_equal(gfst_rfa_ss(NR, NC, NL, A0t, A1n, A2t, Dt, Et, Rt, 1.0, 1.0, 1.0, A, B, C, Dm, &e),
+                     GFST_ENONFINITE);
+    assert_string_equal(e.arg, "rfa.A1");
+    assert_int_equal(gfst_rfa_ss(0, NC, NL, A0t, A1t, A2t, Dt, Et, Rt, 1.0, 1.0, 1.0, A, B, C, Dm, &e), GFST_ESIZE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -150,6 +214,8 @@ int main(void)
         cmocka_unit_test(test_ms_exact_and_constrained),
         cmocka_unit_test(test_rfa_bad),
         cmocka_unit_test(test_ktable_cubic),
+        cmocka_unit_test(test_ss_frequency_response),
+        cmocka_unit_test(test_ss_bad),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
