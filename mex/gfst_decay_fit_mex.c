@@ -1,10 +1,36 @@
-/* [fit, resid] = gfst_decay_fit_mex(t, y, skip): one free-decay record (skip < 0: automatic). */
+/* [fit, resid] = gfst_decay_fit_mex(t, y, skip): one free-decay record (skip < 0: automatic).
+ * [m, k, c] = gfst_decay_fit_mex('shaker', f1, f2, zeta1, dm): gfst_shaker_from_decay (Eq. 26, 28). */
+#include <string.h>
+
 #include "gfst_mex.h"
 #include "gfst/ident.h"
+
+static void shaker(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    const char *fn = "gfst_shaker_identify";
+    gfst_mex_nargs(fn, nrhs, 5, 5, nlhs, 3);
+    double f1 = gfst_mex_scalar(fn, prhs[1], "f1"), f2 = gfst_mex_scalar(fn, prhs[2], "f2");
+    double zeta1 = gfst_mex_scalar(fn, prhs[3], "zeta"), dm = gfst_mex_scalar(fn, prhs[4], "dm");
+    double v[3];
+    gfst_err err;
+    gfst_err_clear(&err);
+    if (gfst_shaker_from_decay(f1, f2, zeta1, dm, &v[0], &v[1], &v[2], &err) != GFST_OK)
+        gfst_mex_raise(fn, &err);
+    for (int i = 0; i < 3 && i < (nlhs > 1 ? nlhs : 1); i++)
+        plhs[i] = mxCreateDoubleScalar(v[i]);
+}
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_shaker_identify";
+    if (nrhs > 0 && mxIsChar(prhs[0])) {
+        char mode[8];
+        gfst_mex_string(fn, prhs[0], "mode", mode, sizeof mode);
+        if (strcmp(mode, "shaker") != 0)
+            gfst_mex_error(fn, "gfst:badValue", "unknown mode '%s'", mode);
+        shaker(nlhs, plhs, nrhs, prhs);
+        return;
+    }
     gfst_mex_nargs(fn, nrhs, 3, 3, nlhs, 2);
     size_t n = mxGetNumberOfElements(prhs[1]);
     const double *t = gfst_mex_real(fn, prhs[0], "t", GFST_ANY, GFST_ANY);

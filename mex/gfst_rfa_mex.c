@@ -3,6 +3,8 @@
  * Qfit = gfst_rfa_mex('eval', A0, A1, A2, D, E, Rd, k)             (gfst_rfa_eval)
  * [A, B, C, Dm] = gfst_rfa_mex('ss', A0, A1, A2, D, E, Rd, V, b, qinf)  (gfst_rfa_ss, Eq. 33)
  * Rd is the diagonal of rfa.R (ns x 1). */
+#include <string.h>
+
 #include "gfst_mex.h"
 #include "gfst/rfa.h"
 
@@ -75,9 +77,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         gfst_mex_string(fn, prhs[0], "mode", mode, sizeof mode);
         if (nrhs < 7)
             gfst_mex_error(fn, "gfst:badArgCount", "mode '%s' needs the six fitted matrices", mode);
-        if (mode[0] == 'e')
+        if (strcmp(mode, "eval") == 0)
             rfa_eval(nlhs, plhs, nrhs, prhs);
-        else if (mode[0] == 's')
+        else if (strcmp(mode, "ss") == 0)
             rfa_ss(nlhs, plhs, nrhs, prhs);
         else
             gfst_mex_error(fn, "gfst:badValue", "unknown mode '%s'", mode);

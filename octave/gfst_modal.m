@@ -60,7 +60,7 @@ function mdl = gfst_modal (M, K, nmodes, zeta)
   sgn(sgn == 0) = 1;
   Phi = Phi .* sgn;
 
-  mdl = modal_struct (omega(:), zeta, Phi, ones (nmodes, 1));
+  mdl = gfst_modal_struct (omega / (2*pi), omega, zeta, Phi, ones (nmodes, 1));
 end
 
 function [omega, Phi] = sparse_modes (M, K, nmodes, fn)
@@ -91,18 +91,6 @@ function [omega, Phi] = sparse_modes (M, K, nmodes, fn)
   if n < 1
     Phi = [];
   end
-end
-
-function mdl = modal_struct (omega, zeta, Phi, mq)
-  nm = numel (omega);
-  zeta = zeta(:) .* ones (nm, 1);
-  mdl.freq_hz = omega / (2*pi);
-  mdl.omega = omega;
-  mdl.zeta = zeta;
-  mdl.Phi = Phi;
-  mdl.Mq = diag (mq);
-  mdl.Cq = diag (2 * zeta .* omega .* mq);
-  mdl.Kq = diag (omega.^2 .* mq);
 end
 
 %!shared M, K

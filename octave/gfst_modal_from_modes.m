@@ -28,16 +28,7 @@ function mdl = gfst_modal_from_modes (freq_hz, zeta, Phi, mq)
   end
   gfst_check (fn, 'Phi', Phi, 'real', 'finite', 'size', [NaN nm]);
   gfst_check (fn, 'mq', mq, 'real', 'finite', 'vector', 'positive', 'numel', nm);
-  omega = 2*pi * freq_hz(:);
-  zeta = zeta(:) .* ones (nm, 1);
-  mq = mq(:);
-  mdl.freq_hz = freq_hz(:);
-  mdl.omega = omega;
-  mdl.zeta = zeta;
-  mdl.Phi = Phi;
-  mdl.Mq = diag (mq);
-  mdl.Cq = diag (2 * zeta .* omega .* mq);
-  mdl.Kq = diag (omega.^2 .* mq);
+  mdl = gfst_modal_struct (freq_hz, 2*pi * freq_hz(:), zeta, Phi, mq);
 end
 
 %!test

@@ -93,9 +93,7 @@ function id = gfst_shaker_identify (t, y_free, y_mass, dm, varargin)
            '%s: y_mass must oscillate slower than y_free (f2 = %.5g Hz, f1 = %.5g Hz): the added mass must lower the natural frequency', ...
            fn, f2, f1);
   end
-  m = dm / ((f1 / f2)^2 - 1);          % Eq. 28
-  k = m * (2*pi*f1)^2;                 % Eq. 26
-  c = 2 * fit1.zeta * sqrt (k * m);
+  [m, k, c] = gfst_decay_fit_mex ('shaker', f1, f2, fit1.zeta, dm);   % Eq. 26, 28
 
   id.m = m;
   id.k = k;

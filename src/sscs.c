@@ -60,12 +60,9 @@ int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
-                               gfst_err *err)
+/* Eq. (10)/(11) on a checked sys (the public functions check once, then call this). */
+static void coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc)
 {
-    int rc = gfst_sscs_check(sys, err);
-    if (rc)
-        return rc;
     int nm = sys->nm, n = sys->n;
     size_t nn = (size_t)nm * nm;
     memcpy(Mc, sys->Mq, nn * sizeof *Mc);
@@ -82,6 +79,15 @@ int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, dou
                 Kc[IDX(a, b, nm)] += sys->k[i] * pab;
             }
         }
+}
+
+int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
+                               gfst_err *err)
+{
+    int rc = gfst_sscs_check(sys, err);
+    if (rc)
+        return rc;
+    coupled_matrices(sys, Mc, Cc, Kc);
     return GFST_OK;
 }
 
@@ -154,9 +160,8 @@ static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, dou
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
     }
     double *Cc = Mc + nn, *Kc = Cc + nn;
-    rc = gfst_sscs_coupled_matrices(sys, Mc, Cc, Kc, err);
-    if (!rc)
-        rc = modal_first_order(nm, n, Mc, Cc, Kc, sys->Phi_e, As, Bs, X, err);
+    coupled_matrices(sys, Mc, Cc, Kc);
+    rc = modal_first_order(nm, n, Mc, Cc, Kc, sys->Phi_e, As, Bs, X, err);
     if (!rc) {
         const double *Xk = X, *Xc = X + nn, *Xp = X + 2 * nn;
         /* Eq. (18): f_er = F_c - (m s^2 + c s + k) Phi_e q, with qdd from the coupled equation. */
@@ -321,8 +326,7 @@ int gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
         goto done;
     }
     double *Cc = Mc + nn, *Kc = Cc + nn;
-    if ((rc = gfst_sscs_coupled_matrices(sys, Mc, Cc, Kc, err)))
-        goto done;
+    coupled_matrices(sys, Mc, Cc, Kc);
     for (int f = 0; f < nf; f++) {
         double complex s = I * 2.0 * M_PI * f_hz[f];
         for (size_t i = 0; i < nn; i++)
@@ -445,8 +449,7 @@ int gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, do
         goto done;
     }
     double *Cc = Mc + nn, *Kc = Cc + nn;
-    if ((rc = gfst_sscs_coupled_matrices(sys, Mc, Cc, Kc, err)))
-        goto done;
+    coupled_matrices(sys, Mc, Cc, Kc);
     /* Eq. (12): Kc Phi_g = w^2 Mc Phi_g. */
     if ((rc = gfst_sym_eig_gen(nm, Kc, Mc, nm, w2, Phi_g, err)))
         goto done;
