@@ -29,11 +29,14 @@ TEST_UTIL := $(wildcard tests/c/testutil.c)
 EXC_SRC  := $(sort $(wildcard examples/c/*.c))
 EXC_BIN  := $(patsubst examples/c/%.c,$(BUILD)/examples/%,$(EXC_SRC))
 
+BENCH_SRC := $(sort $(wildcard bench/*.c))
+BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
+
 HDR      := $(wildcard include/gfst/*.h) $(wildcard blocks/*.h) $(wildcard src/*.h)
 
 .PHONY: all lib mex tests deps check check-c check-octave check-asan demo bench clean dist examples-c fuzz
 
-all: lib mex tests examples-c
+all: lib mex tests examples-c $(BENCH_BIN)
 
 lib: $(LIB)
 mex: $(MEX_OUT)
@@ -67,6 +70,11 @@ $(BUILD)/examples/%: examples/c/%.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
 
+# C benchmarks (bench/*.c), run by make bench before the Octave ones
+$(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
+
 deps:
 	@sh scripts/install-deps.sh
 
@@ -93,6 +101,7 @@ demo: deps
 
 bench: deps
 	$(MAKE) all
+	for b in $(BENCH_BIN); do echo "==== $$b"; OPENBLAS_NUM_THREADS=1 $$b || exit 1; done
 	cd bench && $(OCTAVE) --no-gui --norc --no-history run_benchmarks.m
 
 dist:

@@ -273,3 +273,73 @@ int gfst_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
         return gfst_fail(err, rc, "", "out of memory for a %d-state system", nx);
     return gfst_ss_freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
 }
+
+int gfst_expm(int n, const double *A, double *E, gfst_err *err)
+{
+    /* Pade [13/13] coefficients b_0..b_13 and theta_13 (Higham 2005, Table 2.3). */
+    static const double b[14] = {64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
+                                 1187353796428800.0, 129060195264000.0, 10559470521600.0,
+                                 670442572800.0, 33522128640.0, 1323241920.0, 40840800.0,
+                                 960960.0, 16380.0, 182.0, 1.0};
+    const double theta13 = 5.371920351148152;
+    if (n < 1)
+        return gfst_fail(err, GFST_ESIZE, "A", "A must be a non-empty square matrix");
+    if (!A || !E)
+        return gfst_fail(err, GFST_EARG, "A", "A and E must not be NULL");
+    size_t nn = (size_t)n * n;
+    int rc = gfst_check_finite(nn, A, "A", err);
+    if (rc)
+        return rc;
+    double *w = malloc(7 * nn * sizeof *w);
+    lapack_int *ipiv = malloc((size_t)n * sizeof *ipiv);
+    if (!w || !ipiv) {
+        free(w);
+        free(ipiv);
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the matrix exponential");
+    }
+    double *As = w, *A2 = w + nn, *A4 = w + 2 * nn, *A6 = w + 3 * nn, *U = w + 4 * nn, *V = w + 5 * nn,
+           *T = w + 6 * nn;
+    double nrm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', n, n, A, n);
+    int s = nrm > theta13 ? (int)ceil(log2(nrm / theta13)) : 0;
+    double sc = ldexp(1.0, -s);
+    for (size_t i = 0; i < nn; i++)
+        As[i] = sc * A[i];
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, As, n, As, n, 0.0, A2, n);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, A2, n, A2, n, 0.0, A4, n);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, A2, n, A4, n, 0.0, A6, n);
+    /* U = A [A6 (b13 A6 + b11 A4 + b9 A2) + b7 A6 + b5 A4 + b3 A2 + b1 I],
+     * V = A6 (b12 A6 + b10 A4 + b8 A2) + b6 A6 + b4 A4 + b2 A2 + b0 I */
+    for (size_t i = 0; i < nn; i++) {
+        T[i] = b[13] * A6[i] + b[11] * A4[i] + b[9] * A2[i];
+        E[i] = b[12] * A6[i] + b[10] * A4[i] + b[8] * A2[i];
+    }
+    for (size_t i = 0; i < nn; i++) {
+        U[i] = b[7] * A6[i] + b[5] * A4[i] + b[3] * A2[i];
+        V[i] = b[6] * A6[i] + b[4] * A4[i] + b[2] * A2[i];
+    }
+    for (int i = 0; i < n; i++) {
+        U[i + (size_t)n * i] += b[1];
+        V[i + (size_t)n * i] += b[0];
+    }
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, A6, n, T, n, 1.0, U, n);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, A6, n, E, n, 1.0, V, n);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, As, n, U, n, 0.0, T, n);
+    /* (V - U) E = V + U */
+    for (size_t i = 0; i < nn; i++) {
+        E[i] = V[i] + T[i];
+        A2[i] = V[i] - T[i];
+    }
+    lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, n, n, A2, n, ipiv, E, n);
+    if (info != 0) {
+        free(w);
+        free(ipiv);
+        return gfst_fail(err, GFST_ESINGULAR, "A", "the Pade denominator of exp(A) is singular");
+    }
+    for (int k = 0; k < s; k++) {
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, E, n, E, n, 0.0, T, n);
+        memcpy(E, T, nn * sizeof *E);
+    }
+    free(w);
+    free(ipiv);
+    return GFST_OK;
+}

@@ -2,6 +2,7 @@
 #include "gfst/lsim.h"
 
 #include <cblas.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -57,4 +58,35 @@ int gfst_dlsim(int nx, int nu, int ny, const double *Ad, const double *B0, const
         memcpy(xend, x, (size_t)nx * sizeof *x);
     free(x);
     return GFST_OK;
+}
+
+int gfst_c2d_zoh(int nx, int nu, const double *A, const double *B, double T, double *Ad, double *Bd,
+                 gfst_err *err)
+{
+    if (nx < 1 || nu < 0)
+        return gfst_fail(err, GFST_ESIZE, "A", "A must be a non-empty square matrix and nu >= 0");
+    if (!(T > 0.0) || !isfinite(T))
+        return gfst_fail(err, GFST_EARG, "T", "the sample time must be positive and finite");
+    int n = nx + nu;
+    size_t nn = (size_t)n * n;
+    double *M = calloc(2 * nn, sizeof *M), *E = M ? M + nn : NULL;
+    if (!M)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the discretisation");
+    for (int j = 0; j < nx; j++)
+        for (int i = 0; i < nx; i++)
+            M[i + (size_t)n * j] = A[i + (size_t)nx * j] * T;
+    for (int j = 0; j < nu; j++)
+        for (int i = 0; i < nx; i++)
+            M[i + (size_t)n * (nx + j)] = B[i + (size_t)nx * j] * T;
+    int rc = gfst_expm(n, M, E, err);
+    if (rc == GFST_OK) {
+        for (int j = 0; j < nx; j++)
+            memcpy(Ad + (size_t)nx * j, E + (size_t)n * j, (size_t)nx * sizeof *Ad);
+        for (int j = 0; j < nu; j++)
+            memcpy(Bd + (size_t)nx * j, E + (size_t)n * (nx + j), (size_t)nx * sizeof *Bd);
+    } else if (rc == GFST_ENONFINITE) {
+        rc = gfst_fail(err, rc, "A", "A and B must be finite");
+    }
+    free(M);
+    return rc;
 }

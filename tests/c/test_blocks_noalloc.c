@@ -141,10 +141,45 @@ static void test_step_allocates_nothing(void **state)
 #endif
 }
 
+/* The real-time force step (rt.h) allocates nothing either; its create does. */
+static void test_rt_step_allocates_nothing(void **state)
+{
+    (void)state;
+    enum { ne = 2, nm = 3, ns = 2, nc = 2 };
+    double A0[ne * nm] = {1, 0.5, -1, 2, 0.3, 0.1}, A1[ne * nm] = {0.1, 0, 0, 0.2, 0.1, 0};
+    double A2[ne * nm] = {0}, D[ne * ns] = {1, 0.5, -0.5, 1}, E[ns * nm] = {0.2, 0.1, 0, 0.3, -0.1, 0.2};
+    double Rd[ns] = {-0.3, -1.0}, Ac[nc * nc] = {-50, 0, 0, -80}, Bc[nc * ne] = {1, 0, 0, 1};
+    double Cc[ne * nc] = {30, 0, 0, 60}, Dc[ne * ne] = {0.1, 0, 0, 0.1};
+    gfst_rt_aero a = {ne, nm, ns, A0, A1, A2, D, E, Rd, 50.0, 0.5, 1.2};
+    gfst_rt_ctrl c = {nc, Ac, Bc, Cc, Dc};
+    for (int delay = 0; delay < 2; delay++) {
+        gfst_rt *rt;
+        n_alloc = 0;
+        counting = 1;
+        OK(gfst_rt_create(&a, &c, 5000.0, delay, &rt, NULL));
+        counting = 0;
+#ifdef COUNTING
+        assert_true(n_alloc > 0);
+#endif
+        double z[nm] = {1e-3, 0, -1e-3}, zd[nm] = {0.1, 0.2, 0}, zdd[nm] = {1, 0, 2}, uc[ne], s = 0.0;
+        n_alloc = 0;
+        counting = 1;
+        for (int k = 0; k < 1000; k++) {
+            gfst_rt_step(rt, z, zd, zdd, uc);
+            s += fabs(uc[0]);
+        }
+        counting = 0;
+        assert_int_equal(n_alloc, 0);
+        assert_true(s > 0.0);
+        gfst_rt_free(rt);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_step_allocates_nothing),
+        cmocka_unit_test(test_rt_step_allocates_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
