@@ -70,7 +70,7 @@ $(BUILD)/examples/%: examples/c/%.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
 
-# C benchmarks (bench/*.c), run by make bench before the Octave ones
+# C benchmark programs (bench/*.c), run from their bench/bench_*.m by make bench
 $(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
@@ -101,7 +101,6 @@ demo: deps
 
 bench: deps
 	$(MAKE) all
-	for b in $(BENCH_BIN); do echo "==== $$b"; OPENBLAS_NUM_THREADS=1 $$b || exit 1; done
 	cd bench && $(OCTAVE) --no-gui --norc --no-history run_benchmarks.m
 
 dist:

@@ -3,7 +3,7 @@
  * 20-state controller at 10 kHz, with and without the one-sample compute delay.
  * Each step is timed alone with CLOCK_MONOTONIC; the timer's own cost (an empty timed
  * region) is printed too.  Made-up, stable matrices: the numbers do not matter to the time.
- * Build: make (-> build/bench/bench_rt); make bench runs it. */
+ * Build: make (-> build/bench/bench_rt); make bench runs it through bench/bench_rt.m. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

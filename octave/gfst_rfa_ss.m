@@ -14,7 +14,8 @@
 % Its frequency response to @code{u = [I; i w I; -w^2 I] z} equals
 % @code{qinf * gfst_rfa_eval (rfa, w b / V)}.
 %
-% @var{ss} has fields @code{A, B, C, D}, and @code{V, b, qinf, nz} (nc).
+% @var{ss} has fields @code{A, B, C, D}, and @code{V, b, qinf, nz} (nc), @code{ny} (nr),
+% @code{inputs} (@code{z1.., zdot1.., zddot1..}) and @code{outputs} (@code{f1..}).
 % @seealso{gfst_rfa, gfst_flutter_ss}
 % @end deftypefn
 
@@ -35,6 +36,10 @@ function ss = gfst_rfa_ss (rfa, V, b, qinf)
   ss.qinf = qinf;
   ss.nz = nc;
   ss.ny = nr;
+  ss.inputs = [arrayfun(@(i) sprintf ('z%d', i), 1:nc, 'UniformOutput', false), ...
+               arrayfun(@(i) sprintf ('zdot%d', i), 1:nc, 'UniformOutput', false), ...
+               arrayfun(@(i) sprintf ('zddot%d', i), 1:nc, 'UniformOutput', false)]';
+  ss.outputs = arrayfun (@(i) sprintf ('f%d', i), (1:nr)', 'UniformOutput', false);
 end
 
 %!test
@@ -56,6 +61,8 @@ end
 %!   G = H * [eye(3); s*eye(3); s^2*eye(3)];
 %!   assert (G, qinf * gfst_rfa_eval (rfa, w(j)*b/V), 1e-9 * qinf);
 %! end
+%! assert (ss.inputs([1 4 9])', {'z1', 'zdot1', 'zddot3'});
+%! assert (ss.outputs', {'f1', 'f2'});
 %! % Roger's form through the same realisation
 %! g = gfst_rfa (k, Q, 'roger', [-0.3; -1.1]);
 %! ssg = gfst_rfa_ss (g, V, b, qinf);

@@ -33,15 +33,15 @@ function sd = gfst_rt_discretise (rfa, V, b, rho, ctrl, fs, varargin)
     gfst_usage ('gfst_rt_discretise');
   end
   o = gfst_opts (fn, struct ('delay', false), varargin);
-  gfst_rfa_eval (rfa, []);   % validates the struct
   gfst_check (fn, 'V', V, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'rho', rho, 'real', 'finite', 'scalar', 'nonnegative');
+  aero = gfst_rfa_ss (rfa, V, b, rho * V^2 / 2);   % checks rfa, V, b; names the inputs
   gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
   if ~(isscalar (o.delay) && (islogical (o.delay) || isnumeric (o.delay)) && any (o.delay == [0 1]))
     error ('gfst:badValue', '%s: delay must be true or false', fn);
   end
-  [ne, nm] = size (rfa.A0);
+  ne = size (rfa.A0, 1);
   if isnumeric (ctrl)
     gfst_check (fn, 'ctrl', ctrl, 'real', 'finite', 'size', [ne ne]);
     ctrl = struct ('A', zeros (0, 0), 'B', zeros (0, ne), 'C', zeros (ne, 0), 'D', ctrl);
@@ -63,9 +63,7 @@ function sd = gfst_rt_discretise (rfa, V, b, rho, ctrl, fs, varargin)
                                           full (ctrl.D), fs, double (o.delay));
   sd.Ts = 1 / fs;
   sd.delay = logical (o.delay);
-  sd.inputs = [arrayfun(@(i) sprintf ('z%d', i), 1:nm, 'UniformOutput', false), ...
-               arrayfun(@(i) sprintf ('zdot%d', i), 1:nm, 'UniformOutput', false), ...
-               arrayfun(@(i) sprintf ('zddot%d', i), 1:nm, 'UniformOutput', false)]';
+  sd.inputs = aero.inputs;
   sd.outputs = arrayfun (@(i) sprintf ('u_c%d', i), (1:ne)', 'UniformOutput', false);
 end
 
@@ -142,7 +140,7 @@ end
 %! end
 %! assert (r.uc(1:40,:), y, 1e-12 * max (abs (y(:))));
 
-%!error <V must be positive> gfst_rt_discretise (rfa, -1, b, rho, ctrl, fs)
+%!error <gfst_rt_discretise: V must be positive> gfst_rt_discretise (rfa, -1, b, rho, ctrl, fs)
 %!error <fs must be positive> gfst_rt_discretise (rfa, V, b, rho, ctrl, 0)
 %!error <ctrl.B must be> gfst_rt_discretise (rfa, V, b, rho, setfield (ctrl, 'B', ones (2, 3)), fs)
 %!error <ctrl must be> gfst_rt_discretise (rfa, V, b, rho, ones (3), fs)
