@@ -435,6 +435,22 @@ static int fit_roger_all(fitctx *c, double *T, double *A0, double *A1, double *A
     return GFST_OK;
 }
 
+/* Minimum-state half step: theta shared by the elements of row idx (by_row, theta = row
+ * of D, lag scales from E) or of column idx (theta = column of E, scales from D). */
+static int solve_shared(fitctx *c, int by_row, int idx, int ns, const double *D, const double *E, double *cl,
+                        double *theta, double *rcond)
+{
+    int row = 0, n = by_row ? c->nc : c->nr;
+    for (int t = 0; t < n; t++) {
+        int i = by_row ? idx : t, j = by_row ? t : idx;
+        for (int l = 0; l < c->L; l++)
+            cl[l] = by_row ? E[l + (size_t)ns * j] : D[i + (size_t)c->nr * l];
+        if (element_append(c, i, j, cl, &row) != GFST_OK)
+            return GFST_ELAPACK;
+    }
+    return solve_stacked(c, row, theta, rcond);
+}
+
 int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
                  int nlag, const double *r, const gfst_rfa_opts *opts,
                  double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
@@ -543,16 +559,7 @@ int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *
         rcond = 1.0;
         /* D step: row i of D shared by the elements (i, :). */
         for (int i = 0; i < nr; i++) {
-            int row = 0;
-            for (int j = 0; j < nc; j++) {
-                for (int l = 0; l < nlag; l++)
-                    cl[l] = E[l + (size_t)ns * j];
-                if (element_append(&c, i, j, cl, &row) != GFST_OK) {
-                    rc = gfst_fail(err, GFST_ELAPACK, "Q", "a QR factorisation failed");
-                    goto done;
-                }
-            }
-            if (solve_stacked(&c, row, theta, &rcs) != GFST_OK) {
+            if (solve_shared(&c, 1, i, ns, D, E, cl, theta, &rcs) != GFST_OK) {
                 rc = gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
                 goto done;
             }
@@ -562,16 +569,7 @@ int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *
         }
         /* E step: column j of E shared by the elements (:, j); then the quadratic part. */
         for (int j = 0; j < nc; j++) {
-            int row = 0;
-            for (int i = 0; i < nr; i++) {
-                for (int l = 0; l < nlag; l++)
-                    cl[l] = D[i + (size_t)nr * l];
-                if (element_append(&c, i, j, cl, &row) != GFST_OK) {
-                    rc = gfst_fail(err, GFST_ELAPACK, "Q", "a QR factorisation failed");
-                    goto done;
-                }
-            }
-            if (solve_stacked(&c, row, theta, &rcs) != GFST_OK) {
+            if (solve_shared(&c, 0, j, ns, D, E, cl, theta, &rcs) != GFST_OK) {
                 rc = gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
                 goto done;
             }
