@@ -28,7 +28,7 @@ function S = gfst_rfa_ss (rfa, V, b, qinf)
   gfst_check (fn, 'V', V, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'qinf', qinf, 'real', 'finite', 'scalar', 'nonnegative');
-  [S.A, S.B, S.C, S.D] = gfst_rfa_mex ('S', rfa.A0, rfa.A1, rfa.A2, rfa.D, rfa.E, ...
+  [S.A, S.B, S.C, S.D] = gfst_rfa_mex ('ss', rfa.A0, rfa.A1, rfa.A2, rfa.D, rfa.E, ...
                                            diag (rfa.R), V, b, qinf);
   [nr, nc] = size (rfa.A0);
   S.V = V;
