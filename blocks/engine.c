@@ -72,6 +72,12 @@ int gfst_block_param_scalar(const gfst_block *b, const char *name, double def, d
     return GFST_OK;
 }
 
+void gfst_block_widths(const gfst_block *b, int *nu, int *ny)
+{
+    *nu = REC(b)->nu_tot;
+    *ny = REC(b)->ny_tot;
+}
+
 static void free_ports(gfst_block *b)
 {
     free(b->in);
@@ -79,13 +85,13 @@ static void free_ports(gfst_block *b)
     free(b->feedthrough);
     free(b->u);
     free(b->y);
-    free(b->src_blk);
-    free(b->src_port);
+    free(REC(b)->src_blk);
+    free(REC(b)->src_port);
     b->in = b->out = NULL;
     b->feedthrough = NULL;
     b->u = NULL;
     b->y = NULL;
-    b->src_blk = b->src_port = NULL;
+    REC(b)->src_blk = REC(b)->src_port = NULL;
     b->nin = b->nout = 0;
 }
 
@@ -100,9 +106,9 @@ int gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err)
     b->feedthrough = calloc(ni, 1);
     b->u = calloc(ni, sizeof *b->u);
     b->y = calloc(no, sizeof *b->y);
-    b->src_blk = calloc(ni, sizeof *b->src_blk);
-    b->src_port = calloc(ni, sizeof *b->src_port);
-    if (!b->in || !b->out || !b->feedthrough || !b->u || !b->y || !b->src_blk || !b->src_port) {
+    REC(b)->src_blk = calloc(ni, sizeof *REC(b)->src_blk);
+    REC(b)->src_port = calloc(ni, sizeof *REC(b)->src_port);
+    if (!b->in || !b->out || !b->feedthrough || !b->u || !b->y || !REC(b)->src_blk || !REC(b)->src_port) {
         free_ports(b);
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
     }
@@ -111,7 +117,7 @@ int gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err)
     for (int i = 0; i < nin; i++) {
         snprintf(b->in[i].name, GFST_NAME_MAX, "in%d", i + 1);
         b->in[i].width = GFST_INHERIT;
-        b->src_blk[i] = -1;
+        REC(b)->src_blk[i] = -1;
     }
     for (int j = 0; j < nout; j++) {
         snprintf(b->out[j].name, GFST_NAME_MAX, "out%d", j + 1);
@@ -228,9 +234,10 @@ int gfst_diagram_add_block(gfst_diagram *d, const char *name, const char *type, 
         d->blk = nb;
         d->cap = nc;
     }
-    gfst_block *b = calloc(1, sizeof *b);
-    if (!b)
+    gfst_block_rec *r = calloc(1, sizeof *r);
+    if (!r)
         return gfst_fail(err, GFST_ENOMEM, name, "out of memory");
+    gfst_block *b = &r->b;
     b->type = bt;
     snprintf(b->name, GFST_NAME_MAX, "%s", name);
     d->blk[d->nblk++] = b;
@@ -410,20 +417,20 @@ static int resolve_links(gfst_diagram *d, gfst_err *err)
             (rc = gfst_resolve_port(d, d->links[l].to, 0, &tb, &tp, err)))
             return rc;
         gfst_block *t = d->blk[tb];
-        if (t->src_blk[tp] >= 0) {
-            const gfst_block *o = d->blk[t->src_blk[tp]];
+        if (REC(t)->src_blk[tp] >= 0) {
+            const gfst_block *o = d->blk[REC(t)->src_blk[tp]];
             return gfst_fail(err, GFST_EARG, t->name,
                              "input '%s.%s' has two sources: '%s.%s' and '%s.%s'", t->name,
-                             t->in[tp].name, o->name, o->out[t->src_port[tp]].name,
+                             t->in[tp].name, o->name, o->out[REC(t)->src_port[tp]].name,
                              d->blk[fb]->name, d->blk[fb]->out[fp].name);
         }
-        t->src_blk[tp] = fb;
-        t->src_port[tp] = fp;
+        REC(t)->src_blk[tp] = fb;
+        REC(t)->src_port[tp] = fp;
     }
     for (int i = 0; i < d->nblk; i++) {
         gfst_block *b = d->blk[i];
         for (int k = 0; k < b->nin; k++)
-            if (b->src_blk[k] < 0)
+            if (REC(b)->src_blk[k] < 0)
                 return gfst_fail(err, GFST_EARG, b->name, "input '%s.%s' (%s) is not connected",
                                  b->name, b->in[k].name, b->type->name);
     }
@@ -444,8 +451,8 @@ static int resolve_widths(gfst_diagram *d, gfst_err *err)
         for (int i = 0; i < d->nblk; i++) {
             gfst_block *b = d->blk[i];
             for (int k = 0; k < b->nin; k++) {
-                const gfst_block *s = d->blk[b->src_blk[k]];
-                int w = s->out[b->src_port[k]].width;
+                const gfst_block *s = d->blk[REC(b)->src_blk[k]];
+                int w = s->out[REC(b)->src_port[k]].width;
                 if (w == GFST_INHERIT)
                     continue;
                 if (b->in[k].width == GFST_INHERIT) {
@@ -454,7 +461,7 @@ static int resolve_widths(gfst_diagram *d, gfst_err *err)
                 } else if (b->in[k].width != w) {
                     return gfst_fail(err, GFST_ESIZE, b->name,
                                      "width mismatch: '%s.%s' has width %d but '%s.%s' (%s) takes width %d",
-                                     s->name, s->out[b->src_port[k]].name, w, b->name,
+                                     s->name, s->out[REC(b)->src_port[k]].name, w, b->name,
                                      b->in[k].name, b->type->name, b->in[k].width);
                 }
             }
@@ -514,7 +521,7 @@ static int order_blocks(gfst_diagram *d, gfst_err *err)
         for (int i = 0; i < n; i++) {
             gfst_block *b = d->blk[i];
             for (int k = 0; k < b->nin; k++)
-                if (b->feedthrough[k] && b->src_blk[k] == s && --indeg[i] == 0)
+                if (b->feedthrough[k] && REC(b)->src_blk[k] == s && --indeg[i] == 0)
                     queue[tail++] = i;
         }
     }
@@ -540,8 +547,8 @@ static int order_blocks(gfst_diagram *d, gfst_err *err)
         gfst_block *b = d->blk[cur];
         int next = -1;
         for (int k = 0; k < b->nin && next < 0; k++)
-            if (b->feedthrough[k] && indeg[b->src_blk[k]] > 0) {
-                next = b->src_blk[k];
+            if (b->feedthrough[k] && indeg[REC(b)->src_blk[k]] > 0) {
+                next = REC(b)->src_blk[k];
                 via[cur] = k;
             }
         cur = next;
@@ -554,14 +561,14 @@ static int order_blocks(gfst_diagram *d, gfst_err *err)
         if (nc < 64)
             cyc[nc++] = cur;
         gfst_block *b = d->blk[cur];
-        cur = b->src_blk[via[cur]];
+        cur = REC(b)->src_blk[via[cur]];
     } while (cur != start && nc < 64);
     for (int m = nc - 1; m >= 0; m--) {
         gfst_block *b = d->blk[cyc[m]];
-        gfst_block *s = d->blk[b->src_blk[via[cyc[m]]]];
+        gfst_block *s = d->blk[REC(b)->src_blk[via[cyc[m]]]];
         len += snprintf(path + len, len < (int)sizeof path ? sizeof path - (size_t)len : 0,
                         "%s'%s.%s' -> '%s.%s'", m == nc - 1 ? "" : ", ", s->name,
-                        s->out[b->src_port[via[cyc[m]]]].name, b->name, b->in[via[cyc[m]]].name);
+                        s->out[REC(b)->src_port[via[cyc[m]]]].name, b->name, b->in[via[cyc[m]]].name);
         if (len >= (int)sizeof path)
             break;
     }
@@ -620,20 +627,20 @@ int gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizin
             }
             b->period = (int)p;
         }
-        b->y_off = nsig;
-        b->x_off = nx;
-        b->nd_off = nd;
-        b->u_off = nu;
-        b->ny_tot = 0;
-        b->nu_tot = 0;
+        REC(b)->y_off = nsig;
+        REC(b)->x_off = nx;
+        REC(b)->nd_off = nd;
+        REC(b)->u_off = nu;
+        REC(b)->ny_tot = 0;
+        REC(b)->nu_tot = 0;
         for (int j = 0; j < b->nout; j++)
-            b->ny_tot += b->out[j].width;
+            REC(b)->ny_tot += b->out[j].width;
         for (int k = 0; k < b->nin; k++)
-            b->nu_tot += b->in[k].width;
-        nsig += b->ny_tot;
+            REC(b)->nu_tot += b->in[k].width;
+        nsig += REC(b)->ny_tot;
         nx += b->nx;
         nd += b->nd;
-        nu += b->nu_tot;
+        nu += REC(b)->nu_tot;
     }
     d->nsig = nsig;
     d->nx = nx;
@@ -648,9 +655,9 @@ int gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizin
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for %d signals and %d states", nsig, nx);
     for (int i = 0; i < d->nblk; i++) {
         gfst_block *b = d->blk[i];
-        b->x = d->x + b->x_off;
-        b->xd = d->xd + b->nd_off;
-        int off = b->y_off;
+        b->x = d->x + REC(b)->x_off;
+        b->xd = d->xd + REC(b)->nd_off;
+        int off = REC(b)->y_off;
         for (int j = 0; j < b->nout; j++) {
             b->y[j] = d->sig + off;
             off += b->out[j].width;
@@ -659,7 +666,7 @@ int gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizin
     for (int i = 0; i < d->nblk; i++) {
         gfst_block *b = d->blk[i];
         for (int k = 0; k < b->nin; k++)
-            b->u[k] = d->blk[b->src_blk[k]]->y[b->src_port[k]];
+            b->u[k] = d->blk[REC(b)->src_blk[k]]->y[REC(b)->src_port[k]];
     }
     return order_blocks(d, err);
 }
@@ -690,7 +697,7 @@ static void eval_derivs(gfst_diagram *d, double t, double *dx)
     for (int i = 0; i < d->nblk; i++) {
         gfst_block *b = d->blk[i];
         if (b->nx > 0)
-            b->type->derivatives(b, t, dx + b->x_off);
+            b->type->derivatives(b, t, dx + REC(b)->x_off);
     }
     d->stats.rhs_evals++;
 }
@@ -723,10 +730,10 @@ static int check_states(gfst_diagram *d, double t, gfst_err *err)
         if (!isfinite(d->x[i]))
             for (int j = 0; j < d->nblk; j++) {
                 gfst_block *b = d->blk[j];
-                if (i >= b->x_off && i < b->x_off + b->nx)
+                if (i >= REC(b)->x_off && i < REC(b)->x_off + b->nx)
                     return gfst_fail(err, GFST_ENONFINITE, b->name,
                                      "state %d of block '%s' became NaN or Inf at t = %g",
-                                     i - b->x_off + 1, b->name, t);
+                                     i - REC(b)->x_off + 1, b->name, t);
             }
     return GFST_OK;
 }
@@ -946,5 +953,16 @@ int gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w, const d
         return rc;
     *w = d->blk[bi]->out[pi].width;
     *val = d->blk[bi]->y[pi];
+    return GFST_OK;
+}
+
+int gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n, int *w,
+                     int *decimation, const double **data, gfst_err *err)
+{
+    int i = d ? find_block(d, logger ? logger : "") : -1;
+    if (i < 0)
+        return gfst_fail(err, GFST_ENOTFOUND, "logger", "no block named '%.40s'", logger ? logger : "");
+    if (!gfst_logger_records(d->blk[i], n, w, decimation, data))
+        return gfst_fail(err, GFST_EARG, "logger", "block '%s' is not a logger of a run", logger);
     return GFST_OK;
 }

@@ -8,6 +8,19 @@
 /* Solver work vectors of nx each: DP45 needs x0 and seven stages. */
 #define GFST_NWORK 8
 
+/* A block with the engine's bookkeeping; the engine allocates every block as
+ * one of these, so a gfst_block * converts back (REC). */
+typedef struct gfst_block_rec {
+    gfst_block b;
+    int x_off, nd_off, u_off, y_off, nu_tot, ny_tot;
+    int *src_blk, *src_port;     /* per input: the driving block and port */
+} gfst_block_rec;
+
+static inline gfst_block_rec *REC(const gfst_block *b)
+{
+    return (gfst_block_rec *)(void *)b;
+}
+
 typedef struct gfst_link {
     char from[GFST_PORTSPEC_MAX], to[GFST_PORTSPEC_MAX];
 } gfst_link;
@@ -29,6 +42,20 @@ struct gfst_diagram {
     gfst_sim_opts opts;
     gfst_sim_stats stats;
 };
+
+/* The built-in types (blocks/lib_*.c), listed in blocks/registry.c. */
+extern const gfst_block_type gfst_type_constant, gfst_type_step, gfst_type_sine, gfst_type_chirp,
+    gfst_type_white_noise, gfst_type_gain, gfst_type_sum, gfst_type_product, gfst_type_mux,
+    gfst_type_demux, gfst_type_saturation, gfst_type_state_space, gfst_type_transfer_function,
+    gfst_type_discrete_state_space, gfst_type_discrete_transfer_function,
+    gfst_type_zero_order_hold, gfst_type_transport_delay, gfst_type_logger;
+
+int gfst_block_is_logger(const gfst_block *b);
+/* A logger's records (1), or 0 if b is not a logger of a run. */
+int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
+                        const double **data);
+int gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
+                           gfst_err *err);
 
 int gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err);
 int gfst_diagram_init_states(gfst_diagram *d, gfst_err *err);

@@ -1,4 +1,4 @@
-/* Sources, static maps, memory blocks and the logger; the type registry. */
+/* Sources, static maps, memory blocks and the logger (registered in registry.c). */
 #include "engine_internal.h"
 
 #include <cblas.h>
@@ -7,8 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-int gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                           gfst_err *err);
 
 /* A vector parameter with a default: scalar or numel == w (w = 0: any length). */
 typedef struct vparam {
@@ -88,7 +86,7 @@ static void constant_outputs(gfst_block *b, double t)
     for (int i = 0; i < b->out[0].width; i++)
         b->y[0][i] = vp(&s->p[0], i);
 }
-static const gfst_block_type type_constant = {
+const gfst_block_type gfst_type_constant = {
     .name = "constant", .params = constant_params, .configure = constant_configure,
     .outputs = constant_outputs,
 };
@@ -111,7 +109,7 @@ static void step_outputs(gfst_block *b, double t)
         b->y[0][i] = on ? vp(&s->p[2], i) : vp(&s->p[1], i);
     }
 }
-static const gfst_block_type type_step = {
+const gfst_block_type gfst_type_step = {
     .name = "step", .params = step_params, .configure = step_configure, .outputs = step_outputs,
 };
 
@@ -129,7 +127,7 @@ static void sine_outputs(gfst_block *b, double t)
         b->y[0][i] = vp(&s->p[0], i) * sin(2.0 * M_PI * vp(&s->p[1], i) * t + vp(&s->p[2], i)) +
                      vp(&s->p[3], i);
 }
-static const gfst_block_type type_sine = {
+const gfst_block_type gfst_type_sine = {
     .name = "sine", .params = sine_params, .configure = sine_configure, .outputs = sine_outputs,
 };
 
@@ -156,7 +154,7 @@ static void chirp_outputs(gfst_block *b, double t)
         b->y[0][i] = vp(&s->p[0], i) * sin(ph + vp(&s->p[4], i));
     }
 }
-static const gfst_block_type type_chirp = {
+const gfst_block_type gfst_type_chirp = {
     .name = "chirp", .params = chirp_params, .configure = chirp_configure, .outputs = chirp_outputs,
 };
 
@@ -270,7 +268,7 @@ static void noise_update(gfst_block *b, double t)
     (void)t;
     noise_draw(b);
 }
-static const gfst_block_type type_white_noise = {
+const gfst_block_type gfst_type_white_noise = {
     .name = "white_noise", .params = noise_params, .configure = noise_configure,
     .init = noise_init, .outputs = noise_outputs, .update = noise_update,
 };
@@ -332,13 +330,13 @@ static int gain_jacobian(gfst_block *b, double *A, double *B, double *C, double 
     (void)C;
     (void)err;
     gain_data *g = b->data;
-    int ny = b->ny_tot, nu = b->nu_tot;
+    int ny = REC(b)->ny_tot, nu = REC(b)->nu_tot;
     for (int j = 0; j < nu; j++)
         for (int i = 0; i < ny; i++)
             D[i + (size_t)ny * j] = (g->r * g->c == 1) ? (i == j ? g->K[0] : 0.0) : g->K[i + (size_t)ny * j];
     return GFST_OK;
 }
-static const gfst_block_type type_gain = {
+const gfst_block_type gfst_type_gain = {
     .name = "gain", .params = gain_params, .configure = gain_configure,
     .outputs = gain_outputs, .jacobian = gain_jacobian,
 };
@@ -429,7 +427,7 @@ static int sum_jacobian(gfst_block *b, double *A, double *B, double *C, double *
             D[i + (size_t)w * (k * w + i)] = s->sign[k];
     return GFST_OK;
 }
-static const gfst_block_type type_sum = {
+const gfst_block_type gfst_type_sum = {
     .name = "sum", .params = sum_params, .configure = sum_configure,
     .propagate = first_known_propagate, .setup = same_width_setup, .outputs = sum_outputs,
     .jacobian = sum_jacobian,
@@ -475,7 +473,7 @@ static int product_jacobian(gfst_block *b, double *A, double *B, double *C, doub
         }
     return GFST_OK;
 }
-static const gfst_block_type type_product = {
+const gfst_block_type gfst_type_product = {
     .name = "product", .params = product_params, .configure = product_configure,
     .propagate = first_known_propagate, .setup = same_width_setup, .outputs = product_outputs,
     .jacobian = product_jacobian,
@@ -526,7 +524,7 @@ static void concat_outputs(gfst_block *b, double t)
         }
     }
 }
-static const gfst_block_type type_mux = {
+const gfst_block_type gfst_type_mux = {
     .name = "mux", .params = mux_params, .configure = mux_configure, .propagate = mux_propagate,
     .outputs = concat_outputs, .jacobian = gfst_identity_jacobian,
 };
@@ -555,7 +553,7 @@ static int demux_configure(gfst_block *b, gfst_err *err)
     snprintf(b->in[0].name, GFST_NAME_MAX, "u");
     return GFST_OK;
 }
-static const gfst_block_type type_demux = {
+const gfst_block_type gfst_type_demux = {
     .name = "demux", .params = demux_params, .configure = demux_configure,
     .outputs = concat_outputs, .jacobian = gfst_identity_jacobian,
 };
@@ -597,7 +595,7 @@ static void sat_outputs(gfst_block *b, double t)
     for (int i = 0; i < b->out[0].width; i++)
         b->y[0][i] = fmin(vp(&s->hi, i), fmax(vp(&s->lo, i), b->u[0][i]));
 }
-static const gfst_block_type type_saturation = {
+const gfst_block_type gfst_type_saturation = {
     .name = "saturation", .params = sat_params, .configure = sat_configure, .outputs = sat_outputs,
 };
 
@@ -706,7 +704,7 @@ static int delay_jacobian(gfst_block *b, double *A, double *B, double *C, double
                            "a transport delay has no finite state space; replace it by a Pade "
                            "approximation (transfer_function) to linearise");
 }
-static const gfst_block_type type_transport_delay = {
+const gfst_block_type gfst_type_transport_delay = {
     .name = "transport_delay", .params = delay_params, .configure = delay_configure,
     .setup = delay_setup, .init = delay_init, .outputs = delay_outputs, .update = delay_update,
     .terminate = delay_terminate, .jacobian = delay_jacobian,
@@ -767,53 +765,26 @@ static void logger_terminate(gfst_block *b)
 {
     free(((logger_data *)b->data)->rec);
 }
-static const gfst_block_type type_logger = {
+const gfst_block_type gfst_type_logger = {
     .name = "logger", .params = logger_params, .configure = logger_configure,
     .setup = logger_setup, .init = logger_init, .update = logger_update,
     .terminate = logger_terminate,
 };
 
-int gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n, int *w,
-                     int *decimation, const double **data, gfst_err *err)
+int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
+                        const double **data)
 {
-    int i;
-    for (i = 0; d && i < d->nblk; i++)
-        if (strcmp(d->blk[i]->name, logger) == 0)
-            break;
-    if (!d || i == d->nblk)
-        return gfst_fail(err, GFST_ENOTFOUND, "logger", "no block named '%.40s'", logger);
-    const gfst_block *b = d->blk[i];
-    if (b->type != &type_logger || !b->data || !((logger_data *)b->data)->rec)
-        return gfst_fail(err, GFST_EARG, "logger", "block '%s' is not a logger of a run", logger);
+    if (b->type != &gfst_type_logger || !b->data || !((logger_data *)b->data)->rec)
+        return 0;
     const logger_data *l = b->data;
     *n = l->n;
     *w = l->w;
     *decimation = l->dec;
     *data = l->rec;
-    return GFST_OK;
+    return 1;
 }
 
 int gfst_block_is_logger(const gfst_block *b)
 {
-    return b->type == &type_logger;
-}
-
-/* ---- registry (immutable) */
-extern const gfst_block_type gfst_type_state_space, gfst_type_discrete_state_space,
-    gfst_type_transfer_function, gfst_type_discrete_transfer_function, gfst_type_zero_order_hold;
-
-static const gfst_block_type *const builtin[] = {
-    &type_constant, &type_step, &type_sine, &type_chirp, &type_white_noise, &type_gain,
-    &type_sum, &type_product, &type_mux, &type_demux, &type_saturation,
-    &gfst_type_state_space, &gfst_type_transfer_function, &gfst_type_discrete_state_space,
-    &gfst_type_discrete_transfer_function, &gfst_type_zero_order_hold, &type_transport_delay,
-    &type_logger,
-};
-
-const gfst_block_type *gfst_block_type_find(const char *name)
-{
-    for (size_t i = 0; i < sizeof builtin / sizeof builtin[0]; i++)
-        if (strcmp(builtin[i]->name, name) == 0)
-            return builtin[i];
-    return NULL;
+    return b->type == &gfst_type_logger;
 }

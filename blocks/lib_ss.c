@@ -583,8 +583,8 @@ static int identity_jacobian(gfst_block *b, double *A, double *B, double *C, dou
     (void)B;
     (void)C;
     (void)err;
-    for (int i = 0; i < b->ny_tot; i++)
-        D[i + (size_t)b->ny_tot * i] = 1.0;
+    for (int i = 0; i < REC(b)->ny_tot; i++)
+        D[i + (size_t)REC(b)->ny_tot * i] = 1.0;
     return GFST_OK;
 }
 

@@ -13,14 +13,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-int gfst_block_is_logger(const gfst_block *b);
-
 /* Central differences of outputs and derivatives in x and u; the inputs are
  * redirected to a private copy so that a signal feeding two inputs moves one. */
 static int numeric_jacobian(gfst_block *b, double t, double *A, double *B, double *C, double *D,
                             gfst_err *err)
 {
-    int nx = b->nx, nu = b->nu_tot, ny = b->ny_tot;
+    int nx = b->nx, nu = REC(b)->nu_tot, ny = REC(b)->ny_tot;
     size_t nwork = (size_t)nu + 2 * (size_t)ny + 2 * (size_t)nx + 1;
     double *w = calloc(nwork, sizeof *w);
     const double **usave = malloc(((size_t)b->nin + 1) * sizeof *usave);
@@ -109,8 +107,8 @@ static int signal_point(const gfst_diagram *d, const char *spec, point *p, gfst_
     }
     if (gfst_resolve_port(d, spec, 0, &bi, &pi, NULL) == GFST_OK && d->blk[bi]->nin > 0) {
         const gfst_block *b = d->blk[bi];
-        const gfst_block *s = d->blk[b->src_blk[pi]];
-        p->off = (int)(s->y[b->src_port[pi]] - d->sig);
+        const gfst_block *s = d->blk[REC(b)->src_blk[pi]];
+        p->off = (int)(s->y[REC(b)->src_port[pi]] - d->sig);
         p->w = b->in[pi].width;
         return GFST_OK;
     }
@@ -186,8 +184,8 @@ int gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, 
         for (int i = 0; i < d->nblk; i++) {
             gfst_block *b = d->blk[i];
             if (gfst_block_is_logger(b)) {
-                const gfst_block *s = d->blk[b->src_blk[0]];
-                pout[np_out++] = (point){(int)(s->y[b->src_port[0]] - d->sig), b->in[0].width};
+                const gfst_block *s = d->blk[REC(b)->src_blk[0]];
+                pout[np_out++] = (point){(int)(s->y[REC(b)->src_port[0]] - d->sig), b->in[0].width};
             }
         }
     int nw = 0, nz = 0;
@@ -211,10 +209,10 @@ int gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, 
     for (int i = 0; i < d->nblk && rc == GFST_OK; i++) {
         gfst_block *b = d->blk[i];
         for (int q = 0; q < b->nx; q++)
-            lin->state_block[b->x_off + q] = i;
+            lin->state_block[REC(b)->x_off + q] = i;
         if (b->nx == 0 && (b->nout == 0 || b->nin == 0))
             continue;   /* sources and sinks: nothing depends on x or u */
-        int bx = b->nx, bu = b->nu_tot, by = b->ny_tot;
+        int bx = b->nx, bu = REC(b)->nu_tot, by = REC(b)->ny_tot;
         double *jA = calloc((size_t)bx * bx + 1, sizeof(double)), *jB = calloc((size_t)bx * bu + 1, sizeof(double));
         double *jC = calloc((size_t)by * bx + 1, sizeof(double)), *jD = calloc((size_t)by * bu + 1, sizeof(double));
         if (!jA || !jB || !jC || !jD)
@@ -229,19 +227,19 @@ int gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, 
         if (rc == GFST_OK) {
             for (int c = 0; c < bx; c++)
                 for (int r = 0; r < bx; r++)
-                    Ab[(b->x_off + r) + (size_t)nx * (b->x_off + c)] = jA[r + (size_t)bx * c];
+                    Ab[(REC(b)->x_off + r) + (size_t)nx * (REC(b)->x_off + c)] = jA[r + (size_t)bx * c];
             for (int c = 0; c < bx; c++)
                 for (int r = 0; r < by; r++)
-                    Cb[(b->y_off + r) + (size_t)nY * (b->x_off + c)] = jC[r + (size_t)by * c];
+                    Cb[(REC(b)->y_off + r) + (size_t)nY * (REC(b)->x_off + c)] = jC[r + (size_t)by * c];
             /* Bb P and Db P: input column (k, q) of the block is signal src + q */
             int col = 0;
             for (int k = 0; k < b->nin; k++) {
-                int src = (int)(d->blk[b->src_blk[k]]->y[b->src_port[k]] - d->sig);
+                int src = (int)(d->blk[REC(b)->src_blk[k]]->y[REC(b)->src_port[k]] - d->sig);
                 for (int q = 0; q < b->in[k].width; q++, col++) {
                     for (int r = 0; r < bx; r++)
-                        BbP[(b->x_off + r) + (size_t)nx * (src + q)] += jB[r + (size_t)bx * col];
+                        BbP[(REC(b)->x_off + r) + (size_t)nx * (src + q)] += jB[r + (size_t)bx * col];
                     for (int r = 0; r < by; r++)
-                        DbP[(b->y_off + r) + (size_t)nY * (src + q)] += jD[r + (size_t)by * col];
+                        DbP[(REC(b)->y_off + r) + (size_t)nY * (src + q)] += jD[r + (size_t)by * col];
                 }
             }
         }

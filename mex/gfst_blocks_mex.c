@@ -2,6 +2,7 @@
  *   gfst_blocks_mex('check', type, params[, fn, name]) -> validates one block
  *   r = gfst_blocks_mex('simulate', d, tfinal, dt, opts)
  *   lin = gfst_blocks_mex('linearize', d, inputs, outputs)
+ *   c = gfst_blocks_mex('types') -> n x 2 cell {name, help} of the built-in types
  * d is the struct of gfst_diagram: blocks (name, type, params) and links (n x 2 cell). */
 #include "gfst_mex.h"
 #include "gfst/blocks.h"
@@ -262,6 +263,21 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     plhs[0] = r;
 }
 
+static void cmd_types(mxArray *plhs[])
+{
+    int n = 0;
+    while (gfst_block_type_at(n, NULL))
+        n++;
+    mxArray *c = mxCreateCellMatrix((size_t)n, 2);
+    for (int i = 0; i < n; i++) {
+        const char *help;
+        const gfst_block_type *t = gfst_block_type_at(i, &help);
+        mxSetCell(c, (size_t)i, mxCreateString(t->name));
+        mxSetCell(c, (size_t)(i + n), mxCreateString(help));
+    }
+    plhs[0] = c;
+}
+
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     char cmd[16];
@@ -274,6 +290,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         cmd_simulate(nlhs, plhs, nrhs, prhs);
     else if (strcmp(cmd, "linearize") == 0)
         cmd_linearize(plhs, nrhs, prhs);
+    else if (strcmp(cmd, "types") == 0)
+        cmd_types(plhs);
     else
         gfst_mex_error("gfst_blocks", "gfst:badValue", "unknown command '%s'", cmd);
 }

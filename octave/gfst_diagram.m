@@ -1,6 +1,8 @@
 % -*- texinfo -*-
 % @deftypefn {} {@var{d} =} gfst_diagram ()
-% An empty block diagram.
+% @deftypefnx {} {@var{types} =} gfst_diagram ('types')
+% An empty block diagram; or the built-in block types as an n x 2 cell
+% @{name, help@} (the table below).
 %
 % Add blocks with @code{gfst_block}, wire them with @code{gfst_connect}, run
 % with @code{gfst_simulate} and linearise with @code{gfst_linearize}.  The
@@ -9,7 +11,8 @@
 % port names).  Everything runs in C, so the same diagram can be built with
 % the C API (@file{include/gfst/blocks.h}) on a real-time target.
 %
-% Block types and their parameters (defaults in brackets):
+% Block types and their parameters (defaults in brackets; the table is the
+% registry of the C engine, @file{blocks/registry.c}):
 % @table @code
 % @item constant
 % value [1]
@@ -28,8 +31,10 @@
 % signs ['++'], e.g. '+-'
 % @item product
 % ops ['**'], '*' multiplies, '/' divides (elementwise)
-% @item mux, demux
-% inputs [2]; widths (the output widths)
+% @item mux
+% inputs [2]
+% @item demux
+% widths (the output widths)
 % @item saturation
 % lower [-1], upper [1]
 % @item state_space
@@ -64,9 +69,13 @@
 % @seealso{gfst_block, gfst_connect, gfst_simulate, gfst_linearize, gfst_set_param}
 % @end deftypefn
 
-function d = gfst_diagram ()
-  if nargin ~= 0
-    gfst_usage ('gfst_diagram');
+function d = gfst_diagram (what)
+  if nargin == 1
+    if ~(ischar (what) && strcmp (what, 'types'))
+      error ('gfst:badValue', 'gfst_diagram: the only argument accepted is ''types''');
+    end
+    d = gfst_blocks_mex ('types');
+    return;
   end
   d.blocks = struct ('name', {}, 'type', {}, 'params', {});
   d.links = cell (0, 2);
@@ -77,4 +86,24 @@ end
 %! assert (numel (d.blocks), 0);
 %! assert (size (d.links), [0 2]);
 
-%!error <called with too many inputs> gfst_diagram (1)
+%!test
+%! % the help table lists exactly the engine's registered types, with their help
+%! reg = gfst_diagram ('types');
+%! txt = strtrim (strsplit (get_help_text ('gfst_diagram'), char (10)));
+%! i0 = find (strncmp (txt, '@table', 6), 1);
+%! i1 = find (strncmp (txt, '@end table', 10), 1);
+%! items = {};
+%! helps = {};
+%! for i = i0 + 1:i1 - 1
+%!   if strncmp (txt{i}, '@item ', 6)
+%!     items{end + 1} = strtrim (txt{i}(7:end));
+%!     helps{end + 1} = '';
+%!   else
+%!     helps{end} = strtrim ([helps{end} ' ' txt{i}]);
+%!   end
+%! end
+%! assert (items(:), reg(:, 1));
+%! assert (helps(:), reg(:, 2));
+
+%!error <called with too many inputs> gfst_diagram (1, 2)
+%!error <only argument accepted is 'types'> gfst_diagram ('blocks')

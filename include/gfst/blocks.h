@@ -66,7 +66,8 @@ typedef struct gfst_port {
  * terminate: release what b->data points to; the engine then frees b->data
  *            (called before every re-configure and by gfst_diagram_free).
  * jacobian:  optional A (nx x nx), B (nx x nu), C (ny x nx), D (ny x nu) at
- *            the current point, nu/ny the summed input/output widths, arrays
+ *            the current point, nu/ny the summed input/output widths
+ *            (gfst_block_widths), arrays
  *            zeroed by the caller.  Without it the engine differentiates
  *            outputs/derivatives numerically. */
 typedef struct gfst_block_type {
@@ -108,9 +109,6 @@ struct gfst_block {
     long k;                      /* index of the current major step */
     int linearizing;             /* 1 when set up for linearisation only */
     void *data;                  /* owned by the type */
-    /* engine bookkeeping */
-    int x_off, nd_off, u_off, y_off, nu_tot, ny_tot;
-    int *src_blk, *src_port;     /* per input: the driving block and port */
 };
 
 /* Parameter access for block types. */
@@ -121,6 +119,8 @@ int gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *
 /* Scalar parameter with a default. */
 int gfst_block_param_scalar(const gfst_block *b, const char *name, double def, double *v,
                             gfst_err *err);
+/* Summed widths of the inputs and of the outputs (known from setup on). */
+void gfst_block_widths(const gfst_block *b, int *nu, int *ny);
 /* Declare nin inputs and nout outputs (names in1.., out1.., widths inherited). */
 int gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err);
 /* Error naming the block (and optional parameter). */
@@ -160,6 +160,8 @@ int gfst_tf_realise(int nnum, const double *num, int nden, const double *den, in
 
 /* The built-in block types, looked up by name (NULL if unknown). */
 const gfst_block_type *gfst_block_type_find(const char *name);
+/* The i-th built-in type (0-based; NULL past the last) and its line of help. */
+const gfst_block_type *gfst_block_type_at(int i, const char **help);
 
 /* ---- Diagram */
 gfst_diagram *gfst_diagram_new(void);

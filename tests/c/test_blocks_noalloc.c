@@ -91,6 +91,25 @@ static gfst_diagram *everything(void)
     return d;
 }
 
+/* The diagram holds every registered type (blocks/registry.c), so a new type
+ * cannot skip this test. */
+static void test_every_type_is_stepped(void **state)
+{
+    (void)state;
+    gfst_diagram *d = everything();
+    int ntypes = 0;
+    const gfst_block_type *t;
+    for (; (t = gfst_block_type_at(ntypes, NULL)); ntypes++) {
+        int found = 0;
+        for (int i = 0; i < gfst_diagram_nblocks(d); i++)
+            found |= gfst_diagram_block(d, i)->type == t;
+        if (!found)
+            fail_msg("block type '%s' is registered but not in this test's diagram", t->name);
+    }
+    assert_true(ntypes >= 18);
+    gfst_diagram_free(d);
+}
+
 static void test_step_allocates_nothing(void **state)
 {
     (void)state;
@@ -144,6 +163,7 @@ static void test_step_allocates_nothing(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_every_type_is_stepped),
         cmocka_unit_test(test_step_allocates_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
