@@ -140,6 +140,7 @@ static void free_compiled(gfst_diagram *d)
     free(d->x);
     free(d->xd);
     free(d->ws);
+    gfst_alg_free(d);
     d->order = NULL;
     d->sig = d->x = d->xd = d->ws = NULL;
     d->started = 0;
@@ -345,6 +346,17 @@ int gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_err *err)
     return rc;
 }
 
+int gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err)
+{
+    if (!d)
+        return gfst_fail(err, GFST_EARG, "d", "no diagram");
+    if (mode != GFST_ALGEBRAIC_ERROR && mode != GFST_ALGEBRAIC_SOLVE)
+        return gfst_fail(err, GFST_EARG, "algebraic", "unknown algebraic-loop mode %d", mode);
+    d->algebraic = mode;
+    d->started = 0;
+    return GFST_OK;
+}
+
 int gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst_err *err)
 {
     if (!d || !from || !to)
@@ -529,6 +541,11 @@ static int order_blocks(gfst_diagram *d, gfst_err *err)
         free(indeg);
         return GFST_OK;
     }
+    if (d->algebraic == GFST_ALGEBRAIC_SOLVE) {
+        free(indeg);
+        int rc = gfst_alg_order(d, err);
+        return rc ? rc : gfst_alg_setup(d, err);
+    }
     /* Walk back along feedthrough inputs of unordered blocks until a block repeats. */
     int *seen = calloc((size_t)n + 1, sizeof *seen), *via = calloc((size_t)n + 1, sizeof *via);
     if (!seen || !via) {
@@ -686,9 +703,15 @@ void gfst_sim_opts_default(gfst_sim_opts *o)
 void gfst_eval_outputs(gfst_diagram *d, double t)
 {
     for (int i = 0; i < d->nblk; i++) {
-        gfst_block *b = d->blk[d->order[i]];
-        if (b->type->outputs && (b->period == 0 || b->hit))
+        int bi = d->order[i];
+        gfst_block *b = d->blk[bi];
+        if (d->grp_of && d->grp_of[bi] >= 0) {
+            gfst_alg_group *g = &d->grp[d->grp_of[bi]];
+            gfst_alg_solve(d, g, t);
+            i += g->nblk - 1;
+        } else if (b->type->outputs && (b->period == 0 || b->hit)) {
             b->type->outputs(b, t);
+        }
     }
 }
 

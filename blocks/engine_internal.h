@@ -25,6 +25,19 @@ typedef struct gfst_link {
     char from[GFST_PORTSPEC_MAX], to[GFST_PORTSPEC_MAX];
 } gfst_link;
 
+/* An algebraic loop (a strongly connected set of blocks through feedthrough
+ * ports) solved at every output evaluation: its signals S satisfy S = F(S) with
+ * F affine, F(S) = F0 + D S, so S = S_old + (I - D)^-1 (F(S_old) - S_old),
+ * exact for any S_old; I - D is factorised once before the run. */
+typedef struct gfst_alg_group {
+    int nblk, first;   /* its blocks are order[first .. first + nblk - 1] */
+    int ns;            /* loop signals: the outputs of its blocks */
+    int *sig;          /* ns: offset of each in d->sig */
+    double *sin;       /* ns: S_old, the values the group's blocks read */
+    double *lu;        /* ns x ns: LU of I - D */
+    int *piv;
+} gfst_alg_group;
+
 struct gfst_diagram {
     int nblk, cap;
     gfst_block **blk;
@@ -41,6 +54,11 @@ struct gfst_diagram {
     long k, nsteps;
     gfst_sim_opts opts;
     gfst_sim_stats stats;
+    int algebraic;            /* GFST_ALGEBRAIC_ERROR or _SOLVE */
+    int ngrp;
+    gfst_alg_group *grp;
+    int *grp_of;              /* per block: its group, or -1 */
+    double *ws_alg;           /* work vector of the largest group */
 };
 
 /* The built-in types (blocks/lib_*.c), listed in blocks/registry.c. */
@@ -56,6 +74,14 @@ int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
                         const double **data);
 int gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
                            gfst_err *err);
+
+/* Order blocks with algebraic loops as groups (Tarjan's strongly connected
+ * components over feedthrough inputs); d->order, d->grp, d->grp_of. */
+int gfst_alg_order(gfst_diagram *d, gfst_err *err);
+/* Jacobians of the groups' blocks, I - D factorised, loop inputs redirected. */
+int gfst_alg_setup(gfst_diagram *d, gfst_err *err);
+void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t);
+void gfst_alg_free(gfst_diagram *d);
 
 int gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err);
 int gfst_diagram_init_states(gfst_diagram *d, gfst_err *err);

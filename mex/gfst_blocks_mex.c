@@ -1,7 +1,8 @@
 /* Block diagrams: one gateway, a command dispatcher over the C engine.
  *   gfst_blocks_mex('check', type, params[, fn, name]) -> validates one block
  *   r = gfst_blocks_mex('simulate', d, tfinal, dt, opts)
- *   lin = gfst_blocks_mex('linearize', d, inputs, outputs)
+ *   lin = gfst_blocks_mex('linearize', d, inputs, outputs[, opts])
+ * opts.algebraic = 1 solves algebraic loops (GFST_ALGEBRAIC_SOLVE).
  *   c = gfst_blocks_mex('types') -> n x 2 cell {name, help} of the built-in types
  * d is the struct of gfst_diagram: blocks (name, type, params) and links (n x 2 cell). */
 #include "gfst_mex.h"
@@ -55,6 +56,15 @@ static void set_params(const char *fn, gfst_diagram *d, const char *bname, const
         if (rc)
             fail_free(fn, d, &e);
     }
+}
+
+static void set_algebraic(const char *fn, gfst_diagram *d, const mxArray *opts)
+{
+    const mxArray *v = opts ? gfst_mex_field_opt(opts, "algebraic") : NULL;
+    gfst_err e;
+    gfst_err_clear(&e);
+    if (v && gfst_diagram_set_algebraic(d, (int)gfst_mex_scalar(fn, v, "algebraic"), &e))
+        fail_free(fn, d, &e);
 }
 
 static gfst_diagram *build(const char *fn, const mxArray *ds)
@@ -145,6 +155,7 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     gfst_diagram *d = build(fn, prhs[1]);
     gfst_err e;
     gfst_err_clear(&e);
+    set_algebraic(fn, d, prhs[4]);
     if (gfst_diagram_simulate(d, tfinal, dt, &o, &e))
         fail_free(fn, d, &e);
     /* r.t and one field per logger (samples in rows) */
@@ -227,8 +238,8 @@ static int names_of(const char *fn, const mxArray *a, const char *what, char ***
 static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_linearize";
-    if (nrhs != 4)
-        gfst_mex_error(fn, "gfst:badArgCount", "linearize takes d, inputs, outputs");
+    if (nrhs != 4 && nrhs != 5)
+        gfst_mex_error(fn, "gfst:badArgCount", "linearize takes d, inputs, outputs[, opts]");
     char **in, **out;
     int nin = names_of(fn, prhs[2], "inputs", &in);
     int nout = names_of(fn, prhs[3], "outputs", &out);
@@ -236,6 +247,7 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_lin lin;
     gfst_err e;
     gfst_err_clear(&e);
+    set_algebraic(fn, d, nrhs == 5 ? prhs[4] : NULL);
     if (gfst_diagram_linearize(d, nin, (const char *const *)in, nout, (const char *const *)out, &lin, &e))
         fail_free(fn, d, &e);
     const char *f[] = {"A", "B", "C", "D", "state_block"};

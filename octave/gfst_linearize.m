@@ -1,6 +1,7 @@
 % -*- texinfo -*-
 % @deftypefn {} {@var{lin} =} gfst_linearize (@var{d})
 % @deftypefnx {} {@var{lin} =} gfst_linearize (@var{d}, @var{inputs}, @var{outputs})
+% @deftypefnx {} {@var{lin} =} gfst_linearize (@dots{}, 'algebraic', 'solve')
 % State-space model x' = A x + B w, z = C x + D w of diagram @var{d} at its
 % initial state and current parameters.
 %
@@ -15,24 +16,33 @@
 % with inputs, and transport delays, are refused (replace a delay by a Pade
 % transfer function to linearise).
 %
+% With @code{'algebraic', 'solve'} a diagram with algebraic loops of linear
+% blocks is linearised with the loops solved (as in @code{gfst_simulate}); by
+% default such a loop is a @code{gfst:algebraicLoop} error.
+%
 % @var{lin} has fields @code{A}, @code{B}, @code{C}, @code{D} and
 % @code{state_block} (the block of each state).
 % @seealso{gfst_simulate, gfst_diagram}
 % @end deftypefn
 
-function lin = gfst_linearize (d, inputs, outputs)
+function lin = gfst_linearize (d, varargin)
   fn = 'gfst_linearize';
-  if nargin ~= 1 && nargin ~= 3
+  opts = struct ('algebraic', 0);
+  args = varargin;
+  if numel (args) >= 2 && ischar (args{end - 1}) && strcmp (args{end - 1}, 'algebraic')
+    opts.algebraic = gfst_algebraic_opt (fn, args{end});
+    args = args(1:end - 2);
+  end
+  if nargin < 1 || ~(numel (args) == 0 || numel (args) == 2)
     gfst_usage ('gfst_linearize');
   end
   if ~(isstruct (d) && isfield (d, 'blocks') && isfield (d, 'links'))
     error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
   end
-  if nargin < 3
-    inputs = {};
-    outputs = {};
+  if isempty (args)
+    args = {{}, {}};
   end
-  lin = gfst_blocks_mex ('linearize', d, inputs, outputs);
+  lin = gfst_blocks_mex ('linearize', d, args{1}, args{2}, opts);
 end
 
 %!test
@@ -56,6 +66,28 @@ end
 %! lo = gfst_linearize (d, 'e.y', 'p.y');
 %! H = lo.C * ((s * eye (2) - lo.A) \ lo.B) + lo.D;
 %! assert (H, 2 / (s^2 + 3*s + 2) + 0, 1e-12);
+
+%!test
+%! % an algebraic loop: unity feedback around (s + 2)/(s + 1) (biproper),
+%! % closed loop (s + 2) / (2 s + 3): pole -3/2, D = 1/2
+%! d = gfst_diagram ();
+%! d = gfst_block (d, 'r', 'constant', 'value', 0);
+%! d = gfst_block (d, 'e', 'sum', 'signs', '+-');
+%! d = gfst_block (d, 'p', 'transfer_function', 'num', [1 2], 'den', [1 1]);
+%! d = gfst_block (d, 'y', 'logger');
+%! d = gfst_connect (d, 'r', 'e.1');
+%! d = gfst_connect (d, 'p', 'e.2');
+%! d = gfst_connect (d, 'e', 'p');
+%! d = gfst_connect (d, 'p', 'y');
+%! lin = gfst_linearize (d, 'algebraic', 'solve');
+%! assert (eig (lin.A), -1.5, 1e-12);
+%! assert (lin.D, 0.5, 1e-12);
+%! s = 0.9i;
+%! assert (lin.C * ((s - lin.A) \ lin.B) + lin.D, (s + 2) / (2 * s + 3), 1e-12);
+%! lo = gfst_linearize (d, 'r.y', 'p.y', 'algebraic', 'solve');
+%! assert (lo.D, 0.5, 1e-12);
+%!error <algebraic loop> gfst_linearize (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'k', 'gain', 'K', [0.5 0; 0 1]), 'y', 'logger'), 'k', 'k'), 'k', 'y'))
+%!error <algebraic must be 'error' or 'solve'> gfst_linearize (gfst_diagram (), 'algebraic', 1)
 
 %!error <no signal|has no output port> gfst_linearize (gfst_block (gfst_diagram (), 'c', 'constant'), 'c.9', 'c')
 %!error <wrong number of arguments> gfst_linearize (gfst_diagram (), {})

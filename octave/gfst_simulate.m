@@ -10,7 +10,17 @@
 % most @var{dt}, landing on every grid point).  Discrete blocks run at their
 % sample times, which must be multiples of @var{dt}, and hold their outputs
 % in between.  Options: @code{'rtol'} [1e-6], @code{'atol'} [1e-9],
-% @code{'hmin'} (dp45 only).
+% @code{'hmin'} (dp45 only), @code{'algebraic'}: @code{'error'} (default) or
+% @code{'solve'}.
+%
+% An algebraic loop is a cycle through direct-feedthrough ports.  By default
+% it is an error (@code{gfst:algebraicLoop}) naming the ports of the loop.
+% With @code{'algebraic', 'solve'} the loop's signals are solved exactly at
+% every evaluation: when every block in the loop has linear feedthrough
+% (gains, sums, state spaces and transfer functions, the SSCS and aerodynamic
+% blocks), the loop is one linear system @code{(I - D) S = F0}, factorised
+% once before the run.  A loop through a nonlinear block (saturation,
+% product) stays an error that names the block.
 %
 % @var{r}.t is the time grid (column); @var{r}.@var{name} holds the samples
 % of logger @var{name}, one row per sample, taken at
@@ -47,6 +57,8 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
           otherwise
             error ('gfst:badValue', '%s: solver must be ''rk4'' or ''dp45'' (got ''%s'')', fn, val);
         end
+      case 'algebraic'
+        opts.algebraic = gfst_algebraic_opt (fn, val);
       case {'rtol', 'atol', 'hmin'}
         gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
         opts.(lower (key)) = double (val);
@@ -76,6 +88,28 @@ end
 %! assert (r.y, 1 - exp (-r.t / 0.5), 1e-7);
 %! assert (s.steps >= 20);
 
+%!test
+%! % u = k y + r around x' = a x + b u, y = c x + dd u (dd ~= 0): an algebraic
+%! % loop; closed by hand y = (c x + dd r) / q, x' = acl x + b r / q, q = 1 - dd k
+%! a = -2; b = 1.5; c = 0.8; dd = 1.2; k = -0.7; r = 2;
+%! d = gfst_diagram ();
+%! d = gfst_block (d, 'r', 'constant', 'value', r);
+%! d = gfst_block (d, 's', 'sum');
+%! d = gfst_block (d, 'p', 'state_space', 'A', a, 'B', b, 'C', c, 'D', dd);
+%! d = gfst_block (d, 'g', 'gain', 'K', k);
+%! d = gfst_block (d, 'y', 'logger');
+%! d = gfst_connect (d, 'r', 's.1');
+%! d = gfst_connect (d, 'g', 's.2');
+%! d = gfst_connect (d, 's', 'p');
+%! d = gfst_connect (d, 'p', 'g');
+%! d = gfst_connect (d, 'p', 'y');
+%! res = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve');
+%! q = 1 - dd * k;
+%! acl = a + b * k * c / q;
+%! x = b * r / q / acl * (exp (acl * res.t) - 1);
+%! assert (res.y, (c * x + dd * r) / q, 1e-9);
+
+%!error <gfst_simulate: algebraic must be 'error' or 'solve'> gfst_simulate (d, 1, 0.1, 'algebraic', 'yes')
 %!error <solver must be 'rk4' or 'dp45'> gfst_simulate (d, 1, 0.1, 'solver', 'euler')
 %!error <dt must be positive> gfst_simulate (d, 1, 0)
 %!error <unknown option 'tol'> gfst_simulate (d, 1, 0.1, 'tol', 1)

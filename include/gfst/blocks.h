@@ -185,6 +185,13 @@ int gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_err *err);
 /* Connect "blk.port" to "blk.port"; a port by name or 1-based number, "blk" = port 1. */
 int gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst_err *err);
 
+/* Algebraic loops (cycles through feedthrough ports): an error naming the loop
+ * (the default), or solved exactly at every output evaluation when every block
+ * in the loop has linear feedthrough (a jacobian function, continuous): one
+ * linear system I - D, factorised at start, no allocation in a step. */
+enum { GFST_ALGEBRAIC_ERROR = 0, GFST_ALGEBRAIC_SOLVE = 1 };
+int gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err);
+
 enum { GFST_SOLVER_RK4 = 0, GFST_SOLVER_DP45 = 1 };
 
 typedef struct gfst_sim_opts {

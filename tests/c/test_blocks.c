@@ -464,6 +464,83 @@ static void test_algebraic_loop(void **state)
     gfst_diagram_free(d);
 }
 
+/* u = k y + r around x' = a x + b u, y = c x + d u, solved as an algebraic loop:
+ * y = (c x + d r) / (1 - d k), x' = a_cl x + b r / (1 - d k), a_cl = a + b k c / (1 - d k). */
+static void test_algebraic_loop_solved(void **state)
+{
+    (void)state;
+    double a = -2.0, b = 1.5, c = 0.8, dd = 1.2, k = -0.7, r = 2.0;
+    gfst_diagram *d = gfst_diagram_new();
+    add(d, "r", "constant");
+    add(d, "s", "sum");
+    add(d, "p", "state_space");
+    add(d, "g", "gain");
+    add(d, "y", "logger");
+    scal(d, "r", "value", r);
+    scal(d, "p", "A", a);
+    scal(d, "p", "B", b);
+    scal(d, "p", "C", c);
+    scal(d, "p", "D", dd);
+    scal(d, "g", "K", k);
+    con(d, "r", "s.1");
+    con(d, "g", "s.2");
+    con(d, "s", "p");
+    con(d, "p", "g");
+    con(d, "p", "y");
+    gfst_err e;
+    assert_int_equal(gfst_diagram_simulate(d, 1.0, 1e-3, NULL, &e), GFST_ELOOP);
+    assert_int_equal(gfst_diagram_set_algebraic(d, 7, &e), GFST_EARG);
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    for (int solver = 0; solver < 2; solver++) {
+        OK(run(d, 1.0, 1e-3, solver, &e));
+        long n;
+        int w;
+        const double *y = logged(d, "y", &n, &w);
+        assert_int_equal(n, 1001);
+        double q = 1.0 - dd * k, acl = a + b * k * c / q;
+        for (long j = 0; j < n; j += 50) {
+            double t = 1e-3 * (double)j;
+            double x = b * r / q / acl * (exp(acl * t) - 1.0);
+            assert_close(y[j], (c * x + dd * r) / q, 1e-9);
+        }
+    }
+    /* linearised with the loop solved: the closed-loop pole a_cl */
+    gfst_lin lin;
+    const char *in[] = {"r.y"}, *out[] = {"p.y"};
+    OK(gfst_diagram_linearize(d, 1, in, 1, out, &lin, NULL));
+    double q = 1.0 - dd * k;
+    assert_int_equal(lin.nx, 1);
+    assert_close(lin.A[0], a + b * k * c / q, 1e-12);
+    assert_close(lin.B[0], b / q, 1e-12);
+    assert_close(lin.D[0], dd / q, 1e-12);
+    gfst_lin_free(&lin);
+    gfst_diagram_free(d);
+
+    /* a loop through a nonlinear block stays an error naming it */
+    d = gfst_diagram_new();
+    add(d, "r", "constant");
+    add(d, "s", "sum");
+    add(d, "lim", "saturation");
+    add(d, "g", "gain");
+    scal(d, "g", "K", 0.5);
+    con(d, "r", "s.1");
+    con(d, "s", "lim");
+    con(d, "lim", "g");
+    con(d, "g", "s.2");
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    const char *const w[] = {"algebraic loop", "'lim'", "nonlinear", NULL};
+    expect_error(d, GFST_ELOOP, w);
+    /* a loop without a unique solution: y = y + r */
+    d = gfst_diagram_new();
+    add(d, "r", "constant");
+    add(d, "s", "sum");
+    con(d, "r", "s.1");
+    con(d, "s", "s.2");
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    const char *const w2[] = {"no unique solution", "'s'", NULL};
+    expect_error(d, GFST_ESINGULAR, w2);
+}
+
 static void test_bad_diagrams(void **state)
 {
     (void)state;
@@ -625,6 +702,7 @@ int main(void)
         cmocka_unit_test(test_transport_delay),
         cmocka_unit_test(test_white_noise),
         cmocka_unit_test(test_algebraic_loop),
+        cmocka_unit_test(test_algebraic_loop_solved),
         cmocka_unit_test(test_bad_diagrams),
         cmocka_unit_test(test_user_state_space_type),
         cmocka_unit_test(test_sampled_data_loop),

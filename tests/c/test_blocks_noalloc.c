@@ -160,11 +160,49 @@ static void test_step_allocates_nothing(void **state)
 #endif
 }
 
+/* A solved algebraic loop (sum -> state space with D -> gain -> sum) steps
+ * without allocating: the LU of I - D is made at start. */
+static void test_solved_loop_allocates_nothing(void **state)
+{
+    (void)state;
+    gfst_diagram *d = gfst_diagram_new();
+    const char *blocks[][2] = {{"r", "sine"}, {"s", "sum"}, {"p", "state_space"}, {"g", "gain"},
+                               {"log", "logger"}};
+    for (size_t i = 0; i < sizeof blocks / sizeof blocks[0]; i++)
+        OK(gfst_diagram_add_block(d, blocks[i][0], blocks[i][1], NULL));
+    double A[4] = {0, -4, 1, -0.4}, B[2] = {0, 1}, C[2] = {1, 0};
+    setv(d, "p", "A", 2, 2, A);
+    setv(d, "p", "B", 2, 1, B);
+    setv(d, "p", "C", 1, 2, C);
+    scal(d, "p", "D", 0.5);
+    scal(d, "g", "K", -0.8);
+    const char *links[][2] = {{"r", "s.1"}, {"g", "s.2"}, {"s", "p"}, {"p", "g"}, {"p", "log"}};
+    for (size_t i = 0; i < sizeof links / sizeof links[0]; i++)
+        OK(gfst_diagram_connect(d, links[i][0], links[i][1], NULL));
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    for (int solver = 0; solver < 2; solver++) {
+        gfst_sim_opts o;
+        gfst_sim_opts_default(&o);
+        o.solver = solver;
+        OK(gfst_diagram_start(d, 1e-3, 300, &o, NULL));
+        n_alloc = 0;
+        counting = 1;
+        int rc = GFST_OK;
+        for (int k = 0; k < 300 && rc == GFST_OK; k++)
+            rc = gfst_diagram_step(d, NULL);
+        counting = 0;
+        OK(rc);
+        assert_int_equal(n_alloc, 0);
+    }
+    gfst_diagram_free(d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_type_is_stepped),
         cmocka_unit_test(test_step_allocates_nothing),
+        cmocka_unit_test(test_solved_loop_allocates_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
