@@ -66,7 +66,8 @@ extern const gfst_block_type gfst_type_constant, gfst_type_step, gfst_type_sine,
     gfst_type_white_noise, gfst_type_gain, gfst_type_sum, gfst_type_product, gfst_type_mux,
     gfst_type_demux, gfst_type_saturation, gfst_type_state_space, gfst_type_transfer_function,
     gfst_type_discrete_state_space, gfst_type_discrete_transfer_function,
-    gfst_type_zero_order_hold, gfst_type_transport_delay, gfst_type_logger;
+    gfst_type_zero_order_hold, gfst_type_transport_delay, gfst_type_logger, gfst_type_sscs,
+    gfst_type_rfa_aero;
 
 int gfst_block_is_logger(const gfst_block *b);
 /* A logger's records (1), or 0 if b is not a logger of a run. */

@@ -32,6 +32,13 @@ static const entry builtin[] = {
     {&gfst_type_discrete_transfer_function, "num, den (as for @code{filter}), sample_time [dt]"},
     {&gfst_type_zero_order_hold, "sample_time"},
     {&gfst_type_transport_delay, "delay (at least dt), initial [0]"},
+    {&gfst_type_sscs,
+     "Mq, Cq, Kq, Phi_e (the modal model, shaker rows), m, c, k, gain, fa (the shakers, "
+     "one each), Phi_m (measurement rows): input u_c, outputs f_er, z_m, zdot_m, zddot_m "
+     "(@code{gfst_sscs}, Eq. 16-18)"},
+    {&gfst_type_rfa_aero,
+     "A0, A1, A2, D, E, R (an RFA from @code{gfst_rfa}), b, rho, V: inputs z_m, zdot_m, "
+     "zddot_m, output f_e (Eq. 33 at q = rho V^2 / 2)"},
     {&gfst_type_logger, "decimation [1]: @code{r.<name>} of @code{gfst_simulate}"},
 };
 

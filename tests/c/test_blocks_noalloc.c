@@ -47,6 +47,38 @@ static void scal(gfst_diagram *d, const char *b, const char *p, double v)
     setv(d, b, p, 1, 1, &v);
 }
 
+/* A 2-mode structure with one shaker and one measurement point, and a
+ * one-lag RFA on it (1 x 1): the blocks 'sc' (sscs) and 'ae' (rfa_aero). */
+static void gfst_pair(gfst_diagram *d)
+{
+    OK(gfst_diagram_add_block(d, "sc", "sscs", NULL));
+    OK(gfst_diagram_add_block(d, "ae", "rfa_aero", NULL));
+    double Mq[4] = {1, 0, 0, 1}, Cq[4] = {0.4, 0, 0, 0.9}, Kq[4] = {400, 0, 0, 2500};
+    double Pe[2] = {1.0, 0.6}, Pm[2] = {0.8, -0.5};
+    setv(d, "sc", "Mq", 2, 2, Mq);
+    setv(d, "sc", "Cq", 2, 2, Cq);
+    setv(d, "sc", "Kq", 2, 2, Kq);
+    setv(d, "sc", "Phi_e", 1, 2, Pe);
+    setv(d, "sc", "Phi_m", 1, 2, Pm);
+    scal(d, "sc", "m", 0.2);
+    scal(d, "sc", "c", 2.0);
+    scal(d, "sc", "k", 6000.0);
+    scal(d, "sc", "gain", 3.0);
+    scal(d, "sc", "fa", 0.5);
+    scal(d, "ae", "A0", -0.3);
+    scal(d, "ae", "A1", -0.1);
+    scal(d, "ae", "A2", -0.01);
+    scal(d, "ae", "D", 0.2);
+    scal(d, "ae", "E", 0.1);
+    scal(d, "ae", "R", -0.3);
+    scal(d, "ae", "b", 0.3);
+    scal(d, "ae", "rho", 1.2);
+    scal(d, "ae", "V", 20.0);
+    OK(gfst_diagram_connect(d, "sc.z_m", "ae.z_m", NULL));
+    OK(gfst_diagram_connect(d, "sc.zdot_m", "ae.zdot_m", NULL));
+    OK(gfst_diagram_connect(d, "sc.zddot_m", "ae.zddot_m", NULL));
+}
+
 /* Every block type in one diagram. */
 static gfst_diagram *everything(void)
 {
@@ -88,6 +120,10 @@ static gfst_diagram *everything(void)
     };
     for (size_t i = 0; i < sizeof links / sizeof links[0]; i++)
         OK(gfst_diagram_connect(d, links[i][0], links[i][1], NULL));
+    gfst_pair(d);
+    OK(gfst_diagram_connect(d, "c", "sc", NULL));
+    OK(gfst_diagram_add_block(d, "log2", "logger", NULL));
+    OK(gfst_diagram_connect(d, "ae", "log2", NULL));
     return d;
 }
 
@@ -179,6 +215,14 @@ static void test_solved_loop_allocates_nothing(void **state)
     const char *links[][2] = {{"r", "s.1"}, {"g", "s.2"}, {"s", "p"}, {"p", "g"}, {"p", "log"}};
     for (size_t i = 0; i < sizeof links / sizeof links[0]; i++)
         OK(gfst_diagram_connect(d, links[i][0], links[i][1], NULL));
+    /* and the GFST loop: u_c = f_e + noise, through sscs and rfa_aero (algebraic) */
+    gfst_pair(d);
+    OK(gfst_diagram_add_block(d, "fs", "sum", NULL));
+    OK(gfst_diagram_add_block(d, "wn", "white_noise", NULL));
+    OK(gfst_diagram_add_block(d, "zl", "logger", NULL));
+    const char *gl[][2] = {{"ae", "fs.1"}, {"wn", "fs.2"}, {"fs", "sc"}, {"sc.z_m", "zl"}};
+    for (size_t i = 0; i < sizeof gl / sizeof gl[0]; i++)
+        OK(gfst_diagram_connect(d, gl[i][0], gl[i][1], NULL));
     OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
     for (int solver = 0; solver < 2; solver++) {
         gfst_sim_opts o;
