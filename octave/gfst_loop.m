@@ -1,0 +1,125 @@
+% -*- texinfo -*-
+% @deftypefn {} {@var{loop} =} gfst_loop (@var{sys}, @var{meas}, @var{rfa}, @var{ctrl}, @var{name}, @var{value}, @dots{})
+% The ground flutter simulation test (GFST) loop (paper sections 4.4-4.5).
+%
+% Sensors measure z_m = Phi(@var{meas},:) q at the measurement points; the
+% condensed aerodynamic force f_e = q_inf Q_em(p) z_m of the RFA @var{rfa}
+% (Eq. 32-33, n_exc x n_meas, from @code{gfst_rfa} of @code{gfst_condensed_aero})
+% plus white noise goes to the force controller; its voltages u_c drive the
+% shakers of @var{sys} (@code{gfst_sscs}), whose forces f_er act on the structure
+% (Eq. 16-18, 35-36), and the loop closes.
+%
+% @var{ctrl} is a controller struct with fields @code{A}, @code{B}, @code{C},
+% @code{D} (a state space from f_e to u_c, n_exc each, e.g. from the
+% controllers' functions), or @code{'ideal'} (f_er = f_e exactly: the structure
+% alone under the condensed forces, the ideal test) or @code{'open'} (u_c = f_e,
+% no control).  An unstable controller gives the warning
+% @code{gfst:unstableController} and is used as it is.
+%
+% Options: @code{'b'} reference semichord of the RFA [1], @code{'rho'} air
+% density [1.225], @code{'noise'} standard deviation of the white noise added to
+% each f_e, N [1], @code{'seed'} [0], @code{'delay'} a transport delay in the
+% force path, s [0], @code{'dt'} the RK4 step [1e-4], @code{'tf'} the length of a
+% run [2].  A discrete controller (field @code{Ts} > 0) must have a sample time
+% that @code{dt} divides.
+%
+% @var{loop} keeps these (fields @code{sys}, @code{meas}, @code{Phi_m},
+% @code{rfa}, @code{ctrl}, @code{mode}, and the options); the diagram at a speed
+% V is @code{gfst_loop_diagram}, flutter is @code{gfst_loop_flutter}, and the
+% closed-loop eigenvalues are @code{gfst_loop_eig}.
+% @seealso{gfst_loop_diagram, gfst_loop_flutter, gfst_loop_eig, gfst_sscs, gfst_rfa}
+% @end deftypefn
+
+function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
+  fn = 'gfst_loop';
+  if nargin < 4 || mod (numel (varargin), 2) ~= 0
+    gfst_usage ('gfst_loop');
+  end
+  gfst_sscs_arg (fn, sys);
+  ndof = size (sys.Phi, 1);
+  gfst_check (fn, 'meas', meas, 'real', 'vector', 'integer', 'range', [1 ndof]);
+  nexc = numel (sys.m);
+  Phi_m = full (sys.Phi(meas(:), :));
+  gfst_loop_rfa_arg (fn, 'rfa', rfa, nexc, numel (meas));
+  loop = struct ('sys', sys, 'meas', meas(:)', 'Phi_m', Phi_m, ...
+                 'rfa', struct ('A0', rfa.A0, 'A1', rfa.A1, 'A2', rfa.A2, 'D', rfa.D, ...
+                                'E', rfa.E, 'R', rfa.R), ...
+                 'ctrl', [], 'mode', '', 'b', 1, 'rho', 1.225, 'noise', 1, 'seed', 0, ...
+                 'delay', 0, 'dt', 1e-4, 'tf', 2);
+  if ischar (ctrl)
+    if ~any (strcmp (ctrl, {'ideal', 'open'}))
+      error ('gfst:badValue', '%s: ctrl must be a controller struct, ''ideal'' or ''open'' (got ''%s'')', fn, ctrl);
+    end
+    loop.mode = ctrl;
+  else
+    gfst_loop_ctrl_arg (fn, 'ctrl', ctrl, nexc);
+    c = struct ('A', ctrl.A, 'B', ctrl.B, 'C', ctrl.C, 'D', ctrl.D, 'Ts', 0);
+    if isfield (ctrl, 'Ts') && ~isempty (ctrl.Ts)
+      gfst_check (fn, 'ctrl.Ts', ctrl.Ts, 'real', 'scalar', 'finite', 'nonnegative');
+      c.Ts = ctrl.Ts;
+    end
+    loop.ctrl = c;
+    loop.mode = 'ctrl';
+  end
+  for i = 1:2:numel (varargin)
+    key = varargin{i};
+    val = varargin{i + 1};
+    if ~ischar (key)
+      error ('gfst:badType', '%s: option names must be strings', fn);
+    end
+    switch key
+      case {'b', 'rho', 'dt', 'tf'}
+        gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
+      case {'noise', 'delay'}
+        gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'nonnegative');
+      case 'seed'
+        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'nonnegative');
+      otherwise
+        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
+    end
+    loop.(key) = double (val);
+  end
+  gfst_validate_loop (fn, 'loop', loop);
+  if strcmp (loop.mode, 'ctrl')
+    Ts = loop.ctrl.Ts;
+    if Ts > 0 && abs (Ts / loop.dt - round (Ts / loop.dt)) > 1e-9 * Ts / loop.dt
+      error ('gfst:badValue', '%s: dt (%g) must divide the sample time ctrl.Ts (%g)', fn, loop.dt, Ts);
+    end
+    if Ts > 0
+      unstable = any (abs (eig (loop.ctrl.A)) >= 1);
+    else
+      unstable = any (real (eig (loop.ctrl.A)) >= 0);
+    end
+    if unstable
+      warning ('gfst:unstableController', ...
+               '%s: the controller ctrl is unstable (a pole on or beyond the stability boundary); the loop uses it as it is', fn);
+    end
+  end
+end
+
+%!shared sys, rfa
+%! mdl = gfst_modal_from_modes ([3 7], [0.01 0.01], [1 0.4; 0.5 -1; 0.2 0.9]);
+%! sh = gfst_shaker ([0.1 0.2], [2000 3000], [1 2], [1 1]);
+%! sys = gfst_sscs (mdl, sh, [1 2]);
+%! rfa = struct ('A0', [1 0 0; 0 1 0], 'A1', zeros (2, 3), 'A2', zeros (2, 3), ...
+%!               'D', zeros (2, 1), 'E', zeros (1, 3), 'R', -1);
+
+%!test
+%! loop = gfst_loop (sys, [1 2 3], rfa, 'ideal', 'b', 0.3, 'noise', 0.5);
+%! assert (loop.Phi_m, sys.Phi([1 2 3], :));
+%! assert ([loop.b loop.noise loop.dt loop.tf loop.delay], [0.3 0.5 1e-4 2 0]);
+%! assert (loop.mode, 'ideal');
+%! c = struct ('A', -eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2));
+%! loop = gfst_loop (sys, [1 2 3], rfa, c);
+%! assert (loop.mode, 'ctrl');
+%! assert (loop.ctrl.A, -eye (2));
+
+%!warning <unstable> gfst_loop (sys, [1 2 3], rfa, struct ('A', eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2)));
+%!error <rfa.A0 must be 2 x 2> gfst_loop (sys, [1 2], rfa, 'ideal')
+%!error <ctrl.B must be 1 x 2> gfst_loop (sys, [1 2 3], rfa, struct ('A', -1, 'B', 1, 'C', [1; 1], 'D', eye (2)))
+%!error <ctrl must be a controller struct, 'ideal' or 'open'> gfst_loop (sys, [1 2 3], rfa, 'closed')
+%!error <dt \(0.003\) must divide the sample time ctrl.Ts> gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 0.01), 'dt', 0.003, 'tf', 0.3)
+%!error <dt \(0.003\) must divide loop.tf|loop.dt \(0.003\) must divide> gfst_loop (sys, [1 2 3], rfa, 'open', 'dt', 0.003)
+%!error <b must be positive> gfst_loop (sys, [1 2 3], rfa, 'open', 'b', 0)
+%!error <meas> gfst_loop (sys, [1 9], rfa, 'open')
+%!error <unknown option 'speed'> gfst_loop (sys, [1 2 3], rfa, 'open', 'speed', 3)

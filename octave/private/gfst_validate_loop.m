@@ -1,0 +1,38 @@
+function gfst_validate_loop(fn, argname, loop)
+% Raise gfst:badType / gfst:badValue / gfst:badSize naming 'argname.field' unless
+% LOOP is a GFST loop from gfst_loop with consistent sizes.
+  if ~(isstruct(loop) && isscalar(loop))
+    error('gfst:badType', '%s: %s must be a loop struct from gfst_loop', fn, argname);
+  end
+  need = {'sys', 'meas', 'Phi_m', 'rfa', 'ctrl', 'mode', 'b', 'rho', 'noise', 'seed', ...
+          'delay', 'dt', 'tf'};
+  for i = 1:numel(need)
+    if ~isfield(loop, need{i})
+      error('gfst:badValue', '%s: %s has no field ''%s'' (make it with gfst_loop)', fn, argname, need{i});
+    end
+  end
+  gfst_sscs_arg(fn, loop.sys);
+  nexc = numel(loop.sys.m);
+  nm = size(loop.sys.Mq, 1);
+  gfst_check(fn, [argname '.Phi_m'], loop.Phi_m, 'real', 'finite', 'size', [NaN nm]);
+  nmeas = size(loop.Phi_m, 1);
+  gfst_loop_rfa_arg(fn, [argname '.rfa'], loop.rfa, nexc, nmeas);
+  if ~any(strcmp(loop.mode, {'ideal', 'open', 'ctrl'}))
+    error('gfst:badValue', '%s: %s.mode must be ''ideal'', ''open'' or ''ctrl''', fn, argname);
+  end
+  if strcmp(loop.mode, 'ctrl')
+    gfst_loop_ctrl_arg(fn, [argname '.ctrl'], loop.ctrl, nexc);
+  end
+  for f = {'b', 'rho', 'dt', 'tf'}
+    gfst_check(fn, [argname '.' f{1}], loop.(f{1}), 'real', 'scalar', 'finite', 'positive');
+  end
+  for f = {'noise', 'delay', 'seed'}
+    gfst_check(fn, [argname '.' f{1}], loop.(f{1}), 'real', 'scalar', 'finite', 'nonnegative');
+  end
+  if abs(loop.tf / loop.dt - round(loop.tf / loop.dt)) > 1e-6 * loop.tf / loop.dt
+    error('gfst:badValue', '%s: %s.dt (%g) must divide %s.tf (%g)', fn, argname, loop.dt, argname, loop.tf);
+  end
+  if loop.delay > 0 && loop.delay < loop.dt * (1 - 1e-9)
+    error('gfst:badValue', '%s: %s.delay (%g) must be 0 or at least dt (%g)', fn, argname, loop.delay, loop.dt);
+  end
+end
