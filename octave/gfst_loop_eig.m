@@ -1,0 +1,89 @@
+% -*- texinfo -*-
+% @deftypefn {} {@var{lambda} =} gfst_loop_eig (@var{loop}, @var{V})
+% @deftypefnx {} {@var{lambda} =} gfst_loop_eig (@var{loop}, @var{V}, 'pade', @var{N})
+% @deftypefnx {} {[@var{lambda}, @var{lin}] =} gfst_loop_eig (@dots{})
+% Eigenvalues (1/s, largest real part first) of the closed GFST loop
+% @var{loop} (@code{gfst_loop}) at airspeed @var{V}.
+%
+% The loop's diagram (@code{gfst_loop_diagram}) is linearised with its
+% algebraic loop solved (@code{gfst_linearize (d, 'algebraic', 'solve')}), so
+% the matrix is the one the simulation integrates.  A loop delay enters as the
+% [N/N] Pade approximation of exp(-s delay) per force channel, order @var{N}
+% [4] (the all-pass phase is exact to about (w delay)^(2N+1) / 10^(2N)).
+% @var{lin} is the linearisation (@code{A}, @code{B}, @code{C}, @code{D}).
+% A discrete controller cannot be linearised in continuous time
+% (@code{gfst:unsupported}).
+% @seealso{gfst_loop, gfst_loop_flutter, gfst_linearize}
+% @end deftypefn
+
+function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
+  fn = 'gfst_loop_eig';
+  if nargin < 2 || ~(numel (varargin) == 0 || (numel (varargin) == 2 && strcmp (varargin{1}, 'pade')))
+    gfst_usage ('gfst_loop_eig');
+  end
+  N = 4;
+  if numel (varargin) == 2
+    N = varargin{2};
+    gfst_check (fn, 'N', N, 'real', 'scalar', 'integer', 'range', [1 20]);
+  end
+  gfst_validate_loop (fn, 'loop', loop);
+  gfst_check (fn, 'V', V, 'real', 'scalar', 'finite', 'positive');
+  if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
+    error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts > 0) has no continuous-time eigenvalues; simulate the loop instead', fn);
+  end
+  d = gfst_loop_diagram (loop, V);
+  if loop.delay > 0
+    k = find (strcmp ({d.blocks.name}, 'delay'));
+    [A, B, C, D] = gfst_pade_ss (loop.delay, N, numel (loop.sys.m));
+    d.blocks(k).type = 'state_space';
+    d.blocks(k).params = struct ('A', A, 'B', B, 'C', C, 'D', D);
+  end
+  lin = gfst_linearize (d, 'algebraic', 'solve');
+  lambda = eig (lin.A);
+  [~, i] = sort (real (lambda), 'descend');
+  lambda = lambda(i);
+end
+
+%!shared loop, sys, rfa
+%! mdl = gfst_modal_from_modes ([3 7], [0.02 0.01], [1 0.4; 0.5 -1; 0.2 0.9]);
+%! sh = gfst_shaker ([0.1 0.2], [2000 3000], [1 2], [2 3]);
+%! sys = gfst_sscs (mdl, sh, [1 2]);
+%! rfa = struct ('A0', [-0.2 0.1 0; 0.05 -0.1 0.2], 'A1', [-0.1 0 0; 0 -0.05 0], ...
+%!               'A2', -0.01 * [1 0 0; 0 1 0], 'D', [0.1; -0.2], 'E', [0.3 0 0.1], 'R', -0.5);
+%! loop = gfst_loop (sys, [1 2 3], rfa, 'ideal', 'b', 0.2);
+
+%!test
+%! % the ideal loop: the structure alone (Mq, Cq, Kq) under f = Phi_e' f_e,
+%! % f_e of Eq. 33 from z = Phi_m q, assembled by hand
+%! V = 4;
+%! qinf = 0.5 * loop.rho * V^2;
+%! a = gfst_rfa_ss (rfa, V, loop.b, qinf);
+%! Pm = sys.Phi([1 2 3], :);
+%! Pe = sys.Phi_e;
+%! nm = 2;
+%! D0 = a.D(:, 1:3); D1 = a.D(:, 4:6); D2 = a.D(:, 7:9);
+%! % Mq q'' + Cq q' + Kq q = Pe' (Ca xa + D0 Pm q + D1 Pm q' + D2 Pm q'')
+%! M = sys.Mq - Pe' * D2 * Pm;
+%! K = sys.Kq - Pe' * D0 * Pm;
+%! Cd = sys.Cq - Pe' * D1 * Pm;
+%! na = size (a.A, 1);
+%! % xa' = Aa xa + Ba [z; z'; z''] with z'' = Pm q''
+%! Bz = a.B(:, 4:6) * Pm;   % the lag states see zdot only (B = [0 E 0])
+%! Acl = [zeros(nm), eye(nm), zeros(nm, na); -M \ K, -M \ Cd, M \ (Pe' * a.C); ...
+%!        zeros(na, nm), Bz, a.A];
+%! lambda = gfst_loop_eig (loop, V);
+%! e2 = eig (Acl);
+%! [~, i] = sort (real (e2), 'descend');
+%! assert (lambda, e2(i), 1e-10 * max (abs (e2)));
+
+%!test
+%! % a delay of 1 ms by Pade: the eigenvalues tend to those without delay as it shrinks
+%! l0 = gfst_loop_eig (loop, 4);
+%! l1 = gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, 'ideal', 'b', 0.2, 'delay', 1e-4, 'dt', 1e-4), 4, 'pade', 2);
+%! osc0 = l0(abs (imag (l0)) > 1);
+%! osc1 = l1(abs (imag (l1)) > 1 & abs (l1) < 1e3);
+%! assert (sort (imag (osc1)), sort (imag (osc0)), 1e-3 * max (abs (osc0)));
+
+%!error <V must be positive> gfst_loop_eig (loop, -1)
+%!error <N must lie in> gfst_loop_eig (loop, 1, 'pade', 0)
+%!error <discrete controller> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), 1)

@@ -1,0 +1,263 @@
+% -*- texinfo -*-
+% @deftypefn {} {@var{res} =} gfst_loop_flutter (@var{loop}, [@var{Vlo} @var{Vhi}])
+% @deftypefnx {} {@var{res} =} gfst_loop_flutter (@var{loop}, [@var{Vlo} @var{Vhi}], 'method', @var{m}, @dots{})
+% Flutter speed and frequency of the GFST loop @var{loop} (@code{gfst_loop})
+% in the speed bracket [@var{Vlo} @var{Vhi}].
+%
+% Method @code{'time'} (default), as on the rig: the loop is simulated
+% (@code{gfst_simulate}, RK4 at @code{loop.dt} over @code{loop.tf}, algebraic
+% loop solved) at trial speeds.  White noise of @code{loop.noise} excites the
+% forces for the first @code{'burst'} seconds [0.2]; the free response of z at
+% measurement point 1 that follows gives the growth rate and frequency of the
+% least-damped oscillation: the FFT peak of the record's second half (Hann
+% window, zero-padded, parabola through the log amplitudes) is the frequency;
+% the slope of log |a(t)|, with a(t) the analytic signal band-limited to
+% 0.6-1.4 times that frequency, is the growth rate (1/s; it equals the real
+% part of the loop's least-damped root, which the tests check against
+% @code{gfst_loop_eig}).  Method @code{'eig'}: the growth rate is the largest
+% real part of the oscillatory closed-loop eigenvalues (@code{gfst_loop_eig},
+% loop delay by a Pade approximation of order @code{'pade'} [4]), the frequency
+% its imaginary part / 2 pi.
+%
+% The flutter speed is the zero of the growth rate: the bracket must change
+% sign (otherwise a @code{gfst:noSignChange} warning, @code{Vf = ff = NaN}, and
+% the two trials are returned); then regula falsi (Illinois) steps, with
+% bisection when they stall, until the bracket is narrower than @code{'tol'}
+% [0.1 m/s for @code{'time'}, 1e-9 Vhi for @code{'eig'}]; Vf interpolates the
+% growth rate linearly in the last bracket and ff the frequency.
+% Options: @code{'burst'}, @code{'pade'}, @code{'tol'}, @code{'maxiter'} [60],
+% @code{'progress'} (print a line per trial) [false].
+%
+% @var{res} has @code{Vf}, @code{ff}, @code{method}, and per trial (in the
+% order run) @code{V}, @code{growth}, @code{freq}; for @code{'time'} also
+% @code{t}, @code{z1} and @code{spectrum} (fields @code{f}, @code{amp}: the
+% amplitude spectrum of the free response) at the fastest trial below flutter
+% (the paper's Figure 16).
+% @seealso{gfst_loop, gfst_loop_eig, gfst_loop_diagram}
+% @end deftypefn
+
+function res = gfst_loop_flutter (loop, Vb, varargin)
+  fn = 'gfst_loop_flutter';
+  if nargin < 2 || mod (numel (varargin), 2) ~= 0
+    gfst_usage ('gfst_loop_flutter');
+  end
+  gfst_validate_loop (fn, 'loop', loop);
+  gfst_check (fn, 'V', Vb, 'real', 'finite', 'numel', 2, 'positive', 'increasing');
+  o = struct ('method', 'time', 'burst', 0.2, 'pade', 4, 'tol', [], 'maxiter', 60, 'progress', false);
+  for i = 1:2:numel (varargin)
+    key = varargin{i};
+    val = varargin{i + 1};
+    if ~ischar (key) || ~isfield (o, key)
+      error ('gfst:badValue', '%s: unknown option ''%s''', fn, num2str (key));
+    end
+    switch key
+      case 'method'
+        if ~(ischar (val) && any (strcmp (val, {'time', 'eig'})))
+          error ('gfst:badValue', '%s: method must be ''time'' or ''eig''', fn);
+        end
+      case {'burst', 'tol'}
+        gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
+      case {'pade', 'maxiter'}
+        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'positive');
+      case 'progress'
+        gfst_check (fn, key, val, 'scalar');
+    end
+    o.(key) = val;
+  end
+  time = strcmp (o.method, 'time');
+  if time && o.burst >= 0.5 * loop.tf
+    error ('gfst:badValue', '%s: burst (%g s) must be less than half of loop.tf (%g s)', fn, o.burst, loop.tf);
+  end
+  if time && loop.noise == 0
+    error ('gfst:badValue', '%s: loop.noise must be positive for the ''time'' method (it excites the loop)', fn);
+  end
+  if isempty (o.tol)
+    o.tol = 0.1;
+    if ~time
+      o.tol = 1e-9 * Vb(2);
+    end
+  end
+  d = [];
+  if time
+    d = gfst_loop_diagram (loop, Vb(1));
+    d = gfst_set_param (d, 'window', 'time', o.burst);
+  end
+  res = struct ('Vf', NaN, 'ff', NaN, 'method', o.method, 'V', [], 'growth', [], 'freq', [], ...
+                't', [], 'z1', [], 'spectrum', struct ('f', [], 'amp', []));
+  best = -Inf;
+  say = logical (o.progress);
+  [res, gl, best] = trial (res, loop, d, Vb(1), o, best, say);
+  [res, gh, best] = trial (res, loop, d, Vb(2), o, best, say);
+  if ~(gl < 0 && gh > 0)
+    warning ('gfst:noSignChange', ...
+             '%s: the growth rate does not change from negative to positive in [%g %g] m/s (%g and %g 1/s): no flutter found', ...
+             fn, Vb(1), Vb(2), gl, gh);
+    return;
+  end
+  a = Vb(1);
+  b = Vb(2);
+  fa = res.freq(1);
+  fb = res.freq(2);
+  p1 = [a gl];   % the last two trials, for the secant
+  p2 = [b gh];
+  width = b - a;
+  for it = 1:o.maxiter
+    if b - a <= o.tol
+      break;
+    end
+    % secant through the last two trials; regula falsi when it leaves the
+    % bracket, bisection when the bracket did not halve in the last two steps
+    V = p2(1) - p2(2) * (p2(1) - p1(1)) / (p2(2) - p1(2));
+    m = 1e-3 * (b - a);
+    if ~(V > a + m && V < b - m)
+      V = a - gl * (b - a) / (gh - gl);
+    end
+    if mod (it, 2) == 0
+      if b - a > 0.5 * width
+        V = 0.5 * (a + b);
+      end
+      width = b - a;
+    end
+    V = min (max (V, a + m), b - m);
+    [res, g, best] = trial (res, loop, d, V, o, best, say);
+    p1 = p2;
+    p2 = [V g];
+    if g == 0
+      a = V;
+      b = V;
+      gl = 0;
+      fa = res.freq(end);
+      break;
+    elseif g < 0
+      a = V;
+      gl = g;
+      fa = res.freq(end);
+    else
+      b = V;
+      gh = g;
+      fb = res.freq(end);
+    end
+  end
+  if b > a
+    w = -gl / (gh - gl);
+  else
+    w = 0;
+  end
+  res.Vf = a + w * (b - a);
+  res.ff = fa + w * (fb - fa);
+end
+
+function [res, g, best] = trial (res, loop, d, V, o, best, say)
+  if isempty (d)
+    lam = gfst_loop_eig (loop, V, 'pade', o.pade);
+    osc = lam(abs (imag (lam)) > 1e-6 * abs (lam));
+    if isempty (osc)
+      osc = lam;
+    end
+    [g, i] = max (real (osc));
+    f = abs (imag (osc(i))) / (2 * pi);
+  else
+    d = gfst_set_param (d, 'aero', 'V', V);
+    r = gfst_simulate (d, loop.tf, loop.dt, 'algebraic', 'solve');
+    [g, f, spec] = gfst_loop_growth (r.t, r.z1, o.burst);
+    if g < 0 && V > best
+      best = V;
+      res.t = r.t;
+      res.z1 = r.z1;
+      res.spectrum = spec;
+    end
+  end
+  res.V(end + 1, 1) = V;
+  res.growth(end + 1, 1) = g;
+  res.freq(end + 1, 1) = f;
+  if say
+    printf ('gfst_loop_flutter (%s): V = %.4f m/s, growth %+.5g 1/s, %.3f Hz\n', o.method, V, g, f);
+    fflush (stdout);
+  end
+end
+
+%!shared sys, rfa, loop, re
+%! % binary flutter: modes at 20 and 30 Hz coupled by a circulatory stiffness,
+%! % shakers on the modal DOFs 1 and 2, measured there (so the condensed
+%! % force matrix is the modal one), one aerodynamic lag
+%! mdl = gfst_modal_from_modes ([20 30], [0.02 0.02], [1 0; 0 1; 0.6 0.4]);
+%! sh = gfst_shaker ([0.15 0.24], [6340 8440], [2.1 3.0], [1 1]);
+%! sys = gfst_sscs (mdl, sh, [1 2]);
+%! rfa = struct ('A0', 1.6 * [0 1; -1 0] - 0.2 * eye (2), 'A1', -0.1 * eye (2), ...
+%!               'A2', -0.002 * eye (2), 'D', [0.05; -0.03], 'E', [0.02 0.04], 'R', -0.3);
+%! loop = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'noise', 1);
+%! re = gfst_loop_flutter (loop, [90 110], 'method', 'eig');
+
+%!test
+%! % 'eig' on the ideal loop against the closed-loop matrix assembled by hand:
+%! % Mq q'' + Cq q' + Kq q = qinf (D xa + A0 q + (b/V) A1 q' + (b/V)^2 A2 q''),
+%! % xa' = (V/b) R xa + E q'
+%! b = 0.5;
+%! function A = hand (V, sys, rfa, b)
+%!   q = 0.5 * 1.225 * V^2;
+%!   M = sys.Mq - q * (b / V)^2 * rfa.A2;
+%!   C = sys.Cq - q * (b / V) * rfa.A1;
+%!   K = sys.Kq - q * rfa.A0;
+%!   A = [zeros(2), eye(2), zeros(2, 1); -M \ K, -M \ C, M \ (q * rfa.D); ...
+%!        zeros(1, 2), rfa.E, (V / b) * rfa.R];
+%! end
+%! function g = grow (V, sys, rfa, b)
+%!   l = eig (hand (V, sys, rfa, b));
+%!   g = max (real (l(abs (imag (l)) > 1)));
+%! end
+%! Vf = fzero (@(V) grow (V, sys, rfa, b), [90 110], optimset ('TolX', 1e-12));
+%! l = eig (hand (Vf, sys, rfa, b));
+%! [~, i] = max (real (l) .* (abs (imag (l)) > 1) - 1e9 * (abs (imag (l)) <= 1));
+%! assert (re.Vf, Vf, 1e-6 * Vf);
+%! assert (re.ff, abs (imag (l(i))) / (2*pi), 1e-6 * re.ff);
+%! assert (re.growth(1) < 0 && re.growth(2) > 0);
+
+%!test
+%! % 'time' against 'eig' (0.2 % in speed, 0.5 % in frequency), and the
+%! % growth rate of every trial against the eigenvalues at its speed
+%! rt = gfst_loop_flutter (loop, [90 110], 'method', 'time');
+%! assert (abs (rt.Vf / re.Vf - 1) < 0.002);
+%! assert (abs (rt.ff / re.ff - 1) < 0.005);
+%! for j = 1:numel (rt.V)
+%!   l = gfst_loop_eig (loop, rt.V(j));
+%!   assert (rt.growth(j), max (real (l(abs (imag (l)) > 1))), 0.02);
+%! end
+%! assert (all (rt.V(rt.V < re.Vf) <= rt.V(end) + 10));
+%! assert (numel (rt.t), numel (rt.z1));
+%! [~, k] = max (rt.spectrum.amp);
+%! assert (abs (rt.spectrum.f(k) / re.ff - 1) < 0.03);
+
+%!test
+%! % the exact model-inverse controller (Eq. 23-25, built here from the SSCS in
+%! % state space) gives the ideal loop's flutter: u_c = (K_a K_b)^-1 F_c,
+%! % F_c = f_e + Z_c Phi_e q with Mq q'' + Cq q' + Kq q = Phi_e' f_e
+%! Pe = sys.Phi_e;
+%! m = diag (sys.m); c = diag (sys.c); k = diag (sys.k);
+%! A = [zeros(2), eye(2); -sys.Mq \ sys.Kq, -sys.Mq \ sys.Cq];
+%! B = [zeros(2); sys.Mq \ Pe'];
+%! C = diag (1 ./ sys.gain) * [k * Pe - m * Pe * (sys.Mq \ sys.Kq), c * Pe - m * Pe * (sys.Mq \ sys.Cq)];
+%! D = diag (1 ./ sys.gain) * (eye (2) + m * Pe * (sys.Mq \ Pe'));
+%! li = gfst_loop (sys, [1 2], rfa, struct ('A', A, 'B', B, 'C', C, 'D', D), 'b', 0.5);
+%! ri = gfst_loop_flutter (li, [90 110], 'method', 'eig');
+%! assert (ri.Vf, re.Vf, 1e-6 * re.Vf);
+%! assert (ri.ff, re.ff, 1e-6 * re.ff);
+%! % without control the shakers' moving masses change the flutter point
+%! % (here -0.6 % in speed, +4 % in frequency)
+%! ro = gfst_loop_flutter (gfst_loop (sys, [1 2], rfa, 'open', 'b', 0.5), [70 110], 'method', 'eig');
+%! assert (abs (ro.Vf / re.Vf - 1) > 3e-3);
+%! assert (abs (ro.ff / re.ff - 1) > 0.02);
+
+%!test
+%! % a bracket without a sign change: a warning, NaN, and the two trials
+%! warning ('off', 'gfst:noSignChange', 'local');
+%! r = gfst_loop_flutter (loop, [60 80], 'method', 'eig');
+%! assert (isnan (r.Vf) && isnan (r.ff));
+%! assert (r.V, [60; 80]);
+%! assert (all (r.growth < 0));
+
+%!warning <does not change from negative to positive> gfst_loop_flutter (loop, [60 80], 'method', 'eig');
+%!error <V must be positive> gfst_loop_flutter (loop, [-10 100])
+%!error <V must be strictly increasing> gfst_loop_flutter (loop, [100 90])
+%!error <method must be 'time' or 'eig'> gfst_loop_flutter (loop, [90 110], 'method', 'pk')
+%!error <burst \(1.5 s\) must be less than half> gfst_loop_flutter (loop, [90 110], 'burst', 1.5)
+%!error <unknown option 'speed'> gfst_loop_flutter (loop, [90 110], 'speed', 1)
