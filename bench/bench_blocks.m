@@ -8,7 +8,7 @@ function bench_blocks ()
   pkg load control
   tfinal = 2;  dt = 1e-4;
   t_oct = 0.1;              % the plain Octave loop runs this long, then is scaled
-  [d, P] = gfst_loop (dt);
+  [d, P] = gfst_like_loop (dt);
 
   % (a) the engine, one MEX call per run; best of 5 (the machine is shared)
   tc = inf;  tcpu = inf;
@@ -72,7 +72,7 @@ function s = ifelse_str (c, a, b)
   end
 end
 
-function [d, P] = gfst_loop (dt)
+function [d, P] = gfst_like_loop (dt)
   % structure: 10 modes, 3 shaker/sensor points (modal state space, 20 states)
   f = [3 5 8 11 14 18 23 29 36 45];  zeta = 0.02;  w = 2*pi*f;
   pts = [0.2; 0.5; 0.8];

@@ -1,13 +1,18 @@
 /* Algebraic loops solved exactly (opt-in, GFST_ALGEBRAIC_SOLVE): blocks that
  * form a cycle through direct-feedthrough ports are evaluated as one group.
- * With S the group's output signals and F(S) the outputs its blocks compute
- * from inputs S, linear feedthrough makes F affine: F(S) = F0 + D S with D the
- * blocks' feedthrough Jacobians wired together.  Then the consistent signals
- * are S = S_old + (I - D)^-1 (F(S_old) - S_old) for any S_old, one LU solve
- * with I - D factorised at start.  The group's blocks read their loop inputs
- * from the copy S_old (gfst_alg_group.sin), so all of them see one S. */
+ * The group is torn: some of its feedthrough inputs (whole ports, the narrowest
+ * first) read their signal from a buffer T instead, so that the rest of the
+ * group can run in order (a pass).  With linear feedthrough the pass is affine
+ * in T: every output of the group is Y = Y0 + G T, with G (ns x nt) from the
+ * blocks' feedthrough Jacobians chained along the pass, and the torn signals
+ * come out as T_out = T_out0 + D_T T (their rows of G).  Consistency T_out = T
+ * gives, for any buffer value T_old,
+ *     dT = (I - D_T)^-1 (T_out(T_old) - T_old),  Y = Y(T_old) + G dT,
+ * exact; (I - D_T)^-1 is computed at start (LAPACK), a step costs one pass, an
+ * nt x nt and an ns x nt product, and allocates nothing. */
 #include "engine_internal.h"
 
+#include <cblas.h>
 #include <lapacke.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,9 +22,10 @@ void gfst_alg_free(gfst_diagram *d)
 {
     for (int g = 0; g < d->ngrp; g++) {
         free(d->grp[g].sig);
+        free(d->grp[g].tsig);
         free(d->grp[g].sin);
-        free(d->grp[g].lu);
-        free(d->grp[g].piv);
+        free(d->grp[g].Kinv);
+        free(d->grp[g].G);
     }
     free(d->grp);
     free(d->grp_of);
@@ -144,44 +150,164 @@ static void group_names(const gfst_diagram *d, const gfst_alg_group *g, char *bu
     }
 }
 
+/* Pass order of a group: Kahn over its internal feedthrough inputs; when no
+ * block is ready, tear the unresolved internal feedthrough inputs of the block
+ * where they are narrowest.  torn[k of block] marks the torn inputs. */
+static int tear_order(gfst_diagram *d, gfst_alg_group *g, unsigned char **torn, gfst_err *err)
+{
+    int nb = g->nblk, *blk = d->order + g->first;
+    int *out = malloc(((size_t)nb + 1) * sizeof *out);
+    unsigned char *done = calloc((size_t)nb + 1, 1);
+    if (!out || !done) {
+        free(out);
+        free(done);
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    }
+    int grp = d->grp_of[blk[0]], nout = 0;
+    while (nout < nb) {
+        int pick = -1, best = -1;
+        for (int i = 0; i < nb && pick < 0; i++) {
+            if (done[i])
+                continue;
+            const gfst_block *b = d->blk[blk[i]];
+            int open = 0;
+            for (int k = 0; k < b->nin; k++) {
+                int s = REC(b)->src_blk[k];
+                if (!b->feedthrough[k] || torn[i][k] || d->grp_of[s] != grp)
+                    continue;
+                int ready = 0;
+                for (int m = 0; m < nout; m++)
+                    ready |= blk[out[m]] == s;
+                open += !ready;
+            }
+            if (open == 0)
+                pick = i;
+        }
+        if (pick < 0) {
+            /* stuck: tear the block whose open internal feedthrough inputs are narrowest */
+            for (int i = 0; i < nb; i++) {
+                if (done[i])
+                    continue;
+                const gfst_block *b = d->blk[blk[i]];
+                int w = 0;
+                for (int k = 0; k < b->nin; k++) {
+                    int s = REC(b)->src_blk[k], ready = 0;
+                    if (!b->feedthrough[k] || torn[i][k] || d->grp_of[s] != grp)
+                        continue;
+                    for (int m = 0; m < nout; m++)
+                        ready |= blk[out[m]] == s;
+                    w += ready ? 0 : b->in[k].width;
+                }
+                if (best < 0 || w < best) {
+                    best = w;
+                    pick = i;
+                }
+            }
+            const gfst_block *b = d->blk[blk[pick]];
+            for (int k = 0; k < b->nin; k++) {
+                int s = REC(b)->src_blk[k], ready = 0;
+                if (!b->feedthrough[k] || d->grp_of[s] != grp)
+                    continue;
+                for (int m = 0; m < nout; m++)
+                    ready |= blk[out[m]] == s;
+                torn[pick][k] = !ready;
+            }
+        }
+        done[pick] = 1;
+        out[nout++] = pick;
+    }
+    /* permute the group's blocks (and their torn flags) into pass order */
+    int *ob = malloc(((size_t)nb + 1) * sizeof *ob);
+    unsigned char **ot = malloc(((size_t)nb + 1) * sizeof *ot);
+    if (!ob || !ot) {
+        free(out);
+        free(done);
+        free(ob);
+        free(ot);
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    }
+    for (int m = 0; m < nb; m++) {
+        ob[m] = blk[out[m]];
+        ot[m] = torn[out[m]];
+    }
+    for (int m = 0; m < nb; m++) {
+        blk[m] = ob[m];
+        torn[m] = ot[m];
+    }
+    free(ob);
+    free(ot);
+    free(out);
+    free(done);
+    return GFST_OK;
+}
+
 static int setup_group(gfst_diagram *d, gfst_alg_group *g, gfst_err *err)
 {
     char names[200];
-    int ns = 0, rc = GFST_OK;
-    for (int i = 0; i < g->nblk; i++)
-        ns += REC(d->blk[d->order[g->first + i]])->ny_tot;
-    g->ns = ns;
-    g->sig = malloc(((size_t)ns + 1) * sizeof *g->sig);
-    g->sin = calloc((size_t)ns + 1, sizeof *g->sin);
-    g->lu = calloc((size_t)ns * ns + 1, sizeof *g->lu);
-    g->piv = malloc(((size_t)ns + 1) * sizeof *g->piv);
-    int *pos = malloc(((size_t)d->nsig + 1) * sizeof *pos);   /* signal -> position in S */
-    if (!g->sig || !g->sin || !g->lu || !g->piv || !pos) {
-        free(pos);
-        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-    }
-    for (int i = 0; i < d->nsig; i++)
-        pos[i] = -1;
-    int p = 0;
-    for (int i = 0; i < g->nblk; i++) {
-        const gfst_block *b = d->blk[d->order[g->first + i]];
-        for (int q = 0; q < REC(b)->ny_tot; q++, p++) {
-            g->sig[p] = REC(b)->y_off + q;
-            pos[REC(b)->y_off + q] = p;
-        }
-    }
-    /* D: rows of block b's outputs, columns of the loop signals driving its inputs */
-    for (int i = 0; i < g->nblk && rc == GFST_OK; i++) {
-        gfst_block *b = d->blk[d->order[g->first + i]];
+    int nb = g->nblk, *blk = d->order + g->first, rc = GFST_OK;
+    for (int i = 0; i < nb; i++) {
+        gfst_block *b = d->blk[blk[i]];
         if (!b->type->jacobian || b->period > 0 || b->nd > 0) {
             group_names(d, g, names, sizeof names);
-            rc = gfst_block_fail(b, err, GFST_ELOOP, "",
-                                 "algebraic loop through blocks %s: '%s' has %s feedthrough, so "
-                                 "the loop cannot be solved as a linear system (break it with a "
-                                 "delay or a state)", names, b->name,
-                                 b->type->jacobian ? "discrete" : "nonlinear");
-            break;
+            return gfst_block_fail(b, err, GFST_ELOOP, "",
+                                   "algebraic loop through blocks %s: '%s' has %s feedthrough, so "
+                                   "the loop cannot be solved as a linear system (break it with a "
+                                   "delay or a state)", names, b->name,
+                                   b->type->jacobian ? "discrete" : "nonlinear");
         }
+    }
+    unsigned char **torn = calloc((size_t)nb + 1, sizeof *torn);
+    int *pos = malloc(((size_t)d->nsig + 1) * sizeof *pos);    /* signal -> row of G */
+    int *tpos = malloc(((size_t)d->nsig + 1) * sizeof *tpos);  /* signal -> torn index */
+    if (!torn || !pos || !tpos) {
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+        goto done;
+    }
+    for (int i = 0; i < nb && rc == GFST_OK; i++)
+        if (!(torn[i] = calloc((size_t)d->blk[blk[i]]->nin + 1, 1)))
+            rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    if (rc || (rc = tear_order(d, g, torn, err)))
+        goto done;
+    for (int i = 0; i < d->nsig; i++)
+        pos[i] = tpos[i] = -1;
+    int ns = 0, nt = 0;
+    for (int i = 0; i < nb; i++) {
+        const gfst_block *b = d->blk[blk[i]];
+        for (int q = 0; q < REC(b)->ny_tot; q++)
+            pos[REC(b)->y_off + q] = ns++;
+        for (int k = 0; k < b->nin; k++) {
+            if (!torn[i][k])
+                continue;
+            const gfst_block *s = d->blk[REC(b)->src_blk[k]];
+            int src = (int)(s->y[REC(b)->src_port[k]] - d->sig);
+            if (tpos[src] < 0)
+                for (int q = 0; q < b->in[k].width; q++)
+                    tpos[src + q] = nt++;
+        }
+    }
+    g->ns = ns;
+    g->nt = nt;
+    g->sig = malloc(((size_t)ns + 1) * sizeof *g->sig);
+    g->tsig = malloc(((size_t)nt + 1) * sizeof *g->tsig);
+    g->sin = calloc((size_t)nt + 1, sizeof *g->sin);
+    g->Kinv = calloc((size_t)nt * nt + 1, sizeof *g->Kinv);
+    g->G = calloc((size_t)ns * nt + 1, sizeof *g->G);
+    lapack_int *piv = malloc(((size_t)nt + 1) * sizeof *piv);
+    if (!g->sig || !g->tsig || !g->sin || !g->Kinv || !g->G || !piv) {
+        free(piv);
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+        goto done;
+    }
+    for (int i = 0; i < d->nsig; i++) {
+        if (pos[i] >= 0)
+            g->sig[pos[i]] = i;
+        if (tpos[i] >= 0)
+            g->tsig[tpos[i]] = i;
+    }
+    /* G along the pass: rows of block b = D_b (d inputs / dT); a torn input is
+     * T itself, an internal one the rows of its source (earlier in the pass) */
+    for (int i = 0; i < nb && rc == GFST_OK; i++) {
+        gfst_block *b = d->blk[blk[i]];
         int bx = b->nx, bu = REC(b)->nu_tot, by = REC(b)->ny_tot;
         double *J = calloc((size_t)bx * bx + (size_t)bx * bu + (size_t)by * bx + (size_t)by * bu + 1,
                            sizeof *J);
@@ -192,36 +318,53 @@ static int setup_group(gfst_diagram *d, gfst_alg_group *g, gfst_err *err)
         double *jA = J, *jB = jA + (size_t)bx * bx, *jC = jB + (size_t)bx * bu,
                *jD = jC + (size_t)by * bx;
         rc = b->type->jacobian(b, jA, jB, jC, jD, err);
-        int col = 0;
+        int col = 0, y0 = pos[REC(b)->y_off];
         for (int k = 0; k < b->nin && rc == GFST_OK; k++) {
             const gfst_block *s = d->blk[REC(b)->src_blk[k]];
             int src = (int)(s->y[REC(b)->src_port[k]] - d->sig);
             for (int q = 0; q < b->in[k].width; q++, col++) {
-                int c = pos[src + q];
-                if (c < 0)
-                    continue;
-                for (int r = 0; r < by; r++)
-                    g->lu[pos[REC(b)->y_off + r] + (size_t)ns * c] -= jD[r + (size_t)by * col];
+                for (int r = 0; r < by; r++) {
+                    double v = jD[r + (size_t)by * col];
+                    if (v == 0.0)
+                        continue;
+                    double *Gr = g->G + y0 + r;
+                    if (torn[i][k])
+                        Gr[(size_t)ns * tpos[src + q]] += v;
+                    else if (pos[src + q] >= 0)
+                        for (int c = 0; c < nt; c++)
+                            Gr[(size_t)ns * c] += v * g->G[pos[src + q] + (size_t)ns * c];
+                }
             }
-            if (pos[src] >= 0)   /* read the loop signal from S_old */
-                b->u[k] = g->sin + pos[src];
+            if (torn[i][k])   /* read the torn signal from T */
+                b->u[k] = g->sin + tpos[src];
         }
         free(J);
     }
-    free(pos);
-    if (rc)
-        return rc;
-    for (int i = 0; i < ns; i++)
-        g->lu[i + (size_t)ns * i] += 1.0;
-    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, ns, ns, g->lu, ns, g->piv);
-    if (info != 0) {
-        group_names(d, g, names, sizeof names);
-        return gfst_fail(err, info > 0 ? GFST_ESINGULAR : GFST_ELAPACK,
-                         d->blk[d->order[g->first]]->name,
-                         "the algebraic loop through blocks %s has no unique solution "
-                         "(I - D is singular)", names);
+    if (rc == GFST_OK) {
+        /* I - D_T, D_T the rows of G at the torn signals */
+        for (int c = 0; c < nt; c++)
+            for (int r = 0; r < nt; r++)
+                g->Kinv[r + (size_t)nt * c] = (r == c) - g->G[pos[g->tsig[r]] + (size_t)ns * c];
+        lapack_int info = nt ? LAPACKE_dgetrf(LAPACK_COL_MAJOR, nt, nt, g->Kinv, nt, piv) : 0;
+        if (info == 0 && nt)
+            info = LAPACKE_dgetri(LAPACK_COL_MAJOR, nt, g->Kinv, nt, piv);
+        if (info != 0) {
+            group_names(d, g, names, sizeof names);
+            rc = gfst_fail(err, info > 0 ? GFST_ESINGULAR : GFST_ELAPACK,
+                           d->blk[blk[0]]->name,
+                           "the algebraic loop through blocks %s has no unique solution "
+                           "(I - D is singular)", names);
+        }
     }
-    return GFST_OK;
+    free(piv);
+done:
+    if (torn)
+        for (int i = 0; i < nb; i++)
+            free(torn[i]);
+    free(torn);
+    free(pos);
+    free(tpos);
+    return rc;
 }
 
 int gfst_alg_setup(gfst_diagram *d, gfst_err *err)
@@ -229,7 +372,8 @@ int gfst_alg_setup(gfst_diagram *d, gfst_err *err)
     int rc = GFST_OK, nmax = 0;
     for (int g = 0; g < d->ngrp && rc == GFST_OK; g++) {
         rc = setup_group(d, &d->grp[g], err);
-        nmax = d->grp[g].ns > nmax ? d->grp[g].ns : nmax;
+        int need = 2 * d->grp[g].nt + d->grp[g].ns;
+        nmax = need > nmax ? need : nmax;
     }
     if (rc == GFST_OK && !(d->ws_alg = calloc((size_t)nmax + 1, sizeof *d->ws_alg)))
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
@@ -243,14 +387,17 @@ void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t)
         if (b->type->outputs)
             b->type->outputs(b, t);
     }
-    int ns = g->ns;
-    double *r = d->ws_alg;
+    int ns = g->ns, nt = g->nt;
+    double *r = d->ws_alg, *dT = r + nt, *sig = d->sig;
+    for (int p = 0; p < nt; p++)
+        r[p] = sig[g->tsig[p]] - g->sin[p];
+    cblas_dgemv(CblasColMajor, CblasNoTrans, nt, nt, 1.0, g->Kinv, nt, r, 1, 0.0, dT, 1);
+    /* Y += G dT */
+    double *dY = dT + nt;
+    cblas_dgemv(CblasColMajor, CblasNoTrans, ns, nt, 1.0, g->G, ns, dT, 1, 0.0, dY, 1);
+    const int *sg = g->sig;
     for (int p = 0; p < ns; p++)
-        r[p] = d->sig[g->sig[p]] - g->sin[p];
-    LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', ns, 1, g->lu, ns, g->piv, r, ns);
-    for (int p = 0; p < ns; p++) {
-        double v = g->sin[p] + r[p];
-        g->sin[p] = v;
-        d->sig[g->sig[p]] = v;
-    }
+        sig[sg[p]] += dY[p];
+    for (int p = 0; p < nt; p++)
+        g->sin[p] += dT[p];
 }

@@ -26,16 +26,18 @@ typedef struct gfst_link {
 } gfst_link;
 
 /* An algebraic loop (a strongly connected set of blocks through feedthrough
- * ports) solved at every output evaluation: its signals S satisfy S = F(S) with
- * F affine, F(S) = F0 + D S, so S = S_old + (I - D)^-1 (F(S_old) - S_old),
- * exact for any S_old; I - D is factorised once before the run. */
+ * ports), solved at every output evaluation (blocks/algebraic.c): its blocks
+ * run in an order where some inputs ("torn", values T) are read from a buffer;
+ * the pass is affine in T, so one small linear solve makes it consistent. */
 typedef struct gfst_alg_group {
-    int nblk, first;   /* its blocks are order[first .. first + nblk - 1] */
-    int ns;            /* loop signals: the outputs of its blocks */
-    int *sig;          /* ns: offset of each in d->sig */
-    double *sin;       /* ns: S_old, the values the group's blocks read */
-    double *lu;        /* ns x ns: LU of I - D */
-    int *piv;
+    int nblk, first;   /* its blocks, in pass order: order[first .. first + nblk - 1] */
+    int ns;            /* the outputs of its blocks ... */
+    int *sig;          /* ns: ... at these offsets of d->sig */
+    int nt;            /* torn signals ... */
+    int *tsig;         /* nt: ... at these offsets of d->sig */
+    double *sin;       /* nt: T, the torn values the blocks read */
+    double *Kinv;      /* nt x nt: (I - D_T)^-1 */
+    double *G;         /* ns x nt: d(outputs)/dT through the pass */
 } gfst_alg_group;
 
 struct gfst_diagram {
@@ -79,7 +81,8 @@ int gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, doubl
 /* Order blocks with algebraic loops as groups (Tarjan's strongly connected
  * components over feedthrough inputs); d->order, d->grp, d->grp_of. */
 int gfst_alg_order(gfst_diagram *d, gfst_err *err);
-/* Jacobians of the groups' blocks, I - D factorised, loop inputs redirected. */
+/* Tear each group, order its pass, and set up its linear system (Jacobians of
+ * its blocks, I - D_T inverted); torn inputs redirected to the buffer. */
 int gfst_alg_setup(gfst_diagram *d, gfst_err *err);
 void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t);
 void gfst_alg_free(gfst_diagram *d);

@@ -130,6 +130,9 @@ const gfst_block_type gfst_type_sscs = {
 typedef struct aero_data {
     int nr, nc, ns;
     double *A, *B, *C, *Dm;
+    double *CD;    /* [C Dm]: nr x (ns + 3 nc), one product with z = [x; z_m; zdot_m; zddot_m] */
+    double *z;
+    unsigned char useB[3];   /* nonzero blocks of B (B = [0 E 0]) */
 } aero_data;
 
 static const char *const aero_params[] = {"A0", "A1", "A2", "D", "E", "R", "b", "rho", "V", NULL};
@@ -189,8 +192,8 @@ static int aero_configure(gfst_block *b, gfst_err *err)
     a->nc = nc;
     a->ns = ns;
     size_t n3 = 3 * (size_t)nc;
-    a->A = calloc((size_t)ns * ns + (size_t)ns * n3 + (size_t)nr * ns + (size_t)nr * n3 + 1,
-                  sizeof *a->A);
+    a->A = calloc((size_t)ns * ns + (size_t)ns * n3 + 2 * ((size_t)nr * ns + (size_t)nr * n3) +
+                      (size_t)ns + n3 + 1, sizeof *a->A);
     if (!a->A) {
         free(Rd);
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
@@ -198,6 +201,8 @@ static int aero_configure(gfst_block *b, gfst_err *err)
     a->B = a->A + (size_t)ns * ns;
     a->C = a->B + (size_t)ns * n3;
     a->Dm = a->C + (size_t)nr * ns;
+    a->CD = a->Dm + (size_t)nr * n3;
+    a->z = a->CD + (size_t)nr * (ns + n3);
     gfst_err e;
     rc = gfst_rfa_ss(nr, nc, ns, A0, A1, A2, D, E, Rd, V, bref, 0.5 * rho * V * V, a->A, a->B,
                      a->C, a->Dm, &e);
@@ -211,9 +216,13 @@ static int aero_configure(gfst_block *b, gfst_err *err)
         name_port(&b->in[k], in[k], nc);
         for (size_t i = 0; i < (size_t)nr * nc; i++)
             b->feedthrough[k] |= a->Dm[(size_t)nr * nc * k + i] != 0.0;
+        for (size_t i = 0; i < (size_t)ns * nc; i++)
+            a->useB[k] |= a->B[(size_t)ns * nc * k + i] != 0.0;
     }
     name_port(&b->out[0], "f_e", nr);
     b->nx = ns;
+    memcpy(a->CD, a->C, (size_t)nr * ns * sizeof *a->CD);
+    memcpy(a->CD + (size_t)nr * ns, a->Dm, (size_t)nr * n3 * sizeof *a->CD);
     return GFST_OK;
 }
 
@@ -221,19 +230,12 @@ static void aero_outputs(gfst_block *b, double t)
 {
     (void)t;
     const aero_data *a = b->data;
-    int nr = a->nr, nc = a->nc;
-    double *y = b->y[0];
-    for (int i = 0; i < nr; i++)
-        y[i] = 0.0;
-    for (int j = 0; j < a->ns; j++)
-        for (int i = 0; i < nr; i++)
-            y[i] += a->C[i + (size_t)nr * j] * b->x[j];
-    for (int k = 0; k < 3; k++) {
-        const double *u = b->u[k], *Dk = a->Dm + (size_t)nr * nc * k;
-        for (int j = 0; j < nc; j++)
-            for (int i = 0; i < nr; i++)
-                y[i] += Dk[i + (size_t)nr * j] * u[j];
-    }
+    int nc = a->nc, ns = a->ns;
+    memcpy(a->z, b->x, (size_t)ns * sizeof *a->z);
+    for (int k = 0; k < 3; k++)
+        memcpy(a->z + ns + (size_t)nc * k, b->u[k], (size_t)nc * sizeof *a->z);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, a->nr, ns + 3 * nc, 1.0, a->CD, a->nr, a->z, 1, 0.0,
+                b->y[0], 1);
 }
 
 static void aero_derivatives(gfst_block *b, double t, double *dx)
@@ -243,12 +245,10 @@ static void aero_derivatives(gfst_block *b, double t, double *dx)
     int ns = a->ns, nc = a->nc;
     for (int i = 0; i < ns; i++)
         dx[i] = a->A[i + (size_t)ns * i] * b->x[i];   /* A = (V/b) diag(R) */
-    for (int k = 0; k < 3; k++) {
-        const double *u = b->u[k], *Bk = a->B + (size_t)ns * nc * k;
-        for (int j = 0; j < nc; j++)
-            for (int i = 0; i < ns; i++)
-                dx[i] += Bk[i + (size_t)ns * j] * u[j];
-    }
+    for (int k = 0; k < 3; k++)
+        if (a->useB[k])
+            cblas_dgemv(CblasColMajor, CblasNoTrans, ns, nc, 1.0, a->B + (size_t)ns * nc * k, ns,
+                        b->u[k], 1, 1.0, dx, 1);
 }
 
 static int aero_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
