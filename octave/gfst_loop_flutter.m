@@ -26,7 +26,7 @@
 % [0.1 m/s for @code{'time'}, 1e-9 Vhi for @code{'eig'}]; Vf interpolates the
 % growth rate linearly in the last bracket and ff the frequency.
 % Options: @code{'burst'}, @code{'pade'}, @code{'tol'}, @code{'maxiter'} [60],
-% @code{'progress'} (print a line per trial) [false].
+% @code{'progress'} (a progress line of the trials) [false].
 %
 % @var{res} has @code{Vf}, @code{ff}, @code{method}, and per trial (in the
 % order run) @code{V}, @code{growth}, @code{freq}; for @code{'time'} also
@@ -85,10 +85,18 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
   res = struct ('Vf', NaN, 'ff', NaN, 'method', o.method, 'V', [], 'growth', [], 'freq', [], ...
                 't', [], 'z1', [], 'spectrum', struct ('f', [], 'amp', []));
   best = -Inf;
-  say = logical (o.progress);
+  % one progress line (octave/private/gfst_progress.m when it is there)
+  say = struct ('on', logical (o.progress), 'h', []);
+  if say.on && exist ('gfst_progress')
+    say.h = gfst_progress ('start', sprintf ('gfst_loop_flutter (%s), trials', o.method), ...
+                           o.maxiter + 2, true);
+  end
   [res, gl, best] = trial (res, loop, d, Vb(1), o, best, say);
   [res, gh, best] = trial (res, loop, d, Vb(2), o, best, say);
   if ~(gl < 0 && gh > 0)
+    if ~isempty (say.h)
+      gfst_progress ('done', say.h);
+    end
     warning ('gfst:noSignChange', ...
              '%s: the growth rate does not change from negative to positive in [%g %g] m/s (%g and %g 1/s): no flutter found', ...
              fn, Vb(1), Vb(2), gl, gh);
@@ -145,6 +153,9 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
   end
   res.Vf = a + w * (b - a);
   res.ff = fa + w * (fb - fa);
+  if ~isempty (say.h)
+    gfst_progress ('done', say.h);
+  end
 end
 
 function [res, g, best] = trial (res, loop, d, V, o, best, say)
@@ -170,7 +181,9 @@ function [res, g, best] = trial (res, loop, d, V, o, best, say)
   res.V(end + 1, 1) = V;
   res.growth(end + 1, 1) = g;
   res.freq(end + 1, 1) = f;
-  if say
+  if ~isempty (say.h)
+    gfst_progress ('update', say.h, numel (res.V));
+  elseif say.on
     printf ('gfst_loop_flutter (%s): V = %.4f m/s, growth %+.5g 1/s, %.3f Hz\n', o.method, V, g, f);
     fflush (stdout);
   end
@@ -254,6 +267,11 @@ end
 %! assert (isnan (r.Vf) && isnan (r.ff));
 %! assert (r.V, [60; 80]);
 %! assert (all (r.growth < 0));
+
+%!test
+%! out = evalc ('r = gfst_loop_flutter (loop, [95 105], ''method'', ''eig'', ''progress'', true);');
+%! assert (~isempty (strfind (out, 'gfst_loop_flutter (eig)')));
+%! assert (r.Vf, re.Vf, 1e-6 * re.Vf);
 
 %!warning <does not change from negative to positive> gfst_loop_flutter (loop, [60 80], 'method', 'eig');
 %!error <V must be positive> gfst_loop_flutter (loop, [-10 100])
