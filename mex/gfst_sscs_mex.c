@@ -3,6 +3,7 @@
  *   [f, zeta, Phi_g] = gfst_sscs_mex('modes', sys)
  *   [A, B, C, D]     = gfst_sscs_mex('ss', sys, Phi_rows)
  *   G                = gfst_sscs_mex('frf' | 'frf_direct' | 'inverse', sys, f_hz)
+ *   [A, B, C, D]     = gfst_sscs_mex('inverse_ss', sys, corner_hz)  (model-based inverse)
  * sys is a struct with Mq, Cq, Kq (nm x nm), Phi_e (n x nm), m, c, k, gain, fa (n each). */
 #include <string.h>
 
@@ -77,6 +78,17 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         out[2] = gfst_mex_new_real(ny, nx, &C);
         out[3] = gfst_mex_new_real(ny, n, &D);
         rc = gfst_sscs_state_space(&sys, (int)nrows, Pr, A, B, C, D, &err);
+    } else if (strcmp(cmd, "inverse_ss") == 0) {
+        if (nrhs < 3)
+            gfst_mex_error(FN, "gfst:badArgCount", "'inverse_ss' needs the corner");
+        double fc = gfst_mex_scalar(FN, prhs[2], "corner");
+        size_t nx = (size_t)gfst_sscs_inverse_nstates(&sys, fc);
+        double *A, *B, *C, *D;
+        out[0] = gfst_mex_new_real(nx, nx, &A);
+        out[1] = gfst_mex_new_real(nx, n, &B);
+        out[2] = gfst_mex_new_real(n, nx, &C);
+        out[3] = gfst_mex_new_real(n, n, &D);
+        rc = gfst_sscs_inverse_state_space(&sys, fc, A, B, C, D, &err);
     } else if (strcmp(cmd, "frf") == 0 || strcmp(cmd, "frf_direct") == 0 ||
                strcmp(cmd, "inverse") == 0) {
         if (nrhs < 3)

@@ -139,6 +139,36 @@ int gfst_sscs_nstates(const gfst_sscs *sys)
     return 2 * sys->nm + na;
 }
 
+/* Rows of r = Z_c Phi_e q = k Phi_e q + c Phi_e qdot + m Phi_e qddot for the modal system
+ * M qddot + C qdot + K q = Phi_e' F, with X = M \ [K C Phi_e'] (modal_first_order):
+ * r = [k Phi_e - m Phi_e Xk, c Phi_e - m Phi_e Xc] x + m Phi_e Xp F,  x = [q; qdot].
+ * Writes Cx = sign r_x (rows 0..n-1 of an ldc-row matrix, 2nm columns) and
+ * Df = I + sign r_F (n x n, leading dimension ldd). */
+static void interface_rows(const gfst_sscs *sys, const double *X, double sign, double *Cx, int ldc,
+                           double *Df, int ldd)
+{
+    int nm = sys->nm, n = sys->n;
+    size_t nn = (size_t)nm * nm;
+    const double *Xk = X, *Xc = X + nn, *Xp = X + 2 * nn;
+    for (int i = 0; i < n; i++) {
+        for (int b = 0; b < nm; b++) {
+            double sk = 0.0, sc = 0.0;
+            for (int a = 0; a < nm; a++) {
+                sk += sys->Phi_e[IDX(i, a, n)] * Xk[IDX(a, b, nm)];
+                sc += sys->Phi_e[IDX(i, a, n)] * Xc[IDX(a, b, nm)];
+            }
+            Cx[IDX(i, b, ldc)] = sign * (sys->k[i] * sys->Phi_e[IDX(i, b, n)] - sys->m[i] * sk);
+            Cx[IDX(i, nm + b, ldc)] = sign * (sys->c[i] * sys->Phi_e[IDX(i, b, n)] - sys->m[i] * sc);
+        }
+        for (int j = 0; j < n; j++) {
+            double sp = 0.0;
+            for (int a = 0; a < nm; a++)
+                sp += sys->Phi_e[IDX(i, a, n)] * Xp[IDX(a, j, nm)];
+            Df[IDX(i, j, ldd)] = (i == j) + sign * sys->m[i] * sp;
+        }
+    }
+}
+
 /* F_c -> [f_er; z_rows] state space of Eq. (16)/(18) without the amplifiers.
  * As (2nm)^2, Bs 2nm x n, Cs (n+nrows) x 2nm, Ds (n+nrows) x n. */
 static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, double *As,
@@ -158,27 +188,10 @@ static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, dou
     if (!rc)
         rc = modal_first_order(nm, n, Mc, Cc, Kc, sys->Phi_e, As, Bs, X, err);
     if (!rc) {
-        const double *Xk = X, *Xc = X + nn, *Xp = X + 2 * nn;
         /* Eq. (18): f_er = F_c - (m s^2 + c s + k) Phi_e q, with qdd from the coupled equation. */
         memset(Cs, 0, (size_t)ny * 2 * nm * sizeof *Cs);
         memset(Ds, 0, (size_t)ny * n * sizeof *Ds);
-        for (int i = 0; i < n; i++) {
-            for (int b = 0; b < nm; b++) {
-                double sk = 0.0, sc = 0.0;
-                for (int a = 0; a < nm; a++) {
-                    sk += sys->Phi_e[IDX(i, a, n)] * Xk[IDX(a, b, nm)];
-                    sc += sys->Phi_e[IDX(i, a, n)] * Xc[IDX(a, b, nm)];
-                }
-                Cs[IDX(i, b, ny)] = -sys->k[i] * sys->Phi_e[IDX(i, b, n)] + sys->m[i] * sk;
-                Cs[IDX(i, nm + b, ny)] = -sys->c[i] * sys->Phi_e[IDX(i, b, n)] + sys->m[i] * sc;
-            }
-            for (int j = 0; j < n; j++) {
-                double sp = 0.0;
-                for (int a = 0; a < nm; a++)
-                    sp += sys->Phi_e[IDX(i, a, n)] * Xp[IDX(a, j, nm)];
-                Ds[IDX(i, j, ny)] = (i == j) - sys->m[i] * sp;
-            }
-        }
+        interface_rows(sys, X, -1.0, Cs, ny, Ds, ny);
         for (int r = 0; r < nrows; r++)
             for (int b = 0; b < nm; b++)
                 Cs[IDX(n + r, b, ny)] = Phi_rows[IDX(r, b, nrows)];
@@ -404,6 +417,82 @@ done:
     free(C);
     free(D);
     free(s);
+    return rc;
+}
+
+int gfst_sscs_inverse_nstates(const gfst_sscs *sys, double fc_hz)
+{
+    int nh = 0;
+    for (int i = 0; i < sys->n; i++)
+        nh += sys->fa_hz[i] > 0.0 || fc_hz > 0.0;
+    return 2 * sys->nm + nh;
+}
+
+int gfst_sscs_inverse_state_space(const gfst_sscs *sys, double fc_hz, double *A, double *B,
+                                  double *C, double *D, gfst_err *err)
+{
+    int rc = gfst_sscs_check(sys, err);
+    if (rc)
+        return rc;
+    int nm = sys->nm, n = sys->n, n2 = 2 * nm, nx = gfst_sscs_inverse_nstates(sys, fc_hz);
+    if (!isfinite(fc_hz) || fc_hz < 0.0)
+        return gfst_fail(err, GFST_EARG, "corner", "corner must be finite and non-negative");
+    for (int i = 0; i < n; i++)
+        if (sys->fa_hz[i] > 0.0 && fc_hz >= sys->fa_hz[i])
+            return gfst_fail(err, GFST_EARG, "corner",
+                             "corner (%g Hz) must lie below every amplifier corner (fa(%d) = %g Hz)",
+                             fc_hz, i + 1, sys->fa_hz[i]);
+    double *As = malloc((size_t)n2 * n2 * sizeof *As);
+    double *Bs = malloc((size_t)n2 * n * sizeof *Bs);
+    double *X = malloc((size_t)nm * (2 * nm + n) * sizeof *X);
+    double *Cy = malloc((size_t)n * n2 * sizeof *Cy);
+    double *Dy = malloc((size_t)n * n * sizeof *Dy);
+    if (!As || !Bs || !X || !Cy || !Dy) {
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+        goto done;
+    }
+    /* Eq. (23): y = [Z_c Phi_e H_q Phi_e' + I] f_e with the structure alone (Mq, Cq, Kq),
+     * whose poles are the inverse's (section 2.3). */
+    if ((rc = modal_first_order(nm, n, sys->Mq, sys->Cq, sys->Kq, sys->Phi_e, As, Bs, X, err)))
+        goto done;
+    interface_rows(sys, X, 1.0, Cy, n, Dy, n);
+    memset(A, 0, (size_t)nx * nx * sizeof *A);
+    memset(B, 0, (size_t)nx * n * sizeof *B);
+    memset(C, 0, (size_t)n * nx * sizeof *C);
+    for (int j = 0; j < n2; j++)
+        for (int i = 0; i < n2; i++)
+            A[IDX(i, j, nx)] = As[IDX(i, j, n2)];
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n2; i++)
+            B[IDX(i, j, nx)] = Bs[IDX(i, j, n2)];
+    /* Eq. (24)-(25): u_i = y_i / (g_i a_i(s)), 1/a = (s + wa)/s, times the high-pass
+     * s/(s + wc) common to all channels (so that G_u Gi = s/(s + wc) I):
+     * (s + wa)/(s + wc) = 1 + (wa - wc)/(s + wc), one state x_h' = -wc x_h + y_i
+     * (wa = 0 for a pure-gain amplifier; no state when wa = wc = 0). */
+    double wc = 2.0 * M_PI * fc_hz;
+    int ih = n2;
+    for (int i = 0; i < n; i++) {
+        double rg = 1.0 / sys->gain[i], wa = 2.0 * M_PI * sys->fa_hz[i];
+        for (int j = 0; j < n2; j++)
+            C[IDX(i, j, n)] = rg * Cy[IDX(i, j, n)];
+        for (int j = 0; j < n; j++)
+            D[IDX(i, j, n)] = rg * Dy[IDX(i, j, n)];
+        if (wa > 0.0 || wc > 0.0) {
+            A[IDX(ih, ih, nx)] = -wc;
+            for (int j = 0; j < n2; j++)
+                A[IDX(ih, j, nx)] = Cy[IDX(i, j, n)];
+            for (int j = 0; j < n; j++)
+                B[IDX(ih, j, nx)] = Dy[IDX(i, j, n)];
+            C[IDX(i, ih, n)] = rg * (wa - wc);
+            ih++;
+        }
+    }
+done:
+    free(As);
+    free(Bs);
+    free(X);
+    free(Cy);
+    free(Dy);
     return rc;
 }
 

@@ -64,6 +64,18 @@ int gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
 int gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz,
                           double complex *Gi, gfst_err *err);
 
+/* Model-based inverse controller u_c = Gi(s) f_e of Eq. (23)-(25) as a state space,
+ * states x = [q; qdot; x_h]: the structure alone (Mq, Cq, Kq), so its poles are the
+ * structure's own, and one state per channel with fa > 0 (all channels when fc_hz > 0).
+ * The exact inverse of an amplifier with a corner, (s + wa)/s, has a pole at s = 0; the
+ * controller is the exact inverse times the high-pass s/(s + wc), wc = 2 pi fc_hz, in
+ * every channel, so that G_u Gi = s/(s + wc) I.  fc_hz = 0 gives the exact inverse (an
+ * integrator per channel with fa > 0); else 0 < fc_hz < min fa.
+ * A nx x nx, B nx x n, C n x nx, D n x n with nx = gfst_sscs_inverse_nstates(sys, fc_hz). */
+int gfst_sscs_inverse_nstates(const gfst_sscs *sys, double fc_hz);
+int gfst_sscs_inverse_state_space(const gfst_sscs *sys, double fc_hz, double *A, double *B,
+                                  double *C, double *D, gfst_err *err);
+
 #ifdef __cplusplus
 }
 #endif

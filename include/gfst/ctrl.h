@@ -1,0 +1,72 @@
+/* Force controllers, paper sections 4.3 and 4.5: rational fits of measured MIMO FRFs
+ * by vector fitting, their real state spaces, and state-space inverses (the corrected
+ * Eq. 34 decoupling controller u_c = G~^-1 f_e).  The model-based inverse of Eq. 25 is
+ * gfst_sscs_inverse_state_space (sscs.h). */
+#ifndef GFST_CTRL_H
+#define GFST_CTRL_H
+
+#include <complex.h>
+
+#include "gfst/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Options of gfst_tf_fit. */
+typedef struct gfst_tf_opts {
+    int strict;   /* 1: strictly proper, D = 0; 0: biproper, D fitted */
+    int stable;   /* 1: reflect unstable poles into the left half plane every iteration */
+    int max_iter; /* at most this many pole relocations (>= 1) */
+    double tol;   /* converged when no pole moves by more than tol relative to its size */
+} gfst_tf_opts;
+
+/* Defaults: biproper, stable, 30 iterations, tol 1e-10. */
+gfst_tf_opts gfst_tf_opts_default(void);
+
+/* Fit statistics over the fitted samples (unweighted). */
+typedef struct gfst_tf_stats {
+    double rms;     /* sqrt(sum |Hfit - H|^2 / sum |H|^2) over entries and samples */
+    double max_err; /* max |Hfit - H| / max |H| */
+    int iterations; /* pole relocations done */
+    int converged;  /* 1 when the poles moved by less than tol in the last one */
+} gfst_tf_stats;
+
+/* Common-pole rational fit of H (no x ni x nf, column-major) at f_hz (nf, distinct,
+ * >= 0) by vector fitting with relaxation (Gustavsen and Semlyen 1999, Gustavsen 2006)
+ * and a fast QR per entry (Deschrijver et al. 2008):
+ *     H(s) ~ D + sum_k R_k / (s - p_k),   s = 2 pi i f.
+ * W (no x ni x nf, positive) weights each sample's error, NULL for uniform.  poles0
+ * (order) are the starting poles (conjugate pairs adjacent, positive imaginary part
+ * first), NULL for pairs spread over the band.  Outputs: poles (order, same pairing),
+ * res (no x ni x order), D (no x ni, zero when strict).  order <= nf - 1 and
+ * 2 nf >= 2 order + 2 equations per entry are needed. */
+int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
+                const double *W, int order, const double complex *poles0,
+                const gfst_tf_opts *opts, double complex *poles, double complex *res,
+                double *D, gfst_tf_stats *stats, gfst_err *err);
+
+/* H(:,:,j) = D + sum_k res(:,:,k) / (2 pi i f_hz[j] - poles[k]); H is no x ni x nf. */
+int gfst_tf_eval(int no, int ni, int order, const double complex *poles,
+                 const double complex *res, const double *D, int nf, const double *f_hz,
+                 double complex *H, gfst_err *err);
+
+/* Real state space of the pole-residue form, one block of the order poles per input
+ * (nx = order * ni): a real pole is a 1 x 1 block, a pair sigma +- i omega the block
+ * [sigma omega; -omega sigma] with B = [2; 0] and C = [Re R, Im R].
+ * A nx x nx, B nx x ni, C no x nx, Dm no x ni.  Needs the pairing of gfst_tf_fit. */
+int gfst_tf_ss(int no, int ni, int order, const double complex *poles,
+               const double complex *res, const double *D, double *A, double *B, double *C,
+               double *Dm, gfst_err *err);
+
+/* Inverse system of a square biproper state space (y = G u  ->  u = G^-1 y):
+ * Ai = A - B D^-1 C, Bi = B D^-1, Ci = -D^-1 C, Di = D^-1 (nx states, n inputs).
+ * GFST_ESINGULAR when D is singular or too ill-conditioned (rcond < 1e-12). */
+int gfst_ss_inverse(int nx, int n, const double *A, const double *B, const double *C,
+                    const double *D, double *Ai, double *Bi, double *Ci, double *Di,
+                    gfst_err *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,251 @@
+% -*- texinfo -*-
+% @deftypefn  {} {@var{fit} =} gfst_tf_fit (@var{f}, @var{H}, @var{band}, @var{order})
+% @deftypefnx {} {@var{fit} =} gfst_tf_fit (@dots{}, @var{name}, @var{value}, @dots{})
+% Rational MIMO transfer function fitted to an FRF over a band, by vector fitting.
+%
+% @var{f} (nf, Hz, increasing) and @var{H} (no x ni x nf, the layout of
+% @code{gfst_force_frf}: @code{H(i,j,k)} is output i over input j at @code{f(k)}; a
+% vector of nf values for one entry).  Only the samples with
+% @code{band(1) <= f <= band(2)} are fitted; @var{band} must lie within the data.
+% @var{order} is the number of poles, common to all entries:
+% @example
+% H(s) ~ D + sum_k residues(:,:,k) / (s - poles(k)),   s = 2 pi i f
+% @end example
+% Method: vector fitting with relaxation (Gustavsen and Semlyen 1999; Gustavsen 2006)
+% with the fast QR per entry of Deschrijver et al. (2008), in C over LAPACK.  Each
+% iteration relocates the poles to the zeros of the weighting function sigma; unstable
+% poles are reflected into the left half plane (@code{'stable'}).  The residues and
+% @code{D} follow from a linear least squares with the final poles.
+%
+% Options:
+% @table @code
+% @item 'proper'
+% @code{'biproper'} (default: a fitted feedthrough D, as the force FRFs of a
+% shaker-structure system have) or @code{'strict'} (D = 0).
+% @item 'stable'
+% true (default): reflect unstable poles every iteration.
+% @item 'iterations'
+% at most this many pole relocations (default 30); the iteration stops once no pole
+% moves by more than @code{'tol'} (default 1e-10) relative to its size.
+% @item 'weights'
+% @code{'uniform'} (default), @code{'inverse'} (1/|H| per entry: relative errors
+% count), or numeric: nf values (one per frequency) or the size of @var{H}.
+% @item 'poles'
+% starting poles (order x 1, conjugate pairs adjacent); default: pairs
+% -w/100 +- i w spread evenly over the band (and one real pole when order is odd).
+% @end table
+%
+% @var{fit} has @code{poles} (order x 1, ordered by frequency, pairs with the positive
+% imaginary part first), @code{residues} (no x ni x order), @code{D} (no x ni), a real
+% state space @code{A}, @code{B}, @code{C} of the same fit (with @code{D}; one block
+% of the order poles per input, so @code{order * ni} states; complex pairs as real
+% 2 x 2 blocks), @code{rms} (relative RMS error in the band:
+% @code{sqrt(sum |Hfit - H|^2 / sum |H|^2)}), @code{max_err}
+% (@code{max |Hfit - H| / max |H|} in the band), @code{band}, @code{iterations},
+% @code{converged}, @code{stable} (all poles in the left half plane), @code{proper},
+% @code{order}.  @code{gfst_tf_eval} evaluates it.
+%
+% Indices: gfst's @code{H(i,j)} is output i over input j (for a force FRF,
+% f_er_i / u_c_j).  The paper's Eq. 29 uses the same order; its Eq. 30 is typeset
+% transposed (G_cij from input i to output j), so the paper's G_cij of Eq. 30 is
+% gfst's @code{G(j,i)}.
+% @seealso{gfst_tf_eval, gfst_ctrl_decoupling, gfst_ctrl_inverse_fit}
+% @end deftypefn
+
+function fit = gfst_tf_fit (f, H, band, order, varargin)
+  fn = 'gfst_tf_fit';
+  if nargin < 4 || mod (numel (varargin), 2) ~= 0
+    gfst_usage (fn);
+  end
+  gfst_check (fn, 'f', f, 'real', 'finite', 'vector', 'nonempty', 'nonnegative', 'increasing');
+  f = f(:);
+  nf = numel (f);
+  if ~isnumeric (H)
+    error ('gfst:badType', '%s: H must be numeric', fn);
+  end
+  if isvector (H) && numel (H) == nf && ndims (H) == 2
+    H = reshape (H, 1, 1, nf);
+  end
+  if size (H, 3) ~= nf || ndims (H) > 3
+    error ('gfst:badSize', '%s: H must be no x ni x %d (one page per frequency of f)', fn, nf);
+  end
+  gfst_check (fn, 'H', H, 'finite');
+  gfst_check (fn, 'band', band, 'real', 'finite', 'numel', 2, 'nonnegative', 'increasing');
+  if band(1) < f(1) || band(2) > f(end)
+    error ('gfst:outOfRange', '%s: band [%g %g] Hz must lie within the data, [%g %g] Hz', ...
+           fn, band(1), band(2), f(1), f(end));
+  end
+  gfst_check (fn, 'order', order, 'real', 'scalar', 'integer', 'positive');
+  o = gfst_opts (fn, struct ('proper', 'biproper', 'stable', true, 'iterations', 30, ...
+                             'tol', 1e-10, 'weights', 'uniform', 'poles', []), varargin);
+  gfst_check (fn, 'proper', o.proper, 'string');
+  if ~any (strcmpi (o.proper, {'biproper', 'strict'}))
+    error ('gfst:badValue', '%s: proper must be ''biproper'' or ''strict'' (got ''%s'')', fn, o.proper);
+  end
+  gfst_check (fn, 'stable', o.stable, 'scalar');
+  gfst_check (fn, 'iterations', o.iterations, 'real', 'scalar', 'integer', 'nonnegative');
+  gfst_check (fn, 'tol', o.tol, 'real', 'scalar', 'finite', 'nonnegative');
+  sel = f >= band(1) & f <= band(2);
+  K = nnz (sel);
+  if K < order + 1
+    error ('gfst:badValue', '%s: order %d needs at least %d frequencies in the band (there are %d)', ...
+           fn, order, order + 1, K);
+  end
+  [no, ni, ~] = size (H);
+  Hb = double (H(:, :, sel));
+  W = weights (fn, o.weights, Hb, sel, size (H));
+  W = reshape (W, [], K);
+  p0 = [];
+  if ~isempty (o.poles)
+    gfst_check (fn, 'poles', o.poles, 'finite', 'numel', order);
+    p0 = double (o.poles(:));
+  end
+  strict = strcmpi (o.proper, 'strict');
+  [fit.poles, fit.residues, fit.D, st] = gfst_ctrl_mex ('fit', fn, f(sel), Hb, W, order, p0, ...
+      [strict, logical(o.stable), o.iterations, o.tol]);
+  fit.residues = reshape (fit.residues, no, ni, order);
+  [fit.A, fit.B, fit.C] = gfst_ctrl_mex ('ss', fn, fit.poles, fit.residues, fit.D);
+  fit.rms = st(1);
+  fit.max_err = st(2);
+  fit.band = band(:)';
+  fit.iterations = st(3);
+  fit.converged = logical (st(4));
+  fit.stable = all (real (fit.poles) < 0);
+  fit.proper = lower (o.proper);
+  fit.order = order;
+end
+
+function W = weights (fn, w, Hb, sel, szH)
+  if ischar (w)
+    switch lower (w)
+      case 'uniform'
+        W = [];
+      case 'inverse'
+        a = abs (Hb);
+        floor_ = 1e-12 * max (a, [], 3);
+        W = 1 ./ max (a, repmat (floor_, [1 1 size(a, 3)]));
+      otherwise
+        error ('gfst:badValue', '%s: weights must be ''uniform'', ''inverse'' or numeric (got ''%s'')', fn, w);
+    end
+    return;
+  end
+  gfst_check (fn, 'weights', w, 'real', 'finite', 'positive');
+  nf = numel (sel);
+  if isvector (w) && numel (w) == nf
+    w = w(:);
+    W = repmat (reshape (w(sel), 1, 1, []), [size(Hb, 1) size(Hb, 2) 1]);
+  elseif isequal (size (w), szH) || (numel (w) == prod (szH) && size (w, 3) == nf)
+    w = reshape (w, szH);
+    W = w(:, :, sel);
+  else
+    error ('gfst:badSize', '%s: weights must have numel(f) values or the size of H', fn);
+  end
+  W = double (W);
+end
+
+%!shared f, H, pt, Rt, Dt, ff, Ht
+%! % a stable 3 x 3 system with 12 poles (2 real, 5 pairs) and a feedthrough D
+%! pt = [-30; -2*pi*4; -3+2i*pi*6; -3-2i*pi*6; -2+2i*pi*14; -2-2i*pi*14; ...
+%!       -6+2i*pi*23; -6-2i*pi*23; -4+2i*pi*31; -4-2i*pi*31; -9+2i*pi*44; -9-2i*pi*44];
+%! randn ('state', 3);
+%! Rt = zeros (3, 3, 12);
+%! Rt(:, :, 1) = 20 * randn (3); Rt(:, :, 2) = 15 * randn (3);
+%! for k = 3:2:11
+%!   Rt(:, :, k) = 30 * (randn (3) + 1i * randn (3)); Rt(:, :, k+1) = conj (Rt(:, :, k));
+%! end
+%! Dt = eye (3) + 0.2 * randn (3);
+%! resp = @(fr) reshape (Dt(:) + reshape (Rt, 9, 12) * (1 ./ (2i*pi*fr(:)' - pt)), 3, 3, []);
+%! f = linspace (1, 60, 300)';
+%! H = resp (f);
+%! ff = linspace (1, 60, 1777)';
+%! Ht = resp (ff);
+
+%!test
+%! % exact samples of a rational system: poles to 1e-8, response to 1e-10 on a finer grid
+%! fit = gfst_tf_fit (f, H, [1 60], 12);
+%! assert (fit.converged && fit.stable);
+%! ps = sortrows ([real(fit.poles) imag(fit.poles)]);
+%! pr = sortrows ([real(pt) imag(pt)]);
+%! assert (max (abs (ps(:,1) + 1i*ps(:,2) - pr(:,1) - 1i*pr(:,2)) ./ abs (pr(:,1) + 1i*pr(:,2))) < 1e-8);
+%! Hf = gfst_tf_eval (fit, ff);
+%! assert (max (abs (Hf(:) - Ht(:))) / max (abs (Ht(:))) < 1e-10);
+%! assert (fit.D, Dt, 1e-8);
+%! assert (fit.rms < 1e-10);
+
+%!test
+%! % the real state space equals the pole-residue form (plain Octave)
+%! fit = gfst_tf_fit (f, H, [1 60], 12);
+%! assert (size (fit.A), [36 36]);
+%! for fr = [3.3 27 58]
+%!   s = 2i*pi*fr;
+%!   Hs = fit.C * ((s * eye (36) - fit.A) \ fit.B) + fit.D;
+%!   Hp = fit.D + sum (fit.residues ./ reshape (s - fit.poles, 1, 1, []), 3);
+%!   assert (Hs, Hp, 1e-9 * max (abs (Hp(:))));
+%! end
+
+%!test
+%! % 1 % noise: the fit's error is the noise level, and it is closer to the truth than the data
+%! randn ('state', 11);
+%! Hn = H .* (1 + 0.01 * (randn (size (H)) + 1i * randn (size (H))) / sqrt (2));
+%! fit = gfst_tf_fit (f, Hn, [1 60], 12, 'weights', 'inverse');
+%! noise = sqrt (sum (abs (Hn(:) - H(:)).^2) / sum (abs (Hn(:)).^2));
+%! assert (fit.rms > 0.8 * noise && fit.rms < 1.05 * noise);
+%! Hf = gfst_tf_eval (fit, f);
+%! assert (sqrt (sum (abs (Hf(:) - H(:)).^2) / sum (abs (H(:)).^2)) < 0.5 * noise);
+%! assert (fit.stable);
+
+%!test
+%! % unstable starting poles end stable, and the fit is still exact
+%! w = 2*pi*linspace (2, 55, 6);
+%! p0 = reshape ([w/50 + 1i*w; w/50 - 1i*w], [], 1);
+%! assert (all (real (p0) > 0));
+%! fit = gfst_tf_fit (f, H, [1 60], 12, 'poles', p0, 'iterations', 60);
+%! assert (all (real (fit.poles) < 0) && fit.stable);
+%! assert (fit.rms < 1e-9);
+
+%!test
+%! % an unstable system: kept with 'stable' false, reflected with 'stable' true
+%! pu = [2 + 2i*pi*10; 2 - 2i*pi*10; -5 + 2i*pi*30; -5 - 2i*pi*30];
+%! ru = [3 + 1i; 3 - 1i; 20i; -20i];
+%! h = 0.5 + sum (ru ./ (2i*pi*f' - pu), 1).';
+%! a = gfst_tf_fit (f, h, [1 60], 4, 'stable', false);
+%! assert (sort (real (a.poles)), [-5; -5; 2; 2], 1e-8);
+%! assert (~a.stable && a.rms < 1e-10);
+%! b = gfst_tf_fit (f, h, [1 60], 4);
+%! assert (b.stable && all (real (b.poles) < 0));
+%! assert (b.rms > 1e-3);
+
+%!test
+%! % a band: only its samples are used; a strictly proper SISO fit of a strictly proper entry
+%! h = squeeze (H(2, 1, :)) - Dt(2, 1);
+%! fit = gfst_tf_fit (f, h, [5 20], 4, 'proper', 'strict');
+%! assert (fit.D, 0);
+%! assert (fit.band, [5 20]);
+%! in = f >= 5 & f <= 20;
+%! hf = squeeze (gfst_tf_eval (fit, f));
+%! e = abs (hf - h) / max (abs (h(in)));
+%! assert (max (e(in)) < 0.2 && max (e(in)) > 1e-6);
+%! assert (abs (fit.rms - norm (hf(in) - h(in)) / norm (h(in))) < 1e-12);
+
+%!test
+%! % numeric weights per frequency equal the same weights per entry
+%! w = 1 + (f > 30);
+%! a = gfst_tf_fit (f, H, [1 60], 6, 'weights', w);
+%! b = gfst_tf_fit (f, H, [1 60], 6, 'weights', repmat (reshape (w, 1, 1, []), 3, 3));
+%! assert (a.poles, b.poles, 1e-8 * max (abs (a.poles)));
+
+%!error <band \[0.5 60\] Hz must lie within the data> gfst_tf_fit (f, H, [0.5 60], 4)
+%!error <order 12 needs at least 13 frequencies> gfst_tf_fit (f, H, [1 3], 12)
+%!error <order must be positive> gfst_tf_fit (f, H, [1 60], 0)
+%!error <order must hold integers> gfst_tf_fit (f, H, [1 60], 2.5)
+%!error <H must be finite> gfst_tf_fit (f, cat (3, H(:,:,1:end-1), NaN (3)), [1 60], 4)
+%!error id=gfst:notFinite gfst_tf_fit (f, cat (3, H(:,:,1:end-1), Inf(3,3)), [1 60], 4)
+%!error <H must be no x ni x 300> gfst_tf_fit (f, H(:, :, 1:10), [1 60], 4)
+%!error <f must be strictly increasing> gfst_tf_fit (flipud (f), H, [1 60], 4)
+%!error <proper must be> gfst_tf_fit (f, H, [1 60], 4, 'proper', 'improper')
+%!error <weights must be positive> gfst_tf_fit (f, H, [1 60], 4, 'weights', -ones (300, 1))
+%!error <weights must have numel> gfst_tf_fit (f, H, [1 60], 4, 'weights', ones (7, 1))
+%!error <unknown option 'order'> gfst_tf_fit (f, H, [1 60], 4, 'order', 3)
+%!error <poles must have 4 elements> gfst_tf_fit (f, H, [1 60], 4, 'poles', [-1 -2])
+%!error <followed by its conjugate> gfst_tf_fit (f, H, [1 60], 2, 'poles', [-1+2i; -1+2i])
+%!error id=gfst:badArgCount gfst_tf_fit (f, H, [1 60])

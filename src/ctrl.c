@@ -1,0 +1,591 @@
+/* Force controllers (paper sections 4.3, 4.5): vector fitting of MIMO FRFs,
+ * real state spaces of the fits, state-space inverses. */
+#include "gfst/ctrl.h"
+
+#include <cblas.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gfst/la.h"
+
+#define IDX(i, j, ld) ((size_t)(i) + (size_t)(ld) * (size_t)(j))
+
+/* Below this |d~| the relaxed sigma is degenerate; re-solve with sigma(inf) = 1. */
+#define VF_DTILDE_MIN 1e-8
+
+gfst_tf_opts gfst_tf_opts_default(void)
+{
+    gfst_tf_opts o = {.strict = 0, .stable = 1, .max_iter = 30, .tol = 1e-10};
+    return o;
+}
+
+/* kind[n]: 0 a real pole, 1 the first (Im > 0) of a conjugate pair, 2 its conjugate. */
+static int pole_kinds(int N, const double complex *p, int *kind, const char *arg, gfst_err *err)
+{
+    for (int n = 0; n < N; n++) {
+        if (!isfinite(creal(p[n])) || !isfinite(cimag(p[n])))
+            return gfst_fail(err, GFST_ENONFINITE, arg, "%s(%d) is not finite", arg, n + 1);
+        if (cimag(p[n]) == 0.0) {
+            kind[n] = 0;
+        } else if (cimag(p[n]) > 0.0 && n + 1 < N && p[n + 1] == conj(p[n])) {
+            kind[n] = 1;
+            kind[n + 1] = 2;
+            n++;
+        } else {
+            return gfst_fail(err, GFST_EARG, arg,
+                             "%s(%d) must be real or followed by its conjugate (positive "
+                             "imaginary part first)", arg, n + 1);
+        }
+    }
+    return GFST_OK;
+}
+
+/* Real-coefficient basis of VF (Gustavsen and Semlyen 1999): 1/(s-a) for a real pole,
+ * 1/(s-a) + 1/(s-a*) and i/(s-a) - i/(s-a*) for a pair.  Phi is K x N. */
+static void vf_basis(int K, const double complex *s, int N, const double complex *p,
+                     const int *kind, double complex *Phi)
+{
+    for (int n = 0; n < N; n++) {
+        if (kind[n] == 2)
+            continue;
+        for (int k = 0; k < K; k++) {
+            double complex a = 1.0 / (s[k] - p[n]);
+            if (kind[n] == 0) {
+                Phi[IDX(k, n, K)] = a;
+            } else {
+                double complex b = 1.0 / (s[k] - conj(p[n]));
+                Phi[IDX(k, n, K)] = a + b;
+                Phi[IDX(k, n + 1, K)] = I * (a - b);
+            }
+        }
+    }
+}
+
+/* Real block-diagonal pole matrix with the input vector of the basis:
+ * [sigma omega; -omega sigma] and b = [2; 0] per pair, a and b = 1 per real pole. */
+static void vf_pole_blocks(int N, const double complex *p, const int *kind, double *Ap, int lda,
+                           double *b)
+{
+    for (int n = 0; n < N; n++) {
+        if (kind[n] == 0) {
+            Ap[IDX(n, n, lda)] = creal(p[n]);
+            b[n] = 1.0;
+        } else if (kind[n] == 1) {
+            double sg = creal(p[n]), om = cimag(p[n]);
+            Ap[IDX(n, n, lda)] = sg;
+            Ap[IDX(n, n + 1, lda)] = om;
+            Ap[IDX(n + 1, n, lda)] = -om;
+            Ap[IDX(n + 1, n + 1, lda)] = sg;
+            b[n] = 2.0;
+            b[n + 1] = 0.0;
+        }
+    }
+}
+
+/* Eigenvalues of the real N x N matrix Z (overwritten) into p, pairs adjacent with the
+ * positive imaginary part first (dgeev's order). */
+static int real_eig(int N, double *Z, double *wr, double *wi, double complex *p, gfst_err *err)
+{
+    lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', N, Z, N, wr, wi, NULL, 1, NULL, 1);
+    if (info != 0)
+        return gfst_fail(err, GFST_ELAPACK, "H", "dgeev failed in the pole relocation (info %d)",
+                         (int)info);
+    for (int n = 0; n < N; n++)
+        p[n] = wr[n] + I * wi[n];
+    return GFST_OK;
+}
+
+typedef struct pole_unit {
+    double complex p;
+    int pair;
+} pole_unit;
+
+static int cmp_unit(const void *a, const void *b)
+{
+    const pole_unit *x = a, *y = b;
+    double fx = fabs(cimag(x->p)), fy = fabs(cimag(y->p));
+    if (fx != fy)
+        return (fx > fy) - (fx < fy);
+    return (creal(x->p) < creal(y->p)) - (creal(x->p) > creal(y->p));
+}
+
+/* Order poles by frequency |Im p| (real poles first, the slower decay first on ties). */
+static void sort_poles(int N, double complex *p, const int *kind, pole_unit *u)
+{
+    int m = 0;
+    for (int n = 0; n < N; n++)
+        if (kind[n] != 2)
+            u[m++] = (pole_unit){p[n], kind[n] == 1};
+    qsort(u, (size_t)m, sizeof *u, cmp_unit);
+    int n = 0;
+    for (int i = 0; i < m; i++) {
+        p[n++] = u[i].p;
+        if (u[i].pair)
+            p[n++] = conj(u[i].p);
+    }
+}
+
+/* Largest relative move of a pole: max over new poles of the distance to the nearest old. */
+static double pole_change(int N, const double complex *pn, const double complex *po)
+{
+    double worst = 0.0;
+    for (int i = 0; i < N; i++) {
+        double best = INFINITY;
+        for (int j = 0; j < N; j++) {
+            double d = cabs(pn[i] - po[j]) / fmax(cabs(po[j]), 1e-300);
+            if (d < best)
+                best = d;
+        }
+        if (best > worst)
+            worst = best;
+    }
+    return worst;
+}
+
+/* Starting poles (Gustavsen and Semlyen 1999): pairs -w/100 +- i w with w evenly spread
+ * over the band, and one real pole at minus the band's centre when N is odd. */
+static void start_poles(int N, double wmin, double wmax, double complex *p)
+{
+    int np = N / 2, n = 0;
+    if (N % 2)
+        p[n++] = -0.5 * (wmin + wmax);
+    for (int i = 0; i < np; i++) {
+        double w = wmin + (wmax - wmin) * (i + 0.5) / np;
+        p[n++] = -w / 100.0 + I * w;
+        p[n++] = -w / 100.0 - I * w;
+    }
+}
+
+static int check_fit_args(int no, int ni, int nf, const double *f_hz, const double complex *H,
+                          const double *W, int order, const gfst_tf_opts *o, gfst_err *err)
+{
+    if (no < 1 || ni < 1)
+        return gfst_fail(err, GFST_ESIZE, "H", "H must have at least one output and one input");
+    if (order < 1)
+        return gfst_fail(err, GFST_EARG, "order", "order must be at least 1 (it is %d)", order);
+    if (nf < order + 1)
+        return gfst_fail(err, GFST_EARG, "order",
+                         "order %d needs at least %d frequencies in the band (there are %d)",
+                         order, order + 1, nf);
+    if (!f_hz || !H)
+        return gfst_fail(err, GFST_EARG, "f", "f and H are required");
+    for (int k = 0; k < nf; k++) {
+        if (!isfinite(f_hz[k]) || f_hz[k] < 0.0)
+            return gfst_fail(err, GFST_EARG, "f", "f must be finite and non-negative (f(%d) = %g)",
+                             k + 1, f_hz[k]);
+        if (k > 0 && !(f_hz[k] > f_hz[k - 1]))
+            return gfst_fail(err, GFST_EARG, "f", "f must be strictly increasing (at f(%d))", k + 1);
+    }
+    size_t ne = (size_t)no * ni * nf;
+    for (size_t i = 0; i < ne; i++)
+        if (!isfinite(creal(H[i])) || !isfinite(cimag(H[i])))
+            return gfst_fail(err, GFST_ENONFINITE, "H", "H has a NaN or Inf value (element %zu)",
+                             i + 1);
+    if (W)
+        for (size_t i = 0; i < ne; i++)
+            if (!isfinite(W[i]) || !(W[i] > 0.0))
+                return gfst_fail(err, GFST_EARG, "weights",
+                                 "weights must be finite and positive (element %zu is %g)", i + 1,
+                                 W[i]);
+    if (!o || o->max_iter < 0 || !(o->tol >= 0.0))
+        return gfst_fail(err, GFST_EARG, "iterations", "iterations must be >= 0 and tol >= 0");
+    if (f_hz[nf - 1] <= 0.0)
+        return gfst_fail(err, GFST_EARG, "f", "f must hold a positive frequency");
+    return GFST_OK;
+}
+
+/* Workspace of one fit, sized once. */
+typedef struct vf_work {
+    int K, N, Ne, Nc, ncol;
+    double complex *s, *Phi, *pnew;
+    double *M, *tau, *work, *AA, *AA0, *bb, *scale, *Z, *wr, *wi, *bvec;
+    int *kind;
+    lapack_int lwork;
+    pole_unit *units;
+} vf_work;
+
+static void vf_free(vf_work *w)
+{
+    free(w->s);
+    free(w->Phi);
+    free(w->pnew);
+    free(w->M);
+    free(w->tau);
+    free(w->work);
+    free(w->AA);
+    free(w->AA0);
+    free(w->bb);
+    free(w->scale);
+    free(w->Z);
+    free(w->wr);
+    free(w->wi);
+    free(w->bvec);
+    free(w->kind);
+    free(w->units);
+}
+
+static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, const double *f_hz, gfst_err *err)
+{
+    memset(w, 0, sizeof *w);
+    w->K = K;
+    w->N = N;
+    w->Ne = Ne;
+    w->Nc = N + !strict;
+    w->ncol = w->Nc + N + 1;
+    size_t rows = (size_t)Ne * (N + 1) + 1, ncolM = (size_t)(w->ncol > w->Nc + Ne ? w->ncol : w->Nc + Ne);
+    w->s = malloc((size_t)K * sizeof *w->s);
+    w->Phi = malloc((size_t)K * N * sizeof *w->Phi);
+    w->pnew = malloc((size_t)N * sizeof *w->pnew);
+    w->M = malloc((size_t)2 * K * ncolM * sizeof *w->M);
+    w->tau = malloc((size_t)ncolM * sizeof *w->tau);
+    w->AA = malloc(rows * (N + 1) * sizeof *w->AA);
+    w->AA0 = malloc(rows * (N + 1) * sizeof *w->AA0);
+    w->bb = malloc(rows * sizeof *w->bb);
+    w->scale = malloc(((size_t)N + 1 + ncolM) * sizeof *w->scale);
+    w->Z = malloc((size_t)N * N * sizeof *w->Z);
+    w->wr = malloc((size_t)N * sizeof *w->wr);
+    w->wi = malloc((size_t)N * sizeof *w->wi);
+    w->bvec = malloc((size_t)N * sizeof *w->bvec);
+    w->kind = malloc((size_t)N * sizeof *w->kind);
+    w->units = malloc((size_t)N * sizeof *w->units);
+    if (!w->s || !w->Phi || !w->pnew || !w->M || !w->tau || !w->AA || !w->AA0 || !w->bb ||
+        !w->scale || !w->Z || !w->wr || !w->wi || !w->bvec || !w->kind || !w->units) {
+        vf_free(w);
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
+    }
+    for (int k = 0; k < K; k++)
+        w->s[k] = I * 2.0 * M_PI * f_hz[k];
+    double q;
+    lapack_int info = LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, 2 * K, w->ncol, w->M, 2 * K, w->tau,
+                                          &q, -1);
+    w->lwork = info == 0 ? (lapack_int)q : 0;
+    if (w->lwork < w->ncol)
+        w->lwork = w->ncol;
+    w->work = malloc((size_t)w->lwork * sizeof *w->work);
+    if (!w->work) {
+        vf_free(w);
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
+    }
+    return GFST_OK;
+}
+
+/* One pole relocation (relaxed VF, Gustavsen 2006) with the per-entry QR of Deschrijver
+ * et al. (2008): for each entry e, QR of [Phi_w, 1_w, -diag(w h_e) [Phi, 1]] keeps only
+ * the block R22 of the sigma unknowns; the stacked R22 plus the relaxation row
+ * Re sum_k sigma(s_k) = K give sigma = d~ + sum c~ phi, whose zeros are the new poles. */
+static int vf_relocate(vf_work *w, const double complex *H, const double *W, double complex *p,
+                       gfst_err *err)
+{
+    int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, ncol = w->ncol, N1 = N + 1, K2 = 2 * K;
+    int rows = Ne * N1 + 1;
+    vf_basis(K, w->s, N, p, w->kind, w->Phi);
+    memset(w->AA, 0, (size_t)rows * N1 * sizeof *w->AA);
+    double hnorm2 = 0.0;
+    for (int e = 0; e < Ne; e++) {
+        double *M = w->M;
+        for (int k = 0; k < K; k++) {
+            double wk = W ? W[e + (size_t)Ne * k] : 1.0;
+            double complex h = H[e + (size_t)Ne * k], wh = wk * h;
+            hnorm2 += creal(wh * conj(wh));
+            for (int n = 0; n < N; n++) {
+                double complex v = wk * w->Phi[IDX(k, n, K)], u = -wh * w->Phi[IDX(k, n, K)];
+                M[IDX(k, n, K2)] = creal(v);
+                M[IDX(K + k, n, K2)] = cimag(v);
+                M[IDX(k, Nc + n, K2)] = creal(u);
+                M[IDX(K + k, Nc + n, K2)] = cimag(u);
+            }
+            if (Nc > N) {
+                M[IDX(k, N, K2)] = wk;
+                M[IDX(K + k, N, K2)] = 0.0;
+            }
+            M[IDX(k, Nc + N, K2)] = -creal(wh);
+            M[IDX(K + k, Nc + N, K2)] = -cimag(wh);
+        }
+        lapack_int info = LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, K2, ncol, M, K2, w->tau, w->work,
+                                              w->lwork);
+        if (info != 0)
+            return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrf failed (info %d)", (int)info);
+        for (int c = 0; c < N1; c++)
+            for (int r = 0; r <= c; r++)
+                w->AA[IDX(e * N1 + r, c, rows)] = M[IDX(Nc + r, Nc + c, K2)];
+    }
+    /* Relaxation row, scaled like the data (Gustavsen 2006). */
+    double scl = sqrt(hnorm2) / K;
+    for (int n = 0; n < N; n++) {
+        double sum = 0.0;
+        for (int k = 0; k < K; k++)
+            sum += creal(w->Phi[IDX(k, n, K)]);
+        w->AA[IDX(rows - 1, n, rows)] = scl * sum;
+    }
+    w->AA[IDX(rows - 1, N, rows)] = scl * K;
+    /* Column scaling for the conditioning of the least squares. */
+    for (int c = 0; c < N1; c++) {
+        double nrm = cblas_dnrm2(rows, w->AA + IDX(0, c, rows), 1);
+        w->scale[c] = nrm > 0.0 ? 1.0 / nrm : 1.0;
+        cblas_dscal(rows, w->scale[c], w->AA + IDX(0, c, rows), 1);
+    }
+    memcpy(w->AA0, w->AA, (size_t)rows * N1 * sizeof *w->AA);
+    memset(w->bb, 0, (size_t)rows * sizeof *w->bb);
+    w->bb[rows - 1] = scl * K;
+    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', rows, N1, 1, w->AA, rows, w->bb, rows);
+    if (info != 0)
+        return gfst_fail(err, GFST_ESINGULAR, "H", "the sigma least squares is rank deficient");
+    double dt = w->bb[N] * w->scale[N];
+    double *ct = w->bb;
+    if (fabs(dt) < VF_DTILDE_MIN) {
+        /* Non-relaxed VF (1999): sigma(inf) = d~ = 1, without the relaxation row. */
+        int r0 = rows - 1;
+        for (int i = 0; i < r0; i++)
+            w->bb[i] = -w->AA0[IDX(i, N, rows)] / w->scale[N];
+        info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', r0, N, 1, w->AA0, rows, w->bb, rows);
+        if (info != 0)
+            return gfst_fail(err, GFST_ESINGULAR, "H", "the sigma least squares is rank deficient");
+        dt = 1.0;
+    }
+    for (int n = 0; n < N; n++)
+        ct[n] *= w->scale[n];
+    /* Zeros of sigma: eig(Ap - b c~' / d~). */
+    memset(w->Z, 0, (size_t)N * N * sizeof *w->Z);
+    vf_pole_blocks(N, p, w->kind, w->Z, N, w->bvec);
+    for (int j = 0; j < N; j++)
+        for (int i = 0; i < N; i++)
+            w->Z[IDX(i, j, N)] -= w->bvec[i] * ct[j] / dt;
+    int rc = real_eig(N, w->Z, w->wr, w->wi, w->pnew, err);
+    if (rc)
+        return rc;
+    for (int n = 0; n < N; n++)
+        if (!isfinite(creal(w->pnew[n])) || !isfinite(cimag(w->pnew[n])))
+            return gfst_fail(err, GFST_ENOCONV, "H", "the pole relocation gave non-finite poles");
+    return GFST_OK;
+}
+
+/* Residues and D for fixed poles: weighted linear least squares per entry (one solve with
+ * every entry as a right-hand side when the weights are common). */
+static int vf_residues(vf_work *w, const double complex *H, const double *W, int common,
+                       const double complex *p, double complex *res, double *D, gfst_err *err)
+{
+    int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, K2 = 2 * K;
+    int nrhs = common ? Ne : 1;
+    double *M = w->M, *X = w->M + (size_t)K2 * Nc;
+    vf_basis(K, w->s, N, p, w->kind, w->Phi);
+    for (int e0 = 0; e0 < Ne; e0 += nrhs) {
+        for (int k = 0; k < K; k++) {
+            double wk = W ? W[e0 + (size_t)Ne * k] : 1.0;
+            for (int n = 0; n < N; n++) {
+                double complex v = wk * w->Phi[IDX(k, n, K)];
+                M[IDX(k, n, K2)] = creal(v);
+                M[IDX(K + k, n, K2)] = cimag(v);
+            }
+            if (Nc > N) {
+                M[IDX(k, N, K2)] = wk;
+                M[IDX(K + k, N, K2)] = 0.0;
+            }
+            for (int r = 0; r < nrhs; r++) {
+                double complex wh = wk * H[e0 + r + (size_t)Ne * k];
+                X[IDX(k, r, K2)] = creal(wh);
+                X[IDX(K + k, r, K2)] = cimag(wh);
+            }
+        }
+        for (int c = 0; c < Nc; c++) {
+            double nrm = cblas_dnrm2(K2, M + IDX(0, c, K2), 1);
+            w->scale[c] = nrm > 0.0 ? 1.0 / nrm : 1.0;
+            cblas_dscal(K2, w->scale[c], M + IDX(0, c, K2), 1);
+        }
+        lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', K2, Nc, nrhs, M, K2, X, K2);
+        if (info != 0)
+            return gfst_fail(err, GFST_ESINGULAR, "H",
+                             "the residue least squares is rank deficient (poles too close?)");
+        for (int r = 0; r < nrhs; r++) {
+            int e = e0 + r;
+            const double *x = X + IDX(0, r, K2);
+            for (int n = 0; n < N; n++) {
+                double c1 = x[n] * w->scale[n];
+                if (w->kind[n] == 0) {
+                    res[e + (size_t)Ne * n] = c1;
+                } else if (w->kind[n] == 1) {
+                    double c2 = x[n + 1] * w->scale[n + 1];
+                    res[e + (size_t)Ne * n] = c1 + I * c2;
+                    res[e + (size_t)Ne * (n + 1)] = c1 - I * c2;
+                }
+            }
+            D[e] = Nc > N ? x[N] * w->scale[N] : 0.0;
+        }
+    }
+    return GFST_OK;
+}
+
+int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
+                const double *W, int order, const double complex *poles0,
+                const gfst_tf_opts *opts, double complex *poles, double complex *res,
+                double *D, gfst_tf_stats *stats, gfst_err *err)
+{
+    gfst_tf_opts o = opts ? *opts : gfst_tf_opts_default();
+    int rc = check_fit_args(no, ni, nf, f_hz, H, W, order, &o, err);
+    if (rc)
+        return rc;
+    int N = order, Ne = no * ni, K = nf;
+    vf_work w;
+    if ((rc = vf_alloc(&w, K, N, Ne, o.strict, f_hz, err)))
+        return rc;
+    if (poles0) {
+        memcpy(poles, poles0, (size_t)N * sizeof *poles);
+        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
+            goto done;
+    } else {
+        start_poles(N, 2.0 * M_PI * f_hz[0], 2.0 * M_PI * f_hz[K - 1], poles);
+    }
+    int common = 1;
+    if (W)
+        for (int k = 0; k < K && common; k++)
+            for (int e = 1; e < Ne; e++)
+                if (W[e + (size_t)Ne * k] != W[(size_t)Ne * k]) {
+                    common = 0;
+                    break;
+                }
+    int it = 0, converged = 0;
+    for (it = 0; it < o.max_iter && !converged;) {
+        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
+            goto done;
+        if ((rc = vf_relocate(&w, H, W, poles, err)))
+            goto done;
+        it++;
+        for (int n = 0; n < N; n++)
+            if (o.stable && creal(w.pnew[n]) > 0.0)
+                w.pnew[n] = -creal(w.pnew[n]) + I * cimag(w.pnew[n]);
+        converged = pole_change(N, w.pnew, poles) <= o.tol;
+        memcpy(poles, w.pnew, (size_t)N * sizeof *poles);
+    }
+    if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
+        goto done;
+    sort_poles(N, poles, w.kind, w.units);
+    if ((rc = pole_kinds(N, poles, w.kind, "poles", err)) ||
+        (rc = vf_residues(&w, H, W, common, poles, res, D, err)))
+        goto done;
+    if (stats) {
+        double complex *Hf = malloc((size_t)Ne * K * sizeof *Hf);
+        if (!Hf) {
+            rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+            goto done;
+        }
+        rc = gfst_tf_eval(no, ni, N, poles, res, D, K, f_hz, Hf, err);
+        double se = 0.0, sh = 0.0, emax = 0.0, hmax = 0.0;
+        for (size_t i = 0; !rc && i < (size_t)Ne * K; i++) {
+            double e = cabs(Hf[i] - H[i]), h = cabs(H[i]);
+            se += e * e;
+            sh += h * h;
+            emax = fmax(emax, e);
+            hmax = fmax(hmax, h);
+        }
+        free(Hf);
+        stats->rms = sh > 0.0 ? sqrt(se / sh) : sqrt(se);
+        stats->max_err = hmax > 0.0 ? emax / hmax : emax;
+        stats->iterations = it;
+        stats->converged = converged;
+    }
+done:
+    vf_free(&w);
+    return rc;
+}
+
+int gfst_tf_eval(int no, int ni, int order, const double complex *poles,
+                 const double complex *res, const double *D, int nf, const double *f_hz,
+                 double complex *H, gfst_err *err)
+{
+    if (no < 1 || ni < 1 || order < 0 || nf < 0)
+        return gfst_fail(err, GFST_ESIZE, "fit", "the fit must have outputs, inputs and order >= 0");
+    double complex *s = malloc(((size_t)nf + 1) * sizeof *s);
+    if (!s)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    for (int k = 0; k < nf; k++)
+        s[k] = I * 2.0 * M_PI * f_hz[k];
+    /* A borrowed pole-residue view (la.h): same layout, (no*ni) x order residues. */
+    gfst_pr pr = {.nx = order, .ny = no, .nu = ni, .lambda = (double complex *)poles,
+                  .res = (double complex *)res, .D = (double *)D, .rcond = 1.0};
+    int rc = gfst_pr_eval(&pr, nf, s, H, err);
+    free(s);
+    return rc;
+}
+
+int gfst_tf_ss(int no, int ni, int order, const double complex *poles,
+               const double complex *res, const double *D, double *A, double *B, double *C,
+               double *Dm, gfst_err *err)
+{
+    if (no < 1 || ni < 1 || order < 0)
+        return gfst_fail(err, GFST_ESIZE, "fit", "the fit must have outputs, inputs and order >= 0");
+    int N = order, nx = N * ni, Ne = no * ni, rc;
+    int *kind = malloc(((size_t)N + 1) * sizeof *kind);
+    double *b = malloc(((size_t)N + 1) * sizeof *b);
+    if (!kind || !b) {
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+        goto done;
+    }
+    if ((rc = pole_kinds(N, poles, kind, "fit.poles", err)))
+        goto done;
+    memset(A, 0, (size_t)nx * nx * sizeof *A);
+    memset(B, 0, (size_t)nx * ni * sizeof *B);
+    memset(C, 0, (size_t)no * nx * sizeof *C);
+    for (int j = 0; j < ni; j++) {
+        int o = j * N;
+        vf_pole_blocks(N, poles, kind, A + IDX(o, o, nx), nx, b);
+        for (int n = 0; n < N; n++) {
+            B[IDX(o + n, j, nx)] = b[n];
+            for (int i = 0; i < no; i++) {
+                double complex r = res[i + (size_t)no * j + (size_t)Ne * n];
+                if (kind[n] == 0) {
+                    C[IDX(i, o + n, no)] = creal(r);
+                } else if (kind[n] == 1) {
+                    C[IDX(i, o + n, no)] = creal(r);
+                    C[IDX(i, o + n + 1, no)] = cimag(r);
+                }
+            }
+        }
+    }
+    memcpy(Dm, D, (size_t)Ne * sizeof *Dm);
+done:
+    free(kind);
+    free(b);
+    return rc;
+}
+
+int gfst_ss_inverse(int nx, int n, const double *A, const double *B, const double *C,
+                    const double *D, double *Ai, double *Bi, double *Ci, double *Di,
+                    gfst_err *err)
+{
+    if (nx < 0 || n < 1)
+        return gfst_fail(err, GFST_ESIZE, "D", "the state space must have a square D");
+    int rc;
+    size_t nxs = (size_t)nx;
+    if ((rc = gfst_check_finite(nxs * nx, A, "A", err)) ||
+        (rc = gfst_check_finite(nxs * n, B, "B", err)) ||
+        (rc = gfst_check_finite(nxs * n, C, "C", err)) ||
+        (rc = gfst_check_finite((size_t)n * n, D, "D", err)))
+        return rc;
+    lapack_int *ipiv = malloc((size_t)n * sizeof *ipiv);
+    if (!ipiv)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    memcpy(Di, D, (size_t)n * n * sizeof *Di);
+    double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', n, n, Di, n), rcond = 0.0;
+    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, Di, n, ipiv);
+    if (info == 0 && anorm > 0.0)
+        LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', n, Di, n, anorm, &rcond);
+    if (info != 0 || !(rcond >= 1e-12)) {
+        free(ipiv);
+        return gfst_fail(err, GFST_ESINGULAR, "D",
+                         "the feedthrough D is singular (rcond %.3g): the system has no proper "
+                         "inverse (fit it 'biproper')", rcond);
+    }
+    info = LAPACKE_dgetri(LAPACK_COL_MAJOR, n, Di, n, ipiv);
+    free(ipiv);
+    if (info != 0)
+        return gfst_fail(err, GFST_ESINGULAR, "D", "the feedthrough D is singular");
+    if (nx == 0)
+        return GFST_OK;
+    /* Ci = -D^-1 C, Bi = B D^-1, Ai = A + B Ci. */
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nx, n, -1.0, Di, n, C, n, 0.0, Ci, n);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nx, n, n, 1.0, B, nx, Di, n, 0.0, Bi, nx);
+    memcpy(Ai, A, nxs * nx * sizeof *Ai);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nx, nx, n, 1.0, B, nx, Ci, n, 1.0, Ai, nx);
+    return GFST_OK;
+}
