@@ -32,7 +32,8 @@
 %
 % @var{ctrl} has @code{A}, @code{B}, @code{C}, @code{D} (input f_e, output u_c, n each:
 % a @code{state_space} block of @code{gfst_block}), @code{poles} (eigenvalues of A),
-% @code{stable}, @code{type} = 'decoupling', @code{form}, @code{band} (the fit's) and
+% @code{stable}, @code{type} = 'decoupling', @code{inputs}/@code{outputs} (signal names
+% f_e1.., u_c1..), @code{form}, @code{band} (the fit's) and
 % @code{fit}.
 %
 % Indices: @code{fit.D(i,j)} and every G(i,j) of gfst are output i over input j
@@ -72,9 +73,7 @@ function ctrl = gfst_ctrl_decoupling (fit, varargin)
   else
     ctrl = loop_form (fn, fit, n);
   end
-  ctrl.poles = eig (ctrl.A);
-  ctrl.stable = all (real (ctrl.poles) < 0);
-  ctrl.type = 'decoupling';
+  ctrl = gfst_ctrl_finish (ctrl, 'decoupling');
   ctrl.form = lower (o.form);
   ctrl.band = [];
   if isfield (fit, 'band')

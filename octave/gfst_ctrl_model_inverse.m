@@ -28,10 +28,11 @@
 % @code{'corner', 0} gives the exact inverse with its pole at s = 0 (not stable:
 % @code{ctrl.stable} is false).  Each channel with @code{fa > 0} or @code{fc > 0}
 % has one extra state.
-
+%
 % @var{ctrl} has @code{A}, @code{B}, @code{C}, @code{D} (input f_e, output u_c: a
 % @code{state_space} block of @code{gfst_block}; states [q; qdot; x_h]),
-% @code{poles}, @code{stable}, @code{type} = 'model_inverse' and @code{corner} (fc, Hz).
+% @code{poles}, @code{stable}, @code{type} = 'model_inverse', @code{inputs}/@code{outputs}
+% (signal names f_e1.., u_c1..) and @code{corner} (fc, Hz).
 % @seealso{gfst_inverse_frf, gfst_ctrl_effect, gfst_ctrl_decoupling, gfst_sscs}
 % @end deftypefn
 
@@ -58,9 +59,7 @@ function ctrl = gfst_ctrl_model_inverse (sys, varargin)
     end
   end
   [ctrl.A, ctrl.B, ctrl.C, ctrl.D] = gfst_sscs_mex ('inverse_ss', sys, fc);
-  ctrl.poles = eig (ctrl.A);
-  ctrl.stable = all (real (ctrl.poles) < 0);
-  ctrl.type = 'model_inverse';
+  ctrl = gfst_ctrl_finish (ctrl, 'model_inverse');
   ctrl.corner = fc;
 end
 

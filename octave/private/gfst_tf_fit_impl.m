@@ -1,0 +1,89 @@
+function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
+% fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args): the body of gfst_tf_fit
+% (see its help), with errors naming function FN and the FRF argument HNAME.
+  gfst_check (fn, 'f', f, 'real', 'finite', 'vector', 'nonempty', 'nonnegative', 'increasing');
+  f = f(:);
+  nf = numel (f);
+  if ~isnumeric (H)
+    error ('gfst:badType', '%s: %s must be numeric', fn, hname);
+  end
+  if isvector (H) && numel (H) == nf && ndims (H) == 2
+    H = reshape (H, 1, 1, nf);
+  end
+  if size (H, 3) ~= nf || ndims (H) > 3
+    error ('gfst:badSize', '%s: %s must be no x ni x %d (one page per frequency of f)', fn, hname, nf);
+  end
+  gfst_check (fn, hname, H, 'finite');
+  gfst_check (fn, 'band', band, 'real', 'finite', 'numel', 2, 'nonnegative', 'increasing');
+  if band(1) < f(1) || band(2) > f(end)
+    error ('gfst:outOfRange', '%s: band [%g %g] Hz must lie within the data, [%g %g] Hz', ...
+           fn, band(1), band(2), f(1), f(end));
+  end
+  gfst_check (fn, 'order', order, 'real', 'scalar', 'integer', 'positive');
+  o = gfst_opts (fn, struct ('proper', 'biproper', 'stable', true, 'iterations', 30, ...
+                             'tol', 1e-10, 'weights', 'uniform', 'poles', []), args);
+  gfst_check (fn, 'proper', o.proper, 'string');
+  if ~any (strcmpi (o.proper, {'biproper', 'strict'}))
+    error ('gfst:badValue', '%s: proper must be ''biproper'' or ''strict'' (got ''%s'')', fn, o.proper);
+  end
+  gfst_check (fn, 'stable', o.stable, 'scalar');
+  gfst_check (fn, 'iterations', o.iterations, 'real', 'scalar', 'integer', 'nonnegative');
+  gfst_check (fn, 'tol', o.tol, 'real', 'scalar', 'finite', 'nonnegative');
+  sel = f >= band(1) & f <= band(2);
+  K = nnz (sel);
+  if K < order + 1
+    error ('gfst:badValue', '%s: order %d needs at least %d frequencies in the band (there are %d)', ...
+           fn, order, order + 1, K);
+  end
+  [no, ni, ~] = size (H);
+  Hb = double (H(:, :, sel));
+  W = weights (fn, o.weights, Hb, sel, size (H));
+  W = reshape (W, [], K);
+  p0 = [];
+  if ~isempty (o.poles)
+    gfst_check (fn, 'poles', o.poles, 'finite', 'numel', order);
+    p0 = double (o.poles(:));
+  end
+  strict = strcmpi (o.proper, 'strict');
+  [fit.poles, fit.residues, fit.D, st] = gfst_ctrl_mex ('fit', fn, f(sel), Hb, W, order, p0, ...
+      [strict, logical(o.stable), o.iterations, o.tol]);
+  fit.residues = reshape (fit.residues, no, ni, order);
+  [fit.A, fit.B, fit.C] = gfst_ctrl_mex ('ss', fn, fit.poles, fit.residues, fit.D);
+  fit.rms = st(1);
+  fit.max_err = st(2);
+  fit.band = band(:)';
+  fit.iterations = st(3);
+  fit.converged = logical (st(4));
+  fit.stable = all (real (fit.poles) < 0);
+  fit.proper = lower (o.proper);
+  fit.order = order;
+end
+
+function W = weights (fn, w, Hb, sel, szH)
+  if ischar (w)
+    switch lower (w)
+      case 'uniform'
+        W = [];
+      case 'inverse'
+        a = abs (Hb);
+        floor_ = 1e-12 * max (a, [], 3);
+        W = 1 ./ max (a, repmat (floor_, [1 1 size(a, 3)]));
+      otherwise
+        error ('gfst:badValue', '%s: weights must be ''uniform'', ''inverse'' or numeric (got ''%s'')', fn, w);
+    end
+    return;
+  end
+  gfst_check (fn, 'weights', w, 'real', 'finite', 'positive');
+  nf = numel (sel);
+  if isvector (w) && numel (w) == nf
+    w = w(:);
+    W = repmat (reshape (w(sel), 1, 1, []), [size(Hb, 1) size(Hb, 2) 1]);
+  elseif isequal (size (w), szH) || (numel (w) == prod (szH) && size (w, 3) == nf)
+    w = reshape (w, szH);
+    W = w(:, :, sel);
+  else
+    error ('gfst:badSize', '%s: weights must have numel(f) values or the size of the FRF', fn);
+  end
+  W = double (W);
+end
+
