@@ -24,7 +24,10 @@ function P = paper_plate ()
   P.k_c = [6340.5 8439.8 7400];                 % N/m
   P.c_c = [2.056 3.048 2.5];                    % N s/m
   P.gain_db = [16.3 28.2 25.6];
-  P.fa = [5 5 5];                               % amplifier corner [Hz]: TIRA flat above ~5 Hz
+  % Amplifier corner [Hz] of a(s) = s/(s + 2 pi fa): the paper says TIRA amplifiers are flat
+  % above about 5 Hz, which puts the corner a decade lower (MB: ~0.1 Hz); fa = 5 Hz would
+  % still add 7 deg of phase at 40 Hz and distort every controller (PAPER-NOTES, Eq. 2).
+  P.fa = [0.5 0.5 0.5];
   P.m_sensor = 0.023;                           % Kistler 9712B250 force sensor [kg]
   % Excitation (shaker) points near the tip's leading and trailing edges and at
   % mid-span (assumed); the GFST applies the condensed aerodynamic forces here.

@@ -15,7 +15,9 @@
 % with the fast QR per entry of Deschrijver et al. (2008), in C over LAPACK.  Each
 % iteration relocates the poles to the zeros of the weighting function sigma; unstable
 % poles are reflected into the left half plane (@code{'stable'}).  The residues and
-% @code{D} follow from a linear least squares with the final poles.
+% @code{D} follow from a linear least squares with the poles.  When the order is too low
+% for the data the poles need not settle; the poles of the iteration with the smallest
+% weighted error are kept.
 %
 % Options:
 % @table @code

@@ -199,7 +199,7 @@ static int check_fit_args(int no, int ni, int nf, const double *f_hz, const doub
 /* Workspace of one fit, sized once. */
 typedef struct vf_work {
     int K, N, Ne, Nc, ncol;
-    double complex *s, *Phi, *pnew;
+    double complex *s, *Phi, *pnew, *pbest, *Hf;
     double *M, *tau, *work, *AA, *AA0, *bb, *scale, *Z, *wr, *wi, *bvec;
     int *kind;
     lapack_int lwork;
@@ -211,6 +211,8 @@ static void vf_free(vf_work *w)
     free(w->s);
     free(w->Phi);
     free(w->pnew);
+    free(w->pbest);
+    free(w->Hf);
     free(w->M);
     free(w->tau);
     free(w->work);
@@ -238,6 +240,8 @@ static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, const double *
     w->s = malloc((size_t)K * sizeof *w->s);
     w->Phi = malloc((size_t)K * N * sizeof *w->Phi);
     w->pnew = malloc((size_t)N * sizeof *w->pnew);
+    w->pbest = malloc((size_t)N * sizeof *w->pbest);
+    w->Hf = malloc((size_t)Ne * K * sizeof *w->Hf);
     w->M = malloc((size_t)2 * K * ncolM * sizeof *w->M);
     w->tau = malloc((size_t)ncolM * sizeof *w->tau);
     w->AA = malloc(rows * (N + 1) * sizeof *w->AA);
@@ -250,7 +254,7 @@ static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, const double *
     w->bvec = malloc((size_t)N * sizeof *w->bvec);
     w->kind = malloc((size_t)N * sizeof *w->kind);
     w->units = malloc((size_t)N * sizeof *w->units);
-    if (!w->s || !w->Phi || !w->pnew || !w->M || !w->tau || !w->AA || !w->AA0 || !w->bb ||
+    if (!w->s || !w->Phi || !w->pnew || !w->pbest || !w->Hf || !w->M || !w->tau || !w->AA || !w->AA0 || !w->bb ||
         !w->scale || !w->Z || !w->wr || !w->wi || !w->bvec || !w->kind || !w->units) {
         vf_free(w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
@@ -416,6 +420,30 @@ static int vf_residues(vf_work *w, const double complex *H, const double *W, int
     return GFST_OK;
 }
 
+/* Residues and D for the poles p (sorted in place), the fitted response in w->Hf and
+ * the weighted squared error sum |W (Hfit - H)|^2 in *e. */
+static int vf_fit_error(vf_work *w, int no, int ni, const double complex *H, const double *W,
+                        int common, double complex *p, double complex *res, double *D,
+                        const double *f_hz, double *e, gfst_err *err)
+{
+    int N = w->N, rc;
+    size_t n = (size_t)w->Ne * w->K;
+    if ((rc = pole_kinds(N, p, w->kind, "poles", err)))
+        return rc;
+    sort_poles(N, p, w->kind, w->units);
+    if ((rc = pole_kinds(N, p, w->kind, "poles", err)) ||
+        (rc = vf_residues(w, H, W, common, p, res, D, err)) ||
+        (rc = gfst_tf_eval(no, ni, N, p, res, D, w->K, f_hz, w->Hf, err)))
+        return rc;
+    double sum = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double d = cabs(w->Hf[i] - H[i]) * (W ? W[i] : 1.0);
+        sum += d * d;
+    }
+    *e = sum;
+    return GFST_OK;
+}
+
 int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
                 const double *W, int order, const double complex *poles0,
                 const gfst_tf_opts *opts, double complex *poles, double complex *res,
@@ -444,11 +472,13 @@ int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex
                     common = 0;
                     break;
                 }
+    /* VF need not converge when the order is too low for the data (the poles wander):
+     * the poles of the relocation with the smallest weighted error are kept. */
+    double best = INFINITY, err_w;
     int it = 0, converged = 0;
     for (it = 0; it < o.max_iter && !converged;) {
-        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
-            goto done;
-        if ((rc = vf_relocate(&w, H, W, poles, err)))
+        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)) ||
+            (rc = vf_relocate(&w, H, W, poles, err)))
             goto done;
         it++;
         for (int n = 0; n < N; n++)
@@ -456,29 +486,26 @@ int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex
                 w.pnew[n] = -creal(w.pnew[n]) + I * cimag(w.pnew[n]);
         converged = pole_change(N, w.pnew, poles) <= o.tol;
         memcpy(poles, w.pnew, (size_t)N * sizeof *poles);
+        if ((rc = vf_fit_error(&w, no, ni, H, W, common, poles, res, D, f_hz, &err_w, err)))
+            goto done;
+        if (err_w < best) {
+            best = err_w;
+            memcpy(w.pbest, poles, (size_t)N * sizeof *poles);
+        }
     }
-    if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
-        goto done;
-    sort_poles(N, poles, w.kind, w.units);
-    if ((rc = pole_kinds(N, poles, w.kind, "poles", err)) ||
-        (rc = vf_residues(&w, H, W, common, poles, res, D, err)))
+    if (it > 0)
+        memcpy(poles, w.pbest, (size_t)N * sizeof *poles);
+    if ((rc = vf_fit_error(&w, no, ni, H, W, common, poles, res, D, f_hz, &err_w, err)))
         goto done;
     if (stats) {
-        double complex *Hf = malloc((size_t)Ne * K * sizeof *Hf);
-        if (!Hf) {
-            rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-            goto done;
-        }
-        rc = gfst_tf_eval(no, ni, N, poles, res, D, K, f_hz, Hf, err);
         double se = 0.0, sh = 0.0, emax = 0.0, hmax = 0.0;
-        for (size_t i = 0; !rc && i < (size_t)Ne * K; i++) {
-            double e = cabs(Hf[i] - H[i]), h = cabs(H[i]);
+        for (size_t i = 0; i < (size_t)Ne * K; i++) {
+            double e = cabs(w.Hf[i] - H[i]), h = cabs(H[i]);
             se += e * e;
             sh += h * h;
             emax = fmax(emax, e);
             hmax = fmax(hmax, h);
         }
-        free(Hf);
         stats->rms = sh > 0.0 ? sqrt(se / sh) : sqrt(se);
         stats->max_err = hmax > 0.0 ? emax / hmax : emax;
         stats->iterations = it;

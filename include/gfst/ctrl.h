@@ -32,15 +32,15 @@ typedef struct gfst_tf_stats {
     int converged;  /* 1 when the poles moved by less than tol in the last one */
 } gfst_tf_stats;
 
-/* Common-pole rational fit of H (no x ni x nf, column-major) at f_hz (nf, distinct,
- * >= 0) by vector fitting with relaxation (Gustavsen and Semlyen 1999, Gustavsen 2006)
- * and a fast QR per entry (Deschrijver et al. 2008):
+/* Common-pole rational fit of H (no x ni x nf, column-major) at f_hz (nf, >= 0) by
+ * vector fitting with relaxation (Gustavsen and Semlyen 1999, Gustavsen 2006) and a fast QR per entry (Deschrijver et al. 2008):
  *     H(s) ~ D + sum_k R_k / (s - p_k),   s = 2 pi i f.
- * W (no x ni x nf, positive) weights each sample's error, NULL for uniform.  poles0
- * (order) are the starting poles (conjugate pairs adjacent, positive imaginary part
- * first), NULL for pairs spread over the band.  Outputs: poles (order, same pairing),
- * res (no x ni x order), D (no x ni, zero when strict).  order <= nf - 1 and
- * 2 nf >= 2 order + 2 equations per entry are needed. */
+ * f_hz must increase strictly.  W (no x ni x nf, positive) weights each sample's error,
+ * NULL for uniform.  poles0 (order) are the starting poles (conjugate pairs adjacent,
+ * positive imaginary part first), NULL for pairs spread over the band.  The poles of
+ * the relocation with the smallest weighted error are kept (an order too low for the
+ * data need not converge).  Outputs: poles (order, same pairing, by frequency),
+ * res (no x ni x order), D (no x ni, zero when strict).  nf >= order + 1. */
 int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
                 const double *W, int order, const double complex *poles0,
                 const gfst_tf_opts *opts, double complex *poles, double complex *res,
