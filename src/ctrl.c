@@ -42,6 +42,14 @@ static int pole_kinds(int N, const double complex *p, int *kind, const char *arg
     return GFST_OK;
 }
 
+/* 1 / z without the overflow-safe library division (|z| is far from the range limits
+ * here: a frequency minus a pole). */
+static inline double complex cinv(double complex z)
+{
+    double re = creal(z), im = cimag(z), d = re * re + im * im;
+    return re / d - I * (im / d);
+}
+
 /* Real-coefficient basis of VF (Gustavsen and Semlyen 1999): 1/(s-a) for a real pole,
  * 1/(s-a) + 1/(s-a*) and i/(s-a) - i/(s-a*) for a pair.  Phi is K x N. */
 static void vf_basis(int K, const double complex *s, int N, const double complex *p,
@@ -51,11 +59,11 @@ static void vf_basis(int K, const double complex *s, int N, const double complex
         if (kind[n] == 2)
             continue;
         for (int k = 0; k < K; k++) {
-            double complex a = 1.0 / (s[k] - p[n]);
+            double complex a = cinv(s[k] - p[n]);
             if (kind[n] == 0) {
                 Phi[IDX(k, n, K)] = a;
             } else {
-                double complex b = 1.0 / (s[k] - conj(p[n]));
+                double complex b = cinv(s[k] - conj(p[n]));
                 Phi[IDX(k, n, K)] = a + b;
                 Phi[IDX(k, n + 1, K)] = I * (a - b);
             }
@@ -200,11 +208,26 @@ static int check_fit_args(int no, int ni, int nf, const double *f_hz, const doub
 typedef struct vf_work {
     int K, N, Ne, Nc, ncol;
     double complex *s, *Phi, *pnew, *pbest, *Hf;
-    double *M, *tau, *work, *AA, *AA0, *bb, *scale, *Z, *wr, *wi, *bvec;
+    double *M, *X, *Tq, *work, *AA, *AA0, *bb, *scale, *Z, *wr, *wi, *bvec;
     int *kind;
     lapack_int lwork;
     pole_unit *units;
 } vf_work;
+
+/* Least squares min ||A x - B|| (m x n, m >= n, nrhs columns) by a recursive QR
+ * (dgeqrt3, BLAS 3) and Q' B with its compact WY form: x in the first n rows of B.
+ * A is overwritten; T (n x n) and work (n x nrhs) are scratch. */
+static int ls_qr(int m, int n, int nrhs, double *A, int lda, double *B, int ldb, double *T,
+                 double *work)
+{
+    lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, m, n, A, lda, T, n);
+    if (info == 0)
+        info = LAPACKE_dgemqrt_work(LAPACK_COL_MAJOR, 'L', 'T', m, nrhs, n, n, A, lda, T, n, B,
+                                    ldb, work);
+    if (info == 0)
+        info = LAPACKE_dtrtrs_work(LAPACK_COL_MAJOR, 'U', 'N', 'N', n, nrhs, A, lda, B, ldb);
+    return (int)info;
+}
 
 static void vf_free(vf_work *w)
 {
@@ -214,7 +237,8 @@ static void vf_free(vf_work *w)
     free(w->pbest);
     free(w->Hf);
     free(w->M);
-    free(w->tau);
+    free(w->X);
+    free(w->Tq);
     free(w->work);
     free(w->AA);
     free(w->AA0);
@@ -228,7 +252,8 @@ static void vf_free(vf_work *w)
     free(w->units);
 }
 
-static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, const double *f_hz, gfst_err *err)
+static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int common, const double *f_hz,
+                    gfst_err *err)
 {
     memset(w, 0, sizeof *w);
     w->K = K;
@@ -243,7 +268,7 @@ static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, const double *
     w->pbest = malloc((size_t)N * sizeof *w->pbest);
     w->Hf = malloc((size_t)Ne * K * sizeof *w->Hf);
     w->M = malloc((size_t)2 * K * ncolM * sizeof *w->M);
-    w->tau = malloc((size_t)ncolM * sizeof *w->tau);
+    w->Tq = malloc((size_t)w->ncol * w->ncol * sizeof *w->Tq);
     w->AA = malloc(rows * (N + 1) * sizeof *w->AA);
     w->AA0 = malloc(rows * (N + 1) * sizeof *w->AA0);
     w->bb = malloc(rows * sizeof *w->bb);
@@ -254,19 +279,24 @@ static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, const double *
     w->bvec = malloc((size_t)N * sizeof *w->bvec);
     w->kind = malloc((size_t)N * sizeof *w->kind);
     w->units = malloc((size_t)N * sizeof *w->units);
-    if (!w->s || !w->Phi || !w->pnew || !w->pbest || !w->Hf || !w->M || !w->tau || !w->AA || !w->AA0 || !w->bb ||
+    if (!w->s || !w->Phi || !w->pnew || !w->pbest || !w->Hf || !w->M || !w->Tq || !w->AA || !w->AA0 || !w->bb ||
         !w->scale || !w->Z || !w->wr || !w->wi || !w->bvec || !w->kind || !w->units) {
         vf_free(w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
     }
     for (int k = 0; k < K; k++)
         w->s[k] = I * 2.0 * M_PI * f_hz[k];
-    double q;
-    lapack_int info = LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, 2 * K, w->ncol, w->M, 2 * K, w->tau,
-                                          &q, -1);
-    w->lwork = info == 0 ? (lapack_int)q : 0;
-    if (w->lwork < w->ncol)
-        w->lwork = w->ncol;
+    /* scratch of dgemqrt: (columns of Q) x (right-hand sides) */
+    size_t nb = common ? (size_t)Ne * (N + 1) : 1;
+    size_t lw = (size_t)w->ncol * (nb > (size_t)Ne ? nb : (size_t)Ne);
+    w->lwork = (lapack_int)lw;
+    if (common) {
+        w->X = malloc((size_t)2 * K * nb * sizeof *w->X);
+        if (!w->X) {
+            vf_free(w);
+            return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
+        }
+    }
     w->work = malloc((size_t)w->lwork * sizeof *w->work);
     if (!w->work) {
         vf_free(w);
@@ -275,23 +305,20 @@ static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, const double *
     return GFST_OK;
 }
 
-/* One pole relocation (relaxed VF, Gustavsen 2006) with the per-entry QR of Deschrijver
- * et al. (2008): for each entry e, QR of [Phi_w, 1_w, -diag(w h_e) [Phi, 1]] keeps only
- * the block R22 of the sigma unknowns; the stacked R22 plus the relaxation row
- * Re sum_k sigma(s_k) = K give sigma = d~ + sum c~ phi, whose zeros are the new poles. */
-static int vf_relocate(vf_work *w, const double complex *H, const double *W, double complex *p,
-                       gfst_err *err)
+/* The per-entry QR of Deschrijver et al. (2008): for each entry e, QR of
+ * [Phi_w, 1_w, -diag(w h_e) [Phi, 1]] (real and imaginary rows) keeps only the block
+ * R22 of the sigma unknowns, stacked into w->AA.  Returns sum |w h|^2 in *hn2. */
+static int r22_per_entry(vf_work *w, const double complex *H, const double *W, double *hn2,
+                         gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, ncol = w->ncol, N1 = N + 1, K2 = 2 * K;
     int rows = Ne * N1 + 1;
-    vf_basis(K, w->s, N, p, w->kind, w->Phi);
-    memset(w->AA, 0, (size_t)rows * N1 * sizeof *w->AA);
     double hnorm2 = 0.0;
     for (int e = 0; e < Ne; e++) {
         double *M = w->M;
         for (int k = 0; k < K; k++) {
             double wk = W ? W[e + (size_t)Ne * k] : 1.0;
-            double complex h = H[e + (size_t)Ne * k], wh = wk * h;
+            double complex wh = wk * H[e + (size_t)Ne * k];
             hnorm2 += creal(wh * conj(wh));
             for (int n = 0; n < N; n++) {
                 double complex v = wk * w->Phi[IDX(k, n, K)], u = -wh * w->Phi[IDX(k, n, K)];
@@ -307,14 +334,86 @@ static int vf_relocate(vf_work *w, const double complex *H, const double *W, dou
             M[IDX(k, Nc + N, K2)] = -creal(wh);
             M[IDX(K + k, Nc + N, K2)] = -cimag(wh);
         }
-        lapack_int info = LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, K2, ncol, M, K2, w->tau, w->work,
-                                              w->lwork);
+        lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, ncol, M, K2, w->Tq, ncol);
         if (info != 0)
-            return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrf failed (info %d)", (int)info);
+            return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrt3 failed (info %d)", (int)info);
         for (int c = 0; c < N1; c++)
             for (int r = 0; r <= c; r++)
                 w->AA[IDX(e * N1 + r, c, rows)] = M[IDX(Nc + r, Nc + c, K2)];
     }
+    *hn2 = hnorm2;
+    return GFST_OK;
+}
+
+/* The same R22 blocks when the weights are common to all entries: the residue columns
+ * [Phi_w, 1_w] are then the same for every entry, so their Householder reflectors are
+ * computed once and applied to the sigma columns of all entries in one blocked call
+ * (dgemqrt); each entry then needs only the QR of its trailing (2K - Nc) x (N + 1)
+ * block.  Mathematically the per-entry QR above, at a fraction of the work. */
+static int r22_common(vf_work *w, const double complex *H, const double *W, double *hn2,
+                      gfst_err *err)
+{
+    int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
+    int rows = Ne * N1 + 1, nb = Ne * N1;
+    double *A1 = w->M, *X = w->X;
+    double hnorm2 = 0.0;
+    for (int k = 0; k < K; k++) {
+        double wk = W ? W[(size_t)Ne * k] : 1.0;
+        for (int n = 0; n < N; n++) {
+            double complex v = wk * w->Phi[IDX(k, n, K)];
+            A1[IDX(k, n, K2)] = creal(v);
+            A1[IDX(K + k, n, K2)] = cimag(v);
+        }
+        if (Nc > N) {
+            A1[IDX(k, N, K2)] = wk;
+            A1[IDX(K + k, N, K2)] = 0.0;
+        }
+        for (int e = 0; e < Ne; e++) {
+            double complex wh = wk * H[e + (size_t)Ne * k];
+            hnorm2 += creal(wh * conj(wh));
+            double *Xe = X + IDX(0, e * N1, K2);
+            for (int n = 0; n < N; n++) {
+                double complex u = -wh * w->Phi[IDX(k, n, K)];
+                Xe[IDX(k, n, K2)] = creal(u);
+                Xe[IDX(K + k, n, K2)] = cimag(u);
+            }
+            Xe[IDX(k, N, K2)] = -creal(wh);
+            Xe[IDX(K + k, N, K2)] = -cimag(wh);
+        }
+    }
+    lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, Nc, A1, K2, w->Tq, Nc);
+    if (info == 0)
+        info = LAPACKE_dgemqrt_work(LAPACK_COL_MAJOR, 'L', 'T', K2, nb, Nc, Nc, A1, K2, w->Tq, Nc,
+                                    X, K2, w->work);
+    if (info != 0)
+        return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrt3/dgemqrt failed (info %d)", (int)info);
+    for (int e = 0; e < Ne; e++) {
+        double *T = X + IDX(Nc, e * N1, K2);
+        /* recursive QR (BLAS 3): R only, T is scratch */
+        info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2 - Nc, N1, T, K2, w->Tq, N1);
+        if (info != 0)
+            return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrf failed (info %d)", (int)info);
+        for (int c = 0; c < N1; c++)
+            for (int r = 0; r <= c; r++)
+                w->AA[IDX(e * N1 + r, c, rows)] = T[IDX(r, c, K2)];
+    }
+    *hn2 = hnorm2;
+    return GFST_OK;
+}
+
+/* One pole relocation (relaxed VF, Gustavsen 2006): the stacked R22 of the entries plus
+ * the relaxation row Re sum_k sigma(s_k) = K give sigma = d~ + sum c~ phi, whose zeros
+ * are the new poles. */
+static int vf_relocate(vf_work *w, const double complex *H, const double *W, double complex *p,
+                       gfst_err *err)
+{
+    int K = w->K, N = w->N, Ne = w->Ne, N1 = N + 1;
+    int rows = Ne * N1 + 1, rc;
+    vf_basis(K, w->s, N, p, w->kind, w->Phi);
+    memset(w->AA, 0, (size_t)rows * N1 * sizeof *w->AA);
+    double hnorm2 = 0.0;
+    if ((rc = w->X ? r22_common(w, H, W, &hnorm2, err) : r22_per_entry(w, H, W, &hnorm2, err)))
+        return rc;
     /* Relaxation row, scaled like the data (Gustavsen 2006). */
     double scl = sqrt(hnorm2) / K;
     for (int n = 0; n < N; n++) {
@@ -326,14 +425,14 @@ static int vf_relocate(vf_work *w, const double complex *H, const double *W, dou
     w->AA[IDX(rows - 1, N, rows)] = scl * K;
     /* Column scaling for the conditioning of the least squares. */
     for (int c = 0; c < N1; c++) {
-        double nrm = cblas_dnrm2(rows, w->AA + IDX(0, c, rows), 1);
+        double nrm = sqrt(cblas_ddot(rows, w->AA + IDX(0, c, rows), 1, w->AA + IDX(0, c, rows), 1));
         w->scale[c] = nrm > 0.0 ? 1.0 / nrm : 1.0;
         cblas_dscal(rows, w->scale[c], w->AA + IDX(0, c, rows), 1);
     }
     memcpy(w->AA0, w->AA, (size_t)rows * N1 * sizeof *w->AA);
     memset(w->bb, 0, (size_t)rows * sizeof *w->bb);
     w->bb[rows - 1] = scl * K;
-    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', rows, N1, 1, w->AA, rows, w->bb, rows);
+    int info = ls_qr(rows, N1, 1, w->AA, rows, w->bb, rows, w->Tq, w->work);
     if (info != 0)
         return gfst_fail(err, GFST_ESINGULAR, "H", "the sigma least squares is rank deficient");
     double dt = w->bb[N] * w->scale[N];
@@ -343,7 +442,7 @@ static int vf_relocate(vf_work *w, const double complex *H, const double *W, dou
         int r0 = rows - 1;
         for (int i = 0; i < r0; i++)
             w->bb[i] = -w->AA0[IDX(i, N, rows)] / w->scale[N];
-        info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', r0, N, 1, w->AA0, rows, w->bb, rows);
+        info = ls_qr(r0, N, 1, w->AA0, rows, w->bb, rows, w->Tq, w->work);
         if (info != 0)
             return gfst_fail(err, GFST_ESINGULAR, "H", "the sigma least squares is rank deficient");
         dt = 1.0;
@@ -356,7 +455,7 @@ static int vf_relocate(vf_work *w, const double complex *H, const double *W, dou
     for (int j = 0; j < N; j++)
         for (int i = 0; i < N; i++)
             w->Z[IDX(i, j, N)] -= w->bvec[i] * ct[j] / dt;
-    int rc = real_eig(N, w->Z, w->wr, w->wi, w->pnew, err);
+    rc = real_eig(N, w->Z, w->wr, w->wi, w->pnew, err);
     if (rc)
         return rc;
     for (int n = 0; n < N; n++)
@@ -393,11 +492,11 @@ static int vf_residues(vf_work *w, const double complex *H, const double *W, int
             }
         }
         for (int c = 0; c < Nc; c++) {
-            double nrm = cblas_dnrm2(K2, M + IDX(0, c, K2), 1);
+            double nrm = sqrt(cblas_ddot(K2, M + IDX(0, c, K2), 1, M + IDX(0, c, K2), 1));
             w->scale[c] = nrm > 0.0 ? 1.0 / nrm : 1.0;
             cblas_dscal(K2, w->scale[c], M + IDX(0, c, K2), 1);
         }
-        lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', K2, Nc, nrhs, M, K2, X, K2);
+        int info = ls_qr(K2, Nc, nrhs, M, K2, X, K2, w->Tq, w->work);
         if (info != 0)
             return gfst_fail(err, GFST_ESINGULAR, "H",
                              "the residue least squares is rank deficient (poles too close?)");
@@ -437,8 +536,9 @@ static int vf_fit_error(vf_work *w, int no, int ni, const double complex *H, con
         return rc;
     double sum = 0.0;
     for (size_t i = 0; i < n; i++) {
-        double d = cabs(w->Hf[i] - H[i]) * (W ? W[i] : 1.0);
-        sum += d * d;
+        double complex d = w->Hf[i] - H[i];
+        double wi = W ? W[i] : 1.0;
+        sum += (creal(d) * creal(d) + cimag(d) * cimag(d)) * wi * wi;
     }
     *e = sum;
     return GFST_OK;
@@ -455,15 +555,6 @@ int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex
         return rc;
     int N = order, Ne = no * ni, K = nf;
     vf_work w;
-    if ((rc = vf_alloc(&w, K, N, Ne, o.strict, f_hz, err)))
-        return rc;
-    if (poles0) {
-        memcpy(poles, poles0, (size_t)N * sizeof *poles);
-        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
-            goto done;
-    } else {
-        start_poles(N, 2.0 * M_PI * f_hz[0], 2.0 * M_PI * f_hz[K - 1], poles);
-    }
     int common = 1;
     if (W)
         for (int k = 0; k < K && common; k++)
@@ -472,6 +563,15 @@ int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex
                     common = 0;
                     break;
                 }
+    if ((rc = vf_alloc(&w, K, N, Ne, o.strict, common, f_hz, err)))
+        return rc;
+    if (poles0) {
+        memcpy(poles, poles0, (size_t)N * sizeof *poles);
+        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
+            goto done;
+    } else {
+        start_poles(N, 2.0 * M_PI * f_hz[0], 2.0 * M_PI * f_hz[K - 1], poles);
+    }
     /* VF need not converge when the order is too low for the data (the poles wander):
      * the poles of the relocation with the smallest weighted error are kept. */
     double best = INFINITY, err_w;

@@ -1,0 +1,197 @@
+/* Controller module: vector fitting of a known rational 2 x 2 system, its real state
+ * space, the state-space inverse, the model-based inverse of the SSCS and bad input. */
+#include "testutil.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gfst/gfst.h"
+
+enum { NO = 2, NI = 2, NP = 6, NF = 200 };
+
+/* 6 poles: two real, two pairs; residues and D chosen by hand. */
+typedef struct sysdata {
+    double complex p[NP];
+    double complex R[NO * NI * NP];
+    double D[NO * NI];
+    double f[NF];
+    double complex H[NO * NI * NF];
+} sysdata;
+
+static void make_system(sysdata *d)
+{
+    const double complex p[NP] = {-15.0, -2.0 + I * 2 * M_PI * 7, -2.0 - I * 2 * M_PI * 7,
+                                  -4.0 + I * 2 * M_PI * 19, -4.0 - I * 2 * M_PI * 19, -60.0};
+    memcpy(d->p, p, sizeof p);
+    const double complex r0[4] = {3.0, -1.0, 0.5, 2.0}, r1[4] = {10 + 4 * I, 1 - I, -3 + 2 * I, 8 + 6 * I},
+                         r3[4] = {-6 + 9 * I, -1.0, 2 * I, 5 - 5 * I}, r5[4] = {4.0, -2.0, 1.0, 3.0};
+    for (int e = 0; e < 4; e++) {
+        d->R[e] = r0[e];
+        d->R[e + 4] = r1[e];
+        d->R[e + 8] = conj(r1[e]);
+        d->R[e + 12] = r3[e];
+        d->R[e + 16] = conj(r3[e]);
+        d->R[e + 20] = r5[e];
+    }
+    const double D[4] = {1.2, -0.2, 0.3, 0.9};
+    memcpy(d->D, D, sizeof D);
+    for (int k = 0; k < NF; k++) {
+        d->f[k] = 0.5 + 39.5 * k / (NF - 1.0);
+        double complex s = I * 2 * M_PI * d->f[k];
+        for (int e = 0; e < 4; e++) {
+            double complex h = d->D[e];
+            for (int n = 0; n < NP; n++)
+                h += d->R[e + 4 * n] / (s - d->p[n]);
+            d->H[e + 4 * k] = h;
+        }
+    }
+}
+
+static double pole_err(const double complex *a, const double complex *b, int n)
+{
+    double worst = 0.0;
+    for (int i = 0; i < n; i++) {
+        double best = INFINITY;
+        for (int j = 0; j < n; j++)
+            best = fmin(best, cabs(a[i] - b[j]) / cabs(b[j]));
+        worst = fmax(worst, best);
+    }
+    return worst;
+}
+
+static void test_fit_exact(void **state)
+{
+    (void)state;
+    sysdata *d = malloc(sizeof *d);
+    make_system(d);
+    double complex p[NP], R[4 * NP];
+    double D[4];
+    gfst_tf_stats st;
+    gfst_tf_opts o = gfst_tf_opts_default();
+    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NP, NULL, &o, p, R, D, &st, NULL),
+                     GFST_OK);
+    assert_true(pole_err(p, d->p, NP) < 1e-10);
+    assert_true(st.rms < 1e-12 && st.converged);
+    for (int e = 0; e < 4; e++)
+        assert_close(D[e], d->D[e], 1e-10);
+    /* the same with per-entry weights (the per-entry QR path) */
+    double *W = malloc(sizeof(double) * 4 * NF);
+    for (int i = 0; i < 4 * NF; i++)
+        W[i] = 1.0 + (i % 4) + 0.01 * (i / 4);
+    double complex p2[NP];
+    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, W, NP, NULL, &o, p2, R, D, &st, NULL),
+                     GFST_OK);
+    assert_true(pole_err(p2, d->p, NP) < 1e-10);
+    free(W);
+    free(d);
+}
+
+static void test_state_space_and_inverse(void **state)
+{
+    (void)state;
+    sysdata *d = malloc(sizeof *d);
+    make_system(d);
+    enum { NX = NP * NI };
+    double A[NX * NX], B[NX * NI], C[NO * NX], Dm[4];
+    double Ai[NX * NX], Bi[NX * NI], Ci[NO * NX], Di[4];
+    assert_int_equal(gfst_tf_ss(NO, NI, NP, d->p, d->R, d->D, A, B, C, Dm, NULL), GFST_OK);
+    assert_int_equal(gfst_ss_inverse(NX, NI, A, B, C, Dm, Ai, Bi, Ci, Di, NULL), GFST_OK);
+    double fe[3] = {0.3, 7.1, 33.0};
+    double complex G[4 * 3], Gs[4 * 3], Gi[4 * 3], s[3];
+    for (int k = 0; k < 3; k++)
+        s[k] = I * 2 * M_PI * fe[k];
+    assert_int_equal(gfst_tf_eval(NO, NI, NP, d->p, d->R, d->D, 3, fe, G, NULL), GFST_OK);
+    assert_int_equal(gfst_ss_freqresp_direct(NX, NI, NO, A, B, C, Dm, 3, s, Gs, NULL), GFST_OK);
+    assert_int_equal(gfst_ss_freqresp_direct(NX, NI, NO, Ai, Bi, Ci, Di, 3, s, Gi, NULL), GFST_OK);
+    for (int k = 0; k < 3; k++) {
+        const double complex *g = G + 4 * k, *gi = Gi + 4 * k;
+        for (int e = 0; e < 4; e++)
+            assert_cclose(Gs[e + 4 * k], g[e], 1e-10 * cabs(g[e]) + 1e-12);
+        /* G Gi = I */
+        for (int j = 0; j < 2; j++)
+            for (int i = 0; i < 2; i++)
+                assert_cclose(g[i] * gi[2 * j] + g[i + 2] * gi[1 + 2 * j], (double)(i == j), 1e-10);
+    }
+    /* a singular D has no proper inverse */
+    double Dz[4] = {1.0, 2.0, 2.0, 4.0};
+    gfst_err err;
+    assert_int_equal(gfst_ss_inverse(NX, NI, A, B, C, Dz, Ai, Bi, Ci, Di, &err), GFST_ESINGULAR);
+    assert_string_equal(err.arg, "D");
+    free(d);
+}
+
+static void test_model_inverse(void **state)
+{
+    (void)state;
+    /* 2 modes, 2 shakers, one amplifier corner: G_u Gi = s / (s + wc) I */
+    const double Mq[4] = {1.0, 0.0, 0.0, 1.0}, Kq[4] = {400.0, 0.0, 0.0, 2500.0},
+                 Cq[4] = {0.4, 0.0, 0.0, 1.0}, Pe[4] = {0.8, -0.5, 0.6, 0.9};
+    const double m[2] = {0.15, 0.24}, c[2] = {2.0, 3.0}, k[2] = {6340.0, 8440.0},
+                 g[2] = {3.0, 5.0}, fa[2] = {0.5, 0.0};
+    gfst_sscs sys = {.nm = 2, .n = 2, .Mq = Mq, .Cq = Cq, .Kq = Kq, .Phi_e = Pe,
+                     .m = m, .c = c, .k = k, .gain = g, .fa_hz = fa};
+    double fc = 0.05;
+    int nx = gfst_sscs_inverse_nstates(&sys, fc);
+    assert_int_equal(nx, 6);
+    double A[36], B[12], C[12], D[4];
+    assert_int_equal(gfst_sscs_inverse_state_space(&sys, fc, A, B, C, D, NULL), GFST_OK);
+    double f[4] = {0.02, 0.5, 3.0, 40.0};
+    double complex Gu[16], Gi[16], s[4];
+    for (int j = 0; j < 4; j++)
+        s[j] = I * 2 * M_PI * f[j];
+    assert_int_equal(gfst_sscs_force_frf(&sys, 4, f, Gu, NULL), GFST_OK);
+    assert_int_equal(gfst_ss_freqresp_direct(nx, 2, 2, A, B, C, D, 4, s, Gi, NULL), GFST_OK);
+    for (int j = 0; j < 4; j++) {
+        double complex hp = s[j] / (s[j] + 2 * M_PI * fc);
+        const double complex *a = Gu + 4 * j, *b = Gi + 4 * j;
+        for (int q = 0; q < 2; q++)
+            for (int i = 0; i < 2; i++)
+                assert_cclose(a[i] * b[2 * q] + a[i + 2] * b[1 + 2 * q], (i == q) ? hp : 0.0, 1e-9);
+    }
+    gfst_err err;
+    assert_int_equal(gfst_sscs_inverse_state_space(&sys, 0.7, A, B, C, D, &err), GFST_EARG);
+    assert_string_equal(err.arg, "corner");
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    sysdata *d = malloc(sizeof *d);
+    make_system(d);
+    double complex p[NP], R[4 * NP];
+    double D[4];
+    gfst_err err;
+    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, 0, NULL, NULL, p, R, D, NULL, &err),
+                     GFST_EARG);
+    assert_string_equal(err.arg, "order");
+    assert_int_equal(gfst_tf_fit(NO, NI, 5, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
+                     GFST_EARG);
+    assert_string_equal(err.arg, "order");
+    d->H[17] = NAN;
+    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
+                     GFST_ENONFINITE);
+    assert_string_equal(err.arg, "H");
+    make_system(d);
+    d->f[3] = d->f[2];
+    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
+                     GFST_EARG);
+    assert_string_equal(err.arg, "f");
+    make_system(d);
+    double complex bad[2] = {-1.0 + 2.0 * I, -1.0 + 2.0 * I};
+    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, 2, bad, NULL, p, R, D, NULL, &err),
+                     GFST_EARG);
+    assert_string_equal(err.arg, "poles");
+    free(d);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fit_exact),
+        cmocka_unit_test(test_state_space_and_inverse),
+        cmocka_unit_test(test_model_inverse),
+        cmocka_unit_test(test_bad_input),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
