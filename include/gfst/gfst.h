@@ -18,5 +18,6 @@
 #include "gfst/rfa.h"
 #include "gfst/flutter.h"
 #include "gfst/rt.h"
+#include "gfst/ctrl.h"
 
 #endif
