@@ -66,12 +66,12 @@ $(BUILD)/tests/%: tests/c/%.c $(TEST_UTIL) $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -Itests/c -o $@ $< $(TEST_UTIL) $(LIB) -lcmocka $(LDLIBS_GFST)
 
-$(BUILD)/examples/%: examples/c/%.c $(LIB) $(HDR)
+# C benchmark programs (bench/*.c), run from their bench/bench_*.m by make bench
+$(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
 
-# C benchmark programs (bench/*.c), run from their bench/bench_*.m by make bench
-$(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)
+$(BUILD)/examples/%: examples/c/%.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
 

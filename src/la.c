@@ -274,7 +274,7 @@ int gfst_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
     return gfst_ss_freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
 }
 
-int gfst_expm(int n, const double *A, double *E, gfst_err *err)
+int gfst_la_expm(int n, const double *A, double *E, gfst_err *err)
 {
     /* Pade [13/13] coefficients b_0..b_13 and theta_13 (Higham 2005, Table 2.3). */
     static const double b[14] = {64764752532480000.0, 32382376266240000.0, 7771770303897600.0,

@@ -60,8 +60,8 @@ int gfst_dlsim(int nx, int nu, int ny, const double *Ad, const double *B0, const
     return GFST_OK;
 }
 
-int gfst_c2d_zoh(int nx, int nu, const double *A, const double *B, double T, double *Ad, double *Bd,
-                 gfst_err *err)
+int gfst_lsim_zoh(int nx, int nu, const double *A, const double *B, double T, double *Ad, double *Bd,
+                  gfst_err *err)
 {
     if (nx < 1 || nu < 0)
         return gfst_fail(err, GFST_ESIZE, "A", "A must be a non-empty square matrix and nu >= 0");
@@ -78,7 +78,7 @@ int gfst_c2d_zoh(int nx, int nu, const double *A, const double *B, double T, dou
     for (int j = 0; j < nu; j++)
         for (int i = 0; i < nx; i++)
             M[i + (size_t)n * (nx + j)] = B[i + (size_t)nx * j] * T;
-    int rc = gfst_expm(n, M, E, err);
+    int rc = gfst_la_expm(n, M, E, err);
     if (rc == GFST_OK) {
         for (int j = 0; j < nx; j++)
             memcpy(Ad + (size_t)nx * j, E + (size_t)n * j, (size_t)nx * sizeof *Ad);

@@ -78,7 +78,7 @@ static int build(gfst_rt *rt, const gfst_rt_aero *a, const gfst_rt_ctrl *c, doub
     if (ns > 0)
         cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ne, ns, ne, 1.0, c->Dc, ne, Ca, ne, 0.0, C, ne);
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, ne, nu, ne, 1.0, c->Dc, ne, Da, ne, 0.0, D, ne);
-    if (n0 > 0 && (rc = gfst_c2d_zoh(n0, nu, A, B, T, Ad, Bd, err)))
+    if (n0 > 0 && (rc = gfst_lsim_zoh(n0, nu, A, B, T, Ad, Bd, err)))
         return rc;
     /* M = [Cd Dd; Ad Bd]; with the delay the held output y = C x + D u is state n0.. */
     double *M = rt->M;

@@ -161,7 +161,7 @@ int main(void)
     if (!Ap || !Bp || !Cp || !Dp || !Ad || !Bd || !xp || !xn || !dx || !z1)
         return 1;
     rc = gfst_sscs_state_space(&sys, 2, Pm, Ap, Bp, Cp, Dp, &e);
-    rc = rc ? rc : gfst_c2d_zoh(nx, 2, Ap, Bp, 1.0 / fs, Ad, Bd, &e);
+    rc = rc ? rc : gfst_lsim_zoh(nx, 2, Ap, Bp, 1.0 / fs, Ad, Bd, &e);
     if (rc) {
         fprintf(stderr, "plant: %s\n", e.msg);
         return 1;

@@ -12,6 +12,10 @@
 extern "C" {
 #endif
 
+/* E = exp(A), A n x n: scaling and squaring with the degree-13 Pade approximant
+ * (Higham, SIAM J. Matrix Anal. Appl. 26(4), 2005, Alg. 2.3).  A and E may not alias. */
+int gfst_la_expm(int n, const double *A, double *E, gfst_err *err);
+
 /* GFST_OK if all n values are finite, else GFST_ENONFINITE naming arg. */
 int gfst_check_finite(size_t n, const double *x, const char *arg, gfst_err *err);
 
@@ -61,10 +65,6 @@ int gfst_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const doubl
 int gfst_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
                      const double *C, const double *D, int nf,
                      const double complex *s, double complex *H, gfst_err *err);
-
-/* E = exp(A), A n x n: scaling and squaring with the degree-13 Pade approximant
- * (Higham, SIAM J. Matrix Anal. Appl. 26(4), 2005, Alg. 2.3).  A and E may not alias. */
-int gfst_expm(int n, const double *A, double *E, gfst_err *err);
 
 #ifdef __cplusplus
 }

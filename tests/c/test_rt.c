@@ -15,7 +15,7 @@ static void test_expm_analytic(void **state)
     const double ws[3] = {0.3, 2.0, 40.0};
     for (int q = 0; q < 3; q++) {
         double w = ws[q], A[4] = {0.0, -w, w, 0.0};
-        assert_int_equal(gfst_expm(2, A, E, NULL), GFST_OK);
+        assert_int_equal(gfst_la_expm(2, A, E, NULL), GFST_OK);
         assert_close(E[0], cos(w), 1e-12);
         assert_close(E[1], -sin(w), 1e-12);
         assert_close(E[2], sin(w), 1e-12);
@@ -24,23 +24,23 @@ static void test_expm_analytic(void **state)
     /* Jordan block l I + N (non-normal): e^l (I + N + N^2/2) */
     const double l = -1.7;
     double J[9] = {l, 0, 0, 1, l, 0, 0, 1, l};
-    assert_int_equal(gfst_expm(3, J, E, NULL), GFST_OK);
+    assert_int_equal(gfst_la_expm(3, J, E, NULL), GFST_OK);
     const double ref[9] = {1, 0, 0, 1, 1, 0, 0.5, 1, 1};
     for (int i = 0; i < 9; i++)
         assert_close(E[i], exp(l) * ref[i], 1e-14);
     gfst_err e;
     J[4] = NAN;
-    assert_int_equal(gfst_expm(3, J, E, &e), GFST_ENONFINITE);
-    assert_int_equal(gfst_expm(0, J, E, &e), GFST_ESIZE);
+    assert_int_equal(gfst_la_expm(3, J, E, &e), GFST_ENONFINITE);
+    assert_int_equal(gfst_la_expm(0, J, E, &e), GFST_ESIZE);
 }
 
-static void test_c2d_zoh(void **state)
+static void test_lsim_zoh(void **state)
 {
     (void)state;
     const double T = 0.01;
     /* double integrator: Ad = [1 T; 0 1], Bd = [T^2/2; T] */
     double A[4] = {0, 0, 1, 0}, B[2] = {0, 1}, Ad[4], Bd[2];
-    assert_int_equal(gfst_c2d_zoh(2, 1, A, B, T, Ad, Bd, NULL), GFST_OK);
+    assert_int_equal(gfst_lsim_zoh(2, 1, A, B, T, Ad, Bd, NULL), GFST_OK);
     assert_close(Ad[0], 1.0, 1e-15);
     assert_close(Ad[1], 0.0, 1e-15);
     assert_close(Ad[2], T, 1e-15);
@@ -49,11 +49,11 @@ static void test_c2d_zoh(void **state)
     assert_close(Bd[1], T, 1e-15);
     /* first order a, b: Ad = e^(aT), Bd = (e^(aT) - 1) b / a */
     double a = -350.0, b = 2.5, ad, bd;
-    assert_int_equal(gfst_c2d_zoh(1, 1, &a, &b, T, &ad, &bd, NULL), GFST_OK);
+    assert_int_equal(gfst_lsim_zoh(1, 1, &a, &b, T, &ad, &bd, NULL), GFST_OK);
     assert_close(ad, exp(a * T), 1e-15);
     assert_close(bd, expm1(a * T) * b / a, 1e-15);
     gfst_err e;
-    assert_int_equal(gfst_c2d_zoh(1, 1, &a, &b, 0.0, &ad, &bd, &e), GFST_EARG);
+    assert_int_equal(gfst_lsim_zoh(1, 1, &a, &b, 0.0, &ad, &bd, &e), GFST_EARG);
     assert_string_equal(e.arg, "T");
 }
 
@@ -303,7 +303,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_expm_analytic),
-        cmocka_unit_test(test_c2d_zoh),
+        cmocka_unit_test(test_lsim_zoh),
         cmocka_unit_test(test_rt_exact_zoh),
         cmocka_unit_test(test_rt_delay),
         cmocka_unit_test(test_rt_static),
