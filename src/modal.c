@@ -63,6 +63,8 @@ int gfst_modal_matrices(int nmodes, const double *omega, int nzeta, const double
         Mq[d] = m;
         Cq[d] = 2.0 * z * m * w;
         Kq[d] = m * w * w;
+        if (!isfinite(Kq[d]) || !isfinite(Cq[d]))
+            return gfst_fail(err, GFST_ENONFINITE, "freq_hz", "mq omega^2 overflows for mode %d: scale the units", i + 1);
     }
     return GFST_OK;
 }

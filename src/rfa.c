@@ -278,6 +278,9 @@ int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
             for (int i = 0; i < nr; i++)
                 Qfit[i + (size_t)nr * j + (size_t)nr * nc * q] =
                     eval_element(nr, nc, ns, A0, A1, A2, D, E, Rd, i, j, k[q]);
+    for (size_t i = 0; i < (size_t)nr * nc * nk; i++)
+        if (!isfinite(creal(Qfit[i])) || !isfinite(cimag(Qfit[i])))
+            return gfst_fail(err, GFST_ENONFINITE, "Qfit", "Qfit overflows (a NaN or Inf value): scale the units or k");
     return GFST_OK;
 }
 
@@ -321,6 +324,15 @@ int gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, cons
         Dm[na + i] = qinf * bv * A1[i];
         Dm[2 * na + i] = qinf * bv * bv * A2[i];
     }
+    for (int j = 0; j < ns; j++)
+        if (!isfinite(A[j + (size_t)ns * j]))
+            return gfst_fail(err, GFST_ENONFINITE, "V", "the lag-state matrix (V/b) R overflows: scale the units");
+    for (size_t i = 0; i < nd; i++)
+        if (!isfinite(C[i]))
+            return gfst_fail(err, GFST_ENONFINITE, "qinf", "qinf D overflows: scale the units");
+    for (size_t i = 0; i < 3 * na; i++)
+        if (!isfinite(Dm[i]))
+            return gfst_fail(err, GFST_ENONFINITE, "qinf", "qinf [A0, (b/V) A1, (b/V)^2 A2] overflows: scale the units");
     return GFST_OK;
 }
 

@@ -204,6 +204,10 @@ static void test_ss_bad(void **state)
                      GFST_ENONFINITE);
     assert_string_equal(e.arg, "rfa.A1");
     assert_int_equal(gfst_rfa_ss(0, NC, NL, A0t, A1t, A2t, Dt, Et, Rt, 1.0, 1.0, 1.0, A, B, C, Dm, &e), GFST_ESIZE);
+    /* finite inputs whose state space overflows */
+    assert_int_equal(gfst_rfa_ss(NR, NC, NL, A0t, A1t, A2t, Dt, Et, Rt, 1.0, 1.0, 1e308, A, B, C, Dm, &e),
+                     GFST_ENONFINITE);
+    assert_string_equal(e.arg, "qinf");
 }
 
 int main(void)
