@@ -11,12 +11,12 @@
 #include "gfst/frf.h"
 #include "gfst/ident.h"
 #include "gfst/lsim.h"
-#include "gfst/rt.h"
 #include "gfst/uff.h"
 #include "gfst/sscs.h"
 #include "gfst/dlm.h"
 #include "gfst/spline.h"
 #include "gfst/rfa.h"
 #include "gfst/flutter.h"
+#include "gfst/rt.h"
 
 #endif
