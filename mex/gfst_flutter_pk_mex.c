@@ -1,11 +1,12 @@
-/* [sre, sim, Vf, ff, mode, nfail] = gfst_flutter_pk_mex(M, C, K, k, Q, V, rho, b): p-k roots. */
+/* [sre, sim, Vf, ff, mode, nfail, followed, steps] = gfst_flutter_pk_mex(M, C, K, k, Q, V, rho, b, track):
+ * p-k roots by the k iteration (track = 0) or by root tracking (track = 1: followed, steps). */
 #include "gfst_mex.h"
 #include "gfst/flutter.h"
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_flutter_pk";
-    gfst_mex_nargs(fn, nrhs, 8, 8, nlhs, 6);
+    gfst_mex_nargs(fn, nrhs, 9, 9, nlhs, 8);
     size_t n = mxGetM(prhs[0]);
     const double *M = gfst_mex_real(fn, prhs[0], "Mhh", n, n);
     const double *C = gfst_mex_real(fn, prhs[1], "Chh", n, n);
@@ -19,6 +20,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     size_t nv = mxGetM(prhs[5]);
     double rho = gfst_mex_scalar(fn, prhs[6], "rho");
     double b = gfst_mex_scalar(fn, prhs[7], "b");
+    int track = gfst_mex_scalar(fn, prhs[8], "method") != 0.0;
     if (n < 1 || nk < 1 || nv < 1)
         gfst_mex_error(fn, "gfst:badSize", "Mhh, k and V must not be empty");
     /* Roots come back as real and imaginary parts: Octave 7.3 under-allocates complex
@@ -26,10 +28,16 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     double *sre, *sim;
     mxArray *sa = gfst_mex_new_real(n, nv, &sre), *sb = gfst_mex_new_real(n, nv, &sim);
     double complex *s = gfst_mex_alloc(fn, n * nv * sizeof *s);
+    /* speeds taken: the grid plus halvings; more are counted but not recorded */
+    int maxsteps = track ? (int)(64 * nv) : 0, nsteps = 0;
+    int *followed = gfst_mex_alloc(fn, n * sizeof *followed);
+    double *steps = track ? gfst_mex_alloc(fn, (size_t)maxsteps * sizeof *steps) : NULL;
     gfst_flutter_res res;
     gfst_err err;
     gfst_err_clear(&err);
-    int st = gfst_flutter_pk((int)n, M, C, K, (int)nk, k, Q, (int)nv, V, rho, b, s, &res, &err);
+    int st = track ? gfst_flutter_pk_track((int)n, M, C, K, (int)nk, k, Q, (int)nv, V, rho, b, s, followed,
+                                           maxsteps, steps, &nsteps, &res, &err)
+                   : gfst_flutter_pk((int)n, M, C, K, (int)nk, k, Q, (int)nv, V, rho, b, s, &res, &err);
     mxFree(Q);
     if (st != GFST_OK) {
         mxDestroyArray(sa);
@@ -49,4 +57,19 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     double vals[4] = {res.Vf, res.ff, res.mode, res.nfail};
     for (int i = 0; i < 4 && i + 2 < nlhs; i++)
         plhs[i + 2] = mxCreateDoubleScalar(vals[i]);
+    if (nlhs > 6) {
+        double *f;
+        plhs[6] = gfst_mex_new_real(n, 1, &f);
+        for (size_t i = 0; i < n; i++)
+            f[i] = track ? followed[i] : 1.0;
+    }
+    if (nlhs > 7) {
+        size_t nr = track ? (size_t)(nsteps < maxsteps ? nsteps : maxsteps) : nv;
+        double *d;
+        plhs[7] = gfst_mex_new_real(1, nr, &d);
+        for (size_t i = 0; i < nr; i++)
+            d[i] = track ? steps[i] : V[i];
+    }
+    mxFree(followed);
+    mxFree(steps);
 }

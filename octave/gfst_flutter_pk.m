@@ -1,19 +1,44 @@
 % -*- texinfo -*-
-% @deftypefn {} {@var{fl} =} gfst_flutter_pk (@var{Mhh}, @var{Chh}, @var{Khh}, @var{k}, @var{Qhh}, @var{V}, @var{rho}, @var{b})
+% @deftypefn  {} {@var{fl} =} gfst_flutter_pk (@var{Mhh}, @var{Chh}, @var{Khh}, @var{k}, @var{Qhh}, @var{V}, @var{rho}, @var{b})
+% @deftypefnx {} {@var{fl} =} gfst_flutter_pk (@var{mdl}, @var{aero}, @var{V}, @var{rho})
+% @deftypefnx {} {@var{fl} =} gfst_flutter_pk (@dots{}, @var{name}, @var{value}, @dots{})
 % Flutter by the p-k method on aerodynamic matrices tabulated over reduced frequency.
 %
 % The aeroelastic equations are
 % @code{Mhh q'' + Chh q' + Khh q = qinf Qhh(k) q}, @code{qinf = rho V^2 / 2},
 % @code{k = w b / V}.  @var{Qhh} (n x n x nk) is interpolated in @var{k} by a
 % not-a-knot cubic spline per element (as @code{interp1 (..., 'spline')}).  For
-% each velocity and mode the root s of
+% each velocity and mode the root s solves
 % @example
-% s x = [0, I; -Mhh\(Khh - qinf real(Qhh(k))), -Mhh\(Chh - qinf (b/V) imag(Qhh(k))/k)] x
+% det (s^2 Mhh + s (Chh - qinf (b/V) imag(Qhh(k))/k) + Khh - qinf real(Qhh(k))) = 0,
+% k = imag(s) b / V
 % @end example
-% is iterated until @code{k = imag(s) b / V} converges (near k = 0, imag(Qhh)/k is
-% taken at k = 1e-4 max(k)).  Modes are followed from their in-vacuo roots with a
-% linear predictor in V and the nearest root, so that a branch does not jump.
-% The heavy loop runs in C (LAPACK dgeev).
+% (on the imaginary axis this is the flutter matrix
+% @code{-w^2 Mhh + i w Chh + Khh - qinf Qhh(k)}; near k = 0, imag(Qhh)/k is taken at
+% k = 1e-4 max(k)).
+%
+% The second form takes the modal model @var{mdl} of @code{gfst_modal} (fields
+% @code{Mq}, @code{Kq} and, if present, @code{Cq}) and the aerodynamic result
+% @var{aero} of @code{gfst_gaf}, @code{gfst_dlm} or @code{gfst_condensed_aero}
+% (fields @code{Q}, @code{k}, @code{b}), so that b is not passed again.
+%
+% Options (name-value pairs):
+% @table @code
+% @item method
+% @code{'track'} (default): every mode starts from the eigenproblem at the lowest
+% speed; its root is then followed over V by a predictor (quadratic extrapolation
+% of the last speeds taken) and Newton iteration on the determinant above, whose
+% derivative @code{det(F) tr(F^-1 dF)} comes from one LU per iteration (dQ/dk from
+% the splines).  The speed step is halved while Newton fails or a root would come
+% nearer another than a quarter (from its prediction) or a half (from its last
+% value) of their distance, so roots do not swap where frequencies come close.
+% The roots are those of @code{'eig'} (to about 1e-10).
+% @code{'eig'}: at every speed and mode the eigenvalues of
+% @code{[0, I; -Mhh\(Khh - qinf real(Qhh)), -Mhh\(Chh - qinf (b/V) imag(Qhh)/k)]} are
+% iterated until k converges, each mode taking the root nearest a linear prediction
+% in V (on a coarse V grid roots can switch between modes).
+% @end table
+% The heavy loop runs in C (LAPACK zgetrf or dgeev).
 %
 % @var{V} is a vector of increasing positive velocities.  Fields of @var{fl}:
 % @table @code
@@ -37,15 +62,40 @@
 % @code{det(Khh - qinf real(Qhh(0))) = 0}; NaN if none), @code{qinf} and @code{shape}
 % @item nfail
 % number of (mode, V) points whose k iteration did not converge
+% @item solver
+% the method used, @code{'track'} or @code{'eig'}
+% @item steps
+% the speeds actually taken (row; with @code{'eig'} the grid @var{V})
+% @item followed
+% n x 1 logical: the mode was followed by Newton iteration to the end (false if,
+% at the smallest step, it fell back to the k iteration somewhere, e.g. where a
+% pair of roots meets on the real axis); all true with @code{'eig'}
 % @end table
-% @seealso{gfst_flutter_ss, gfst_plot_vg, gfst_theodorsen}
+% @seealso{gfst_flutter_ss, gfst_plot_vg, gfst_theodorsen, gfst_modal, gfst_gaf}
 % @end deftypefn
 
-function fl = gfst_flutter_pk (Mhh, Chh, Khh, k, Qhh, V, rho, b)
+function fl = gfst_flutter_pk (varargin)
   fn = 'gfst_flutter_pk';
-  if nargin ~= 8
-    gfst_usage ('gfst_flutter_pk');
+  if nargin >= 1 && isstruct (varargin{1})
+    if nargin < 4
+      gfst_usage (fn);
+    end
+    [Mhh, Chh, Khh] = modal_matrices (fn, varargin{1});
+    [k, Qhh, b] = aero_fields (fn, varargin{2});
+    [V, rho] = varargin{3:4};
+    args = varargin(5:end);
+  else
+    if nargin < 8
+      gfst_usage (fn);
+    end
+    [Mhh, Chh, Khh, k, Qhh, V, rho, b] = varargin{1:8};
+    args = varargin(9:end);
   end
+  o = gfst_opts (fn, struct ('method', 'track'), args);
+  if ~ischar (o.method) || ~any (strcmpi (o.method, {'track', 'eig'}))
+    error ('gfst:badValue', '%s: method must be ''track'' or ''eig''', fn);
+  end
+  track = strcmpi (o.method, 'track');
   [n, V] = check_common (fn, Mhh, Chh, Khh, V, rho, b);
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonnegative', 'increasing');
   k = k(:);
@@ -58,13 +108,38 @@ function fl = gfst_flutter_pk (Mhh, Chh, Khh, k, Qhh, V, rho, b)
     error ('gfst:badSize', '%s: Qhh must be %d x %d x numel(k) (%d), it is %s', fn, n, n, nk, ...
            mat2str (size (Qhh)));
   end
-  [sr, si, Vf, ff, mode, nfail] = gfst_flutter_pk_mex (full (Mhh), full (Chh), full (Khh), k, ...
-                                                      complex (Qhh), V(:), rho, b);
+  [sr, si, Vf, ff, mode, nfail, followed, steps] = gfst_flutter_pk_mex (full (Mhh), full (Chh), ...
+      full (Khh), k, complex (Qhh), V(:), rho, b, double (track));
   s = complex (sr, si);
   Q0 = real (reshape (interp1 (k, reshape (permute (Qhh, [3 1 2]), nk, []), 0, 'spline', 'extrap'), n, n));
   fl = result (s, V, Vf, ff, mode, Khh, Q0, rho);
   fl.method = 'pk';
   fl.nfail = nfail;
+  fl.solver = lower (o.method);
+  fl.steps = steps;
+  fl.followed = followed ~= 0;
+end
+
+function [Mhh, Chh, Khh] = modal_matrices (fn, mdl)
+  if ~isfield (mdl, 'Mq') || ~isfield (mdl, 'Kq')
+    error ('gfst:badType', '%s: mdl must be a modal model with fields Mq, Kq (and Cq), see gfst_modal', fn);
+  end
+  Mhh = mdl.Mq;
+  Khh = mdl.Kq;
+  if isfield (mdl, 'Cq')
+    Chh = mdl.Cq;
+  else
+    Chh = zeros (size (Mhh));
+  end
+end
+
+function [k, Q, b] = aero_fields (fn, aero)
+  if ~isstruct (aero) || ~isfield (aero, 'Q') || ~isfield (aero, 'k') || ~isfield (aero, 'b')
+    error ('gfst:badType', '%s: aero must be an aerodynamic result with fields Q, k and b (gfst_gaf, gfst_dlm, gfst_condensed_aero)', fn);
+  end
+  k = aero.k;
+  Q = aero.Q;
+  b = aero.b;
 end
 
 function [n, V] = check_common (fn, Mhh, Chh, Khh, V, rho, b)

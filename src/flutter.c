@@ -115,10 +115,10 @@ done:
     return rc;
 }
 
-void gfst_ktable_eval(const gfst_ktable *t, double x, double *re, double *im)
+/* The table interval [k[lo], k[lo+1]] holding x (the end ones beyond the table). */
+static int ktable_interval(const gfst_ktable *t, double x)
 {
-    int nk = t->nk, ns = 2 * t->nel;
-    int lo = 0, hi = nk - 1;
+    int lo = 0, hi = t->nk - 1;
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
         if (t->k[mid] > x)
@@ -126,6 +126,12 @@ void gfst_ktable_eval(const gfst_ktable *t, double x, double *re, double *im)
         else
             lo = mid;
     }
+    return lo;
+}
+
+void gfst_ktable_eval(const gfst_ktable *t, double x, double *re, double *im)
+{
+    int ns = 2 * t->nel, lo = ktable_interval(t, x), hi = lo + 1;
     double h = t->k[hi] - t->k[lo], a = (t->k[hi] - x) / h, bb = (x - t->k[lo]) / h;
     double ca = (a * a * a - a) * h * h / 6.0, cb = (bb * bb * bb - bb) * h * h / 6.0;
     const double *ylo = t->y + (size_t)ns * lo, *yhi = t->y + (size_t)ns * hi;
@@ -134,6 +140,24 @@ void gfst_ktable_eval(const gfst_ktable *t, double x, double *re, double *im)
         re[e] = a * ylo[e] + bb * yhi[e] + ca * mlo[e] + cb * mhi[e];
         int f = t->nel + e;
         im[e] = a * ylo[f] + bb * yhi[f] + ca * mlo[f] + cb * mhi[f];
+    }
+}
+
+void gfst_ktable_eval_d(const gfst_ktable *t, double x, double *re, double *im, double *dre, double *dim)
+{
+    int ns = 2 * t->nel, lo = ktable_interval(t, x), hi = lo + 1;
+    double h = t->k[hi] - t->k[lo], a = (t->k[hi] - x) / h, bb = (x - t->k[lo]) / h;
+    double ca = (a * a * a - a) * h * h / 6.0, cb = (bb * bb * bb - bb) * h * h / 6.0;
+    /* d/dx of the same cubic: a' = -1/h, b' = 1/h */
+    double da = -(3.0 * a * a - 1.0) * h / 6.0, db = (3.0 * bb * bb - 1.0) * h / 6.0;
+    const double *ylo = t->y + (size_t)ns * lo, *yhi = t->y + (size_t)ns * hi;
+    const double *mlo = t->m2 + (size_t)ns * lo, *mhi = t->m2 + (size_t)ns * hi;
+    for (int e = 0; e < t->nel; e++) {
+        int f = t->nel + e;
+        re[e] = a * ylo[e] + bb * yhi[e] + ca * mlo[e] + cb * mhi[e];
+        im[e] = a * ylo[f] + bb * yhi[f] + ca * mlo[f] + cb * mhi[f];
+        dre[e] = (yhi[e] - ylo[e]) / h + da * mlo[e] + db * mhi[e];
+        dim[e] = (yhi[f] - ylo[f]) / h + da * mlo[f] + db * mhi[f];
     }
 }
 
@@ -326,6 +350,19 @@ static void find_flutter(void *ctx, solve_fn solve, int n, int nv, const double 
     }
 }
 
+/* Root of mode m at V[iv] predicted linearly from the grid (s: n x nv, s0: in vacuo). */
+static double complex grid_predict(int n, int iv, const double *V, const double complex *s,
+                                   const double complex *s0, int m)
+{
+    if (iv == 0)
+        return s0[m];
+    double complex s1 = s[m + (size_t)n * (iv - 1)];
+    if (iv == 1)
+        return s1;
+    double complex s2 = s[m + (size_t)n * (iv - 2)];
+    return s1 + (V[iv] - V[iv - 1]) / (V[iv - 1] - V[iv - 2]) * (s1 - s2);
+}
+
 static int check_common(int n, const double *M, const double *C, const double *K,
                         int nv, const double *V, double rho, double b, gfst_err *err)
 {
@@ -356,13 +393,120 @@ static int check_common(int n, const double *M, const double *C, const double *K
 typedef struct pkctx {
     int n;
     double rho, b, kfloor;
-    const double *MiK, *MiC;
+    double *MiK, *MiC;        /* M^-1 K, M^-1 C */
     gfst_ktable tab;          /* splines of M^-1 Q */
     double *qr, *qi, *qi2;    /* n x n values at k */
     eigws w;
     int *excl;                /* 2n flags for nearest_root */
     int maxit, nfail;
+    /* tracking only: k derivatives, F, dF/ds, dF/dk (n x n), zgetri workspace */
+    double *dqr, *dqi;
+    double complex *F, *Fs, *Fk, *zwork;
+    lapack_int *zpiv, lzwork;
 } pkctx;
+
+static void pk_free(pkctx *c)
+{
+    free(c->MiK);
+    free(c->MiC);
+    free(c->qr);
+    free(c->qi);
+    free(c->qi2);
+    free(c->excl);
+    free(c->dqr);
+    free(c->dqi);
+    free(c->F);
+    free(c->Fs);
+    free(c->Fk);
+    free(c->zwork);
+    free(c->zpiv);
+    eigws_free(&c->w);
+    gfst_ktable_free(&c->tab);
+}
+
+/* Checks, M^-1 K, M^-1 C, the splines of M^-1 Q(k) and the in-vacuo roots s0 (n). */
+static int pk_setup(pkctx *c, int n, const double *M, const double *C, const double *K,
+                    int nk, const double *k, const double complex *Q, int nv, const double *V,
+                    double rho, double b, int track, double complex *s0, gfst_err *err)
+{
+    memset(c, 0, sizeof *c);
+    int rc = check_common(n, M, C, K, nv, V, rho, b, err);
+    if (rc != GFST_OK)
+        return rc;
+    if (nk < 2)
+        return gfst_fail(err, GFST_ESIZE, "k", "at least two reduced frequencies are needed");
+    if ((rc = gfst_check_kgrid(nk, k, err)) != GFST_OK)
+        return rc;
+    size_t nn = (size_t)n * n;
+    c->n = n;
+    c->rho = rho;
+    c->b = b;
+    c->kfloor = 1e-4 * k[nk - 1];
+    c->maxit = 100;
+    double *lu = malloc(nn * sizeof *lu);
+    lapack_int *ipiv = malloc((size_t)n * sizeof *ipiv);
+    double *rhs = malloc(2 * nn * sizeof *rhs), *X = malloc(2 * nn * sizeof *X);
+    double complex *MiQ = malloc(nn * nk * sizeof *MiQ);
+    c->MiK = malloc(nn * sizeof *c->MiK);
+    c->MiC = malloc(nn * sizeof *c->MiC);
+    c->qr = malloc(nn * sizeof *c->qr);
+    c->qi = malloc(nn * sizeof *c->qi);
+    c->qi2 = malloc(nn * sizeof *c->qi2);
+    c->excl = malloc((size_t)2 * n * sizeof *c->excl);
+    int wrc = eigws_init(&c->w, 2 * n), trc = 0;
+    if (track) {
+        c->dqr = malloc(nn * sizeof *c->dqr);
+        c->dqi = malloc(nn * sizeof *c->dqi);
+        c->F = malloc(nn * sizeof *c->F);
+        c->Fs = malloc(nn * sizeof *c->Fs);
+        c->Fk = malloc(nn * sizeof *c->Fk);
+        c->zpiv = malloc((size_t)n * sizeof *c->zpiv);
+        double complex wq = 0.0;
+        lapack_int info = LAPACKE_zgetri_work(LAPACK_COL_MAJOR, n, NULL, n, NULL, &wq, -1);
+        c->lzwork = info == 0 && creal(wq) >= n ? (lapack_int)creal(wq) : 64 * (lapack_int)n;
+        c->zwork = malloc((size_t)c->lzwork * sizeof *c->zwork);
+        trc = !c->dqr || !c->dqi || !c->F || !c->Fs || !c->Fk || !c->zpiv || !c->zwork;
+    }
+    if (!lu || !ipiv || !rhs || !X || !MiQ || !c->MiK || !c->MiC || !c->qr || !c->qi || !c->qi2 ||
+        !c->excl || wrc || trc) {
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
+        goto done;
+    }
+    for (size_t i = 0; i < nn * nk; i++)
+        if (!isfinite(creal(Q[i])) || !isfinite(cimag(Q[i]))) {
+            rc = gfst_fail(err, GFST_ENONFINITE, "Qhh", "Qhh has a NaN or Inf value");
+            goto done;
+        }
+    memcpy(rhs, K, nn * sizeof *rhs);
+    memcpy(rhs + nn, C, nn * sizeof *rhs);
+    if (solve_m(n, M, 2 * n, rhs, X, lu, ipiv) != GFST_OK) {
+        rc = gfst_fail(err, GFST_ESINGULAR, "Mhh", "Mhh must be non-singular");
+        goto done;
+    }
+    memcpy(c->MiK, X, nn * sizeof *c->MiK);
+    memcpy(c->MiC, X + nn, nn * sizeof *c->MiC);
+    /* M^-1 Q(k_j): real and imaginary parts as 2n right-hand sides (LU reused). */
+    for (int q = 0; q < nk; q++) {
+        for (size_t i = 0; i < nn; i++) {
+            rhs[i] = creal(Q[i + nn * q]);
+            rhs[nn + i] = cimag(Q[i + nn * q]);
+        }
+        LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 2 * n, lu, n, ipiv, rhs, n);
+        for (size_t i = 0; i < nn; i++)
+            MiQ[i + nn * q] = rhs[i] + I * rhs[nn + i];
+    }
+    if ((rc = gfst_ktable_init(&c->tab, (int)nn, nk, k, MiQ, err)) != GFST_OK)
+        goto done;
+    if (vacuum_roots(n, c->MiK, c->MiC, s0) != GFST_OK)
+        rc = gfst_fail(err, GFST_ELAPACK, "Khh", "the in-vacuo eigenvalue problem failed");
+done:
+    free(lu);
+    free(ipiv);
+    free(rhs);
+    free(X);
+    free(MiQ);
+    return rc;
+}
 
 static void pk_matrix(pkctx *c, double V, double k)
 {
@@ -426,121 +570,277 @@ static int pk_solve(void *vctx, double V, double complex s_pred, double complex 
     return pk_iterate(vctx, V, s_pred, NULL, s_out);
 }
 
+/* All modes at V[iv] by the k iteration from predicted roots (pred: n scratch). */
+static int pk_eig_step(pkctx *c, int iv, const double *V, double complex *s, double complex *pred,
+                       const double complex *s0, gfst_err *err)
+{
+    int n = c->n;
+    double complex *sv = s + (size_t)n * iv;
+    for (int m = 0; m < n; m++) {
+        pred[m] = grid_predict(n, iv, V, s, s0, m);
+        if (pk_iterate(c, V[iv], pred[m], NULL, &sv[m]) != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
+    }
+    /* Two modes on one root: the one predicted farther from it looks again. */
+    for (int m = 1; m < n; m++)
+        for (int j = 0; j < m; j++) {
+            if (cabs(sv[m] - sv[j]) > 1e-7 * fmax(cabs(sv[m]), 1e-300))
+                continue;
+            int redo = cabs(pred[m] - sv[m]) >= cabs(pred[j] - sv[j]) ? m : j;
+            double complex taken = sv[redo == m ? j : m];
+            if (pk_iterate(c, V[iv], pred[redo], &taken, &sv[redo]) != GFST_OK)
+                return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
+        }
+    return GFST_OK;
+}
+
 int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
                     int nk, const double *k, const double complex *Q,
                     int nv, const double *V, double rho, double b,
                     double complex *s, gfst_flutter_res *res, gfst_err *err)
 {
-    int rc = check_common(n, M, C, K, nv, V, rho, b, err);
-    if (rc != GFST_OK)
-        return rc;
-    if (nk < 2)
-        return gfst_fail(err, GFST_ESIZE, "k", "at least two reduced frequencies are needed");
-    if ((rc = gfst_check_kgrid(nk, k, err)) != GFST_OK)
-        return rc;
-    size_t nn = (size_t)n * n;
     pkctx c;
-    memset(&c, 0, sizeof c);
-    c.n = n;
-    c.rho = rho;
-    c.b = b;
-    c.kfloor = 1e-4 * k[nk - 1];
-    c.maxit = 100;
-    double *lu = malloc(nn * sizeof *lu);
-    lapack_int *ipiv = malloc((size_t)n * sizeof *ipiv);
-    double *MiK = malloc(nn * sizeof *MiK), *MiC = malloc(nn * sizeof *MiC);
-    double *rhs = malloc(2 * nn * sizeof *rhs), *X = malloc(2 * nn * sizeof *X);
-    double complex *MiQ = malloc(nn * nk * sizeof *MiQ);
-    double complex *s0 = malloc((size_t)n * sizeof *s0);
-    c.qr = malloc(nn * sizeof *c.qr);
-    c.qi = malloc(nn * sizeof *c.qi);
-    c.qi2 = malloc(nn * sizeof *c.qi2);
-    c.excl = malloc((size_t)2 * n * sizeof *c.excl);
-    double complex *pred = malloc((size_t)n * sizeof *pred);
-    int wrc = eigws_init(&c.w, 2 * n);
-    if (!lu || !ipiv || !MiK || !MiC || !rhs || !X || !MiQ || !s0 || !c.qr || !c.qi || !c.qi2 ||
-        !c.excl || !pred || wrc) {
+    double complex *s0 = n > 0 ? malloc((size_t)n * sizeof *s0) : NULL;
+    double complex *pred = n > 0 ? malloc((size_t)n * sizeof *pred) : NULL;
+    int rc = pk_setup(&c, n, M, C, K, nk, k, Q, nv, V, rho, b, 0, s0, err);
+    if (rc == GFST_OK && (!s0 || !pred))
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
-        goto done;
+    for (int iv = 0; iv < nv && rc == GFST_OK; iv++)
+        rc = pk_eig_step(&c, iv, V, s, pred, s0, err);
+    if (rc == GFST_OK) {
+        find_flutter(&c, pk_solve, n, nv, V, s, res);
+        res->nfail = c.nfail;
     }
-    for (size_t i = 0; i < nn * nk; i++)
-        if (!isfinite(creal(Q[i])) || !isfinite(cimag(Q[i]))) {
-            rc = gfst_fail(err, GFST_ENONFINITE, "Qhh", "Qhh has a NaN or Inf value");
-            goto done;
+    free(s0);
+    free(pred);
+    pk_free(&c);
+    return rc;
+}
+
+/* ---- p-k by root tracking --------------------------------------------------------- */
+
+#define PK_NEWTON_MAXIT 12
+
+/* Newton iteration on det F(s) = 0 from s0, with (M^-1 times) the p-k flutter matrix
+ *   F(s) = s^2 I + s (M^-1 C - qinf (b/V) QI(k) / k) + M^-1 K - qinf QR(k),  k = Im(s) b / V,
+ * whose roots are the fixed points of pk_iterate (QR + i QI = M^-1 Q; on the axis F is
+ * the flutter matrix with Q(k)).  F is not analytic in s (k = Im s b / V), so the step
+ * solves the real 2 x 2 system in (Re s, Im s) of  1 + tr(F^-1 dF/dx) dx + tr(F^-1 dF/dy) dy = 0
+ * (d log det F = tr(F^-1 dF), one LU).  Returns 1 when converged, 0 otherwise. */
+static int pk_newton(pkctx *c, double V, double complex s0, double complex *s_out)
+{
+    int n = c->n;
+    size_t nn = (size_t)n * n;
+    double qinf = 0.5 * c->rho * V * V, bv = c->b / V;
+    double complex s = s0;
+    for (int it = 0; it < PK_NEWTON_MAXIT; it++) {
+        if (cimag(s) < 0.0)
+            s = conj(s);   /* F(conj s) = conj F(s): follow the root with Im s >= 0 */
+        double k = cimag(s) * bv;
+        int low = k < c->kfloor;
+        gfst_ktable_eval_d(&c->tab, k, c->qr, c->qi, c->dqr, c->dqi);
+        if (low)   /* QI/k frozen at the floor, as in pk_matrix */
+            gfst_ktable_eval(&c->tab, c->kfloor, c->qi2, c->qi);
+        double beta = qinf * bv / (low ? c->kfloor : k);
+        for (size_t e = 0; e < nn; e++) {
+            double d = c->MiC[e] - beta * c->qi[e];
+            double dbq = low ? 0.0 : beta * (c->dqi[e] - c->qi[e] / k);   /* d(beta QI)/dk */
+            c->F[e] = s * d + c->MiK[e] - qinf * c->qr[e];
+            c->Fs[e] = d;
+            c->Fk[e] = -(s * dbq + qinf * c->dqr[e]);
         }
-    memcpy(rhs, K, nn * sizeof *rhs);
-    memcpy(rhs + nn, C, nn * sizeof *rhs);
-    if (solve_m(n, M, 2 * n, rhs, X, lu, ipiv) != GFST_OK) {
-        rc = gfst_fail(err, GFST_ESINGULAR, "Mhh", "Mhh must be non-singular");
-        goto done;
-    }
-    memcpy(MiK, X, nn * sizeof *MiK);
-    memcpy(MiC, X + nn, nn * sizeof *MiC);
-    /* M^-1 Q(k_j): real and imaginary parts as 2n right-hand sides (LU reused). */
-    for (int q = 0; q < nk; q++) {
-        for (size_t i = 0; i < nn; i++) {
-            rhs[i] = creal(Q[i + nn * q]);
-            rhs[nn + i] = cimag(Q[i + nn * q]);
+        for (int i = 0; i < n; i++) {
+            c->F[i + (size_t)n * i] += s * s;
+            c->Fs[i + (size_t)n * i] += 2.0 * s;
         }
-        LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 2 * n, lu, n, ipiv, rhs, n);
-        for (size_t i = 0; i < nn; i++)
-            MiQ[i + nn * q] = rhs[i] + I * rhs[nn + i];
-    }
-    if ((rc = gfst_ktable_init(&c.tab, (int)nn, nk, k, MiQ, err)) != GFST_OK)
-        goto done;
-    c.MiK = MiK;
-    c.MiC = MiC;
-    if (vacuum_roots(n, MiK, MiC, s0) != GFST_OK) {
-        rc = gfst_fail(err, GFST_ELAPACK, "Khh", "the in-vacuo eigenvalue problem failed");
-        goto done;
-    }
-    for (int iv = 0; iv < nv; iv++) {
-        double complex *sv = s + (size_t)n * iv;
-        for (int m = 0; m < n; m++) {
-            if (iv == 0)
-                pred[m] = s0[m];
-            else if (iv == 1)
-                pred[m] = s[m];
-            else {
-                double complex s1 = s[m + (size_t)n * (iv - 1)], s2 = s[m + (size_t)n * (iv - 2)];
-                pred[m] = s1 + (V[iv] - V[iv - 1]) / (V[iv - 1] - V[iv - 2]) * (s1 - s2);
+        lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, c->F, n, c->zpiv);
+        if (info > 0) {   /* exactly singular: s is a root */
+            *s_out = s;
+            return 1;
+        }
+        if (info < 0 || LAPACKE_zgetri_work(LAPACK_COL_MAJOR, n, c->F, n, c->zpiv, c->zwork, c->lzwork))
+            return 0;
+        double complex a = 0.0, ck = 0.0;   /* tr(F^-1 Fs), tr(F^-1 Fk) */
+        for (int j = 0; j < n; j++)
+            for (int i = 0; i < n; i++) {
+                a += c->F[i + (size_t)n * j] * c->Fs[j + (size_t)n * i];
+                ck += c->F[i + (size_t)n * j] * c->Fk[j + (size_t)n * i];
             }
-            if (pk_iterate(&c, V[iv], pred[m], NULL, &sv[m]) != GFST_OK) {
-                rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
+        double complex cy = I * a + bv * ck;   /* d/dy = i d/ds + (b/V) d/dk */
+        double det = creal(a) * cimag(cy) - creal(cy) * cimag(a);
+        if (!(fabs(det) > 0.0) || !isfinite(det))
+            return 0;
+        double complex ds = -cimag(cy) / det + I * (cimag(a) / det);
+        s += ds;
+        if (!isfinite(creal(s)) || !isfinite(cimag(s)))
+            return 0;
+        if (cabs(ds) <= 1e-11 * cabs(s)) {
+            *s_out = cimag(s) < 0.0 ? conj(s) : s;
+            /* 0 < k < kfloor: next to a branch point on the real axis, left to the k iteration */
+            double kout = fabs(cimag(s)) * bv;
+            return !(kout > 0.0 && kout < c->kfloor);
+        }
+    }
+    return 0;
+}
+
+/* Newton from the prediction, the k iteration if Newton fails (flutter refinement). */
+static int pk_track_solve(void *vctx, double V, double complex s_pred, double complex *s_out)
+{
+    if (pk_newton(vctx, V, s_pred, s_out))
+        return GFST_OK;
+    return pk_iterate(vctx, V, s_pred, NULL, s_out);
+}
+
+/* Root of mode m at V extrapolated through the nh stored speeds (Lagrange, nh <= 3). */
+static double complex pk_extrapolate(int n, int nh, const double *Vh, const double complex *Sh, int m, double V)
+{
+    double complex p = 0.0;
+    for (int i = 0; i < nh; i++) {
+        double l = 1.0;
+        for (int j = 0; j < nh; j++)
+            if (j != i)
+                l *= (V - Vh[j]) / (Vh[i] - Vh[j]);
+        p += l * Sh[m + (size_t)n * i];
+    }
+    return p;
+}
+
+/* Past a branch point where a pair of roots meets on the real axis (from cur, complex, to
+ * the real root sr of the last k iteration, whose matrix c->w held at k = 0): of the two
+ * real roots about equally near cur, the less stable one, which shows divergence. */
+static double complex pk_less_stable_real(const pkctx *c, double complex cur, double complex sr)
+{
+    double d = cabs(sr - cur), best = creal(sr);
+    for (int i = 0; i < c->w.N; i++)
+        if (c->w.wi[i] == 0.0 && c->w.wr[i] > best && cabs(c->w.wr[i] - cur) <= 2.0 * d)
+            best = c->w.wr[i];
+    return best;
+}
+
+int gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
+                          int nk, const double *k, const double complex *Q,
+                          int nv, const double *V, double rho, double b,
+                          double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
+                          gfst_flutter_res *res, gfst_err *err)
+{
+    pkctx c;
+    double complex *s0 = n > 0 ? malloc((size_t)n * sizeof *s0) : NULL;
+    double complex *pred = n > 0 ? malloc((size_t)n * sizeof *pred) : NULL;
+    double complex *snew = n > 0 ? malloc((size_t)n * sizeof *snew) : NULL;
+    double complex *Sh = n > 0 ? malloc((size_t)3 * n * sizeof *Sh) : NULL;
+    double *dist = n > 0 ? malloc((size_t)n * sizeof *dist) : NULL;
+    int *okm = n > 0 ? malloc((size_t)n * sizeof *okm) : NULL;
+    int *passive = n > 0 ? malloc((size_t)n * sizeof *passive) : NULL;   /* k iteration in this V interval */
+    int rc = pk_setup(&c, n, M, C, K, nk, k, Q, nv, V, rho, b, 1, s0, err);
+    if (rc == GFST_OK && (!s0 || !pred || !snew || !Sh || !dist || !okm || !passive))
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
+    if (rc == GFST_OK && maxsteps > 0 && !steps)
+        rc = gfst_fail(err, GFST_EARG, "steps", "steps must hold maxsteps values");
+    if (rc != GFST_OK)
+        goto done;
+    /* the lowest speed from the eigenproblem, as the 'eig' method */
+    if ((rc = pk_eig_step(&c, 0, V, s, pred, s0, err)) != GFST_OK)
+        goto done;
+    double Vh[3] = {V[0], 0.0, 0.0};
+    int nh = 1, ns = 0;
+    memcpy(Sh, s, (size_t)n * sizeof *Sh);
+    for (int m = 0; m < n; m++)
+        followed[m] = 1;
+    if (maxsteps > 0)
+        steps[0] = V[0];
+    ns = 1;
+    double h = nv > 1 ? V[1] - V[0] : 0.0;
+    for (int iv = 1; iv < nv; iv++) {
+        double hgrid = V[iv] - V[iv - 1], hmin = 1e-6 * hgrid, Vc = V[iv - 1];
+        h = fmin(h, hgrid);
+        memset(passive, 0, (size_t)n * sizeof *passive);
+        while (Vc < V[iv]) {
+            double Vn = Vc + h > V[iv] - 1e-9 * hgrid ? V[iv] : Vc + h;
+            const double complex *cur = Sh + (size_t)n * (nh - 1);
+            /* a step is accepted when every root lies nearer its prediction than a quarter,
+             * and nearer its last value than half, of its distance to the nearest other
+             * root: roots cannot pass each other within a step */
+            for (int m = 0; m < n; m++) {
+                dist[m] = INFINITY;
+                for (int j = 0; j < n; j++)
+                    if (j != m)
+                        dist[m] = fmin(dist[m], cabs(cur[j] - cur[m]));
+            }
+            int all_ok = 1;
+            for (int m = 0; m < n; m++) {
+                pred[m] = pk_extrapolate(n, nh, Vh, Sh, m, Vn);
+                if (passive[m])
+                    continue;
+                okm[m] = pk_newton(&c, Vn, pred[m], &snew[m]) && cabs(snew[m] - pred[m]) < 0.25 * dist[m] &&
+                         cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                all_ok = all_ok && okm[m];
+                if (!all_ok && Vn - Vc > hmin)
+                    break;   /* this step will be halved anyway */
+            }
+            for (int m = 1; m < n && all_ok; m++)
+                for (int j = 0; j < m; j++)
+                    if (!passive[m] && !passive[j] && cabs(snew[m] - snew[j]) <= 1e-8 * cabs(snew[m]))
+                        all_ok = okm[m] = 0;
+            if (!all_ok && Vn - Vc > hmin) {
+                h = 0.5 * (Vn - Vc);
+                continue;
+            }
+            /* At the smallest step the modes that still fail (e.g. at a branch point where
+             * a pair of roots meets on the real axis) take the k iteration up to V[iv]. */
+            for (int m = 0; m < n; m++)
+                if (!passive[m] && !okm[m])
+                    passive[m] = 1, followed[m] = 0;
+            int nfail0 = c.nfail;   /* nfail counts grid speeds only */
+            for (int m = 0; m < n && rc == GFST_OK; m++) {
+                if (!passive[m])
+                    continue;
+                /* from the last root (extrapolation is poor near a branch point), not on
+                 * a root another mode holds */
+                rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
+                if (rc == GFST_OK && cimag(snew[m]) == 0.0 && cimag(cur[m]) > 0.0)
+                    snew[m] = pk_less_stable_real(&c, cur[m], snew[m]);
+                for (int j = 0; j < n && rc == GFST_OK; j++)
+                    if (j != m && (!passive[j] || j < m) &&
+                        cabs(snew[m] - snew[j]) <= 1e-7 * fmax(cabs(snew[m]), 1e-300))
+                        rc = pk_iterate(&c, Vn, cur[m], &snew[j], &snew[m]);
+            }
+            if (rc != GFST_OK) {
+                rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vn);
                 goto done;
             }
-        }
-        /* Two modes on one root: the one predicted farther from it looks again. */
-        for (int m = 1; m < n; m++)
-            for (int j = 0; j < m; j++) {
-                if (cabs(sv[m] - sv[j]) > 1e-7 * fmax(cabs(sv[m]), 1e-300))
-                    continue;
-                int redo = cabs(pred[m] - sv[m]) >= cabs(pred[j] - sv[j]) ? m : j;
-                double complex taken = sv[redo == m ? j : m];
-                if (pk_iterate(&c, V[iv], pred[redo], &taken, &sv[redo]) != GFST_OK) {
-                    rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
-                    goto done;
-                }
+            if (Vn < V[iv])
+                c.nfail = nfail0;
+            if (all_ok && Vn - Vc >= 0.5 * h)   /* (Vc + h) - Vc may round below h */
+                h *= 2.0;
+            if (nh == 3) {
+                Vh[0] = Vh[1];
+                Vh[1] = Vh[2];
+                memmove(Sh, Sh + n, (size_t)2 * n * sizeof *Sh);
+                nh = 2;
             }
+            Vh[nh] = Vn;
+            memcpy(Sh + (size_t)n * nh, snew, (size_t)n * sizeof *Sh);
+            nh++;
+            if (ns < maxsteps)
+                steps[ns] = Vn;
+            ns++;
+            Vc = Vn;
+        }
+        memcpy(s + (size_t)n * iv, Sh + (size_t)n * (nh - 1), (size_t)n * sizeof *s);
     }
-    find_flutter(&c, pk_solve, n, nv, V, s, res);
+    *nsteps = ns;
+    find_flutter(&c, pk_track_solve, n, nv, V, s, res);
     res->nfail = c.nfail;
 done:
-    free(lu);
-    free(ipiv);
-    free(MiK);
-    free(MiC);
-    free(rhs);
-    free(X);
-    free(MiQ);
     free(s0);
-    free(c.qr);
-    free(c.qi);
-    free(c.qi2);
-    free(c.excl);
     free(pred);
-    eigws_free(&c.w);
-    gfst_ktable_free(&c.tab);
+    free(snew);
+    free(Sh);
+    free(dist);
+    free(okm);
+    free(passive);
+    pk_free(&c);
     return rc;
 }
 
@@ -651,14 +951,7 @@ int gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
     }
     for (int iv = 0; iv < nv; iv++) {
         for (int m = 0; m < n; m++) {
-            if (iv == 0)
-                pred[m] = s0[m];
-            else if (iv == 1)
-                pred[m] = s[m];
-            else {
-                double complex s1 = s[m + (size_t)n * (iv - 1)], s2 = s[m + (size_t)n * (iv - 2)];
-                pred[m] = s1 + (V[iv] - V[iv - 1]) / (V[iv - 1] - V[iv - 2]) * (s1 - s2);
-            }
+            pred[m] = grid_predict(n, iv, V, s, s0, m);
         }
         rc = ss_matrix(&c, V[iv]);
         if (rc != GFST_OK) {

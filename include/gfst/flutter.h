@@ -28,6 +28,8 @@ int gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
                      const double complex *Q, gfst_err *err);
 /* re, im: nel values at k (no allocation). */
 void gfst_ktable_eval(const gfst_ktable *t, double k, double *re, double *im);
+/* The same and the derivatives d/dk (dre, dim: nel values each). */
+void gfst_ktable_eval_d(const gfst_ktable *t, double k, double *re, double *im, double *dre, double *dim);
 void gfst_ktable_free(gfst_ktable *t);
 
 /* Results of a flutter sweep. */
@@ -48,6 +50,23 @@ int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
                     int nk, const double *k, const double complex *Q,
                     int nv, const double *V, double rho, double b,
                     double complex *s, gfst_flutter_res *res, gfst_err *err);
+
+/* p-k method by root tracking: the same roots as gfst_flutter_pk (the fixed points of its
+ * k iteration), started at V[0] by it, then followed over V by a predictor (quadratic
+ * extrapolation of the last speeds taken) and Newton iteration on the determinant of
+ *   F(s) = s^2 M + s (C - qinf (b/V) QI(k) / k) + K - qinf QR(k),  k = Im(s) b / V
+ * (= s^2 M + s C + K - qinf Q(k) on the axis), its derivative tr(F^-1 dF) from one LU per
+ * iteration and Q, dQ/dk from the splines.  The speed step is halved while a Newton
+ * iteration fails or a root moves from its prediction by a quarter of its distance to
+ * another root (so roots do not swap); at 1e-6 of the grid step the failing modes take the
+ * k iteration and their followed[] flag (n, 1 = tracked to the end) is cleared.
+ * steps: the first maxsteps speeds taken (may be NULL if maxsteps = 0); *nsteps: their
+ * number (may exceed maxsteps). */
+int gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
+                          int nk, const double *k, const double complex *Q,
+                          int nv, const double *V, double rho, double b,
+                          double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
+                          gfst_flutter_res *res, gfst_err *err);
 
 /* Eigenvalues of the aeroelastic state space over V, x = [q; qd; lag states]:
  *   (M - qinf (b/V)^2 A2) qdd + (C - qinf (b/V) A1) qd + (K - qinf A0) q = qinf D xa,
