@@ -1,6 +1,7 @@
 % -*- texinfo -*-
 % @deftypefn  {} {@var{Qem} =} gfst_condensed_aero (@var{aero}, @var{mach}, @var{k}, @var{b}, @var{xy_meas}, @var{xy_exc})
 % @deftypefnx {} {@var{Qem} =} gfst_condensed_aero (@dots{}, @var{name}, @var{value})
+% @deftypefnx {} {[@var{Qem}, @var{res}] =} gfst_condensed_aero (@dots{})
 % Condensed aerodynamic force matrix of the GFST (paper Eq. 31), without q_inf.
 %
 % The ground test measures the displacements z_m at n_meas points @var{xy_meas} and applies
@@ -17,6 +18,8 @@
 % positive along the normal, like z_m.  G_e' carries the box forces to the excitation
 % points with the same virtual work.  The options of @code{gfst_dlm} are passed on;
 % @code{'spline'} chooses 'ips' (default) or 'beam' for both point sets.
+% @var{res} is the aerodynamic result struct (fields @code{Q} = @var{Qem}, @code{k}
+% (column), @code{b}, @code{mach}), which @code{gfst_rfa (res, ...)} takes without b.
 %
 % Example:
 % @example
@@ -25,7 +28,7 @@
 % @seealso{gfst_gaf, gfst_dlm, gfst_spline_ips}
 % @end deftypefn
 
-function Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, varargin)
+function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, varargin)
   fn = 'gfst_condensed_aero';
   if nargin < 6
     gfst_usage ('gfst_condensed_aero');
@@ -47,6 +50,9 @@ function Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, varargin)
   % Qem(:,:,j) = G_e' S D_j^-1 (G_m' + i k/b G_m), in C with an LU solve per k
   Qem = gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
                              opt.sym, opt.scheme, opt.approx, opt.threads, Gm, Gmx, Ge);
+  if nargout > 1
+    res = gfst_aero_result ('make', Qem, k, b, mach);
+  end
 end
 
 %!shared aero, xm, xe
@@ -68,6 +74,16 @@ end
 %!   % total force of fe equals the generalised heave force of the pitch mode
 %!   assert (sum (fe), Q(1,2,j), 1e-9 * abs (Q(1,2,j)));
 %! end
+%! % the result struct carries k, b and Mach; gfst_rfa takes it as it is
+%! [Q2, r] = gfst_condensed_aero (aero, 0.2, [0 0.05 0.4], 0.375, xm, xe);
+%! assert (r.Q, Q2);
+%! assert (r.k, [0; 0.05; 0.4]);
+%! assert ([r.b r.mach], [0.375 0.2]);
+%! f1 = gfst_rfa (r, 'roger', -0.2);
+%! f2 = gfst_rfa ([0 0.05 0.4], Q2, 'roger', -0.2);
+%! assert (f1.A0, f2.A0);
+%! assert (f1.E, f2.E);
+%! assert ([f1.b f1.mach], [0.375 0.2]);
 
 %!error <aero must be a mesh> gfst_condensed_aero (1, 0, 0, 1, xm, xe)
 %!error <spline must be> gfst_condensed_aero (aero, 0, 0, 1, xm, xe, 'spline', 'q')

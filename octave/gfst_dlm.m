@@ -45,7 +45,8 @@
 % 'lu': D's LU factors from LAPACK zgetrf (for timing; pivots are not returned)
 % @end table
 % @var{info} has the C wall-clock times @code{t_aic} (matrix build) and @code{t_solve}
-% (inversion or factorisation) in seconds.
+% (inversion or factorisation) in seconds, and the fields of an aerodynamic result:
+% @code{Q} (= @var{A}), @code{k} (column), @code{b} and @code{mach}.
 %
 % Example: lift-curve slope of a rectangular wing of aspect ratio 4
 % @example
@@ -72,7 +73,9 @@ function [A, info] = gfst_dlm (aero, mach, k, b, varargin)
   opt = gfst_dlm_options (fn, varargin);
   [A, t] = gfst_dlm_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
                          opt.sym, opt.scheme, opt.approx, opt.threads, opt.output);
-  info = struct ('t_aic', t(1), 't_solve', t(2));
+  info = gfst_aero_result ('make', A, k, b, mach);
+  info.t_aic = t(1);
+  info.t_solve = t(2);
 end
 
 function check_aero (fn, aero)
@@ -105,6 +108,13 @@ end
 %! [F, info] = gfst_dlm (aero, 0.5, 0.4, 0.5, 'sym', 1, 'output', 'lu');
 %! assert (sum (log (abs (diag (F)))), log (abs (det (D))), 1e-9);
 %! assert (info.t_aic >= 0 && info.t_solve >= 0);
+
+%!test
+%! % info is an aerodynamic result: the matrices with their k, b and Mach
+%! [A, info] = gfst_dlm (aero, 0.5, [0.2 0.4], 0.5);
+%! assert (info.Q, A);
+%! assert (info.k, [0.2; 0.4]);
+%! assert ([info.b info.mach], [0.5 0.5]);
 
 %!test
 %! % two OpenMP threads give the same matrix as one

@@ -80,8 +80,8 @@ function fl = gfst_flutter_pk (varargin)
     if nargin < 4
       gfst_usage (fn);
     end
-    [Mhh, Chh, Khh] = modal_matrices (fn, varargin{1});
-    [k, Qhh, b] = aero_fields (fn, varargin{2});
+    [Mhh, Chh, Khh] = gfst_mdl_mck (fn, varargin{1});
+    [k, Qhh, b] = gfst_aero_result ('unpack', fn, 'aero', varargin{2});
     [V, rho] = varargin{3:4};
     args = varargin(5:end);
   else
@@ -118,28 +118,6 @@ function fl = gfst_flutter_pk (varargin)
   fl.solver = lower (o.method);
   fl.steps = steps;
   fl.followed = followed ~= 0;
-end
-
-function [Mhh, Chh, Khh] = modal_matrices (fn, mdl)
-  if ~isfield (mdl, 'Mq') || ~isfield (mdl, 'Kq')
-    error ('gfst:badType', '%s: mdl must be a modal model with fields Mq, Kq (and Cq), see gfst_modal', fn);
-  end
-  Mhh = mdl.Mq;
-  Khh = mdl.Kq;
-  if isfield (mdl, 'Cq')
-    Chh = mdl.Cq;
-  else
-    Chh = zeros (size (Mhh));
-  end
-end
-
-function [k, Q, b] = aero_fields (fn, aero)
-  if ~isstruct (aero) || ~isfield (aero, 'Q') || ~isfield (aero, 'k') || ~isfield (aero, 'b')
-    error ('gfst:badType', '%s: aero must be an aerodynamic result with fields Q, k and b (gfst_gaf, gfst_dlm, gfst_condensed_aero)', fn);
-  end
-  k = aero.k;
-  Q = aero.Q;
-  b = aero.b;
 end
 
 function [n, V] = check_common (fn, Mhh, Chh, Khh, V, rho, b)
@@ -244,6 +222,93 @@ end
 %!             'E', zeros (0, 2), 'R', zeros (0));
 %! fs = gfst_flutter_ss (eye (2), diag ([0.02 0.04]), diag ([1 4]), f, V, rho, 1);
 %! assert (2*pi*fs.freq_hz, [w1; w2], 1e-10);
+
+%!test
+%! % 'track' (default) and 'eig' solve the same equation: equal roots on the typical
+%! % section, also where the plunge pair meets on the real axis (V = 2.26)
+%! ft = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V, rho, b);
+%! fe = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V, rho, b, 'method', 'eig');
+%! assert (ft.solver, 'track');
+%! assert (fe.solver, 'eig');
+%! assert (ft.s, fe.s, 1e-8 * max (abs (fe.s(:))));
+%! assert (ft.Vf, fe.Vf, 1e-10 * fe.Vf);
+%! assert (ft.ff, fe.ff, 1e-10 * fe.ff);
+%! assert (fe.steps, V);
+%! assert (ft.steps(1), V(1));
+%! assert (ft.steps(end), V(end));
+%! assert (all (ismember (V, ft.steps)) && all (diff (ft.steps) > 0));
+%! assert (ft.followed, [false; true]);   % the plunge root passed the branch point
+%! assert (fe.followed, [true; true]);
+
+%!test
+%! % close frequencies: two modes whose frequencies would cross, weakly coupled
+%! % (veering, the nearest gap 0.01 rad/s).  On a coarse grid the tracked roots equal
+%! % those tracked on a 20 times finer one (continuous curves); the 'eig' roots of
+%! % the two modes switch where the frequencies meet.
+%! kk = linspace (0, 3, 16)';
+%! Qx = repmat ([-1 0.002; 0.002 1], [1 1 numel(kk)]);
+%! Cx = diag ([0.03 0.03]); Kx = diag ([1 4]);
+%! Vc = linspace (0.1, 2.4, 24); Vfine = linspace (0.1, 2.4, 461);
+%! tf = gfst_flutter_pk (eye (2), Cx, Kx, kk, Qx, Vfine, 1, 1);
+%! tc = gfst_flutter_pk (eye (2), Cx, Kx, kk, Qx, Vc, 1, 1);
+%! ec = gfst_flutter_pk (eye (2), Cx, Kx, kk, Qx, Vc, 1, 1, 'method', 'eig');
+%! sf = tf.s(:, 1:20:end);
+%! assert (tc.s, sf, 1e-9);
+%! assert (all (tc.followed));
+%! assert (numel (tc.steps) > numel (Vc));   % the step was shrunk near the veering
+%! % tracked: mode 1 stays the lower frequency (veering); 'eig': mode 1 takes the root of mode 2 beyond
+%! assert (all (tc.freq_hz(1,:) < tc.freq_hz(2,:)));
+%! j = find (ec.freq_hz(1,:) > ec.freq_hz(2,:));
+%! assert (~isempty (j) && j(1) > 1);
+%! assert (ec.s(:, 1:j(1)-1), sf(:, 1:j(1)-1), 1e-9);
+%! assert (ec.s(:, j), sf([2 1], j), 1e-9);
+%! % 'eig' crosses over on the fine grid as well
+%! ef = gfst_flutter_pk (eye (2), Cx, Kx, kk, Qx, Vfine, 1, 1, 'method', 'eig');
+%! assert (ef.s(:, end), tf.s([2 1], end), 1e-9);
+
+%!test
+%! % 20-mode clamped trapezoidal plate (12 x 6 plate elements, 6 x 6 doublet-lattice
+%! % boxes), modes 18 and 19 (1476 and 1486 Hz) close: the tracked roots on 12 speeds
+%! % equal those on a 16 times finer grid; the 'eig' roots of 18 and 19 switch
+%! fe = gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 12, 6);
+%! fe = gfst_fe_clamp (fe, 'edge', 1);
+%! [Mp, Kp] = gfst_fe_matrices (fe);
+%! mdl = gfst_modal (Mp, Kp, 20, 0.01);
+%! W = gfst_fe_interp (fe, mdl.Phi, fe.nodes);
+%! panel = struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 6, 'nchord', 6);
+%! kp = [0, logspace(-2, log10 (5), 20)]';
+%! [~, aero] = gfst_gaf (gfst_aero_mesh (panel), 0, kp, 0.375, fe.nodes, W(1:3:end, :));
+%! Vc = linspace (50, 1500, 12); Vfine = linspace (50, 1500, 177);
+%! tf = gfst_flutter_pk (mdl, aero, Vfine, 1.225);
+%! tc = gfst_flutter_pk (mdl, aero, Vc, 1.225);
+%! ec = gfst_flutter_pk (mdl, aero, Vc, 1.225, 'method', 'eig');
+%! sf = tf.s(:, 1:16:end);
+%! assert (tc.s, sf, 1e-9 * max (abs (sf(:))));
+%! assert (tc.Vf, tf.Vf, 1e-9 * tf.Vf);
+%! assert (ec.Vf, tf.Vf, 1e-9 * tf.Vf);
+%! assert (tc.followed([1 3:20]), true (19, 1));
+%! assert (ec.s(18:19, 1:2), sf(18:19, 1:2), 1e-8 * abs (sf(19,1)));
+%! assert (ec.s(18:19, 3:end), sf([19 18], 3:end), 1e-8 * abs (sf(19,1)));
+%! assert (abs (ec.s(18,3) - ec.s(18,2)) > 10 * abs (tc.s(18,3) - tc.s(18,2)));
+
+%!test
+%! % the modal-model form with an aerodynamic result struct equals the matrix form
+%! mdl = struct ('Mq', Mh, 'Kq', Kh);
+%! aero = struct ('Q', Q, 'k', k, 'b', b, 'mach', 0);
+%! f1 = gfst_flutter_pk (mdl, aero, V, rho);
+%! f2 = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V, rho, b);
+%! assert (f1.s, f2.s, 0);
+%! assert (f1.Vf, f2.Vf, 0);
+%! mdl.Cq = 0.01 * Kh;
+%! f3 = gfst_flutter_pk (mdl, aero, V, rho, 'method', 'eig');
+%! f4 = gfst_flutter_pk (Mh, 0.01 * Kh, Kh, k, Q, V, rho, b, 'method', 'eig');
+%! assert (f3.s, f4.s, 0);
+
+%!error <method must be 'track' or 'eig'> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1, 'method', 'k')
+%!error <unknown option 'metod'> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1, 'metod', 'eig')
+%!error <mdl must be a modal model> gfst_flutter_pk (struct ('M', 1), struct ('Q', 0, 'k', 0, 'b', 1), 1, 1)
+%!error <aero must be an aerodynamic result with fields Q, k and b> gfst_flutter_pk (struct ('Mq', 1, 'Kq', 1), struct ('Q', 0, 'k', 0), 1, 1)
+%!error <wrong number of arguments> gfst_flutter_pk (struct ('Mq', 1, 'Kq', 1), struct ('Q', 0, 'k', 0, 'b', 1), 1)
 
 %!error <k must be strictly increasing> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.2 0.1], zeros (2,2,3), 1, 1, 1)
 %!error <Qhh must be 2 x 2 x numel> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1 0.2], zeros (2,2,2), 1, 1, 1)

@@ -1,5 +1,6 @@
 % -*- texinfo -*-
-% @deftypefn {} {@var{fl} =} gfst_flutter_ss (@var{Mhh}, @var{Chh}, @var{Khh}, @var{rfa}, @var{V}, @var{rho}, @var{b})
+% @deftypefn  {} {@var{fl} =} gfst_flutter_ss (@var{Mhh}, @var{Chh}, @var{Khh}, @var{rfa}, @var{V}, @var{rho}, @var{b})
+% @deftypefnx {} {@var{fl} =} gfst_flutter_ss (@var{mdl}, @var{rfa}, @var{V}, @var{rho})
 % Flutter from the eigenvalues of the aeroelastic state space built on a rational
 % approximation @var{rfa} of the generalised aerodynamic forces (paper Eq. 32-33).
 %
@@ -12,7 +13,10 @@
 % computed in C (LAPACK dgeev) for each velocity; the n structural roots are
 % followed from the in-vacuo ones by a linear predictor in V and a greedy
 % nearest assignment (each root used once), the lag roots are left out.
-% @var{rfa} must be square (n x n, from @code{gfst_rfa}).
+% @var{rfa} must be square (n x n, from @code{gfst_rfa}).  The second form takes
+% the modal model @var{mdl} of @code{gfst_modal} (fields @code{Mq}, @code{Kq}, and
+% @code{Cq} if present) and b from @code{rfa.b}, set when @var{rfa} was fitted to an
+% aerodynamic result (@code{gfst_rfa (res, ...)}).
 %
 % @var{fl} has the fields of @code{gfst_flutter_pk} (@code{V, s, freq_hz, damping,
 % zeta, Vf, ff, flutter_mode, divergence}), with the same damping convention
@@ -25,7 +29,14 @@
 
 function fl = gfst_flutter_ss (Mhh, Chh, Khh, rfa, V, rho, b)
   fn = 'gfst_flutter_ss';
-  if nargin ~= 7
+  if nargin == 4 && isstruct (Mhh)   % gfst_flutter_ss (mdl, rfa, V, rho)
+    [V, rho, rfa] = deal (Khh, rfa, Chh);
+    [Mhh, Chh, Khh] = gfst_mdl_mck (fn, Mhh);
+    if ~isstruct (rfa) || ~isfield (rfa, 'b') || ~(rfa.b > 0)
+      error ('gfst:badValue', '%s: rfa.b must be set (fit with gfst_rfa (res, ...)) or give b', fn);
+    end
+    b = rfa.b;
+  elseif nargin ~= 7
     gfst_usage ('gfst_flutter_ss');
   end
   gfst_check (fn, 'Mhh', Mhh, 'real', 'finite', 'square', 'nonempty');
@@ -107,6 +118,18 @@ end
 %! assert (isnan (fl.Vf));
 %! assert (all (fl.damping(:) < 0));
 
+%!test
+%! % modal model and an RFA fitted to an aerodynamic result: b from the fit
+%! res = struct ('Q', Q, 'k', k, 'b', b, 'mach', 0);
+%! f = gfst_rfa (res, 'ms', diag (rfa.R), 'exact_k0', true);
+%! assert (f.b, b);
+%! f1 = gfst_flutter_ss (struct ('Mq', Mh, 'Kq', Kh), f, V, rho);
+%! f2 = gfst_flutter_ss (Mh, zeros (2), Kh, f, V, rho, b);
+%! assert (f1.s, f2.s, 0);
+%! assert (f1.Vf, f2.Vf, 0);
+
+%!error <rfa.b must be set> gfst_flutter_ss (struct ('Mq', 1, 'Kq', 1), struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), 1, 1)
+%!error <mdl must be a modal model> gfst_flutter_ss (struct ('M', 1), struct ('A0', 1, 'b', 1), 1, 1)
 %!error <rfa must be 2 x 2> gfst_flutter_ss (eye (2), zeros (2), eye (2), struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), 1, 1, 1)
 %!error <strictly negative> gfst_flutter_ss (1, 0, 1, struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', 0.2), 1, 1, 1)
 %!error <rho must be positive> gfst_flutter_ss (1, 0, 1, struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), 1, -1, 1)

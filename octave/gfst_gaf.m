@@ -1,6 +1,7 @@
 % -*- texinfo -*-
 % @deftypefn  {} {@var{Q} =} gfst_gaf (@var{aero}, @var{mach}, @var{k}, @var{b}, @var{xy_struct}, @var{Phi_struct})
 % @deftypefnx {} {@var{Q} =} gfst_gaf (@dots{}, @var{name}, @var{value})
+% @deftypefnx {} {[@var{Q}, @var{res}] =} gfst_gaf (@dots{})
 % Generalised aerodynamic forces of a modal model by the doublet-lattice method.
 %
 % @var{Phi_struct} (ns x nmodes) holds the mode shapes' displacements along the surface
@@ -16,6 +17,10 @@
 % @code{gfst_dlm} ('sym', 'scheme', 'approx', 'threads') are passed on, and
 % @code{'spline'} chooses 'ips' (default) or 'beam'.
 %
+% @var{res} is the aerodynamic result struct with fields @code{Q}, @code{k} (column),
+% @code{b} and @code{mach}: @code{gfst_flutter_pk (mdl, res, V, rho)} and
+% @code{gfst_rfa (res, ...)} take it without b again.
+%
 % Example: heave and pitch (about x = 0) of a rectangular wing
 % @example
 % aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0 2 0], 'c4', 1, ...
@@ -26,7 +31,7 @@
 % @seealso{gfst_dlm, gfst_condensed_aero, gfst_spline_ips}
 % @end deftypefn
 
-function Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
+function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   fn = 'gfst_gaf';
   if nargin < 6
     gfst_usage ('gfst_gaf');
@@ -53,6 +58,9 @@ function Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   Q = gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
                            opt.sym, opt.scheme, opt.approx, opt.threads, ...
                            Gzc * Phi_struct, Gxc * Phi_struct, Gzl * Phi_struct);
+  if nargout > 1
+    res = gfst_aero_result ('make', Q, k, b, mach);
+  end
 end
 
 %!shared aero, xy
@@ -68,6 +76,15 @@ end
 %! assert (real (Q(1,2)), CLa * sum (aero.area), 1e-10);
 %! assert (Q(:,1), [0; 0], 1e-12);          % steady heave: no normalwash, no force
 %! assert (real (Q(2,2)) < 0);              % lift acts aft of x = 0, where the pitch mode is negative
+
+%!test
+%! % the result struct carries k, b and Mach with the forces
+%! Phi = [ones(5,1) -xy(:,1)];
+%! [Q, r] = gfst_gaf (aero, 0.3, [0 0.4 0.8], 0.5, xy, Phi);
+%! assert (r.Q, Q);
+%! assert (r.k, [0; 0.4; 0.8]);
+%! assert (r.b, 0.5);
+%! assert (r.mach, 0.3);
 
 %!test
 %! % rigid modes do not depend on where the structural points are

@@ -1,6 +1,7 @@
 % -*- texinfo -*-
 % @deftypefn {} {@var{rfa} =} gfst_rfa (@var{k}, @var{Q}, 'roger', @var{lags})
 % @deftypefnx {} {@var{rfa} =} gfst_rfa (@var{k}, @var{Q}, 'ms', @var{lags}, @var{name}, @var{value}, ...)
+% @deftypefnx {} {@var{rfa} =} gfst_rfa (@var{res}, @var{method}, @var{lags}, @dots{})
 % Rational function approximation of an aerodynamic matrix tabulated over
 % reduced frequency (paper Eq. 32):
 % @example
@@ -9,6 +10,10 @@
 %
 % @var{k} (nk >= 2, >= 0, strictly increasing) and @var{Q} (nr x nc x nk, complex):
 % square modal matrices or rectangular condensed ones (excitation x measurement).
+% Instead of @var{k} and @var{Q}, an aerodynamic result @var{res} of @code{gfst_gaf},
+% @code{gfst_dlm} or @code{gfst_condensed_aero} (fields @code{Q}, @code{k}, @code{b},
+% @code{mach}) may be given; its @code{b} and @code{mach} are then kept in @var{rfa},
+% so that @code{gfst_flutter_ss (mdl, rfa, V, rho)} needs no b.
 % @var{lags} is the vector of lag roots (strictly negative, units of p) or their
 % number; then the roots are spread over the k range as
 % @code{r_l = -1.7 max(k) (l/(n+1))^2} (Karpel and Tiffany's rule).  With
@@ -46,6 +51,7 @@
 %
 % Fields of @var{rfa}: @code{A0, A1, A2} (nr x nc), @code{D} (nr x ns), @code{E}
 % (ns x nc), @code{R} (ns x ns diagonal), @code{lags}, @code{method}, @code{k},
+% @code{b} and @code{mach} (from @var{res}; NaN when fitted from @var{k}, @var{Q}),
 % @code{rcond} (smallest reciprocal condition number, columns equilibrated, of
 % the least-squares problems: a warning @code{gfst:illConditioned} is given below
 % 1e-8), @code{iters}, and @code{err}, a struct with
@@ -57,7 +63,19 @@
 
 function rfa = gfst_rfa (k, Q, method, lags, varargin)
   fn = 'gfst_rfa';
-  if nargin < 4
+  b = NaN;
+  mach = NaN;
+  if nargin >= 1 && isstruct (k)   % gfst_rfa (res, method, lags, ...)
+    if nargin < 3
+      gfst_usage ('gfst_rfa');
+    end
+    if nargin >= 4
+      varargin = [{lags}, varargin];
+    end
+    lags = method;
+    method = Q;
+    [k, Q, b, mach] = gfst_aero_result ('unpack', fn, 'res', k);
+  elseif nargin < 4
     gfst_usage ('gfst_rfa');
   end
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonnegative', 'increasing');
@@ -136,6 +154,8 @@ function rfa = gfst_rfa (k, Q, method, lags, varargin)
     roots = -sort (exp (min (max (x(:), bnd(1)), bnd(2))), 'descend');
   end
   rfa = fit_once (k, Q, imethod, roots, Q0, kc, Qc, W, opt, nr, nc);
+  rfa.b = b;
+  rfa.mach = mach;
   if rfa.rcond < 1e-8
     warning ('gfst:illConditioned', ...
              '%s: the lag roots make the least squares ill-conditioned (rcond %.2g); use fewer or better separated roots', ...
@@ -316,6 +336,7 @@ end
 %! end
 %! assert (id, 'gfst:illConditioned');
 
+%!error <res must be an aerodynamic result with fields Q, k and b> gfst_rfa (struct ('Q', ones (2,2,3)), 'roger', -0.1)
 %!error <k must be strictly increasing> gfst_rfa ([0 0.2 0.1], ones (2,2,3), 'roger', -0.1)
 %!error <Q must be nr x nc x numel> gfst_rfa ([0 0.1 0.2], ones (2,2,2), 'roger', -0.1)
 %!error <strictly negative> gfst_rfa ([0 0.1 0.2], ones (2,2,3), 'roger', [-0.1 0.2])

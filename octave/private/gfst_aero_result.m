@@ -1,0 +1,23 @@
+function varargout = gfst_aero_result (op, varargin)
+% r = gfst_aero_result ('make', Q, k, b, mach): the aerodynamic result struct that
+% gfst_gaf, gfst_dlm and gfst_condensed_aero return (fields Q, k (column), b, mach).
+% [k, Q, b, mach] = gfst_aero_result ('unpack', fn, argname, r): its fields, after
+% checking that r is such a struct (gfst:badType naming argname otherwise).
+  switch op
+    case 'make'
+      [Q, k, b, mach] = varargin{:};
+      varargout{1} = struct ('Q', Q, 'k', k(:), 'b', b, 'mach', mach);
+    case 'unpack'
+      [fn, argname, r] = varargin{:};
+      if ~isstruct (r) || ~isscalar (r) || ~isfield (r, 'Q') || ~isfield (r, 'k') || ~isfield (r, 'b')
+        error ('gfst:badType', ...
+               '%s: %s must be an aerodynamic result with fields Q, k and b (gfst_gaf, gfst_dlm, gfst_condensed_aero)', ...
+               fn, argname);
+      end
+      mach = NaN;
+      if isfield (r, 'mach')
+        mach = r.mach;
+      end
+      varargout = {r.k, r.Q, r.b, mach};
+  end
+end
