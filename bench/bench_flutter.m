@@ -1,9 +1,11 @@
 function bench_flutter ()
-% p-k flutter sweep: 20 modes, 200 velocities, 20 tabulated reduced frequencies,
-% gfst_flutter_pk (C, LAPACK dgeev) against the same algorithm in plain Octave
-% (tests/octave/pk_plain.m), in the same run.  Also times the state-space sweep and
-% a minimum-state RFA fit against the plain Octave alternating least squares
-% (tests/octave/ms_plain.m).
+% p-k flutter sweep: 20 modes, 200 velocities, 20 tabulated reduced frequencies:
+% gfst_flutter_pk by root tracking (default 'track': Newton on det F, one complex LU
+% per iteration) and by the k iteration ('eig': LAPACK dgeev per iteration) against
+% the k iteration in plain Octave (tests/octave/pk_plain.m, eig per iteration), all
+% with the flutter point refined between the grid speeds, in the same run.  Also times
+% the state-space sweep and a minimum-state RFA fit against the plain Octave
+% alternating least squares (tests/octave/ms_plain.m).
   here = fileparts (mfilename ('fullpath'));
   addpath (fullfile (here, '..', 'octave'));
   addpath (fullfile (here, '..', 'tests', 'octave'));
@@ -14,20 +16,29 @@ function bench_flutter ()
   gfst_flutter_pk (Mh, Ch, Kh, k, Q, V(1:3), rho, b);   % warm up (load the MEX)
   t0 = tic;
   fl = gfst_flutter_pk (Mh, Ch, Kh, k, Q, V, rho, b);
-  tc = toc (t0);
+  tt = toc (t0);
   t0 = tic;
-  [s, nit] = pk_plain (Mh, Ch, Kh, k, Q, V, rho, b);
+  fe = gfst_flutter_pk (Mh, Ch, Kh, k, Q, V, rho, b, 'method', 'eig');
+  te = toc (t0);
+  t0 = tic;
+  [s, nit, Vfo, ffo] = pk_plain (Mh, Ch, Kh, k, Q, V, rho, b);
   to = toc (t0);
-  dev = max (abs (fl.s(:) - s(:))) / max (abs (s(:)));
+  devt = max (abs (fl.s(:) - s(:))) / max (abs (s(:)));
+  deve = max (abs (fe.s(:) - s(:))) / max (abs (s(:)));
   t0 = tic;
   fs = gfst_flutter_ss (Mh, Ch, Kh, rfa, V, rho, b);
   ts = toc (t0);
 
   fprintf ('p-k, %d modes x %d velocities, %d tabulated k (%d k iterations in Octave)\n', n, nv, nk, nit);
-  fprintf ('  gfst_flutter_pk (C)     %8.3f s\n', tc);
-  fprintf ('  plain Octave p-k loop   %8.3f s\n', to);
-  fprintf ('  ratio Octave / C        %8.1f\n', to / tc);
-  fprintf ('  max relative root difference %.2e; flutter V = %.3f, f = %.3f Hz\n', dev, fl.Vf, fl.ff);
+  fprintf ('  gfst_flutter_pk track (C)  %8.3f s  (%d speeds taken, %d of %d modes followed)\n', ...
+           tt, numel (fl.steps), sum (fl.followed), n);
+  fprintf ('  gfst_flutter_pk eig (C)    %8.3f s\n', te);
+  fprintf ('  plain Octave p-k loop      %8.3f s\n', to);
+  fprintf ('  ratio Octave / track       %8.1f\n', to / tt);
+  fprintf ('  ratio Octave / eig         %8.1f\n', to / te);
+  fprintf ('  max relative root difference to Octave: track %.2e, eig %.2e\n', devt, deve);
+  fprintf ('  flutter V: track %.9f, eig %.9f, Octave %.9f (relative difference %.1e, %.1e); f = %.4f Hz\n', ...
+           fl.Vf, fe.Vf, Vfo, abs (fl.Vf - Vfo) / Vfo, abs (fe.Vf - Vfo) / Vfo, fl.ff);
   fprintf ('state-space sweep (gfst_flutter_ss, %d states) %8.3f s; flutter V = %.3f, f = %.3f Hz\n', ...
            2*n + size (rfa.R, 1), ts, fs.Vf, fs.ff);
 
