@@ -29,12 +29,15 @@ Phi_nodes = W(1:3:end, :);                    % w at every node (clamped root: 0
 
 aero = gfst_aero_mesh (P.panel);
 t0 = tic;
-Qhh = gfst_gaf (aero, P.mach, k, P.b, fe.nodes, Phi_nodes);   % modal force = q_inf Qhh eta
+[Qhh, gaf] = gfst_gaf (aero, P.mach, k, P.b, fe.nodes, Phi_nodes);   % modal force = q_inf Qhh eta
 t_aero = toc (t0);
 
 t0 = tic;
-pk = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, k, Qhh, V, P.rho_air, P.b);
+pk = gfst_flutter_pk (mdl, gaf, V, P.rho_air);   % roots tracked (b, k from the aero result)
 t_pk = toc (t0);
+t0 = tic;
+pke = gfst_flutter_pk (mdl, gaf, V, P.rho_air, 'method', 'eig');
+t_pke = toc (t0);
 % Minimum-state fit, exact at k = 0, elements weighted by 1/sqrt(max|Q_ii| max|Q_jj|)
 % so that the small low-mode terms count as much as the large high-mode ones.
 qd = sqrt (max (abs (Qhh), [], 3));
@@ -43,7 +46,7 @@ t0 = tic;
 rfa = gfst_rfa (k, Qhh, 'ms', nlag, 'exact_k0', true, 'weights', wts);
 t_rfa = toc (t0);
 t0 = tic;
-ss = gfst_flutter_ss (mdl.Mq, mdl.Cq, mdl.Kq, rfa, V, P.rho_air, P.b);
+fss = gfst_flutter_ss (mdl.Mq, mdl.Cq, mdl.Kq, rfa, V, P.rho_air, P.b);
 t_ss = toc (t0);
 % The same lag roots, also exact at the p-k flutter reduced frequency:
 % the state space then flutters where p-k does.
@@ -58,8 +61,10 @@ fprintf ('Plate: %d x %d MITC4 elements, zeta %.3f, sensor masses %s; DLM %d box
 fprintf ('Air: Mach %g, rho %.3f kg/m^3 (assumed); b = %.3f m; %d k from %.2f to %.2f\n', ...
          P.mach, P.rho_air, P.b, numel (k), k(2), k(end));
 fprintf ('Modes (Hz):'); fprintf (' %.2f', mdl.freq_hz); fprintf ('\n');
-fprintf ('Times: Q(k) %.2f s, p-k %.2f s, MS fit (%d lags) %.2f s, state space %.2f s\n', ...
-         t_aero, t_pk, nlag, t_rfa, t_ss);
+fprintf ('Times: Q(k) %.2f s, p-k tracked %.2f s (eig %.2f s), MS fit (%d lags) %.2f s, state space %.2f s\n', ...
+         t_aero, t_pk, t_pke, nlag, t_rfa, t_ss);
+fprintf ('p-k tracked: %d speeds taken for %d in V, %d of %d modes followed to the end\n', ...
+         numel (pk.steps), numel (V), sum (pk.followed), numel (pk.followed));
 fprintf ('RFA fit error (overall, weighted): minimum state %d states %.2e, %.2e when also exact at k_F = %.3f;\n', ...
          size (rfa.R, 1), rfa.err.total, rfak.err.total, kf);
 fprintf ('  Roger 2 lags (%d states, unweighted) %.2e\n', size (roger.R, 1), roger.err.total);
@@ -69,9 +74,10 @@ fprintf ('  worst minimum-state element Q(%d,%d): relative RMS error %.2e; Q(1:2
          mat2str (rfa.err.element(1:2, 1:2), 2));
 fprintf ('\n%-34s %12s %10s %6s\n', 'method', 'V_F (m/s)', 'f_F (Hz)', 'mode');
 fprintf ('%-34s %12.1f %10.1f %6s\n', 'paper, theoretical (Table 4)', paper, '-');
-fprintf ('%-34s %12.1f %10.2f %6d\n', 'p-k, DLM Q(k)', pk.Vf, pk.ff, pk.flutter_mode);
-fprintf ('%-34s %12.1f %10.2f %6d\n', sprintf ('state space, minimum state %d', nlag), ss.Vf, ss.ff, ...
-         ss.flutter_mode);
+fprintf ('%-34s %12.1f %10.2f %6d\n', 'p-k, DLM Q(k), roots tracked', pk.Vf, pk.ff, pk.flutter_mode);
+fprintf ('%-34s %12.1f %10.2f %6d\n', 'p-k, DLM Q(k), k iteration (eig)', pke.Vf, pke.ff, pke.flutter_mode);
+fprintf ('%-34s %12.1f %10.2f %6d\n', sprintf ('state space, minimum state %d', nlag), fss.Vf, fss.ff, ...
+         fss.flutter_mode);
 fprintf ('%-34s %12.1f %10.2f %6d\n', sprintf ('state space, MS %d exact at k_F', nlag), ssk.Vf, ssk.ff, ...
          ssk.flutter_mode);
 fprintf ('%-34s %12.1f %10.2f %6d\n', 'state space, Roger 2 lags', ssr.Vf, ssr.ff, ssr.flutter_mode);
@@ -86,7 +92,7 @@ fprintf (' as in the paper, not a prediction for compressible flow)\n');
 h = gfst_plot_vg (pk);
 gfst_save_plot (h, '../out/plate_flutter_vg_pk.png');
 close (h);
-h = gfst_plot_vg (ss);
+h = gfst_plot_vg (fss);
 gfst_save_plot (h, '../out/plate_flutter_vg_ms.png');
 close (h);
 fprintf ('V-g / V-f plots: ../out/plate_flutter_vg_pk.png, ../out/plate_flutter_vg_ms.png\n');

@@ -1,12 +1,22 @@
-/* [sre, sim, Vf, ff, mode, nfail, followed, steps] = gfst_flutter_pk_mex(M, C, K, k, Q, V, rho, b, track):
- * p-k roots by the k iteration (track = 0) or by root tracking (track = 1: followed, steps). */
+/* [sre, sim, Vf, ff, mode, nfail, followed, steps] = gfst_flutter_pk_mex(M, C, K, k, Q, V, rho, b, track [, cb]):
+ * p-k roots by the k iteration (track = 0) or by root tracking (track = 1: followed, steps;
+ * cb: a function handle called as cb(i) after each speed i, or []). */
 #include "gfst_mex.h"
 #include "gfst/flutter.h"
+
+/* Progress: feval(cb, done). */
+static void progress_cb(void *ctx, int done, int total)
+{
+    (void)total;
+    mxArray *in[2] = {(mxArray *)ctx, mxCreateDoubleScalar(done)};
+    mexCallMATLAB(0, NULL, 2, in, "feval");
+    mxDestroyArray(in[1]);
+}
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_flutter_pk";
-    gfst_mex_nargs(fn, nrhs, 9, 9, nlhs, 8);
+    gfst_mex_nargs(fn, nrhs, 9, 10, nlhs, 8);
     size_t n = mxGetM(prhs[0]);
     const double *M = gfst_mex_real(fn, prhs[0], "Mhh", n, n);
     const double *C = gfst_mex_real(fn, prhs[1], "Chh", n, n);
@@ -21,6 +31,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     double rho = gfst_mex_scalar(fn, prhs[6], "rho");
     double b = gfst_mex_scalar(fn, prhs[7], "b");
     int track = gfst_mex_scalar(fn, prhs[8], "method") != 0.0;
+    const mxArray *cb = nrhs > 9 && !mxIsEmpty(prhs[9]) ? prhs[9] : NULL;
+    if (cb && !mxIsClass(cb, "function_handle"))
+        gfst_mex_error(fn, "gfst:badType", "the progress callback must be a function handle");
     if (n < 1 || nk < 1 || nv < 1)
         gfst_mex_error(fn, "gfst:badSize", "Mhh, k and V must not be empty");
     /* Roots come back as real and imaginary parts: Octave 7.3 under-allocates complex
@@ -36,7 +49,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_err err;
     gfst_err_clear(&err);
     int st = track ? gfst_flutter_pk_track((int)n, M, C, K, (int)nk, k, Q, (int)nv, V, rho, b, s, followed,
-                                           maxsteps, steps, &nsteps, &res, &err)
+                                           maxsteps, steps, &nsteps, cb ? progress_cb : NULL, (void *)cb, &res, &err)
                    : gfst_flutter_pk((int)n, M, C, K, (int)nk, k, Q, (int)nv, V, rho, b, s, &res, &err);
     mxFree(Q);
     if (st != GFST_OK) {

@@ -37,6 +37,9 @@
 % @code{[0, I; -Mhh\(Khh - qinf real(Qhh)), -Mhh\(Chh - qinf (b/V) imag(Qhh)/k)]} are
 % iterated until k converges, each mode taking the root nearest a linear prediction
 % in V (on a coarse V grid roots can switch between modes).
+% @item progress
+% true: print one updating progress line over the speeds (@code{'track'} only;
+% default false)
 % @end table
 % The heavy loop runs in C (LAPACK zgetrf or dgeev).
 %
@@ -91,7 +94,7 @@ function fl = gfst_flutter_pk (varargin)
     [Mhh, Chh, Khh, k, Qhh, V, rho, b] = varargin{1:8};
     args = varargin(9:end);
   end
-  o = gfst_opts (fn, struct ('method', 'track'), args);
+  o = gfst_opts (fn, struct ('method', 'track', 'progress', false), args);
   if ~ischar (o.method) || ~any (strcmpi (o.method, {'track', 'eig'}))
     error ('gfst:badValue', '%s: method must be ''track'' or ''eig''', fn);
   end
@@ -108,8 +111,15 @@ function fl = gfst_flutter_pk (varargin)
     error ('gfst:badSize', '%s: Qhh must be %d x %d x numel(k) (%d), it is %s', fn, n, n, nk, ...
            mat2str (size (Qhh)));
   end
+  gfst_check (fn, 'progress', o.progress, 'scalar');
+  h = gfst_progress ('start', 'p-k flutter, speeds', numel (V), track && o.progress);
+  cb = [];
+  if h.on
+    cb = @(i) gfst_progress ('update', h, i);
+  end
   [sr, si, Vf, ff, mode, nfail, followed, steps] = gfst_flutter_pk_mex (full (Mhh), full (Chh), ...
-      full (Khh), k, complex (Qhh), V(:), rho, b, double (track));
+      full (Khh), k, complex (Qhh), V(:), rho, b, double (track), cb);
+  gfst_progress ('done', h);
   s = complex (sr, si);
   Q0 = real (reshape (interp1 (k, reshape (permute (Qhh, [3 1 2]), nk, []), 0, 'spline', 'extrap'), n, n));
   fl = result (s, V, Vf, ff, mode, Khh, Q0, rho);
@@ -303,6 +313,16 @@ end
 %! f3 = gfst_flutter_pk (mdl, aero, V, rho, 'method', 'eig');
 %! f4 = gfst_flutter_pk (Mh, 0.01 * Kh, Kh, k, Q, V, rho, b, 'method', 'eig');
 %! assert (f3.s, f4.s, 0);
+
+%!test
+%! % 'progress': one line rewritten per speed, ending with the total time
+%! out = evalc ('fl = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b, ''progress'', true);');
+%! lines = strsplit (out, char (13));
+%! assert (lines{2}, 'p-k flutter, speeds: 0/5 (  0%)');
+%! assert (lines{4}, 'p-k flutter, speeds: 2/5 ( 40%)');
+%! assert (~isempty (regexp (lines{end}, '^p-k flutter, speeds: 5/5 \(100%\), done in [0-9.]+ s\n$', 'once')));
+%! assert (fl.s, gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b).s);
+%! assert (evalc ('gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b);'), '');
 
 %!error <method must be 'track' or 'eig'> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1, 'method', 'k')
 %!error <unknown option 'metod'> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1, 'metod', 'eig')

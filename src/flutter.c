@@ -722,6 +722,7 @@ int gfst_flutter_pk_track(int n, const double *M, const double *C, const double 
                           int nk, const double *k, const double complex *Q,
                           int nv, const double *V, double rho, double b,
                           double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
+                          gfst_progress_fn progress, void *progress_ctx,
                           gfst_flutter_res *res, gfst_err *err)
 {
     pkctx c;
@@ -750,6 +751,8 @@ int gfst_flutter_pk_track(int n, const double *M, const double *C, const double 
     if (maxsteps > 0)
         steps[0] = V[0];
     ns = 1;
+    if (progress)
+        progress(progress_ctx, 1, nv);
     double h = nv > 1 ? V[1] - V[0] : 0.0;
     for (int iv = 1; iv < nv; iv++) {
         double hgrid = V[iv] - V[iv - 1], hmin = 1e-6 * hgrid, Vc = V[iv - 1];
@@ -828,6 +831,8 @@ int gfst_flutter_pk_track(int n, const double *M, const double *C, const double 
             Vc = Vn;
         }
         memcpy(s + (size_t)n * iv, Sh + (size_t)n * (nh - 1), (size_t)n * sizeof *s);
+        if (progress)
+            progress(progress_ctx, iv + 1, nv);
     }
     *nsteps = ns;
     find_flutter(&c, pk_track_solve, n, nv, V, s, res);

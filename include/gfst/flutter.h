@@ -61,11 +61,14 @@ int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
  * another root (so roots do not swap); at 1e-6 of the grid step the failing modes take the
  * k iteration and their followed[] flag (n, 1 = tracked to the end) is cleared.
  * steps: the first maxsteps speeds taken (may be NULL if maxsteps = 0); *nsteps: their
- * number (may exceed maxsteps). */
+ * number (may exceed maxsteps).  progress (may be NULL) is called with ctx after each
+ * grid speed, done = 1..nv of total = nv (for a progress display by the caller). */
+typedef void (*gfst_progress_fn)(void *ctx, int done, int total);
 int gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
                           int nk, const double *k, const double complex *Q,
                           int nv, const double *V, double rho, double b,
                           double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
+                          gfst_progress_fn progress, void *progress_ctx,
                           gfst_flutter_res *res, gfst_err *err);
 
 /* Eigenvalues of the aeroelastic state space over V, x = [q; qd; lag states]:

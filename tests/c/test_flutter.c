@@ -115,6 +115,15 @@ static void test_ktable_derivative(void **state)
     gfst_ktable_free(&t);
 }
 
+/* Progress callback: counts the calls and checks their order. */
+static void count_calls(void *ctx, int done, int total)
+{
+    int *nc = ctx;
+    assert_int_equal(done, nc[0] + 1);
+    assert_int_equal(total, 40);
+    nc[0]++;
+}
+
 /* Root tracking finds the roots of the k iteration (coalescence case) and the
  * closed-form roots of the damped single mode. */
 static void test_track(void **state)
@@ -131,9 +140,9 @@ static void test_track(void **state)
         V[i] = 0.1 + 0.05 * i;
     gfst_flutter_res r, re;
     gfst_err e;
-    int followed[2], ns = 0;
+    int followed[2], ns = 0, ncalls = 0;
     assert_int_equal(gfst_flutter_pk_track(2, M, C, K, NK, k, Q, NV, V, rho, b, s, followed, MAXS, steps, &ns,
-                                           &r, &e), GFST_OK);
+                                           count_calls, &ncalls, &r, &e), GFST_OK);
     assert_int_equal(gfst_flutter_pk(2, M, C, K, NK, k, Q, NV, V, rho, b, se, &re, &e), GFST_OK);
     /* the same roots; past the exact double root at qinf = 3/2 (V > 1.58) the pair
      * belongs to either mode, so there as a set */
@@ -146,6 +155,7 @@ static void test_track(void **state)
             assert_true((cabs(a[0] - x[0]) <= tol && cabs(a[1] - x[1]) <= tol) ||
                         (cabs(a[0] - x[1]) <= tol && cabs(a[1] - x[0]) <= tol));
     }
+    assert_int_equal(ncalls, NV);
     assert_close(r.Vf, sqrt(2.0 * 1.5 / rho), 1e-9);
     assert_close(r.ff, sqrt(2.5) / (2 * M_PI), 1e-5);   /* at a double root: as test_coalescence_pk_ss */
     assert_true(ns >= NV && ns <= MAXS);
@@ -160,7 +170,7 @@ static void test_track(void **state)
     for (int q = 0; q < 6; q++)
         Q1[q] = -I * k1[q] * c;
     assert_int_equal(gfst_flutter_pk_track(1, M1, C1, K1, 6, k1, Q1, 5, V1, 1.0, 0.4, s1, followed, 0, NULL, &ns,
-                                           &r, NULL), GFST_OK);
+                                           NULL, NULL, &r, NULL), GFST_OK);
     assert_int_equal(followed[0], 1);
     for (int i = 0; i < 5; i++) {
         double cd = 0.5 * V1[i] * 0.4 * c / M1[0], w2 = K1[0] / M1[0];
@@ -168,7 +178,7 @@ static void test_track(void **state)
         assert_true(cabs(s1[i] - ex) <= 1e-10 * cabs(ex));
     }
     assert_int_equal(gfst_flutter_pk_track(1, M1, C1, K1, 6, k1, Q1, 5, V1, 1.0, 0.4, s1, followed, 5, NULL, &ns,
-                                           &r, &e), GFST_EARG);
+                                           NULL, NULL, &r, &e), GFST_EARG);
     assert_string_equal(e.arg, "steps");
 }
 

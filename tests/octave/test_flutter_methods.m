@@ -42,9 +42,9 @@ end
 %! end
 %! rfa = gfst_rfa (k, G, 'ms', -0.25);
 %! assert (rfa.err.total < 1e-10);
-%! ss = gfst_rfa_ss (rfa, 30, 0.4, 800);
+%! S = gfst_rfa_ss (rfa, 30, 0.4, 800);
 %! w = 2*pi*7; s = 1i * w;
-%! H = (ss.C * ((s*eye (size (ss.A)) - ss.A) \ ss.B) + ss.D) * [eye(3); s*eye(3); s^2*eye(3)];
+%! H = (S.C * ((s*eye (size (S.A)) - S.A) \ S.B) + S.D) * [eye(3); s*eye(3); s^2*eye(3)];
 %! assert (H, 800 * gfst_rfa_eval (rfa, w * 0.4 / 30), 1e-9 * 800);
 
 %!test
