@@ -834,7 +834,8 @@ int gfst_flutter_pk_track(int n, const double *M, const double *C, const double 
         if (progress)
             progress(progress_ctx, iv + 1, nv);
     }
-    *nsteps = ns;
+    if (nsteps)
+        *nsteps = ns;
     find_flutter(&c, pk_track_solve, n, nv, V, s, res);
     res->nfail = c.nfail;
 done:

@@ -57,12 +57,14 @@ int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
  *   F(s) = s^2 M + s (C - qinf (b/V) QI(k) / k) + K - qinf QR(k),  k = Im(s) b / V
  * (= s^2 M + s C + K - qinf Q(k) on the axis), its derivative tr(F^-1 dF) from one LU per
  * iteration and Q, dQ/dk from the splines.  The speed step is halved while a Newton
- * iteration fails or a root moves from its prediction by a quarter of its distance to
- * another root (so roots do not swap); at 1e-6 of the grid step the failing modes take the
- * k iteration and their followed[] flag (n, 1 = tracked to the end) is cleared.
+ * iteration fails or a root comes nearer to another than a quarter (from its prediction)
+ * or half (from its last value) of their distance, so roots do not swap; at 1e-6 of the
+ * grid step the failing modes take the k iteration up to the next grid speed and their
+ * followed[] flag (n values, 1 = tracked to the end) is cleared.  Past a branch point on
+ * the real axis the less stable real root is kept.
  * steps: the first maxsteps speeds taken (may be NULL if maxsteps = 0); *nsteps: their
- * number (may exceed maxsteps).  progress (may be NULL) is called with ctx after each
- * grid speed, done = 1..nv of total = nv (for a progress display by the caller). */
+ * number (may exceed maxsteps; nsteps may be NULL).  progress (may be NULL) is called
+ * with progress_ctx after each grid speed: done = 1..nv of total = nv. */
 typedef void (*gfst_progress_fn)(void *ctx, int done, int total);
 int gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
                           int nk, const double *k, const double complex *Q,
