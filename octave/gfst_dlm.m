@@ -76,9 +76,8 @@ function [A, info] = gfst_dlm (aero, mach, k, b, varargin)
   [A, t] = gfst_dlm_by_k (fn, @(kk) gfst_dlm_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
                          mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, opt.output), ...
                          k, opt.progress);
-  info = gfst_aero_result ('make', A, k, b, mach);
-  info.t_aic = t(1);
-  info.t_solve = t(2);
+  info = struct ('t_aic', t(1), 't_solve', t(2));
+  info = gfst_aero_result ('make', A, k, b, mach, info);
 end
 
 function check_aero (fn, aero)

@@ -1,12 +1,21 @@
 function varargout = gfst_aero_result (op, varargin)
-% r = gfst_aero_result ('make', Q, k, b, mach): the aerodynamic result struct that
-% gfst_gaf, gfst_dlm and gfst_condensed_aero return (fields Q, k (column), b, mach).
+% r = gfst_aero_result ('make', Q, k, b, mach [, r0]): the aerodynamic result struct
+% that gfst_gaf, gfst_dlm and gfst_condensed_aero return (fields Q, k (column), b,
+% mach), added to the fields of r0 if given.
 % [k, Q, b, mach] = gfst_aero_result ('unpack', fn, argname, r): its fields, after
 % checking that r is such a struct (gfst:badType naming argname otherwise).
   switch op
     case 'make'
-      [Q, k, b, mach] = varargin{:};
-      varargout{1} = struct ('Q', Q, 'k', k(:), 'b', b, 'mach', mach);
+      [Q, k, b, mach] = varargin{1:4};
+      r = struct ();
+      if numel (varargin) > 4
+        r = varargin{5};
+      end
+      r.Q = Q;
+      r.k = k(:);
+      r.b = b;
+      r.mach = mach;
+      varargout{1} = r;
     case 'unpack'
       [fn, argname, r] = varargin{:};
       if ~isstruct (r) || ~isscalar (r) || ~isfield (r, 'Q') || ~isfield (r, 'k') || ~isfield (r, 'b')
