@@ -74,6 +74,13 @@
 % at the smallest step, it fell back to the k iteration somewhere, e.g. where a
 % pair of roots meets on the real axis); all true with @code{'eig'}
 % @end table
+%
+% Example (FE modes @var{mdl}, DLM mesh @var{mesh}, mode shapes @var{Phi} at points @var{xy}):
+% @example
+% [~, aero] = gfst_gaf (mesh, 0, [0, logspace(-2, 0.7, 30)], 0.375, xy, Phi);
+% fl = gfst_flutter_pk (mdl, aero, 100:2:900, 1.225, 'progress', true);
+% gfst_plot_vg (fl);
+% @end example
 % @seealso{gfst_flutter_ss, gfst_plot_vg, gfst_theodorsen, gfst_modal, gfst_gaf}
 % @end deftypefn
 
