@@ -68,7 +68,8 @@
 % @item solver
 % the method used, @code{'track'} or @code{'eig'}
 % @item steps
-% the speeds actually taken (row; with @code{'eig'} the grid @var{V})
+% the speeds actually taken (row, at most the first 64 numel(V); with @code{'eig'}
+% the grid @var{V})
 % @item followed
 % n x 1 logical: the mode was followed by Newton iteration to the end (false if,
 % at the smallest step, it fell back to the k iteration somewhere, e.g. where a
