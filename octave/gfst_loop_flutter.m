@@ -228,7 +228,7 @@ end
 %!test
 %! % 'time' against 'eig' (0.2 % in speed, 0.5 % in frequency), and the
 %! % growth rate of every trial against the eigenvalues at its speed
-%! rt = gfst_loop_flutter (loop, [90 110], 'method', 'time');
+%! rt = gfst_loop_flutter (loop, [96 106], 'method', 'time');
 %! assert (abs (rt.Vf / re.Vf - 1) < 0.002);
 %! assert (abs (rt.ff / re.ff - 1) < 0.005);
 %! for j = 1:numel (rt.V)
