@@ -46,6 +46,8 @@ $(BUILD)/obj/%.o: %.c $(HDR)
 
 # the DLM's vectorised kernel loops need sqrt without errno (its arguments are >= 0)
 $(BUILD)/obj/src/dlm.o: CFLAGS_GFST += -fno-math-errno
+# the engine's small matrix-vector loops (gfst_matvec) vectorise with the full cost model
+$(BUILD)/obj/blocks/engine.o: CFLAGS_GFST += -ftree-vectorize -fvect-cost-model=dynamic
 
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(dir $@)

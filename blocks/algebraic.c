@@ -391,10 +391,10 @@ void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t)
     double *r = d->ws_alg, *dT = r + nt, *sig = d->sig;
     for (int p = 0; p < nt; p++)
         r[p] = sig[g->tsig[p]] - g->sin[p];
-    cblas_dgemv(CblasColMajor, CblasNoTrans, nt, nt, 1.0, g->Kinv, nt, r, 1, 0.0, dT, 1);
+    gfst_matvec(nt, nt, g->Kinv, nt, r, 0, dT);
     /* Y += G dT */
     double *dY = dT + nt;
-    cblas_dgemv(CblasColMajor, CblasNoTrans, ns, nt, 1.0, g->G, ns, dT, 1, 0.0, dY, 1);
+    gfst_matvec(ns, nt, g->G, ns, dT, 0, dY);
     const int *sg = g->sig;
     for (int p = 0; p < ns; p++)
         sig[sg[p]] += dY[p];

@@ -2,6 +2,7 @@
  * algebraic loops) and the run loop (RK4, Dormand-Prince 5(4), multi-rate). */
 #include "engine_internal.h"
 
+#include <cblas.h>
 #include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
@@ -70,6 +71,24 @@ int gfst_block_param_scalar(const gfst_block *b, const char *name, double def, d
                                name, r, c);
     *v = x[0];
     return GFST_OK;
+}
+
+void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
+                 double *restrict y)
+{
+    if ((long)r * c > 256) {
+        cblas_dgemv(CblasColMajor, CblasNoTrans, r, c, 1.0, A, lda, x, 1, add ? 1.0 : 0.0, y, 1);
+        return;
+    }
+    if (!add)
+        for (int i = 0; i < r; i++)
+            y[i] = 0.0;
+    for (int j = 0; j < c; j++) {
+        const double *a = A + (size_t)lda * j;
+        double v = x[j];
+        for (int i = 0; i < r; i++)
+            y[i] += a[i] * v;
+    }
 }
 
 void gfst_block_widths(const gfst_block *b, int *nu, int *ny)

@@ -71,6 +71,12 @@ extern const gfst_block_type gfst_type_constant, gfst_type_step, gfst_type_sine,
     gfst_type_zero_order_hold, gfst_type_transport_delay, gfst_type_logger, gfst_type_sscs,
     gfst_type_rfa_aero;
 
+/* y = A x (+ y when add), A r x c column-major (leading dimension lda): plain
+ * loops below ~256 entries, where a BLAS call costs more than the products
+ * (measured in bench/bench_blocks.m and bench/bench_loop.m), dgemv above. */
+void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
+                 double *restrict y);
+
 int gfst_block_is_logger(const gfst_block *b);
 /* A logger's records (1), or 0 if b is not a logger of a run. */
 int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,

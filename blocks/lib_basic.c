@@ -309,18 +309,8 @@ static void gain_outputs(gfst_block *b, double t)
     if (g->r * g->c == 1) {
         for (int i = 0; i < b->out[0].width; i++)
             b->y[0][i] = g->K[0] * b->u[0][i];
-    } else if (g->r * g->c <= 256) {
-        /* below ~256 entries the BLAS call costs more than the products */
-        const double *u = b->u[0];
-        double *y = b->y[0];
-        for (int i = 0; i < g->r; i++)
-            y[i] = 0.0;
-        for (int j = 0; j < g->c; j++)
-            for (int i = 0; i < g->r; i++)
-                y[i] += g->K[i + (size_t)g->r * j] * u[j];
     } else {
-        cblas_dgemv(CblasColMajor, CblasNoTrans, g->r, g->c, 1.0, g->K, g->r, b->u[0], 1, 0.0,
-                    b->y[0], 1);
+        gfst_matvec(g->r, g->c, g->K, g->r, b->u[0], 0, b->y[0]);
     }
 }
 static int gain_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)

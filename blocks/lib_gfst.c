@@ -234,8 +234,7 @@ static void aero_outputs(gfst_block *b, double t)
     memcpy(a->z, b->x, (size_t)ns * sizeof *a->z);
     for (int k = 0; k < 3; k++)
         memcpy(a->z + ns + (size_t)nc * k, b->u[k], (size_t)nc * sizeof *a->z);
-    cblas_dgemv(CblasColMajor, CblasNoTrans, a->nr, ns + 3 * nc, 1.0, a->CD, a->nr, a->z, 1, 0.0,
-                b->y[0], 1);
+    gfst_matvec(a->nr, ns + 3 * nc, a->CD, a->nr, a->z, 0, b->y[0]);
 }
 
 static void aero_derivatives(gfst_block *b, double t, double *dx)
@@ -247,8 +246,7 @@ static void aero_derivatives(gfst_block *b, double t, double *dx)
         dx[i] = a->A[i + (size_t)ns * i] * b->x[i];   /* A = (V/b) diag(R) */
     for (int k = 0; k < 3; k++)
         if (a->useB[k])
-            cblas_dgemv(CblasColMajor, CblasNoTrans, ns, nc, 1.0, a->B + (size_t)ns * nc * k, ns,
-                        b->u[k], 1, 1.0, dx, 1);
+            gfst_matvec(ns, nc, a->B + (size_t)ns * nc * k, ns, b->u[k], 1, dx);
 }
 
 static int aero_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)

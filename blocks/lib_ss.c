@@ -92,9 +92,9 @@ int gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
     size_t nnz = 0;
     for (size_t i = 0; i < (size_t)R * K; i++)
         nnz += s->M[i] != 0.0;
-    /* Dense BLAS wins unless most entries are zero or the matrix is so small
-     * that the call overhead dominates (measured in bench/bench_blocks.m). */
-    if (R > 0 && K > 0 && (nnz <= (size_t)R * K / 3 || (size_t)R * K <= 256)) {
+    /* Dense products (gfst_matvec: loops when small, BLAS when large) win
+     * unless most entries are zero (measured in bench/bench_blocks.m). */
+    if (R > 0 && K > 0 && nnz <= (size_t)R * K / 3) {
         s->sparse = 1;
         s->rowptr = calloc((size_t)R + 1, sizeof *s->rowptr);
         s->col = calloc(nnz + 1, sizeof *s->col);
@@ -183,7 +183,7 @@ static void ss_rows(const ss_core *s, int r0, int nr, double *out)
     } else if (K == 0) {
         memset(out, 0, (size_t)nr * sizeof *out);
     } else {
-        cblas_dgemv(CblasColMajor, CblasNoTrans, nr, K, 1.0, s->M + r0, R, s->z, 1, 0.0, out, 1);
+        gfst_matvec(nr, K, s->M + r0, R, s->z, 0, out);
     }
 }
 

@@ -115,6 +115,15 @@ end
 %! assert (loop.ctrl.A, -eye (2));
 
 %!warning <unstable> gfst_loop (sys, [1 2 3], rfa, struct ('A', eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2)));
+
+%!test
+%! % an unstable controller is used as it is (after the warning): its poles at
+%! % +1 stay in the loop when its output does not reach the plant (C = 0)
+%! warning ('off', 'gfst:unstableController', 'local');
+%! c = struct ('A', eye (2), 'B', eye (2), 'C', zeros (2), 'D', eye (2));
+%! loop = gfst_loop (sys, [1 2 3], rfa, c, 'b', 0.3);
+%! lam = gfst_loop_eig (loop, 1);
+%! assert (sum (abs (lam - 1) < 1e-9), 2);
 %!error <rfa.A0 must be 2 x 2> gfst_loop (sys, [1 2], rfa, 'ideal')
 %!error <ctrl.B must be 1 x 2> gfst_loop (sys, [1 2 3], rfa, struct ('A', -1, 'B', 1, 'C', [1; 1], 'D', eye (2)))
 %!error <ctrl must be a controller struct, 'ideal' or 'open'> gfst_loop (sys, [1 2 3], rfa, 'closed')
