@@ -87,7 +87,7 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
   best = -Inf;
   % one progress line (octave/private/gfst_progress.m when it is there)
   say = struct ('on', logical (o.progress), 'h', []);
-  if say.on && exist ('gfst_progress')
+  if say.on && exist (fullfile (fileparts (mfilename ('fullpath')), 'private', 'gfst_progress.m'), 'file')
     say.h = gfst_progress ('start', sprintf ('gfst_loop_flutter (%s), trials', o.method), ...
                            o.maxiter + 2, true);
   end
