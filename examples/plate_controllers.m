@@ -7,7 +7,7 @@
 % plus controllers fitted to the inverse FRF over the same bands, and the model-based
 % inverse of Eq. 25.  Their control effect f_er/f_e = G_u C (gfst_ctrl_effect) is
 % tabulated in and out of their bands; the fits are compared with invfreqs (signal).
-% Run from examples/:  octave-cli plate_controllers.m   (about 15 s)
+% Run from examples/:  octave-cli plate_controllers.m   (about 10 s)
 %
 % Indices: gfst's G(i,j) is f_er_i / u_c_j (output i over input j), the order of the
 % paper's Eq. 29; its Eq. 30 is typeset transposed, so "G21" below is f_er2 / u_c1, the

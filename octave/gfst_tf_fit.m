@@ -12,7 +12,9 @@
 % H(s) ~ D + sum_k residues(:,:,k) / (s - poles(k)),   s = 2 pi i f
 % @end example
 % Method: vector fitting with relaxation (Gustavsen and Semlyen 1999; Gustavsen 2006)
-% with the fast QR per entry of Deschrijver et al. (2008), in C over LAPACK.  Each
+% with the fast QR per entry of Deschrijver et al. (2008), in C over LAPACK (with
+% weights common to all entries, the reflectors of the shared residue columns are
+% computed once for all entries: the same result with less work).  Each
 % iteration relocates the poles to the zeros of the weighting function sigma; unstable
 % poles are reflected into the left half plane (@code{'stable'}).  The residues and
 % @code{D} follow from a linear least squares with the poles.  When the order is too low
