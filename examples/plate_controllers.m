@@ -23,8 +23,8 @@ gains = [1 1 1];            % amplifier gains 1, as in the paper's GFST simulati
 band1 = [10 60];            % controller 1 (paper)
 band2 = [35 45];            % controller 2 (paper)
 % Fit orders (not in the paper): two poles per coupled mode near the band and one real
-% pole for the amplifier corner.  Band 1 holds mode 1 (about 31 Hz) and reaches up to
-% mode 2 (about 62 Hz): 2 + 2 + 1 = 5; band 2 holds no mode: one pair, 2.  The table of
+% pole for the amplifier corner.  Band 1 holds mode 1 (about 31 Hz) and ends just below
+% mode 2 (above 60 Hz): 2 + 2 + 1 = 5; band 2 holds no mode: one pair, 2.  The table of
 % orders below shows the others.
 order1 = 5;
 order2 = 2;
