@@ -7,7 +7,7 @@
 % plus controllers fitted to the inverse FRF over the same bands, and the model-based
 % inverse of Eq. 25.  Their control effect f_er/f_e = G_u C (gfst_ctrl_effect) is
 % tabulated in and out of their bands; the fits are compared with invfreqs (signal).
-% Run from examples/:  octave-cli plate_controllers.m   (about 15 s)
+% Run from examples/:  octave-cli plate_controllers.m   (about 10 s)
 %
 % Indices: gfst's G(i,j) is f_er_i / u_c_j (output i over input j), the order of the
 % paper's Eq. 29; its Eq. 30 is typeset transposed, so "G21" below is f_er2 / u_c1, the
@@ -23,8 +23,8 @@ gains = [1 1 1];            % amplifier gains 1, as in the paper's GFST simulati
 band1 = [10 60];            % controller 1 (paper)
 band2 = [35 45];            % controller 2 (paper)
 % Fit orders (not in the paper): two poles per coupled mode near the band and one real
-% pole for the amplifier corner.  Band 1 holds mode 1 (about 31 Hz) and reaches up to
-% mode 2 (about 62 Hz): 2 + 2 + 1 = 5; band 2 holds no mode: one pair, 2.  The table of
+% pole for the amplifier corner.  Band 1 holds mode 1 (about 31 Hz) and ends just below
+% mode 2 (above 60 Hz): 2 + 2 + 1 = 5; band 2 holds no mode: one pair, 2.  The table of
 % orders below shows the others.
 order1 = 5;
 order2 = 2;
