@@ -1,5 +1,6 @@
 /* Sources, static maps, memory blocks and the logger; the type registry. */
 #include "engine_internal.h"
+#include "../src/rng_internal.h"
 
 #include <cblas.h>
 #include <math.h>
@@ -170,24 +171,9 @@ typedef struct noise_data {
     double spare;
 } noise_data;
 
-static uint64_t rotl(uint64_t x, int k)
-{
-    return (x << k) | (x >> (64 - k));
-}
-static uint64_t xoshiro_next(uint64_t *s)
-{
-    uint64_t r = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
-    s[2] ^= s[0];
-    s[3] ^= s[1];
-    s[1] ^= s[2];
-    s[0] ^= s[3];
-    s[2] ^= t;
-    s[3] = rotl(s[3], 45);
-    return r;
-}
 static double uniform01(uint64_t *s)
 {
-    return ((double)(xoshiro_next(s) >> 11) + 0.5) * 0x1.0p-53;   /* (0, 1) */
+    return ((double)(gfst_rng_next(s) >> 11) + 0.5) * 0x1.0p-53;   /* (0, 1) */
 }
 /* Marsaglia polar method. */
 static double gauss(noise_data *n)
@@ -248,14 +234,7 @@ static int noise_init(gfst_block *b, gfst_err *err)
 {
     (void)err;
     noise_data *n = b->data;
-    uint64_t z = n->seed;
-    for (int i = 0; i < 4; i++) {   /* splitmix64 */
-        z += 0x9e3779b97f4a7c15ULL;
-        uint64_t r = z;
-        r = (r ^ (r >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        r = (r ^ (r >> 27)) * 0x94d049bb133111ebULL;
-        n->s[i] = r ^ (r >> 31);
-    }
+    gfst_rng_seed(n->s, n->seed);
     n->have_spare = 0;
     noise_draw(b);
     return GFST_OK;

@@ -17,5 +17,6 @@
 #include "gfst/spline.h"
 #include "gfst/rfa.h"
 #include "gfst/flutter.h"
+#include "gfst/place.h"
 
 #endif

@@ -1,0 +1,29 @@
+/* J = gfst_place_objective_mex(prob, imeas, iexc): the placement objective of each row of
+ * imeas (nsub x nmeas) and iexc (nsub x nexc), 1-based candidate indices. */
+#include "gfst_mex_place.h"
+
+void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    const char *fn = "gfst_place_objective";
+    gfst_mex_nargs(fn, nrhs, 3, 3, nlhs, 1);
+    gfst_place_data d;
+    gfst_mex_place_data(fn, prhs[0], &d);
+    size_t ns = mxGetM(prhs[1]), nm = mxGetN(prhs[1]), ne = mxGetN(prhs[2]);
+    const double *im = gfst_mex_real(fn, prhs[1], "imeas", ns, GFST_ANY);
+    const double *ie = gfst_mex_real(fn, prhs[2], "iexc", ns, GFST_ANY);
+    if (!im || !ie)
+        gfst_mex_error(fn, "gfst:badSize", "imeas and iexc must not be empty");
+    int *m = gfst_mex_alloc(fn, nm * sizeof *m), *e = gfst_mex_alloc(fn, ne * sizeof *e);
+    double *J;
+    plhs[0] = gfst_mex_new_real(ns, 1, &J);
+    gfst_err err;
+    gfst_err_clear(&err);
+    for (size_t s = 0; s < ns; s++) {
+        for (size_t q = 0; q < nm; q++)
+            gfst_mex_place_index(fn, im + s + ns * q, 1, (size_t)d.ncand, "imeas", m + q);
+        for (size_t q = 0; q < ne; q++)
+            gfst_mex_place_index(fn, ie + s + ns * q, 1, (size_t)d.ncand, "iexc", e + q);
+        if (gfst_place_objective(&d, (int)nm, m, (int)ne, e, J + s, &err) != GFST_OK)
+            gfst_mex_raise(fn, &err);
+    }
+}

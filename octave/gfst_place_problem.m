@@ -1,0 +1,180 @@
+% -*- texinfo -*-
+% @deftypefn  {} {@var{prob} =} gfst_place_problem (@var{fe}, @var{mdl}, @var{aero})
+% @deftypefnx {} {@var{prob} =} gfst_place_problem (@var{fe}, @var{mdl}, @var{aero}, @var{cand})
+% @deftypefnx {} {@var{prob} =} gfst_place_problem (@dots{}, @var{name}, @var{value}, @dots{})
+% The problem of placing the measurement and excitation points of a GFST (paper section 4.2).
+%
+% The condensed aerodynamic force (@code{gfst_condensed_aero}, Eq. 31) is right only when
+% the mode shapes splined from the measurement and excitation points onto the boxes equal
+% the structure's own there.  @var{prob} holds what the objective needs and that does not
+% depend on which points are chosen: the candidates @var{cand} (n x 2, x and y on the
+% plate @var{fe}; default or @code{[]}: every FE node that is not clamped), the modes
+% of @var{mdl} (@code{gfst_modal}) at the candidates and, from @code{gfst_fe_interp}, their
+% displacements and streamwise slopes at the control points and displacements at the
+% load points of the boxes of @var{aero} (@code{gfst_aero_mesh}, lying on the plate).
+% For the objective (see @code{gfst_place_objective}) it factors, in C and once, the
+% splines of all candidates at the boxes into Gram matrices, so that an evaluation costs
+% a few microseconds whatever the number of boxes.
+%
+% Options:
+% @table @code
+% @item 'modes'
+% indices of the modes of @var{mdl} kept (default: all)
+% @item 'spline'
+% 'ips' (default, @code{gfst_spline_ips}) or 'beam' (@code{gfst_spline_beam}, for
+% collinear candidates); the splines of @code{gfst_condensed_aero}
+% @item 'w_s'
+% weight of the slope term (default 1; may also be changed in @code{prob.w_s})
+% @item 'objective'
+% 'modes' (default: the mode-shape error) or 'gaf': the relative Frobenius error of the
+% condensed generalised force @code{Phi_e' * Qem * Phi_m} against the modal one
+% @code{Qhh} over the reduced frequencies @code{'k'} (default @code{[0 0.1 0.2 0.4 0.8]}),
+% with @code{'mach'} (0), @code{'b'} (default: half the mean chord of @var{aero}) and
+% @code{'sym'} (@code{gfst_dlm}'s image about y = 0, default 'none')
+% @end table
+%
+% Fields of @var{prob}: @code{cand}, @code{phi_cand} (modes at the candidates),
+% @code{modes}, @code{freq_hz}, @code{spline}, @code{objective}, @code{w_s},
+% @code{xy_cp}, @code{xy_lp}, @code{phi_cp}, @code{phi_cpx}, @code{phi_lp},
+% @code{aero}, @code{outline} (the plate's corners), and the factored data
+% @code{factor} ('modes') or @code{gaf} (k, b, mach, sym, the candidates' condensed
+% forces @code{Qc} and the modal @code{Qhh}).  Build a new problem rather than editing
+% these fields (only @code{w_s} may be changed).
+%
+% Example:
+% @example
+% fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 12, 6), 'edge', 1);
+% [M, K] = gfst_fe_matrices (fe);
+% mdl = gfst_modal (M, K, 4, 0.01);
+% aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 8, 'nchord', 8));
+% prob = gfst_place_problem (fe, mdl, aero);
+% [sel, info] = gfst_place_points (prob, 6, 3);
+% @end example
+% @seealso{gfst_place_objective, gfst_place_points, gfst_place_plot, gfst_condensed_aero}
+% @end deftypefn
+
+function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
+  fn = 'gfst_place_problem';
+  if nargin < 3
+    gfst_usage ('gfst_place_problem');
+  end
+  if nargin < 4
+    cand = [];
+  end
+  if ischar (cand)
+    varargin = [{cand}, varargin];
+    cand = [];
+  end
+  gfst_fe_check_model (fn, fe);
+  if fe.kind_code ~= 1
+    error ('gfst:unsupported', '%s: fe must be a plate model (gfst_fe_plate): the boxes need the plate''s modes', fn);
+  end
+  if ~isstruct (mdl) || ~isfield (mdl, 'Phi')
+    error ('gfst:badType', '%s: mdl must be a modal model from gfst_modal', fn);
+  end
+  gfst_check (fn, 'mdl.Phi', mdl.Phi, 'real', 'finite', 'nonempty');
+  if size (mdl.Phi, 1) ~= size (fe.dof, 1)
+    error ('gfst:badSize', '%s: mdl.Phi must have one row per free DOF of fe (%d)', fn, size (fe.dof, 1));
+  end
+  if ~isstruct (aero) || ~all (isfield (aero, {'control_points', 'load_points', 'panels'}))
+    error ('gfst:badType', '%s: aero must be a mesh from gfst_aero_mesh', fn);
+  end
+  o = gfst_opts (fn, struct ('modes', 1:size (mdl.Phi, 2), 'spline', 'ips', 'w_s', 1, ...
+                             'objective', 'modes', 'k', [0 0.1 0.2 0.4 0.8], 'b', [], ...
+                             'mach', 0, 'sym', 'none'), varargin);
+  nm_all = size (mdl.Phi, 2);
+  gfst_check (fn, 'modes', o.modes, 'real', 'vector', 'nonempty', 'integer', 'range', [1 nm_all]);
+  if numel (unique (o.modes)) ~= numel (o.modes)
+    error ('gfst:badValue', '%s: modes must not repeat a mode', fn);
+  end
+  if ~ischar (o.spline) || ~any (strcmpi (o.spline, {'ips', 'beam'}))
+    error ('gfst:badValue', '%s: spline must be ''ips'' or ''beam''', fn);
+  end
+  if ~ischar (o.objective) || ~any (strcmpi (o.objective, {'modes', 'gaf'}))
+    error ('gfst:badValue', '%s: objective must be ''modes'' or ''gaf''', fn);
+  end
+  gfst_check (fn, 'w_s', o.w_s, 'real', 'finite', 'scalar', 'nonnegative');
+
+  if isempty (cand)
+    free = ~all (reshape (fe.fixed, fe.ndof_node, []), 1)';
+    cand = fe.nodes(free, 1:2);
+  end
+  gfst_check (fn, 'cand', cand, 'real', 'finite', 'nonempty', 'nonsparse');
+  if ndims (cand) ~= 2 || size (cand, 2) < 2
+    error ('gfst:badSize', '%s: cand must have 2 columns (x, y), one row per candidate', fn);
+  end
+  cand = double (cand(:, 1:2));
+  modes = o.modes(:)';
+  Phi = mdl.Phi(:, modes);
+  phi_cand = on_plate (fn, fe, Phi, cand, 'cand');
+  xy_cp = aero.control_points(:, 1:2);
+  xy_lp = aero.load_points(:, 1:2);
+  [phi_cp, phi_cpx] = on_plate (fn, fe, Phi, xy_cp, 'aero.control_points');
+  phi_lp = on_plate (fn, fe, Phi, xy_lp, 'aero.load_points');
+
+  prob.cand = cand;
+  prob.phi_cand = phi_cand;
+  prob.modes = modes;
+  if isfield (mdl, 'freq_hz')
+    prob.freq_hz = mdl.freq_hz(modes);
+  else
+    prob.freq_hz = NaN (numel (modes), 1);
+  end
+  prob.spline = lower (o.spline);
+  prob.objective = lower (o.objective);
+  prob.w_s = o.w_s;
+  prob.xy_cp = xy_cp;
+  prob.xy_lp = xy_lp;
+  prob.phi_cp = phi_cp;
+  prob.phi_cpx = phi_cpx;
+  prob.phi_lp = phi_lp;
+  prob.aero = aero;
+  if isfield (fe, 'corners')
+    prob.outline = fe.corners;
+  else
+    prob.outline = zeros (0, 2);
+  end
+  code = double (strcmp (prob.spline, 'beam'));
+  prob.factor = [];
+  prob.gaf = [];
+  if strcmp (prob.objective, 'modes')
+    [f.Gz, f.Gx, f.Ge, f.Rz, f.Rx, f.Re, f.nz, f.nx, f.ne] = ...
+        gfst_place_factor_mex (code, cand, xy_cp, xy_lp, phi_cp, phi_cpx, phi_lp);
+    prob.factor = f;
+  else
+    gfst_check (fn, 'k', o.k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
+    gfst_check (fn, 'mach', o.mach, 'real', 'finite', 'scalar', 'nonnegative');
+    if isempty (o.b)
+      o.b = 0.5 * sum (aero.area) / span_of (aero);
+    end
+    gfst_check (fn, 'b', o.b, 'real', 'finite', 'scalar', 'positive');
+    d = gfst_dlm_options (fn, {'sym', o.sym});
+    [Bz, Bx] = gfst_place_basis_mex (code, cand, xy_cp);
+    Bl = gfst_place_basis_mex (code, cand, xy_lp);
+    a = {aero.panel_data, aero.span_div, aero.chord_div, o.mach, o.k(:)', o.b, d.sym, 0, 0, 0};
+    g.k = o.k(:)';
+    g.b = o.b;
+    g.mach = o.mach;
+    g.sym = d.sym;
+    g.Qc = gfst_dlm_forces_mex (a{:}, Bz, Bx, Bl);
+    g.Qhh = gfst_dlm_forces_mex (a{:}, phi_cp, phi_cpx, phi_lp);
+    prob.gaf = g;
+  end
+end
+
+function [w, wx] = on_plate (fn, fe, Phi, xy, name)
+% mode displacements (and streamwise slopes) at points that must lie on the plate
+  try
+    W = gfst_fe_interp (fe, Phi, xy);
+  catch e
+    error (e.identifier, '%s', strrep (e.message, 'gfst_fe_interp: xy', [fn ': ' name]));
+  end
+  w = W(1:3:end, :);
+  wx = W(2:3:end, :);
+end
+
+function s = span_of (aero)
+% spanwise extent of the boxes (their strips' ends)
+  y = [aero.edge_a(:, 2); aero.edge_b(:, 2)];
+  s = max (y) - min (y);
+end

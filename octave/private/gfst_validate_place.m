@@ -1,0 +1,43 @@
+function prob = gfst_validate_place (fn, argname, prob)
+% prob = gfst_validate_place (fn, argname, prob): raise a gfst: error naming the field
+% unless PROB is a placement problem made by gfst_place_problem: candidates and their mode
+% shapes, spline, objective, w_s, and the factored data of its objective, of consistent
+% sizes, real and finite.
+  a = @(f) [argname '.' f];
+  need = {'cand', 'phi_cand', 'modes', 'spline', 'objective', 'w_s', 'factor', 'gaf', 'aero', 'outline'};
+  if ~isstruct (prob) || ~isscalar (prob) || ~all (isfield (prob, need))
+    error ('gfst:badType', '%s: %s must be a placement problem made by gfst_place_problem', fn, argname);
+  end
+  gfst_check (fn, a ('cand'), prob.cand, 'real', 'finite', 'nonempty', 'size', [NaN 2]);
+  nc = size (prob.cand, 1);
+  gfst_check (fn, a ('phi_cand'), prob.phi_cand, 'real', 'finite', 'nonempty', 'size', [nc NaN]);
+  nm = size (prob.phi_cand, 2);
+  gfst_check (fn, a ('modes'), prob.modes, 'real', 'integer', 'positive', 'numel', nm);
+  if ~ischar (prob.spline) || ~any (strcmp (prob.spline, {'ips', 'beam'}))
+    error ('gfst:badValue', '%s: %s must be ''ips'' or ''beam''', fn, a ('spline'));
+  end
+  if ~ischar (prob.objective) || ~any (strcmp (prob.objective, {'modes', 'gaf'}))
+    error ('gfst:badValue', '%s: %s must be ''modes'' or ''gaf''', fn, a ('objective'));
+  end
+  gfst_check (fn, a ('w_s'), prob.w_s, 'real', 'finite', 'scalar', 'nonnegative');
+  m = nc + 3 - strcmp (prob.spline, 'beam');
+  if strcmp (prob.objective, 'modes')
+    f = prob.factor;
+    fields = {'Gz', 'Gx', 'Ge', 'Rz', 'Rx', 'Re', 'nz', 'nx', 'ne'};
+    if ~isstruct (f) || ~all (isfield (f, fields))
+      error ('gfst:badType', '%s: %s must hold the data of gfst_place_problem', fn, a ('factor'));
+    end
+    sz = {[m m], [m m], [m m], [m nm], [m nm], [m nm], [nm 1], [nm 1], [nm 1]};
+    for i = 1:numel (fields)
+      gfst_check (fn, a (['factor.' fields{i}]), f.(fields{i}), 'real', 'size', sz{i});
+    end
+  else
+    g = prob.gaf;
+    if ~isstruct (g) || ~all (isfield (g, {'k', 'Qc', 'Qhh'}))
+      error ('gfst:badType', '%s: %s must hold the data of gfst_place_problem', fn, a ('gaf'));
+    end
+    nk = numel (g.k);
+    gfst_check (fn, a ('gaf.Qc'), g.Qc, 'numeric', 'finite', 'numel', m * m * nk);
+    gfst_check (fn, a ('gaf.Qhh'), g.Qhh, 'numeric', 'finite', 'numel', nm * nm * nk);
+  end
+end
