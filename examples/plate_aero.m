@@ -34,11 +34,11 @@ fprintf ('Plate: %d x %d MITC4 elements; DLM: %d boxes (%d x %d), area %.4f m^2,
 fprintf ('Modes (Hz):'); fprintf (' %.2f', mdl.freq_hz); fprintf ('\n\n');
 
 % Generalised aerodynamic forces (q_inf * Q * eta is the modal force)
-Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct);
+Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, 'sym', P.sym);   % wall image at y = 0
 % Check the spline route against the FE shape functions at the boxes (exact mode shapes)
 Wc = gfst_fe_interp (fe, mdl.Phi, aero.control_points(:, 1:2));
 Wl = gfst_fe_interp (fe, mdl.Phi, aero.load_points(:, 1:2));
-A = gfst_dlm (aero, mach, k, b);
+A = gfst_dlm (aero, mach, k, b, 'sym', P.sym);
 Qfe = zeros (size (Q));
 for j = 1:numel (k)
   Qfe(:, :, j) = (Wl(1:3:end, :))' * (aero.area .* (A(:, :, j) * (Wc(2:3:end, :) + 1i * k(j) / b * Wc(1:3:end, :))));
@@ -55,7 +55,7 @@ fprintf ('Spline (IPS from %d nodes) vs FE shape functions at the boxes: max |dQ
          size (xy_struct, 1), max (abs (Q(:) - Qfe(:))) / max (abs (Q(:))));
 
 % Condensed force matrix of Eq. (31): f_e = q_inf * Qem(k) * z_m
-Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc);
+Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, 'sym', P.sym);
 jk = find (k == 0.2);
 fprintf ('Condensed matrix Qem at k = %.2f (shaker force / (q_inf * measured displacement), m)\n', k(jk));
 for i = 1:size (xy_exc, 1)

@@ -29,7 +29,7 @@ Phi_nodes = W(1:3:end, :);                    % w at every node (clamped root: 0
 
 aero = gfst_aero_mesh (P.panel);
 t0 = tic;
-Qhh = gfst_gaf (aero, P.mach, k, P.b, fe.nodes, Phi_nodes);   % modal force = q_inf Qhh eta
+Qhh = gfst_gaf (aero, P.mach, k, P.b, fe.nodes, Phi_nodes, 'sym', P.sym);   % modal force = q_inf Qhh eta; wall image
 t_aero = toc (t0);
 
 t0 = tic;

@@ -1,11 +1,12 @@
-/* J = gfst_place_objective_mex(prob, imeas, iexc): the placement objective of each row of
- * imeas (nsub x nmeas) and iexc (nsub x nexc), 1-based candidate indices. */
+/* [J, Q] = gfst_place_objective_mex(prob, imeas, iexc): the placement objective of each row
+ * of imeas (nsub x nmeas) and iexc (nsub x nexc), 1-based candidate indices; Q, for one
+ * subset of a 'gaf' problem, its condensed generalised force (nmodes x nmodes x nk). */
 #include "gfst_mex_place.h"
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_place_objective";
-    gfst_mex_nargs(fn, nrhs, 3, 3, nlhs, 1);
+    gfst_mex_nargs(fn, nrhs, 3, 3, nlhs, 2);
     gfst_place_data d;
     gfst_mex_place_data(fn, prhs[0], &d);
     size_t ns = mxGetM(prhs[1]), nm = mxGetN(prhs[1]), ne = mxGetN(prhs[2]);
@@ -24,6 +25,15 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         for (size_t q = 0; q < ne; q++)
             gfst_mex_place_index(fn, ie + s + ns * q, 1, (size_t)d.ncand, "iexc", e + q);
         if (gfst_place_objective(&d, (int)nm, m, (int)ne, e, J + s, &err) != GFST_OK)
+            gfst_mex_raise(fn, &err);
+    }
+    if (nlhs > 1) {
+        if (ns != 1 || d.objective != GFST_PLACE_GAF)
+            gfst_mex_error(fn, "gfst:badValue", "the condensed force (second output) needs one subset of a "
+                                                "problem with the 'gaf' objective");
+        double complex *Q;
+        plhs[1] = gfst_mex_new_complex3((size_t)d.nmodes, (size_t)d.nmodes, (size_t)d.nk, &Q);
+        if (gfst_place_condensed(&d, (int)nm, m, (int)ne, e, Q, &err) != GFST_OK)
             gfst_mex_raise(fn, &err);
     }
 }

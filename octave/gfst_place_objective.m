@@ -1,5 +1,6 @@
 % -*- texinfo -*-
-% @deftypefn {} {@var{J} =} gfst_place_objective (@var{prob}, @var{imeas}, @var{iexc})
+% @deftypefn  {} {@var{J} =} gfst_place_objective (@var{prob}, @var{imeas}, @var{iexc})
+% @deftypefnx {} {[@var{J}, @var{Qc}] =} gfst_place_objective (@dots{})
 % Objective of the point placement (paper section 4.2) for measurement points
 % @var{imeas} and excitation points @var{iexc} (indices into @code{prob.cand}).
 %
@@ -16,7 +17,10 @@
 % @verbatim
 % J = sqrt (sum_j ||Phi_e' Qem(k_j) Phi_m - Qhh(k_j)||_F^2 / sum_j ||Qhh(k_j)||_F^2)
 % @end verbatim
-% for the condensed force Qem of @code{gfst_condensed_aero} and the modal GAF Qhh.
+% for the condensed force Qem of @code{gfst_condensed_aero} and the modal GAF Qhh
+% (@code{prob.gaf.Qhh}); for one subset, @var{Qc} is then its condensed generalised force
+% @code{Phi_e' * Qem * Phi_m} (nmodes x nmodes x numel (prob.gaf.k)), to be used like
+% @code{Qhh} (e.g. in @code{gfst_flutter_pk}: the flutter of the ideal condensed system).
 % A subset whose spline is undetermined (collinear points for the plate spline) has
 % @code{J = Inf}.
 %
@@ -32,7 +36,7 @@
 % @seealso{gfst_place_problem, gfst_place_points, gfst_condensed_aero}
 % @end deftypefn
 
-function J = gfst_place_objective (prob, imeas, iexc)
+function [J, Qc] = gfst_place_objective (prob, imeas, iexc)
   fn = 'gfst_place_objective';
   if nargin ~= 3
     gfst_usage ('gfst_place_objective');
@@ -47,7 +51,11 @@ function J = gfst_place_objective (prob, imeas, iexc)
   if ndims (imeas) > 2 || ndims (iexc) > 2 || size (imeas, 1) ~= size (iexc, 1)
     error ('gfst:badSize', '%s: imeas and iexc must be vectors, or matrices with one subset per row (as many rows)', fn);
   end
-  J = gfst_place_objective_mex (prob, double (imeas), double (iexc));
+  if nargout > 1
+    [J, Qc] = gfst_place_objective_mex (prob, double (imeas), double (iexc));
+  else
+    J = gfst_place_objective_mex (prob, double (imeas), double (iexc));
+  end
 end
 
 %!shared fe, mdl, aero, prob
@@ -83,7 +91,7 @@ end
 %! k = [0 0.3 1]; b = 0.4;
 %! pg = gfst_place_problem (fe, mdl, aero, 'objective', 'gaf', 'k', k, 'b', b, 'mach', 0.2, 'modes', [1 2 3]);
 %! im = [3 10 17 24 30 33]; ie = [5 14 28];
-%! J = gfst_place_objective (pg, im, ie);
+%! [J, Qg] = gfst_place_objective (pg, im, ie);
 %! Qem = gfst_condensed_aero (aero, 0.2, k, b, pg.cand(im, :), pg.cand(ie, :));
 %! W = gfst_fe_interp (fe, mdl.Phi(:, 1:3), aero.control_points(:, 1:2));
 %! Wl = gfst_fe_interp (fe, mdl.Phi(:, 1:3), aero.load_points(:, 1:2));
@@ -93,6 +101,8 @@ end
 %!   Qc = pg.phi_cand(ie, :)' * Qem(:, :, j) * pg.phi_cand(im, :);
 %!   Qh = Wl(1:3:end, :)' * diag (aero.area) * A(:, :, j) * (W(2:3:end, :) + 1i * k(j) / b * W(1:3:end, :));
 %!   e2 = e2 + norm (Qc - Qh, 'fro') ^ 2; r2 = r2 + norm (Qh, 'fro') ^ 2;
+%!   assert (Qg(:, :, j), Qc, 1e-10 * norm (Qc, 'fro'));
+%!   assert (pg.gaf.Qhh(:, :, j), Qh, 1e-10 * norm (Qh, 'fro'));
 %! end
 %! assert (J, sqrt (e2 / r2), 1e-9 * sqrt (e2 / r2));
 
@@ -115,6 +125,7 @@ end
 %! assert (gfst_place_objective (prob, row(1:3)', [5 14 28]), Inf);
 
 %!error <prob must be a placement problem> gfst_place_objective (struct (), 1:3, 1:3)
+%!error <needs one subset of a problem with the 'gaf' objective> [~, Q] = gfst_place_objective (prob, 1:3, [1 2 5])
 %!error <imeas must hold candidate indices> gfst_place_objective (prob, [1 2 1000], 1:3)
 %!error <imeas holds candidate 2 twice> gfst_place_objective (prob, [1 2 2 4], 1:3)
 %!error <iexc must hold at least 3 points> gfst_place_objective (prob, 1:4, [1 2])

@@ -142,7 +142,7 @@ typedef struct work {
     double *xs, *ys, *C, *Ym, *Ye;
     lapack_int *ipiv;
     int *gm, *ge;                     /* the subsets' columns in the factored data */
-    double complex *T;
+    double complex *T, *Qk;
 } work;
 
 static void work_free(work *w)
@@ -156,6 +156,7 @@ static void work_free(work *w)
     free(w->gm);
     free(w->ge);
     free(w->T);
+    free(w->Qk);
     memset(w, 0, sizeof *w);
 }
 
@@ -175,7 +176,8 @@ static int work_new(const gfst_place_data *d, int nmax, work *w, gfst_err *err)
     w->gm = malloc((size_t)m * sizeof *w->gm);
     w->ge = malloc((size_t)m * sizeof *w->ge);
     w->T = malloc((size_t)m * d->nmodes * sizeof *w->T);
-    if (!w->xs || !w->ys || !w->C || !w->Ym || !w->Ye || !w->ipiv || !w->gm || !w->ge || !w->T) {
+    w->Qk = malloc((size_t)d->nmodes * d->nmodes * sizeof *w->Qk);
+    if (!w->xs || !w->ys || !w->C || !w->Ym || !w->Ye || !w->ipiv || !w->gm || !w->ge || !w->T || !w->Qk) {
         work_free(w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
     }
@@ -235,31 +237,43 @@ static double misfit(const gfst_place_data *d, int m, const int *g, const double
     return J;
 }
 
-/* Relative Frobenius error of Y_e' Qc(S_e, S_m) Y_m against Qhh over the nk frequencies. */
-static double gaf_error(work *w, int mm, int me)
+/* Condensed generalised force Y_e' Qc(S_e, S_m) Y_m at frequency j into Qk (nmodes^2). */
+static void condensed(work *w, int mm, int me, int j, double complex *Qk)
 {
     const gfst_place_data *d = w->d;
     const int nm = d->nmodes;
     const size_t M = (size_t)w->np + d->ncand;
+    const double complex *Q = d->Qc + M * M * j;
+    for (int i = 0; i < nm; i++)
+        for (int a = 0; a < me; a++) {
+            double complex s = 0.0;
+            for (int b = 0; b < mm; b++)
+                s += Q[w->ge[a] + M * w->gm[b]] * w->Ym[b + (size_t)mm * i];
+            w->T[a + (size_t)me * i] = s;
+        }
+    for (int i = 0; i < nm; i++)
+        for (int r = 0; r < nm; r++) {
+            double complex s = 0.0;
+            for (int a = 0; a < me; a++)
+                s += w->Ye[a + (size_t)me * r] * w->T[a + (size_t)me * i];
+            Qk[r + (size_t)nm * i] = s;
+        }
+}
+
+/* Relative Frobenius error of the condensed force against Qhh over the nk frequencies. */
+static double gaf_error(work *w, int mm, int me)
+{
+    const gfst_place_data *d = w->d;
+    const size_t nn = (size_t)d->nmodes * d->nmodes;
     double e2 = 0.0, r2 = 0.0;
     for (int j = 0; j < d->nk; j++) {
-        const double complex *Q = d->Qc + M * M * j, *Qh = d->Qhh + (size_t)nm * nm * j;
-        for (int i = 0; i < nm; i++)
-            for (int a = 0; a < me; a++) {
-                double complex s = 0.0;
-                for (int b = 0; b < mm; b++)
-                    s += Q[w->ge[a] + M * w->gm[b]] * w->Ym[b + (size_t)mm * i];
-                w->T[a + (size_t)me * i] = s;
-            }
-        for (int i = 0; i < nm; i++)
-            for (int r = 0; r < nm; r++) {
-                double complex s = 0.0;
-                for (int a = 0; a < me; a++)
-                    s += w->Ye[a + (size_t)me * r] * w->T[a + (size_t)me * i];
-                double complex q = Qh[r + (size_t)nm * i];
-                e2 += creal(s - q) * creal(s - q) + cimag(s - q) * cimag(s - q);
-                r2 += creal(q) * creal(q) + cimag(q) * cimag(q);
-            }
+        condensed(w, mm, me, j, w->Qk);
+        const double complex *Qh = d->Qhh + nn * j;
+        for (size_t i = 0; i < nn; i++) {
+            double complex e = w->Qk[i] - Qh[i];
+            e2 += creal(e) * creal(e) + cimag(e) * cimag(e);
+            r2 += creal(Qh[i]) * creal(Qh[i]) + cimag(Qh[i]) * cimag(Qh[i]);
+        }
     }
     return r2 > 0.0 ? sqrt(e2 / r2) : INFINITY;
 }
@@ -310,6 +324,29 @@ int gfst_place_objective(const gfst_place_data *d, int nmeas, const int *imeas, 
     *J = evaluate(&w, nmeas, imeas, nexc, iexc);
     work_free(&w);
     return GFST_OK;
+}
+
+int gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
+                         const int *iexc, double complex *Q, gfst_err *err)
+{
+    int rc;
+    if ((rc = check_data(d, err)) || (rc = check_set(d, nmeas, imeas, "imeas", err)) ||
+        (rc = check_set(d, nexc, iexc, "iexc", err)))
+        return rc;
+    if (d->objective != GFST_PLACE_GAF)
+        return gfst_fail(err, GFST_EARG, "objective", "the condensed force needs the data of the GAF objective");
+    work w;
+    if ((rc = work_new(d, nmeas > nexc ? nmeas : nexc, &w, err)))
+        return rc;
+    if (solve_set(&w, nmeas, imeas, w.Ym, w.gm) || solve_set(&w, nexc, iexc, w.Ye, w.ge)) {
+        rc = gfst_fail(err, GFST_ESINGULAR, "imeas",
+                       "the spline of imeas or iexc is undetermined (collinear points for the plate spline)");
+    } else {
+        for (int j = 0; j < d->nk; j++)
+            condensed(&w, w.np + nmeas, w.np + nexc, j, Q + (size_t)d->nmodes * d->nmodes * j);
+    }
+    work_free(&w);
+    return rc;
 }
 
 /* ---- genetic algorithm --------------------------------------------------------------- */

@@ -76,6 +76,12 @@ int gfst_place_factor(int spline, int ncand, const double *xy, int ncp, const do
 int gfst_place_objective(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
                          const int *iexc, double *J, gfst_err *err);
 
+/* GFST_PLACE_GAF data: the condensed generalised force Phi_e' Q_em(k_j) Phi_m of a subset
+ * (Q: nmodes x nmodes x nk), the quantity its objective compares with Qhh.  An undetermined
+ * spline is GFST_ESINGULAR. */
+int gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
+                         const int *iexc, double complex *Q, gfst_err *err);
+
 /* Genetic algorithm over index subsets. */
 typedef struct gfst_place_ga_opts {
     int population;      /* individuals (>= 4) */
