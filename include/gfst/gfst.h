@@ -19,5 +19,6 @@
 #include "gfst/flutter.h"
 #include "gfst/rt.h"
 #include "gfst/ctrl.h"
+#include "gfst/place.h"
 
 #endif
