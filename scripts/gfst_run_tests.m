@@ -1,10 +1,13 @@
 function gfst_run_tests(logfile, shard, nshards)
 % Run the %!test/%!error blocks of every gfst Octave file (octave/*.m and
-% tests/octave/*.m) in shard SHARD of NSHARDS; print "octave: N passed, N failed".
+% tests/octave/*.m, and octave/private/*.m run from inside that folder) in shard SHARD
+% of NSHARDS; print "octave: N passed, N failed".
   root = fileparts(fileparts(mfilename('fullpath')));
   addpath(fullfile(root, 'octave'));
   addpath(fullfile(root, 'tests', 'octave'));
-  files = [dir(fullfile(root, 'octave', '*.m')); dir(fullfile(root, 'tests', 'octave', '*.m'))];
+  files = [dir(fullfile(root, 'octave', '*.m')); dir(fullfile(root, 'tests', 'octave', '*.m')); ...
+           dir(fullfile(root, 'octave', 'private', '*.m'))];
+  here = pwd;
   fid = fopen(logfile, 'w');
   warning ('off', 'Octave:gnuplot-graphics');
   npass = 0; nfail = 0;
@@ -17,8 +20,13 @@ function gfst_run_tests(logfile, shard, nshards)
     fprintf(fid, '>>> %s\n', f);
     t0 = tic;
     try
+      if strcmp(fileparts(files(i).folder), fullfile(root, 'octave'))
+        cd(files(i).folder);   % private helpers are visible only from their folder
+      end
       [n, nmax] = test(f, 'quiet', fid);
+      cd(here);
     catch err
+      cd(here);
       fprintf(fid, '!!! %s: %s\n', f, err.message);
       n = 0; nmax = 1;
     end
