@@ -8,7 +8,11 @@
 % wrong size, is reported here.  A MIMO @code{transfer_function} takes
 % @code{num} as a cell array @{ny x nu@} of polynomials and @code{den} as one
 % polynomial or a cell of the same size (a single-input, several-output one
-% as a cell @{ny x 1@}; a numeric vector is one SISO polynomial).
+% as a cell @{ny x 1@}; a numeric vector is one SISO polynomial).  A
+% @code{state_space} or @code{discrete_state_space} block also takes its matrices as one
+% parameter @code{'sys'}: a struct with fields A, B, C, D (@code{gfst_sscs_ss},
+% @code{gfst_rfa_ss}, a controller) or an @code{ss} or @code{tf} object of the control
+% package (a discrete one gives its Ts as the @code{sample_time}).
 % @seealso{gfst_diagram, gfst_connect, gfst_set_param}
 % @end deftypefn
 
@@ -64,6 +68,37 @@ end
 
 %!error <unknown block type 'flux'> gfst_block (gfst_diagram (), 'x', 'flux')
 %!error <unknown parameter 'gain'> gfst_block (gfst_diagram (), 'k', 'gain', 'gain', 2)
+%!test
+%! % a state space given as a struct 'sys': the lag 2/(s + 4) under a unit step
+%! d = gfst_block (gfst_diagram (), 'u', 'step');
+%! d = gfst_block (d, 'p', 'state_space', 'sys', struct ('A', -4, 'B', 1, 'C', 2, 'D', 0));
+%! assert (d.blocks(2).params, struct ('A', -4, 'B', 1, 'C', 2, 'D', 0));
+%! d = gfst_block (d, 'y', 'logger');
+%! d = gfst_connect (gfst_connect (d, 'u', 'p'), 'p', 'y');
+%! r = gfst_simulate (d, 1, 1e-3);
+%! assert (r.y, 0.5 * (1 - exp (-4 * r.t)), 1e-10);
+%!test
+%! % control objects: a tf realised as a state space; a discrete ss gives its sample time
+%! if isempty (pkg ('list', 'control'))
+%!   disp ('gfst_block: control package not installed, its test is skipped');
+%! else
+%!   pkg load control
+%!   d = gfst_block (gfst_diagram (), 'u', 'step');
+%!   d = gfst_block (d, 'p', 'state_space', 'sys', tf (2, [1 4]));
+%!   d = gfst_block (d, 'y', 'logger');
+%!   d = gfst_connect (gfst_connect (d, 'u', 'p'), 'p', 'y');
+%!   r = gfst_simulate (d, 1, 1e-3);
+%!   assert (r.y, 0.5 * (1 - exp (-4 * r.t)), 1e-10);
+%!   d = gfst_block (gfst_diagram (), 'q', 'discrete_state_space', 'sys', ss (0.5, 1, 1, 0, 0.01));
+%!   assert (d.blocks(1).params.sample_time, 0.01);
+%!   try
+%!     gfst_block (gfst_diagram (), 'q', 'state_space', 'sys', ss (0.5, 1, 1, 0, 0.01));
+%!     error ('no error');
+%!   catch err
+%!     assert (err.identifier, 'gfst:unsupported');
+%!   end
+%! end
+%!error <sys of block 'p' must be a state space> gfst_block (gfst_diagram (), 'p', 'state_space', 'sys', 3)
 %!error <block 'p' \(state_space\): A must be square> gfst_block (gfst_diagram (), 'p', 'state_space', 'A', ones (2, 3))
 %!error <duplicate block name 'k'> gfst_block (gfst_block (gfst_diagram (), 'k', 'gain', 'K', 1), 'k', 'sum')
 %!error <must be an identifier> gfst_block (gfst_diagram (), 'a.b', 'sum')

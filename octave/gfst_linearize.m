@@ -16,7 +16,8 @@
 % transfer function to linearise).
 %
 % @var{lin} has fields @code{A}, @code{B}, @code{C}, @code{D} and
-% @code{state_block} (the block of each state).
+% @code{state_block} (the block of each state), and @code{inputs}, @code{outputs} (the
+% signal names) when they are given; @code{gfst_to_ss (lin)} makes a control ss object.
 % @seealso{gfst_simulate, gfst_diagram}
 % @end deftypefn
 
@@ -33,6 +34,10 @@ function lin = gfst_linearize (d, inputs, outputs)
     outputs = {};
   end
   lin = gfst_blocks_mex ('linearize', d, inputs, outputs);
+  if ~isempty (inputs)
+    lin.inputs = cellstr (inputs);
+    lin.outputs = cellstr (outputs);
+  end
 end
 
 %!test
@@ -54,6 +59,7 @@ end
 %! assert (H, 2 / (s^2 + 3*s + 2), 1e-12);
 %! % a perturbation of the error signal seen at the plant output: P / (1 + P) again
 %! lo = gfst_linearize (d, 'e.y', 'p.y');
+%! assert ({lo.inputs, lo.outputs}, {{'e.y'}, {'p.y'}});
 %! H = lo.C * ((s * eye (2) - lo.A) \ lo.B) + lo.D;
 %! assert (H, 2 / (s^2 + 3*s + 2) + 0, 1e-12);
 

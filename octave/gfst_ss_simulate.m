@@ -1,10 +1,11 @@
 % -*- texinfo -*-
-% @deftypefn {} {@var{y} =} gfst_ss_simulate (@var{ss}, @var{u}, @var{fs})
-% @deftypefnx {} {[@var{y}, @var{xend}] =} gfst_ss_simulate (@var{ss}, @var{u}, @var{fs}, @var{name}, @var{value}, @dots{})
+% @deftypefn {} {@var{y} =} gfst_ss_simulate (@var{sys}, @var{u}, @var{fs})
+% @deftypefnx {} {[@var{y}, @var{xend}] =} gfst_ss_simulate (@var{sys}, @var{u}, @var{fs}, @var{name}, @var{value}, @dots{})
 % Time response of a continuous state space to sampled inputs, discretised exactly.
 %
-% @var{ss} has fields @code{A}, @code{B}, @code{C}, @code{D} (e.g. from
-% @code{gfst_sscs_ss}): @code{xdot = A x + B u}, @code{y = C x + D u}.  @var{u} is
+% @var{sys} has fields @code{A}, @code{B}, @code{C}, @code{D} (e.g. from
+% @code{gfst_sscs_ss}), or is a continuous @code{ss} or @code{tf} object of the control
+% package: @code{xdot = A x + B u}, @code{y = C x + D u}.  @var{u} is
 % n x nu (one column per input) sampled at @var{fs} [Hz]; @var{y} (n x ny) are the outputs
 % at the same instants.  The discretisation is exact for the chosen input hold, by the
 % matrix exponential of an augmented matrix (Van Loan 1978):
@@ -25,31 +26,20 @@
 %
 % Example (a virtual test of the coupled system):
 % @example
-% ss = gfst_sscs_ss (sys);
-% f_er = gfst_ss_simulate (ss, u_c, 2048, 'hold', 'foh');
+% G = gfst_sscs_ss (sys);
+% f_er = gfst_ss_simulate (G, u_c, 2048, 'hold', 'foh');
 % @end example
 % @seealso{gfst_sscs_ss, gfst_frf_estimate}
 % @end deftypefn
 
-function [y, xend] = gfst_ss_simulate (ss, u, fs, varargin)
+function [y, xend] = gfst_ss_simulate (sys, u, fs, varargin)
   fn = 'gfst_ss_simulate';
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_ss_simulate');
   end
-  gfst_check (fn, 'ss', ss, 'struct');
-  for f = {'A', 'B', 'C', 'D'}
-    if ~isfield (ss, f{1})
-      error ('gfst:badValue', '%s: ss has no field ''%s''', fn, f{1});
-    end
-  end
-  A = full (ss.A); B = full (ss.B); C = full (ss.C); D = full (ss.D);
+  [A, B, C, D] = gfst_ss_arg (fn, 'sys', sys, 'continuous');
   nx = size (A, 1);
-  gfst_check (fn, 'ss.A', A, 'real', 'finite', 'size', [nx nx]);
   nu = size (B, 2);
-  gfst_check (fn, 'ss.B', B, 'real', 'finite', 'size', [nx nu]);
-  ny = size (C, 1);
-  gfst_check (fn, 'ss.C', C, 'real', 'finite', 'size', [ny nx]);
-  gfst_check (fn, 'ss.D', D, 'real', 'finite', 'size', [ny nu]);
   if isvector (u) && nu == 1
     u = u(:);
   end
@@ -100,35 +90,48 @@ end
 
 %!test
 %! % first-order lag under a zero-order hold: the step response is exact at the samples
-%! ss = struct ('A', -3, 'B', 2, 'C', 1, 'D', 0);
+%! G = struct ('A', -3, 'B', 2, 'C', 1, 'D', 0);
 %! fs = 50; t = (0:99)' / fs;
-%! y = gfst_ss_simulate (ss, ones (100, 1), fs);
+%! y = gfst_ss_simulate (G, ones (100, 1), fs);
 %! assert (y, 2/3 * (1 - exp (-3 * t)), 1e-13);
 
 %!test
 %! % undamped oscillator driven by a ramp (linear between samples): the first-order hold
 %! % is exact; x'' + w^2 x = u, u = t gives x = (t - sin(w t)/w) / w^2
-%! w = 7; ss = struct ('A', [0 1; -w^2 0], 'B', [0; 1], 'C', [1 0], 'D', 0);
+%! w = 7; G = struct ('A', [0 1; -w^2 0], 'B', [0; 1], 'C', [1 0], 'D', 0);
 %! fs = 20; t = (0:199)' / fs;
-%! y = gfst_ss_simulate (ss, t, fs, 'hold', 'foh');
+%! y = gfst_ss_simulate (G, t, fs, 'hold', 'foh');
 %! assert (y, (t - sin (w * t) / w) / w^2, 1e-12);
 %! % under a zero-order hold, continuing from xend equals one long run
-%! [y1, xe] = gfst_ss_simulate (ss, t, fs);
-%! y2 = gfst_ss_simulate (ss, t + 10, fs, 'x0', xe);
-%! ya = gfst_ss_simulate (ss, [t; t + 10], fs);
+%! [y1, xe] = gfst_ss_simulate (G, t, fs);
+%! y2 = gfst_ss_simulate (G, t + 10, fs, 'x0', xe);
+%! ya = gfst_ss_simulate (G, [t; t + 10], fs);
 %! assert ([y1; y2], ya, 1e-12);
 
 %!test
 %! % a 2-input 2-output system with feedthrough against lsim-free superposition
-%! ss = struct ('A', [-1 0; 0 -2], 'B', [1 0; 0 1], 'C', [1 1; 0 1], 'D', [0.5 0; 0 0]);
+%! G = struct ('A', [-1 0; 0 -2], 'B', [1 0; 0 1], 'C', [1 1; 0 1], 'D', [0.5 0; 0 0]);
 %! u = [ones(50, 1), zeros(50, 1)];
-%! y = gfst_ss_simulate (ss, u, 10);
+%! y = gfst_ss_simulate (G, u, 10);
 %! t = (0:49)' / 10;
 %! assert (y(:,1), (1 - exp (-t)) + 0.5, 1e-13);
 %! assert (y(:,2), zeros (50, 1));
 
+%!test
+%! % a control tf object: 1/(s+3) under a zero-order hold, exact at the samples
+%! if isempty (pkg ('list', 'control'))
+%!   disp ('gfst_ss_simulate: control package not installed, its test is skipped');
+%! else
+%!   pkg load control
+%!   fs = 50; t = (0:99)' / fs;
+%!   y = gfst_ss_simulate (tf (2, [1 3]), ones (100, 1), fs);
+%!   assert (y, 2/3 * (1 - exp (-3 * t)), 1e-13);
+%!   y = gfst_ss_simulate (ss (-3, 1, 2, 0.5), ones (100, 1), fs);
+%!   assert (y, 2/3 * (1 - exp (-3 * t)) + 0.5, 1e-13);
+%! end
+%!error <sys must be a continuous-time> gfst_ss_simulate (struct ('A', 0.5, 'B', 1, 'C', 1, 'D', 0, 'Ts', 0.1), ones (5, 1), 1)
 %!error <hold must be> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), 1, 'hold', 'cubic')
 %!error <u must be any x 2> gfst_ss_simulate (struct ('A', -1, 'B', [1 1], 'C', 1, 'D', [0 0]), ones (5, 1), 1)
-%!error <ss has no field 'D'> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1), ones (5, 1), 1)
+%!error <sys has no field 'D'> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1), ones (5, 1), 1)
 %!error <fs must be positive> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), -1)
 %!error <x0 must have 1 elements> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), 1, 'x0', [1 2])

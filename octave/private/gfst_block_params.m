@@ -1,6 +1,10 @@
 function params = gfst_block_params(fn, name, type, params)
 % Normalise parameter values for the C engine: logical/integer -> double,
-% MIMO transfer-function cells -> one padded row per channel plus dims.
+% MIMO transfer-function cells -> one padded row per channel plus dims; a state space
+% 'sys' (a struct with A, B, C, D or a control ss/tf object) -> A, B, C, D.
+  if any(strcmp(type, {'state_space', 'discrete_state_space'})) && isfield(params, 'sys')
+    params = expand_sys(fn, name, type, params);
+  end
   names = fieldnames(params);
   for i = 1:numel(names)
     v = params.(names{i});
@@ -54,4 +58,23 @@ function M = pad_rows(c, discrete)
       M(i, L - numel(p) + 1:L) = p;
     end
   end
+end
+
+function params = expand_sys(fn, name, type, params)
+  sys = params.sys;
+  [A, B, C, D, info] = gfst_ss_arg(fn, sprintf('sys of block ''%s''', name), sys);
+  params = rmfield(params, 'sys');
+  if strcmp(type, 'state_space') && info.Ts > 0
+    error('gfst:unsupported', '%s: sys of block ''%s'' is discrete (Ts %g): use a discrete_state_space block', ...
+          fn, name, info.Ts);
+  end
+  if strcmp(type, 'discrete_state_space')
+    if info.Ts == 0 && isa(sys, 'lti')
+      error('gfst:unsupported', '%s: sys of block ''%s'' is continuous: use a state_space block', fn, name);
+    end
+    if info.Ts > 0 && ~isfield(params, 'sample_time')
+      params.sample_time = info.Ts;
+    end
+  end
+  params.A = A; params.B = B; params.C = C; params.D = D;
 end
