@@ -31,11 +31,22 @@ EXC_BIN  := $(patsubst examples/c/%.c,$(BUILD)/examples/%,$(EXC_SRC))
 
 HDR      := $(wildcard include/gfst/*.h) $(wildcard blocks/*.h) $(wildcard src/*.h)
 
-.PHONY: all lib mex tests deps check check-c check-octave check-asan demo bench clean dist examples-c fuzz
+# one version, in include/gfst/gfst.h; the shared library's soname carries its major
+VERSION  := $(shell sed -n 's/^\#define GFST_VERSION "\(.*\)"/\1/p' include/gfst/gfst.h)
+SOMAJOR  := $(firstword $(subst ., ,$(VERSION)))
+SOLIB    := $(BUILD)/libgfst.so.$(VERSION)
+
+PREFIX     ?= /usr/local
+LIBDIR     ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+PCDIR      ?= $(LIBDIR)/pkgconfig
+
+.PHONY: all lib mex tests deps need-deps check check-c check-octave check-asan check-install \
+        check-pkg demo bench clean dist contents install uninstall examples-c fuzz
 
 all: lib mex tests examples-c
 
-lib: $(LIB)
+lib: $(LIB) $(SOLIB)
 mex: $(MEX_OUT)
 tests: $(TEST_BIN)
 examples-c: $(EXC_BIN)
@@ -52,6 +63,9 @@ $(LIB): $(LIB_OBJ)
 	rm -f $@
 	ar rcs $@ $^
 
+$(SOLIB): $(LIB_OBJ)
+	$(CC) -shared -Wl,-soname,libgfst.so.$(SOMAJOR) -o $@ $^ $(LDLIBS_GFST)
+
 # MEX gateways: only the shared MEX API, interleaved complex (-R2018a).
 octave/private/%.mex: mex/%.c $(MEX_UTIL) $(MEX_HDR) $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
@@ -67,10 +81,15 @@ $(BUILD)/examples/%: examples/c/%.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
 
+# make deps installs the Debian packages (as root; otherwise it prints the command);
+# the other targets only check that what they need is there (scripts/check-deps.sh).
 deps:
 	@sh scripts/install-deps.sh
 
-check: deps
+need-deps:
+	@sh scripts/check-deps.sh
+
+check: need-deps
 	$(MAKE) all
 	sh scripts/check.sh
 
@@ -80,26 +99,73 @@ check-c: tests
 check-octave: lib mex
 	sh scripts/check.sh octave
 
+# make install into a temporary prefix, then build and run examples/c/closed_loop.c
+# through pkg-config, against the shared and (alone in another prefix) the static library.
+check-install: lib
+	sh scripts/check.sh install
+
+# the Octave package: make dist, pkg install into a temporary prefix, pkg load in a fresh
+# octave-cli and a smoke test; INDEX and octave/gfst.m agree with octave/gfst_*.m.
+check-pkg:
+	sh scripts/check.sh pkg
+
 # C tests under AddressSanitizer and UBSan, in a separate build tree.
-check-asan: deps
+check-asan: need-deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDLIBS_GFST="-llapacke -lopenblas -lfftw3 -lm -fopenmp -fsanitize=address,undefined" tests
 	BUILD=build/asan ASAN_OPTIONS=detect_leaks=1 sh scripts/check.sh c
 
-demo: deps
+demo: need-deps
 	$(MAKE) all
 	@mkdir -p out
 	cd examples && $(OCTAVE) --no-gui --norc --no-history beam_two_shakers.m
 
-bench: deps
+bench: need-deps
 	$(MAKE) all
 	cd bench && $(OCTAVE) --no-gui --norc --no-history run_benchmarks.m
 
+# install libgfst (shared with soname, static), its headers and gfst.pc; DESTDIR for staging
+install: lib
+	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR)/gfst $(DESTDIR)$(PCDIR)
+	install -m 644 $(LIB) $(DESTDIR)$(LIBDIR)/libgfst.a
+	install -m 755 $(SOLIB) $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION)
+	ln -sf libgfst.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libgfst.so.$(SOMAJOR)
+	ln -sf libgfst.so.$(SOMAJOR) $(DESTDIR)$(LIBDIR)/libgfst.so
+	install -m 644 include/gfst/*.h $(DESTDIR)$(INCLUDEDIR)/gfst/
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
+	  -e 's|@VERSION@|$(VERSION)|' scripts/gfst.pc.in > $(DESTDIR)$(PCDIR)/gfst.pc
+	@if [ -z "$(DESTDIR)" ] && [ "$$(id -u)" -eq 0 ] && [ "$(PREFIX)" = /usr/local ]; then ldconfig; fi
+
+uninstall:
+	rm -f $(DESTDIR)$(LIBDIR)/libgfst.a $(DESTDIR)$(LIBDIR)/libgfst.so $(DESTDIR)$(LIBDIR)/libgfst.so.$(SOMAJOR) \
+	  $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION) $(DESTDIR)$(PCDIR)/gfst.pc
+	rm -f $(addprefix $(DESTDIR)$(INCLUDEDIR)/gfst/,$(notdir $(wildcard include/gfst/*.h)))
+	-rmdir $(DESTDIR)$(INCLUDEDIR)/gfst 2>/dev/null
+
+# the Octave package gfst-VERSION.tar.gz: inst/ the functions, src/ libgfst and the MEX
+# gateways with scripts/pkg-src.mk as src/Makefile (pkg install builds them)
+PKGDIR := $(BUILD)/dist/gfst-$(VERSION)
 dist:
-	git archive --format=tar.gz --prefix=gfst/ -o gfst.tar.gz HEAD
+	rm -rf $(BUILD)/dist
+	mkdir -p $(PKGDIR)/inst/private $(PKGDIR)/src/lib $(PKGDIR)/src/blocks $(PKGDIR)/src/include/gfst $(PKGDIR)/src/mex
+	cp DESCRIPTION COPYING INDEX NEWS README.md $(PKGDIR)/
+	cp octave/*.m $(PKGDIR)/inst/
+	cp octave/private/*.m $(PKGDIR)/inst/private/
+	mkdir -p $(PKGDIR)/inst/testdata && cp -r tests/data/uff $(PKGDIR)/inst/testdata/
+	cp src/*.c src/*.h $(PKGDIR)/src/lib/
+	cp blocks/*.c blocks/*.h $(PKGDIR)/src/blocks/
+	cp include/gfst/*.h $(PKGDIR)/src/include/gfst/
+	cp mex/*.c mex/*.h $(PKGDIR)/src/mex/
+	cp scripts/pkg-src.mk $(PKGDIR)/src/Makefile
+	tar -C $(BUILD)/dist -czf gfst-$(VERSION).tar.gz gfst-$(VERSION)
+	@echo "wrote gfst-$(VERSION).tar.gz"
+
+# octave/gfst.m (help gfst) from INDEX
+contents:
+	$(OCTAVE) --no-gui --norc --no-history --eval "addpath('scripts'); gfst_contents('write');"
 
 clean:
-	rm -rf $(BUILD) octave/private/*.mex *.o
+	rm -rf $(BUILD) octave/private/*.mex *.o gfst-*.tar.gz
 
 # Fuzz the UFF reader with libFuzzer (clang); not part of make check.
 # make fuzz FUZZ_SECONDS=300 ; tests/fuzz/corpus becomes a minimal set covering every

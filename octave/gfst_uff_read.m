@@ -87,6 +87,9 @@ end
 
 %!shared d
 %! d = fullfile (fileparts (which ('gfst_uff_read')), '..', 'tests', 'data', 'uff');
+%! if ~exist (d, 'dir')
+%!   d = fullfile (fileparts (which ('gfst_uff_read')), 'testdata', 'uff');   % installed package
+%! end
 
 %!test
 %! % LMS-style ASCII time record: header fields and values read from the file text

@@ -70,6 +70,9 @@ end
 
 %!shared d, tmp
 %! d = fullfile (fileparts (which ('gfst_uff_write')), '..', 'tests', 'data', 'uff');
+%! if ~exist (d, 'dir')
+%!   d = fullfile (fileparts (which ('gfst_uff_write')), 'testdata', 'uff');   % installed package
+%! end
 %! tmp = [tempname() '.uff'];
 
 %!test

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Run the C unit tests (cmocka, TAP output) and the Octave tests; end with one
 # summary line "N passed, N failed" and a non-zero exit on any failure.
-# Usage: check.sh [c|octave|all]
+# Usage: check.sh [c|octave|install|pkg|all]
+#   install: make install + a C program built with pkg-config; pkg: the Octave package.
 what=${1:-all}
 BUILD=${BUILD:-build}
 OCTAVE=${OCTAVE:-octave-cli}
@@ -65,6 +66,29 @@ if [ "$what" = all ] || [ "$what" = octave ]; then
     fi
     i=$((i + 1))
   done
+fi
+
+# one pass or fail per packaging check, its log in $BUILD/logs
+run_one() {
+  name=$1; shift
+  log="$BUILD/logs/$name.log"
+  if "$@" > "$log" 2>&1; then
+    pass=$((pass + 1))
+    echo "  ok   $(tail -1 "$log")"
+  else
+    fail=$((fail + 1))
+    echo "  FAIL $name: see $log"
+    tail -20 "$log"
+  fi
+}
+if [ "$what" = all ] || [ "$what" = install ]; then
+  echo "== C library install (make install, pkg-config)"
+  run_one check-install sh scripts/check-install.sh
+fi
+if [ "$what" = all ] || [ "$what" = pkg ]; then
+  echo "== Octave package (make dist, pkg install, pkg load)"
+  v=$(sed -n 's/^#define GFST_VERSION "\(.*\)"/\1/p' include/gfst/gfst.h)
+  run_one check-pkg sh -c "${MAKE:-make} -s dist && sh scripts/check-pkg.sh gfst-$v.tar.gz"
 fi
 
 echo "$pass passed, $fail failed"

@@ -4,7 +4,7 @@
 set -e
 here=$(dirname "$0")
 missing=""
-for p in $(grep -v '^#' "$here/packages.txt"); do
+for p in $(grep -v "^#" "$here/packages.txt" | awk "{print \$1}"); do
   st=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
   case "$st" in
     *"install ok installed"*) ;;

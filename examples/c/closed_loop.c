@@ -6,8 +6,8 @@
  * feedback gain between runs without rebuilding the diagram, and reads the
  * closed-loop poles from the linearisation.
  *
- * Build: make (-> build/examples/closed_loop); run: build/examples/closed_loop */
-#include <lapacke.h>
+ * Build: make (-> build/examples/closed_loop); run: build/examples/closed_loop.
+ * Against an installed libgfst: cc closed_loop.c $(pkg-config --cflags --libs gfst) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -105,16 +105,18 @@ int main(void)
         rc = gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, &e);
         if (check(rc, &e))
             break;
-        double wr[8], wi[8], vl[1], vr[1];
-        double Acl[64];
-        for (int i = 0; i < lin.nx * lin.nx; i++)
-            Acl[i] = lin.A[i];
-        lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', lin.nx, Acl, lin.nx, wr, wi, vl, 1,
-                                        vr, 1);
+        /* the poles are the eigenvalues of A: the pole-residue form computes them */
+        gfst_pr pr;
+        rc = gfst_pr_from_ss(lin.nx, lin.nu, lin.ny, lin.A, lin.B, lin.C, lin.D, 0.0, &pr, &e);
+        if (check(rc, &e)) {
+            gfst_lin_free(&lin);
+            break;
+        }
         double zmin = 1.0;
-        for (int i = 0; i < lin.nx && info == 0; i++)
-            if (wi[i] != 0.0)
-                zmin = fmin(zmin, -wr[i] / hypot(wr[i], wi[i]));
+        for (int i = 0; i < pr.nx; i++)
+            if (cimag(pr.lambda[i]) != 0.0)
+                zmin = fmin(zmin, -creal(pr.lambda[i]) / cabs(pr.lambda[i]));
+        gfst_pr_free(&pr);
         printf("%8.1f %14.4e %14.4e %22.4f\n", kv, sqrt(s0 / n), sqrt(s1 / n), zmin);
         gfst_lin_free(&lin);
     }

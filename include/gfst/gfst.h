@@ -3,6 +3,9 @@
 #ifndef GFST_H
 #define GFST_H
 
+/* The library and Octave package version (Makefile reads it from here). */
+#define GFST_VERSION "0.1.0"
+
 #include "gfst/status.h"
 #include "gfst/la.h"
 #include "gfst/modal.h"
