@@ -98,9 +98,9 @@ end
 %!test
 %! % a known SDOF with feedthrough, simulated exactly (first-order hold) at each step
 %! fs = 1000; wn = 2*pi*12; z = 0.03;
-%! ss = struct ('A', [0 1; -wn^2 -2*z*wn], 'B', [0; 1], 'C', [-wn^2 0], 'D', 1);
+%! S = struct ('A', [0 1; -wn^2 -2*z*wn], 'B', [0; 1], 'C', [-wn^2 0], 'D', 1);
 %! [u, t, st] = gfst_signal_stepped_sine (fs, 8:0.25:16, 'modes', 12, 'duration', [1 3], 'settle', 0.6);
-%! y = gfst_ss_simulate (ss, u, fs, 'hold', 'foh');
+%! y = gfst_ss_simulate (S, u, fs, 'hold', 'foh');
 %! [H, f] = gfst_frf_stepped_sine (u, y, fs, st);
 %! s = 2i * pi * f;
 %! Hx = 1 - wn^2 ./ (s.^2 + 2*z*wn*s + wn^2);

@@ -1,5 +1,5 @@
 % -*- texinfo -*-
-% @deftypefn {} {@var{ss} =} gfst_rfa_ss (@var{rfa}, @var{V}, @var{b}, @var{qinf})
+% @deftypefn {} {@var{S} =} gfst_rfa_ss (@var{rfa}, @var{V}, @var{b}, @var{qinf})
 % State space of a rational aerodynamic approximation at velocity @var{V}
 % (paper Eq. 33): the force @code{f = qinf Q(p) z} with @code{p = s b / V}.
 %
@@ -14,7 +14,7 @@
 % Its frequency response to @code{u = [I; i w I; -w^2 I] z} equals
 % @code{qinf * gfst_rfa_eval (rfa, w b / V)}.
 %
-% @var{ss} has fields @code{A, B, C, D}, and @code{V, b, qinf, nz} (nc).
+% @var{S} has fields @code{A, B, C, D}, and @code{V, b, qinf, nz} (nc).
 % @seealso{gfst_rfa, gfst_flutter_ss}
 % @end deftypefn
 

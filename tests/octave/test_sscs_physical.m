@@ -47,9 +47,9 @@ end
 %! % state space: displacement outputs equal the physical response to a sine in steady state
 %! [M, K, C, exc, sh] = sscs_test_chain ();
 %! sys = gfst_sscs (sscs_test_modal (M, K, C, 8), sh, exc);
-%! ss = gfst_sscs_ss (sys, [2 8]);
+%! S = gfst_sscs_ss (sys, [2 8]);
 %! fq = 1.7; s = 2i*pi*fq;
-%! H = ss.C * ((s*eye (ss.nx) - ss.A) \ ss.B) + ss.D;
+%! H = S.C * ((s*eye (S.nx) - S.A) \ S.B) + S.D;
 %! Zp = M*s^2 + C*s + K; Zc = [sh.m]*s^2 + [sh.c]*s + [sh.k];
 %! for i = 1:3, Zp(exc(i), exc(i)) = Zp(exc(i), exc(i)) + Zc(i); end
 %! a = [sh.gain] .* [1, s/(s + 2*pi*3), s/(s + 2*pi*1)];

@@ -78,16 +78,16 @@ end
 %! sys = two_shaker_system (0);
 %! fs = 1024;
 %! u = gfst_signal_burst_random (fs, 8, 4, 'channels', 2, 'burst', 0.4, 'band', [0.5 100], 'seed', 3);
-%! ss = gfst_sscs_ss (sys);
-%! yz = gfst_ss_simulate (ss, u, fs);
+%! S = gfst_sscs_ss (sys);
+%! yz = gfst_ss_simulate (S, u, fs);
 %! [H, coh, f] = gfst_frf_estimate (u, yz, fs, struct ('nfft', 8 * fs, 'window', 'rect'));
 %! k = find (f >= 20 & f <= 100);
 %! % the discrete model of the ZOH system: C (zI - Ad)^-1 Bd + D
-%! E = expm ([ss.A ss.B; zeros(2, size (ss.A, 1) + 2)] / fs);
-%! nx = size (ss.A, 1); Ad = E(1:nx, 1:nx); Bd = E(1:nx, nx+1:end);
+%! E = expm ([S.A S.B; zeros(2, size (S.A, 1) + 2)] / fs);
+%! nx = size (S.A, 1); Ad = E(1:nx, 1:nx); Bd = E(1:nx, nx+1:end);
 %! for q = k(1:20:end)'
 %!   z = exp (2i * pi * f(q) / fs);
-%!   Hd = ss.C * ((z * eye (nx) - Ad) \ Bd) + ss.D;
+%!   Hd = S.C * ((z * eye (nx) - Ad) \ Bd) + S.D;
 %!   assert (H(:,:,q), Hd(1:2, :), 2e-3 * norm (Hd(1:2, :)));
 %! end
 %! G = gfst_force_frf (sys, f(k));
