@@ -1,7 +1,7 @@
 % The paper's cantilever beam with two TIRA shakers (section 3.1; Tables 1-2, Figs 8-9).
 % Prints the first two mode frequencies of the beam alone, with shaker 1, with shaker 2
 % and with both (the paper's Table 2) and plots the single- and double-shaker force FRFs
-% f_er / u_c (Figures 8 and 9) to ../out/.  Run from examples/: octave-cli beam_two_shakers.m
+% f_er / u_c (Figures 8 and 9) to ../out/.  Run from examples/: octave-cli --no-history beam_two_shakers.m
 
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
 addpath (fullfile (fileparts (mfilename ('fullpath')), '..', 'octave'));
@@ -70,7 +70,7 @@ grid on; ylabel ('|f_{er}/u_c| [N/V]');
 legend ('shaker 1 alone', 'shaker 2 alone', 'location', 'southeast');
 title ('Single-shaker force FRFs (cf. paper Fig. 8)');
 subplot (2, 1, 2);
-plot (f, angle (squeeze (G1)) * 180/pi, f, angle (squeeze (G2)) * 180/pi);
+plot (f, phase_deg (G1), f, phase_deg (G2));
 grid on; xlabel ('frequency [Hz]'); ylabel ('phase [deg]');
 gfst_save_plot (h8, fullfile (outdir, 'beam_fig8_single_shaker_frf.png'));
 

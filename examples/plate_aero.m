@@ -1,7 +1,7 @@
 % Unsteady aerodynamics of the paper's trapezoidal plate (section 4.1, Eq. 31, Figures 14
 % and 15): doublet-lattice mesh, plate modes from the FE module, generalised aerodynamic
 % forces Q(k), and the condensed force matrix Qem(k) from measured displacements to
-% shaker forces.  Run from examples/:  octave-cli plate_aero.m
+% shaker forces.  Run from examples/:  octave-cli --no-history plate_aero.m
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
 addpath ('../octave');
 
@@ -94,11 +94,11 @@ h = figure ('visible', 'off');
 subplot (1, 2, 1);
 plot (k, squeeze (real (Q(1, 1, :))), 'o-', k, squeeze (imag (Q(1, 1, :))), 's-', ...
       k, squeeze (real (Q(2, 2, :))), 'o--', k, squeeze (imag (Q(2, 2, :))), 's--');
-xlabel ('k'); ylabel ('Q'); legend ('Re Q11', 'Im Q11', 'Re Q22', 'Im Q22', 'location', 'southwest');
+xlabel ('reduced frequency k = \omega b / V (-)'); ylabel ('Q (m^2/kg: mass-normalised modes)'); legend ('Re Q11', 'Im Q11', 'Re Q22', 'Im Q22', 'location', 'southwest');
 title ('generalised forces');
 subplot (1, 2, 2);
 plot (k, squeeze (abs (Qem(1, :, :)))', 'o-');
-xlabel ('k'); ylabel ('|Qem(1, m)| (m)'); legend (arrayfun (@(i) sprintf ('m%d', i), 1:size (xy_meas, 1), 'UniformOutput', false), 'location', 'northwest');
+xlabel ('reduced frequency k = \omega b / V (-)'); ylabel ('|Qem(1, m)| (m)'); legend (arrayfun (@(i) sprintf ('m%d', i), 1:size (xy_meas, 1), 'UniformOutput', false), 'location', 'northwest');
 title ('condensed force on shaker 1');
 gfst_save_plot (h, '../out/plate_aero_gaf.png', [1000 450]);
 close (h);

@@ -2,7 +2,7 @@
 % 516.7 m/s, 40.1 Hz): FE modes, doublet-lattice generalised forces Q(k), the p-k
 % method on the tabulated forces, and the eigenvalues of the minimum-state RFA state
 % space (Eq. 32-33) over V, with V-g and V-f diagrams.
-% Run from examples/:  octave-cli plate_flutter.m
+% Run from examples/:  octave-cli --no-history plate_flutter.m
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
 addpath ('../octave');
 

@@ -1,7 +1,7 @@
 % Trapezoidal aluminium plate with three shakers (paper section 3.2, Table 3,
 % Figure 12): FE model with this module, modes alone and coupled to the shakers,
 % and the force FRFs G11, G22, G33, G32 from amplifier voltage to measured force.
-% Run from examples/:  octave-cli plate_three_shakers.m
+% Run from examples/:  octave-cli --no-history plate_three_shakers.m
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
 addpath ('../octave');
 
@@ -46,10 +46,10 @@ end
 h = figure ('visible', 'off');
 for k = 1:4
   ax = subplot (2, 2, k);
+  set (ax, 'fontsize', 9);
   gfst_fe_plot (fe, mdl.Phi(:, k), ax);
   hold (ax, 'on');
-  zs = 0.15 * mdl.Phi(exc, k) / max (abs (mdl.Phi(fe.dof(:, 2) == 1, k)));   % gfst_fe_plot w scale
-  plot3 (ax, at(:, 1), at(:, 2), zs, 'rv', 'markersize', 8, 'linewidth', 2);
+  plot (ax, at(:, 1), at(:, 2), 'rv', 'markersize', 8, 'linewidth', 2);   % the shakers
   set (ax, 'fontsize', 9);
   title (ax, sprintf ('mode %d: %.1f Hz (alone)', k, mdl.freq_hz(k)));
 end
@@ -67,12 +67,14 @@ for k = 1:4
   plot (f_hz, 20 * log10 (abs (g)));
   grid on;
   set (ax, 'fontsize', 9);
-  title (sprintf ('|%s| (dB re 1 N/V)', name));
+  title (sprintf ('|%s|', name));
+  ylabel ('dB re 1 N/V');
   ax = subplot (4, 2, 2 * k);
-  plot (f_hz, 180 / pi * angle (g));
+  plot (f_hz, phase_deg (g));
   grid on;
   set (ax, 'fontsize', 9);
-  title (sprintf ('phase of %s (deg)', name));
+  title (sprintf ('phase of %s', name));
+  ylabel ('deg');
 end
 subplot (4, 2, 7); xlabel ('frequency (Hz)');
 subplot (4, 2, 8); xlabel ('frequency (Hz)');

@@ -2,7 +2,7 @@
 % synthesised from the paper's Table 1 shakers: the back-EMF of the released moving body
 % (proportional to its velocity), without and with an added mass, with an offset, sensor
 % noise and a release transient.  Prints identified vs Table 1 values and plots one fit.
-% Run from examples/:  octave-cli shaker_identification.m
+% Run from examples/:  octave-cli --no-history shaker_identification.m
 
 % ---- Assumed values (the paper gives only Table 1's results) -------------------------
 names = {'TIRA S511-M', 'TIRA TV 51110-M'};

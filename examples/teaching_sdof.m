@@ -4,7 +4,7 @@
 % coupled resonance, because the structure's motion feeds back through the shaker's moving
 % mass, spring and damper (paper Eq. 15/19), and (2) how the shaker's mass and stiffness shift
 % the coupled natural frequency, sqrt((k_s + k_c) / (m_s + m_c)) / (2 pi).
-% Run from examples/: octave-cli teaching_sdof.m  (plots to ../out/)
+% Run from examples/: octave-cli --no-history teaching_sdof.m  (plots to ../out/)
 
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
 addpath (fullfile (fileparts (mfilename ('fullpath')), '..', 'octave'));

@@ -2,7 +2,7 @@
 % Structural Dynamics and Aeroelasticity, sec. 5.5) with Theodorsen aerodynamics:
 % the p-k method on the exact forces, rational approximations (Roger and minimum
 % state) and the flutter of their state spaces.  Run from examples/:
-%   octave-cli typical_section_flutter.m
+%   octave-cli --no-history typical_section_flutter.m
 % Results are non-dimensional: b = 1, w_theta = 1, rho = 1, so V = U / (b w_theta).
 addpath ('../octave');
 
@@ -52,10 +52,10 @@ end
 fprintf ('divergence U_D/(b w_theta): %.4f (analytic sqrt(mu r^2 / (2 (a + 1/2))) = %.4f)\n', ...
          pk.divergence.V, sqrt (mu * r2 / (2 * (a + 0.5))));
 
-h = gfst_plot_vg (pk);
+h = gfst_plot_vg (pk, 'vunit', 'b \omega_\theta');
 gfst_save_plot (h, '../out/typical_section_vg_pk.png');
 close (h);
-h = gfst_plot_vg (fl_ms);
+h = gfst_plot_vg (fl_ms, 'vunit', 'b \omega_\theta');
 gfst_save_plot (h, '../out/typical_section_vg_ms4.png');
 close (h);
 fprintf ('V-g / V-f plots: ../out/typical_section_vg_pk.png, ../out/typical_section_vg_ms4.png\n');

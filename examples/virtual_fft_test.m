@@ -3,7 +3,7 @@
 % coupled system's state space (exact first-order-hold discretisation), force-sensor
 % noise is added, the FRFs u_c -> f_er are estimated (H1 or stepped sine) and plotted
 % against the model gfst_force_frf, with the amplifier's low-frequency corner.
-% Run from examples/:  octave-cli virtual_fft_test.m
+% Run from examples/:  octave-cli --no-history virtual_fft_test.m
 
 % ---- Assumed values (the paper gives the beam, sensors, shakers and gains; the
 % ---- positions, damping, band and noise are not in the text) ----------------------
@@ -112,8 +112,8 @@ for s = 1:2
     set (lg, 'fontsize', 6);
   end
   subplot (2, 2, 2*s);
-  semilogx (r.f(sel), 180/pi * angle (r.H(sel)), 'r-', 'linewidth', 2.5, r.f(sel), 180/pi * angle (r.G(sel)), 'b--', ...
-            r.f(sel), 180/pi * angle (r.G0(sel)), 'k:');
+  semilogx (r.f(sel), phase_deg (r.H(sel)), 'r-', 'linewidth', 2.5, r.f(sel), phase_deg (r.G(sel)), 'b--', ...
+            r.f(sel), phase_deg (r.G0(sel)), 'k:');
   grid on; ylabel ('deg'); title ('phase: the corner leads');
   set (gca, 'fontsize', 6);
 end

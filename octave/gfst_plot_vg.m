@@ -1,20 +1,30 @@
 % -*- texinfo -*-
 % @deftypefn {} {@var{h} =} gfst_plot_vg (@var{fl})
 % @deftypefnx {} {@var{h} =} gfst_plot_vg (@var{fl}, @var{h})
+% @deftypefnx {} {@var{h} =} gfst_plot_vg (@dots{}, 'vunit', @var{unit})
 % V-g and V-f diagrams of a flutter solution from @code{gfst_flutter_pk} or
 % @code{gfst_flutter_ss}: damping @code{g = 2 real(s)/abs(s)} (top) and frequency
 % in Hz (bottom) against velocity, one line per mode, with the flutter point
 % marked when there is one (circle), and the divergence speed (square) when it
 % lies in the range.  Plots into figure @var{h} (default: a new invisible
-% figure) and returns its handle; save it with @code{gfst_save_plot}.
+% figure) and returns its handle; save it with @code{gfst_save_plot}.  The velocity axis
+% is labelled in @var{unit} (default @code{'m/s'}, the SI units of the flutter functions);
+% the damping g is dimensionless.
 % @seealso{gfst_flutter_pk, gfst_flutter_ss, gfst_save_plot}
 % @end deftypefn
 
-function h = gfst_plot_vg (fl, h)
+function h = gfst_plot_vg (fl, varargin)
   fn = 'gfst_plot_vg';
-  if nargin < 1 || nargin > 2
+  if nargin < 1
     gfst_usage ('gfst_plot_vg');
   end
+  h = [];
+  if mod (numel (varargin), 2) == 1
+    h = varargin{1};
+    varargin(1) = [];
+  end
+  o = gfst_opts (fn, struct ('vunit', 'm/s'), varargin);
+  gfst_check (fn, 'vunit', o.vunit, 'string');
   gfst_check (fn, 'fl', fl, 'struct');
   need = {'V', 'damping', 'freq_hz', 'Vf', 'ff'};
   for i = 1:numel (need)
@@ -25,7 +35,7 @@ function h = gfst_plot_vg (fl, h)
   if size (fl.damping, 2) ~= numel (fl.V) || ~isequal (size (fl.freq_hz), size (fl.damping))
     error ('gfst:badSize', '%s: fl.damping and fl.freq_hz must have one column per velocity', fn);
   end
-  if nargin < 2
+  if isempty (h)
     h = figure ('visible', 'off');
   else
     figure (h);
@@ -44,20 +54,21 @@ function h = gfst_plot_vg (fl, h)
   plot ([fl.V(1), fl.V(end)], [0 0], 'k:');
   if ~isnan (fl.Vf)
     plot (fl.Vf, 0, 'ko', 'markersize', 8);
-    ttl = sprintf ('V-g: flutter at V = %.4g, f = %.4g Hz', fl.Vf, fl.ff);
+    ttl = sprintf ('V-g: flutter at V = %.4g %s, f = %.4g Hz', fl.Vf, o.vunit, fl.ff);
   else
     ttl = 'V-g: no flutter in the range';
   end
   if isfield (fl, 'divergence') && isstruct (fl.divergence) && isfield (fl.divergence, 'V') ...
      && fl.divergence.V >= fl.V(1) && fl.divergence.V <= fl.V(end)
     plot (fl.divergence.V, 0, 'ks', 'markersize', 8);
-    ttl = sprintf ('%s; divergence at V = %.4g', ttl, fl.divergence.V);
+    ttl = sprintf ('%s; divergence at V = %.4g %s', ttl, fl.divergence.V, o.vunit);
   end
   hold off;
   grid on;
   set (ax1, 'fontsize', fs);
   title (ttl, 'fontsize', fs);
-  ylabel ('g = 2 Re(s)/|s|', 'fontsize', fs);
+  ylabel ('damping g = 2 Re(s)/|s| (-)', 'fontsize', fs);
+  xlabel (sprintf ('velocity V (%s)', o.vunit), 'fontsize', fs);
   legend (names, 'location', 'southwest');
   ax2 = subplot (2, 1, 2);
   hold on;
@@ -71,7 +82,7 @@ function h = gfst_plot_vg (fl, h)
   end
   hold off;
   grid on;
-  xlabel ('velocity V', 'fontsize', fs);
+  xlabel (sprintf ('velocity V (%s)', o.vunit), 'fontsize', fs);
   ylabel ('frequency (Hz)', 'fontsize', fs);
   title ('V-f', 'fontsize', fs);
 end
@@ -92,11 +103,18 @@ end
 %! % the plotted mode lines carry the damping and frequency rows
 %! yd = get (findobj (ax(end), 'type', 'line'), 'ydata');
 %! assert (any (cellfun (@(y) isequal (y, fl.damping(2,:)), yd)));
+%! assert (get (get (ax(1), 'xlabel'), 'string'), 'velocity V (m/s)');
+%! assert (get (get (ax(end), 'ylabel'), 'string'), 'damping g = 2 Re(s)/|s| (-)');
+%! h2 = gfst_plot_vg (fl, 'vunit', 'kt');
+%! a2 = findobj (h2, 'type', 'axes', '-not', 'tag', 'legend');
+%! assert (get (get (a2(1), 'xlabel'), 'string'), 'velocity V (kt)');
+%! close (h2);
 %! f = [tempname() '.png'];
 %! gfst_save_plot (h, f, [400 300]);
 %! assert (exist (f, 'file') == 2);
 %! delete (f);
 %! close (h);
 
+%!error <unknown option 'unit'> gfst_plot_vg (struct ('V', 1), 'unit', 'kt')
 %!error <fl has no field> gfst_plot_vg (struct ('V', 1))
 %!error <one column per velocity> gfst_plot_vg (struct ('V', 1:3, 'damping', ones (2, 2), 'freq_hz', ones (2, 2), 'Vf', NaN, 'ff', NaN))

@@ -13,12 +13,11 @@ function plot_pair (f, h, g, g0, name, k, nrow, flim)
     set (lg, 'fontsize', fsz - 1);
   end
   ax = subplot (nrow, 2, 2*k);
-  plot (f(sel), 180/pi * angle (h(sel)), 'r-', 'linewidth', 2.5, ...
-        f(sel), 180/pi * angle (g(sel)), 'b--', 'linewidth', 1, ...
-        f(sel), 180/pi * angle (g0(sel)), 'k:');
+  plot (f(sel), phase_deg (h(sel)), 'r-', 'linewidth', 2.5, ...
+        f(sel), phase_deg (g(sel)), 'b--', 'linewidth', 1, ...
+        f(sel), phase_deg (g0(sel)), 'k:');
   grid on; ylabel ('deg'); title (sprintf ('phase of %s', name));
-  set (ax, 'fontsize', fsz, 'ytick', -180:90:180);
-  ylim ([-200 200]);
+  set (ax, 'fontsize', fsz);
   if k == nrow
     subplot (nrow, 2, 2*k - 1); xlabel ('frequency (Hz)');
     subplot (nrow, 2, 2*k); xlabel ('frequency (Hz)');
