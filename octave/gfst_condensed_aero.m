@@ -15,7 +15,7 @@
 % (n_exc x n_meas x numel (k)), where A (normalwash/V -> dCp, @code{gfst_dlm}) and the
 % normalwash w/V = dz/dx + 1i k/b z follow the conventions of @code{gfst_dlm}; f_e is
 % positive along the normal, like z_m.  G_e' carries the box forces to the excitation
-% points with the same virtual work.  The options of @code{gfst_dlm} are passed on;
+% points with the same virtual work.  The options of @code{gfst_dlm} (also 'progress') are passed on;
 % @code{'spline'} chooses 'ips' (default) or 'beam' for both point sets.
 %
 % Example:
@@ -45,8 +45,9 @@ function Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, varargin)
     Ge = gfst_spline_ips (xy_exc, aero.load_points);
   end
   % Qem(:,:,j) = G_e' S D_j^-1 (G_m' + i k/b G_m), in C with an LU solve per k
-  Qem = gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
-                             opt.sym, opt.scheme, opt.approx, opt.threads, Gm, Gmx, Ge);
+  Qem = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
+                      mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, Gm, Gmx, Ge), ...
+                      k, opt.progress);
 end
 
 %!shared aero, xm, xe

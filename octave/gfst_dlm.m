@@ -43,6 +43,8 @@
 % @item 'output'
 % 'dcp' (default): A as above; 'aic': the AIC D itself, @code{w / V = D * dCp};
 % 'lu': D's LU factors from LAPACK zgetrf (for timing; pivots are not returned)
+% @item 'progress'
+% true: print one updating line on the progress over k (false, default)
 % @end table
 % @var{info} has the C wall-clock times @code{t_aic} (matrix build) and @code{t_solve}
 % (inversion or factorisation) in seconds.
@@ -70,8 +72,9 @@ function [A, info] = gfst_dlm (aero, mach, k, b, varargin)
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   opt = gfst_dlm_options (fn, varargin);
-  [A, t] = gfst_dlm_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
-                         opt.sym, opt.scheme, opt.approx, opt.threads, opt.output);
+  [A, t] = gfst_dlm_by_k (fn, @(kk) gfst_dlm_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
+                         mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, opt.output), ...
+                         k, opt.progress);
   info = struct ('t_aic', t(1), 't_solve', t(2));
 end
 
@@ -112,6 +115,14 @@ end
 %! A2 = gfst_dlm (aero, 0.4, [0.1 1], 0.5, 'threads', 2, 'output', 'aic');
 %! assert (A2, A1, 0);
 
+%!test
+%! % 'progress': the same matrices, computed in groups of k, and the C times summed
+%! k = [0 0.2 0.5];
+%! D0 = gfst_dlm (aero, 0.4, k, 0.5, 'output', 'aic');
+%! out = evalc ('[D1, info] = gfst_dlm (aero, 0.4, k, 0.5, ''output'', ''aic'', ''progress'', true);');
+%! assert (D1, D0, 1e-13 * max (abs (D0(:))));
+%! assert (info.t_aic > 0);
+%! assert (strsplit (out, char (13))(2:4), {'gfst_dlm: 0/3 (  0%)', 'gfst_dlm: 1/3 ( 33%)', 'gfst_dlm: 2/3 ( 67%)'});
 %!error <mach must be below 1> gfst_dlm (aero, 1, 0, 1)
 %!error <k must not be negative> gfst_dlm (aero, 0, -1, 1)
 %!error <b must be positive> gfst_dlm (aero, 0, 0, 0)

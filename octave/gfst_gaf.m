@@ -13,7 +13,7 @@
 % so the generalised aerodynamic force on the modes is @code{q_inf * Q * eta} for modal
 % amplitudes eta (positive in the direction of the mode shapes).  @var{Q} is
 % nmodes x nmodes x numel (k).  @var{A} comes from @code{gfst_dlm}; the options of
-% @code{gfst_dlm} ('sym', 'scheme', 'approx', 'threads') are passed on, and
+% @code{gfst_dlm} ('sym', 'scheme', 'approx', 'threads', 'progress') are passed on, and
 % @code{'spline'} chooses 'ips' (default) or 'beam'.
 %
 % Example: heave and pitch (about x = 0) of a rectangular wing
@@ -50,9 +50,9 @@ function Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
     Gzl = gfst_spline_ips (xy_struct, aero.load_points);
   end
   % Q(:,:,j) = (Gzl Phi)' S D_j^-1 (Gxc + i k/b Gzc) Phi, in C with an LU solve per k
-  Q = gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
-                           opt.sym, opt.scheme, opt.approx, opt.threads, ...
-                           Gzc * Phi_struct, Gxc * Phi_struct, Gzl * Phi_struct);
+  Q = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
+                    mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, ...
+                    Gzc * Phi_struct, Gxc * Phi_struct, Gzl * Phi_struct), k, opt.progress);
 end
 
 %!shared aero, xy
@@ -86,6 +86,17 @@ end
 %! assert (abs (imag (Qb(1,1,2))) > 0);
 
 %!error <Phi_struct must have one row per structural point> gfst_gaf (aero, 0, 0, 1, xy, ones (3, 1))
+%!test
+%! % 'progress' prints one updating line and gives the same Q (the k in groups)
+%! k = linspace (0, 1.2, 13);
+%! Q0 = gfst_gaf (aero, 0.3, k, 0.5, xy, [ones(5,1) -xy(:,1)]);
+%! out = evalc ('Q1 = gfst_gaf (aero, 0.3, k, 0.5, xy, [ones(5,1) -xy(:,1)], ''progress'', true);');
+%! assert (Q1, Q0, 1e-12 * max (abs (Q0(:))));
+%! lines = strsplit (out, char (13));
+%! assert (numel (lines), 13);   % before the first \r, start, 10 groups, done
+%! assert (lines{2}, 'gfst_gaf: 0/13 (  0%)');
+%! assert (~isempty (regexp (lines{end}, '^gfst_gaf: 13/13 \(100%\), done in [0-9.]+ s\n$', 'once')));
+%!error <progress must be true or false> gfst_gaf (aero, 0, 0, 1, xy, ones (5, 1), 'progress', 'yes')
 %!error <spline must be> gfst_gaf (aero, 0, 0, 1, xy, ones (5, 1), 'spline', 'x')
 
 %!test

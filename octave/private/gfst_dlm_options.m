@@ -1,7 +1,8 @@
 function opt = gfst_dlm_options (fn, args)
 % opt = gfst_dlm_options (fn, args): parse the name/value options of gfst_dlm and of the
 % functions built on it ('spline' too) into the codes of the C library.
-  opt = struct ('sym', 0, 'scheme', 0, 'approx', 0, 'threads', 0, 'output', 0, 'spline', 'ips');
+  opt = struct ('sym', 0, 'scheme', 0, 'approx', 0, 'threads', 0, 'output', 0, 'spline', 'ips', ...
+                'progress', false);
   if mod (numel (args), 2) ~= 0
     error ('gfst:badArgCount', '%s: options must come in name, value pairs', fn);
   end
@@ -21,6 +22,11 @@ function opt = gfst_dlm_options (fn, args)
         opt.threads = val;
       case 'output'
         opt.output = pick (fn, 'output', val, {'dcp', 'aic', 'lu'}, [0 1 2]);
+      case 'progress'
+        if ~(isscalar (val) && (islogical (val) || isnumeric (val)))
+          error ('gfst:badType', '%s: progress must be true or false', fn);
+        end
+        opt.progress = logical (val);
       case 'spline'
         if ~ischar (val) || ~any (strcmpi (val, {'ips', 'beam'}))
           error ('gfst:badValue', '%s: spline must be ''ips'' or ''beam''', fn);
