@@ -19,7 +19,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_decay_fit fit;
     gfst_err err;
     gfst_err_clear(&err);
-    if (gfst_fit_free_decay((int)n, t, y, skip < 0 ? -1 : (int)skip, &fit, resid, &err))
+    if (gfst_ident_free_decay((int)n, t, y, skip < 0 ? -1 : (int)skip, &fit, resid, &err))
         gfst_mex_raise(fn, &err);
     const char *names[] = {"f_hz", "zeta", "fd_hz", "sigma", "amplitude", "phase", "offset",
                            "rms_residual", "snr_db", "skip", "iterations"};

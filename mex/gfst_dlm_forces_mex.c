@@ -10,7 +10,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     const double *k = gfst_mex_real(fn, prhs[4], "k", GFST_ANY, GFST_ANY);
     size_t nk = mxGetNumberOfElements(prhs[4]);
     double b = gfst_mex_scalar(fn, prhs[5], "b");
-    gfst_dlm_opts o = gfst_dlm_default_opts();
+    gfst_dlm_opts o;
+    gfst_dlm_opts_default(&o);
     o.sym = (int)gfst_mex_scalar(fn, prhs[6], "sym");
     o.scheme = (int)gfst_mex_scalar(fn, prhs[7], "scheme");
     o.approx = (int)gfst_mex_scalar(fn, prhs[8], "approx");
@@ -26,7 +27,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     const double *Gx = gfst_mex_real(fn, prhs[11], "Gx", n, ncol);
     const double *H = gfst_mex_real(fn, prhs[12], "H", n, GFST_ANY);
     if (!Gz || !H) {
-        gfst_aero_mesh_free(&m);
+        gfst_dlm_mesh_free(&m);
         gfst_mex_error(fn, "gfst:badSize", "Gz and H must not be empty");
     }
     double complex *Q;
@@ -34,7 +35,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_err err;
     gfst_err_clear(&err);
     int rc = gfst_dlm_forces(&m, mach, (int)nk, k, b, &o, (int)ncol, Gz, Gx, (int)nrow, H, Q, &err);
-    gfst_aero_mesh_free(&m);
+    gfst_dlm_mesh_free(&m);
     if (rc != GFST_OK) {
         mxDestroyArray(out);
         gfst_mex_raise(fn, &err);

@@ -15,7 +15,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     const double *k = gfst_mex_real(fn, prhs[4], "k", GFST_ANY, GFST_ANY);
     size_t nk = mxGetNumberOfElements(prhs[4]);
     double b = gfst_mex_scalar(fn, prhs[5], "b");
-    gfst_dlm_opts o = gfst_dlm_default_opts();
+    gfst_dlm_opts o;
+    gfst_dlm_opts_default(&o);
     o.sym = (int)gfst_mex_scalar(fn, prhs[6], "sym");
     o.scheme = (int)gfst_mex_scalar(fn, prhs[7], "scheme");
     o.approx = (int)gfst_mex_scalar(fn, prhs[8], "approx");
@@ -29,7 +30,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_mex_mesh(fn, prhs[0], prhs[1], prhs[2], &m);
     size_t n = (size_t)m.nbox;
     if ((double)n * n * nk * 16.0 > 8e9) {
-        gfst_aero_mesh_free(&m);
+        gfst_dlm_mesh_free(&m);
         gfst_mex_error(fn, "gfst:badSize", "%zu boxes x %zu frequencies is too large", n, nk);
     }
     double complex *X;
@@ -55,7 +56,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         }
     }
     double t2 = omp_get_wtime();
-    gfst_aero_mesh_free(&m);
+    gfst_dlm_mesh_free(&m);
     if (rc != GFST_OK) {
         mxDestroyArray(out);
         gfst_mex_raise(fn, &err);

@@ -1,4 +1,4 @@
-/* [y, xend] = gfst_dlsim_mex(Ad, B0, B1, C, D, u, x0): discrete recursion of gfst_dlsim
+/* [y, xend] = gfst_dlsim_mex(Ad, B0, B1, C, D, u, x0): discrete recursion of gfst_lsim_discrete
  * (B1 = [] for a zero-order hold, x0 = [] for a zero initial state). */
 #include "gfst_mex.h"
 #include "gfst/lsim.h"
@@ -27,7 +27,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     double dummy = 0.0;
     gfst_err err;
     gfst_err_clear(&err);
-    if (gfst_dlsim((int)nx, (int)nu, (int)ny, Ad, B0 ? B0 : &dummy, B1, C ? C : &dummy, D,
+    if (gfst_lsim_discrete((int)nx, (int)nu, (int)ny, Ad, B0 ? B0 : &dummy, B1, C ? C : &dummy, D,
                    (int)n, u, x0, y, xend, &err))
         gfst_mex_raise(fn, &err);
     if (nlhs > 1)

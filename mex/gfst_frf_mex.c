@@ -85,7 +85,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     if (gfst_frf_welch((int)n, (int)ni, (int)no, u, y, fs, &o, &r, &err))
         gfst_mex_raise(fn, &err);
     if (nlhs > 7)
-        out[7] = mxCreateDoubleScalar(gfst_welch_nseg((int)n, &o));
+        out[7] = mxCreateDoubleScalar(gfst_frf_welch_nseg((int)n, &o));
     for (int i = 0; i < 8; i++)
         if (out[i])
             plhs[i] = out[i];

@@ -51,7 +51,7 @@ static inline void gfst_mex_mesh(const char *fn, const mxArray *pd_a, const mxAr
     }
     gfst_err err;
     gfst_err_clear(&err);
-    if (gfst_aero_mesh_build((int)np, pa, mesh, &err) != GFST_OK) {
+    if (gfst_dlm_mesh_build((int)np, pa, mesh, &err) != GFST_OK) {
         mxFree(pa);
         gfst_mex_raise(fn, &err);
     }

@@ -243,10 +243,9 @@ static void row_eval_far(const dlm_kconst *kc, double kr, double T1, double crx,
     }
 }
 
-gfst_dlm_opts gfst_dlm_default_opts(void)
+void gfst_dlm_opts_default(gfst_dlm_opts *o)
 {
-    gfst_dlm_opts o = {GFST_DLM_SYM_NONE, GFST_DLM_QUARTIC, GFST_DLM_DESMARAIS, 0};
-    return o;
+    *o = (gfst_dlm_opts){GFST_DLM_SYM_NONE, GFST_DLM_QUARTIC, GFST_DLM_DESMARAIS, 0};
 }
 
 /* The public point-wise kernel, through the same vectorised code as the AIC: the points
@@ -551,7 +550,11 @@ DLM_CLONES __attribute__((noinline)) static void row_quad(int ns, int ni, const 
 int gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const double *k, double b,
                  const gfst_dlm_opts *opts, double complex *D, gfst_err *err)
 {
-    gfst_dlm_opts o = opts ? *opts : gfst_dlm_default_opts();
+    gfst_dlm_opts o;
+    if (opts)
+        o = *opts;
+    else
+        gfst_dlm_opts_default(&o);
     if (!m || m->nbox < 1)
         return gfst_fail(err, GFST_ESIZE, "aero", "the mesh has no boxes");
     if (!(mach >= 0.0 && mach < 1.0))

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void gfst_aero_mesh_free(gfst_aero_mesh *m)
+void gfst_dlm_mesh_free(gfst_aero_mesh *m)
 {
     if (!m)
         return;
@@ -50,7 +50,7 @@ static void panel_point(const gfst_caero *pa, double xi, double eta, double out[
     out[0] += xi * c;
 }
 
-int gfst_aero_mesh_build(int npanel, const gfst_caero *pan, gfst_aero_mesh *m, gfst_err *err)
+int gfst_dlm_mesh_build(int npanel, const gfst_caero *pan, gfst_aero_mesh *m, gfst_err *err)
 {
     memset(m, 0, sizeof *m);
     if (npanel < 1 || !pan)
@@ -94,7 +94,7 @@ int gfst_aero_mesh_build(int npanel, const gfst_caero *pan, gfst_aero_mesh *m, g
     m->panel_nchord = malloc(npanel * sizeof(int));
     if (!m->area || !m->chord || !m->dihedral || !m->load || !m->ctrl || !m->normal ||
         !m->edge_a || !m->edge_b || !m->panel_off || !m->panel_nspan || !m->panel_nchord) {
-        gfst_aero_mesh_free(m);
+        gfst_dlm_mesh_free(m);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for %d boxes", n);
     }
     int box = 0;

@@ -33,7 +33,7 @@ static int check_opts(int n, const gfst_welch_opts *o, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_welch_nseg(int n, const gfst_welch_opts *o)
+int gfst_frf_welch_nseg(int n, const gfst_welch_opts *o)
 {
     if (!o || o->nfft < 2 || o->noverlap < 0 || o->noverlap >= o->nfft || n < o->nfft)
         return 0;
@@ -212,7 +212,7 @@ static int welch_accumulate(int n, int ni, int no, const double *u, const double
         return gfst_fail(err, GFST_ESIZE, "nfft", "%d channels of %d-point spectra are too many",
                          ni + no, o->nfft);
     const int nfft = o->nfft, nf = nfft / 2 + 1, nch = ni + no;
-    const int nseg = gfst_welch_nseg(n, o), hop = nfft - o->noverlap;
+    const int nseg = gfst_frf_welch_nseg(n, o), hop = nfft - o->noverlap;
     const int rect = o->window == GFST_WINDOW_RECT;
     w->ni = ni, w->no = no, w->nch = nch, w->nf = nf, w->nfft = nfft, w->nseg = nseg;
     w->nfp = (nf + ACC_BLOCK - 1) / ACC_BLOCK * ACC_BLOCK;
@@ -283,10 +283,10 @@ static int welch_accumulate(int n, int ni, int no, const double *u, const double
     size_t used = (size_t)(nseg - 1) * hop + nfft, tail = (size_t)n - used;
     int bad = !isfinite(tot);
     for (int c = 0; c < nch && !bad; c++)
-        bad = gfst_check_finite(tail, (c < ni ? u + (size_t)c * n : y + (size_t)(c - ni) * n) + used,
+        bad = gfst_la_check_finite(tail, (c < ni ? u + (size_t)c * n : y + (size_t)(c - ni) * n) + used,
                                 "", NULL) != GFST_OK;
-    if (bad && ((rc = gfst_check_finite((size_t)n * ni, u, "u", err)) ||
-                (rc = gfst_check_finite((size_t)n * no, y, "y", err))))
+    if (bad && ((rc = gfst_la_check_finite((size_t)n * ni, u, "u", err)) ||
+                (rc = gfst_la_check_finite((size_t)n * no, y, "y", err))))
         goto done;
     goto done;
 noplan:
@@ -339,7 +339,7 @@ static void welch_store(const welch_acc *w, double complex *Guu, double complex 
     }
 }
 
-int gfst_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
+int gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
                        const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
                        double complex *Gyy, gfst_err *err)
 {

@@ -215,7 +215,7 @@ static int levenberg_marquardt(int n0, int n, const double *t, const double *y, 
     return GFST_OK;
 }
 
-/* The fit of a centred record scaled to unit peak (see gfst_fit_free_decay). */
+/* The fit of a centred record scaled to unit peak (see gfst_ident_free_decay). */
 static int fit_scaled(int n, const double *t, const double *ys, int skip, double dt,
                       gfst_decay_fit *fit, double *resid, gfst_err *err)
 {
@@ -363,7 +363,7 @@ done:
     return rc;
 }
 
-int gfst_fit_free_decay(int n, const double *t, const double *y, int skip,
+int gfst_ident_free_decay(int n, const double *t, const double *y, int skip,
                         gfst_decay_fit *fit, double *resid, gfst_err *err)
 {
     if (!t || !y || !fit)
@@ -373,8 +373,8 @@ int gfst_fit_free_decay(int n, const double *t, const double *y, int skip,
                          "the record is too short: a free-decay fit needs at least %d samples "
                          "after the skipped ones, got %d", MIN_SAMPLES, skip > 0 ? n - skip : n);
     int rc;
-    if ((rc = gfst_check_finite((size_t)n, t, "t", err)) ||
-        (rc = gfst_check_finite((size_t)n, y, "y", err)))
+    if ((rc = gfst_la_check_finite((size_t)n, t, "t", err)) ||
+        (rc = gfst_la_check_finite((size_t)n, y, "y", err)))
         return rc;
     const double dt = (t[n - 1] - t[0]) / (n - 1);
     if (!(dt > 0.0))
@@ -411,7 +411,7 @@ int gfst_fit_free_decay(int n, const double *t, const double *y, int skip,
     return rc;
 }
 
-int gfst_shaker_from_decay(double f1, double f2, double zeta1, double dm, double *m,
+int gfst_ident_shaker_from_decay(double f1, double f2, double zeta1, double dm, double *m,
                            double *k, double *c, gfst_err *err)
 {
     if (!(f1 > 0.0) || !isfinite(f1))

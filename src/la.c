@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int gfst_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
+int gfst_la_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
 {
     for (size_t i = 0; i < n; i++)
         if (!isfinite(x[i]))
@@ -16,7 +16,7 @@ int gfst_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err)
+int gfst_la_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err)
 {
     double amax = 0.0;
     for (size_t i = 0; i < (size_t)n * (size_t)n; i++)
@@ -30,7 +30,7 @@ int gfst_check_symmetric(int n, const double *A, double rtol, const char *arg, g
     return GFST_OK;
 }
 
-int gfst_sym_eig_gen(int n, const double *K, const double *M, int nev,
+int gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev,
                      double *w2, double *Phi, gfst_err *err)
 {
     if (n < 1 || nev < 1 || nev > n)
@@ -69,7 +69,7 @@ done:
     return rc;
 }
 
-void gfst_pr_free(gfst_pr *pr)
+void gfst_la_pr_free(gfst_pr *pr)
 {
     if (!pr)
         return;
@@ -79,7 +79,7 @@ void gfst_pr_free(gfst_pr *pr)
     memset(pr, 0, sizeof *pr);
 }
 
-int gfst_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
+int gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
                     const double *C, const double *D, double rcond_min,
                     gfst_pr *pr, gfst_err *err)
 {
@@ -181,11 +181,11 @@ done:
     free(Ct);
     free(ipiv);
     if (rc != GFST_OK)
-        gfst_pr_free(pr);
+        gfst_la_pr_free(pr);
     return rc;
 }
 
-int gfst_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
+int gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
                  double complex *H, gfst_err *err)
 {
     enum { CHUNK = 256 };
@@ -211,7 +211,7 @@ int gfst_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
     return GFST_OK;
 }
 
-int gfst_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
+int gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
                             const double *C, const double *D, int nf,
                             const double complex *s, double complex *H, gfst_err *err)
 {
@@ -257,19 +257,19 @@ done:
     return rc;
 }
 
-int gfst_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
+int gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
                      const double *C, const double *D, int nf,
                      const double complex *s, double complex *H, gfst_err *err)
 {
     gfst_pr pr;
     /* Below ~1e-8 the residues lose more digits than a direct solve would. */
-    int rc = gfst_pr_from_ss(nx, nu, ny, A, B, C, D, 1e-8, &pr, NULL);
+    int rc = gfst_la_pr_from_ss(nx, nu, ny, A, B, C, D, 1e-8, &pr, NULL);
     if (rc == GFST_OK) {
-        rc = gfst_pr_eval(&pr, nf, s, H, err);
-        gfst_pr_free(&pr);
+        rc = gfst_la_pr_eval(&pr, nf, s, H, err);
+        gfst_la_pr_free(&pr);
         return rc;
     }
     if (rc == GFST_ENOMEM)
         return gfst_fail(err, rc, "", "out of memory for a %d-state system", nx);
-    return gfst_ss_freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
+    return gfst_la_ss_freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
 }

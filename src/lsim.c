@@ -7,7 +7,7 @@
 
 #include "gfst/la.h"
 
-int gfst_dlsim(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
+int gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
                const double *C, const double *D, int n, const double *u, const double *x0,
                double *y, double *xend, gfst_err *err)
 {
@@ -17,12 +17,12 @@ int gfst_dlsim(int nx, int nu, int ny, const double *Ad, const double *B0, const
         return gfst_fail(err, GFST_EARG, "sys", "missing system matrices or signals");
     int rc;
     size_t nxx = (size_t)nx * nx;
-    if ((rc = gfst_check_finite(nxx, Ad, "A", err)) ||
-        (rc = gfst_check_finite((size_t)nx * nu, B0, "B", err)) ||
-        (B1 && (rc = gfst_check_finite((size_t)nx * nu, B1, "B", err))) ||
-        (rc = gfst_check_finite((size_t)ny * nx, C, "C", err)) ||
-        (rc = gfst_check_finite((size_t)ny * nu, D, "D", err)) ||
-        (rc = gfst_check_finite((size_t)n * nu, u, "u", err)))
+    if ((rc = gfst_la_check_finite(nxx, Ad, "A", err)) ||
+        (rc = gfst_la_check_finite((size_t)nx * nu, B0, "B", err)) ||
+        (B1 && (rc = gfst_la_check_finite((size_t)nx * nu, B1, "B", err))) ||
+        (rc = gfst_la_check_finite((size_t)ny * nx, C, "C", err)) ||
+        (rc = gfst_la_check_finite((size_t)ny * nu, D, "D", err)) ||
+        (rc = gfst_la_check_finite((size_t)n * nu, u, "u", err)))
         return rc;
     double *x = malloc((2 * (size_t)nx + 2 * (size_t)nu + (size_t)ny + 1) * sizeof *x);
     if (!x)

@@ -17,15 +17,15 @@ int gfst_modal_fe(int n, const double *M, const double *K, int nmodes,
                          "nmodes must be between 1 and the number of DOFs (%d), got %d", n, nmodes);
     size_t nn = (size_t)n * n;
     int rc;
-    if ((rc = gfst_check_finite(nn, M, "M", err)) || (rc = gfst_check_finite(nn, K, "K", err)))
+    if ((rc = gfst_la_check_finite(nn, M, "M", err)) || (rc = gfst_la_check_finite(nn, K, "K", err)))
         return rc;
-    if ((rc = gfst_check_symmetric(n, M, 1e-10, "M", err)) ||
-        (rc = gfst_check_symmetric(n, K, 1e-10, "K", err)))
+    if ((rc = gfst_la_check_symmetric(n, M, 1e-10, "M", err)) ||
+        (rc = gfst_la_check_symmetric(n, K, 1e-10, "K", err)))
         return rc;
     double *w2 = malloc((size_t)nmodes * sizeof *w2);
     if (!w2)
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-    rc = gfst_sym_eig_gen(n, K, M, nmodes, w2, Phi, err);
+    rc = gfst_la_sym_eig_gen(n, K, M, nmodes, w2, Phi, err);
     if (rc == GFST_OK) {
         /* Relative to the largest computed eigenvalue: round-off of rigid modes. */
         double tol = 1e-9 * fmax(fabs(w2[nmodes - 1]), 1e-300);

@@ -36,14 +36,14 @@ int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
     if (!sys->Mq || !sys->Cq || !sys->Kq || !sys->Phi_e)
         return gfst_fail(err, GFST_EARG, "sys", "a modal matrix is missing");
     size_t nn = (size_t)nm * nm;
-    if ((rc = gfst_check_finite(nn, sys->Mq, "Mq", err)) ||
-        (rc = gfst_check_finite(nn, sys->Cq, "Cq", err)) ||
-        (rc = gfst_check_finite(nn, sys->Kq, "Kq", err)) ||
-        (rc = gfst_check_finite((size_t)n * nm, sys->Phi_e, "Phi_e", err)))
+    if ((rc = gfst_la_check_finite(nn, sys->Mq, "Mq", err)) ||
+        (rc = gfst_la_check_finite(nn, sys->Cq, "Cq", err)) ||
+        (rc = gfst_la_check_finite(nn, sys->Kq, "Kq", err)) ||
+        (rc = gfst_la_check_finite((size_t)n * nm, sys->Phi_e, "Phi_e", err)))
         return rc;
-    if ((rc = gfst_check_symmetric(nm, sys->Mq, 1e-10, "Mq", err)) ||
-        (rc = gfst_check_symmetric(nm, sys->Kq, 1e-10, "Kq", err)) ||
-        (rc = gfst_check_symmetric(nm, sys->Cq, 1e-10, "Cq", err)))
+    if ((rc = gfst_la_check_symmetric(nm, sys->Mq, 1e-10, "Mq", err)) ||
+        (rc = gfst_la_check_symmetric(nm, sys->Kq, 1e-10, "Kq", err)) ||
+        (rc = gfst_la_check_symmetric(nm, sys->Cq, 1e-10, "Cq", err)))
         return rc;
     if ((rc = check_vec(n, sys->m, "m", 0, err)) || (rc = check_vec(n, sys->c, "c", 0, err)) ||
         (rc = check_vec(n, sys->k, "k", 0, err)) || (rc = check_vec(n, sys->gain, "gain", 1, err)) ||
@@ -196,7 +196,7 @@ int gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_row
         return rc;
     if (nrows < 0 || (nrows > 0 && !Phi_rows))
         return gfst_fail(err, GFST_EARG, "rows", "rows must select rows of Phi");
-    if (nrows > 0 && (rc = gfst_check_finite((size_t)nrows * sys->nm, Phi_rows, "Phi", err)))
+    if (nrows > 0 && (rc = gfst_la_check_finite((size_t)nrows * sys->nm, Phi_rows, "Phi", err)))
         return rc;
     int nm = sys->nm, n = sys->n, n2 = 2 * nm, ny = n + nrows;
     int nx = gfst_sscs_nstates(sys);
@@ -287,7 +287,7 @@ int gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double
         s[j] = I * 2.0 * M_PI * f_hz[j];
     /* F_c -> f_er by poles and residues of the coupled state matrix (fast path),
      * then the amplifier factor per input column. */
-    if ((rc = gfst_ss_freqresp(n2, n, n, As, Bs, Cs, Ds, nf, s, G, err)))
+    if ((rc = gfst_la_ss_freqresp(n2, n, n, As, Bs, Cs, Ds, nf, s, G, err)))
         goto done;
     for (int f = 0; f < nf; f++)
         for (int j = 0; j < n; j++) {
@@ -386,7 +386,7 @@ int gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, doub
             C[IDX(i, b, n)] = sys->Phi_e[IDX(i, b, n)];
     for (int j = 0; j < nf; j++)
         s[j] = I * 2.0 * M_PI * f_hz[j];
-    if ((rc = gfst_ss_freqresp(n2, n, n, A, B, C, D, nf, s, Gi, err)))
+    if ((rc = gfst_la_ss_freqresp(n2, n, n, A, B, C, D, nf, s, Gi, err)))
         goto done;
     /* Eq. (23)-(24): u_c = (g a)^-1 [Z_c H_e + I] f_e, Z_c = m s^2 + c s + k per shaker. */
     for (int f = 0; f < nf; f++) {
@@ -448,7 +448,7 @@ int gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, do
     if ((rc = gfst_sscs_coupled_matrices(sys, Mc, Cc, Kc, err)))
         goto done;
     /* Eq. (12): Kc Phi_g = w^2 Mc Phi_g. */
-    if ((rc = gfst_sym_eig_gen(nm, Kc, Mc, nm, w2, Phi_g, err)))
+    if ((rc = gfst_la_sym_eig_gen(nm, Kc, Mc, nm, w2, Phi_g, err)))
         goto done;
     for (int i = 0; i < nm; i++)
         f_hz[i] = sqrt(fmax(w2[i], 0.0)) / (2.0 * M_PI);

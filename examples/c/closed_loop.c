@@ -107,7 +107,7 @@ int main(void)
             break;
         /* the poles are the eigenvalues of A: the pole-residue form computes them */
         gfst_pr pr;
-        rc = gfst_pr_from_ss(lin.nx, lin.nu, lin.ny, lin.A, lin.B, lin.C, lin.D, 0.0, &pr, &e);
+        rc = gfst_la_pr_from_ss(lin.nx, lin.nu, lin.ny, lin.A, lin.B, lin.C, lin.D, 0.0, &pr, &e);
         if (check(rc, &e)) {
             gfst_lin_free(&lin);
             break;
@@ -116,7 +116,7 @@ int main(void)
         for (int i = 0; i < pr.nx; i++)
             if (cimag(pr.lambda[i]) != 0.0)
                 zmin = fmin(zmin, -creal(pr.lambda[i]) / cabs(pr.lambda[i]));
-        gfst_pr_free(&pr);
+        gfst_la_pr_free(&pr);
         printf("%8.1f %14.4e %14.4e %22.4f\n", kv, sqrt(s0 / n), sqrt(s1 / n), zmin);
         gfst_lin_free(&lin);
     }

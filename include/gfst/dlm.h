@@ -53,10 +53,10 @@ typedef struct gfst_aero_mesh {
 } gfst_aero_mesh;
 
 /* Build the boxes of npanel panels.  Fails on a degenerate panel (zero chord or span,
- * bad divisions).  Free with gfst_aero_mesh_free. */
-int gfst_aero_mesh_build(int npanel, const gfst_caero *panels, gfst_aero_mesh *mesh,
+ * bad divisions).  Free with gfst_dlm_mesh_free. */
+int gfst_dlm_mesh_build(int npanel, const gfst_caero *panels, gfst_aero_mesh *mesh,
                          gfst_err *err);
-void gfst_aero_mesh_free(gfst_aero_mesh *mesh);
+void gfst_dlm_mesh_free(gfst_aero_mesh *mesh);
 
 enum { GFST_DLM_SYM_NONE = 0, GFST_DLM_SYM_SYMMETRIC = 1, GFST_DLM_SYM_ANTISYMMETRIC = -1 };
 enum { GFST_DLM_QUARTIC = 0, GFST_DLM_PARABOLIC = 1 };
@@ -69,8 +69,9 @@ typedef struct gfst_dlm_opts {
     int nthreads;   /* OpenMP threads for the AIC build; 0: the OpenMP default */
 } gfst_dlm_opts;
 
-/* Default options: no symmetry, quartic, Desmarais, default threads. */
-gfst_dlm_opts gfst_dlm_default_opts(void);
+/* Fill o with the default options: no symmetry, quartic, Desmarais, default threads
+ * (the style of every gfst options struct: <type>_default(&o), then set fields). */
+void gfst_dlm_opts_default(gfst_dlm_opts *o);
 
 /* AIC D (nbox x nbox x nk, column-major): w/V = D dCp, for Mach 0 <= mach < 1 and the
  * reduced frequencies k[nk] >= 0 (semichord b > 0).  Geometry work is shared over k. */
@@ -102,6 +103,16 @@ int gfst_dlm_forces(const gfst_aero_mesh *mesh, double mach, int nk, const doubl
 int gfst_dlm_kernel(double mach, double kr, int approx, size_t n, const double *x0,
                     const double *y0, const double *z0, double gr, double gs,
                     double complex *P1, double complex *P2, gfst_err *err);
+
+/* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
+#define gfst_aero_mesh_build gfst_dlm_mesh_build
+#define gfst_aero_mesh_free gfst_dlm_mesh_free
+static inline gfst_dlm_opts gfst_dlm_default_opts(void)
+{
+    gfst_dlm_opts o;
+    gfst_dlm_opts_default(&o);
+    return o;
+}
 
 #ifdef __cplusplus
 }

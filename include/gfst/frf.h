@@ -24,7 +24,7 @@ typedef struct gfst_welch_opts {
 } gfst_welch_opts;
 
 /* Number of segments Welch averaging takes from n samples (0 if n < nfft). */
-int gfst_welch_nseg(int n, const gfst_welch_opts *o);
+int gfst_frf_welch_nseg(int n, const gfst_welch_opts *o);
 
 /* One-sided cross-spectral density matrices, averaged over the segments
  * (nf = nfft/2 + 1 bins, bin j at j fs / nfft):
@@ -32,7 +32,7 @@ int gfst_welch_nseg(int n, const gfst_welch_opts *o);
  *   Gyy(:,:,j) = E[Y Y^H] (no x no; may be NULL).
  * u is n x ni, y is n x no.  Density scaling: 2 / (fs sum(w^2)) except at DC and
  * Nyquist, so that the integral of Guu over frequency is the mean square. */
-int gfst_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
+int gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
                        const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
                        double complex *Gyy, gfst_err *err);
 
@@ -47,7 +47,7 @@ int gfst_frf_from_spectra(int nf, int ni, int no, const double complex *Guu,
                           double *coh_mult, gfst_err *err);
 
 /* Outputs of gfst_frf_welch; any pointer may be NULL (that output is not computed).
- * Layouts as in gfst_welch_spectra and gfst_frf_from_spectra. */
+ * Layouts as in gfst_frf_welch_spectra and gfst_frf_from_spectra. */
 typedef struct gfst_frf_out {
     double complex *H1;     /* no x ni x nf */
     double complex *H2;     /* no x ni x nf, needs no == ni */
@@ -58,11 +58,15 @@ typedef struct gfst_frf_out {
     double complex *Gyy;    /* no x no x nf */
 } gfst_frf_out;
 
-/* gfst_welch_spectra followed by gfst_frf_from_spectra, fused: the spectra are kept
+/* gfst_frf_welch_spectra followed by gfst_frf_from_spectra, fused: the spectra are kept
  * per bin only as far as the requested outputs need them, and for up to 4 inputs the
  * H1 solves run over blocks of bins without LAPACK calls (same results to round-off). */
 int gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, double fs,
                    const gfst_welch_opts *o, const gfst_frf_out *out, gfst_err *err);
+
+/* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
+#define gfst_welch_nseg gfst_frf_welch_nseg
+#define gfst_welch_spectra gfst_frf_welch_spectra
 
 #ifdef __cplusplus
 }

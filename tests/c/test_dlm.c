@@ -14,7 +14,7 @@ static void test_mesh(void **state)
     gfst_caero p = {{0, 0, 0}, 2.0, {0.5, 3.0, 0.0}, 1.0, 3, 2, NULL, NULL};
     gfst_aero_mesh m;
     gfst_err e;
-    assert_int_equal(gfst_aero_mesh_build(1, &p, &m, &e), GFST_OK);
+    assert_int_equal(gfst_dlm_mesh_build(1, &p, &m, &e), GFST_OK);
     assert_int_equal(m.nbox, 6);
     double area = 0.0;
     for (int i = 0; i < m.nbox; i++)
@@ -25,18 +25,18 @@ static void test_mesh(void **state)
     assert_close(m.load[0], 0.5 / 6.0 + 0.125 * c, 1e-14);
     assert_close(m.ctrl[0], 0.5 / 6.0 + 0.375 * c, 1e-14);
     assert_close(m.normal[2 * 6], 1.0, 1e-15);
-    gfst_aero_mesh_free(&m);
+    gfst_dlm_mesh_free(&m);
     gfst_caero bad = p;
     bad.c4 = 0.0;
-    assert_int_equal(gfst_aero_mesh_build(1, &bad, &m, &e), GFST_EARG);
+    assert_int_equal(gfst_dlm_mesh_build(1, &bad, &m, &e), GFST_EARG);
     bad = p;
     bad.p4[1] = 0.0;
-    assert_int_equal(gfst_aero_mesh_build(1, &bad, &m, &e), GFST_EARG);
+    assert_int_equal(gfst_dlm_mesh_build(1, &bad, &m, &e), GFST_EARG);
     double div[3] = {0.0, 0.7, 0.5};
     bad = p;
     bad.nspan = 2;
     bad.span_div = div;
-    assert_int_equal(gfst_aero_mesh_build(1, &bad, &m, &e), GFST_EARG);
+    assert_int_equal(gfst_dlm_mesh_build(1, &bad, &m, &e), GFST_EARG);
 }
 
 /* Closed-form moments and Gauss quadrature agree where both apply; finite part checks. */
@@ -101,12 +101,13 @@ static void test_aic_signs(void **state)
     (void)state;
     gfst_caero p = {{0, 0, 0}, 1.0, {0, 1.0, 0}, 1.0, 4, 3, NULL, NULL};
     gfst_aero_mesh m;
-    assert_int_equal(gfst_aero_mesh_build(1, &p, &m, NULL), GFST_OK);
+    assert_int_equal(gfst_dlm_mesh_build(1, &p, &m, NULL), GFST_OK);
     int n = m.nbox;
     double k[2] = {0.0, 0.7};
     double complex *D = malloc(sizeof *D * n * n * 2), *Ds = malloc(sizeof *D * n * n * 2),
                    *Da = malloc(sizeof *D * n * n * 2), *A = malloc(sizeof *D * n * n * 2);
-    gfst_dlm_opts o = gfst_dlm_default_opts();
+    gfst_dlm_opts o;
+    gfst_dlm_opts_default(&o);
     assert_int_equal(gfst_dlm_aic(&m, 0.3, 2, k, 0.5, &o, D, NULL), GFST_OK);
     o.sym = GFST_DLM_SYM_SYMMETRIC;
     assert_int_equal(gfst_dlm_aic(&m, 0.3, 2, k, 0.5, &o, Ds, NULL), GFST_OK);
@@ -132,7 +133,7 @@ static void test_aic_signs(void **state)
     free(Ds);
     free(Da);
     free(A);
-    gfst_aero_mesh_free(&m);
+    gfst_dlm_mesh_free(&m);
 }
 
 /* Projected forces (LU solve) equal H' S A W with A from the explicit inverse. */
@@ -141,7 +142,7 @@ static void test_forces(void **state)
     (void)state;
     gfst_caero p = {{0, 0, 0}, 1.0, {0.2, 1.5, 0}, 0.6, 5, 3, NULL, NULL};
     gfst_aero_mesh m;
-    assert_int_equal(gfst_aero_mesh_build(1, &p, &m, NULL), GFST_OK);
+    assert_int_equal(gfst_dlm_mesh_build(1, &p, &m, NULL), GFST_OK);
     const int n = m.nbox;
     double k[2] = {0.2, 0.9}, b = 0.4;
     double *Gz = malloc(sizeof *Gz * n * 2), *Gx = malloc(sizeof *Gx * n * 2), *H = malloc(sizeof *H * n);
@@ -153,7 +154,8 @@ static void test_forces(void **state)
         H[i] = 1.0;                  /* total force */
     }
     double complex Q[4], *D = malloc(sizeof *D * n * n * 2), *A = malloc(sizeof *A * n * n * 2);
-    gfst_dlm_opts o = gfst_dlm_default_opts();
+    gfst_dlm_opts o;
+    gfst_dlm_opts_default(&o);
     assert_int_equal(gfst_dlm_forces(&m, 0.3, 2, k, b, &o, 2, Gz, Gx, 1, H, Q, NULL), GFST_OK);
     assert_int_equal(gfst_dlm_aic(&m, 0.3, 2, k, b, &o, D, NULL), GFST_OK);
     assert_int_equal(gfst_dlm_invert(n, 2, D, A, NULL), GFST_OK);
@@ -173,7 +175,7 @@ static void test_forces(void **state)
     free(H);
     free(D);
     free(A);
-    gfst_aero_mesh_free(&m);
+    gfst_dlm_mesh_free(&m);
 }
 
 static void test_splines(void **state)

@@ -45,7 +45,7 @@ static void test_fast_equals_reference(void **state)
         {{2.5, 0.0, 0.3}, 0.5, {2.7, 0.8, 0.35}, 0.3, 4, 3, NULL, NULL}};
     gfst_aero_mesh m;
     gfst_err e;
-    assert_int_equal(gfst_aero_mesh_build(3, p, &m, &e), GFST_OK);
+    assert_int_equal(gfst_dlm_mesh_build(3, p, &m, &e), GFST_OK);
     const double k[4] = {0.0, 0.05, 0.6, 2.5};
     const double mach[3] = {0.0, 0.45, 0.85};
     double worst = 0.0;
@@ -66,7 +66,7 @@ static void test_fast_equals_reference(void **state)
                     worst = fmax(worst, d);
                 }
     print_message("largest relative difference to the reference build: %.2e\n", worst);
-    gfst_aero_mesh_free(&m);
+    gfst_dlm_mesh_free(&m);
 }
 
 /* The point-wise kernel (vectorised path) against the reference scalar kernel: points on and
@@ -123,16 +123,17 @@ static void test_side_edge_refused(void **state)
                        {{2.0, 0.0, 0.0}, 1.0, {2.0, 1.0, 0.0}, 1.0, 2, 1, NULL, NULL}};
     gfst_aero_mesh m;
     gfst_err e;
-    assert_int_equal(gfst_aero_mesh_build(2, p, &m, &e), GFST_OK);
+    assert_int_equal(gfst_dlm_mesh_build(2, p, &m, &e), GFST_OK);
     double complex D[9];
     const double k = 0.5;
-    gfst_dlm_opts o = gfst_dlm_default_opts();
+    gfst_dlm_opts o;
+    gfst_dlm_opts_default(&o);
     assert_int_equal(ref_dlm_aic(&m, 0.3, 1, &k, 0.5, &o, D, &e), GFST_EARG);
     assert_int_equal(gfst_dlm_aic(&m, 0.3, 1, &k, 0.5, &o, D, &e), GFST_EARG);
     assert_non_null(strstr(e.msg, "side-edge line"));
     o.nthreads = 2;
     assert_int_equal(gfst_dlm_aic(&m, 0.3, 1, &k, 0.5, &o, D, &e), GFST_EARG);
-    gfst_aero_mesh_free(&m);
+    gfst_dlm_mesh_free(&m);
 }
 
 int main(void)

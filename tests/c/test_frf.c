@@ -33,11 +33,11 @@ static void test_h1_fir(void **state)
     for (int k = 0; k < N; k++)
         y[k] = 2.0 * u[k] + (k ? 0.5 * u[k - 1] : 0.0);
     gfst_welch_opts o = {NFFT, NFFT / 2, GFST_WINDOW_HANN};
-    assert_int_equal(gfst_welch_nseg(N, &o), 2 * N / NFFT - 1);
+    assert_int_equal(gfst_frf_welch_nseg(N, &o), 2 * N / NFFT - 1);
     double complex Guu[NF], Gyu[NF], Gyy[NF], H1[NF], H2[NF];
     double co[NF], cm[NF];
     gfst_err e;
-    assert_int_equal(gfst_welch_spectra(N, 1, 1, u, y, fs, &o, Guu, Gyu, Gyy, &e), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(N, 1, 1, u, y, fs, &o, Guu, Gyu, Gyy, &e), GFST_OK);
     assert_int_equal(gfst_frf_from_spectra(NF, 1, 1, Guu, Gyu, Gyy, H1, H2, co, cm, &e), GFST_OK);
     double ms = 0.0, area = 0.0;
     for (int k = 0; k < N; k++)
@@ -74,7 +74,7 @@ static void test_mimo_static(void **state)
     double complex *G = malloc(3 * 4 * NF * sizeof *G), *H1 = malloc(2 * 4 * NF * sizeof *H1);
     double complex *Guu = G, *Gyu = G + 4 * NF, *Gyy = G + 8 * NF, *H2 = H1 + 4 * NF;
     double *co = malloc(4 * NF * sizeof *co), *cm = malloc(2 * NF * sizeof *cm);
-    assert_int_equal(gfst_welch_spectra(N, 2, 2, u, y, 1.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(N, 2, 2, u, y, 1.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
     assert_int_equal(gfst_frf_from_spectra(NF, 2, 2, Guu, Gyu, Gyy, H1, H2, co, cm, NULL), GFST_OK);
     for (int j = 1; j < NF; j++)
         for (int q = 0; q < 4; q++) {
@@ -86,7 +86,7 @@ static void test_mimo_static(void **state)
     /* output noise: SNR 1 on channel 1 (variance of y1 is 1.25, noise variance 1.25) */
     for (int k = 0; k < N; k++)
         y[k] += sqrt(1.25) * gauss(&s);
-    assert_int_equal(gfst_welch_spectra(N, 2, 2, u, y, 1.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(N, 2, 2, u, y, 1.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
     assert_int_equal(gfst_frf_from_spectra(NF, 2, 2, Guu, Gyu, Gyy, H1, H2, co, cm, NULL), GFST_OK);
     double mean_c = 0.0, mean_h1 = 0.0;
     for (int j = 1; j < NF; j++) {
@@ -105,14 +105,14 @@ static void test_frf_errors(void **state)
     double complex G[16], H[16];
     gfst_err e;
     gfst_welch_opts o = {16, 0, GFST_WINDOW_HANN};
-    assert_int_equal(gfst_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_ESIZE);
+    assert_int_equal(gfst_frf_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_ESIZE);
     o.nfft = 4, o.noverlap = 4;
-    assert_int_equal(gfst_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_EARG);
+    assert_int_equal(gfst_frf_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_EARG);
     assert_string_equal(e.arg, "overlap");
     o.noverlap = 0;
-    assert_int_equal(gfst_welch_spectra(8, 1, 1, u, y, -1.0, &o, G, G, G, &e), GFST_EARG);
+    assert_int_equal(gfst_frf_welch_spectra(8, 1, 1, u, y, -1.0, &o, G, G, G, &e), GFST_EARG);
     y[3] = NAN;
-    assert_int_equal(gfst_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_ENONFINITE);
+    assert_int_equal(gfst_frf_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_ENONFINITE);
     assert_int_equal(gfst_frf_from_spectra(3, 1, 2, G, G, G, H, H, NULL, NULL, &e), GFST_EUNSUP);
     /* no excitation: NaN, not an error */
     double complex Z[3] = {0}, Hs[3];
@@ -130,23 +130,23 @@ static void test_dlsim(void **state)
     double Ad = e, B0 = b * (1.0 - e) / a, C = 1.0, D = 0.0, u[N], y[N], xend;
     for (int k = 0; k < N; k++)
         u[k] = 1.0;
-    assert_int_equal(gfst_dlsim(1, 1, 1, &Ad, &B0, NULL, &C, &D, N, u, NULL, y, &xend, NULL), GFST_OK);
+    assert_int_equal(gfst_lsim_discrete(1, 1, 1, &Ad, &B0, NULL, &C, &D, N, u, NULL, y, &xend, NULL), GFST_OK);
     for (int k = 0; k < N; k++)
         assert_close(y[k], b / a * (1.0 - exp(-a * k * T)), 1e-14);
     assert_close(xend, b / a * (1.0 - exp(-a * N * T)), 1e-14);
     double one = 1.0, half = T / 2.0;
     for (int k = 0; k < N; k++)
         u[k] = k * T;
-    assert_int_equal(gfst_dlsim(1, 1, 1, &one, &half, &half, &C, &D, N, u, NULL, y, NULL, NULL), GFST_OK);
+    assert_int_equal(gfst_lsim_discrete(1, 1, 1, &one, &half, &half, &C, &D, N, u, NULL, y, NULL, NULL), GFST_OK);
     for (int k = 0; k < N; k++)
         assert_close(y[k], 0.5 * (k * T) * (k * T), 1e-14);
     /* feedthrough only, two outputs */
     double D2[2] = {2.0, -1.0}, y2[2 * N];
-    assert_int_equal(gfst_dlsim(0, 1, 2, NULL, &one, NULL, &one, D2, N, u, NULL, y2, NULL, NULL), GFST_OK);
+    assert_int_equal(gfst_lsim_discrete(0, 1, 2, NULL, &one, NULL, &one, D2, N, u, NULL, y2, NULL, NULL), GFST_OK);
     assert_close(y2[N + 7], -7 * T, 1e-15);
     u[3] = NAN;
     gfst_err er;
-    assert_int_equal(gfst_dlsim(1, 1, 1, &Ad, &B0, NULL, &C, &D, N, u, NULL, y, NULL, &er), GFST_ENONFINITE);
+    assert_int_equal(gfst_lsim_discrete(1, 1, 1, &Ad, &B0, NULL, &C, &D, N, u, NULL, y, NULL, &er), GFST_ENONFINITE);
 }
 
 int main(void)

@@ -1,4 +1,4 @@
-/* The optimised Welch / H1 paths (gfst_frf_welch, gfst_welch_spectra: batched in-place
+/* The optimised Welch / H1 paths (gfst_frf_welch, gfst_frf_welch_spectra: batched in-place
  * FFTs, blocked accumulation, in-house blocked Cholesky) against a straightforward
  * computation: one FFT per segment and channel, per-bin sums, and the per-bin LAPACK
  * estimators of gfst_frf_from_spectra.  Agreement to round-off (1e-12). */
@@ -29,7 +29,7 @@ static void ref_spectra(int n, int ni, int no, const double *u, const double *y,
                         double complex *Gyy)
 {
     const int nfft = o->nfft, nf = nfft / 2 + 1, nch = ni + no, hop = nfft - o->noverlap;
-    const int nseg = gfst_welch_nseg(n, o);
+    const int nseg = gfst_frf_welch_nseg(n, o);
     double *in = fftw_malloc(nfft * sizeof *in), wss = 0.0;
     fftw_complex *X = fftw_malloc((size_t)nf * nch * sizeof *X);
     fftw_plan p = fftw_plan_dft_r2c_1d(nfft, in, X, FFTW_ESTIMATE);
@@ -126,7 +126,7 @@ static void make_records(int n, int ni, int no, int nfft, int dup, double *u, do
     }
 }
 
-/* One case: every output of gfst_frf_welch and gfst_welch_spectra against the reference. */
+/* One case: every output of gfst_frf_welch and gfst_frf_welch_spectra against the reference. */
 static void check_case(int n, int ni, int no, gfst_welch_opts o, int dup, int want_h2)
 {
     const int nf = o.nfft / 2 + 1;
@@ -163,10 +163,10 @@ static void check_case(int n, int ni, int no, gfst_welch_opts o, int dup, int wa
     assert_cmatch(Nyu, H1b, rH1, 1e-12 * sh);
     assert_match((size_t)no * nf, cmb, rcm, 1e-12);
     /* the spectra alone, with and without Gyy */
-    assert_int_equal(gfst_welch_spectra(n, ni, no, u, y, 2.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(n, ni, no, u, y, 2.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
     assert_cmatch(Nuu, Guu, rGuu, 1e-12 * su);
     assert_cmatch(Nyy, Gyy, rGyy, 1e-12 * cmaxabs(Nyy, rGyy));
-    assert_int_equal(gfst_welch_spectra(n, ni, no, u, y, 2.0, &o, Guu, Gyu, NULL, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(n, ni, no, u, y, 2.0, &o, Guu, Gyu, NULL, NULL), GFST_OK);
     assert_cmatch(Nyu, Gyu, rGyu, 1e-12 * sy);
     free(u), free(y), free(G), free(H), free(co);
 }
@@ -239,7 +239,7 @@ static void test_fast_nonfinite(void **state)
         x[where[c]] = c < 2 ? NAN : INFINITY;
         assert_int_equal(gfst_frf_welch(N, 2, 2, u, y, 1.0, &o, &out, &e), GFST_ENONFINITE);
         assert_string_equal(e.arg, c % 2 ? "y" : "u");
-        assert_int_equal(gfst_welch_spectra(N, 2, 2, u, y, 1.0, &o, (double complex *)H,
+        assert_int_equal(gfst_frf_welch_spectra(N, 2, 2, u, y, 1.0, &o, (double complex *)H,
                                             (double complex *)H, NULL, &e), GFST_ENONFINITE);
         x[where[c]] = keep;
     }

@@ -40,7 +40,7 @@ static void test_fit_exact(void **state)
     decay(N, 2000.0, m, k, c, 0.5, 0.0, 1, t, y);
     gfst_decay_fit f;
     gfst_err e;
-    assert_int_equal(gfst_fit_free_decay(N, t, y, 0, &f, r, &e), GFST_OK);
+    assert_int_equal(gfst_ident_free_decay(N, t, y, 0, &f, r, &e), GFST_OK);
     assert_close(f.f_hz, sqrt(k / m) / (2.0 * M_PI), 1e-9);
     assert_close(f.zeta, c / (2.0 * sqrt(k * m)), 1e-10);
     assert_close(f.offset, 0.5, 1e-9);
@@ -58,7 +58,7 @@ static void test_fit_noise_transient(void **state)
     decay(N, 2048.0, m, k, c, -1.0, 1.0, 5, t, y);
     y[0] = 500.0, y[1] = -300.0, y[2] = 400.0;
     gfst_decay_fit f;
-    assert_int_equal(gfst_fit_free_decay(N, t, y, -1, &f, NULL, NULL), GFST_OK);
+    assert_int_equal(gfst_ident_free_decay(N, t, y, -1, &f, NULL, NULL), GFST_OK);
     assert_int_equal(f.skip, 3);
     assert_close(f.f_hz / (sqrt(k / m) / (2.0 * M_PI)), 1.0, 1e-3);
     assert_close(f.zeta / (c / (2.0 * sqrt(k * m))), 1.0, 0.03);
@@ -74,20 +74,20 @@ static void test_fit_errors(void **state)
     gfst_err e;
     for (int i = 0; i < N; i++)
         t[i] = i * 1e-3, y[i] = sin(2.0 * M_PI * 30.0 * t[i] + 0.2);
-    assert_int_equal(gfst_fit_free_decay(N, t, y, -1, &f, NULL, &e), GFST_EARG);
+    assert_int_equal(gfst_ident_free_decay(N, t, y, -1, &f, NULL, &e), GFST_EARG);
     assert_non_null(strstr(e.msg, "does not decay"));
     for (int i = 0; i < N; i++)
         y[i] = exp(-3.0 * t[i]) * sin(2.0 * M_PI * 2.0 * t[i]);
-    assert_int_equal(gfst_fit_free_decay(N, t, y, 0, &f, NULL, &e), GFST_EARG);
+    assert_int_equal(gfst_ident_free_decay(N, t, y, 0, &f, NULL, &e), GFST_EARG);
     assert_non_null(strstr(e.msg, "too short"));
-    assert_int_equal(gfst_fit_free_decay(10, t, y, 0, &f, NULL, &e), GFST_EARG);
+    assert_int_equal(gfst_ident_free_decay(10, t, y, 0, &f, NULL, &e), GFST_EARG);
     unsigned long long seed = 3;
     for (int i = 0; i < N; i++)
         y[i] = gauss(&seed);
-    assert_int_equal(gfst_fit_free_decay(N, t, y, -1, &f, NULL, &e), GFST_EARG);
+    assert_int_equal(gfst_ident_free_decay(N, t, y, -1, &f, NULL, &e), GFST_EARG);
     assert_non_null(strstr(e.msg, "above the noise"));
     t[5] = t[4];
-    assert_int_equal(gfst_fit_free_decay(N, t, y, 0, &f, NULL, &e), GFST_EARG);
+    assert_int_equal(gfst_ident_free_decay(N, t, y, 0, &f, NULL, &e), GFST_EARG);
     assert_string_equal(e.arg, "t");
 }
 
@@ -97,14 +97,14 @@ static void test_shaker_from_decay(void **state)
     const double m = 0.153, k = 6340.5, c = 2.056, dm = 0.1;
     double f1 = sqrt(k / m) / (2.0 * M_PI), f2 = sqrt(k / (m + dm)) / (2.0 * M_PI);
     double z1 = c / (2.0 * sqrt(k * m)), mm, kk, cc;
-    assert_int_equal(gfst_shaker_from_decay(f1, f2, z1, dm, &mm, &kk, &cc, NULL), GFST_OK);
+    assert_int_equal(gfst_ident_shaker_from_decay(f1, f2, z1, dm, &mm, &kk, &cc, NULL), GFST_OK);
     assert_close(mm, m, 1e-13);
     assert_close(kk, k, 1e-9);
     assert_close(cc, c, 1e-12);
     gfst_err e;
-    assert_int_equal(gfst_shaker_from_decay(f2, f1, z1, dm, &mm, &kk, &cc, &e), GFST_EARG);
+    assert_int_equal(gfst_ident_shaker_from_decay(f2, f1, z1, dm, &mm, &kk, &cc, &e), GFST_EARG);
     assert_string_equal(e.arg, "f2");
-    assert_int_equal(gfst_shaker_from_decay(f1, f2, z1, 0.0, &mm, &kk, &cc, &e), GFST_EARG);
+    assert_int_equal(gfst_ident_shaker_from_decay(f1, f2, z1, 0.0, &mm, &kk, &cc, &e), GFST_EARG);
 }
 
 int main(void)

@@ -92,8 +92,8 @@ static void test_freqresp_sdof(void **state)
     double complex s[NF], H1[NF], H2[NF];
     for (int j = 0; j < NF; j++)
         s[j] = I * 0.3 * j;
-    assert_int_equal(gfst_ss_freqresp(2, 1, 1, A, B, C, D, NF, s, H1, NULL), GFST_OK);
-    assert_int_equal(gfst_ss_freqresp_direct(2, 1, 1, A, B, C, D, NF, s, H2, NULL), GFST_OK);
+    assert_int_equal(gfst_la_ss_freqresp(2, 1, 1, A, B, C, D, NF, s, H1, NULL), GFST_OK);
+    assert_int_equal(gfst_la_ss_freqresp_direct(2, 1, 1, A, B, C, D, NF, s, H2, NULL), GFST_OK);
     for (int j = 0; j < NF; j++) {
         double complex h = 1.0 / (s[j] * s[j] + 2.0 * z * wn * s[j] + wn * wn);
         assert_cclose(H1[j], h, 1e-13);
@@ -109,9 +109,9 @@ static void test_freqresp_defective(void **state)
     double A[4] = {-1.0, 0.0, 1.0, -1.0}, B[2] = {0.0, 1.0}, C[2] = {1.0, 0.0}, D[1] = {0.5};
     gfst_pr pr;
     gfst_err e;
-    assert_int_equal(gfst_pr_from_ss(2, 1, 1, A, B, C, D, 1e-8, &pr, &e), GFST_ESINGULAR);
+    assert_int_equal(gfst_la_pr_from_ss(2, 1, 1, A, B, C, D, 1e-8, &pr, &e), GFST_ESINGULAR);
     double complex s[3] = {0.0, 2.0 * I, 10.0 * I}, H[3];
-    assert_int_equal(gfst_ss_freqresp(2, 1, 1, A, B, C, D, 3, s, H, NULL), GFST_OK);
+    assert_int_equal(gfst_la_ss_freqresp(2, 1, 1, A, B, C, D, 3, s, H, NULL), GFST_OK);
     for (int j = 0; j < 3; j++)
         assert_cclose(H[j], 0.5 + 1.0 / ((s[j] + 1.0) * (s[j] + 1.0)), 1e-13);
 }

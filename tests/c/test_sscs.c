@@ -213,7 +213,7 @@ static void test_state_space_matches_frf(void **state)
     double complex s[NF], H[3 * NSH * NF], G[NSH * NSH * NF];
     for (int j = 0; j < NF; j++)
         s[j] = I * 2.0 * M_PI * f[j];
-    assert_int_equal(gfst_ss_freqresp_direct(nx, NSH, ny, A, B, C, D, NF, s, H, NULL), GFST_OK);
+    assert_int_equal(gfst_la_ss_freqresp_direct(nx, NSH, ny, A, B, C, D, NF, s, H, NULL), GFST_OK);
     assert_int_equal(gfst_sscs_force_frf(&fx.sys, NF, f, G, NULL), GFST_OK);
     for (int j = 0; j < NF; j++)
         for (int b = 0; b < NSH; b++)
