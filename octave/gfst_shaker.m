@@ -34,21 +34,8 @@ function sh = gfst_shaker (m, k, c, varargin)
     gain = args{1};
     args(1) = [];
   end
-  if mod (numel (args), 2) ~= 0
-    error ('gfst:badArgCount', '%s: options must come in name/value pairs', fn);
-  end
-  for i = 1:2:numel (args)
-    name = args{i};
-    if ~ischar (name)
-      error ('gfst:badType', '%s: option names must be strings', fn);
-    end
-    switch lower (name)
-      case 'fa'
-        fa = args{i+1};
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, name);
-    end
-  end
+  o = gfst_opts (fn, struct ('fa', fa), args);
+  fa = o.fa;
   names = {'m', 'k', 'c', 'gain', 'fa'};
   vals = {m, k, c, gain, fa};
   n = max (cellfun (@numel, vals));

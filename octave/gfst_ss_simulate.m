@@ -45,27 +45,16 @@ function [y, xend] = gfst_ss_simulate (sys, u, fs, varargin)
   end
   gfst_check (fn, 'u', u, 'real', 'finite', 'size', [NaN nu]);
   gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
-  hold_type = 'zoh';
+  o = gfst_opts (fn, struct ('hold', 'zoh', 'x0', []), varargin);
+  gfst_check (fn, 'hold', o.hold, 'string');
+  if ~any (strcmpi (o.hold, {'zoh', 'foh'}))
+    error ('gfst:badValue', '%s: hold must be ''zoh'' or ''foh''', fn);
+  end
+  hold_type = lower (o.hold);
   x0 = [];
-  for i = 1:2:numel (varargin)
-    key = varargin{i};
-    val = varargin{i+1};
-    if ~ischar (key)
-      error ('gfst:badType', '%s: option names must be strings', fn);
-    end
-    switch lower (key)
-      case 'hold'
-        gfst_check (fn, 'hold', val, 'string');
-        if ~any (strcmpi (val, {'zoh', 'foh'}))
-          error ('gfst:badValue', '%s: hold must be ''zoh'' or ''foh''', fn);
-        end
-        hold_type = lower (val);
-      case 'x0'
-        gfst_check (fn, 'x0', val, 'real', 'finite', 'numel', nx);
-        x0 = val(:);
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
-    end
+  if ~isempty (o.x0)
+    gfst_check (fn, 'x0', o.x0, 'real', 'finite', 'numel', nx);
+    x0 = o.x0(:);
   end
   T = 1 / fs;
   if strcmp (hold_type, 'zoh')

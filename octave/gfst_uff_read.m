@@ -64,22 +64,9 @@ function ds = gfst_uff_read (file, varargin)
     gfst_usage ('gfst_uff_read');
   end
   gfst_check (fn, 'file', file, 'string', 'nonempty');
-  strict = false;
-  for i = 1:2:numel (varargin)
-    name = varargin{i};
-    if ~ischar (name)
-      error ('gfst:badType', '%s: option names must be strings', fn);
-    end
-    switch lower (name)
-      case 'strict'
-        strict = varargin{i+1};
-        gfst_check (fn, 'strict', strict, 'scalar');
-        strict = logical (strict);
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, name);
-    end
-  end
-  [ds, warns] = gfst_uff_read_mex (file, double (strict));
+  o = gfst_opts (fn, struct ('strict', false), varargin);
+  gfst_check (fn, 'strict', o.strict, 'scalar');
+  [ds, warns] = gfst_uff_read_mex (file, double (logical (o.strict)));
   for i = 1:numel (warns)
     warning ('gfst:shortData', '%s: %s', fn, warns{i});
   end

@@ -42,23 +42,11 @@ function gfst_uff_write (file, datasets, varargin)
     gfst_usage ('gfst_uff_write');
   end
   gfst_check (fn, 'file', file, 'string', 'nonempty');
-  standard = false;
-  for i = 1:2:numel (varargin)
-    name = varargin{i};
-    if ~ischar (name)
-      error ('gfst:badType', '%s: option names must be strings', fn);
-    end
-    switch lower (name)
-      case 'format'
-        fmt = varargin{i+1};
-        if ~ischar (fmt) || ~any (strcmpi (fmt, {'exact', 'standard'}))
-          error ('gfst:badValue', '%s: format must be ''exact'' or ''standard''', fn);
-        end
-        standard = strcmpi (fmt, 'standard');
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, name);
-    end
+  o = gfst_opts (fn, struct ('format', 'exact'), varargin);
+  if ~ischar (o.format) || ~any (strcmpi (o.format, {'exact', 'standard'}))
+    error ('gfst:badValue', '%s: format must be ''exact'' or ''standard''', fn);
   end
+  standard = strcmpi (o.format, 'standard');
   if isstruct (datasets)
     datasets = num2cell (datasets(:)');
   end
