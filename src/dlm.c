@@ -250,9 +250,9 @@ void gfst_dlm_opts_default(gfst_dlm_opts *o)
 
 /* The public point-wise kernel, through the same vectorised code as the AIC: the points
  * are sent from -(x0, y0, z0) to a receiver at the origin, in blocks. */
-int gfst_dlm_kernel(double mach, double kr, int approx, size_t n, const double *x0,
-                    const double *y0, const double *z0, double gr, double gs,
-                    double complex *P1, double complex *P2, gfst_err *err)
+gfst_status gfst_dlm_kernel(double mach, double kr, int approx, size_t n, const double *x0,
+                            const double *y0, const double *z0, double gr, double gs,
+                            double complex *P1, double complex *P2, gfst_err *err)
 {
     if (!(mach >= 0.0 && mach < 1.0))
         return gfst_fail(err, GFST_EARG, "mach", "mach must lie in [0, 1), got %g", mach);
@@ -325,7 +325,7 @@ static void setup_free(dlm_setup *s)
     free(s->store);
 }
 
-static int setup_rows(const gfst_aero_mesh *m, int sym, int ni, dlm_setup *s, gfst_err *err)
+static gfst_status setup_rows(const gfst_aero_mesh *m, int sym, int ni, dlm_setup *s, gfst_err *err)
 {
     memset(s, 0, sizeof *s);
     int nimg = sym ? 2 : 1, nrow = 0;
@@ -547,8 +547,8 @@ DLM_CLONES __attribute__((noinline)) static void row_quad(int ns, int ni, const 
     }
 }
 
-int gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const double *k, double b,
-                 const gfst_dlm_opts *opts, double complex *D, gfst_err *err)
+gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const double *k, double b,
+                         const gfst_dlm_opts *opts, double complex *D, gfst_err *err)
 {
     gfst_dlm_opts o;
     if (opts)
@@ -775,7 +775,7 @@ int gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const double *k, 
     return GFST_OK;
 }
 
-int gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst_err *err)
+gfst_status gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst_err *err)
 {
     size_t nn = (size_t)nbox * nbox;
     for (int j = 0; j < nk; j++) {
@@ -789,7 +789,7 @@ int gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst_err *er
     return GFST_OK;
 }
 
-int gfst_dlm_invert(int nbox, int nk, double complex *D, double complex *A, gfst_err *err)
+gfst_status gfst_dlm_invert(int nbox, int nk, double complex *D, double complex *A, gfst_err *err)
 {
     size_t nn = (size_t)nbox * nbox;
     lapack_int *ipiv = malloc((size_t)nbox * sizeof *ipiv);
@@ -811,9 +811,9 @@ int gfst_dlm_invert(int nbox, int nk, double complex *D, double complex *A, gfst
     return rc;
 }
 
-int gfst_dlm_forces(const gfst_aero_mesh *m, double mach, int nk, const double *k, double b,
-                    const gfst_dlm_opts *opts, int ncol, const double *Gz, const double *Gx,
-                    int nrow, const double *H, double complex *Q, gfst_err *err)
+gfst_status gfst_dlm_forces(const gfst_aero_mesh *m, double mach, int nk, const double *k, double b,
+                            const gfst_dlm_opts *opts, int ncol, const double *Gz, const double *Gx,
+                            int nrow, const double *H, double complex *Q, gfst_err *err)
 {
     if (!m || m->nbox < 1)
         return gfst_fail(err, GFST_ESIZE, "aero", "the mesh has no boxes");

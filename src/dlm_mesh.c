@@ -23,7 +23,7 @@ void gfst_dlm_mesh_free(gfst_aero_mesh *m)
     memset(m, 0, sizeof *m);
 }
 
-static int check_div(const double *d, int n, const char *arg, int p, gfst_err *err)
+static gfst_status check_div(const double *d, int n, const char *arg, int p, gfst_err *err)
 {
     if (!d)
         return GFST_OK;
@@ -50,7 +50,7 @@ static void panel_point(const gfst_caero *pa, double xi, double eta, double out[
     out[0] += xi * c;
 }
 
-int gfst_dlm_mesh_build(int npanel, const gfst_caero *pan, gfst_aero_mesh *m, gfst_err *err)
+gfst_status gfst_dlm_mesh_build(int npanel, const gfst_caero *pan, gfst_aero_mesh *m, gfst_err *err)
 {
     memset(m, 0, sizeof *m);
     if (npanel < 1 || !pan)

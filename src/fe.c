@@ -21,8 +21,8 @@ int gfst_fe_interp_rows(int kind)
     return kind == GFST_FE_PLATE ? 3 : kind == GFST_FE_BEAM2 ? 2 : kind == GFST_FE_FRAME ? 6 : 0;
 }
 
-static int check_mesh(int kind, int nnode, const double *nodes, int nelem, const int *elems,
-                      gfst_err *err)
+static gfst_status check_mesh(int kind, int nnode, const double *nodes, int nelem, const int *elems,
+                              gfst_err *err)
 {
     int nen = gfst_fe_nodes_per_elem(kind), dim = kind == GFST_FE_PLATE ? 2 : 3;
     if (nen == 0)
@@ -41,8 +41,8 @@ static int check_mesh(int kind, int nnode, const double *nodes, int nelem, const
     return GFST_OK;
 }
 
-int gfst_fe_assemble(int kind, int nnode, const double *nodes, int nelem, const int *elems,
-                     const void *prop, int *ri, int *ci, double *Kv, double *Mv, gfst_err *err)
+gfst_status gfst_fe_assemble(int kind, int nnode, const double *nodes, int nelem, const int *elems,
+                             const void *prop, int *ri, int *ci, double *Kv, double *Mv, gfst_err *err)
 {
     int rc = check_mesh(kind, nnode, nodes, nelem, elems, err);
     if (rc)
@@ -101,9 +101,9 @@ int gfst_fe_assemble(int kind, int nnode, const double *nodes, int nelem, const 
     return GFST_OK;
 }
 
-int gfst_fe_interp_matrix(int kind, int nnode, const double *nodes, int nelem, const int *elems,
-                          int npts, const double *pts, double tol, const char *arg,
-                          int *ri, int *ci, double *V, int *elem_of, gfst_err *err)
+gfst_status gfst_fe_interp_matrix(int kind, int nnode, const double *nodes, int nelem, const int *elems,
+                                  int npts, const double *pts, double tol, const char *arg,
+                                  int *ri, int *ci, double *V, int *elem_of, gfst_err *err)
 {
     int rc = check_mesh(kind, nnode, nodes, nelem, elems, err);
     if (rc)

@@ -7,7 +7,7 @@
 #include <math.h>
 #include <string.h>
 
-int gfst_fe_beam_prop_check(const gfst_fe_beam_prop *p, int kind, gfst_err *err)
+gfst_status gfst_fe_beam_prop_check(const gfst_fe_beam_prop *p, int kind, gfst_err *err)
 {
     if (!p)
         return gfst_fail(err, GFST_EARG, "section", "beam properties are missing");
@@ -27,7 +27,7 @@ int gfst_fe_beam_prop_check(const gfst_fe_beam_prop *p, int kind, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_fe_beam2(double L, double EI, double rhoA, double *ke, double *me, gfst_err *err)
+gfst_status gfst_fe_beam2(double L, double EI, double rhoA, double *ke, double *me, gfst_err *err)
 {
     if (!(L > 0.0) || !isfinite(L))
         return gfst_fail(err, GFST_EARG, "nodes", "beam elements must have a positive length");
@@ -49,7 +49,7 @@ int gfst_fe_beam2(double L, double EI, double rhoA, double *ke, double *me, gfst
     return GFST_OK;
 }
 
-int gfst_fe_frame_axes(const double p0[3], const double p1[3], double T[9], gfst_err *err)
+gfst_status gfst_fe_frame_axes(const double p0[3], const double p1[3], double T[9], gfst_err *err)
 {
     double e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
     double L = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
@@ -95,8 +95,8 @@ static void add_bending(double *A, const double k2[16], const int idx[4], const 
             A[idx[a] + 12 * idx[b]] += sg[a] * sg[b] * k2[a + 4 * b];
 }
 
-int gfst_fe_frame(const double p0[3], const double p1[3], const gfst_fe_beam_prop *p,
-                  double *ke, double *me, gfst_err *err)
+gfst_status gfst_fe_frame(const double p0[3], const double p1[3], const gfst_fe_beam_prop *p,
+                          double *ke, double *me, gfst_err *err)
 {
     int rc = gfst_fe_beam_prop_check(p, GFST_FE_FRAME, err);
     double T[9];

@@ -47,7 +47,7 @@ static void covariant_shear(const double xy[8], double xi, double eta, int dir, 
     }
 }
 
-int gfst_fe_plate_prop_check(const gfst_fe_plate_prop *p, gfst_err *err)
+gfst_status gfst_fe_plate_prop_check(const gfst_fe_plate_prop *p, gfst_err *err)
 {
     if (!p)
         return gfst_fail(err, GFST_EARG, "prop", "plate properties are missing");
@@ -62,8 +62,8 @@ int gfst_fe_plate_prop_check(const gfst_fe_plate_prop *p, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_fe_mitc4(const double xy[8], const gfst_fe_plate_prop *p, double *ke, double *me,
-                  gfst_err *err)
+gfst_status gfst_fe_mitc4(const double xy[8], const gfst_fe_plate_prop *p, double *ke, double *me,
+                          gfst_err *err)
 {
     int rc = gfst_fe_plate_prop_check(p, err);
     if (rc)
@@ -135,7 +135,7 @@ int gfst_fe_mitc4(const double xy[8], const gfst_fe_plate_prop *p, double *ke, d
     return GFST_OK;
 }
 
-int gfst_fe_check_quad(const double corners[8], const char *arg, gfst_err *err)
+gfst_status gfst_fe_check_quad(const double corners[8], const char *arg, gfst_err *err)
 {
     for (int i = 0; i < 8; i++)
         if (!isfinite(corners[i]))
@@ -162,8 +162,8 @@ int gfst_fe_check_quad(const double corners[8], const char *arg, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_fe_mesh_quad(const double corners[8], int nx, int ny, double *nodes, int *elems,
-                      gfst_err *err)
+gfst_status gfst_fe_mesh_quad(const double corners[8], int nx, int ny, double *nodes, int *elems,
+                              gfst_err *err)
 {
     int rc = gfst_fe_check_quad(corners, "corners", err);
     if (rc)

@@ -16,7 +16,7 @@
 #pragma weak fftw_planner_nthreads
 #pragma weak fftw_plan_with_nthreads
 
-static int check_opts(int n, const gfst_welch_opts *o, gfst_err *err)
+static gfst_status check_opts(int n, const gfst_welch_opts *o, gfst_err *err)
 {
     if (!o)
         return gfst_fail(err, GFST_EARG, "opts", "options must be given");
@@ -196,8 +196,8 @@ static double bin_scale(const welch_acc *w, int j)
 }
 
 /* Validate, transform and accumulate (the unscaled sums over the segments). */
-static int welch_accumulate(int n, int ni, int no, const double *u, const double *y, double fs,
-                            const gfst_welch_opts *o, int gyy_full, welch_acc *w, gfst_err *err)
+static gfst_status welch_accumulate(int n, int ni, int no, const double *u, const double *y, double fs,
+                                    const gfst_welch_opts *o, int gyy_full, welch_acc *w, gfst_err *err)
 {
     memset(w, 0, sizeof *w);
     int rc = check_opts(n, o, err);
@@ -339,9 +339,9 @@ static void welch_store(const welch_acc *w, double complex *Guu, double complex 
     }
 }
 
-int gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
-                       const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
-                       double complex *Gyy, gfst_err *err)
+gfst_status gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
+                                   const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
+                                   double complex *Gyy, gfst_err *err)
 {
     welch_acc w;
     int rc = welch_accumulate(n, ni, no, u, y, fs, o, Gyy != NULL, &w, err);
@@ -378,8 +378,8 @@ static void frf_fused(const welch_acc *w, double complex *H1, double *coh_ord, d
     (void)lev;
 }
 
-int gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, double fs,
-                   const gfst_welch_opts *o, const gfst_frf_out *out, gfst_err *err)
+gfst_status gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, double fs,
+                           const gfst_welch_opts *o, const gfst_frf_out *out, gfst_err *err)
 {
     if (!out)
         return gfst_fail(err, GFST_EARG, "out", "the outputs must be given");
@@ -424,10 +424,10 @@ int gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, doub
     return rc;
 }
 
-int gfst_frf_from_spectra(int nf, int ni, int no, const double complex *Guu,
-                          const double complex *Gyu, const double complex *Gyy,
-                          double complex *H1, double complex *H2, double *coh_ord,
-                          double *coh_mult, gfst_err *err)
+gfst_status gfst_frf_from_spectra(int nf, int ni, int no, const double complex *Guu,
+                                  const double complex *Gyu, const double complex *Gyy,
+                                  double complex *H1, double complex *H2, double *coh_ord,
+                                  double *coh_mult, gfst_err *err)
 {
     if (nf < 1 || ni < 1 || no < 1)
         return gfst_fail(err, GFST_ESIZE, "H", "empty spectra");

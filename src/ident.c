@@ -46,7 +46,7 @@ static int cmp_double(const void *a, const void *b)
 
 /* Frequency [Hz] of the largest spectral peak of x (m samples, step dt), above one
  * cycle per record, from a 4x zero-padded FFT. */
-static int peak_frequency(int m, const double *x, double dt, double *f, gfst_err *err)
+static gfst_status peak_frequency(int m, const double *x, double dt, double *f, gfst_err *err)
 {
     int nfft = 4 * m, nf = nfft / 2 + 1;
     double *in = fftw_malloc((size_t)nfft * sizeof *in);
@@ -76,8 +76,8 @@ static int peak_frequency(int m, const double *x, double dt, double *f, gfst_err
 }
 
 /* Matrix pencil on nd samples x[k] (spacing h): the damped pole exp((-sigma + i wd) h). */
-static int matrix_pencil(int nd, const double *x, double h, double *sigma, double *wd,
-                         gfst_err *err)
+static gfst_status matrix_pencil(int nd, const double *x, double h, double *sigma, double *wd,
+                                 gfst_err *err)
 {
     const int L = nd / 3, rows = nd - L, cols = L + 1, order = 3;
     double *Hk = malloc((size_t)rows * cols * sizeof *Hk);
@@ -135,8 +135,8 @@ done:
 }
 
 /* Amplitudes and offset by linear least squares for fixed sigma, wd. */
-static int linear_amplitudes(int n0, int n, const double *t, const double *y, double p[NPAR],
-                             gfst_err *err)
+static gfst_status linear_amplitudes(int n0, int n, const double *t, const double *y, double p[NPAR],
+                                     gfst_err *err)
 {
     int m = n - n0;
     double *A = malloc((size_t)m * 3 * sizeof *A), *b = malloc((size_t)m * sizeof *b);
@@ -216,8 +216,8 @@ static int levenberg_marquardt(int n0, int n, const double *t, const double *y, 
 }
 
 /* The fit of a centred record scaled to unit peak (see gfst_ident_free_decay). */
-static int fit_scaled(int n, const double *t, const double *ys, int skip, double dt,
-                      gfst_decay_fit *fit, double *resid, gfst_err *err)
+static gfst_status fit_scaled(int n, const double *t, const double *ys, int skip, double dt,
+                              gfst_decay_fit *fit, double *resid, gfst_err *err)
 {
     int rc;
     int n0 = skip > 0 ? skip : 0;
@@ -363,8 +363,8 @@ done:
     return rc;
 }
 
-int gfst_ident_free_decay(int n, const double *t, const double *y, int skip,
-                        gfst_decay_fit *fit, double *resid, gfst_err *err)
+gfst_status gfst_ident_free_decay(int n, const double *t, const double *y, int skip,
+                                  gfst_decay_fit *fit, double *resid, gfst_err *err)
 {
     if (!t || !y || !fit)
         return gfst_fail(err, GFST_EARG, "y", "t, y and fit must be given");
@@ -411,8 +411,8 @@ int gfst_ident_free_decay(int n, const double *t, const double *y, int skip,
     return rc;
 }
 
-int gfst_ident_shaker_from_decay(double f1, double f2, double zeta1, double dm, double *m,
-                           double *k, double *c, gfst_err *err)
+gfst_status gfst_ident_shaker_from_decay(double f1, double f2, double zeta1, double dm, double *m,
+                                         double *k, double *c, gfst_err *err)
 {
     if (!(f1 > 0.0) || !isfinite(f1))
         return gfst_fail(err, GFST_EARG, "f1", "f1 must be positive and finite");

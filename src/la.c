@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int gfst_la_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
+gfst_status gfst_la_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
 {
     for (size_t i = 0; i < n; i++)
         if (!isfinite(x[i]))
@@ -16,7 +16,7 @@ int gfst_la_check_finite(size_t n, const double *x, const char *arg, gfst_err *e
     return GFST_OK;
 }
 
-int gfst_la_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err)
+gfst_status gfst_la_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err)
 {
     double amax = 0.0;
     for (size_t i = 0; i < (size_t)n * (size_t)n; i++)
@@ -30,8 +30,8 @@ int gfst_la_check_symmetric(int n, const double *A, double rtol, const char *arg
     return GFST_OK;
 }
 
-int gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev,
-                     double *w2, double *Phi, gfst_err *err)
+gfst_status gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev,
+                                double *w2, double *Phi, gfst_err *err)
 {
     if (n < 1 || nev < 1 || nev > n)
         return gfst_fail(err, GFST_EARG, "nmodes",
@@ -79,9 +79,9 @@ void gfst_la_pr_free(gfst_pr *pr)
     memset(pr, 0, sizeof *pr);
 }
 
-int gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
-                    const double *C, const double *D, double rcond_min,
-                    gfst_pr *pr, gfst_err *err)
+gfst_status gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
+                               const double *C, const double *D, double rcond_min,
+                               gfst_pr *pr, gfst_err *err)
 {
     memset(pr, 0, sizeof *pr);
     if (nx < 0 || nu < 1 || ny < 1)
@@ -185,8 +185,8 @@ done:
     return rc;
 }
 
-int gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
-                 double complex *H, gfst_err *err)
+gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
+                            double complex *H, gfst_err *err)
 {
     enum { CHUNK = 256 };
     int nx = pr->nx, m = pr->ny * pr->nu;
@@ -211,9 +211,9 @@ int gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
     return GFST_OK;
 }
 
-int gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
-                            const double *C, const double *D, int nf,
-                            const double complex *s, double complex *H, gfst_err *err)
+gfst_status gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
+                                       const double *C, const double *D, int nf,
+                                       const double complex *s, double complex *H, gfst_err *err)
 {
     size_t nxs = (size_t)nx;
     double complex *Z = malloc((nxs * nxs + 1) * sizeof *Z);
@@ -257,9 +257,9 @@ done:
     return rc;
 }
 
-int gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
-                     const double *C, const double *D, int nf,
-                     const double complex *s, double complex *H, gfst_err *err)
+gfst_status gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
+                                const double *C, const double *D, int nf,
+                                const double complex *s, double complex *H, gfst_err *err)
 {
     gfst_pr pr;
     /* Below ~1e-8 the residues lose more digits than a direct solve would. */

@@ -7,9 +7,9 @@
 
 #include "gfst/la.h"
 
-int gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
-               const double *C, const double *D, int n, const double *u, const double *x0,
-               double *y, double *xend, gfst_err *err)
+gfst_status gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
+                               const double *C, const double *D, int n, const double *u, const double *x0,
+                               double *y, double *xend, gfst_err *err)
 {
     if (nx < 0 || nu < 1 || ny < 1 || n < 0)
         return gfst_fail(err, GFST_ESIZE, "sys", "the system needs at least one input and output");

@@ -7,8 +7,8 @@
 
 #include "gfst/la.h"
 
-int gfst_modal_fe(int n, const double *M, const double *K, int nmodes,
-                  double *omega, double *Phi, gfst_err *err)
+gfst_status gfst_modal_fe(int n, const double *M, const double *K, int nmodes,
+                          double *omega, double *Phi, gfst_err *err)
 {
     if (n < 1)
         return gfst_fail(err, GFST_ESIZE, "M", "M must not be empty");
@@ -40,8 +40,8 @@ int gfst_modal_fe(int n, const double *M, const double *K, int nmodes,
     return rc;
 }
 
-int gfst_modal_matrices(int nmodes, const double *omega, int nzeta, const double *zeta,
-                        const double *mq, double *Mq, double *Cq, double *Kq, gfst_err *err)
+gfst_status gfst_modal_matrices(int nmodes, const double *omega, int nzeta, const double *zeta,
+                                const double *mq, double *Mq, double *Cq, double *Kq, gfst_err *err)
 {
     if (nmodes < 1)
         return gfst_fail(err, GFST_ESIZE, "freq_hz", "at least one mode is needed");

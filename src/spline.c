@@ -24,7 +24,7 @@ static void frame(int n, const double *x, const double *y, double *cx, double *c
     *sc = r > 0.0 ? r : 1.0;
 }
 
-static int check_points(int n, const double *x, const double *y, const char *arg, gfst_err *err)
+static gfst_status check_points(int n, const double *x, const double *y, const char *arg, gfst_err *err)
 {
     for (int i = 0; i < n; i++)
         if (!isfinite(x[i]) || !isfinite(y[i]))
@@ -46,8 +46,8 @@ static int duplicates(int n, const double *x, const double *y, double tol, int *
 
 /* Solve the symmetric spline system C X = [0; I] (m = ns + npoly) and form G = B X for the
  * rows B of the aero points, given by the callback-free arrays Bz, Bx (na x m). */
-static int solve_spline(int ns, int np, double *C, int na, const double *Bz, const double *Bx,
-                        double *Gz, double *Gx, const char *arg, gfst_err *err)
+static gfst_status solve_spline(int ns, int np, double *C, int na, const double *Bz, const double *Bx,
+                                double *Gz, double *Gx, const char *arg, gfst_err *err)
 {
     int m = ns + np;
     double *X = calloc((size_t)m * ns, sizeof *X);
@@ -97,9 +97,9 @@ static double tps(double r2)
 
 /* Checks shared by both splines: finite points, no coincident structural points; the
  * structural points' centre, scale and second moments in that centred, scaled frame. */
-static int point_frame(int ns, const double *xs, const double *ys, int na, const double *xa,
-                       const double *ya, double *cx, double *cy, double *sc, double *sxx,
-                       double *syy, double *sxy, gfst_err *err)
+static gfst_status point_frame(int ns, const double *xs, const double *ys, int na, const double *xa,
+                               const double *ya, double *cx, double *cy, double *sc, double *sxx,
+                               double *syy, double *sxy, gfst_err *err)
 {
     int rc;
     if ((rc = check_points(ns, xs, ys, "xy_struct", err)) || (rc = check_points(na, xa, ya, "xy_aero", err)))
@@ -118,8 +118,8 @@ static int point_frame(int ns, const double *xs, const double *ys, int na, const
     return GFST_OK;
 }
 
-int gfst_spline_ips(int ns, const double *xs, const double *ys, int na, const double *xa,
-                    const double *ya, double *Gz, double *Gx, gfst_err *err)
+gfst_status gfst_spline_ips(int ns, const double *xs, const double *ys, int na, const double *xa,
+                            const double *ya, double *Gz, double *Gx, gfst_err *err)
 {
     int rc;
     if (ns < 3)
@@ -177,8 +177,8 @@ int gfst_spline_ips(int ns, const double *xs, const double *ys, int na, const do
     return rc;
 }
 
-int gfst_spline_beam(int ns, const double *xs, const double *ys, int na, const double *xa,
-                     const double *ya, double *Gz, double *Gx, gfst_err *err)
+gfst_status gfst_spline_beam(int ns, const double *xs, const double *ys, int na, const double *xa,
+                             const double *ya, double *Gz, double *Gx, gfst_err *err)
 {
     int rc;
     if (ns < 2)

@@ -10,7 +10,7 @@
 
 #define IDX(i, j, ld) ((size_t)(i) + (size_t)(ld) * (size_t)(j))
 
-static int check_vec(int n, const double *v, const char *name, int strict, gfst_err *err)
+static gfst_status check_vec(int n, const double *v, const char *name, int strict, gfst_err *err)
 {
     if (!v)
         return gfst_fail(err, GFST_EARG, name, "%s is missing", name);
@@ -24,7 +24,7 @@ static int check_vec(int n, const double *v, const char *name, int strict, gfst_
     return GFST_OK;
 }
 
-int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
+gfst_status gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
 {
     if (!sys)
         return gfst_fail(err, GFST_EARG, "sys", "sys is NULL");
@@ -60,8 +60,8 @@ int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
-                               gfst_err *err)
+gfst_status gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
+                                       gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)
@@ -88,8 +88,8 @@ int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, dou
 /* Second-order modal system M qdd + C qd + K q = P' F with P (np x nm):
  * A = [0 I; -M\K -M\C] (2nm x 2nm), B = [0; M\P'] (2nm x np).  Also returns
  * X = M \ [K C P'] (nm x (2nm+np)) when X is not NULL. */
-static int modal_first_order(int nm, int np, const double *M, const double *C, const double *K,
-                             const double *P, double *A, double *B, double *X, gfst_err *err)
+static gfst_status modal_first_order(int nm, int np, const double *M, const double *C, const double *K,
+                                     const double *P, double *A, double *B, double *X, gfst_err *err)
 {
     size_t nn = (size_t)nm * nm;
     int nrhs = 2 * nm + np, n2 = 2 * nm;
@@ -141,8 +141,8 @@ int gfst_sscs_nstates(const gfst_sscs *sys)
 
 /* F_c -> [f_er; z_rows] state space of Eq. (16)/(18) without the amplifiers.
  * As (2nm)^2, Bs 2nm x n, Cs (n+nrows) x 2nm, Ds (n+nrows) x n. */
-static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, double *As,
-                    double *Bs, double *Cs, double *Ds, gfst_err *err)
+static gfst_status force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, double *As,
+                            double *Bs, double *Cs, double *Ds, gfst_err *err)
 {
     int nm = sys->nm, n = sys->n, ny = n + nrows, rc;
     size_t nn = (size_t)nm * nm;
@@ -188,8 +188,8 @@ static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, dou
     return rc;
 }
 
-int gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
-                          double *A, double *B, double *C, double *D, gfst_err *err)
+gfst_status gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
+                                  double *A, double *B, double *C, double *D, gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)
@@ -253,7 +253,7 @@ static double complex amp_factor(const gfst_sscs *sys, int j, double complex s)
     return wa > 0.0 ? sys->gain[j] * s / (s + wa) : sys->gain[j];
 }
 
-static int check_freqs(int nf, const double *f_hz, gfst_err *err)
+static gfst_status check_freqs(int nf, const double *f_hz, gfst_err *err)
 {
     if (nf < 0 || (nf > 0 && !f_hz))
         return gfst_fail(err, GFST_EARG, "f_hz", "f_hz is missing");
@@ -265,8 +265,8 @@ static int check_freqs(int nf, const double *f_hz, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *G,
-                        gfst_err *err)
+gfst_status gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *G,
+                                gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -304,8 +304,8 @@ done:
     return rc;
 }
 
-int gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
-                               double complex *G, gfst_err *err)
+gfst_status gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
+                                       double complex *G, gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -355,8 +355,8 @@ done:
     return rc;
 }
 
-int gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *Gi,
-                          gfst_err *err)
+gfst_status gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *Gi,
+                                  gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -424,8 +424,8 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
-                            gfst_err *err)
+gfst_status gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
+                                    gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)

@@ -56,7 +56,7 @@ const char *gfst_error_id(int code)
     return status_id[code];
 }
 
-int gfst_fail(gfst_err *e, int code, const char *arg, const char *fmt, ...)
+gfst_status gfst_fail(gfst_err *e, int code, const char *arg, const char *fmt, ...)
 {
     if (!e)
         return code;

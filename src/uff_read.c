@@ -934,8 +934,8 @@ static int skip_binary(reader *r, const bin_hdr *h)
 
 /* ---- file ---- */
 
-int gfst_uff_parse(const char *buf, size_t len, const char *name, unsigned flags,
-                   gfst_uff_file *out, gfst_err *err)
+gfst_status gfst_uff_parse(const char *buf, size_t len, const char *name, unsigned flags,
+                           gfst_uff_file *out, gfst_err *err)
 {
     if (!out)
         return gfst_fail(err, GFST_EARG, "out", "out must not be NULL");
@@ -1027,7 +1027,7 @@ int gfst_uff_parse(const char *buf, size_t len, const char *name, unsigned flags
     return st;
 }
 
-int gfst_uff_read(const char *path, unsigned flags, gfst_uff_file *out, gfst_err *err)
+gfst_status gfst_uff_read(const char *path, unsigned flags, gfst_uff_file *out, gfst_err *err)
 {
     if (!out)
         return gfst_fail(err, GFST_EARG, "out", "out must not be NULL");

@@ -492,7 +492,7 @@ static int write_raw(wctx *w, int type, const gfst_uff_raw *r)
     return GFST_OK;
 }
 
-int gfst_uff_format(const gfst_uff_file *f, unsigned flags, char **buf, size_t *len, gfst_err *err)
+gfst_status gfst_uff_format(const gfst_uff_file *f, unsigned flags, char **buf, size_t *len, gfst_err *err)
 {
     if (!buf || !len)
         return gfst_fail(err, GFST_EARG, "buf", "buf and len must not be NULL");
@@ -531,7 +531,7 @@ int gfst_uff_format(const gfst_uff_file *f, unsigned flags, char **buf, size_t *
     return GFST_OK;
 }
 
-int gfst_uff_write(const char *path, const gfst_uff_file *f, unsigned flags, gfst_err *err)
+gfst_status gfst_uff_write(const char *path, const gfst_uff_file *f, unsigned flags, gfst_err *err)
 {
     if (!path)
         return gfst_fail(err, GFST_EARG, "path", "path must not be NULL");

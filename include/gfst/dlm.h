@@ -54,8 +54,8 @@ typedef struct gfst_aero_mesh {
 
 /* Build the boxes of npanel panels.  Fails on a degenerate panel (zero chord or span,
  * bad divisions).  Free with gfst_dlm_mesh_free. */
-int gfst_dlm_mesh_build(int npanel, const gfst_caero *panels, gfst_aero_mesh *mesh,
-                         gfst_err *err);
+gfst_status gfst_dlm_mesh_build(int npanel, const gfst_caero *panels, gfst_aero_mesh *mesh,
+                                gfst_err *err);
 void gfst_dlm_mesh_free(gfst_aero_mesh *mesh);
 
 enum { GFST_DLM_SYM_NONE = 0, GFST_DLM_SYM_SYMMETRIC = 1, GFST_DLM_SYM_ANTISYMMETRIC = -1 };
@@ -75,14 +75,14 @@ void gfst_dlm_opts_default(gfst_dlm_opts *o);
 
 /* AIC D (nbox x nbox x nk, column-major): w/V = D dCp, for Mach 0 <= mach < 1 and the
  * reduced frequencies k[nk] >= 0 (semichord b > 0).  Geometry work is shared over k. */
-int gfst_dlm_aic(const gfst_aero_mesh *mesh, double mach, int nk, const double *k, double b,
-                 const gfst_dlm_opts *opts, double complex *D, gfst_err *err);
+gfst_status gfst_dlm_aic(const gfst_aero_mesh *mesh, double mach, int nk, const double *k, double b,
+                         const gfst_dlm_opts *opts, double complex *D, gfst_err *err);
 
 /* A = D^-1 per k (dCp = A w/V), by LU (zgesv).  D is overwritten with its LU factors. */
-int gfst_dlm_invert(int nbox, int nk, double complex *D, double complex *A, gfst_err *err);
+gfst_status gfst_dlm_invert(int nbox, int nk, double complex *D, double complex *A, gfst_err *err);
 
 /* LU factorisation of each D(:,:,j) in place (zgetrf); ipiv is nbox x nk. */
-int gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst_err *err);
+gfst_status gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst_err *err);
 
 /* Aerodynamic forces projected on displacement shapes, per k (generalised forces, Eq. 31):
  *   Q(:,:,j) = H' diag(area) D_j^-1 (Gx + i k_j/b Gz)
@@ -92,17 +92,17 @@ int gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst_err *er
  * is q_inf Q.  D is solved by LU with the ncol right-hand sides (no inverse is formed).
  * With H = G_e (excitation points), Gz, Gx = G_m, G_m' this is the condensed matrix of the
  * paper's Eq. (31); with modes, the generalised aerodynamic forces. */
-int gfst_dlm_forces(const gfst_aero_mesh *mesh, double mach, int nk, const double *k, double b,
-                    const gfst_dlm_opts *opts, int ncol, const double *Gz, const double *Gx,
-                    int nrow, const double *H, double complex *Q, gfst_err *err);
+gfst_status gfst_dlm_forces(const gfst_aero_mesh *mesh, double mach, int nk, const double *k, double b,
+                            const gfst_dlm_opts *opts, int ncol, const double *Gz, const double *Gx,
+                            int nrow, const double *H, double complex *Q, gfst_err *err);
 
 /* The oscillatory increments of the kernel numerators of Rodden et al. (1998),
  * P1 = (K1 e^{-i kr x0} - K10) T1 and P2 = (K2 e^{-i kr x0} - K20) T2*, at n points
  * (x0, y0, z0) = receiver - sender, for receiver / sender dihedrals gr, gs and kr = omega/V.
  * Exposed for tests and benchmarks. */
-int gfst_dlm_kernel(double mach, double kr, int approx, size_t n, const double *x0,
-                    const double *y0, const double *z0, double gr, double gs,
-                    double complex *P1, double complex *P2, gfst_err *err);
+gfst_status gfst_dlm_kernel(double mach, double kr, int approx, size_t n, const double *x0,
+                            const double *y0, const double *z0, double gr, double gs,
+                            double complex *P1, double complex *P2, gfst_err *err);
 
 /* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
 #define gfst_aero_mesh_build gfst_dlm_mesh_build

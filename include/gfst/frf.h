@@ -32,19 +32,19 @@ int gfst_frf_welch_nseg(int n, const gfst_welch_opts *o);
  *   Gyy(:,:,j) = E[Y Y^H] (no x no; may be NULL).
  * u is n x ni, y is n x no.  Density scaling: 2 / (fs sum(w^2)) except at DC and
  * Nyquist, so that the integral of Guu over frequency is the mean square. */
-int gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
-                       const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
-                       double complex *Gyy, gfst_err *err);
+gfst_status gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
+                                   const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
+                                   double complex *Gyy, gfst_err *err);
 
 /* FRF estimators from the spectra, per bin:
  *   H1 = Gyu Guu^-1 (no x ni x nf), H2 = Gyy Gyu^-H (needs no == ni; may be NULL),
  *   coh_ord(i,j) = |Gyu_ij|^2 / (Gyy_ii Guu_jj) (no x ni x nf; may be NULL),
  *   coh_mult(i) = (H1 Gyu^H)_ii / Gyy_ii (no x nf; may be NULL).
  * Bins where Guu (or Gyu for H2) is singular give NaN, not an error. */
-int gfst_frf_from_spectra(int nf, int ni, int no, const double complex *Guu,
-                          const double complex *Gyu, const double complex *Gyy,
-                          double complex *H1, double complex *H2, double *coh_ord,
-                          double *coh_mult, gfst_err *err);
+gfst_status gfst_frf_from_spectra(int nf, int ni, int no, const double complex *Guu,
+                                  const double complex *Gyu, const double complex *Gyy,
+                                  double complex *H1, double complex *H2, double *coh_ord,
+                                  double *coh_mult, gfst_err *err);
 
 /* Outputs of gfst_frf_welch; any pointer may be NULL (that output is not computed).
  * Layouts as in gfst_frf_welch_spectra and gfst_frf_from_spectra. */
@@ -61,8 +61,8 @@ typedef struct gfst_frf_out {
 /* gfst_frf_welch_spectra followed by gfst_frf_from_spectra, fused: the spectra are kept
  * per bin only as far as the requested outputs need them, and for up to 4 inputs the
  * H1 solves run over blocks of bins without LAPACK calls (same results to round-off). */
-int gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, double fs,
-                   const gfst_welch_opts *o, const gfst_frf_out *out, gfst_err *err);
+gfst_status gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, double fs,
+                           const gfst_welch_opts *o, const gfst_frf_out *out, gfst_err *err);
 
 /* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
 #define gfst_welch_nseg gfst_frf_welch_nseg

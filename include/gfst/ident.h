@@ -30,14 +30,14 @@ typedef struct gfst_decay_fit {
  * Errors: a record too short (fewer than 16 samples or 3 periods), one without an
  * oscillation (or one weaker than the residual: fitted power < 4 x residual power), or
  * one that does not decay to half its amplitude give GFST_EARG on "y". */
-int gfst_ident_free_decay(int n, const double *t, const double *y, int skip,
-                        gfst_decay_fit *fit, double *resid, gfst_err *err);
+gfst_status gfst_ident_free_decay(int n, const double *t, const double *y, int skip,
+                                  gfst_decay_fit *fit, double *resid, gfst_err *err);
 
 /* Shaker moving-body parameters from the natural frequencies without (f1) and with (f2)
  * an added mass dm and the damping ratio zeta1 without it:
  * m = dm / ((f1/f2)^2 - 1) (Eq. 28), k = m (2 pi f1)^2 (Eq. 26), c = 2 zeta1 sqrt(k m). */
-int gfst_ident_shaker_from_decay(double f1, double f2, double zeta1, double dm, double *m,
-                           double *k, double *c, gfst_err *err);
+gfst_status gfst_ident_shaker_from_decay(double f1, double f2, double zeta1, double dm, double *m,
+                                         double *k, double *c, gfst_err *err);
 
 /* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
 #define gfst_fit_free_decay gfst_ident_free_decay

@@ -13,17 +13,17 @@ extern "C" {
 #endif
 
 /* GFST_OK if all n values are finite, else GFST_ENONFINITE naming arg. */
-int gfst_la_check_finite(size_t n, const double *x, const char *arg, gfst_err *err);
+gfst_status gfst_la_check_finite(size_t n, const double *x, const char *arg, gfst_err *err);
 
 /* GFST_OK if the n x n matrix A is symmetric to a relative tolerance rtol
  * (|A_ij - A_ji| <= rtol * max|A|). */
-int gfst_la_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err);
+gfst_status gfst_la_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err);
 
 /* Lowest nev eigenpairs of K x = w2 M x (M symmetric positive definite, K symmetric).
  * w2[nev] ascending; Phi (n x nev) mass-normalised (Phi' M Phi = I).
  * Neither K nor M is modified. */
-int gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev,
-                     double *w2, double *Phi, gfst_err *err);
+gfst_status gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev,
+                                double *w2, double *Phi, gfst_err *err);
 
 /* Pole-residue form of a state space x' = A x + B u, y = C x + D u, from the
  * eigen-decomposition A = V diag(lambda) V^-1:
@@ -40,27 +40,27 @@ typedef struct gfst_pr {
 /* Build the pole-residue form.  Fails with GFST_ESINGULAR when the eigenvector
  * matrix is too ill-conditioned (rcond below rcond_min) for a faithful result;
  * callers then fall back to gfst_la_ss_freqresp_direct. */
-int gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
-                    const double *C, const double *D, double rcond_min,
-                    gfst_pr *pr, gfst_err *err);
+gfst_status gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
+                               const double *C, const double *D, double rcond_min,
+                               gfst_pr *pr, gfst_err *err);
 
 /* H(:,:,j) = H(s_j), H is ny x nu x nf complex. */
-int gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
-                 double complex *H, gfst_err *err);
+gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
+                            double complex *H, gfst_err *err);
 
 void gfst_la_pr_free(gfst_pr *pr);
 
 /* H(s_j) by an LU solve of (s_j I - A) X = B per frequency: O(nx^3) each,
  * exact for any A (no eigen-decomposition). */
-int gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
-                            const double *C, const double *D, int nf,
-                            const double complex *s, double complex *H, gfst_err *err);
+gfst_status gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
+                                       const double *C, const double *D, int nf,
+                                       const double complex *s, double complex *H, gfst_err *err);
 
 /* Frequency response with the fast pole-residue method where it is well
  * conditioned and the direct solve otherwise. */
-int gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
-                     const double *C, const double *D, int nf,
-                     const double complex *s, double complex *H, gfst_err *err);
+gfst_status gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
+                                const double *C, const double *D, int nf,
+                                const double complex *s, double complex *H, gfst_err *err);
 
 /* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
 #define gfst_check_finite gfst_la_check_finite

@@ -14,9 +14,9 @@ extern "C" {
  * equal to u[n-1].  u is n x nu and y is n x ny (one column per channel); x0 (nx, NULL = 0)
  * is the initial state and xend (nx, may be NULL) receives x[n].  The loop allocates
  * nothing (its workspace is taken once, before the first step). */
-int gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
-               const double *C, const double *D, int n, const double *u, const double *x0,
-               double *y, double *xend, gfst_err *err);
+gfst_status gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
+                               const double *C, const double *D, int n, const double *u, const double *x0,
+                               double *y, double *xend, gfst_err *err);
 
 /* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
 #define gfst_dlsim gfst_lsim_discrete

@@ -16,15 +16,15 @@ extern "C" {
  * w = a0 + a1 x + a2 y + sum_i F_i r_i^2 ln r_i^2 with sum F = sum x F = sum y F = 0.
  * xs, ys: ns structural points (ns >= 3, not all collinear, no duplicates);
  * xa, ya: na aerodynamic points.  Gx may be NULL. */
-int gfst_spline_ips(int ns, const double *xs, const double *ys, int na, const double *xa,
-                    const double *ya, double *Gz, double *Gx, gfst_err *err);
+gfst_status gfst_spline_ips(int ns, const double *xs, const double *ys, int na, const double *xa,
+                            const double *ya, double *Gz, double *Gx, gfst_err *err);
 
 /* Beam spline for collinear structural points: a cubic spline w(s) = a0 + a1 s +
  * sum_i F_i |s - s_i|^3 (sum F = sum s F = 0, the free-free beam) along the line through the
  * points; aero points take the value at their projection s on the line, and dw/dx = dw/ds
  * times the x-component of the line direction.  ns >= 2 distinct points, all on one line. */
-int gfst_spline_beam(int ns, const double *xs, const double *ys, int na, const double *xa,
-                     const double *ya, double *Gz, double *Gx, gfst_err *err);
+gfst_status gfst_spline_beam(int ns, const double *xs, const double *ys, int na, const double *xa,
+                             const double *ya, double *Gz, double *Gx, gfst_err *err);
 
 #ifdef __cplusplus
 }

@@ -30,17 +30,17 @@ typedef struct gfst_sscs {
 } gfst_sscs;
 
 /* Check sizes, finiteness, symmetry and signs; names the faulty field. */
-int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err);
+gfst_status gfst_sscs_check(const gfst_sscs *sys, gfst_err *err);
 
 /* Coupled modal matrices, Eq. (10)/(11): Mc = Mq + Phi_e' m_c Phi_e etc. (nm x nm each). */
-int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
-                               gfst_err *err);
+gfst_status gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
+                                       gfst_err *err);
 
 /* Coupled modes, lowest first: f_hz from Eq. (12) (undamped), zeta from the damped
  * eigenvalues of the Eq. (16) state matrix, Phi_g (nm x nm, Mc-normalised) so that the
  * physical shapes are Phi_c = Phi_s Phi_g (Eq. 13). */
-int gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
-                            gfst_err *err);
+gfst_status gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
+                                    gfst_err *err);
 
 /* Number of states of the u_c -> f_er state space: 2 nm plus one per shaker with fa > 0. */
 int gfst_sscs_nstates(const gfst_sscs *sys);
@@ -48,21 +48,21 @@ int gfst_sscs_nstates(const gfst_sscs *sys);
 /* State space of Eq. (16)/(18) with the amplifiers: x = [q; qdot; x_a], input u_c (n),
  * outputs [f_er (n); z_rows (nrows)] where z_rows = Phi_rows q.  Phi_rows is nrows x nm
  * (NULL when nrows = 0).  A: nx x nx, B: nx x n, C: (n+nrows) x nx, D: (n+nrows) x n. */
-int gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
-                          double *A, double *B, double *C, double *D, gfst_err *err);
+gfst_status gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
+                                  double *A, double *B, double *C, double *D, gfst_err *err);
 
 /* Forward force FRF, Eq. (19): G(:,:,j) = f_er / u_c at f_hz[j]; G is n x n x nf. */
-int gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz,
-                        double complex *G, gfst_err *err);
+gfst_status gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz,
+                                double complex *G, gfst_err *err);
 
 /* The same by a dense solve of (Mc s^2 + Cc s + Kc) per frequency (reference path). */
-int gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
-                               double complex *G, gfst_err *err);
+gfst_status gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
+                                       double complex *G, gfst_err *err);
 
 /* Inverse force FRF, Eq. (23)-(25): Gi(:,:,j) = u_c / f_e; G Gi = I.  Undefined at f = 0
  * for shakers with fa > 0 (the amplifier blocks DC): such a point gives GFST_EARG. */
-int gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz,
-                          double complex *Gi, gfst_err *err);
+gfst_status gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz,
+                                  double complex *Gi, gfst_err *err);
 
 #ifdef __cplusplus
 }

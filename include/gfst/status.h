@@ -36,13 +36,13 @@ const char *gfst_error_id(int code);
 /* Detailed error: which argument and why.  Callers own it (no global state);
  * any function taking a gfst_err * accepts NULL. */
 typedef struct gfst_err {
-    int code;
+    gfst_status code;
     char arg[48];   /* the argument or item at fault ("M", "exc", "block 'ctl'") */
     char msg[320];  /* a full sentence for the user */
 } gfst_err;
 
 /* Record an error and return its code.  fmt is printf-like; it writes only into e. */
-int gfst_fail(gfst_err *e, int code, const char *arg, const char *fmt, ...)
+gfst_status gfst_fail(gfst_err *e, int code, const char *arg, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 4, 5)))
 #endif

@@ -115,18 +115,18 @@ typedef struct gfst_uff_file {
 
 /* Parse len bytes of buf; name is used in error messages.  On success *out owns its
  * datasets (free with gfst_uff_free); on failure *out is empty. */
-int gfst_uff_parse(const char *buf, size_t len, const char *name, unsigned flags,
-                   gfst_uff_file *out, gfst_err *err);
+gfst_status gfst_uff_parse(const char *buf, size_t len, const char *name, unsigned flags,
+                           gfst_uff_file *out, gfst_err *err);
 
 /* Read a file (GFST_EIO if it cannot be read). */
-int gfst_uff_read(const char *path, unsigned flags, gfst_uff_file *out, gfst_err *err);
+gfst_status gfst_uff_read(const char *path, unsigned flags, gfst_uff_file *out, gfst_err *err);
 
 /* Format datasets into a new malloc'ed buffer *buf of *len bytes (caller frees). */
-int gfst_uff_format(const gfst_uff_file *f, unsigned flags, char **buf, size_t *len,
-                    gfst_err *err);
+gfst_status gfst_uff_format(const gfst_uff_file *f, unsigned flags, char **buf, size_t *len,
+                            gfst_err *err);
 
 /* Write datasets to a file. */
-int gfst_uff_write(const char *path, const gfst_uff_file *f, unsigned flags, gfst_err *err);
+gfst_status gfst_uff_write(const char *path, const gfst_uff_file *f, unsigned flags, gfst_err *err);
 
 /* Free everything a gfst_uff_file holds and empty it (NULL is fine). */
 void gfst_uff_free(gfst_uff_file *f);
