@@ -110,6 +110,13 @@ end
 %!   assert (Gd.Ts, 0.01);
 %!   assert (dcgain (Gd), 2, 1e-12);
 %! end
+%!test
+%! % a control tf object comes back as its ss realisation (same response)
+%! if ctl
+%!   G = gfst_to_ss (tf (2, [1 4]));
+%!   assert (isa (G, 'ss'));
+%!   assert (dcgain (G), 0.5, 1e-12);
+%! end
 %!error <gfst_to_ss: s must be a state space> gfst_to_ss (3)
 %!error <gfst_to_ss: s.B must be 2 x 1> gfst_to_ss (struct ('A', eye (2), 'B', 1, 'C', [1 1], 'D', 0))
 %!error <wrong number of arguments> gfst_to_ss ()
