@@ -16,7 +16,7 @@ cp "$tarball" "$tmp/"
 cd "$tmp"
 setup="pkg prefix '$tmp/pkgs' '$tmp/pkgs'; pkg local_list '$tmp/octave_packages';"
 t0=$(date +%s)
-$OCTAVE --no-gui --norc --no-history --eval "$setup pkg install -local -nodeps $(basename "$tarball")" > install.log 2>&1 || {
+$OCTAVE --no-gui --norc --no-history --eval "$setup pkg install -local $(basename "$tarball")" > install.log 2>&1 || {
   echo "check-pkg: pkg install failed:"; tail -30 install.log; exit 1; }
 t1=$(date +%s)
 cat > smoke.m <<'EOS'
