@@ -12,8 +12,8 @@
 
 /* ---------------------------------------------------------------- helpers */
 
-int gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const char *param,
-                    const char *fmt, ...)
+gfst_status gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const char *param,
+                            const char *fmt, ...)
 {
     char msg[256];
     va_list ap;
@@ -37,8 +37,8 @@ const gfst_param *gfst_block_param(const gfst_block *b, const char *name)
     return NULL;
 }
 
-int gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *cols,
-                         const double **val, gfst_err *err)
+gfst_status gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *cols,
+                                 const double **val, gfst_err *err)
 {
     const gfst_param *p = gfst_block_param(b, name);
     *rows = 0;
@@ -54,8 +54,8 @@ int gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *
     return GFST_OK;
 }
 
-int gfst_block_param_scalar(const gfst_block *b, const char *name, double def, double *v,
-                            gfst_err *err)
+gfst_status gfst_block_param_scalar(const gfst_block *b, const char *name, double def, double *v,
+                                    gfst_err *err)
 {
     int r, c;
     const double *x;
@@ -114,7 +114,7 @@ static void free_ports(gfst_block *b)
     b->nin = b->nout = 0;
 }
 
-int gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err)
+gfst_status gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err)
 {
     free_ports(b);
     if (nin < 0 || nout < 0)
@@ -194,7 +194,7 @@ void gfst_diagram_free(gfst_diagram *d)
     free(d);
 }
 
-int gfst_diagram_add_type(gfst_diagram *d, const gfst_block_type *type, gfst_err *err)
+gfst_status gfst_diagram_add_type(gfst_diagram *d, const gfst_block_type *type, gfst_err *err)
 {
     if (!d || !type || !type->name || !type->configure)
         return gfst_fail(err, GFST_EARG, "type", "a block type needs a name and a configure function");
@@ -227,7 +227,7 @@ static int find_block(const gfst_diagram *d, const char *name)
     return -1;
 }
 
-int gfst_diagram_add_block(gfst_diagram *d, const char *name, const char *type, gfst_err *err)
+gfst_status gfst_diagram_add_block(gfst_diagram *d, const char *name, const char *type, gfst_err *err)
 {
     if (!d)
         return gfst_fail(err, GFST_EARG, "d", "no diagram");
@@ -265,8 +265,8 @@ int gfst_diagram_add_block(gfst_diagram *d, const char *name, const char *type, 
     return GFST_OK;
 }
 
-static int param_slot(gfst_diagram *d, const char *block, const char *param, gfst_param **slot,
-                      gfst_err *err)
+static gfst_status param_slot(gfst_diagram *d, const char *block, const char *param, gfst_param **slot,
+                              gfst_err *err)
 {
     int i = d ? find_block(d, block ? block : "") : -1;
     if (i < 0)
@@ -298,8 +298,8 @@ static int param_slot(gfst_diagram *d, const char *block, const char *param, gfs
     return GFST_OK;
 }
 
-int gfst_diagram_set_param(gfst_diagram *d, const char *block, const char *param, int rows,
-                           int cols, const double *val, gfst_err *err)
+gfst_status gfst_diagram_set_param(gfst_diagram *d, const char *block, const char *param, int rows,
+                                   int cols, const double *val, gfst_err *err)
 {
     if (rows < 0 || cols < 0 || (rows * cols > 0 && !val))
         return gfst_fail(err, GFST_EARG, param ? param : "", "bad parameter size");
@@ -326,8 +326,8 @@ int gfst_diagram_set_param(gfst_diagram *d, const char *block, const char *param
     return GFST_OK;
 }
 
-int gfst_diagram_set_param_str(gfst_diagram *d, const char *block, const char *param,
-                               const char *str, gfst_err *err)
+gfst_status gfst_diagram_set_param_str(gfst_diagram *d, const char *block, const char *param,
+                                       const char *str, gfst_err *err)
 {
     gfst_param *p;
     int rc = param_slot(d, block, param, &p, err);
@@ -344,7 +344,7 @@ int gfst_diagram_set_param_str(gfst_diagram *d, const char *block, const char *p
     return GFST_OK;
 }
 
-int gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_err *err)
+gfst_status gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_err *err)
 {
     int i = d ? find_block(d, block ? block : "") : -1;
     if (i < 0)
@@ -365,7 +365,7 @@ int gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_err *err)
     return rc;
 }
 
-int gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err)
+gfst_status gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err)
 {
     if (!d)
         return gfst_fail(err, GFST_EARG, "d", "no diagram");
@@ -376,7 +376,7 @@ int gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst_err *err)
+gfst_status gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst_err *err)
 {
     if (!d || !from || !to)
         return gfst_fail(err, GFST_EARG, "from", "connect needs two port names");
@@ -395,8 +395,8 @@ int gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst
 
 /* "blk.port" -> block index and port index (outputs if want_out).  A port by name,
  * by number, as inN/outN, or absent (port 1). */
-int gfst_resolve_port(const gfst_diagram *d, const char *spec, int want_out, int *bi, int *pi,
-                      gfst_err *err)
+gfst_status gfst_resolve_port(const gfst_diagram *d, const char *spec, int want_out, int *bi, int *pi,
+                              gfst_err *err)
 {
     char name[GFST_PORTSPEC_MAX];
     snprintf(name, sizeof name, "%s", spec);
@@ -440,7 +440,7 @@ int gfst_resolve_port(const gfst_diagram *d, const char *spec, int want_out, int
 
 /* ---------------------------------------------------------------- compile */
 
-static int resolve_links(gfst_diagram *d, gfst_err *err)
+static gfst_status resolve_links(gfst_diagram *d, gfst_err *err)
 {
     for (int l = 0; l < d->nlink; l++) {
         int fb, fp, tb, tp, rc;
@@ -475,7 +475,7 @@ static void default_propagate(gfst_block *b)
             b->out[j].width = b->in[0].width;
 }
 
-static int resolve_widths(gfst_diagram *d, gfst_err *err)
+static gfst_status resolve_widths(gfst_diagram *d, gfst_err *err)
 {
     for (int pass = 0; pass <= d->nblk + 1; pass++) {
         int changed = 0;
@@ -530,7 +530,7 @@ static int resolve_widths(gfst_diagram *d, gfst_err *err)
 
 /* Topological order of blocks over direct-feedthrough inputs (Kahn).  A remaining
  * cycle is an algebraic loop, reported port by port. */
-static int order_blocks(gfst_diagram *d, gfst_err *err)
+static gfst_status order_blocks(gfst_diagram *d, gfst_err *err)
 {
     int n = d->nblk;
     int *indeg = calloc((size_t)n + 1, sizeof *indeg);
@@ -562,7 +562,7 @@ static int order_blocks(gfst_diagram *d, gfst_err *err)
     }
     if (d->algebraic == GFST_ALGEBRAIC_SOLVE) {
         free(indeg);
-        int rc = gfst_alg_order(d, err);
+        gfst_status rc = gfst_alg_order(d, err);
         return rc ? rc : gfst_alg_setup(d, err);
     }
     /* Walk back along feedthrough inputs of unordered blocks until a block repeats. */
@@ -616,7 +616,7 @@ static int order_blocks(gfst_diagram *d, gfst_err *err)
     return rc;
 }
 
-int gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err)
+gfst_status gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err)
 {
     int rc;
     free_compiled(d);
@@ -766,7 +766,7 @@ static void major_step(gfst_diagram *d)
         d->blk[i]->hit = 0;
 }
 
-static int check_states(gfst_diagram *d, double t, gfst_err *err)
+static gfst_status check_states(gfst_diagram *d, double t, gfst_err *err)
 {
     for (int i = 0; i < d->nx; i++)
         if (!isfinite(d->x[i]))
@@ -820,7 +820,7 @@ static const double dp_e[7] = {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920,
                                -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
 
 /* Adaptive steps from t to t + dt, landing exactly on the grid point. */
-static int dp45_interval(gfst_diagram *d, double t, double dt, gfst_err *err)
+static gfst_status dp45_interval(gfst_diagram *d, double t, double dt, gfst_err *err)
 {
     int n = d->nx;
     double *x = d->x, *x0 = d->ws, *k[7];
@@ -877,8 +877,8 @@ static int dp45_interval(gfst_diagram *d, double t, double dt, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gfst_sim_opts *opts,
-                       gfst_err *err)
+gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gfst_sim_opts *opts,
+                               gfst_err *err)
 {
     if (!d)
         return gfst_fail(err, GFST_EARG, "d", "no diagram");
@@ -909,7 +909,7 @@ int gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gfst_sim_o
     return GFST_OK;
 }
 
-int gfst_diagram_init_states(gfst_diagram *d, gfst_err *err)
+gfst_status gfst_diagram_init_states(gfst_diagram *d, gfst_err *err)
 {
     memset(d->sig, 0, (size_t)d->nsig * sizeof *d->sig);
     for (int i = 0; i < d->nblk; i++) {
@@ -921,7 +921,7 @@ int gfst_diagram_init_states(gfst_diagram *d, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_diagram_step(gfst_diagram *d, gfst_err *err)
+gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err)
 {
     if (!d || !d->started)
         return gfst_fail(err, GFST_ESTATE, "d", "start the diagram before stepping it");
@@ -944,8 +944,8 @@ int gfst_diagram_step(gfst_diagram *d, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, const gfst_sim_opts *opts,
-                          gfst_err *err)
+gfst_status gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, const gfst_sim_opts *opts,
+                                  gfst_err *err)
 {
     double t0 = opts ? opts->t0 : 0.0;
     if (!isfinite(tfinal) || !(tfinal >= t0))
@@ -984,8 +984,8 @@ const gfst_block *gfst_diagram_block(const gfst_diagram *d, int i)
     return (d && i >= 0 && i < d->nblk) ? d->blk[i] : NULL;
 }
 
-int gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w, const double **val,
-                        gfst_err *err)
+gfst_status gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w, const double **val,
+                                gfst_err *err)
 {
     if (!d || !d->sig)
         return gfst_fail(err, GFST_ESTATE, "d", "the diagram has not been started");
@@ -998,8 +998,8 @@ int gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w, const d
     return GFST_OK;
 }
 
-int gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n, int *w,
-                     int *decimation, const double **data, gfst_err *err)
+gfst_status gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n, int *w,
+                             int *decimation, const double **data, gfst_err *err)
 {
     int i = d ? find_block(d, logger ? logger : "") : -1;
     if (i < 0)

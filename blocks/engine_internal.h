@@ -81,22 +81,22 @@ int gfst_block_is_logger(const gfst_block *b);
 /* A logger's records (1), or 0 if b is not a logger of a run. */
 int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
                         const double **data);
-int gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                           gfst_err *err);
+gfst_status gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
+                                   gfst_err *err);
 
 /* Order blocks with algebraic loops as groups (Tarjan's strongly connected
  * components over feedthrough inputs); d->order, d->grp, d->grp_of. */
-int gfst_alg_order(gfst_diagram *d, gfst_err *err);
+gfst_status gfst_alg_order(gfst_diagram *d, gfst_err *err);
 /* Tear each group, order its pass, and set up its linear system (Jacobians of
  * its blocks, I - D_T inverted); torn inputs redirected to the buffer. */
-int gfst_alg_setup(gfst_diagram *d, gfst_err *err);
+gfst_status gfst_alg_setup(gfst_diagram *d, gfst_err *err);
 void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t);
 void gfst_alg_free(gfst_diagram *d);
 
-int gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err);
-int gfst_diagram_init_states(gfst_diagram *d, gfst_err *err);
+gfst_status gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err);
+gfst_status gfst_diagram_init_states(gfst_diagram *d, gfst_err *err);
 void gfst_eval_outputs(gfst_diagram *d, double t);
-int gfst_resolve_port(const gfst_diagram *d, const char *spec, int want_out, int *bi, int *pi,
-                      gfst_err *err);
+gfst_status gfst_resolve_port(const gfst_diagram *d, const char *spec, int want_out, int *bi, int *pi,
+                              gfst_err *err);
 
 #endif

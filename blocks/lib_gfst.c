@@ -14,8 +14,8 @@
 #include "gfst/sscs.h"
 
 /* A numeric parameter that must be given, of the size asked (-1: any). */
-static int need(gfst_block *b, const char *name, int rows, int cols, const double **v, int *r,
-                int *c, gfst_err *err)
+static gfst_status need(gfst_block *b, const char *name, int rows, int cols, const double **v, int *r,
+                        int *c, gfst_err *err)
 {
     int rc = gfst_block_param_num(b, name, r, c, v, err);
     if (rc)
@@ -29,7 +29,7 @@ static int need(gfst_block *b, const char *name, int rows, int cols, const doubl
 }
 
 /* A vector of n entries (any orientation). */
-static int need_vec(gfst_block *b, const char *name, int n, const double **v, gfst_err *err)
+static gfst_status need_vec(gfst_block *b, const char *name, int n, const double **v, gfst_err *err)
 {
     int r, c;
     int rc = need(b, name, -1, -1, v, &r, &c, err);
@@ -51,7 +51,7 @@ static void name_port(gfst_port *p, const char *name, int width)
 static const char *const sscs_params[] = {"Mq", "Cq", "Kq", "Phi_e", "m", "c", "k", "gain", "fa",
                                           "Phi_m", NULL};
 
-static int sscs_configure(gfst_block *b, gfst_err *err)
+static gfst_status sscs_configure(gfst_block *b, gfst_err *err)
 {
     int nm, n, nz, r, c, rc;
     gfst_sscs sys;
@@ -137,7 +137,7 @@ typedef struct aero_data {
 
 static const char *const aero_params[] = {"A0", "A1", "A2", "D", "E", "R", "b", "rho", "V", NULL};
 
-static int aero_configure(gfst_block *b, gfst_err *err)
+static gfst_status aero_configure(gfst_block *b, gfst_err *err)
 {
     int nr, nc, ns, r, c, rc;
     const double *A0, *A1, *A2, *D, *E, *R;
@@ -249,7 +249,7 @@ static void aero_derivatives(gfst_block *b, double t, double *dx)
             gfst_matvec(ns, nc, a->B + (size_t)ns * nc * k, ns, b->u[k], 1, dx);
 }
 
-static int aero_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status aero_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)err;
     const aero_data *a = b->data;

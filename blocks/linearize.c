@@ -15,8 +15,8 @@
 
 /* Central differences of outputs and derivatives in x and u; the inputs are
  * redirected to a private copy so that a signal feeding two inputs moves one. */
-static int numeric_jacobian(gfst_block *b, double t, double *A, double *B, double *C, double *D,
-                            gfst_err *err)
+static gfst_status numeric_jacobian(gfst_block *b, double t, double *A, double *B, double *C, double *D,
+                                    gfst_err *err)
 {
     int nx = b->nx, nu = REC(b)->nu_tot, ny = REC(b)->ny_tot;
     size_t nwork = (size_t)nu + 2 * (size_t)ny + 2 * (size_t)nx + 1;
@@ -95,7 +95,7 @@ typedef struct point {
 } point;
 
 /* Resolve "blk.port" to a signal: an output port, or the signal driving an input port. */
-static int signal_point(const gfst_diagram *d, const char *spec, point *p, gfst_err *err)
+static gfst_status signal_point(const gfst_diagram *d, const char *spec, point *p, gfst_err *err)
 {
     int bi, pi;
     gfst_err e1;
@@ -129,8 +129,8 @@ void gfst_lin_free(gfst_lin *lin)
     memset(lin, 0, sizeof *lin);
 }
 
-int gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
-                           const char *const *outputs, gfst_lin *lin, gfst_err *err)
+gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
+                                   const char *const *outputs, gfst_lin *lin, gfst_err *err)
 {
     if (!d || !lin)
         return gfst_fail(err, GFST_EARG, "d", "no diagram");

@@ -137,7 +137,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
             size_t nf = mxGetNumberOfElements(prhs[6]);
             double complex *s = gfst_mex_complex_copy(fn, prhs[6], "s", mxGetM(prhs[6]), GFST_ANY), *H;
             out[0] = gfst_mex_new_complex3(ny, nu, nf, &H);
-            rc = gfst_ss_freqresp((int)nx, (int)nu, (int)ny, A, B, C, D, (int)nf, s, H, &err);
+            rc = gfst_la_ss_freqresp((int)nx, (int)nu, (int)ny, A, B, C, D, (int)nf, s, H, &err);
         }
     } else {
         gfst_mex_error(fn, "gfst:badValue", "unknown command '%s'", cmd);

@@ -22,7 +22,7 @@ gfst_tf_opts gfst_tf_opts_default(void)
 }
 
 /* kind[n]: 0 a real pole, 1 the first (Im > 0) of a conjugate pair, 2 its conjugate. */
-static int pole_kinds(int N, const double complex *p, int *kind, const char *arg, gfst_err *err)
+static gfst_status pole_kinds(int N, const double complex *p, int *kind, const char *arg, gfst_err *err)
 {
     for (int n = 0; n < N; n++) {
         if (!isfinite(creal(p[n])) || !isfinite(cimag(p[n])))
@@ -94,7 +94,7 @@ static void vf_pole_blocks(int N, const double complex *p, const int *kind, doub
 
 /* Eigenvalues of the real N x N matrix Z (overwritten) into p, pairs adjacent with the
  * positive imaginary part first (dgeev's order). */
-static int real_eig(int N, double *Z, double *wr, double *wi, double complex *p, gfst_err *err)
+static gfst_status real_eig(int N, double *Z, double *wr, double *wi, double complex *p, gfst_err *err)
 {
     lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', N, Z, N, wr, wi, NULL, 1, NULL, 1);
     if (info != 0)
@@ -166,8 +166,8 @@ static void start_poles(int N, double wmin, double wmax, double complex *p)
     }
 }
 
-static int check_fit_args(int no, int ni, int nf, const double *f_hz, const double complex *H,
-                          const double *W, int order, const gfst_tf_opts *o, gfst_err *err)
+static gfst_status check_fit_args(int no, int ni, int nf, const double *f_hz, const double complex *H,
+                                  const double *W, int order, const gfst_tf_opts *o, gfst_err *err)
 {
     if (no < 1 || ni < 1)
         return gfst_fail(err, GFST_ESIZE, "H", "H must have at least one output and one input");
@@ -252,8 +252,8 @@ static void vf_free(vf_work *w)
     free(w->units);
 }
 
-static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int common, const double *f_hz,
-                    gfst_err *err)
+static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int common, const double *f_hz,
+                            gfst_err *err)
 {
     memset(w, 0, sizeof *w);
     w->K = K;
@@ -308,8 +308,8 @@ static int vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int common, co
 /* The per-entry QR of Deschrijver et al. (2008): for each entry e, QR of
  * [Phi_w, 1_w, -diag(w h_e) [Phi, 1]] (real and imaginary rows) keeps only the block
  * R22 of the sigma unknowns, stacked into w->AA.  Returns sum |w h|^2 in *hn2. */
-static int r22_per_entry(vf_work *w, const double complex *H, const double *W, double *hn2,
-                         gfst_err *err)
+static gfst_status r22_per_entry(vf_work *w, const double complex *H, const double *W, double *hn2,
+                                 gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, ncol = w->ncol, N1 = N + 1, K2 = 2 * K;
     int rows = Ne * N1 + 1;
@@ -350,8 +350,8 @@ static int r22_per_entry(vf_work *w, const double complex *H, const double *W, d
  * computed once and applied to the sigma columns of all entries in one blocked call
  * (dgemqrt); each entry then needs only the QR of its trailing (2K - Nc) x (N + 1)
  * block.  Mathematically the per-entry QR above, at a fraction of the work. */
-static int r22_common(vf_work *w, const double complex *H, const double *W, double *hn2,
-                      gfst_err *err)
+static gfst_status r22_common(vf_work *w, const double complex *H, const double *W, double *hn2,
+                              gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
     int rows = Ne * N1 + 1, nb = Ne * N1;
@@ -404,8 +404,8 @@ static int r22_common(vf_work *w, const double complex *H, const double *W, doub
 /* One pole relocation (relaxed VF, Gustavsen 2006): the stacked R22 of the entries plus
  * the relaxation row Re sum_k sigma(s_k) = K give sigma = d~ + sum c~ phi, whose zeros
  * are the new poles. */
-static int vf_relocate(vf_work *w, const double complex *H, const double *W, double complex *p,
-                       gfst_err *err)
+static gfst_status vf_relocate(vf_work *w, const double complex *H, const double *W, double complex *p,
+                               gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, N1 = N + 1;
     int rows = Ne * N1 + 1, rc;
@@ -466,8 +466,8 @@ static int vf_relocate(vf_work *w, const double complex *H, const double *W, dou
 
 /* Residues and D for fixed poles: weighted linear least squares per entry (one solve with
  * every entry as a right-hand side when the weights are common). */
-static int vf_residues(vf_work *w, const double complex *H, const double *W, int common,
-                       const double complex *p, double complex *res, double *D, gfst_err *err)
+static gfst_status vf_residues(vf_work *w, const double complex *H, const double *W, int common,
+                               const double complex *p, double complex *res, double *D, gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, K2 = 2 * K;
     int nrhs = common ? Ne : 1;
@@ -521,9 +521,9 @@ static int vf_residues(vf_work *w, const double complex *H, const double *W, int
 
 /* Residues and D for the poles p (sorted in place), the fitted response in w->Hf and
  * the weighted squared error sum |W (Hfit - H)|^2 in *e. */
-static int vf_fit_error(vf_work *w, int no, int ni, const double complex *H, const double *W,
-                        int common, double complex *p, double complex *res, double *D,
-                        const double *f_hz, double *e, gfst_err *err)
+static gfst_status vf_fit_error(vf_work *w, int no, int ni, const double complex *H, const double *W,
+                                int common, double complex *p, double complex *res, double *D,
+                                const double *f_hz, double *e, gfst_err *err)
 {
     int N = w->N, rc;
     size_t n = (size_t)w->Ne * w->K;
@@ -544,10 +544,10 @@ static int vf_fit_error(vf_work *w, int no, int ni, const double complex *H, con
     return GFST_OK;
 }
 
-int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
-                const double *W, int order, const double complex *poles0,
-                const gfst_tf_opts *opts, double complex *poles, double complex *res,
-                double *D, gfst_tf_stats *stats, gfst_err *err)
+gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
+                        const double *W, int order, const double complex *poles0,
+                        const gfst_tf_opts *opts, double complex *poles, double complex *res,
+                        double *D, gfst_tf_stats *stats, gfst_err *err)
 {
     gfst_tf_opts o = opts ? *opts : gfst_tf_opts_default();
     int rc = check_fit_args(no, ni, nf, f_hz, H, W, order, &o, err);
@@ -616,9 +616,9 @@ done:
     return rc;
 }
 
-int gfst_tf_eval(int no, int ni, int order, const double complex *poles,
-                 const double complex *res, const double *D, int nf, const double *f_hz,
-                 double complex *H, gfst_err *err)
+gfst_status gfst_tf_eval(int no, int ni, int order, const double complex *poles,
+                         const double complex *res, const double *D, int nf, const double *f_hz,
+                         double complex *H, gfst_err *err)
 {
     if (no < 1 || ni < 1 || order < 0 || nf < 0)
         return gfst_fail(err, GFST_ESIZE, "fit", "the fit must have outputs, inputs and order >= 0");
@@ -630,14 +630,14 @@ int gfst_tf_eval(int no, int ni, int order, const double complex *poles,
     /* A borrowed pole-residue view (la.h): same layout, (no*ni) x order residues. */
     gfst_pr pr = {.nx = order, .ny = no, .nu = ni, .lambda = (double complex *)poles,
                   .res = (double complex *)res, .D = (double *)D, .rcond = 1.0};
-    int rc = gfst_pr_eval(&pr, nf, s, H, err);
+    int rc = gfst_la_pr_eval(&pr, nf, s, H, err);
     free(s);
     return rc;
 }
 
-int gfst_tf_ss(int no, int ni, int order, const double complex *poles,
-               const double complex *res, const double *D, double *A, double *B, double *C,
-               double *Dm, gfst_err *err)
+gfst_status gfst_tf_ss(int no, int ni, int order, const double complex *poles,
+                       const double complex *res, const double *D, double *A, double *B, double *C,
+                       double *Dm, gfst_err *err)
 {
     if (no < 1 || ni < 1 || order < 0)
         return gfst_fail(err, GFST_ESIZE, "fit", "the fit must have outputs, inputs and order >= 0");
@@ -676,18 +676,18 @@ done:
     return rc;
 }
 
-int gfst_ss_inverse(int nx, int n, const double *A, const double *B, const double *C,
-                    const double *D, double *Ai, double *Bi, double *Ci, double *Di,
-                    gfst_err *err)
+gfst_status gfst_ss_inverse(int nx, int n, const double *A, const double *B, const double *C,
+                            const double *D, double *Ai, double *Bi, double *Ci, double *Di,
+                            gfst_err *err)
 {
     if (nx < 0 || n < 1)
         return gfst_fail(err, GFST_ESIZE, "D", "the state space must have a square D");
     int rc;
     size_t nxs = (size_t)nx;
-    if ((rc = gfst_check_finite(nxs * nx, A, "A", err)) ||
-        (rc = gfst_check_finite(nxs * n, B, "B", err)) ||
-        (rc = gfst_check_finite(nxs * n, C, "C", err)) ||
-        (rc = gfst_check_finite((size_t)n * n, D, "D", err)))
+    if ((rc = gfst_la_check_finite(nxs * nx, A, "A", err)) ||
+        (rc = gfst_la_check_finite(nxs * n, B, "B", err)) ||
+        (rc = gfst_la_check_finite(nxs * n, C, "C", err)) ||
+        (rc = gfst_la_check_finite((size_t)n * n, D, "D", err)))
         return rc;
     lapack_int *ipiv = malloc((size_t)n * sizeof *ipiv);
     if (!ipiv)

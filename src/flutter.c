@@ -23,8 +23,8 @@ void gfst_ktable_free(gfst_ktable *t)
     memset(t, 0, sizeof *t);
 }
 
-int gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
-                     const double complex *Q, gfst_err *err)
+gfst_status gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
+                             const double complex *Q, gfst_err *err)
 {
     memset(t, 0, sizeof *t);
     if (nel < 1 || nk < 2)
@@ -364,15 +364,15 @@ static double complex grid_predict(int n, int iv, const double *V, const double 
     return s1 + (V[iv] - V[iv - 1]) / (V[iv - 1] - V[iv - 2]) * (s1 - s2);
 }
 
-static int check_common(int n, const double *M, const double *C, const double *K,
-                        int nv, const double *V, double rho, double b, gfst_err *err)
+static gfst_status check_common(int n, const double *M, const double *C, const double *K,
+                                int nv, const double *V, double rho, double b, gfst_err *err)
 {
     if (n < 1)
         return gfst_fail(err, GFST_ESIZE, "Mhh", "Mhh must not be empty");
     int rc;
     size_t nn = (size_t)n * n;
-    if ((rc = gfst_check_finite(nn, M, "Mhh", err)) || (rc = gfst_check_finite(nn, C, "Chh", err)) ||
-        (rc = gfst_check_finite(nn, K, "Khh", err)))
+    if ((rc = gfst_la_check_finite(nn, M, "Mhh", err)) || (rc = gfst_la_check_finite(nn, C, "Chh", err)) ||
+        (rc = gfst_la_check_finite(nn, K, "Khh", err)))
         return rc;
     if (nv < 1)
         return gfst_fail(err, GFST_ESIZE, "V", "V must not be empty");
@@ -426,9 +426,9 @@ static void pk_free(pkctx *c)
 }
 
 /* Checks, M^-1 K, M^-1 C, the splines of M^-1 Q(k) and the in-vacuo roots s0 (n). */
-static int pk_setup(pkctx *c, int n, const double *M, const double *C, const double *K,
-                    int nk, const double *k, const double complex *Q, int nv, const double *V,
-                    double rho, double b, int track, double complex *s0, gfst_err *err)
+static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, const double *K,
+                            int nk, const double *k, const double complex *Q, int nv, const double *V,
+                            double rho, double b, int track, double complex *s0, gfst_err *err)
 {
     memset(c, 0, sizeof *c);
     int rc = check_common(n, M, C, K, nv, V, rho, b, err);
@@ -572,8 +572,8 @@ static int pk_solve(void *vctx, double V, double complex s_pred, double complex 
 }
 
 /* All modes at V[iv] by the k iteration from predicted roots (pred: n scratch). */
-static int pk_eig_step(pkctx *c, int iv, const double *V, double complex *s, double complex *pred,
-                       const double complex *s0, gfst_err *err)
+static gfst_status pk_eig_step(pkctx *c, int iv, const double *V, double complex *s, double complex *pred,
+                               const double complex *s0, gfst_err *err)
 {
     int n = c->n;
     double complex *sv = s + (size_t)n * iv;
@@ -595,10 +595,10 @@ static int pk_eig_step(pkctx *c, int iv, const double *V, double complex *s, dou
     return GFST_OK;
 }
 
-int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
-                    int nk, const double *k, const double complex *Q,
-                    int nv, const double *V, double rho, double b,
-                    double complex *s, gfst_flutter_res *res, gfst_err *err)
+gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
+                            int nk, const double *k, const double complex *Q,
+                            int nv, const double *V, double rho, double b,
+                            double complex *s, gfst_flutter_res *res, gfst_err *err)
 {
     pkctx c;
     double complex *s0 = n > 0 ? malloc((size_t)n * sizeof *s0) : NULL;
@@ -719,12 +719,12 @@ static double complex pk_less_stable_real(const pkctx *c, double complex cur, do
     return best;
 }
 
-int gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
-                          int nk, const double *k, const double complex *Q,
-                          int nv, const double *V, double rho, double b,
-                          double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
-                          gfst_progress_fn progress, void *progress_ctx,
-                          gfst_flutter_res *res, gfst_err *err)
+gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
+                                  int nk, const double *k, const double complex *Q,
+                                  int nv, const double *V, double rho, double b,
+                                  double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
+                                  gfst_progress_fn progress, void *progress_ctx,
+                                  gfst_flutter_res *res, gfst_err *err)
 {
     pkctx c;
     double complex *s0 = n > 0 ? malloc((size_t)n * sizeof *s0) : NULL;
@@ -916,11 +916,11 @@ static int ss_solve(void *vctx, double V, double complex s_pred, double complex 
     return GFST_OK;
 }
 
-int gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
-                    int ns, const double *A0, const double *A1, const double *A2,
-                    const double *D, const double *E, const double *Rd,
-                    int nv, const double *V, double rho, double b,
-                    double complex *s, gfst_flutter_res *res, gfst_err *err)
+gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
+                            int ns, const double *A0, const double *A1, const double *A2,
+                            const double *D, const double *E, const double *Rd,
+                            int nv, const double *V, double rho, double b,
+                            double complex *s, gfst_flutter_res *res, gfst_err *err)
 {
     int rc = check_common(n, M, C, K, nv, V, rho, b, err);
     if (rc != GFST_OK)

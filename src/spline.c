@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int check_points(int n, const double *x, const double *y, const char *arg, gfst_err *err)
+static gfst_status check_points(int n, const double *x, const double *y, const char *arg, gfst_err *err)
 {
     for (int i = 0; i < n; i++)
         if (!isfinite(x[i]) || !isfinite(y[i]))
@@ -73,8 +73,8 @@ void gfst_spline_frame_of(int kind, int ns, const double *xs, const double *ys, 
     }
 }
 
-int gfst_spline_points(int kind, int ns, const double *xs, const double *ys, const char *arg,
-                       gfst_spline_frame *f, gfst_err *err)
+gfst_status gfst_spline_points(int kind, int ns, const double *xs, const double *ys, const char *arg,
+                               gfst_spline_frame *f, gfst_err *err)
 {
     int beam = kind == GFST_SPLINE_BEAM, nmin = beam ? 2 : 3;
     if (ns < nmin)
@@ -197,7 +197,7 @@ void gfst_spline_rows(const gfst_spline_frame *f, int ns, const double *xs, cons
     }
 }
 
-int gfst_spline_lu(int m, double *C, lapack_int *ipiv, const char *arg, gfst_err *err)
+gfst_status gfst_spline_lu(int m, double *C, lapack_int *ipiv, const char *arg, gfst_err *err)
 {
     double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', m, m, C, m);
     lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, m, m, C, m, ipiv);
@@ -212,8 +212,8 @@ int gfst_spline_lu(int m, double *C, lapack_int *ipiv, const char *arg, gfst_err
 }
 
 /* G = B X with C X = [0; I]: the whole spline of one kind from xs to xa. */
-static int spline(int kind, int ns, const double *xs, const double *ys, int na, const double *xa,
-                  const double *ya, double *Gz, double *Gx, gfst_err *err)
+static gfst_status spline(int kind, int ns, const double *xs, const double *ys, int na, const double *xa,
+                          const double *ya, double *Gz, double *Gx, gfst_err *err)
 {
     const char *arg = "xy_struct";
     if (na < 0)
@@ -261,14 +261,14 @@ done:
     return rc;
 }
 
-int gfst_spline_ips(int ns, const double *xs, const double *ys, int na, const double *xa,
-                    const double *ya, double *Gz, double *Gx, gfst_err *err)
+gfst_status gfst_spline_ips(int ns, const double *xs, const double *ys, int na, const double *xa,
+                            const double *ya, double *Gz, double *Gx, gfst_err *err)
 {
     return spline(GFST_SPLINE_IPS, ns, xs, ys, na, xa, ya, Gz, Gx, err);
 }
 
-int gfst_spline_beam(int ns, const double *xs, const double *ys, int na, const double *xa,
-                     const double *ya, double *Gz, double *Gx, gfst_err *err)
+gfst_status gfst_spline_beam(int ns, const double *xs, const double *ys, int na, const double *xa,
+                             const double *ya, double *Gz, double *Gx, gfst_err *err)
 {
     return spline(GFST_SPLINE_BEAM, ns, xs, ys, na, xa, ya, Gz, Gx, err);
 }

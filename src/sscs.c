@@ -10,7 +10,7 @@
 
 #define IDX(i, j, ld) ((size_t)(i) + (size_t)(ld) * (size_t)(j))
 
-static int check_vec(int n, const double *v, const char *name, int strict, gfst_err *err)
+static gfst_status check_vec(int n, const double *v, const char *name, int strict, gfst_err *err)
 {
     if (!v)
         return gfst_fail(err, GFST_EARG, name, "%s is missing", name);
@@ -24,7 +24,7 @@ static int check_vec(int n, const double *v, const char *name, int strict, gfst_
     return GFST_OK;
 }
 
-int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
+gfst_status gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
 {
     if (!sys)
         return gfst_fail(err, GFST_EARG, "sys", "sys is NULL");
@@ -36,14 +36,14 @@ int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
     if (!sys->Mq || !sys->Cq || !sys->Kq || !sys->Phi_e)
         return gfst_fail(err, GFST_EARG, "sys", "a modal matrix is missing");
     size_t nn = (size_t)nm * nm;
-    if ((rc = gfst_check_finite(nn, sys->Mq, "Mq", err)) ||
-        (rc = gfst_check_finite(nn, sys->Cq, "Cq", err)) ||
-        (rc = gfst_check_finite(nn, sys->Kq, "Kq", err)) ||
-        (rc = gfst_check_finite((size_t)n * nm, sys->Phi_e, "Phi_e", err)))
+    if ((rc = gfst_la_check_finite(nn, sys->Mq, "Mq", err)) ||
+        (rc = gfst_la_check_finite(nn, sys->Cq, "Cq", err)) ||
+        (rc = gfst_la_check_finite(nn, sys->Kq, "Kq", err)) ||
+        (rc = gfst_la_check_finite((size_t)n * nm, sys->Phi_e, "Phi_e", err)))
         return rc;
-    if ((rc = gfst_check_symmetric(nm, sys->Mq, 1e-10, "Mq", err)) ||
-        (rc = gfst_check_symmetric(nm, sys->Kq, 1e-10, "Kq", err)) ||
-        (rc = gfst_check_symmetric(nm, sys->Cq, 1e-10, "Cq", err)))
+    if ((rc = gfst_la_check_symmetric(nm, sys->Mq, 1e-10, "Mq", err)) ||
+        (rc = gfst_la_check_symmetric(nm, sys->Kq, 1e-10, "Kq", err)) ||
+        (rc = gfst_la_check_symmetric(nm, sys->Cq, 1e-10, "Cq", err)))
         return rc;
     if ((rc = check_vec(n, sys->m, "m", 0, err)) || (rc = check_vec(n, sys->c, "c", 0, err)) ||
         (rc = check_vec(n, sys->k, "k", 0, err)) || (rc = check_vec(n, sys->gain, "gain", 1, err)) ||
@@ -81,8 +81,8 @@ static void coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, doubl
         }
 }
 
-int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
-                               gfst_err *err)
+gfst_status gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
+                                       gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)
@@ -94,8 +94,8 @@ int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, dou
 /* Second-order modal system M qdd + C qd + K q = P' F with P (np x nm):
  * A = [0 I; -M\K -M\C] (2nm x 2nm), B = [0; M\P'] (2nm x np).  Also returns
  * X = M \ [K C P'] (nm x (2nm+np)) when X is not NULL. */
-static int modal_first_order(int nm, int np, const double *M, const double *C, const double *K,
-                             const double *P, double *A, double *B, double *X, gfst_err *err)
+static gfst_status modal_first_order(int nm, int np, const double *M, const double *C, const double *K,
+                                     const double *P, double *A, double *B, double *X, gfst_err *err)
 {
     size_t nn = (size_t)nm * nm;
     int nrhs = 2 * nm + np, n2 = 2 * nm;
@@ -177,8 +177,8 @@ static void interface_rows(const gfst_sscs *sys, const double *X, double sign, d
 
 /* F_c -> [f_er; z_rows] state space of Eq. (16)/(18) without the amplifiers.
  * As (2nm)^2, Bs 2nm x n, Cs (n+nrows) x 2nm, Ds (n+nrows) x n. */
-static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, double *As,
-                    double *Bs, double *Cs, double *Ds, gfst_err *err)
+static gfst_status force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, double *As,
+                            double *Bs, double *Cs, double *Ds, gfst_err *err)
 {
     int nm = sys->nm, n = sys->n, ny = n + nrows, rc;
     size_t nn = (size_t)nm * nm;
@@ -206,15 +206,15 @@ static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, dou
     return rc;
 }
 
-int gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
-                          double *A, double *B, double *C, double *D, gfst_err *err)
+gfst_status gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
+                                  double *A, double *B, double *C, double *D, gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)
         return rc;
     if (nrows < 0 || (nrows > 0 && !Phi_rows))
         return gfst_fail(err, GFST_EARG, "rows", "rows must select rows of Phi");
-    if (nrows > 0 && (rc = gfst_check_finite((size_t)nrows * sys->nm, Phi_rows, "Phi", err)))
+    if (nrows > 0 && (rc = gfst_la_check_finite((size_t)nrows * sys->nm, Phi_rows, "Phi", err)))
         return rc;
     int nm = sys->nm, n = sys->n, n2 = 2 * nm, ny = n + nrows;
     int nx = gfst_sscs_nstates(sys);
@@ -271,7 +271,7 @@ static double complex amp_factor(const gfst_sscs *sys, int j, double complex s)
     return wa > 0.0 ? sys->gain[j] * s / (s + wa) : sys->gain[j];
 }
 
-static int check_freqs(int nf, const double *f_hz, gfst_err *err)
+static gfst_status check_freqs(int nf, const double *f_hz, gfst_err *err)
 {
     if (nf < 0 || (nf > 0 && !f_hz))
         return gfst_fail(err, GFST_EARG, "f_hz", "f_hz is missing");
@@ -283,8 +283,8 @@ static int check_freqs(int nf, const double *f_hz, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *G,
-                        gfst_err *err)
+gfst_status gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *G,
+                                gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -305,7 +305,7 @@ int gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double
         s[j] = I * 2.0 * M_PI * f_hz[j];
     /* F_c -> f_er by poles and residues of the coupled state matrix (fast path),
      * then the amplifier factor per input column. */
-    if ((rc = gfst_ss_freqresp(n2, n, n, As, Bs, Cs, Ds, nf, s, G, err)))
+    if ((rc = gfst_la_ss_freqresp(n2, n, n, As, Bs, Cs, Ds, nf, s, G, err)))
         goto done;
     for (int f = 0; f < nf; f++)
         for (int j = 0; j < n; j++) {
@@ -322,8 +322,8 @@ done:
     return rc;
 }
 
-int gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
-                               double complex *G, gfst_err *err)
+gfst_status gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
+                                       double complex *G, gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -372,8 +372,8 @@ done:
     return rc;
 }
 
-int gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *Gi,
-                          gfst_err *err)
+gfst_status gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *Gi,
+                                  gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -403,7 +403,7 @@ int gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, doub
             C[IDX(i, b, n)] = sys->Phi_e[IDX(i, b, n)];
     for (int j = 0; j < nf; j++)
         s[j] = I * 2.0 * M_PI * f_hz[j];
-    if ((rc = gfst_ss_freqresp(n2, n, n, A, B, C, D, nf, s, Gi, err)))
+    if ((rc = gfst_la_ss_freqresp(n2, n, n, A, B, C, D, nf, s, Gi, err)))
         goto done;
     /* Eq. (23)-(24): u_c = (g a)^-1 [Z_c H_e + I] f_e, Z_c = m s^2 + c s + k per shaker. */
     for (int f = 0; f < nf; f++) {
@@ -432,8 +432,8 @@ int gfst_sscs_inverse_nstates(const gfst_sscs *sys, double fc_hz)
     return 2 * sys->nm + nh;
 }
 
-int gfst_sscs_inverse_state_space(const gfst_sscs *sys, double fc_hz, double *A, double *B,
-                                  double *C, double *D, gfst_err *err)
+gfst_status gfst_sscs_inverse_state_space(const gfst_sscs *sys, double fc_hz, double *A, double *B,
+                                          double *C, double *D, gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)
@@ -517,8 +517,8 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
-                            gfst_err *err)
+gfst_status gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
+                                    gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)
@@ -540,7 +540,7 @@ int gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, do
     double *Cc = Mc + nn, *Kc = Cc + nn;
     coupled_matrices(sys, Mc, Cc, Kc);
     /* Eq. (12): Kc Phi_g = w^2 Mc Phi_g. */
-    if ((rc = gfst_sym_eig_gen(nm, Kc, Mc, nm, w2, Phi_g, err)))
+    if ((rc = gfst_la_sym_eig_gen(nm, Kc, Mc, nm, w2, Phi_g, err)))
         goto done;
     for (int i = 0; i < nm; i++)
         f_hz[i] = sqrt(fmax(w2[i], 0.0)) / (2.0 * M_PI);

@@ -73,15 +73,15 @@ typedef struct gfst_port {
 typedef struct gfst_block_type {
     const char *name;
     const char *const *params;   /* NULL-terminated accepted parameter names */
-    int (*configure)(gfst_block *b, gfst_err *err);
+    gfst_status (*configure)(gfst_block *b, gfst_err *err);
     void (*propagate)(gfst_block *b);
-    int (*setup)(gfst_block *b, gfst_err *err);
-    int (*init)(gfst_block *b, gfst_err *err);
+    gfst_status (*setup)(gfst_block *b, gfst_err *err);
+    gfst_status (*init)(gfst_block *b, gfst_err *err);
     void (*outputs)(gfst_block *b, double t);
     void (*derivatives)(gfst_block *b, double t, double *dx);
     void (*update)(gfst_block *b, double t);
     void (*terminate)(gfst_block *b);
-    int (*jacobian)(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err);
+    gfst_status (*jacobian)(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err);
 } gfst_block_type;
 
 /* A block instance.  Types read and write the public fields below. */
@@ -114,18 +114,18 @@ struct gfst_block {
 /* Parameter access for block types. */
 const gfst_param *gfst_block_param(const gfst_block *b, const char *name);
 /* Numeric parameter: values and size, or def/NULL when absent; a string parameter fails. */
-int gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *cols,
-                         const double **val, gfst_err *err);
+gfst_status gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *cols,
+                                 const double **val, gfst_err *err);
 /* Scalar parameter with a default. */
-int gfst_block_param_scalar(const gfst_block *b, const char *name, double def, double *v,
-                            gfst_err *err);
+gfst_status gfst_block_param_scalar(const gfst_block *b, const char *name, double def, double *v,
+                                    gfst_err *err);
 /* Summed widths of the inputs and of the outputs (known from setup on). */
 void gfst_block_widths(const gfst_block *b, int *nu, int *ny);
 /* Declare nin inputs and nout outputs (names in1.., out1.., widths inherited). */
-int gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err);
+gfst_status gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err);
 /* Error naming the block (and optional parameter). */
-int gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const char *param,
-                    const char *fmt, ...)
+gfst_status gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const char *param,
+                            const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 5, 6)))
 #endif
@@ -139,24 +139,24 @@ int gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const char *pa
 /* Sets the ports (input "u" of width nu, output "y" of width ny), nx (or nd
  * when discrete) and the feedthrough (D != 0).  Matrices are copied. The state
  * and input arrays are cached at init, so types must not move b->u during a run. */
-int gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
-                      const double *B, const double *C, const double *D,
-                      const double *x0, int discrete, gfst_err *err);
-int gfst_block_ss_init(gfst_block *b, gfst_err *err);
+gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
+                              const double *B, const double *C, const double *D,
+                              const double *x0, int discrete, gfst_err *err);
+gfst_status gfst_block_ss_init(gfst_block *b, gfst_err *err);
 void gfst_block_ss_outputs(gfst_block *b, double t);
 void gfst_block_ss_derivatives(gfst_block *b, double t, double *dx);
 void gfst_block_ss_update(gfst_block *b, double t);
 void gfst_block_ss_terminate(gfst_block *b);
-int gfst_block_ss_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                           gfst_err *err);
+gfst_status gfst_block_ss_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
+                                   gfst_err *err);
 
 /* Realise a SISO rational function in observable canonical form.  num, den:
  * descending powers of s (a filter()-style discrete pair padded on the right to
  * one length is the same array in powers of z).  Leading zeros are dropped; the
  * order n (<= max(nnum, nden) - 1) is returned in *order, and A (n x n), B (n x 1),
  * C (1 x n), D (1 x 1) are written with leading dimension n. */
-int gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
-                    double *A, double *B, double *C, double *D, gfst_err *err);
+gfst_status gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
+                            double *A, double *B, double *C, double *D, gfst_err *err);
 
 /* The built-in block types, looked up by name (NULL if unknown). */
 const gfst_block_type *gfst_block_type_find(const char *name);
@@ -168,29 +168,29 @@ gfst_diagram *gfst_diagram_new(void);
 void gfst_diagram_free(gfst_diagram *d);
 
 /* Register a block type for this diagram (the pointer must outlive it). */
-int gfst_diagram_add_type(gfst_diagram *d, const gfst_block_type *type, gfst_err *err);
+gfst_status gfst_diagram_add_type(gfst_diagram *d, const gfst_block_type *type, gfst_err *err);
 
 /* Add a block; names are identifiers, unique in the diagram. */
-int gfst_diagram_add_block(gfst_diagram *d, const char *name, const char *type, gfst_err *err);
+gfst_status gfst_diagram_add_block(gfst_diagram *d, const char *name, const char *type, gfst_err *err);
 
 /* Set (or replace) a parameter; allowed between runs. */
-int gfst_diagram_set_param(gfst_diagram *d, const char *block, const char *param, int rows,
-                           int cols, const double *val, gfst_err *err);
-int gfst_diagram_set_param_str(gfst_diagram *d, const char *block, const char *param,
-                               const char *str, gfst_err *err);
+gfst_status gfst_diagram_set_param(gfst_diagram *d, const char *block, const char *param, int rows,
+                                   int cols, const double *val, gfst_err *err);
+gfst_status gfst_diagram_set_param_str(gfst_diagram *d, const char *block, const char *param,
+                                       const char *str, gfst_err *err);
 
 /* Check a block's parameters alone (its configure step, no connections needed). */
-int gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_err *err);
+gfst_status gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_err *err);
 
 /* Connect "blk.port" to "blk.port"; a port by name or 1-based number, "blk" = port 1. */
-int gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst_err *err);
+gfst_status gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst_err *err);
 
 /* Algebraic loops (cycles through feedthrough ports): an error naming the loop
  * (the default), or solved exactly at every output evaluation when every block
  * in the loop has linear feedthrough (a jacobian function, continuous): one
  * linear system I - D, factorised at start, no allocation in a step. */
 enum { GFST_ALGEBRAIC_ERROR = 0, GFST_ALGEBRAIC_SOLVE = 1 };
-int gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err);
+gfst_status gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err);
 
 enum { GFST_SOLVER_RK4 = 0, GFST_SOLVER_DP45 = 1 };
 
@@ -205,14 +205,14 @@ void gfst_sim_opts_default(gfst_sim_opts *o);
 
 /* Compile (ports, widths, order, loops) and size all memory for a run of
  * nsteps base steps of dt; set initial states and compute the outputs at t0. */
-int gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gfst_sim_opts *opts,
-                       gfst_err *err);
+gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gfst_sim_opts *opts,
+                               gfst_err *err);
 /* One base step: integrate to t + dt, then outputs, logging and discrete
  * updates at the new time.  Allocates nothing. */
-int gfst_diagram_step(gfst_diagram *d, gfst_err *err);
+gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err);
 /* start + nsteps = round((tfinal - t0) / dt) steps. */
-int gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, const gfst_sim_opts *opts,
-                          gfst_err *err);
+gfst_status gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, const gfst_sim_opts *opts,
+                                  gfst_err *err);
 
 /* Current time and step count of the run. */
 double gfst_diagram_time(const gfst_diagram *d);
@@ -227,12 +227,12 @@ int gfst_diagram_nblocks(const gfst_diagram *d);
 const gfst_block *gfst_diagram_block(const gfst_diagram *d, int i);
 /* Records of a logger: n samples of width w, sample k at data[k*w .. k*w+w-1],
  * taken at t0 + k*decimation*dt. */
-int gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n, int *w,
-                     int *decimation, const double **data, gfst_err *err);
+gfst_status gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n, int *w,
+                             int *decimation, const double **data, gfst_err *err);
 
 /* The current value of an output signal "blk.port" (width *w). */
-int gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w, const double **val,
-                        gfst_err *err);
+gfst_status gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w, const double **val,
+                                gfst_err *err);
 
 /* Linearisation at the initial state and current parameters.
  * Inputs are additive perturbations of output signals, outputs are output
@@ -246,8 +246,8 @@ typedef struct gfst_lin {
     int *state_block;        /* nx: block index of each state */
 } gfst_lin;
 
-int gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
-                           const char *const *outputs, gfst_lin *lin, gfst_err *err);
+gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
+                                   const char *const *outputs, gfst_lin *lin, gfst_err *err);
 void gfst_lin_free(gfst_lin *lin);
 
 #ifdef __cplusplus

@@ -41,30 +41,30 @@ typedef struct gfst_tf_stats {
  * the relocation with the smallest weighted error are kept (an order too low for the
  * data need not converge).  Outputs: poles (order, same pairing, by frequency),
  * res (no x ni x order), D (no x ni, zero when strict).  nf >= order + 1. */
-int gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
-                const double *W, int order, const double complex *poles0,
-                const gfst_tf_opts *opts, double complex *poles, double complex *res,
-                double *D, gfst_tf_stats *stats, gfst_err *err);
+gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
+                        const double *W, int order, const double complex *poles0,
+                        const gfst_tf_opts *opts, double complex *poles, double complex *res,
+                        double *D, gfst_tf_stats *stats, gfst_err *err);
 
 /* H(:,:,j) = D + sum_k res(:,:,k) / (2 pi i f_hz[j] - poles[k]); H is no x ni x nf. */
-int gfst_tf_eval(int no, int ni, int order, const double complex *poles,
-                 const double complex *res, const double *D, int nf, const double *f_hz,
-                 double complex *H, gfst_err *err);
+gfst_status gfst_tf_eval(int no, int ni, int order, const double complex *poles,
+                         const double complex *res, const double *D, int nf, const double *f_hz,
+                         double complex *H, gfst_err *err);
 
 /* Real state space of the pole-residue form, one block of the order poles per input
  * (nx = order * ni): a real pole is a 1 x 1 block, a pair sigma +- i omega the block
  * [sigma omega; -omega sigma] with B = [2; 0] and C = [Re R, Im R].
  * A nx x nx, B nx x ni, C no x nx, Dm no x ni.  Needs the pairing of gfst_tf_fit. */
-int gfst_tf_ss(int no, int ni, int order, const double complex *poles,
-               const double complex *res, const double *D, double *A, double *B, double *C,
-               double *Dm, gfst_err *err);
+gfst_status gfst_tf_ss(int no, int ni, int order, const double complex *poles,
+                       const double complex *res, const double *D, double *A, double *B, double *C,
+                       double *Dm, gfst_err *err);
 
 /* Inverse system of a square biproper state space (y = G u  ->  u = G^-1 y):
  * Ai = A - B D^-1 C, Bi = B D^-1, Ci = -D^-1 C, Di = D^-1 (nx states, n inputs).
  * GFST_ESINGULAR when D is singular or too ill-conditioned (rcond < 1e-12). */
-int gfst_ss_inverse(int nx, int n, const double *A, const double *B, const double *C,
-                    const double *D, double *Ai, double *Bi, double *Ci, double *Di,
-                    gfst_err *err);
+gfst_status gfst_ss_inverse(int nx, int n, const double *A, const double *B, const double *C,
+                            const double *D, double *Ai, double *Bi, double *Ci, double *Di,
+                            gfst_err *err);
 
 #ifdef __cplusplus
 }

@@ -24,8 +24,8 @@ typedef struct gfst_ktable {
     double *m2;    /* second derivatives, same layout */
 } gfst_ktable;
 
-int gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
-                     const double complex *Q, gfst_err *err);
+gfst_status gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
+                             const double complex *Q, gfst_err *err);
 /* re, im: nel values at k (no allocation). */
 void gfst_ktable_eval(const gfst_ktable *t, double k, double *re, double *im);
 /* The same and the derivatives d/dk (dre, dim: nel values each). */
@@ -46,10 +46,10 @@ typedef struct gfst_flutter_res {
  * M, C, K: n x n; Q: n x n x nk at the tabulated k; V: nv positive increasing.
  * s: n x nv roots (caller-allocated), modes tracked from the in-vacuo roots by a linear
  * predictor in V and the nearest root. */
-int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
-                    int nk, const double *k, const double complex *Q,
-                    int nv, const double *V, double rho, double b,
-                    double complex *s, gfst_flutter_res *res, gfst_err *err);
+gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
+                            int nk, const double *k, const double complex *Q,
+                            int nv, const double *V, double rho, double b,
+                            double complex *s, gfst_flutter_res *res, gfst_err *err);
 
 /* p-k method by root tracking: the same roots as gfst_flutter_pk (the fixed points of its
  * k iteration), started at V[0] by it, then followed over V by a predictor (quadratic
@@ -66,22 +66,22 @@ int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
  * number (may exceed maxsteps; nsteps may be NULL).  progress (may be NULL) is called
  * with progress_ctx after each grid speed: done = 1..nv of total = nv. */
 typedef void (*gfst_progress_fn)(void *ctx, int done, int total);
-int gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
-                          int nk, const double *k, const double complex *Q,
-                          int nv, const double *V, double rho, double b,
-                          double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
-                          gfst_progress_fn progress, void *progress_ctx,
-                          gfst_flutter_res *res, gfst_err *err);
+gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
+                                  int nk, const double *k, const double complex *Q,
+                                  int nv, const double *V, double rho, double b,
+                                  double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
+                                  gfst_progress_fn progress, void *progress_ctx,
+                                  gfst_flutter_res *res, gfst_err *err);
 
 /* Eigenvalues of the aeroelastic state space over V, x = [q; qd; lag states]:
  *   (M - qinf (b/V)^2 A2) qdd + (C - qinf (b/V) A1) qd + (K - qinf A0) q = qinf D xa,
  *   xa' = (V/b) R xa + E qd,   R = diag(Rd)  (ns lag states, A0..A2 n x n, D n x ns, E ns x n).
  * s: n x nv structural roots, tracked by a greedy nearest assignment to predicted roots. */
-int gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
-                    int ns, const double *A0, const double *A1, const double *A2,
-                    const double *D, const double *E, const double *Rd,
-                    int nv, const double *V, double rho, double b,
-                    double complex *s, gfst_flutter_res *res, gfst_err *err);
+gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
+                            int ns, const double *A0, const double *A1, const double *A2,
+                            const double *D, const double *E, const double *Rd,
+                            int nv, const double *V, double rho, double b,
+                            double complex *s, gfst_flutter_res *res, gfst_err *err);
 
 #ifdef __cplusplus
 }

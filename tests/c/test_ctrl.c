@@ -102,8 +102,8 @@ static void test_state_space_and_inverse(void **state)
     for (int k = 0; k < 3; k++)
         s[k] = I * 2 * M_PI * fe[k];
     assert_int_equal(gfst_tf_eval(NO, NI, NP, d->p, d->R, d->D, 3, fe, G, NULL), GFST_OK);
-    assert_int_equal(gfst_ss_freqresp_direct(NX, NI, NO, A, B, C, Dm, 3, s, Gs, NULL), GFST_OK);
-    assert_int_equal(gfst_ss_freqresp_direct(NX, NI, NO, Ai, Bi, Ci, Di, 3, s, Gi, NULL), GFST_OK);
+    assert_int_equal(gfst_la_ss_freqresp_direct(NX, NI, NO, A, B, C, Dm, 3, s, Gs, NULL), GFST_OK);
+    assert_int_equal(gfst_la_ss_freqresp_direct(NX, NI, NO, Ai, Bi, Ci, Di, 3, s, Gi, NULL), GFST_OK);
     for (int k = 0; k < 3; k++) {
         const double complex *g = G + 4 * k, *gi = Gi + 4 * k;
         for (int e = 0; e < 4; e++)
@@ -141,7 +141,7 @@ static void test_model_inverse(void **state)
     for (int j = 0; j < 4; j++)
         s[j] = I * 2 * M_PI * f[j];
     assert_int_equal(gfst_sscs_force_frf(&sys, 4, f, Gu, NULL), GFST_OK);
-    assert_int_equal(gfst_ss_freqresp_direct(nx, 2, 2, A, B, C, D, 4, s, Gi, NULL), GFST_OK);
+    assert_int_equal(gfst_la_ss_freqresp_direct(nx, 2, 2, A, B, C, D, 4, s, Gi, NULL), GFST_OK);
     for (int j = 0; j < 4; j++) {
         double complex hp = s[j] / (s[j] + 2 * M_PI * fc);
         const double complex *a = Gu + 4 * j, *b = Gi + 4 * j;
