@@ -77,14 +77,14 @@ end
 %!   assert ({A, B, C, D}, {r.A, r.B, r.C, r.D});
 %! end
 %!test
-%! % an RFA state space: default names, and the response of Eq. 33 at one frequency
+%! % an RFA state space: its signal names (z, zdot, zddot), and the response of Eq. 33 at one frequency
 %! if ctl
 %!   rfa = struct ('A0', [1 2; 0 1], 'A1', [0.5 0; 0 0.2], 'A2', 0.1 * eye (2), ...
 %!                 'D', [1 0; 0 1], 'E', [0.3 0; 0 -0.2], 'R', diag ([-0.2 -0.6]));
 %!   r = gfst_rfa_ss (rfa, 50, 0.5, 100);
 %!   G = gfst_to_ss (r);
 %!   assert (size (G), [2 6]);
-%!   assert (G.inputname{6}, 'u6');
+%!   assert (G.inputname{6}, 'zddot2');
 %!   w = 30;
 %!   H = freqresp (G, w);
 %!   assert (H, r.C * ((1i * w * eye (2) - r.A) \ r.B) + r.D, 1e-12);
