@@ -10,7 +10,7 @@ BUILD    := build
 WARN     := -Wall -Wextra
 CSTD     := -std=c11 -D_DEFAULT_SOURCE
 OPT      ?= -O2
-CFLAGS_GFST := $(CSTD) $(WARN) $(OPT) -fPIC -fopenmp -Iinclude -Iblocks
+CFLAGS_GFST := $(CSTD) $(WARN) $(OPT) -fPIC -fopenmp -Iinclude -Iblocks -Isrc
 LDLIBS_GFST := -llapacke -lopenblas -lfftw3 -lm -fopenmp
 
 LIB_SRC  := $(sort $(wildcard src/*.c) $(wildcard blocks/*.c))

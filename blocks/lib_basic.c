@@ -1,6 +1,6 @@
 /* Sources, static maps, memory blocks and the logger (registered in registry.c). */
 #include "engine_internal.h"
-#include "../src/rng_internal.h"
+#include "rng_internal.h"   /* src/ (lib/ in the Octave package) */
 
 #include <cblas.h>
 #include <math.h>

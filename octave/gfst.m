@@ -112,10 +112,38 @@
 % V-g and V-f diagrams of a flutter solution from 'gfst_flutter_pk' or 'gfst_flutter_ss': damping 'g = 2 real(s)/abs(s)' (top) and frequency in Hz (bottom) against velocity, one line per mode, with the flutter point marked when there is one (circle), and the divergence speed (square) when it lies i...
 % @end table
 %
+% @strong{Point placement (sec. 4.2)}
+% @table @code
+% @item gfst_place_problem
+% The problem of placing the measurement and excitation points of a GFST (paper section 4.2).
+% @item gfst_place_objective
+% Objective of the point placement (paper section 4.2) for measurement points IMEAS and excitation points IEXC (indices into 'prob.cand').
+% @item gfst_place_points
+% Choose NMEAS measurement and NEXC excitation points among the candidates of PROB ('gfst_place_problem') by a genetic algorithm that minimises 'gfst_place_objective' (paper section 4.2).
+% @item gfst_place_plot
+% The planform of a placement problem ('gfst_place_problem') with its aerodynamic boxes, the candidates (dots), and the chosen measurement (circles, numbered) and excitation points (triangles, numbered) of SEL ('gfst_place_points'), as in the paper's Figure 15.
+% @end table
+%
+% @strong{Force controllers (sec. 4.3, 4.5)}
+% @table @code
+% @item gfst_tf_fit
+% Rational MIMO transfer function fitted to an FRF over a band, by vector fitting.
+% @item gfst_tf_eval
+% Frequency response of a transfer-function fit of 'gfst_tf_fit'.
+% @item gfst_ctrl_decoupling
+% Feed-forward decoupling force controller of the paper's Eq. 34 (as corrected in PAPER-NOTES) from a fit FIT of the force FRF u_c -> f_er ('gfst_tf_fit').
+% @item gfst_ctrl_inverse_fit
+% Force controller fitted directly to the inverse FRF u_c / f_e (the paper's "inverse transfer function"), stable by construction.
+% @item gfst_ctrl_model_inverse
+% Model-based inverse force controller of the paper's Eq. 25 from the SSCS model SYS ('gfst_sscs'), as a state space u_c = Gi(s) f_e.
+% @item gfst_ctrl_effect
+% Control effect of a force controller on the shaker-structure system: the forces on the structure per wanted force, f_er / f_e (the paper's Figure 18).
+% @end table
+%
 % @strong{Block diagrams}
 % @table @code
 % @item gfst_diagram
-% An empty block diagram.
+% An empty block diagram; or the built-in block types as an n x 2 cell {name, help} (the table below).
 % @item gfst_block
 % Add a block NAME of type TYPE with parameters to diagram D.
 % @item gfst_connect
@@ -126,6 +154,20 @@
 % Simulate block diagram D from 0 to TFINAL with base step DT, entirely in C (one MEX call).
 % @item gfst_linearize
 % State-space model x' = A x + B w, z = C x + D w of diagram D at its initial state and current parameters.
+% @end table
+%
+% @strong{The GFST loop (sec. 4.4-4.5)}
+% @table @code
+% @item gfst_loop
+% The ground flutter simulation test (GFST) loop (paper sections 4.4-4.5).
+% @item gfst_loop_diagram
+% The block diagram of GFST loop LOOP ('gfst_loop') at airspeed V.
+% @item gfst_loop_eig
+% Eigenvalues (1/s, largest real part first) of the closed GFST loop LOOP ('gfst_loop') at airspeed V.
+% @item gfst_loop_flutter
+% Flutter speed and frequency of the GFST loop LOOP ('gfst_loop') in the speed bracket [VLO VHI].
+% @item gfst_rt_discretise
+% The sampled force path of a ground flutter simulation test: the condensed aerodynamic force of RFA at speed V (paper Eq. 33, 'f_e = qinf Q(s b/V) z_m', 'qinf = rho V^2/2') in series with the force controller CTRL (f_e to u_c), discretised at FS samples per second by the matrix exponential with a...
 % @end table
 %
 % @strong{Interoperation and plots}

@@ -4,7 +4,7 @@
 
 MKOCTFILE ?= mkoctfile
 CSTD      := -std=c11 -D_DEFAULT_SOURCE
-GFST_CFLAGS := $(CSTD) -O2 -fPIC -fopenmp -Iinclude -Iblocks -Imex
+GFST_CFLAGS := $(CSTD) -O2 -fPIC -fopenmp -Iinclude -Iblocks -Ilib -Imex
 GFST_LIBS := -llapacke -lopenblas -lfftw3 -lm -fopenmp -lgomp
 
 LIB_OBJ := $(patsubst %.c,%.o,$(sort $(wildcard lib/*.c) $(wildcard blocks/*.c)))

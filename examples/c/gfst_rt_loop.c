@@ -127,7 +127,7 @@ int main(void)
     for (int i = 0; i < NV; i++)
         Vg[i] = 5.0 + 0.5 * i;
     gfst_flutter_res fr;
-    int rc = gfst_flutter_ss(NQ, Mq, Cq, Kq, NSL, A0, A1, A2, D, E, Rd, NV, Vg, rho, b, s, &fr, &e);
+    gfst_status rc = gfst_flutter_ss(NQ, Mq, Cq, Kq, NSL, A0, A1, A2, D, E, Rd, NV, Vg, rho, b, s, &fr, &e);
     if (rc || !isfinite(fr.Vf)) {
         fprintf(stderr, "flutter of the section: %s\n", rc ? e.msg : "none found below 205 m/s");
         return 1;
