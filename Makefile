@@ -128,7 +128,7 @@ check-asan: need-deps
 demo: need-deps
 	$(MAKE) all
 	@mkdir -p out
-	cd examples && $(OCTAVE) --no-gui --norc --no-history beam_two_shakers.m
+	cd examples && $(OCTAVE) --no-gui --norc --no-history gfst_table4.m
 
 bench: need-deps
 	$(MAKE) all

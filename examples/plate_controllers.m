@@ -48,28 +48,18 @@ mdl = gfst_modal (M, K, P.nmodes, P.zeta);
 sh = gfst_shaker (P.m_c, P.k_c, P.c_c, gains, 'fa', P.fa);
 sys = gfst_sscs (mdl, sh, exc);
 fcm = gfst_coupled_modes (sys);
-ss = gfst_sscs_ss (sys);
+plant = gfst_sscs_ss (sys);
 fprintf ('Plate of paper_plate.m: %d modes; coupled with 3 shakers: %s Hz\n', P.nmodes, ...
          sprintf ('%.1f ', fcm));
 fprintf ('Amplifier gains %s, corners fa %s Hz; the force FRF has %d states\n', ...
-         mat2str (gains), mat2str (P.fa), size (ss.A, 1));
+         mat2str (gains), mat2str (P.fa), size (plant.A, 1));
 
 % ---- Virtual stepped-sine test: one shaker driven per run (paper 3.2) ----------------
-u = cell (1, 3); y = cell (1, 3);
-for r = 1:3
-  [u{r}, ~, steps] = gfst_signal_stepped_sine (fs, f_steps, 'modes', fcm(fcm < 60), ...
-                                               'duration', duration, 'amplitude', amplitude, ...
-                                               'channels', 3, 'active', r);
-  y{r} = gfst_ss_simulate (ss, u{r}, fs, 'hold', 'foh');
-  st = randn ('state'); randn ('state', 300 + r);
-  y{r} = y{r} + noise * randn (size (y{r})) .* sqrt (mean (y{r}.^2));
-  randn ('state', st);
-end
-[H, f] = gfst_frf_stepped_sine (u, y, fs, steps);
-G = gfst_force_frf (sys, f);
+test = struct ('fs', fs, 'f_steps', f_steps, 'duration', duration, 'amplitude', amplitude, ...
+               'noise', noise, 'seed', 300);
+[H, f, idn] = plate_identify_frf (sys, test);
 fprintf ('Stepped sine: %d steps, %.0f s per run, %g %% sensor noise; |H - G_u| / |G_u| = %.2g %% (rms)\n\n', ...
-         numel (f), size (u{1}, 1) / fs, 100 * noise, ...
-         100 * sqrt (sum (abs (H(:) - G(:)).^2) / sum (abs (G(:)).^2)));
+         numel (f), idn.seconds, 100 * noise, 100 * idn.rel_err);
 
 % ---- Fits and controllers ----------------------------------------------------------
 fit1 = gfst_tf_fit (f, H, band1, order1);
