@@ -96,8 +96,10 @@ $(BUILD)/examples/%: examples/c/%.c $(LIB) $(HDR)
 deps:
 	@sh scripts/install-deps.sh
 
+# a quick probe without dpkg or apt; only when something is missing, install it as root
+# on Debian (make deps), or print the apt-get command to run
 need-deps:
-	@sh scripts/check-deps.sh
+	@sh scripts/check-deps.sh || sh scripts/install-deps.sh
 
 check: need-deps
 	$(MAKE) all

@@ -262,13 +262,13 @@ end
 r = R{1, 1}.t;
 h = figure ('visible', 'off');
 subplot (2, 1, 1);
-plot (r.t, 1e3 * r.z1);
-xlabel ('t (s)'); ylabel ('z_1 (mm)'); grid on;
+plot (r.t, 1e6 * r.z1);
+xlabel ('t (s)'); ylabel ('z_1 (\mum)'); grid on;
 title (sprintf ('Figure 16: controller 1 at %.1f m/s (flutter %.1f m/s): noise burst, then free response', ...
                 max (r.V(r.growth < 0)), r.Vf));
 subplot (2, 1, 2);
-plot (r.spectrum.f, 1e3 * r.spectrum.amp);
-xlim ([0 150]); xlabel ('f (Hz)'); ylabel ('|Z_1| (mm)'); grid on;
+plot (r.spectrum.f, 1e6 * r.spectrum.amp);
+xlim ([0 150]); xlabel ('f (Hz)'); ylabel ('|Z_1| (\mum)'); grid on;
 gfst_save_plot (h, fullfile (outdir, 'gfst_table4_fig16.png'));
 close (h);
 % growth rate of the least-damped oscillation against V
@@ -283,8 +283,8 @@ for j = 1:numel (Vs)
   end
 end
 h = figure ('visible', 'off');
-plot (Vs, g(:, 1), 'k-', 'linewidth', 2, Vs, g(:, 2), 'b--', Vs, g(:, 3), 'r-.', Vs, g(:, 4), 'm:', ...
-      r_ideal.t.V, r_ideal.t.growth, 'ko', R{1, 1}.t.V, R{1, 1}.t.growth, 'bs');
+plot (Vs, g(:, 1), 'k-', Vs, g(:, 2), 'b--', Vs, g(:, 3), 'r-.', Vs, g(:, 4), 'm:', ...
+      r_ideal.t.V, r_ideal.t.growth, 'ko', R{1, 1}.t.V, R{1, 1}.t.growth, 'bs', 'linewidth', 1.5);
 hold on; plot (Vb, [0 0], 'k:');
 xlabel ('V (m/s)'); ylabel ('growth rate (1/s)'); grid on;
 legend ('ideal loop', 'controller 1', 'controller 2, paper band 35-45 Hz', ...
