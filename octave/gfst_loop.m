@@ -21,7 +21,8 @@
 % each f_e, N [1], @code{'seed'} [0], @code{'delay'} a transport delay in the
 % force path, s [0], @code{'dt'} the RK4 step [1e-4], @code{'tf'} the length of a
 % run [2].  A discrete controller (field @code{Ts} > 0) must have a sample time
-% that @code{dt} divides.
+% that @code{dt} divides; it runs with a one-sample compute delay
+% (@code{gfst_loop_diagram}).
 %
 % @var{loop} keeps these (fields @code{sys}, @code{meas}, @code{Phi_m},
 % @code{rfa}, @code{ctrl}, @code{mode}, and the options); the diagram at a speed

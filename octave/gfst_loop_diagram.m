@@ -10,7 +10,10 @@
 % plus noise), @code{delay} (a @code{transport_delay} when @code{loop.delay} > 0),
 % @code{ctrl} (the controller, or a unit gain for the ideal and open loops), and
 % the loggers @code{z1} (z at measurement point 1), @code{fe} (the commanded
-% force f_e with noise) and @code{fer} (the shakers' forces f_er).
+% force f_e with noise) and @code{fer} (the shakers' forces f_er).  A discrete
+% controller (@code{ctrl.Ts} > 0) runs at its sample time with a one-sample
+% compute delay, as on a rig: the voltages computed at a sample are applied at
+% the next one and held.
 %
 % The loop is algebraic (the SSCS, the RFA and a biproper controller have
 % feedthrough), so simulate and linearise it with the loop solved:
@@ -52,8 +55,12 @@ function d = gfst_loop_diagram (loop, V)
   if strcmp (loop.mode, 'ctrl')
     c = loop.ctrl;
     if c.Ts > 0
-      d = gfst_block (d, 'ctrl', 'discrete_state_space', 'A', c.A, 'B', c.B, 'C', c.C, ...
-                      'D', c.D, 'sample_time', c.Ts);
+      % a rig's sampled controller: u_c computed at a sample is applied at the next
+      % one (one-sample compute delay), states [x; u_c held]
+      nx = rows (c.A);
+      d = gfst_block (d, 'ctrl', 'discrete_state_space', 'A', [c.A, zeros(nx, n); c.C, zeros(n)], ...
+                      'B', [c.B; c.D], 'C', [zeros(n, nx), eye(n)], 'D', zeros (n), ...
+                      'sample_time', c.Ts);
     else
       d = gfst_block (d, 'ctrl', 'state_space', 'A', c.A, 'B', c.B, 'C', c.C, 'D', c.D);
     end
@@ -114,6 +121,20 @@ end
 %! assert (size (r.z1), [501 1]);
 %! assert (size (r.fer), [501 2]);
 %! assert (std (r.fe(:)) > 0.05);
+
+%!test
+%! % a sampled unit controller (u_c = f_e, Ts = dt) with the one-sample compute
+%! % delay: u_c = 0 over the first step, so the structure is still at rest at
+%! % t = dt, and then f_er = D u_c = D f_e(0) (D: the SSCS feedthrough)
+%! c = struct ('A', zeros (0, 0), 'B', zeros (0, 2), 'C', zeros (2, 0), 'D', eye (2), 'Ts', 1e-3);
+%! ls = gfst_loop (loop.sys, [1 2 3], loop.rfa, c, 'b', 0.2, 'dt', 1e-3, 'tf', 0.5);
+%! d = gfst_loop_diagram (ls, 3);
+%! assert (d.blocks(strcmp ({d.blocks.name}, 'ctrl')).type, 'discrete_state_space');
+%! r = gfst_simulate (d, 0.5, 1e-3, 'algebraic', 'solve');
+%! P = gfst_sscs_ss (loop.sys);
+%! assert (r.fer(1, :), [0 0]);
+%! assert (r.fer(2, :)', P.D(1:2, :) * r.fe(1, :)', 1e-12);
+%! assert (abs (r.z1(2)) < 1e-15 && abs (r.z1(3)) > 0);
 
 %!error <gfst_loop_diagram: V must be positive> gfst_loop_diagram (loop, 0)
 %!error <loop must be a loop struct> gfst_loop_diagram (1, 2)

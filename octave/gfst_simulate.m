@@ -109,6 +109,7 @@ end
 %! x = b * r / q / acl * (exp (acl * res.t) - 1);
 %! assert (res.y, (c * x + dd * r) / q, 1e-9);
 
+%!error <'lim' has nonlinear feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', [0.5 0; 0 1]), 'lim', 'saturation'), 'g', 'lim'), 'lim', 'g'), 1, 0.1, 'algebraic', 'solve')
 %!error <gfst_simulate: algebraic must be 'error' or 'solve'> gfst_simulate (d, 1, 0.1, 'algebraic', 'yes')
 %!error <solver must be 'rk4' or 'dp45'> gfst_simulate (d, 1, 0.1, 'solver', 'euler')
 %!error <dt must be positive> gfst_simulate (d, 1, 0)
