@@ -80,6 +80,15 @@ void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *
         cblas_dgemv(CblasColMajor, CblasNoTrans, r, c, 1.0, A, lda, x, 1, add ? 1.0 : 0.0, y, 1);
         return;
     }
+    if (r < 8) {   /* few rows: one dot product per row */
+        for (int i = 0; i < r; i++) {
+            double acc = add ? y[i] : 0.0;
+            for (int j = 0; j < c; j++)
+                acc += A[i + (size_t)lda * j] * x[j];
+            y[i] = acc;
+        }
+        return;
+    }
     if (!add)
         for (int i = 0; i < r; i++)
             y[i] = 0.0;
