@@ -80,7 +80,7 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
     end
     loop.(key) = double (val);
   end
-  gfst_validate_loop (fn, 'loop', loop);
+  loop = gfst_validate_loop (fn, 'loop', loop);
   if strcmp (loop.mode, 'ctrl')
     Ts = loop.ctrl.Ts;
     if Ts > 0 && abs (Ts / loop.dt - round (Ts / loop.dt)) > 1e-9 * Ts / loop.dt

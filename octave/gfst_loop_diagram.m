@@ -30,7 +30,7 @@ function d = gfst_loop_diagram (loop, V)
   if nargin ~= 2
     gfst_usage ('gfst_loop_diagram');
   end
-  gfst_validate_loop (fn, 'loop', loop);
+  loop = gfst_validate_loop (fn, 'loop', loop);
   gfst_check (fn, 'V', V, 'real', 'scalar', 'finite', 'positive');
   s = loop.sys;
   n = numel (s.m);
@@ -138,4 +138,12 @@ end
 
 %!error <gfst_loop_diagram: V must be positive> gfst_loop_diagram (loop, 0)
 %!error <loop must be a loop struct> gfst_loop_diagram (1, 2)
+%!test
+%! % Phi_m follows meas (a derived field is recomputed, never trusted)
+%! l2 = loop;
+%! l2.meas = [3 2 1];
+%! l2.Phi_m = zeros (3, 2);
+%! d = gfst_loop_diagram (l2, 3);
+%! assert (d.blocks(strcmp ({d.blocks.name}, 'plant')).params.Phi_m, sys.Phi([3 2 1], :));
+%!error <loop.meas must> gfst_loop_diagram (setfield (loop, 'meas', [1 7]), 3)
 %!error <algebraic loop> gfst_simulate (gfst_loop_diagram (loop, 3), 0.01, 1e-3)

@@ -26,7 +26,7 @@ function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
     N = varargin{2};
     gfst_check (fn, 'N', N, 'real', 'scalar', 'integer', 'range', [1 20]);
   end
-  gfst_validate_loop (fn, 'loop', loop);
+  loop = gfst_validate_loop (fn, 'loop', loop);
   gfst_check (fn, 'V', V, 'real', 'scalar', 'finite', 'positive');
   if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
     error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts > 0) has no continuous-time eigenvalues; simulate the loop instead', fn);

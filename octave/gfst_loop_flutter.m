@@ -41,7 +41,7 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
   if nargin < 2 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_loop_flutter');
   end
-  gfst_validate_loop (fn, 'loop', loop);
+  loop = gfst_validate_loop (fn, 'loop', loop);
   gfst_check (fn, 'V', Vb, 'real', 'finite', 'numel', 2, 'positive', 'increasing');
   o = struct ('method', 'time', 'burst', 0.2, 'pade', 4, 'tol', [], 'maxiter', 60, 'progress', false);
   for i = 1:2:numel (varargin)

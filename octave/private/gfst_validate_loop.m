@@ -1,6 +1,7 @@
-function gfst_validate_loop(fn, argname, loop)
+function loop = gfst_validate_loop(fn, argname, loop)
 % Raise gfst:badType / gfst:badValue / gfst:badSize naming 'argname.field' unless
-% LOOP is a GFST loop from gfst_loop with consistent sizes.
+% LOOP is a GFST loop from gfst_loop with consistent sizes; return it with its
+% derived field Phi_m recomputed from sys.Phi and meas (never trusted stale).
   if ~(isstruct(loop) && isscalar(loop))
     error('gfst:badType', '%s: %s must be a loop struct from gfst_loop', fn, argname);
   end
@@ -13,9 +14,10 @@ function gfst_validate_loop(fn, argname, loop)
   end
   gfst_sscs_arg(fn, loop.sys);
   nexc = numel(loop.sys.m);
-  nm = size(loop.sys.Mq, 1);
-  gfst_check(fn, [argname '.Phi_m'], loop.Phi_m, 'real', 'finite', 'size', [NaN nm]);
-  nmeas = size(loop.Phi_m, 1);
+  gfst_check(fn, [argname '.meas'], loop.meas, 'real', 'vector', 'integer', 'range', ...
+             [1 size(loop.sys.Phi, 1)]);
+  loop.Phi_m = full(loop.sys.Phi(loop.meas(:), :));
+  nmeas = numel(loop.meas);
   gfst_loop_rfa_arg(fn, [argname '.rfa'], loop.rfa, nexc, nmeas);
   if ~any(strcmp(loop.mode, {'ideal', 'open', 'ctrl'}))
     error('gfst:badValue', '%s: %s.mode must be ''ideal'', ''open'' or ''ctrl''', fn, argname);
