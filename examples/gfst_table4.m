@@ -12,9 +12,10 @@
 %
 % Modes kept: 4.  The condensed force (6 measurement, 3 excitation points) cannot
 % see the plate's higher modes; with 8 modes the ideal loop drives them and goes
-% unstable at a speed far below the flutter of the first two (a high-frequency root
-% of mode 5), an artefact of the points, not of the plate: keep the modes the test
-% is about (modes 1-2 flutter, 3-4 load them) as a rig would band-limit them.
+% unstable at a speed far below the flutter of the first two (a high-frequency
+% root; the example prints where), an artefact of the points, not of the plate:
+% keep the modes the test is about (modes 1-2 flutter, 3-4 load them), as a rig
+% band-limits its force path.
 % The theoretical row uses the same 4 modes.  The paper's 40.1 Hz cannot come
 % from our plate data (its second mode is 66.5 Hz, the paper's model was updated
 % to tests it does not print); compare each row with the ideal loop of the same
@@ -82,6 +83,21 @@ for i = 1:numel (rows)
 end
 fprintf ('time vs eig, largest difference: %.1e in speed, %.1e in frequency (relative)\n', ...
          max (arrayfun (@(r) abs (r.t.Vf / r.e.Vf - 1), res)), max (arrayfun (@(r) abs (r.t.ff / r.e.ff - 1), res)));
+
+% Why 4 modes: the same ideal loop with 8 modes goes unstable at a low speed in a
+% high mode that the 6 + 3 points cannot see (the condensed force drives it)
+mdl8 = gfst_modal (M, K, 8, P.zeta);
+l8 = gfst_loop (gfst_sscs (mdl8, gfst_shaker (P.m_c, P.k_c, P.c_c, ones (1, 3)), exc), meas, rfa, 'ideal', opts{:});
+Vs = 10:10:Vb(2);
+g8 = arrayfun (@(V) max (real (gfst_loop_eig (l8, V))), Vs);
+i8 = find (g8 > 0, 1);
+if isempty (i8)
+  fprintf ('\n8 modes: the ideal loop is stable up to %g m/s\n', Vs(end));
+else
+  e8 = gfst_loop_flutter (l8, Vs([max(i8 - 1, 1), i8]), 'method', 'eig');
+  fprintf ('\n8 modes (Hz:%s): the ideal loop is first unstable at %.1f m/s, %.1f Hz (not the flutter of modes 1-2)\n', ...
+           sprintf (' %.0f', mdl8.freq_hz), e8.Vf, e8.ff);
+end
 
 % Loop delay study: the ideal loop with a transport delay in the force path
 fprintf ('\nIdeal loop with a loop delay (eig: Pade order 4; time: transport delay block)\n');
