@@ -57,7 +57,7 @@ function d = gfst_loop_diagram (loop, V)
     if c.Ts > 0
       % a rig's sampled controller: u_c computed at a sample is applied at the next
       % one (one-sample compute delay), states [x; u_c held]
-      nx = rows (c.A);
+      nx = size (c.A, 1);
       d = gfst_block (d, 'ctrl', 'discrete_state_space', 'A', [c.A, zeros(nx, n); c.C, zeros(n)], ...
                       'B', [c.B; c.D], 'C', [zeros(n, nx), eye(n)], 'D', zeros (n), ...
                       'sample_time', c.Ts);
@@ -81,7 +81,7 @@ function d = gfst_loop_diagram (loop, V)
   else
     links = [links; {'fsum', 'ctrl'}];
   end
-  for i = 1:rows (links)
+  for i = 1:size (links, 1)
     d = gfst_connect (d, links{i, 1}, links{i, 2});
   end
 end

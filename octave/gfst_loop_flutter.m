@@ -184,8 +184,7 @@ function [res, g, best] = trial (res, loop, d, V, o, best, say)
   if ~isempty (say.h)
     gfst_progress ('update', say.h, numel (res.V));
   elseif say.on
-    printf ('gfst_loop_flutter (%s): V = %.4f m/s, growth %+.5g 1/s, %.3f Hz\n', o.method, V, g, f);
-    fflush (stdout);
+    fprintf ('gfst_loop_flutter (%s): V = %.4f m/s, growth %+.5g 1/s, %.3f Hz\n', o.method, V, g, f);
   end
 end
 
