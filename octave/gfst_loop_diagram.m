@@ -13,7 +13,11 @@
 % force f_e with noise) and @code{fer} (the shakers' forces f_er).  A discrete
 % controller (@code{ctrl.Ts} > 0) runs at its sample time with a one-sample
 % compute delay, as on a rig: the voltages computed at a sample are applied at
-% the next one and held.
+% the next one and held.  With @code{loop.rate} > 0 the force computation is
+% sampled: @code{aero} is then a @code{discrete_state_space} (the RFA state space
+% at @var{V} with a zero-order hold at 1/rate) fed by the block @code{zmux}
+% ([z_m; zdot_m; zddot_m]), and @code{ctrl} (the controller, or a unit gain)
+% runs at the same rate with the one-sample compute delay.
 %
 % The loop is algebraic (the SSCS, the RFA and a biproper controller have
 % feedthrough), so simulate and linearise it with the loop solved:
@@ -45,8 +49,21 @@ function d = gfst_loop_diagram (loop, V)
   d = gfst_diagram ();
   d = gfst_block (d, 'plant', 'sscs', 'Mq', s.Mq, 'Cq', s.Cq, 'Kq', s.Kq, 'Phi_e', s.Phi_e, ...
                   sh{:}, 'Phi_m', loop.Phi_m);
-  d = gfst_block (d, 'aero', 'rfa_aero', 'A0', r.A0, 'A1', r.A1, 'A2', r.A2, 'D', r.D, ...
-                  'E', r.E, 'R', r.R, 'b', loop.b, 'rho', loop.rho, 'V', V);
+  Ts = loop.rate > 0;
+  if Ts
+    Ts = 1 / loop.rate;
+    % Eq. 33 at V, zero-order hold: [Ad Bd; 0 I] = expm ([A B; 0 0] Ts)
+    a = gfst_rfa_ss (r, V, loop.b, 0.5 * loop.rho * V^2);
+    na = size (a.A, 1);
+    nu = size (a.B, 2);
+    E = expm ([a.A, a.B; zeros(nu, na + nu)] * Ts);
+    d = gfst_block (d, 'aero', 'discrete_state_space', 'A', E(1:na, 1:na), 'B', E(1:na, na+1:end), ...
+                    'C', a.C, 'D', a.D, 'sample_time', Ts);
+    d = gfst_block (d, 'zmux', 'mux', 'inputs', 3);
+  else
+    d = gfst_block (d, 'aero', 'rfa_aero', 'A0', r.A0, 'A1', r.A1, 'A2', r.A2, 'D', r.D, ...
+                    'E', r.E, 'R', r.R, 'b', loop.b, 'rho', loop.rho, 'V', V);
+  end
   d = gfst_block (d, 'noise', 'white_noise', 'variance', loop.noise^2 * ones(1, n), ...
                   'seed', loop.seed, 'sample_time', loop.dt);
   d = gfst_block (d, 'window', 'step', 'time', 2 * loop.tf, 'initial', ones(1, n), 'final', 0);
@@ -54,6 +71,13 @@ function d = gfst_loop_diagram (loop, V)
   d = gfst_block (d, 'fsum', 'sum');
   if strcmp (loop.mode, 'ctrl')
     c = loop.ctrl;
+  else
+    c = struct ('A', zeros (0, 0), 'B', zeros (0, n), 'C', zeros (n, 0), 'D', eye (n), 'Ts', 0);
+  end
+  if Ts
+    c.Ts = Ts;
+  end
+  if strcmp (loop.mode, 'ctrl') || Ts
     if c.Ts > 0
       % a rig's sampled controller: u_c computed at a sample is applied at the next
       % one (one-sample compute delay), states [x; u_c held]
@@ -71,10 +95,15 @@ function d = gfst_loop_diagram (loop, V)
   d = gfst_block (d, 'z1', 'logger');
   d = gfst_block (d, 'fe', 'logger');
   d = gfst_block (d, 'fer', 'logger');
-  links = {'plant.z_m', 'aero.z_m'; 'plant.zdot_m', 'aero.zdot_m'; ...
-           'plant.zddot_m', 'aero.zddot_m'; 'noise', 'nwin.1'; 'window', 'nwin.2'; ...
+  if Ts
+    links = {'plant.z_m', 'zmux.1'; 'plant.zdot_m', 'zmux.2'; 'plant.zddot_m', 'zmux.3'; ...
+             'zmux', 'aero'};
+  else
+    links = {'plant.z_m', 'aero.z_m'; 'plant.zdot_m', 'aero.zdot_m'; 'plant.zddot_m', 'aero.zddot_m'};
+  end
+  links = [links; {'noise', 'nwin.1'; 'window', 'nwin.2'; ...
            'aero', 'fsum.1'; 'nwin', 'fsum.2'; 'ctrl', 'plant.u_c'; ...
-           'plant.z_m', 'pick1'; 'pick1', 'z1'; 'fsum', 'fe'; 'plant.f_er', 'fer'};
+           'plant.z_m', 'pick1'; 'pick1', 'z1'; 'fsum', 'fe'; 'plant.f_er', 'fer'}];
   if loop.delay > 0
     d = gfst_block (d, 'delay', 'transport_delay', 'delay', loop.delay);
     links = [links; {'fsum', 'delay'; 'delay', 'ctrl'}];
@@ -135,6 +164,17 @@ end
 %! assert (r.fer(1, :), [0 0]);
 %! assert (r.fer(2, :)', P.D(1:2, :) * r.fe(1, :)', 1e-12);
 %! assert (abs (r.z1(2)) < 1e-15 && abs (r.z1(3)) > 0);
+
+%!test
+%! % the force computation sampled at 1 kHz (dt = 1e-4): the sampled blocks, and the
+%! % structure at rest until the first computed force is applied at t = 1 ms
+%! ls = gfst_loop (loop.sys, [1 2 3], loop.rfa, 'ideal', 'b', 0.2, 'rate', 1000, 'tf', 0.05);
+%! d = gfst_loop_diagram (ls, 3);
+%! assert (d.blocks(strcmp ({d.blocks.name}, 'aero')).type, 'discrete_state_space');
+%! assert (d.blocks(strcmp ({d.blocks.name}, 'ctrl')).params.sample_time, 1e-3);
+%! r = gfst_simulate (d, 0.05, 1e-4, 'algebraic', 'solve');
+%! assert (all (all (r.fer(1:10, :) == 0)));
+%! assert (r.fer(11, :), r.fe(1, :), 1e-12);
 
 %!error <gfst_loop_diagram: V must be positive> gfst_loop_diagram (loop, 0)
 %!error <loop must be a loop struct> gfst_loop_diagram (1, 2)

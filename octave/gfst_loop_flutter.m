@@ -28,6 +28,9 @@
 % Options: @code{'burst'}, @code{'pade'}, @code{'tol'}, @code{'maxiter'} [60],
 % @code{'progress'} (a progress line of the trials) [false].
 %
+% A sampled loop (@code{loop.rate} or a discrete controller) takes the
+% @code{'time'} method only.
+%
 % @var{res} has @code{Vf}, @code{ff}, @code{method}, and per trial (in the
 % order run) @code{V}, @code{growth}, @code{freq}; for @code{'time'} also
 % @code{t}, @code{z1} and @code{spectrum} (fields @code{f}, @code{amp}: the
@@ -168,7 +171,11 @@ function [res, g, best] = trial (res, loop, d, V, o, best, say)
     [g, i] = max (real (osc));
     f = abs (imag (osc(i))) / (2 * pi);
   else
-    d = gfst_set_param (d, 'aero', 'V', V);
+    if loop.rate > 0   % the discretised force depends on V: a new diagram
+      d = gfst_set_param (gfst_loop_diagram (loop, V), 'window', 'time', o.burst);
+    else
+      d = gfst_set_param (d, 'aero', 'V', V);
+    end
     r = gfst_simulate (d, loop.tf, loop.dt, 'algebraic', 'solve');
     [g, f, spec] = gfst_loop_growth (r.t, r.z1, o.burst);
     if g < 0 && V > best
@@ -258,6 +265,17 @@ end
 %! ro = gfst_loop_flutter (gfst_loop (sys, [1 2], rfa, 'open', 'b', 0.5), [70 110], 'method', 'eig');
 %! assert (abs (ro.Vf / re.Vf - 1) > 3e-3);
 %! assert (abs (ro.ff / re.ff - 1) > 0.02);
+
+%!test
+%! % the force computation sampled at 2 kHz (zero-order hold, one-sample compute
+%! % delay) flutters like the continuous loop with a delay of 1.5 samples
+%! ls = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'rate', 2000);
+%! rs = gfst_loop_flutter (ls, [70 100], 'method', 'time');
+%! ld = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'delay', 0.75e-3);
+%! rd = gfst_loop_flutter (ld, [70 100], 'method', 'eig');
+%! assert (abs (rs.Vf / rd.Vf - 1) < 1e-3);
+%! assert (abs (rs.ff / rd.ff - 1) < 1e-3);
+%! assert (rs.Vf < 0.9 * re.Vf);
 
 %!test
 %! % a bracket without a sign change: a warning, NaN, and the two trials

@@ -6,7 +6,7 @@ function loop = gfst_validate_loop(fn, argname, loop)
     error('gfst:badType', '%s: %s must be a loop struct from gfst_loop', fn, argname);
   end
   need = {'sys', 'meas', 'Phi_m', 'rfa', 'ctrl', 'mode', 'b', 'rho', 'noise', 'seed', ...
-          'delay', 'dt', 'tf'};
+          'delay', 'dt', 'tf', 'rate'};
   for i = 1:numel(need)
     if ~isfield(loop, need{i})
       error('gfst:badValue', '%s: %s has no field ''%s'' (make it with gfst_loop)', fn, argname, need{i});
@@ -28,7 +28,7 @@ function loop = gfst_validate_loop(fn, argname, loop)
   for f = {'b', 'rho', 'dt', 'tf'}
     gfst_check(fn, [argname '.' f{1}], loop.(f{1}), 'real', 'scalar', 'finite', 'positive');
   end
-  for f = {'noise', 'delay', 'seed'}
+  for f = {'noise', 'delay', 'seed', 'rate'}
     gfst_check(fn, [argname '.' f{1}], loop.(f{1}), 'real', 'scalar', 'finite', 'nonnegative');
   end
   if abs(loop.tf / loop.dt - round(loop.tf / loop.dt)) > 1e-6 * loop.tf / loop.dt
