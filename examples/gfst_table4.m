@@ -12,11 +12,9 @@
 %
 % Modes kept: 4.  The condensed force (6 measurement, 3 excitation points) cannot
 % see the plate's higher modes; with 8 modes the ideal loop drives them and goes
-% unstable at a speed far below the flutter of the first two (a high-frequency
-% root; the example prints where), an artefact of the points, not of the plate:
-% keep the modes the test is about (modes 1-2 flutter, 3-4 load them), as a rig
-% band-limits its force path.  The sampled study runs the force computation at
-% 10, 5, 2 and 1 kHz.
+% unstable at a speed far below the flutter of the first two (a high-frequency root
+% of mode 5), an artefact of the points, not of the plate: keep the modes the test
+% is about (modes 1-2 flutter, 3-4 load them) as a rig would band-limit them.
 % The theoretical row uses the same 4 modes.  The paper's 40.1 Hz cannot come
 % from our plate data (its second mode is 66.5 Hz, the paper's model was updated
 % to tests it does not print); compare each row with the ideal loop of the same
@@ -35,7 +33,6 @@ nlag = 6;                                     % minimum-state lag states
 Vb = [300 700];                               % speed bracket of the flutter search [m/s]
 heavy = [1 5 10];                             % shaker masses times these (no-control rows)
 delays = [0 0.25 0.5 1 1.5 2] * 1e-3;         % loop delays of the delay study [s]
-rates = [10 5 2 1] * 1e3;                     % sample rates of the sampled study [Hz]
 paper = [516.7 40.1; 512.7 40.0; 515.8 40.0]; % Table 4: theoretical, controllers 1, 2
 % ------------------------------------------------------------------------------------------
 
@@ -86,21 +83,6 @@ end
 fprintf ('time vs eig, largest difference: %.1e in speed, %.1e in frequency (relative)\n', ...
          max (arrayfun (@(r) abs (r.t.Vf / r.e.Vf - 1), res)), max (arrayfun (@(r) abs (r.t.ff / r.e.ff - 1), res)));
 
-% Why 4 modes: the same ideal loop with 8 modes goes unstable at a low speed in a
-% high mode that the 6 + 3 points cannot see (the condensed force drives it)
-mdl8 = gfst_modal (M, K, 8, P.zeta);
-l8 = gfst_loop (gfst_sscs (mdl8, gfst_shaker (P.m_c, P.k_c, P.c_c, ones (1, 3)), exc), meas, rfa, 'ideal', opts{:});
-Vs = 10:10:Vb(2);
-g8 = arrayfun (@(V) max (real (gfst_loop_eig (l8, V))), Vs);
-i8 = find (g8 > 0, 1);
-if isempty (i8)
-  fprintf ('\n8 modes: the ideal loop is stable up to %g m/s\n', Vs(end));
-else
-  e8 = gfst_loop_flutter (l8, Vs([max(i8 - 1, 1), i8]), 'method', 'eig');
-  fprintf ('\n8 modes (Hz:%s): the ideal loop is first unstable at %.1f m/s, %.1f Hz (not the flutter of modes 1-2)\n', ...
-           sprintf (' %.0f', mdl8.freq_hz), e8.Vf, e8.ff);
-end
-
 % Loop delay study: the ideal loop with a transport delay in the force path
 fprintf ('\nIdeal loop with a loop delay (eig: Pade order 4; time: transport delay block)\n');
 fprintf ('%10s %20s %20s\n', 'delay (ms)', 'eig: V (m/s), f (Hz)', 'time: V (m/s), f (Hz)');
@@ -120,22 +102,6 @@ for j = 1:numel (delays)
   fprintf ('%s\n', line);
 end
 warning ('on', 'gfst:noSignChange');
-
-% Sampled study: the condensed force and the (unit) controller computed at a sample
-% rate with a one-sample compute delay, as on a rig ('time' only); for modes well
-% below the rate this acts as a delay of 1.5 samples (hold + compute), shown by 'eig'
-fprintf ('\nIdeal loop, force computation sampled (one-sample compute delay)\n');
-fprintf ('%10s %22s %30s\n', 'rate (Hz)', 'time: V (m/s), f (Hz)', 'eig, 1.5-sample delay: V, f');
-warning ('off', 'gfst:noSignChange');
-for j = 1:numel (rates)
-  l = gfst_loop (sys, meas, rfa, 'ideal', opts{:}, 'rate', rates(j));
-  t = gfst_loop_flutter (l, [100 Vb(2)], 'method', 'time');
-  e = gfst_loop_flutter (gfst_loop (sys, meas, rfa, 'ideal', opts{:}, 'delay', 1.5 / rates(j)), ...
-                         [100 Vb(2)], 'method', 'eig');
-  fprintf ('%10g %13.2f %8.2f %21.2f %8.2f\n', rates(j), t.Vf, t.ff, e.Vf, e.ff);
-end
-warning ('on', 'gfst:noSignChange');
-fprintf ('(NaN: unstable at every speed of the bracket.  At 1-2 kHz the loop goes unstable in modes 3-4\n (145-190 Hz, 5-15 samples a cycle), where the 1.5-sample rule no longer holds)\n');
 
 % Figure 16: the response just below flutter and its spectrum (ideal loop); growth rates
 r = res(1).t;
