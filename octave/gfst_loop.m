@@ -20,14 +20,15 @@
 % density [1.225], @code{'noise'} standard deviation of the white noise added to
 % each f_e, N [1], @code{'seed'} [0], @code{'delay'} a transport delay in the
 % force path, s [0], @code{'dt'} the RK4 step [1e-4], @code{'tf'} the length of a
-% run [2], and @code{'rate'}, Hz [0]: when positive, the force computation runs
+% run [2], @code{'fs'}, Hz [0]: when positive, the force computation runs
 % sampled, as on a rig: the condensed force (its RFA state space discretised with
-% a zero-order hold at 1/rate) and the controller run at that rate, and their
-% result is applied one sample later (compute delay); 1/rate must be a multiple
-% of @code{dt}.  A discrete controller (field @code{Ts} > 0) must have a sample
-% time that @code{dt} divides; it runs with a one-sample compute delay
-% (@code{gfst_loop_diagram}).  The sampled loops have no continuous-time
-% eigenvalues: use the @code{'time'} method of @code{gfst_loop_flutter}.
+% a zero-order hold at 1/fs) and the controller run at fs, and their result is
+% applied @code{'compute_delay'} samples later [1] (an integer >= 1: a rig
+% computes for at least one sample); 1/fs must be a multiple of @code{dt}.  A
+% discrete controller (field @code{Ts} > 0, without fs) must have a sample time
+% that @code{dt} divides; it runs with the same compute delay.  Sampled loops
+% have no continuous-time eigenvalues: use the @code{'time'} method of
+% @code{gfst_loop_flutter}.
 %
 % @var{loop} keeps these (fields @code{sys}, @code{meas}, @code{Phi_m},
 % @code{rfa}, @code{ctrl}, @code{mode}, and the options); the diagram at a speed
@@ -51,7 +52,7 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
                  'rfa', struct ('A0', rfa.A0, 'A1', rfa.A1, 'A2', rfa.A2, 'D', rfa.D, ...
                                 'E', rfa.E, 'R', rfa.R), ...
                  'ctrl', [], 'mode', '', 'b', 1, 'rho', 1.225, 'noise', 1, 'seed', 0, ...
-                 'delay', 0, 'dt', 1e-4, 'tf', 2, 'rate', 0);
+                 'delay', 0, 'dt', 1e-4, 'tf', 2, 'fs', 0, 'compute_delay', 1);
   if ischar (ctrl)
     if ~any (strcmp (ctrl, {'ideal', 'open'}))
       error ('gfst:badValue', '%s: ctrl must be a controller struct, ''ideal'' or ''open'' (got ''%s'')', fn, ctrl);
@@ -76,8 +77,10 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
     switch key
       case {'b', 'rho', 'dt', 'tf'}
         gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
-      case {'noise', 'delay', 'rate'}
+      case {'noise', 'delay', 'fs'}
         gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'nonnegative');
+      case 'compute_delay'
+        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 1000]);
       case 'seed'
         gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'nonnegative');
       otherwise
@@ -86,13 +89,13 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
     loop.(key) = double (val);
   end
   loop = gfst_validate_loop (fn, 'loop', loop);
-  if loop.rate > 0
-    r = 1 / (loop.rate * loop.dt);
+  if loop.fs > 0
+    r = 1 / (loop.fs * loop.dt);
     if abs (r - round (r)) > 1e-9 * r || round (r) < 1
-      error ('gfst:badValue', '%s: dt (%g) must divide the sample time 1/rate (%g s)', fn, loop.dt, 1 / loop.rate);
+      error ('gfst:badValue', '%s: dt (%g) must divide the sample time 1/fs (%g s)', fn, loop.dt, 1 / loop.fs);
     end
     if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
-      error ('gfst:badValue', '%s: give either rate or a discrete controller (ctrl.Ts), not both', fn);
+      error ('gfst:badValue', '%s: give either fs or a discrete controller (ctrl.Ts), not both', fn);
     end
   end
   if strcmp (loop.mode, 'ctrl')
@@ -144,7 +147,8 @@ end
 %!error <ctrl must be a controller struct, 'ideal' or 'open'> gfst_loop (sys, [1 2 3], rfa, 'closed')
 %!error <dt \(0.003\) must divide the sample time ctrl.Ts> gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 0.01), 'dt', 0.003, 'tf', 0.3)
 %!error <dt \(0.003\) must divide loop.tf|loop.dt \(0.003\) must divide> gfst_loop (sys, [1 2 3], rfa, 'open', 'dt', 0.003)
-%!error <dt \(0.0001\) must divide the sample time 1/rate> gfst_loop (sys, [1 2 3], rfa, 'open', 'rate', 3000)
+%!error <dt \(0.0001\) must divide the sample time 1/fs> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 3000)
+%!error <compute_delay must lie in> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'compute_delay', 0)
 %!error <b must be positive> gfst_loop (sys, [1 2 3], rfa, 'open', 'b', 0)
 %!error <meas> gfst_loop (sys, [1 9], rfa, 'open')
 %!error <unknown option 'speed'> gfst_loop (sys, [1 2 3], rfa, 'open', 'speed', 3)

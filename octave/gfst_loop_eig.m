@@ -28,8 +28,8 @@ function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
   end
   loop = gfst_validate_loop (fn, 'loop', loop);
   gfst_check (fn, 'V', V, 'real', 'scalar', 'finite', 'positive');
-  if (strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0) || loop.rate > 0
-    error ('gfst:unsupported', '%s: a sampled loop (loop.rate or ctrl.Ts > 0) has no continuous-time eigenvalues; simulate it instead', fn);
+  if (strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0) || loop.fs > 0
+    error ('gfst:unsupported', '%s: a sampled loop (loop.fs or ctrl.Ts > 0) has no continuous-time eigenvalues; simulate it instead', fn);
   end
   d = gfst_loop_diagram (loop, V);
   if loop.delay > 0
@@ -86,5 +86,5 @@ end
 
 %!error <V must be positive> gfst_loop_eig (loop, -1)
 %!error <N must lie in> gfst_loop_eig (loop, 1, 'pade', 0)
-%!error <sampled loop> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, 'ideal', 'rate', 1000), 1)
+%!error <sampled loop> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, 'ideal', 'fs', 1000), 1)
 %!error <sampled loop> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), 1)

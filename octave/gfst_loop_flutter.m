@@ -28,7 +28,7 @@
 % Options: @code{'burst'}, @code{'pade'}, @code{'tol'}, @code{'maxiter'} [60],
 % @code{'progress'} (a progress line of the trials) [false].
 %
-% A sampled loop (@code{loop.rate} or a discrete controller) takes the
+% A sampled loop (@code{loop.fs} or a discrete controller) takes the
 % @code{'time'} method only.
 %
 % @var{res} has @code{Vf}, @code{ff}, @code{method}, and per trial (in the
@@ -171,7 +171,7 @@ function [res, g, best] = trial (res, loop, d, V, o, best, say)
     [g, i] = max (real (osc));
     f = abs (imag (osc(i))) / (2 * pi);
   else
-    if loop.rate > 0   % the discretised force depends on V: a new diagram
+    if loop.fs > 0   % the discretised force depends on V: a new diagram
       d = gfst_set_param (gfst_loop_diagram (loop, V), 'window', 'time', o.burst);
     else
       d = gfst_set_param (d, 'aero', 'V', V);
@@ -269,7 +269,7 @@ end
 %!test
 %! % the force computation sampled at 2 kHz (zero-order hold, one-sample compute
 %! % delay) flutters like the continuous loop with a delay of 1.5 samples
-%! ls = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'rate', 2000);
+%! ls = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'fs', 2000);
 %! rs = gfst_loop_flutter (ls, [70 100], 'method', 'time');
 %! ld = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'delay', 0.75e-3);
 %! rd = gfst_loop_flutter (ld, [70 100], 'method', 'eig');

@@ -6,7 +6,7 @@ function loop = gfst_validate_loop(fn, argname, loop)
     error('gfst:badType', '%s: %s must be a loop struct from gfst_loop', fn, argname);
   end
   need = {'sys', 'meas', 'Phi_m', 'rfa', 'ctrl', 'mode', 'b', 'rho', 'noise', 'seed', ...
-          'delay', 'dt', 'tf', 'rate'};
+          'delay', 'dt', 'tf', 'fs', 'compute_delay'};
   for i = 1:numel(need)
     if ~isfield(loop, need{i})
       error('gfst:badValue', '%s: %s has no field ''%s'' (make it with gfst_loop)', fn, argname, need{i});
@@ -28,9 +28,11 @@ function loop = gfst_validate_loop(fn, argname, loop)
   for f = {'b', 'rho', 'dt', 'tf'}
     gfst_check(fn, [argname '.' f{1}], loop.(f{1}), 'real', 'scalar', 'finite', 'positive');
   end
-  for f = {'noise', 'delay', 'seed', 'rate'}
+  for f = {'noise', 'delay', 'seed', 'fs'}
     gfst_check(fn, [argname '.' f{1}], loop.(f{1}), 'real', 'scalar', 'finite', 'nonnegative');
   end
+  gfst_check(fn, [argname '.compute_delay'], loop.compute_delay, 'real', 'scalar', 'integer', ...
+             'range', [1 1000]);
   if abs(loop.tf / loop.dt - round(loop.tf / loop.dt)) > 1e-6 * loop.tf / loop.dt
     error('gfst:badValue', '%s: %s.dt (%g) must divide %s.tf (%g)', fn, argname, loop.dt, argname, loop.tf);
   end
