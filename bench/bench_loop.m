@@ -6,11 +6,18 @@ function bench_loop ()
 % in Table 4: 4 modes, 3 shakers with amplifier corners, 6 measurement points,
 % 6 aerodynamic lag states, an 8-state controller (33 states; target: ratio
 % >= 100); then a larger one: 8 modes, 8 lags, a 12-state controller.
-  run_case (4, 6, 8);
+  loop = run_case (4, 6, 8);
   run_case (8, 8, 12);
+  % one flutter search of the first case by each method (Table 4 runs one per row and method)
+  for m = {'eig', 'time'}
+    t0 = tic;
+    r = gfst_loop_flutter (loop, [300 1500], 'method', m{1});
+    fprintf ('gfst_loop_flutter (''%s'') in [300 1500] m/s: %.2f s, %d trials (Vf %.2f m/s, %.2f Hz)\n', ...
+             m{1}, toc (t0), numel (r.V), r.Vf, r.ff);
+  end
 end
 
-function run_case (nm, ns, nc)
+function loop = run_case (nm, ns, nc)
   tf = 2;  dt = 1e-4;
   t_oct = 0.2;   % the Octave loop runs this long, then is scaled to tf
   [loop, V] = bench_case (dt, tf, nm, ns, nc);
