@@ -10,7 +10,14 @@
 % plus noise), @code{delay} (a @code{transport_delay} when @code{loop.delay} > 0),
 % @code{ctrl} (the controller, or a unit gain for the ideal and open loops), and
 % the loggers @code{z1} (z at measurement point 1), @code{fe} (the commanded
-% force f_e with noise) and @code{fer} (the shakers' forces f_er).
+% force f_e with noise) and @code{fer} (the shakers' forces f_er).  A discrete
+% controller (@code{ctrl.Ts} > 0) runs at its sample time with a compute delay
+% of @code{loop.compute_delay} samples, as on a rig: the voltages computed at a
+% sample are applied that many samples later and held.  With @code{loop.fs} > 0
+% the force computation is sampled: @code{aero} is then a
+% @code{discrete_state_space} (the RFA state space at @var{V} with a zero-order
+% hold at 1/fs) fed by the block @code{zmux} ([z_m; zdot_m; zddot_m]), and
+% @code{ctrl} (the controller, or a unit gain) runs at fs with the compute delay.
 %
 % The loop is algebraic (the SSCS, the RFA and a biproper controller have
 % feedthrough), so simulate and linearise it with the loop solved:
@@ -27,7 +34,7 @@ function d = gfst_loop_diagram (loop, V)
   if nargin ~= 2
     gfst_usage ('gfst_loop_diagram');
   end
-  gfst_validate_loop (fn, 'loop', loop);
+  loop = gfst_validate_loop (fn, 'loop', loop);
   gfst_check (fn, 'V', V, 'real', 'scalar', 'finite', 'positive');
   s = loop.sys;
   n = numel (s.m);
@@ -42,8 +49,21 @@ function d = gfst_loop_diagram (loop, V)
   d = gfst_diagram ();
   d = gfst_block (d, 'plant', 'sscs', 'Mq', s.Mq, 'Cq', s.Cq, 'Kq', s.Kq, 'Phi_e', s.Phi_e, ...
                   sh{:}, 'Phi_m', loop.Phi_m);
-  d = gfst_block (d, 'aero', 'rfa_aero', 'A0', r.A0, 'A1', r.A1, 'A2', r.A2, 'D', r.D, ...
-                  'E', r.E, 'R', r.R, 'b', loop.b, 'rho', loop.rho, 'V', V);
+  Ts = loop.fs > 0;
+  if Ts
+    Ts = 1 / loop.fs;
+    % Eq. 33 at V, zero-order hold: [Ad Bd; 0 I] = expm ([A B; 0 0] Ts)
+    a = gfst_rfa_ss (r, V, loop.b, 0.5 * loop.rho * V^2);
+    na = size (a.A, 1);
+    nu = size (a.B, 2);
+    E = expm ([a.A, a.B; zeros(nu, na + nu)] * Ts);
+    d = gfst_block (d, 'aero', 'discrete_state_space', 'A', E(1:na, 1:na), 'B', E(1:na, na+1:end), ...
+                    'C', a.C, 'D', a.D, 'sample_time', Ts);
+    d = gfst_block (d, 'zmux', 'mux', 'inputs', 3);
+  else
+    d = gfst_block (d, 'aero', 'rfa_aero', 'A0', r.A0, 'A1', r.A1, 'A2', r.A2, 'D', r.D, ...
+                    'E', r.E, 'R', r.R, 'b', loop.b, 'rho', loop.rho, 'V', V);
+  end
   d = gfst_block (d, 'noise', 'white_noise', 'variance', loop.noise^2 * ones(1, n), ...
                   'seed', loop.seed, 'sample_time', loop.dt);
   d = gfst_block (d, 'window', 'step', 'time', 2 * loop.tf, 'initial', ones(1, n), 'final', 0);
@@ -51,9 +71,26 @@ function d = gfst_loop_diagram (loop, V)
   d = gfst_block (d, 'fsum', 'sum');
   if strcmp (loop.mode, 'ctrl')
     c = loop.ctrl;
+  else
+    c = struct ('A', zeros (0, 0), 'B', zeros (0, n), 'C', zeros (n, 0), 'D', eye (n), 'Ts', 0);
+  end
+  if Ts
+    c.Ts = Ts;
+  end
+  if strcmp (loop.mode, 'ctrl') || Ts
     if c.Ts > 0
-      d = gfst_block (d, 'ctrl', 'discrete_state_space', 'A', c.A, 'B', c.B, 'C', c.C, ...
-                      'D', c.D, 'sample_time', c.Ts);
+      % a rig's sampled controller: u_c computed at a sample is applied nd samples
+      % later, states [x; u_c(k-1); ...; u_c(k-nd)] (a shift register)
+      nx = size (c.A, 1);
+      nd = loop.compute_delay;
+      Ad = zeros (nx + nd * n);
+      Ad(1:nx, 1:nx) = c.A;
+      Ad(nx+1:nx+n, 1:nx) = c.C;
+      Ad(nx+n+1:end, nx+1:nx+(nd-1)*n) = eye ((nd - 1) * n);
+      Cd = [zeros(n, nx + (nd - 1) * n), eye(n)];
+      d = gfst_block (d, 'ctrl', 'discrete_state_space', 'A', Ad, ...
+                      'B', [c.B; c.D; zeros((nd - 1) * n, n)], 'C', Cd, 'D', zeros (n), ...
+                      'sample_time', c.Ts);
     else
       d = gfst_block (d, 'ctrl', 'state_space', 'A', c.A, 'B', c.B, 'C', c.C, 'D', c.D);
     end
@@ -64,17 +101,22 @@ function d = gfst_loop_diagram (loop, V)
   d = gfst_block (d, 'z1', 'logger');
   d = gfst_block (d, 'fe', 'logger');
   d = gfst_block (d, 'fer', 'logger');
-  links = {'plant.z_m', 'aero.z_m'; 'plant.zdot_m', 'aero.zdot_m'; ...
-           'plant.zddot_m', 'aero.zddot_m'; 'noise', 'nwin.1'; 'window', 'nwin.2'; ...
+  if Ts
+    links = {'plant.z_m', 'zmux.1'; 'plant.zdot_m', 'zmux.2'; 'plant.zddot_m', 'zmux.3'; ...
+             'zmux', 'aero'};
+  else
+    links = {'plant.z_m', 'aero.z_m'; 'plant.zdot_m', 'aero.zdot_m'; 'plant.zddot_m', 'aero.zddot_m'};
+  end
+  links = [links; {'noise', 'nwin.1'; 'window', 'nwin.2'; ...
            'aero', 'fsum.1'; 'nwin', 'fsum.2'; 'ctrl', 'plant.u_c'; ...
-           'plant.z_m', 'pick1'; 'pick1', 'z1'; 'fsum', 'fe'; 'plant.f_er', 'fer'};
+           'plant.z_m', 'pick1'; 'pick1', 'z1'; 'fsum', 'fe'; 'plant.f_er', 'fer'}];
   if loop.delay > 0
     d = gfst_block (d, 'delay', 'transport_delay', 'delay', loop.delay);
     links = [links; {'fsum', 'delay'; 'delay', 'ctrl'}];
   else
     links = [links; {'fsum', 'ctrl'}];
   end
-  for i = 1:rows (links)
+  for i = 1:size (links, 1)
     d = gfst_connect (d, links{i, 1}, links{i, 2});
   end
 end
@@ -115,6 +157,45 @@ end
 %! assert (size (r.fer), [501 2]);
 %! assert (std (r.fe(:)) > 0.05);
 
+%!test
+%! % a sampled unit controller (u_c = f_e, Ts = dt) with the one-sample compute
+%! % delay: u_c = 0 over the first step, so the structure is still at rest at
+%! % t = dt, and then f_er = D u_c = D f_e(0) (D: the SSCS feedthrough)
+%! c = struct ('A', zeros (0, 0), 'B', zeros (0, 2), 'C', zeros (2, 0), 'D', eye (2), 'Ts', 1e-3);
+%! ls = gfst_loop (loop.sys, [1 2 3], loop.rfa, c, 'b', 0.2, 'dt', 1e-3, 'tf', 0.5);
+%! d = gfst_loop_diagram (ls, 3);
+%! assert (d.blocks(strcmp ({d.blocks.name}, 'ctrl')).type, 'discrete_state_space');
+%! r = gfst_simulate (d, 0.5, 1e-3, 'algebraic', 'solve');
+%! P = gfst_sscs_ss (loop.sys);
+%! assert (r.fer(1, :), [0 0]);
+%! assert (r.fer(2, :)', P.D(1:2, :) * r.fe(1, :)', 1e-12);
+%! assert (abs (r.z1(2)) < 1e-15 && abs (r.z1(3)) > 0);
+
+%!test
+%! % the force computation sampled at 1 kHz (dt = 1e-4): the sampled blocks, and the
+%! % structure at rest until the first computed force is applied at t = 1 ms
+%! ls = gfst_loop (loop.sys, [1 2 3], loop.rfa, 'ideal', 'b', 0.2, 'fs', 1000, 'tf', 0.05);
+%! d = gfst_loop_diagram (ls, 3);
+%! assert (d.blocks(strcmp ({d.blocks.name}, 'aero')).type, 'discrete_state_space');
+%! assert (d.blocks(strcmp ({d.blocks.name}, 'ctrl')).params.sample_time, 1e-3);
+%! r = gfst_simulate (d, 0.05, 1e-4, 'algebraic', 'solve');
+%! assert (all (all (r.fer(1:10, :) == 0)));
+%! assert (r.fer(11, :), r.fe(1, :), 1e-12);
+%! % three samples of compute delay: the first force reaches the structure at 3 ms
+%! l3 = gfst_loop (loop.sys, [1 2 3], loop.rfa, 'ideal', 'b', 0.2, 'fs', 1000, 'compute_delay', 3, 'tf', 0.05);
+%! r3 = gfst_simulate (gfst_loop_diagram (l3, 3), 0.05, 1e-4, 'algebraic', 'solve');
+%! assert (all (all (r3.fer(1:30, :) == 0)));
+%! assert (r3.fer(31, :), r3.fe(1, :), 1e-12);
+%! assert (r3.fer(41, :), r3.fe(11, :), 1e-12);
+
 %!error <gfst_loop_diagram: V must be positive> gfst_loop_diagram (loop, 0)
 %!error <loop must be a loop struct> gfst_loop_diagram (1, 2)
+%!test
+%! % Phi_m follows meas (a derived field is recomputed, never trusted)
+%! l2 = loop;
+%! l2.meas = [3 2 1];
+%! l2.Phi_m = zeros (3, 2);
+%! d = gfst_loop_diagram (l2, 3);
+%! assert (d.blocks(strcmp ({d.blocks.name}, 'plant')).params.Phi_m, sys.Phi([3 2 1], :));
+%!error <loop.meas must> gfst_loop_diagram (setfield (loop, 'meas', [1 7]), 3)
 %!error <algebraic loop> gfst_simulate (gfst_loop_diagram (loop, 3), 0.01, 1e-3)
