@@ -10,7 +10,8 @@
 % with G_u the force FRF u_c -> f_er of the model @var{sys} (@code{gfst_force_frf},
 % Eq. 19) and C(s) the controller @var{ctrl} (any struct with @code{A}, @code{B},
 % @code{C}, @code{D} from f_e to u_c: @code{gfst_ctrl_decoupling},
-% @code{gfst_ctrl_inverse_fit}, @code{gfst_ctrl_model_inverse}).  @code{E(i,j,k)} is
+% @code{gfst_ctrl_inverse_fit}, @code{gfst_ctrl_model_inverse}, or a control-package
+% @code{ss} / @code{tf} object).  @code{E(i,j,k)} is
 % f_er_i / f_e_j; an ideal controller gives the identity.  @var{E} is n x n x nf.
 %
 % @var{m} measures it over the samples of @var{f} inside @var{band} = [fmin fmax] Hz
@@ -36,7 +37,7 @@ function [E, m] = gfst_ctrl_effect (sys, ctrl, f, band)
     gfst_usage (fn);
   end
   gfst_sscs_arg (fn, sys);
-  gfst_validate_ctrl (fn, 'ctrl', ctrl);
+  ctrl = gfst_validate_ctrl (fn, 'ctrl', ctrl);
   n = numel (sys.m);
   if size (ctrl.D, 1) ~= n
     error ('gfst:badSize', '%s: ctrl has %d channels but sys has %d shakers', fn, size (ctrl.D, 1), n);

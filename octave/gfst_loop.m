@@ -11,7 +11,7 @@
 %
 % @var{ctrl} is a controller struct with fields @code{A}, @code{B}, @code{C},
 % @code{D} (a state space from f_e to u_c, n_exc each, e.g. from the
-% controllers' functions), or @code{'ideal'} (f_er = f_e exactly: the structure
+% controllers' functions; a control-package @code{ss} or @code{tf} object too), or @code{'ideal'} (f_er = f_e exactly: the structure
 % alone under the condensed forces, the ideal test) or @code{'open'} (u_c = f_e,
 % no control).  An unstable controller gives the warning
 % @code{gfst:unstableController} and is used as it is.
@@ -59,7 +59,7 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
     end
     loop.mode = ctrl;
   else
-    gfst_loop_ctrl_arg (fn, 'ctrl', ctrl, nexc);
+    ctrl = gfst_validate_ctrl (fn, 'ctrl', ctrl, nexc);
     c = struct ('A', ctrl.A, 'B', ctrl.B, 'C', ctrl.C, 'D', ctrl.D, 'Ts', 0);
     if isfield (ctrl, 'Ts') && ~isempty (ctrl.Ts)
       gfst_check (fn, 'ctrl.Ts', ctrl.Ts, 'real', 'scalar', 'finite', 'nonnegative');
@@ -131,6 +131,18 @@ end
 %! loop = gfst_loop (sys, [1 2 3], rfa, c);
 %! assert (loop.mode, 'ctrl');
 %! assert (loop.ctrl.A, -eye (2));
+
+%!test
+%! % a control-package ss object is taken as the controller it realises
+%! if ~isempty (pkg ('list', 'control'))
+%!   pkg load control
+%!   c = struct ('A', [-3 1; 0 -5], 'B', [1 0; 0 2], 'C', [1 0; 1 1], 'D', 0.5 * eye (2));
+%!   l1 = gfst_loop (sys, [1 2 3], rfa, c);
+%!   l2 = gfst_loop (sys, [1 2 3], rfa, ss (c.A, c.B, c.C, c.D));
+%!   assert (gfst_loop_eig (l2, 20), gfst_loop_eig (l1, 20), 1e-10);
+%! else
+%!   disp ('control package not installed: ss controller not tested');
+%! end
 
 %!warning <unstable> gfst_loop (sys, [1 2 3], rfa, struct ('A', eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2)));
 

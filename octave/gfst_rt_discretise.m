@@ -46,18 +46,10 @@ function sd = gfst_rt_discretise (rfa, V, b, rho, ctrl, fs, varargin)
     gfst_check (fn, 'ctrl', ctrl, 'real', 'finite', 'size', [ne ne]);
     ctrl = struct ('A', zeros (0, 0), 'B', zeros (0, ne), 'C', zeros (ne, 0), 'D', ctrl);
   end
-  gfst_check (fn, 'ctrl', ctrl, 'struct');
-  f = {'A', 'B', 'C', 'D'};
-  for i = 1:4
-    if ~isfield (ctrl, f{i})
-      error ('gfst:badValue', '%s: ctrl has no field ''%s''', fn, f{i});
-    end
+  ctrl = gfst_validate_ctrl (fn, 'ctrl', ctrl, ne);
+  if isfield (ctrl, 'Ts') && ~isempty (ctrl.Ts) && ctrl.Ts > 0
+    error ('gfst:unsupported', '%s: ctrl must be a continuous controller (it is discrete, Ts = %g)', fn, ctrl.Ts);
   end
-  nc = size (ctrl.A, 1);
-  gfst_check (fn, 'ctrl.A', ctrl.A, 'real', 'finite', 'size', [nc nc]);
-  gfst_check (fn, 'ctrl.B', ctrl.B, 'real', 'finite', 'size', [nc ne]);
-  gfst_check (fn, 'ctrl.C', ctrl.C, 'real', 'finite', 'size', [ne nc]);
-  gfst_check (fn, 'ctrl.D', ctrl.D, 'real', 'finite', 'size', [ne ne]);
   [sd.A, sd.B, sd.C, sd.D] = gfst_rt_mex (rfa.A0, rfa.A1, rfa.A2, rfa.D, rfa.E, diag (rfa.R), ...
                                           V, b, rho, full (ctrl.A), full (ctrl.B), full (ctrl.C), ...
                                           full (ctrl.D), fs, double (o.delay));

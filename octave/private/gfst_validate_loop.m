@@ -23,7 +23,7 @@ function loop = gfst_validate_loop(fn, argname, loop)
     error('gfst:badValue', '%s: %s.mode must be ''ideal'', ''open'' or ''ctrl''', fn, argname);
   end
   if strcmp(loop.mode, 'ctrl')
-    gfst_loop_ctrl_arg(fn, [argname '.ctrl'], loop.ctrl, nexc);
+    gfst_validate_ctrl(fn, [argname '.ctrl'], loop.ctrl, nexc);
   end
   for f = {'b', 'rho', 'dt', 'tf'}
     gfst_check(fn, [argname '.' f{1}], loop.(f{1}), 'real', 'scalar', 'finite', 'positive');
