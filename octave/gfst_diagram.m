@@ -59,6 +59,10 @@
 % @item logger
 % decimation [1]: @code{r.<name>} of @code{gfst_simulate}
 % @end table
+% From Octave, @code{state_space} and @code{discrete_state_space} blocks also take
+% @code{'sys'}: any gfst state-space struct (fields A, B, C, D) or a control-package
+% @code{ss} / @code{tf} object, whose sample time sets @code{sample_time}
+% (@code{gfst_block}).
 % Ports are named @code{in1}, @code{in2}, ... and @code{out1}, ... (single-port
 % blocks also @code{u} and @code{y}); vector parameters make vector signals.
 %
