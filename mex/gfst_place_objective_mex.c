@@ -14,19 +14,15 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     const double *ie = gfst_mex_real(fn, prhs[2], "iexc", ns, GFST_ANY);
     if (!im || !ie)
         gfst_mex_error(fn, "gfst:badSize", "imeas and iexc must not be empty");
-    int *m = gfst_mex_alloc(fn, nm * sizeof *m), *e = gfst_mex_alloc(fn, ne * sizeof *e);
+    int *m = gfst_mex_alloc(fn, (ns * nm + 1) * sizeof *m), *e = gfst_mex_alloc(fn, (ns * ne + 1) * sizeof *e);
+    gfst_mex_place_index(fn, im, ns * nm, (size_t)d.ncand, "imeas", m);
+    gfst_mex_place_index(fn, ie, ns * ne, (size_t)d.ncand, "iexc", e);
     double *J;
     plhs[0] = gfst_mex_new_real(ns, 1, &J);
     gfst_err err;
     gfst_err_clear(&err);
-    for (size_t s = 0; s < ns; s++) {
-        for (size_t q = 0; q < nm; q++)
-            gfst_mex_place_index(fn, im + s + ns * q, 1, (size_t)d.ncand, "imeas", m + q);
-        for (size_t q = 0; q < ne; q++)
-            gfst_mex_place_index(fn, ie + s + ns * q, 1, (size_t)d.ncand, "iexc", e + q);
-        if (gfst_place_objective(&d, (int)nm, m, (int)ne, e, J + s, &err) != GFST_OK)
-            gfst_mex_raise(fn, &err);
-    }
+    if (gfst_place_objective(&d, (int)ns, (int)nm, m, (int)ne, e, J, &err) != GFST_OK)
+        gfst_mex_raise(fn, &err);
     if (nlhs > 1) {
         if (ns != 1 || d.objective != GFST_PLACE_GAF)
             gfst_mex_error(fn, "gfst:badValue", "the condensed force (second output) needs one subset of a "

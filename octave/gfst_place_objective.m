@@ -66,25 +66,22 @@ end
 %! prob = gfst_place_problem (fe, mdl, aero);
 
 %!test
-%! % the formula in plain Octave: splines of gfst_spline_ips, modes from gfst_fe_interp
+%! % the formula in plain Octave (tests/octave/place_plain.m): splines of gfst_spline_ips,
+%! % modes from gfst_fe_interp
 %! im = [3 10 17 24 30 33]; ie = [5 14 28];
 %! J = gfst_place_objective (prob, im, ie);
 %! W = gfst_fe_interp (fe, mdl.Phi, aero.control_points(:, 1:2));
 %! Wl = gfst_fe_interp (fe, mdl.Phi, aero.load_points(:, 1:2));
-%! Wm = gfst_fe_interp (fe, mdl.Phi, prob.cand(im, :));
-%! We = gfst_fe_interp (fe, mdl.Phi, prob.cand(ie, :));
-%! [Gm, Gmx] = gfst_spline_ips (prob.cand(im, :), aero.control_points);
-%! Ge = gfst_spline_ips (prob.cand(ie, :), aero.load_points);
-%! pc = W(1:3:end, :); px = W(2:3:end, :); pl = Wl(1:3:end, :);
-%! t = sum ((Gm * Wm(1:3:end, :) - pc) .^ 2) ./ sum (pc .^ 2) ...
-%!     + sum ((Gmx * Wm(1:3:end, :) - px) .^ 2) ./ sum (px .^ 2) ...
-%!     + sum ((Ge * We(1:3:end, :) - pl) .^ 2) ./ sum (pl .^ 2);
-%! assert (J, sum (t), 1e-10 * sum (t));
+%! Wn = gfst_fe_interp (fe, mdl.Phi, prob.cand);
+%! shapes = {Wn(1:3:end, :), W(1:3:end, :), W(2:3:end, :), Wl(1:3:end, :)};
+%! Jp = place_plain (prob.cand, aero.control_points, aero.load_points, shapes{:}, 1, im, ie);
+%! assert (J, Jp, 1e-10 * Jp);
 %! % the weight w_s of the slope term, and several subsets in one call
 %! p2 = prob; p2.w_s = 0;
-%! J2 = gfst_place_objective (p2, [im; im], [ie; ie]);
-%! t0 = sum ((Gm * Wm(1:3:end, :) - pc) .^ 2) ./ sum (pc .^ 2) + sum ((Ge * We(1:3:end, :) - pl) .^ 2) ./ sum (pl .^ 2);
-%! assert (J2, sum (t0) * [1; 1], 1e-10 * sum (t0));
+%! J2 = gfst_place_objective (p2, [im; im([2:end 1])], [ie; ie]);
+%! Jp2 = place_plain (prob.cand, aero.control_points, aero.load_points, shapes{:}, 0, [im; im([2:end 1])], [ie; ie]);
+%! assert (J2, Jp2, 1e-10 * max (Jp2));
+%! assert (Jp2(1) < Jp);
 
 %!test
 %! % the 'gaf' objective against gfst_condensed_aero and the modal forces, in plain Octave

@@ -311,19 +311,33 @@ static int check_set(const gfst_place_data *d, int n, const int *idx, const char
     return GFST_OK;
 }
 
-int gfst_place_objective(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
+int gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas, int nexc,
                          const int *iexc, double *J, gfst_err *err)
 {
     int rc;
-    if ((rc = check_data(d, err)) || (rc = check_set(d, nmeas, imeas, "imeas", err)) ||
-        (rc = check_set(d, nexc, iexc, "iexc", err)))
+    if ((rc = check_data(d, err)))
         return rc;
+    if (nsub < 1 || !imeas || !iexc || !J)
+        return gfst_fail(err, GFST_ESIZE, "nsub", "there must be at least one subset");
+    int *m = malloc(((size_t)nmeas + nexc + 2) * sizeof *m), *e = m + nmeas + 1;
     work w;
-    if ((rc = work_new(d, nmeas > nexc ? nmeas : nexc, &w, err)))
+    if (!m)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    if ((rc = work_new(d, nmeas > nexc ? nmeas : nexc, &w, err))) {
+        free(m);
         return rc;
-    *J = evaluate(&w, nmeas, imeas, nexc, iexc);
+    }
+    for (int s = 0; s < nsub && !rc; s++) {
+        for (int q = 0; q < nmeas; q++)
+            m[q] = imeas[s + (size_t)nsub * q];
+        for (int q = 0; q < nexc; q++)
+            e[q] = iexc[s + (size_t)nsub * q];
+        if (!(rc = check_set(d, nmeas, m, "imeas", err)) && !(rc = check_set(d, nexc, e, "iexc", err)))
+            J[s] = evaluate(&w, nmeas, m, nexc, e);
+    }
     work_free(&w);
-    return GFST_OK;
+    free(m);
+    return rc;
 }
 
 int gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,

@@ -70,10 +70,11 @@ int gfst_place_factor(int spline, int ncand, const double *xy, int ncp, const do
                       double *Ge, double *Rz, double *Rx, double *Re, double *nz, double *nx,
                       double *ne, gfst_err *err);
 
-/* J of one subset: nmeas distinct indices imeas, nexc distinct indices iexc (the two sets
- * may share candidates).  A subset whose spline is undetermined (collinear points for the plate
+/* J of nsub subsets: row s of imeas (nsub x nmeas, column-major) holds nmeas distinct
+ * indices, row s of iexc (nsub x nexc) nexc distinct ones (the two sets may share
+ * candidates).  A subset whose spline is undetermined (collinear points for the plate
  * spline, a singular system) has J = Inf; bad indices or counts are errors. */
-int gfst_place_objective(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
+int gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas, int nexc,
                          const int *iexc, double *J, gfst_err *err);
 
 /* GFST_PLACE_GAF data: the condensed generalised force Phi_e' Q_em(k_j) Phi_m of a subset
