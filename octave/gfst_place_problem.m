@@ -178,3 +178,46 @@ function s = span_of (aero)
   y = [aero.edge_a(:, 2); aero.edge_b(:, 2)];
   s = max (y) - min (y);
 end
+
+%!shared fe, mdl, aero
+%! fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 6, 3), 'edge', 1);
+%! [M, K] = gfst_fe_matrices (fe);
+%! mdl = gfst_modal (M, K, 3, 0.01);
+%! aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 4, 'nchord', 3));
+
+%!test
+%! % default candidates: every node off the clamped root; the modes there and at the boxes
+%! p = gfst_place_problem (fe, mdl, aero, 'modes', [1 3]);
+%! assert (rows (p.cand), 7 * 4 - 7);
+%! assert (all (p.cand(:, 2) > 0));
+%! W = gfst_fe_interp (fe, mdl.Phi(:, [1 3]), p.cand);
+%! assert (p.phi_cand, W(1:3:end, :), 1e-14);
+%! Wc = gfst_fe_interp (fe, mdl.Phi(:, [1 3]), aero.control_points(:, 1:2));
+%! assert (p.phi_cpx, Wc(2:3:end, :), 1e-14);
+%! assert (p.freq_hz, mdl.freq_hz([1 3]));
+%! % the Gram data: B'B of the spline rows of all candidates (gfst_spline_ips, in their frame)
+%! m = rows (p.cand) + 3;
+%! assert (size (p.factor.Gz), [m m]);
+%! assert (p.factor.nz, sum (p.phi_cp .^ 2)', 1e-14 * max (p.factor.nz));
+
+%!test
+%! % the beam spline on collinear candidates: the objective of the beam spline in plain Octave
+%! c = [linspace(0.55, 0.95, 6)', 0.3 * ones(6, 1)];
+%! p = gfst_place_problem (fe, mdl, aero, c, 'spline', 'beam', 'w_s', 0);
+%! [Gm, Gmx] = gfst_spline_beam (c([1 3 6], :), aero.control_points);
+%! Ge = gfst_spline_beam (c([2 5], :), aero.load_points);
+%! t = sum ((Gm * p.phi_cand([1 3 6], :) - p.phi_cp) .^ 2) ./ sum (p.phi_cp .^ 2) ...
+%!     + sum ((Ge * p.phi_cand([2 5], :) - p.phi_lp) .^ 2) ./ sum (p.phi_lp .^ 2);
+%! assert (gfst_place_objective (p, [1 3 6], [2 5]), sum (t), 1e-10 * sum (t));
+
+%!error <cand point 2 .* is not on the structure> gfst_place_problem (fe, mdl, aero, [0.5 0.2; 0.1 0.45; 0.8 0.3])
+%!error <mdl.Phi must be finite> gfst_place_problem (fe, setfield (mdl, 'Phi', NaN (size (mdl.Phi))), aero)
+%!error <mdl.Phi must have one row per free DOF> gfst_place_problem (fe, setfield (mdl, 'Phi', ones (5, 1)), aero)
+%!error <modes must lie in> gfst_place_problem (fe, mdl, aero, [], 'modes', 4)
+%!error <spline must be> gfst_place_problem (fe, mdl, aero, [], 'spline', 'cubic')
+%!error <objective must be> gfst_place_problem (fe, mdl, aero, [], 'objective', 'flutter')
+%!error <structural points 1 and 2 coincide> gfst_place_problem (fe, mdl, aero, [0.5 0.2; 0.5 0.2; 0.8 0.3])
+%!error <not collinear> gfst_place_problem (fe, mdl, aero, [0.5 0.2; 0.6 0.25; 0.8 0.4], 'spline', 'beam')
+%!error <fe must be a plate model> gfst_place_problem (gfst_fe_beam ([0 0 0], [1 0 0], struct ('A', 1e-4, 'Iy', 1e-9), struct ('E', 7e10, 'rho', 2700), 4, 'planar'), mdl, aero)
+%!error <aero must be a mesh> gfst_place_problem (fe, mdl, struct ())
+%!error <aero.load_points point 3 .* is not on the structure> gfst_place_problem (fe, mdl, gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0 0.5 0], 'c4', 1, 'nspan', 2, 'nchord', 2)))
