@@ -8,11 +8,12 @@ function P = paper_plate (points)
 % Measurement and excitation points: chosen by the genetic algorithm of the paper's
 % section 4.2 (gfst_place_points, in plate_placement.m: every second FE node off the
 % root as candidates, modes P.modes_kept, the infinite-plate spline, shakers at least
-% 0.12 m apart and at y > 0.05 m, population 60, 150 generations, seed 1).
-%   paper_plate ()          the paper's 3 shakers with 6 measurement points (J = 3.007).
+% 0.12 m apart and at y > 0.05 m, population 60, 150 generations, local search every 10,
+% seed 1).
+%   paper_plate ()          the paper's 3 shakers with 6 measurement points (J = 2.872).
 %                           With 3 shakers no count of 3-12 sensors gives the ideal
 %                           condensed system's flutter within 2 % of the modal one: with
-%                           these points it flutters at 357 m/s, 144.5 Hz (mode 3),
+%                           these points it flutters at 469 m/s, 145.2 Hz (mode 3),
 %                           against 560.6 m/s, 50.9 Hz (plate_placement.m).
 %   paper_plate ('four')    4 shakers with 5 measurement points, the smallest counts whose
 %                           ideal condensed flutter is within 2 % of the modal one
@@ -52,9 +53,8 @@ function P = paper_plate (points)
   % and measurement (displacement) points [m]: see the header.
   switch points
     case 'ga'
-      P.xy_exc = [0.8359375 0.125; 0.4921875 0.1875; 0.82421875 0.4375];
-      P.xy_meas = [0.94140625 0.0625; 0.34375 0.125; 0.3984375 0.3125; 1 0.3125; ...
-                   0.71875 0.4375; 0.96875 0.5];
+      P.xy_exc = [0.890625 0.125; 0.4921875 0.1875; 0.82421875 0.4375];
+      P.xy_meas = [0.2890625 0.125; 1 0.125; 1 0.25; 0.375 0.375; 0.6875 0.5; 0.96875 0.5];
     case 'four'
       P.xy_exc = [0.8359375 0.125; 0.390625 0.1875; 0.61328125 0.4375; 0.9296875 0.4375];
       P.xy_meas = [0.35546875 0.0625; 1 0.1875; 0.3984375 0.3125; 0.68359375 0.4375; 1 0.4375];

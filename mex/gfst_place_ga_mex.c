@@ -1,6 +1,6 @@
 /* [meas, exc, J, history, nevals, ngen] = gfst_place_ga_mex(prob, nmeas, nexc, opts): the
  * genetic algorithm of gfst_place_points.  opts: population, generations, tournament,
- * elite, stall, crossover, mutation, seed, dmin_meas, dmin_exc, allow_meas, allow_exc
+ * elite, stall, local, crossover, mutation, seed, dmin_meas, dmin_exc, allow_meas, allow_exc
  * (ncand flags), fixed_meas, fixed_exc (1-based). */
 #include <math.h>
 
@@ -66,6 +66,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     g.tournament = opt_int(fn, o, "tournament");
     g.elite = opt_int(fn, o, "elite");
     g.stall = opt_int(fn, o, "stall");
+    g.local = opt_int(fn, o, "local");
     g.crossover = opt_num(fn, o, "crossover");
     g.mutation = opt_num(fn, o, "mutation");
     double seed = opt_num(fn, o, "seed");

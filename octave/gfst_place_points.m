@@ -11,8 +11,11 @@
 % crossover keeps the points both parents share and draws the others from the union of
 % their sets, and a mutation moves a point to one of its 8 nearest candidates or to any
 % allowed one; both keep the indices distinct and the constraints satisfied, so every
-% individual is feasible.  A subset met again is not evaluated again.  The algorithm runs
-% in C; the same @code{'seed'} gives the same result.
+% individual is feasible.  A child met before is moved again, and a subset met again is
+% not evaluated again.  Every @code{'local_search'} generations and at the end, a local
+% search refines the best individual (single points moved to one of their 8 nearest
+% candidates while J falls).  The algorithm runs in C; the same @code{'seed'} gives the
+% same result.
 %
 % Options:
 % @table @code
@@ -23,6 +26,8 @@
 % (0.9), probability per point of a move (default @code{1/(nmeas+nexc)})
 % @item 'stall'
 % stop after this many generations without improvement (default 0: never)
+% @item 'local_search'
+% generations between local searches of the best individual (default 10; 0: none)
 % @item 'seed'
 % non-negative integer (default 1)
 % @item 'min_distance'
@@ -38,7 +43,8 @@
 %
 % @var{sel} has @code{meas}, @code{exc} (sorted indices), @code{xy_meas}, @code{xy_exc}
 % and @code{J}; @var{J} is finite and the constraints hold.  @var{info} has
-% @code{history} (one row per generation from the initial one: best and mean finite J),
+% @code{history} (one row per generation from the initial one: best and mean finite J;
+% the final local search may lower @code{sel.J} below the last best),
 % @code{evaluations} (objective evaluations), @code{generations} (run) and @code{options}.
 %
 % Example:
@@ -65,7 +71,7 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
     error ('gfst:badValue', '%s: nexc (%d) must not exceed the number of candidates (%d)', fn, nexc, nc);
   end
   o = gfst_opts (fn, struct ('population', 50, 'generations', 100, 'tournament', 3, 'elite', 2, ...
-                             'crossover', 0.9, 'mutation', [], 'stall', 0, 'seed', 1, ...
+                             'crossover', 0.9, 'mutation', [], 'stall', 0, 'local_search', 10, 'seed', 1, ...
                              'min_distance', 0, 'exclude', [], 'fixed', struct ()), varargin);
   gfst_check (fn, 'population', o.population, 'real', 'scalar', 'integer', 'range', [4 1e5]);
   gfst_check (fn, 'generations', o.generations, 'real', 'scalar', 'integer', 'range', [0 1e6]);
@@ -77,6 +83,7 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
   end
   gfst_check (fn, 'mutation', o.mutation, 'real', 'scalar', 'range', [0 1]);
   gfst_check (fn, 'stall', o.stall, 'real', 'scalar', 'integer', 'nonnegative');
+  gfst_check (fn, 'local_search', o.local_search, 'real', 'scalar', 'integer', 'nonnegative');
   gfst_check (fn, 'seed', o.seed, 'real', 'scalar', 'integer', 'range', [0 2^53]);
   gfst_check (fn, 'min_distance', o.min_distance, 'real', 'finite', 'nonnegative', 'nonempty');
   if numel (o.min_distance) == 1
@@ -89,7 +96,7 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
   [allow_m, allow_e] = allowed (fn, o.exclude, nc);
   [fix_m, fix_e] = fixed (fn, o.fixed, nc);
   c = struct ('population', o.population, 'generations', o.generations, 'tournament', o.tournament, ...
-              'elite', o.elite, 'stall', o.stall, 'crossover', o.crossover, 'mutation', o.mutation, ...
+              'elite', o.elite, 'stall', o.stall, 'local', o.local_search, 'crossover', o.crossover, 'mutation', o.mutation, ...
               'seed', o.seed, 'dmin_meas', dmin(1), 'dmin_exc', dmin(2), 'allow_meas', double (allow_m), ...
               'allow_exc', double (allow_e), 'fixed_meas', fix_m, 'fixed_exc', fix_e);
   try
@@ -220,7 +227,7 @@ end
 %!   h = info.history;
 %!   assert (rows (h), info.generations + 1);
 %!   assert (all (diff (h(:, 1)) <= 0));              % elitism: the best never gets worse
-%!   assert (h(end, 1), sel.J, 1e-12 * sel.J);
+%!   assert (sel.J <= h(end, 1));
 %! end
 
 %!test

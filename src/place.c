@@ -427,7 +427,8 @@ typedef struct ga {
     long nevals;
     double best;
     int *bestg;
-    int *tmp;                       /* 2 ng scratch */
+    int *tmp;                       /* 3 (ng + 1) scratch */
+    int *trial;                     /* ng: a trial genome of the local search */
 } ga;
 
 static int dist_ok(const ga *s, const part *pt, int c, const int *set, int n, int skip)
@@ -568,6 +569,44 @@ static double fitness(ga *s, const int *g)
     return J;
 }
 
+/* First-improvement local search from genome g (J its objective): single points moved to
+ * one of their nearest candidates while J falls; returns the final J. */
+static double polish(ga *s, int *g, double J)
+{
+    int *t = s->trial;
+    for (int pass = 0; pass < 100; pass++) {
+        int improved = 0;
+        for (int k = 0; k < 2; k++) {
+            const part *pt = &s->p[k];
+            int off = k ? s->p[0].n : 0;
+            for (int q = 0; q < pt->n; q++) {
+                int cur = g[off + q];
+                if (pt->isfixed[cur])
+                    continue;
+                for (int j = 0; j < GA_KNN; j++) {
+                    int c = s->knn[(size_t)GA_KNN * cur + j];
+                    if (c < 0 || !pt->allow[c] || pt->isfixed[c] || member(c, g + off, pt->n, -1) ||
+                        !dist_ok(s, pt, c, g + off, pt->n, q))
+                        continue;
+                    memcpy(t, g, (size_t)s->ng * sizeof *t);
+                    t[off + q] = c;
+                    sort_int(t + off, pt->n);
+                    double Jt = fitness(s, t);
+                    if (Jt < J) {
+                        memcpy(g, t, (size_t)s->ng * sizeof *g);
+                        J = Jt;
+                        improved = 1;
+                        break;
+                    }
+                }
+            }
+        }
+        if (!improved)
+            break;
+    }
+    return J;
+}
+
 static int tournament(ga *s, const double *J, int P, int t)
 {
     int w = rng_int(&s->r, P);
@@ -607,6 +646,7 @@ static void ga_free(ga *s)
     free(s->used);
     free(s->bestg);
     free(s->tmp);
+    free(s->trial);
     work_free(&s->w);
 }
 
@@ -693,6 +733,7 @@ gfst_place_ga_opts gfst_place_ga_default_opts(void)
     o.tournament = 3;
     o.elite = 2;
     o.stall = 0;
+    o.local = 10;
     o.crossover = 0.9;
     o.mutation = -1.0;
     o.seed = 1;
@@ -713,6 +754,8 @@ static int check_opts(const gfst_place_ga_opts *o, gfst_err *err)
         return gfst_fail(err, GFST_EARG, "elite", "elite must be from 0 to population - 1");
     if (o->stall < 0)
         return gfst_fail(err, GFST_EARG, "stall", "stall must not be negative");
+    if (o->local < 0)
+        return gfst_fail(err, GFST_EARG, "local", "local must not be negative");
     if (!(o->crossover >= 0.0 && o->crossover <= 1.0))
         return gfst_fail(err, GFST_EARG, "crossover", "crossover must lie in [0, 1]");
     if (!(o->mutation <= 1.0) || isnan(o->mutation))
@@ -759,12 +802,13 @@ int gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const gfst_plac
     s.knn = malloc((size_t)GA_KNN * d->ncand * sizeof *s.knn);
     s.bestg = malloc((size_t)ng * sizeof *s.bestg);
     s.tmp = malloc(3 * (size_t)(ng + 1) * sizeof *s.tmp);
+    s.trial = malloc((size_t)ng * sizeof *s.trial);
     pop = malloc((size_t)P * ng * sizeof *pop);
     nxt = malloc((size_t)P * ng * sizeof *nxt);
     PJ = malloc((size_t)P * sizeof *PJ);
     NJ = malloc((size_t)P * sizeof *NJ);
     rk = malloc((size_t)P * sizeof *rk);
-    if (!s.keys || !s.vals || !s.used || !s.knn || !s.bestg || !s.tmp || !pop || !nxt || !PJ || !NJ || !rk) {
+    if (!s.keys || !s.vals || !s.used || !s.knn || !s.bestg || !s.tmp || !s.trial || !pop || !nxt || !PJ || !NJ || !rk) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
         goto done;
     }
@@ -826,6 +870,9 @@ int gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const gfst_plac
                 mutate_one(&s, c);
             NJ[i] = fitness(&s, c);
         }
+        /* memetic step: the local search refines the best individual now and then */
+        if (o->local > 0 && o->elite > 0 && (gen + 1) % o->local == 0 && isfinite(NJ[0]))
+            NJ[0] = polish(&s, nxt, NJ[0]);
         int *t = pop;
         pop = nxt;
         nxt = t;
@@ -838,6 +885,10 @@ int gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const gfst_plac
     if (history)
         for (int g = gen + 1; g <= G; g++)
             history[g] = history[(size_t)G + 1 + g] = NAN;
+    if (o->local > 0 && isfinite(s.best)) {
+        memcpy(s.tmp, s.bestg, (size_t)ng * sizeof *s.tmp);
+        polish(&s, s.tmp, s.best);   /* fitness() keeps the best ever in s.bestg */
+    }
     if (!isfinite(s.best)) {
         rc = gfst_fail(err, GFST_ENOCONV, "cand",
                        "every subset the genetic algorithm met has an undetermined spline (J = Inf)");

@@ -90,6 +90,9 @@ typedef struct gfst_place_ga_opts {
     int tournament;      /* tournament size (>= 1) */
     int elite;           /* best individuals copied unchanged (0 .. population - 1) */
     int stall;           /* stop after this many generations without improvement (0: never) */
+    int local;           /* every this many generations, and at the end, a local search from
+                          * the best (points moved to their 8 nearest candidates while J
+                          * falls); 0: none */
     double crossover;    /* probability that a child mixes two parents (else copies one) */
     double mutation;     /* probability per free gene of a move (< 0: 1 / (nmeas + nexc)) */
     uint64_t seed;       /* random stream (same seed, same result) */
@@ -100,8 +103,9 @@ typedef struct gfst_place_ga_opts {
     const int *fixed_meas, *fixed_exc;
 } gfst_place_ga_opts;
 
-/* Defaults: population 50, generations 100, tournament 3, elite 2, no stall stop,
- * crossover 0.9, mutation 1/(nmeas + nexc), seed 1, no constraints. */
+/* Defaults: population 50, generations 100, tournament 3, elite 2, no stall stop, local
+ * search every 10 generations, crossover 0.9, mutation 1/(nmeas + nexc), seed 1, no
+ * constraints. */
 gfst_place_ga_opts gfst_place_ga_default_opts(void);
 
 /* Run the GA.  Outputs: the best subset meas (nmeas), exc (nexc), sorted, and its J

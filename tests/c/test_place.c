@@ -298,7 +298,7 @@ static void test_ga_enumeration(void **state)
         assert_true(J >= best * (1 - 1e-12));
         hits += fabs(J - best) <= 1e-12 * best;
         assert_int_equal(ngen, 50);
-        assert_close(hist[50], J, 1e-12 * J);
+        assert_true(J <= hist[50]);
         double Jc;
         assert_int_equal(gfst_place_objective(&f.d, 1, 3, m, 3, e, &Jc, NULL), GFST_OK);
         assert_close(Jc, J, 1e-14 * J);
