@@ -255,6 +255,13 @@ end
 %! assert (isfinite (sel.J));
 %! assert (numel (unique (sel.xy_meas(:, 2))) == 2 && numel (unique (sel.xy_exc(:, 2))) == 2);
 
+%!test
+%! % the GA on the 'gaf' objective: the J returned is the condensed force's error of the subset
+%! pg = gfst_place_problem (fe, mdl, aero, 'objective', 'gaf', 'k', [0.1 0.3], 'b', 0.4, 'modes', 1:2);
+%! [sel, info] = gfst_place_points (pg, 4, 3, 'generations', 10, 'population', 20);
+%! assert (sel.J, gfst_place_objective (pg, sel.meas, sel.exc), 1e-12 * sel.J);
+%! assert (sel.J < info.history(1, 2));
+
 %!error <nmeas \(40\) must not exceed the number of candidates> gfst_place_points (prob, 40, 3)
 %!error <no set of 3 excitation points min_distance apart> gfst_place_points (prob, 3, 3, 'min_distance', 5)
 %!error <fixed.exc\(1\) \(candidate 4\) is excluded> gfst_place_points (prob, 3, 3, 'exclude', 4, 'fixed', struct ('exc', 4))

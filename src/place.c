@@ -140,7 +140,8 @@ typedef struct work {
     gfst_spline_frame f;              /* the candidates' frame */
     int np, mmax;
     double *xs, *ys, *C, *Ym, *Ye;
-    lapack_int *ipiv;
+    lapack_int *ipiv;                 /* 2 mmax: pivots, and the condition estimate's iwork */
+    double *lwork;                    /* 4 mmax */
     int *gm, *ge;                     /* the subsets' columns in the factored data */
     double complex *T, *Qk;
 } work;
@@ -153,6 +154,7 @@ static void work_free(work *w)
     free(w->Ym);
     free(w->Ye);
     free(w->ipiv);
+    free(w->lwork);
     free(w->gm);
     free(w->ge);
     free(w->T);
@@ -172,12 +174,13 @@ static int work_new(const gfst_place_data *d, int nmax, work *w, gfst_err *err)
     w->C = malloc((size_t)m * m * sizeof *w->C);
     w->Ym = malloc((size_t)m * d->nmodes * sizeof *w->Ym);
     w->Ye = malloc((size_t)m * d->nmodes * sizeof *w->Ye);
-    w->ipiv = malloc((size_t)m * sizeof *w->ipiv);
+    w->ipiv = malloc(2 * (size_t)m * sizeof *w->ipiv);
+    w->lwork = malloc(4 * (size_t)m * sizeof *w->lwork);
     w->gm = malloc((size_t)m * sizeof *w->gm);
     w->ge = malloc((size_t)m * sizeof *w->ge);
     w->T = malloc((size_t)m * d->nmodes * sizeof *w->T);
     w->Qk = malloc((size_t)d->nmodes * d->nmodes * sizeof *w->Qk);
-    if (!w->xs || !w->ys || !w->C || !w->Ym || !w->Ye || !w->ipiv || !w->gm || !w->ge || !w->T || !w->Qk) {
+    if (!w->xs || !w->ys || !w->C || !w->Ym || !w->Ye || !w->ipiv || !w->lwork || !w->gm || !w->ge || !w->T || !w->Qk) {
         work_free(w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
     }
@@ -198,7 +201,7 @@ static int solve_set(work *w, int n, const int *idx, double *Y, int *g)
     if (gfst_spline_points(d->spline, n, w->xs, w->ys, "set", &fs, NULL) != GFST_OK)
         return 1;   /* collinear (plate spline) or coincident points */
     gfst_spline_system(&w->f, n, w->xs, w->ys, w->C, m);
-    if (gfst_spline_lu(m, w->C, w->ipiv, "set", NULL) != GFST_OK)
+    if (gfst_spline_lu(m, w->C, w->ipiv, w->lwork, w->ipiv + m, "set", NULL) != GFST_OK)
         return 1;
     for (int i = 0; i < d->nmodes; i++) {
         double *y = Y + (size_t)m * i;
@@ -207,7 +210,7 @@ static int solve_set(work *w, int n, const int *idx, double *Y, int *g)
         for (int q = 0; q < n; q++)
             y[np + q] = d->phi[idx[q] + (size_t)nc * i];
     }
-    LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', m, d->nmodes, w->C, m, w->ipiv, Y, m);
+    LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', m, d->nmodes, w->C, m, w->ipiv, Y, m);
     for (int q = 0; q < np; q++)
         g[q] = q;
     for (int q = 0; q < n; q++)

@@ -197,13 +197,15 @@ void gfst_spline_rows(const gfst_spline_frame *f, int ns, const double *xs, cons
     }
 }
 
-int gfst_spline_lu(int m, double *C, lapack_int *ipiv, const char *arg, gfst_err *err)
+int gfst_spline_lu(int m, double *C, lapack_int *ipiv, double *work, lapack_int *iwork, const char *arg,
+                   gfst_err *err)
 {
-    double anorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', m, m, C, m);
-    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, m, m, C, m, ipiv);
+    /* the _work variants: no NaN scan and no allocation (the placement calls this often) */
+    double anorm = LAPACKE_dlange_work(LAPACK_COL_MAJOR, '1', m, m, C, m, work);
+    lapack_int info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, m, m, C, m, ipiv);
     double rcond = 0.0;
     if (info == 0)
-        LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', m, C, m, anorm, &rcond);
+        LAPACKE_dgecon_work(LAPACK_COL_MAJOR, '1', m, C, m, anorm, &rcond, work, iwork);
     if (info != 0 || !(rcond >= 1e-13))
         return gfst_fail(err, GFST_ESINGULAR, arg,
                          "the spline system for %s is singular (rcond %.2g): the points do not "
@@ -227,14 +229,15 @@ static int spline(int kind, int ns, const double *xs, const double *ys, int na, 
     double *X = calloc((size_t)m * ns, sizeof *X);
     double *Bz = malloc(((size_t)na * m + 1) * sizeof *Bz);
     double *Bx = Gx ? malloc(((size_t)na * m + 1) * sizeof *Bx) : NULL;
-    lapack_int *ipiv = malloc((size_t)m * sizeof *ipiv);
-    if (!C || !X || !Bz || (Gx && !Bx) || !ipiv) {
+    lapack_int *ipiv = malloc(2 * (size_t)m * sizeof *ipiv);
+    double *work = malloc(4 * (size_t)m * sizeof *work);
+    if (!C || !X || !Bz || (Gx && !Bx) || !ipiv || !work) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
         goto done;
     }
     gfst_spline_system(&f, ns, xs, ys, C, m);
     gfst_spline_rows(&f, ns, xs, ys, na, xa, ya, Bz, Bx, na);
-    if ((rc = gfst_spline_lu(m, C, ipiv, arg, err)))
+    if ((rc = gfst_spline_lu(m, C, ipiv, work, ipiv + m, arg, err)))
         goto done;
     for (int j = 0; j < ns; j++)
         X[f.npoly + j + (size_t)m * j] = 1.0;
@@ -258,6 +261,7 @@ done:
     free(Bz);
     free(Bx);
     free(ipiv);
+    free(work);
     return rc;
 }
 

@@ -37,7 +37,8 @@ void gfst_spline_rows(const gfst_spline_frame *f, int ns, const double *xs, cons
                       int na, const double *xa, const double *ya, double *Bz, double *Bx, int ldb);
 
 /* LU of a spline system (m x m, in place) with the conditioning test; a singular system
- * gives GFST_ESINGULAR naming arg. */
-int gfst_spline_lu(int m, double *C, lapack_int *ipiv, const char *arg, gfst_err *err);
+ * gives GFST_ESINGULAR naming arg.  ipiv, iwork: m; work: 4 m. */
+int gfst_spline_lu(int m, double *C, lapack_int *ipiv, double *work, lapack_int *iwork, const char *arg,
+                   gfst_err *err);
 
 #endif
