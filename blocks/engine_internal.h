@@ -8,9 +8,37 @@
 /* Solver work vectors of nx each: DP45 needs x0 and seven stages. */
 #define GFST_NWORK 8
 
+/* A block with the engine's bookkeeping; the engine allocates every block as
+ * one of these, so a gfst_block * converts back (REC). */
+typedef struct gfst_block_rec {
+    gfst_block b;
+    int x_off, nd_off, u_off, y_off, nu_tot, ny_tot;
+    int *src_blk, *src_port;     /* per input: the driving block and port */
+} gfst_block_rec;
+
+static inline gfst_block_rec *REC(const gfst_block *b)
+{
+    return (gfst_block_rec *)(void *)b;
+}
+
 typedef struct gfst_link {
     char from[GFST_PORTSPEC_MAX], to[GFST_PORTSPEC_MAX];
 } gfst_link;
+
+/* An algebraic loop (a strongly connected set of blocks through feedthrough
+ * ports), solved at every output evaluation (blocks/algebraic.c): its blocks
+ * run in an order where some inputs ("torn", values T) are read from a buffer;
+ * the pass is affine in T, so one small linear solve makes it consistent. */
+typedef struct gfst_alg_group {
+    int nblk, first;   /* its blocks, in pass order: order[first .. first + nblk - 1] */
+    int ns;            /* the outputs of its blocks ... */
+    int *sig;          /* ns: ... at these offsets of d->sig */
+    int nt;            /* torn signals ... */
+    int *tsig;         /* nt: ... at these offsets of d->sig */
+    double *sin;       /* nt: T, the torn values the blocks read */
+    double *Kinv;      /* nt x nt: (I - D_T)^-1 */
+    double *G;         /* ns x nt: d(outputs)/dT through the pass */
+} gfst_alg_group;
 
 struct gfst_diagram {
     int nblk, cap;
@@ -28,12 +56,47 @@ struct gfst_diagram {
     long k, nsteps;
     gfst_sim_opts opts;
     gfst_sim_stats stats;
+    int algebraic;            /* GFST_ALGEBRAIC_ERROR or _SOLVE */
+    int ngrp;
+    gfst_alg_group *grp;
+    int *grp_of;              /* per block: its group, or -1 */
+    double *ws_alg;           /* work vector of the largest group */
 };
 
-int gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err);
-int gfst_diagram_init_states(gfst_diagram *d, gfst_err *err);
+/* The built-in types (blocks/lib_*.c), listed in blocks/registry.c. */
+extern const gfst_block_type gfst_type_constant, gfst_type_step, gfst_type_sine, gfst_type_chirp,
+    gfst_type_white_noise, gfst_type_gain, gfst_type_sum, gfst_type_product, gfst_type_mux,
+    gfst_type_demux, gfst_type_saturation, gfst_type_state_space, gfst_type_transfer_function,
+    gfst_type_discrete_state_space, gfst_type_discrete_transfer_function,
+    gfst_type_zero_order_hold, gfst_type_transport_delay, gfst_type_logger, gfst_type_sscs,
+    gfst_type_rfa_aero;
+
+/* y = A x (+ y when add), A r x c column-major (leading dimension lda): plain
+ * loops below ~256 entries, where a BLAS call costs more than the products
+ * (measured in bench/bench_blocks.m and bench/bench_loop.m), dgemv above. */
+void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
+                 double *restrict y);
+
+int gfst_block_is_logger(const gfst_block *b);
+/* A logger's records (1), or 0 if b is not a logger of a run. */
+int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
+                        const double **data);
+gfst_status gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
+                                   gfst_err *err);
+
+/* Order blocks with algebraic loops as groups (Tarjan's strongly connected
+ * components over feedthrough inputs); d->order, d->grp, d->grp_of. */
+gfst_status gfst_alg_order(gfst_diagram *d, gfst_err *err);
+/* Tear each group, order its pass, and set up its linear system (Jacobians of
+ * its blocks, I - D_T inverted); torn inputs redirected to the buffer. */
+gfst_status gfst_alg_setup(gfst_diagram *d, gfst_err *err);
+void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t);
+void gfst_alg_free(gfst_diagram *d);
+
+gfst_status gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err);
+gfst_status gfst_diagram_init_states(gfst_diagram *d, gfst_err *err);
 void gfst_eval_outputs(gfst_diagram *d, double t);
-int gfst_resolve_port(const gfst_diagram *d, const char *spec, int want_out, int *bi, int *pi,
-                      gfst_err *err);
+gfst_status gfst_resolve_port(const gfst_diagram *d, const char *spec, int want_out, int *bi, int *pi,
+                              gfst_err *err);
 
 #endif

@@ -1,6 +1,6 @@
-/* Sources, static maps, memory blocks and the logger; the type registry. */
+/* Sources, static maps, memory blocks and the logger (registered in registry.c). */
 #include "engine_internal.h"
-#include "../src/rng_internal.h"
+#include "rng_internal.h"   /* src/ (lib/ in the Octave package) */
 
 #include <cblas.h>
 #include <math.h>
@@ -8,8 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-int gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                           gfst_err *err);
 
 /* A vector parameter with a default: scalar or numel == w (w = 0: any length). */
 typedef struct vparam {
@@ -18,7 +16,7 @@ typedef struct vparam {
     double def;
 } vparam;
 
-static int get_vparam(gfst_block *b, const char *name, double def, vparam *p, gfst_err *err)
+static gfst_status get_vparam(gfst_block *b, const char *name, double def, vparam *p, gfst_err *err)
 {
     int r, c;
     int rc = gfst_block_param_num(b, name, &r, &c, &p->v, err);
@@ -37,8 +35,8 @@ static double vp(const vparam *p, int i)
 }
 
 /* The signal width given by vector parameters (each scalar or of one length). */
-static int common_width(gfst_block *b, int np, const vparam *ps, const char *const *names,
-                        int *w, gfst_err *err)
+static gfst_status common_width(gfst_block *b, int np, const vparam *ps, const char *const *names,
+                                int *w, gfst_err *err)
 {
     *w = 1;
     for (int i = 0; i < np; i++)
@@ -57,8 +55,8 @@ typedef struct source_data {
     vparam p[5];
 } source_data;
 
-static int source_configure(gfst_block *b, const char *const *names, const double *defs, int np,
-                            gfst_err *err)
+static gfst_status source_configure(gfst_block *b, const char *const *names, const double *defs, int np,
+                                    gfst_err *err)
 {
     source_data *s = calloc(1, sizeof *s);
     if (!s)
@@ -77,7 +75,7 @@ static int source_configure(gfst_block *b, const char *const *names, const doubl
 
 /* ---- constant */
 static const char *const constant_params[] = {"value", NULL};
-static int constant_configure(gfst_block *b, gfst_err *err)
+static gfst_status constant_configure(gfst_block *b, gfst_err *err)
 {
     const double defs[] = {1.0};
     return source_configure(b, constant_params, defs, 1, err);
@@ -89,7 +87,7 @@ static void constant_outputs(gfst_block *b, double t)
     for (int i = 0; i < b->out[0].width; i++)
         b->y[0][i] = vp(&s->p[0], i);
 }
-static const gfst_block_type type_constant = {
+const gfst_block_type gfst_type_constant = {
     .name = "constant", .params = constant_params, .configure = constant_configure,
     .outputs = constant_outputs,
 };
@@ -98,7 +96,7 @@ static const gfst_block_type type_constant = {
  * on the step time see the value before it (left limit), so a step on the grid
  * costs RK4 no accuracy. */
 static const char *const step_params[] = {"time", "initial", "final", NULL};
-static int step_configure(gfst_block *b, gfst_err *err)
+static gfst_status step_configure(gfst_block *b, gfst_err *err)
 {
     const double defs[] = {0.0, 0.0, 1.0};
     return source_configure(b, step_params, defs, 3, err);
@@ -112,13 +110,13 @@ static void step_outputs(gfst_block *b, double t)
         b->y[0][i] = on ? vp(&s->p[2], i) : vp(&s->p[1], i);
     }
 }
-static const gfst_block_type type_step = {
+const gfst_block_type gfst_type_step = {
     .name = "step", .params = step_params, .configure = step_configure, .outputs = step_outputs,
 };
 
 /* ---- sine: amplitude sin(2 pi frequency t + phase) + bias */
 static const char *const sine_params[] = {"amplitude", "frequency", "phase", "bias", NULL};
-static int sine_configure(gfst_block *b, gfst_err *err)
+static gfst_status sine_configure(gfst_block *b, gfst_err *err)
 {
     const double defs[] = {1.0, 1.0, 0.0, 0.0};
     return source_configure(b, sine_params, defs, 4, err);
@@ -130,13 +128,13 @@ static void sine_outputs(gfst_block *b, double t)
         b->y[0][i] = vp(&s->p[0], i) * sin(2.0 * M_PI * vp(&s->p[1], i) * t + vp(&s->p[2], i)) +
                      vp(&s->p[3], i);
 }
-static const gfst_block_type type_sine = {
+const gfst_block_type gfst_type_sine = {
     .name = "sine", .params = sine_params, .configure = sine_configure, .outputs = sine_outputs,
 };
 
 /* ---- chirp: linear sweep f(t) = f0 + (f1 - f0) t / t1, phase 2 pi (f0 t + (f1 - f0) t^2 / (2 t1)) */
 static const char *const chirp_params[] = {"amplitude", "f0", "f1", "t1", "phase", NULL};
-static int chirp_configure(gfst_block *b, gfst_err *err)
+static gfst_status chirp_configure(gfst_block *b, gfst_err *err)
 {
     const double defs[] = {1.0, 0.0, 10.0, 1.0, 0.0};
     int rc = source_configure(b, chirp_params, defs, 5, err);
@@ -157,7 +155,7 @@ static void chirp_outputs(gfst_block *b, double t)
         b->y[0][i] = vp(&s->p[0], i) * sin(ph + vp(&s->p[4], i));
     }
 }
-static const gfst_block_type type_chirp = {
+const gfst_block_type gfst_type_chirp = {
     .name = "chirp", .params = chirp_params, .configure = chirp_configure, .outputs = chirp_outputs,
 };
 
@@ -195,7 +193,7 @@ static double gauss(noise_data *n)
 }
 
 static const char *const noise_params[] = {"variance", "seed", "sample_time", NULL};
-static int noise_configure(gfst_block *b, gfst_err *err)
+static gfst_status noise_configure(gfst_block *b, gfst_err *err)
 {
     noise_data *n = calloc(1, sizeof *n);
     if (!n)
@@ -230,7 +228,7 @@ static void noise_draw(gfst_block *b)
     for (int i = 0; i < b->nd; i++)
         b->xd[i] = sqrt(vp(&n->var, i)) * gauss(n);
 }
-static int noise_init(gfst_block *b, gfst_err *err)
+static gfst_status noise_init(gfst_block *b, gfst_err *err)
 {
     (void)err;
     noise_data *n = b->data;
@@ -249,7 +247,7 @@ static void noise_update(gfst_block *b, double t)
     (void)t;
     noise_draw(b);
 }
-static const gfst_block_type type_white_noise = {
+const gfst_block_type gfst_type_white_noise = {
     .name = "white_noise", .params = noise_params, .configure = noise_configure,
     .init = noise_init, .outputs = noise_outputs, .update = noise_update,
 };
@@ -260,7 +258,7 @@ typedef struct gain_data {
     const double *K;
 } gain_data;
 static const char *const gain_params[] = {"K", NULL};
-static int gain_configure(gfst_block *b, gfst_err *err)
+static gfst_status gain_configure(gfst_block *b, gfst_err *err)
 {
     gain_data *g = calloc(1, sizeof *g);
     if (!g)
@@ -290,34 +288,24 @@ static void gain_outputs(gfst_block *b, double t)
     if (g->r * g->c == 1) {
         for (int i = 0; i < b->out[0].width; i++)
             b->y[0][i] = g->K[0] * b->u[0][i];
-    } else if (g->r * g->c <= 256) {
-        /* below ~256 entries the BLAS call costs more than the products */
-        const double *u = b->u[0];
-        double *y = b->y[0];
-        for (int i = 0; i < g->r; i++)
-            y[i] = 0.0;
-        for (int j = 0; j < g->c; j++)
-            for (int i = 0; i < g->r; i++)
-                y[i] += g->K[i + (size_t)g->r * j] * u[j];
     } else {
-        cblas_dgemv(CblasColMajor, CblasNoTrans, g->r, g->c, 1.0, g->K, g->r, b->u[0], 1, 0.0,
-                    b->y[0], 1);
+        gfst_matvec(g->r, g->c, g->K, g->r, b->u[0], 0, b->y[0]);
     }
 }
-static int gain_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status gain_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)A;
     (void)B;
     (void)C;
     (void)err;
     gain_data *g = b->data;
-    int ny = b->ny_tot, nu = b->nu_tot;
+    int ny = REC(b)->ny_tot, nu = REC(b)->nu_tot;
     for (int j = 0; j < nu; j++)
         for (int i = 0; i < ny; i++)
             D[i + (size_t)ny * j] = (g->r * g->c == 1) ? (i == j ? g->K[0] : 0.0) : g->K[i + (size_t)ny * j];
     return GFST_OK;
 }
-static const gfst_block_type type_gain = {
+const gfst_block_type gfst_type_gain = {
     .name = "gain", .params = gain_params, .configure = gain_configure,
     .outputs = gain_outputs, .jacobian = gain_jacobian,
 };
@@ -327,8 +315,8 @@ typedef struct sum_data {
     double sign[64];
 } sum_data;
 
-static int signed_inputs(gfst_block *b, const char *param, const char *def, char plus, char minus,
-                         gfst_err *err)
+static gfst_status signed_inputs(gfst_block *b, const char *param, const char *def, char plus, char minus,
+                                 gfst_err *err)
 {
     const gfst_param *p = gfst_block_param(b, param);
     const char *s = def;
@@ -365,7 +353,7 @@ static void first_known_propagate(gfst_block *b)
         b->out[0].width = b->in[k].width;
 }
 
-static int same_width_setup(gfst_block *b, gfst_err *err)
+static gfst_status same_width_setup(gfst_block *b, gfst_err *err)
 {
     for (int k = 0; k < b->nin; k++)
         if (b->in[k].width != b->out[0].width)
@@ -376,7 +364,7 @@ static int same_width_setup(gfst_block *b, gfst_err *err)
 }
 
 static const char *const sum_params[] = {"signs", NULL};
-static int sum_configure(gfst_block *b, gfst_err *err)
+static gfst_status sum_configure(gfst_block *b, gfst_err *err)
 {
     return signed_inputs(b, "signs", "++", '+', '-', err);
 }
@@ -395,7 +383,7 @@ static void sum_outputs(gfst_block *b, double t)
             y[i] += sg * u[i];
     }
 }
-static int sum_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status sum_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)A;
     (void)B;
@@ -408,14 +396,14 @@ static int sum_jacobian(gfst_block *b, double *A, double *B, double *C, double *
             D[i + (size_t)w * (k * w + i)] = s->sign[k];
     return GFST_OK;
 }
-static const gfst_block_type type_sum = {
+const gfst_block_type gfst_type_sum = {
     .name = "sum", .params = sum_params, .configure = sum_configure,
     .propagate = first_known_propagate, .setup = same_width_setup, .outputs = sum_outputs,
     .jacobian = sum_jacobian,
 };
 
 static const char *const product_params[] = {"ops", NULL};
-static int product_configure(gfst_block *b, gfst_err *err)
+static gfst_status product_configure(gfst_block *b, gfst_err *err)
 {
     return signed_inputs(b, "ops", "**", '*', '/', err);
 }
@@ -432,7 +420,7 @@ static void product_outputs(gfst_block *b, double t)
     }
 }
 /* d y / d u_k = prod over the other inputs, times -1/u_k^2 for a divisor. */
-static int product_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status product_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)A;
     (void)B;
@@ -454,7 +442,7 @@ static int product_jacobian(gfst_block *b, double *A, double *B, double *C, doub
         }
     return GFST_OK;
 }
-static const gfst_block_type type_product = {
+const gfst_block_type gfst_type_product = {
     .name = "product", .params = product_params, .configure = product_configure,
     .propagate = first_known_propagate, .setup = same_width_setup, .outputs = product_outputs,
     .jacobian = product_jacobian,
@@ -462,7 +450,7 @@ static const gfst_block_type type_product = {
 
 /* ---- mux (inputs stacked) and demux (split by widths) */
 static const char *const mux_params[] = {"inputs", NULL};
-static int mux_configure(gfst_block *b, gfst_err *err)
+static gfst_status mux_configure(gfst_block *b, gfst_err *err)
 {
     double n;
     int rc = gfst_block_param_scalar(b, "inputs", 2.0, &n, err);
@@ -505,13 +493,13 @@ static void concat_outputs(gfst_block *b, double t)
         }
     }
 }
-static const gfst_block_type type_mux = {
+const gfst_block_type gfst_type_mux = {
     .name = "mux", .params = mux_params, .configure = mux_configure, .propagate = mux_propagate,
     .outputs = concat_outputs, .jacobian = gfst_identity_jacobian,
 };
 
 static const char *const demux_params[] = {"widths", NULL};
-static int demux_configure(gfst_block *b, gfst_err *err)
+static gfst_status demux_configure(gfst_block *b, gfst_err *err)
 {
     int r, c, rc;
     const double *w;
@@ -534,7 +522,7 @@ static int demux_configure(gfst_block *b, gfst_err *err)
     snprintf(b->in[0].name, GFST_NAME_MAX, "u");
     return GFST_OK;
 }
-static const gfst_block_type type_demux = {
+const gfst_block_type gfst_type_demux = {
     .name = "demux", .params = demux_params, .configure = demux_configure,
     .outputs = concat_outputs, .jacobian = gfst_identity_jacobian,
 };
@@ -544,7 +532,7 @@ typedef struct sat_data {
     vparam lo, hi;
 } sat_data;
 static const char *const sat_params[] = {"lower", "upper", NULL};
-static int sat_configure(gfst_block *b, gfst_err *err)
+static gfst_status sat_configure(gfst_block *b, gfst_err *err)
 {
     sat_data *s = calloc(1, sizeof *s);
     if (!s)
@@ -576,7 +564,7 @@ static void sat_outputs(gfst_block *b, double t)
     for (int i = 0; i < b->out[0].width; i++)
         b->y[0][i] = fmin(vp(&s->hi, i), fmax(vp(&s->lo, i), b->u[0][i]));
 }
-static const gfst_block_type type_saturation = {
+const gfst_block_type gfst_type_saturation = {
     .name = "saturation", .params = sat_params, .configure = sat_configure, .outputs = sat_outputs,
 };
 
@@ -590,7 +578,7 @@ typedef struct delay_data {
     double *buf;
 } delay_data;
 static const char *const delay_params[] = {"delay", "initial", NULL};
-static int delay_configure(gfst_block *b, gfst_err *err)
+static gfst_status delay_configure(gfst_block *b, gfst_err *err)
 {
     delay_data *dd = calloc(1, sizeof *dd);
     if (!dd)
@@ -607,7 +595,7 @@ static int delay_configure(gfst_block *b, gfst_err *err)
     b->every_step = 1;
     return GFST_OK;
 }
-static int delay_setup(gfst_block *b, gfst_err *err)
+static gfst_status delay_setup(gfst_block *b, gfst_err *err)
 {
     delay_data *dd = b->data;
     dd->w = b->in[0].width;
@@ -626,7 +614,7 @@ static int delay_setup(gfst_block *b, gfst_err *err)
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory for the delay buffer");
     return GFST_OK;
 }
-static int delay_init(gfst_block *b, gfst_err *err)
+static gfst_status delay_init(gfst_block *b, gfst_err *err)
 {
     (void)err;
     ((delay_data *)b->data)->nrec = 0;
@@ -675,7 +663,7 @@ static void delay_terminate(gfst_block *b)
 {
     free(((delay_data *)b->data)->buf);
 }
-static int delay_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status delay_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)A;
     (void)B;
@@ -685,7 +673,7 @@ static int delay_jacobian(gfst_block *b, double *A, double *B, double *C, double
                            "a transport delay has no finite state space; replace it by a Pade "
                            "approximation (transfer_function) to linearise");
 }
-static const gfst_block_type type_transport_delay = {
+const gfst_block_type gfst_type_transport_delay = {
     .name = "transport_delay", .params = delay_params, .configure = delay_configure,
     .setup = delay_setup, .init = delay_init, .outputs = delay_outputs, .update = delay_update,
     .terminate = delay_terminate, .jacobian = delay_jacobian,
@@ -699,7 +687,7 @@ typedef struct logger_data {
     double *rec;
 } logger_data;
 static const char *const logger_params[] = {"decimation", NULL};
-static int logger_configure(gfst_block *b, gfst_err *err)
+static gfst_status logger_configure(gfst_block *b, gfst_err *err)
 {
     logger_data *l = calloc(1, sizeof *l);
     if (!l)
@@ -717,7 +705,7 @@ static int logger_configure(gfst_block *b, gfst_err *err)
     snprintf(b->in[0].name, GFST_NAME_MAX, "u");
     return GFST_OK;
 }
-static int logger_setup(gfst_block *b, gfst_err *err)
+static gfst_status logger_setup(gfst_block *b, gfst_err *err)
 {
     logger_data *l = b->data;
     l->w = b->in[0].width;
@@ -729,7 +717,7 @@ static int logger_setup(gfst_block *b, gfst_err *err)
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory for %ld log records", l->cap);
     return GFST_OK;
 }
-static int logger_init(gfst_block *b, gfst_err *err)
+static gfst_status logger_init(gfst_block *b, gfst_err *err)
 {
     (void)err;
     ((logger_data *)b->data)->n = 0;
@@ -746,53 +734,26 @@ static void logger_terminate(gfst_block *b)
 {
     free(((logger_data *)b->data)->rec);
 }
-static const gfst_block_type type_logger = {
+const gfst_block_type gfst_type_logger = {
     .name = "logger", .params = logger_params, .configure = logger_configure,
     .setup = logger_setup, .init = logger_init, .update = logger_update,
     .terminate = logger_terminate,
 };
 
-int gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n, int *w,
-                     int *decimation, const double **data, gfst_err *err)
+int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
+                        const double **data)
 {
-    int i;
-    for (i = 0; d && i < d->nblk; i++)
-        if (strcmp(d->blk[i]->name, logger) == 0)
-            break;
-    if (!d || i == d->nblk)
-        return gfst_fail(err, GFST_ENOTFOUND, "logger", "no block named '%.40s'", logger);
-    const gfst_block *b = d->blk[i];
-    if (b->type != &type_logger || !b->data || !((logger_data *)b->data)->rec)
-        return gfst_fail(err, GFST_EARG, "logger", "block '%s' is not a logger of a run", logger);
+    if (b->type != &gfst_type_logger || !b->data || !((logger_data *)b->data)->rec)
+        return 0;
     const logger_data *l = b->data;
     *n = l->n;
     *w = l->w;
     *decimation = l->dec;
     *data = l->rec;
-    return GFST_OK;
+    return 1;
 }
 
 int gfst_block_is_logger(const gfst_block *b)
 {
-    return b->type == &type_logger;
-}
-
-/* ---- registry (immutable) */
-extern const gfst_block_type gfst_type_state_space, gfst_type_discrete_state_space,
-    gfst_type_transfer_function, gfst_type_discrete_transfer_function, gfst_type_zero_order_hold;
-
-static const gfst_block_type *const builtin[] = {
-    &type_constant, &type_step, &type_sine, &type_chirp, &type_white_noise, &type_gain,
-    &type_sum, &type_product, &type_mux, &type_demux, &type_saturation,
-    &gfst_type_state_space, &gfst_type_transfer_function, &gfst_type_discrete_state_space,
-    &gfst_type_discrete_transfer_function, &gfst_type_zero_order_hold, &type_transport_delay,
-    &type_logger,
-};
-
-const gfst_block_type *gfst_block_type_find(const char *name)
-{
-    for (size_t i = 0; i < sizeof builtin / sizeof builtin[0]; i++)
-        if (strcmp(builtin[i]->name, name) == 0)
-            return builtin[i];
-    return NULL;
+    return b->type == &gfst_type_logger;
 }

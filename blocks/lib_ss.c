@@ -43,9 +43,9 @@ void gfst_block_ss_terminate(gfst_block *b)
     ss_free(b->data);
 }
 
-int gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
-                      const double *B, const double *C, const double *D,
-                      const double *x0, int discrete, gfst_err *err)
+gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
+                              const double *B, const double *C, const double *D,
+                              const double *x0, int discrete, gfst_err *err)
 {
     if (nx < 0 || nu < 0 || ny < 0)
         return gfst_block_fail(b, err, GFST_ESIZE, "", "negative state-space dimension");
@@ -92,9 +92,9 @@ int gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
     size_t nnz = 0;
     for (size_t i = 0; i < (size_t)R * K; i++)
         nnz += s->M[i] != 0.0;
-    /* Dense BLAS wins unless most entries are zero or the matrix is so small
-     * that the call overhead dominates (measured in bench/bench_blocks.m). */
-    if (R > 0 && K > 0 && (nnz <= (size_t)R * K / 3 || (size_t)R * K <= 256)) {
+    /* Dense products (gfst_matvec: loops when small, BLAS when large) win
+     * unless most entries are zero (measured in bench/bench_blocks.m). */
+    if (R > 0 && K > 0 && nnz <= (size_t)R * K / 3) {
         s->sparse = 1;
         s->rowptr = calloc((size_t)R + 1, sizeof *s->rowptr);
         s->col = calloc(nnz + 1, sizeof *s->col);
@@ -151,7 +151,7 @@ int gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
     return GFST_OK;
 }
 
-int gfst_block_ss_init(gfst_block *b, gfst_err *err)
+gfst_status gfst_block_ss_init(gfst_block *b, gfst_err *err)
 {
     (void)err;
     ss_core *s = b->data;
@@ -183,7 +183,7 @@ static void ss_rows(const ss_core *s, int r0, int nr, double *out)
     } else if (K == 0) {
         memset(out, 0, (size_t)nr * sizeof *out);
     } else {
-        cblas_dgemv(CblasColMajor, CblasNoTrans, nr, K, 1.0, s->M + r0, R, s->z, 1, 0.0, out, 1);
+        gfst_matvec(nr, K, s->M + r0, R, s->z, 0, out);
     }
 }
 
@@ -247,8 +247,8 @@ void gfst_block_ss_update(gfst_block *b, double t)
     memcpy(b->xd, s->xn, (size_t)s->nx * sizeof *s->xn);
 }
 
-int gfst_block_ss_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                           gfst_err *err)
+gfst_status gfst_block_ss_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
+                                   gfst_err *err)
 {
     ss_core *s = b->data;
     if (s->discrete)
@@ -272,7 +272,7 @@ int gfst_block_ss_jacobian(gfst_block *b, double *A, double *B, double *C, doubl
 
 /* ------------------------------------------------------------ state_space */
 
-static int ss_from_params(gfst_block *b, int discrete, gfst_err *err)
+static gfst_status ss_from_params(gfst_block *b, int discrete, gfst_err *err)
 {
     int ra, ca, rb, cb, rc_, cc, rd, cd, r0, c0, rc;
     const double *A, *B, *C, *D, *x0;
@@ -307,7 +307,7 @@ static int ss_from_params(gfst_block *b, int discrete, gfst_err *err)
                              (rd * cd > 0) ? D : NULL, (r0 * c0 > 0) ? x0 : NULL, discrete, err);
 }
 
-static int discrete_sample_time(gfst_block *b, int required, gfst_err *err)
+static gfst_status discrete_sample_time(gfst_block *b, int required, gfst_err *err)
 {
     double st;
     int rc = gfst_block_param_scalar(b, "sample_time", 0.0, &st, err);
@@ -321,14 +321,14 @@ static int discrete_sample_time(gfst_block *b, int required, gfst_err *err)
     return GFST_OK;
 }
 
-static int state_space_configure(gfst_block *b, gfst_err *err)
+static gfst_status state_space_configure(gfst_block *b, gfst_err *err)
 {
     return ss_from_params(b, 0, err);
 }
 
-static int dss_configure(gfst_block *b, gfst_err *err)
+static gfst_status dss_configure(gfst_block *b, gfst_err *err)
 {
-    int rc = ss_from_params(b, 1, err);
+    gfst_status rc = ss_from_params(b, 1, err);
     return rc ? rc : discrete_sample_time(b, 0, err);
 }
 
@@ -360,8 +360,8 @@ static int strip(int n, const double *p, const double **out)
     return n - k;
 }
 
-int gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
-                    double *A, double *B, double *C, double *D, gfst_err *err)
+gfst_status gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
+                            double *A, double *B, double *C, double *D, gfst_err *err)
 {
     const double *a, *bn;
     int na = strip(nden, den, &a), nb = strip(nnum, num, &bn);
@@ -418,7 +418,7 @@ int gfst_tf_realise(int nnum, const double *num, int nden, const double *den, in
  * den: one row, or one per channel.  Channels are realised one by one and
  * placed block-diagonally.  For a discrete (filter-style) tf the rows are padded
  * on the right, which turns them into polynomials in z of one degree. */
-static int tf_configure_common(gfst_block *b, int discrete, gfst_err *err)
+static gfst_status tf_configure_common(gfst_block *b, int discrete, gfst_err *err)
 {
     int rn, cn, rd, cd, rz, cz, rc;
     const double *num, *den, *dims;
@@ -528,14 +528,14 @@ static int tf_configure_common(gfst_block *b, int discrete, gfst_err *err)
     return rc;
 }
 
-static int tf_configure(gfst_block *b, gfst_err *err)
+static gfst_status tf_configure(gfst_block *b, gfst_err *err)
 {
     return tf_configure_common(b, 0, err);
 }
 
-static int dtf_configure(gfst_block *b, gfst_err *err)
+static gfst_status dtf_configure(gfst_block *b, gfst_err *err)
 {
-    int rc = tf_configure_common(b, 1, err);
+    gfst_status rc = tf_configure_common(b, 1, err);
     return rc ? rc : discrete_sample_time(b, 0, err);
 }
 
@@ -558,7 +558,7 @@ const gfst_block_type gfst_type_discrete_transfer_function = {
 
 /* ---------------------------------------------------------- zero-order hold */
 
-static int zoh_configure(gfst_block *b, gfst_err *err)
+static gfst_status zoh_configure(gfst_block *b, gfst_err *err)
 {
     int rc = gfst_block_ports(b, 1, 1, err);
     if (rc)
@@ -576,15 +576,15 @@ static void zoh_outputs(gfst_block *b, double t)
 }
 
 /* Continuous-time linearisation treats the hold as a unit gain. */
-static int identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                             gfst_err *err)
+static gfst_status identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
+                                     gfst_err *err)
 {
     (void)A;
     (void)B;
     (void)C;
     (void)err;
-    for (int i = 0; i < b->ny_tot; i++)
-        D[i + (size_t)b->ny_tot * i] = 1.0;
+    for (int i = 0; i < REC(b)->ny_tot; i++)
+        D[i + (size_t)REC(b)->ny_tot * i] = 1.0;
     return GFST_OK;
 }
 
@@ -595,8 +595,8 @@ const gfst_block_type gfst_type_zero_order_hold = {
     .outputs = zoh_outputs, .jacobian = identity_jacobian,
 };
 
-int gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                           gfst_err *err)
+gfst_status gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
+                                   gfst_err *err)
 {
     return identity_jacobian(b, A, B, C, D, err);
 }

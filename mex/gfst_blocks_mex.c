@@ -1,7 +1,9 @@
 /* Block diagrams: one gateway, a command dispatcher over the C engine.
  *   gfst_blocks_mex('check', type, params[, fn, name]) -> validates one block
  *   r = gfst_blocks_mex('simulate', d, tfinal, dt, opts)
- *   lin = gfst_blocks_mex('linearize', d, inputs, outputs)
+ *   lin = gfst_blocks_mex('linearize', d, inputs, outputs[, opts])
+ * opts.algebraic = 1 solves algebraic loops (GFST_ALGEBRAIC_SOLVE).
+ *   c = gfst_blocks_mex('types') -> n x 2 cell {name, help} of the built-in types
  * d is the struct of gfst_diagram: blocks (name, type, params) and links (n x 2 cell). */
 #include "gfst_mex.h"
 #include "gfst/blocks.h"
@@ -54,6 +56,15 @@ static void set_params(const char *fn, gfst_diagram *d, const char *bname, const
         if (rc)
             fail_free(fn, d, &e);
     }
+}
+
+static void set_algebraic(const char *fn, gfst_diagram *d, const mxArray *opts)
+{
+    const mxArray *v = opts ? gfst_mex_field_opt(opts, "algebraic") : NULL;
+    gfst_err e;
+    gfst_err_clear(&e);
+    if (v && gfst_diagram_set_algebraic(d, (int)gfst_mex_scalar(fn, v, "algebraic"), &e))
+        fail_free(fn, d, &e);
 }
 
 static gfst_diagram *build(const char *fn, const mxArray *ds)
@@ -144,6 +155,7 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     gfst_diagram *d = build(fn, prhs[1]);
     gfst_err e;
     gfst_err_clear(&e);
+    set_algebraic(fn, d, prhs[4]);
     if (gfst_diagram_simulate(d, tfinal, dt, &o, &e))
         fail_free(fn, d, &e);
     /* r.t and one field per logger (samples in rows) */
@@ -226,8 +238,8 @@ static int names_of(const char *fn, const mxArray *a, const char *what, char ***
 static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_linearize";
-    if (nrhs != 4)
-        gfst_mex_error(fn, "gfst:badArgCount", "linearize takes d, inputs, outputs");
+    if (nrhs != 4 && nrhs != 5)
+        gfst_mex_error(fn, "gfst:badArgCount", "linearize takes d, inputs, outputs[, opts]");
     char **in, **out;
     int nin = names_of(fn, prhs[2], "inputs", &in);
     int nout = names_of(fn, prhs[3], "outputs", &out);
@@ -235,6 +247,7 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_lin lin;
     gfst_err e;
     gfst_err_clear(&e);
+    set_algebraic(fn, d, nrhs == 5 ? prhs[4] : NULL);
     if (gfst_diagram_linearize(d, nin, (const char *const *)in, nout, (const char *const *)out, &lin, &e))
         fail_free(fn, d, &e);
     const char *f[] = {"A", "B", "C", "D", "state_block"};
@@ -262,6 +275,21 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     plhs[0] = r;
 }
 
+static void cmd_types(mxArray *plhs[])
+{
+    int n = 0;
+    while (gfst_block_type_at(n, NULL))
+        n++;
+    mxArray *c = mxCreateCellMatrix((size_t)n, 2);
+    for (int i = 0; i < n; i++) {
+        const char *help;
+        const gfst_block_type *t = gfst_block_type_at(i, &help);
+        mxSetCell(c, (size_t)i, mxCreateString(t->name));
+        mxSetCell(c, (size_t)(i + n), mxCreateString(help));
+    }
+    plhs[0] = c;
+}
+
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     char cmd[16];
@@ -274,6 +302,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         cmd_simulate(nlhs, plhs, nrhs, prhs);
     else if (strcmp(cmd, "linearize") == 0)
         cmd_linearize(plhs, nrhs, prhs);
+    else if (strcmp(cmd, "types") == 0)
+        cmd_types(plhs);
     else
         gfst_mex_error("gfst_blocks", "gfst:badValue", "unknown command '%s'", cmd);
 }

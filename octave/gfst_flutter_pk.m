@@ -1,19 +1,47 @@
 % -*- texinfo -*-
-% @deftypefn {} {@var{fl} =} gfst_flutter_pk (@var{Mhh}, @var{Chh}, @var{Khh}, @var{k}, @var{Qhh}, @var{V}, @var{rho}, @var{b})
+% @deftypefn  {} {@var{fl} =} gfst_flutter_pk (@var{Mhh}, @var{Chh}, @var{Khh}, @var{k}, @var{Qhh}, @var{V}, @var{rho}, @var{b})
+% @deftypefnx {} {@var{fl} =} gfst_flutter_pk (@var{mdl}, @var{aero}, @var{V}, @var{rho})
+% @deftypefnx {} {@var{fl} =} gfst_flutter_pk (@dots{}, @var{name}, @var{value}, @dots{})
 % Flutter by the p-k method on aerodynamic matrices tabulated over reduced frequency.
 %
 % The aeroelastic equations are
 % @code{Mhh q'' + Chh q' + Khh q = qinf Qhh(k) q}, @code{qinf = rho V^2 / 2},
 % @code{k = w b / V}.  @var{Qhh} (n x n x nk) is interpolated in @var{k} by a
 % not-a-knot cubic spline per element (as @code{interp1 (..., 'spline')}).  For
-% each velocity and mode the root s of
+% each velocity and mode the root s solves
 % @example
-% s x = [0, I; -Mhh\(Khh - qinf real(Qhh(k))), -Mhh\(Chh - qinf (b/V) imag(Qhh(k))/k)] x
+% det (s^2 Mhh + s (Chh - qinf (b/V) imag(Qhh(k))/k) + Khh - qinf real(Qhh(k))) = 0,
+% k = imag(s) b / V
 % @end example
-% is iterated until @code{k = imag(s) b / V} converges (near k = 0, imag(Qhh)/k is
-% taken at k = 1e-4 max(k)).  Modes are followed from their in-vacuo roots with a
-% linear predictor in V and the nearest root, so that a branch does not jump.
-% The heavy loop runs in C (LAPACK dgeev).
+% (on the imaginary axis this is the flutter matrix
+% @code{-w^2 Mhh + i w Chh + Khh - qinf Qhh(k)}; near k = 0, imag(Qhh)/k is taken at
+% k = 1e-4 max(k)).
+%
+% The second form takes the modal model @var{mdl} of @code{gfst_modal} (fields
+% @code{Mq}, @code{Kq} and, if present, @code{Cq}) and the aerodynamic result
+% @var{aero} of @code{gfst_gaf}, @code{gfst_dlm} or @code{gfst_condensed_aero}
+% (fields @code{Q}, @code{k}, @code{b}), so that b is not passed again.
+%
+% Options (name-value pairs):
+% @table @code
+% @item method
+% @code{'track'} (default): every mode starts from the eigenproblem at the lowest
+% speed; its root is then followed over V by a predictor (quadratic extrapolation
+% of the last speeds taken) and Newton iteration on the determinant above, whose
+% derivative @code{det(F) tr(F^-1 dF)} comes from one LU per iteration (dQ/dk from
+% the splines).  The speed step is halved while Newton fails or a root would come
+% nearer another than a quarter (from its prediction) or a half (from its last
+% value) of their distance, so roots do not swap where frequencies come close.
+% The roots are those of @code{'eig'} (to about 1e-10).
+% @code{'eig'}: at every speed and mode the eigenvalues of
+% @code{[0, I; -Mhh\(Khh - qinf real(Qhh)), -Mhh\(Chh - qinf (b/V) imag(Qhh)/k)]} are
+% iterated until k converges, each mode taking the root nearest a linear prediction
+% in V (on a coarse V grid roots can switch between modes).
+% @item progress
+% true: print one updating progress line over the speeds (@code{'track'} only;
+% default false)
+% @end table
+% The heavy loop runs in C (LAPACK zgetrf or dgeev).
 %
 % @var{V} is a vector of increasing positive velocities.  Fields of @var{fl}:
 % @table @code
@@ -37,15 +65,48 @@
 % @code{det(Khh - qinf real(Qhh(0))) = 0}; NaN if none), @code{qinf} and @code{shape}
 % @item nfail
 % number of (mode, V) points whose k iteration did not converge
+% @item solver
+% the method used, @code{'track'} or @code{'eig'}
+% @item steps
+% the speeds actually taken (row, at most the first 64 numel(V); with @code{'eig'}
+% the grid @var{V})
+% @item followed
+% n x 1 logical: the mode was followed by Newton iteration to the end (false if,
+% at the smallest step, it fell back to the k iteration somewhere, e.g. where a
+% pair of roots meets on the real axis); all true with @code{'eig'}
 % @end table
-% @seealso{gfst_flutter_ss, gfst_plot_vg, gfst_theodorsen}
+%
+% Example (FE modes @var{mdl}, DLM mesh @var{mesh}, mode shapes @var{Phi} at points @var{xy}):
+% @example
+% [~, aero] = gfst_gaf (mesh, 0, [0, logspace(-2, 0.7, 30)], 0.375, xy, Phi);
+% fl = gfst_flutter_pk (mdl, aero, 100:2:900, 1.225, 'progress', true);
+% gfst_plot_vg (fl);
+% @end example
+% @seealso{gfst_flutter_ss, gfst_plot_vg, gfst_theodorsen, gfst_modal, gfst_gaf}
 % @end deftypefn
 
-function fl = gfst_flutter_pk (Mhh, Chh, Khh, k, Qhh, V, rho, b)
+function fl = gfst_flutter_pk (varargin)
   fn = 'gfst_flutter_pk';
-  if nargin ~= 8
-    gfst_usage ('gfst_flutter_pk');
+  if nargin >= 1 && isstruct (varargin{1})
+    if nargin < 4
+      gfst_usage (fn);
+    end
+    [Mhh, Chh, Khh] = gfst_mdl_mck (fn, varargin{1});
+    [k, Qhh, b] = gfst_aero_result ('unpack', fn, 'aero', varargin{2});
+    [V, rho] = varargin{3:4};
+    args = varargin(5:end);
+  else
+    if nargin < 8
+      gfst_usage (fn);
+    end
+    [Mhh, Chh, Khh, k, Qhh, V, rho, b] = varargin{1:8};
+    args = varargin(9:end);
   end
+  o = gfst_opts (fn, struct ('method', 'track', 'progress', false), args);
+  if ~ischar (o.method) || ~any (strcmpi (o.method, {'track', 'eig'}))
+    error ('gfst:badValue', '%s: method must be ''track'' or ''eig''', fn);
+  end
+  track = strcmpi (o.method, 'track');
   [n, V] = check_common (fn, Mhh, Chh, Khh, V, rho, b);
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonnegative', 'increasing');
   k = k(:);
@@ -58,13 +119,23 @@ function fl = gfst_flutter_pk (Mhh, Chh, Khh, k, Qhh, V, rho, b)
     error ('gfst:badSize', '%s: Qhh must be %d x %d x numel(k) (%d), it is %s', fn, n, n, nk, ...
            mat2str (size (Qhh)));
   end
-  [sr, si, Vf, ff, mode, nfail] = gfst_flutter_pk_mex (full (Mhh), full (Chh), full (Khh), k, ...
-                                                      complex (Qhh), V(:), rho, b);
+  gfst_check (fn, 'progress', o.progress, 'scalar');
+  h = gfst_progress ('start', 'p-k flutter, speeds', numel (V), track && o.progress);
+  cb = [];
+  if h.on
+    cb = @(i) gfst_progress ('update', h, i);
+  end
+  [sr, si, Vf, ff, mode, nfail, followed, steps] = gfst_flutter_pk_mex (full (Mhh), full (Chh), ...
+      full (Khh), k, complex (Qhh), V(:), rho, b, double (track), cb);
+  gfst_progress ('done', h);
   s = complex (sr, si);
   Q0 = real (reshape (interp1 (k, reshape (permute (Qhh, [3 1 2]), nk, []), 0, 'spline', 'extrap'), n, n));
   fl = result (s, V, Vf, ff, mode, Khh, Q0, rho);
   fl.method = 'pk';
   fl.nfail = nfail;
+  fl.solver = lower (o.method);
+  fl.steps = steps;
+  fl.followed = followed ~= 0;
 end
 
 function [n, V] = check_common (fn, Mhh, Chh, Khh, V, rho, b)
@@ -169,6 +240,103 @@ end
 %!             'E', zeros (0, 2), 'R', zeros (0));
 %! fs = gfst_flutter_ss (eye (2), diag ([0.02 0.04]), diag ([1 4]), f, V, rho, 1);
 %! assert (2*pi*fs.freq_hz, [w1; w2], 1e-10);
+
+%!test
+%! % 'track' (default) and 'eig' solve the same equation: equal roots on the typical
+%! % section, also where the plunge pair meets on the real axis (V = 2.26)
+%! ft = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V, rho, b);
+%! fe = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V, rho, b, 'method', 'eig');
+%! assert (ft.solver, 'track');
+%! assert (fe.solver, 'eig');
+%! assert (ft.s, fe.s, 1e-8 * max (abs (fe.s(:))));
+%! assert (ft.Vf, fe.Vf, 1e-10 * fe.Vf);
+%! assert (ft.ff, fe.ff, 1e-10 * fe.ff);
+%! assert (fe.steps, V);
+%! assert (ft.steps(1), V(1));
+%! assert (ft.steps(end), V(end));
+%! assert (all (ismember (V, ft.steps)) && all (diff (ft.steps) > 0));
+%! assert (ft.followed, [false; true]);   % the plunge root passed the branch point
+%! assert (fe.followed, [true; true]);
+
+%!test
+%! % close frequencies: two modes whose frequencies would cross, weakly coupled
+%! % (veering, the nearest gap 0.01 rad/s).  On a coarse grid the tracked roots equal
+%! % those tracked on a 20 times finer one (continuous curves); the 'eig' roots of
+%! % the two modes switch where the frequencies meet.
+%! kk = linspace (0, 3, 16)';
+%! Qx = repmat ([-1 0.002; 0.002 1], [1 1 numel(kk)]);
+%! Cx = diag ([0.03 0.03]); Kx = diag ([1 4]);
+%! Vc = linspace (0.1, 2.4, 24); Vfine = linspace (0.1, 2.4, 461);
+%! tf = gfst_flutter_pk (eye (2), Cx, Kx, kk, Qx, Vfine, 1, 1);
+%! tc = gfst_flutter_pk (eye (2), Cx, Kx, kk, Qx, Vc, 1, 1);
+%! ec = gfst_flutter_pk (eye (2), Cx, Kx, kk, Qx, Vc, 1, 1, 'method', 'eig');
+%! sf = tf.s(:, 1:20:end);
+%! assert (tc.s, sf, 1e-9);
+%! assert (all (tc.followed));
+%! assert (numel (tc.steps) > numel (Vc));   % the step was shrunk near the veering
+%! % tracked: mode 1 stays the lower frequency (veering); 'eig': mode 1 takes the root of mode 2 beyond
+%! assert (all (tc.freq_hz(1,:) < tc.freq_hz(2,:)));
+%! j = find (ec.freq_hz(1,:) > ec.freq_hz(2,:));
+%! assert (~isempty (j) && j(1) > 1);
+%! assert (ec.s(:, 1:j(1)-1), sf(:, 1:j(1)-1), 1e-9);
+%! assert (ec.s(:, j), sf([2 1], j), 1e-9);
+%! % 'eig' crosses over on the fine grid as well
+%! ef = gfst_flutter_pk (eye (2), Cx, Kx, kk, Qx, Vfine, 1, 1, 'method', 'eig');
+%! assert (ef.s(:, end), tf.s([2 1], end), 1e-9);
+
+%!test
+%! % 20-mode clamped trapezoidal plate (12 x 6 plate elements, 6 x 6 doublet-lattice
+%! % boxes), modes 18 and 19 (1476 and 1486 Hz) close: the tracked roots on 12 speeds
+%! % equal those on a 16 times finer grid; the 'eig' roots of 18 and 19 switch
+%! fe = gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 12, 6);
+%! fe = gfst_fe_clamp (fe, 'edge', 1);
+%! [Mp, Kp] = gfst_fe_matrices (fe);
+%! mdl = gfst_modal (Mp, Kp, 20, 0.01);
+%! W = gfst_fe_interp (fe, mdl.Phi, fe.nodes);
+%! panel = struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 6, 'nchord', 6);
+%! kp = [0, logspace(-2, log10 (5), 20)]';
+%! [~, aero] = gfst_gaf (gfst_aero_mesh (panel), 0, kp, 0.375, fe.nodes, W(1:3:end, :));
+%! Vc = linspace (50, 1500, 12); Vfine = linspace (50, 1500, 177);
+%! tf = gfst_flutter_pk (mdl, aero, Vfine, 1.225);
+%! tc = gfst_flutter_pk (mdl, aero, Vc, 1.225);
+%! ec = gfst_flutter_pk (mdl, aero, Vc, 1.225, 'method', 'eig');
+%! sf = tf.s(:, 1:16:end);
+%! assert (tc.s, sf, 1e-9 * max (abs (sf(:))));
+%! assert (tc.Vf, tf.Vf, 1e-9 * tf.Vf);
+%! assert (ec.Vf, tf.Vf, 1e-9 * tf.Vf);
+%! assert (tc.followed([1 3:20]), true (19, 1));
+%! assert (ec.s(18:19, 1:2), sf(18:19, 1:2), 1e-8 * abs (sf(19,1)));
+%! assert (ec.s(18:19, 3:end), sf([19 18], 3:end), 1e-8 * abs (sf(19,1)));
+%! assert (abs (ec.s(18,3) - ec.s(18,2)) > 10 * abs (tc.s(18,3) - tc.s(18,2)));
+
+%!test
+%! % the modal-model form with an aerodynamic result struct equals the matrix form
+%! mdl = struct ('Mq', Mh, 'Kq', Kh);
+%! aero = struct ('Q', Q, 'k', k, 'b', b, 'mach', 0);
+%! f1 = gfst_flutter_pk (mdl, aero, V, rho);
+%! f2 = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V, rho, b);
+%! assert (f1.s, f2.s, 0);
+%! assert (f1.Vf, f2.Vf, 0);
+%! mdl.Cq = 0.01 * Kh;
+%! f3 = gfst_flutter_pk (mdl, aero, V, rho, 'method', 'eig');
+%! f4 = gfst_flutter_pk (Mh, 0.01 * Kh, Kh, k, Q, V, rho, b, 'method', 'eig');
+%! assert (f3.s, f4.s, 0);
+
+%!test
+%! % 'progress': one line rewritten per speed, ending with the total time
+%! out = evalc ('fl = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b, ''progress'', true);');
+%! lines = strsplit (out, char (13));
+%! assert (lines{2}, 'p-k flutter, speeds: 0/5 (  0%)');
+%! assert (lines{4}, 'p-k flutter, speeds: 2/5 ( 40%)');
+%! assert (~isempty (regexp (lines{end}, '^p-k flutter, speeds: 5/5 \(100%\), done in [0-9.]+ s\n$', 'once')));
+%! assert (fl.s, gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b).s);
+%! assert (evalc ('gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b);'), '');
+
+%!error <method must be 'track' or 'eig'> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1, 'method', 'k')
+%!error <unknown option 'metod'> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1, 'metod', 'eig')
+%!error <mdl must be a modal model> gfst_flutter_pk (struct ('M', 1), struct ('Q', 0, 'k', 0, 'b', 1), 1, 1)
+%!error <aero must be an aerodynamic result with fields Q, k and b> gfst_flutter_pk (struct ('Mq', 1, 'Kq', 1), struct ('Q', 0, 'k', 0), 1, 1)
+%!error <wrong number of arguments> gfst_flutter_pk (struct ('Mq', 1, 'Kq', 1), struct ('Q', 0, 'k', 0, 'b', 1), 1)
 
 %!error <k must be strictly increasing> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.2 0.1], zeros (2,2,3), 1, 1, 1)
 %!error <Qhh must be 2 x 2 x numel> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1 0.2], zeros (2,2,2), 1, 1, 1)

@@ -2,14 +2,15 @@
 #include "gfst/lsim.h"
 
 #include <cblas.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "gfst/la.h"
 
-int gfst_dlsim(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
-               const double *C, const double *D, int n, const double *u, const double *x0,
-               double *y, double *xend, gfst_err *err)
+gfst_status gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
+                               const double *C, const double *D, int n, const double *u, const double *x0,
+                               double *y, double *xend, gfst_err *err)
 {
     if (nx < 0 || nu < 1 || ny < 1 || n < 0)
         return gfst_fail(err, GFST_ESIZE, "sys", "the system needs at least one input and output");
@@ -17,12 +18,12 @@ int gfst_dlsim(int nx, int nu, int ny, const double *Ad, const double *B0, const
         return gfst_fail(err, GFST_EARG, "sys", "missing system matrices or signals");
     int rc;
     size_t nxx = (size_t)nx * nx;
-    if ((rc = gfst_check_finite(nxx, Ad, "A", err)) ||
-        (rc = gfst_check_finite((size_t)nx * nu, B0, "B", err)) ||
-        (B1 && (rc = gfst_check_finite((size_t)nx * nu, B1, "B", err))) ||
-        (rc = gfst_check_finite((size_t)ny * nx, C, "C", err)) ||
-        (rc = gfst_check_finite((size_t)ny * nu, D, "D", err)) ||
-        (rc = gfst_check_finite((size_t)n * nu, u, "u", err)))
+    if ((rc = gfst_la_check_finite(nxx, Ad, "A", err)) ||
+        (rc = gfst_la_check_finite((size_t)nx * nu, B0, "B", err)) ||
+        (B1 && (rc = gfst_la_check_finite((size_t)nx * nu, B1, "B", err))) ||
+        (rc = gfst_la_check_finite((size_t)ny * nx, C, "C", err)) ||
+        (rc = gfst_la_check_finite((size_t)ny * nu, D, "D", err)) ||
+        (rc = gfst_la_check_finite((size_t)n * nu, u, "u", err)))
         return rc;
     double *x = malloc((2 * (size_t)nx + 2 * (size_t)nu + (size_t)ny + 1) * sizeof *x);
     if (!x)
@@ -57,4 +58,35 @@ int gfst_dlsim(int nx, int nu, int ny, const double *Ad, const double *B0, const
         memcpy(xend, x, (size_t)nx * sizeof *x);
     free(x);
     return GFST_OK;
+}
+
+gfst_status gfst_lsim_zoh(int nx, int nu, const double *A, const double *B, double T, double *Ad, double *Bd,
+                          gfst_err *err)
+{
+    if (nx < 1 || nu < 0)
+        return gfst_fail(err, GFST_ESIZE, "A", "A must be a non-empty square matrix and nu >= 0");
+    if (!(T > 0.0) || !isfinite(T))
+        return gfst_fail(err, GFST_EARG, "T", "the sample time must be positive and finite");
+    int n = nx + nu;
+    size_t nn = (size_t)n * n;
+    double *M = calloc(2 * nn, sizeof *M), *E = M ? M + nn : NULL;
+    if (!M)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the discretisation");
+    for (int j = 0; j < nx; j++)
+        for (int i = 0; i < nx; i++)
+            M[i + (size_t)n * j] = A[i + (size_t)nx * j] * T;
+    for (int j = 0; j < nu; j++)
+        for (int i = 0; i < nx; i++)
+            M[i + (size_t)n * (nx + j)] = B[i + (size_t)nx * j] * T;
+    int rc = gfst_la_expm(n, M, E, err);
+    if (rc == GFST_OK) {
+        for (int j = 0; j < nx; j++)
+            memcpy(Ad + (size_t)nx * j, E + (size_t)n * j, (size_t)nx * sizeof *Ad);
+        for (int j = 0; j < nu; j++)
+            memcpy(Bd + (size_t)nx * j, E + (size_t)n * (nx + j), (size_t)nx * sizeof *Bd);
+    } else if (rc == GFST_ENONFINITE) {
+        rc = gfst_fail(err, rc, "A", "A and B must be finite");
+    }
+    free(M);
+    return rc;
 }

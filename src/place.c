@@ -23,7 +23,7 @@ static int all_finite(size_t n, const double *x)
 }
 
 /* Candidates: a valid spline kind, distinct points (collinear for the beam spline). */
-static int check_cand(int spline, int ncand, const double *xy, gfst_spline_frame *f, gfst_err *err)
+static gfst_status check_cand(int spline, int ncand, const double *xy, gfst_spline_frame *f, gfst_err *err)
 {
     if (spline != GFST_PLACE_IPS && spline != GFST_PLACE_BEAM)
         return gfst_fail(err, GFST_EARG, "spline", "spline must be GFST_PLACE_IPS or GFST_PLACE_BEAM");
@@ -32,8 +32,8 @@ static int check_cand(int spline, int ncand, const double *xy, gfst_spline_frame
     return gfst_spline_points(spline, ncand, xy, xy + ncand, "cand", f, err);
 }
 
-int gfst_place_basis(int spline, int ncand, const double *xy, int na, const double *xy_aero,
-                     double *Bz, double *Bx, gfst_err *err)
+gfst_status gfst_place_basis(int spline, int ncand, const double *xy, int na, const double *xy_aero,
+                             double *Bz, double *Bx, gfst_err *err)
 {
     gfst_spline_frame f;
     int rc = check_cand(spline, ncand, xy, &f, err);
@@ -48,8 +48,8 @@ int gfst_place_basis(int spline, int ncand, const double *xy, int na, const doub
 }
 
 /* G = B'B (full, m x m), R = B' phi (m x nmodes), nrm_i = ||phi_i||^2. */
-static int gram(int na, int m, const double *B, int nmodes, const double *phi, double *G, double *R,
-                double *nrm, const char *arg, gfst_err *err)
+static gfst_status gram(int na, int m, const double *B, int nmodes, const double *phi, double *G, double *R,
+                        double *nrm, const char *arg, gfst_err *err)
 {
     cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, m, na, 1.0, B, na, 0.0, G, m);
     for (int j = 0; j < m; j++)
@@ -65,11 +65,11 @@ static int gram(int na, int m, const double *B, int nmodes, const double *phi, d
     return GFST_OK;
 }
 
-int gfst_place_factor(int spline, int ncand, const double *xy, int ncp, const double *xy_cp,
-                      int nlp, const double *xy_lp, int nmodes, const double *phi_cp,
-                      const double *phi_cpx, const double *phi_lp, double *Gz, double *Gx,
-                      double *Ge, double *Rz, double *Rx, double *Re, double *nz, double *nx,
-                      double *ne, gfst_err *err)
+gfst_status gfst_place_factor(int spline, int ncand, const double *xy, int ncp, const double *xy_cp,
+                              int nlp, const double *xy_lp, int nmodes, const double *phi_cp,
+                              const double *phi_cpx, const double *phi_lp, double *Gz, double *Gx,
+                              double *Ge, double *Rz, double *Rx, double *Re, double *nz, double *nx,
+                              double *ne, gfst_err *err)
 {
     gfst_spline_frame f;
     int rc = check_cand(spline, ncand, xy, &f, err);
@@ -112,7 +112,7 @@ int gfst_place_factor(int spline, int ncand, const double *xy, int ncp, const do
 
 /* ---- evaluation ---------------------------------------------------------------------- */
 
-static int check_data(const gfst_place_data *d, gfst_err *err)
+static gfst_status check_data(const gfst_place_data *d, gfst_err *err)
 {
     if (!d)
         return gfst_fail(err, GFST_EARG, "data", "data must not be NULL");
@@ -162,7 +162,7 @@ static void work_free(work *w)
     memset(w, 0, sizeof *w);
 }
 
-static int work_new(const gfst_place_data *d, int nmax, work *w, gfst_err *err)
+static gfst_status work_new(const gfst_place_data *d, int nmax, work *w, gfst_err *err)
 {
     memset(w, 0, sizeof *w);
     w->d = d;
@@ -295,7 +295,7 @@ static double evaluate(work *w, int nmeas, const int *meas, int nexc, const int 
     return J + misfit(d, me, w->ge, w->Ye, d->Ge, d->Re, d->ne);
 }
 
-static int check_set(const gfst_place_data *d, int n, const int *idx, const char *arg, gfst_err *err)
+static gfst_status check_set(const gfst_place_data *d, int n, const int *idx, const char *arg, gfst_err *err)
 {
     int np = gfst_place_npoly(d->spline);
     if (n < np)
@@ -314,8 +314,8 @@ static int check_set(const gfst_place_data *d, int n, const int *idx, const char
     return GFST_OK;
 }
 
-int gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas, int nexc,
-                         const int *iexc, double *J, gfst_err *err)
+gfst_status gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas,
+                                 int nexc, const int *iexc, double *J, gfst_err *err)
 {
     int rc;
     if ((rc = check_data(d, err)))
@@ -343,8 +343,8 @@ int gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const in
     return rc;
 }
 
-int gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
-                         const int *iexc, double complex *Q, gfst_err *err)
+gfst_status gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
+                                 const int *iexc, double complex *Q, gfst_err *err)
 {
     int rc;
     if ((rc = check_data(d, err)) || (rc = check_set(d, nmeas, imeas, "imeas", err)) ||
@@ -654,9 +654,9 @@ static void ga_free(ga *s)
 }
 
 /* Pool, flags and checks of one part. */
-static int part_setup(const gfst_place_data *d, part *pt, int n, const unsigned char *allow, int nfixed,
-                      const int *fixed, double dmin, const char *name, const char *fname, const char *dname,
-                      gfst_err *err)
+static gfst_status part_setup(const gfst_place_data *d, part *pt, int n, const unsigned char *allow, int nfixed,
+                              const int *fixed, double dmin, const char *name, const char *fname, const char *dname,
+                              gfst_err *err)
 {
     const int nc = d->ncand;
     pt->n = n;
@@ -743,7 +743,7 @@ gfst_place_ga_opts gfst_place_ga_default_opts(void)
     return o;
 }
 
-static int check_opts(const gfst_place_ga_opts *o, gfst_err *err)
+static gfst_status check_opts(const gfst_place_ga_opts *o, gfst_err *err)
 {
     if (!o)
         return gfst_fail(err, GFST_EARG, "opts", "opts must not be NULL");
@@ -766,9 +766,9 @@ static int check_opts(const gfst_place_ga_opts *o, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const gfst_place_ga_opts *o,
-                  int *meas, int *exc, double *J, double *history, int *ngen, long *nevals,
-                  gfst_err *err)
+gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const gfst_place_ga_opts *o,
+                          int *meas, int *exc, double *J, double *history, int *ngen, long *nevals,
+                          gfst_err *err)
 {
     int rc, np;
     if ((rc = check_data(d, err)) || (rc = check_opts(o, err)))

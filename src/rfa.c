@@ -10,6 +10,8 @@
  * elements are stacked into one dgels problem for theta. */
 #include "gfst/rfa.h"
 
+#include "gfst/la.h"
+
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -46,7 +48,7 @@ static double complex lag_term(double k, double r)
     return den > 0.0 ? (k * k - I * k * r) / den : 0.0;
 }
 
-static int setup_constraints(fitctx *c, double kc, gfst_err *err)
+static gfst_status setup_constraints(fitctx *c, double kc, gfst_err *err)
 {
     double Ba[9];   /* p x 3, ld 3 */
     c->p = 0;
@@ -265,9 +267,9 @@ static double complex eval_element(int nr, int nc, int ns, const double *A0, con
     return v;
 }
 
-int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
-                  const double *A2, const double *D, const double *E, const double *Rd,
-                  int nk, const double *k, double complex *Qfit, gfst_err *err)
+gfst_status gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
+                          const double *A2, const double *D, const double *E, const double *Rd,
+                          int nk, const double *k, double complex *Qfit, gfst_err *err)
 {
     if (nr < 1 || nc < 1 || ns < 0 || nk < 0)
         return gfst_fail(err, GFST_ESIZE, "rfa", "the fitted matrices have invalid sizes");
@@ -276,6 +278,61 @@ int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
             for (int i = 0; i < nr; i++)
                 Qfit[i + (size_t)nr * j + (size_t)nr * nc * q] =
                     eval_element(nr, nc, ns, A0, A1, A2, D, E, Rd, i, j, k[q]);
+    for (size_t i = 0; i < (size_t)nr * nc * nk; i++)
+        if (!isfinite(creal(Qfit[i])) || !isfinite(cimag(Qfit[i])))
+            return gfst_fail(err, GFST_ENONFINITE, "Qfit", "Qfit overflows (a NaN or Inf value): scale the units or k");
+    return GFST_OK;
+}
+
+gfst_status gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, const double *A2,
+                        const double *D, const double *E, const double *Rd, double V, double b, double qinf,
+                        double *A, double *B, double *C, double *Dm, gfst_err *err)
+{
+    if (nr < 1 || nc < 1 || ns < 0)
+        return gfst_fail(err, GFST_ESIZE, "rfa", "the fitted matrices have invalid sizes (%d x %d, %d lag states)",
+                         nr, nc, ns);
+    if (!A0 || !A1 || !A2 || (ns > 0 && (!D || !E || !Rd)) || !Dm || (ns > 0 && (!A || !B || !C)))
+        return gfst_fail(err, GFST_EARG, "rfa", "a matrix pointer is NULL");
+    if (!(V > 0.0) || !isfinite(V))
+        return gfst_fail(err, GFST_EARG, "V", "V must be positive and finite");
+    if (!(b > 0.0) || !isfinite(b))
+        return gfst_fail(err, GFST_EARG, "b", "b must be positive and finite");
+    if (!(qinf >= 0.0) || !isfinite(qinf))
+        return gfst_fail(err, GFST_EARG, "qinf", "qinf must be non-negative and finite");
+    size_t na = (size_t)nr * nc, nd = (size_t)nr * ns, ne = (size_t)ns * nc;
+    int rc;
+    if ((rc = gfst_la_check_finite(na, A0, "rfa.A0", err)) || (rc = gfst_la_check_finite(na, A1, "rfa.A1", err)) ||
+        (rc = gfst_la_check_finite(na, A2, "rfa.A2", err)) || (rc = gfst_la_check_finite(nd, D, "rfa.D", err)) ||
+        (rc = gfst_la_check_finite(ne, E, "rfa.E", err)) || (rc = gfst_la_check_finite((size_t)ns, Rd, "rfa.R", err)))
+        return rc;
+    for (int j = 0; j < ns; j++)
+        if (!(Rd[j] < 0.0))
+            return gfst_fail(err, GFST_EARG, "rfa.R", "the lag roots (diagonal of rfa.R) must be strictly negative");
+    /* Eq. 33: p = s b/V, so A1 p z = (b/V) A1 z', A2 p^2 z = (b/V)^2 A2 z'', and the lag
+     * states x = (I p - R)^-1 E p z obey x' = (V/b) R x + E z'. */
+    double bv = b / V;
+    for (int j = 0; j < ns; j++)
+        for (int i = 0; i < ns; i++)
+            A[i + (size_t)ns * j] = i == j ? Rd[j] / bv : 0.0;
+    for (int j = 0; j < 3 * nc; j++)
+        for (int i = 0; i < ns; i++)
+            B[i + (size_t)ns * j] = j >= nc && j < 2 * nc ? E[i + (size_t)ns * (j - nc)] : 0.0;
+    for (size_t i = 0; i < nd; i++)
+        C[i] = qinf * D[i];
+    for (size_t i = 0; i < na; i++) {
+        Dm[i] = qinf * A0[i];
+        Dm[na + i] = qinf * bv * A1[i];
+        Dm[2 * na + i] = qinf * bv * bv * A2[i];
+    }
+    for (int j = 0; j < ns; j++)
+        if (!isfinite(A[j + (size_t)ns * j]))
+            return gfst_fail(err, GFST_ENONFINITE, "V", "the lag-state matrix (V/b) R overflows: scale the units");
+    for (size_t i = 0; i < nd; i++)
+        if (!isfinite(C[i]))
+            return gfst_fail(err, GFST_ENONFINITE, "qinf", "qinf D overflows: scale the units");
+    for (size_t i = 0; i < 3 * na; i++)
+        if (!isfinite(Dm[i]))
+            return gfst_fail(err, GFST_ENONFINITE, "qinf", "qinf [A0, (b/V) A1, (b/V)^2 A2] overflows: scale the units");
     return GFST_OK;
 }
 
@@ -303,8 +360,8 @@ static void store_a(int nr, int i, int j, const double *a, double *A0, double *A
     A2[e] = a[2];
 }
 
-static int check_inputs(int nr, int nc, int nk, const double *k, const double complex *Q,
-                        int nlag, const double *r, const gfst_rfa_opts *o, gfst_err *err)
+static gfst_status check_inputs(int nr, int nc, int nk, const double *k, const double complex *Q,
+                                int nlag, const double *r, const gfst_rfa_opts *o, gfst_err *err)
 {
     if (nr < 1 || nc < 1)
         return gfst_fail(err, GFST_ESIZE, "Q", "Q must not be empty");
@@ -342,7 +399,7 @@ static int check_inputs(int nr, int nc, int nk, const double *k, const double co
     return GFST_OK;
 }
 
-int gfst_check_kgrid(int nk, const double *k, gfst_err *err)
+gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err)
 {
     for (int q = 0; q < nk; q++) {
         if (!isfinite(k[q]) || k[q] < 0.0)
@@ -369,8 +426,8 @@ static void ctx_free(fitctx *c)
 }
 
 /* Roger fit of every element: lag coefficients into T (L x nr x nc) and the quadratic part. */
-static int fit_roger_all(fitctx *c, double *T, double *A0, double *A1, double *A2,
-                         double *rcond, gfst_err *err)
+static gfst_status fit_roger_all(fitctx *c, double *T, double *A0, double *A1, double *A2,
+                                 double *rcond, gfst_err *err)
 {
     double cl[64], theta[64], a[3], rc;
     for (int l = 0; l < c->L; l++)
@@ -390,10 +447,26 @@ static int fit_roger_all(fitctx *c, double *T, double *A0, double *A1, double *A
     return GFST_OK;
 }
 
-int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
-                 int nlag, const double *r, const gfst_rfa_opts *opts,
-                 double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
-                 double *rcond_out, int *iters_out, gfst_err *err)
+/* Minimum-state half step: theta shared by the elements of row idx (by_row, theta = row
+ * of D, lag scales from E) or of column idx (theta = column of E, scales from D). */
+static int solve_shared(fitctx *c, int by_row, int idx, int ns, const double *D, const double *E, double *cl,
+                        double *theta, double *rcond)
+{
+    int row = 0, n = by_row ? c->nc : c->nr;
+    for (int t = 0; t < n; t++) {
+        int i = by_row ? idx : t, j = by_row ? t : idx;
+        for (int l = 0; l < c->L; l++)
+            cl[l] = by_row ? E[l + (size_t)ns * j] : D[i + (size_t)c->nr * l];
+        if (element_append(c, i, j, cl, &row) != GFST_OK)
+            return GFST_ELAPACK;
+    }
+    return solve_stacked(c, row, theta, rcond);
+}
+
+gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
+                         int nlag, const double *r, const gfst_rfa_opts *opts,
+                         double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
+                         double *rcond_out, int *iters_out, gfst_err *err)
 {
     gfst_rfa_opts o0 = {0};
     const gfst_rfa_opts *o = opts ? opts : &o0;
@@ -498,16 +571,7 @@ int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *
         rcond = 1.0;
         /* D step: row i of D shared by the elements (i, :). */
         for (int i = 0; i < nr; i++) {
-            int row = 0;
-            for (int j = 0; j < nc; j++) {
-                for (int l = 0; l < nlag; l++)
-                    cl[l] = E[l + (size_t)ns * j];
-                if (element_append(&c, i, j, cl, &row) != GFST_OK) {
-                    rc = gfst_fail(err, GFST_ELAPACK, "Q", "a QR factorisation failed");
-                    goto done;
-                }
-            }
-            if (solve_stacked(&c, row, theta, &rcs) != GFST_OK) {
+            if (solve_shared(&c, 1, i, ns, D, E, cl, theta, &rcs) != GFST_OK) {
                 rc = gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
                 goto done;
             }
@@ -517,16 +581,7 @@ int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *
         }
         /* E step: column j of E shared by the elements (:, j); then the quadratic part. */
         for (int j = 0; j < nc; j++) {
-            int row = 0;
-            for (int i = 0; i < nr; i++) {
-                for (int l = 0; l < nlag; l++)
-                    cl[l] = D[i + (size_t)nr * l];
-                if (element_append(&c, i, j, cl, &row) != GFST_OK) {
-                    rc = gfst_fail(err, GFST_ELAPACK, "Q", "a QR factorisation failed");
-                    goto done;
-                }
-            }
-            if (solve_stacked(&c, row, theta, &rcs) != GFST_OK) {
+            if (solve_shared(&c, 0, j, ns, D, E, cl, theta, &rcs) != GFST_OK) {
                 rc = gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
                 goto done;
             }

@@ -23,8 +23,8 @@ void gfst_spline_frame_of(int kind, int ns, const double *xs, const double *ys, 
 
 /* Check ns structural points for the spline kind (finite, distinct; plate: ns >= 3 and
  * not collinear; beam: ns >= 2 and collinear) and return their frame.  Errors name arg. */
-int gfst_spline_points(int kind, int ns, const double *xs, const double *ys, const char *arg,
-                       gfst_spline_frame *f, gfst_err *err);
+gfst_status gfst_spline_points(int kind, int ns, const double *xs, const double *ys, const char *arg,
+                               gfst_spline_frame *f, gfst_err *err);
 
 /* The symmetric (npoly + ns)^2 spline system of the points in frame f (leading dimension
  * ldc): [0 P'; P K], unknowns [a; F]. */
@@ -38,7 +38,7 @@ void gfst_spline_rows(const gfst_spline_frame *f, int ns, const double *xs, cons
 
 /* LU of a spline system (m x m, in place) with the conditioning test; a singular system
  * gives GFST_ESINGULAR naming arg.  ipiv, iwork: m; work: 4 m. */
-int gfst_spline_lu(int m, double *C, lapack_int *ipiv, double *work, lapack_int *iwork, const char *arg,
-                   gfst_err *err);
+gfst_status gfst_spline_lu(int m, double *C, lapack_int *ipiv, double *work, lapack_int *iwork,
+                           const char *arg, gfst_err *err);
 
 #endif

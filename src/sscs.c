@@ -10,7 +10,7 @@
 
 #define IDX(i, j, ld) ((size_t)(i) + (size_t)(ld) * (size_t)(j))
 
-static int check_vec(int n, const double *v, const char *name, int strict, gfst_err *err)
+static gfst_status check_vec(int n, const double *v, const char *name, int strict, gfst_err *err)
 {
     if (!v)
         return gfst_fail(err, GFST_EARG, name, "%s is missing", name);
@@ -24,7 +24,7 @@ static int check_vec(int n, const double *v, const char *name, int strict, gfst_
     return GFST_OK;
 }
 
-int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
+gfst_status gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
 {
     if (!sys)
         return gfst_fail(err, GFST_EARG, "sys", "sys is NULL");
@@ -36,14 +36,14 @@ int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
     if (!sys->Mq || !sys->Cq || !sys->Kq || !sys->Phi_e)
         return gfst_fail(err, GFST_EARG, "sys", "a modal matrix is missing");
     size_t nn = (size_t)nm * nm;
-    if ((rc = gfst_check_finite(nn, sys->Mq, "Mq", err)) ||
-        (rc = gfst_check_finite(nn, sys->Cq, "Cq", err)) ||
-        (rc = gfst_check_finite(nn, sys->Kq, "Kq", err)) ||
-        (rc = gfst_check_finite((size_t)n * nm, sys->Phi_e, "Phi_e", err)))
+    if ((rc = gfst_la_check_finite(nn, sys->Mq, "Mq", err)) ||
+        (rc = gfst_la_check_finite(nn, sys->Cq, "Cq", err)) ||
+        (rc = gfst_la_check_finite(nn, sys->Kq, "Kq", err)) ||
+        (rc = gfst_la_check_finite((size_t)n * nm, sys->Phi_e, "Phi_e", err)))
         return rc;
-    if ((rc = gfst_check_symmetric(nm, sys->Mq, 1e-10, "Mq", err)) ||
-        (rc = gfst_check_symmetric(nm, sys->Kq, 1e-10, "Kq", err)) ||
-        (rc = gfst_check_symmetric(nm, sys->Cq, 1e-10, "Cq", err)))
+    if ((rc = gfst_la_check_symmetric(nm, sys->Mq, 1e-10, "Mq", err)) ||
+        (rc = gfst_la_check_symmetric(nm, sys->Kq, 1e-10, "Kq", err)) ||
+        (rc = gfst_la_check_symmetric(nm, sys->Cq, 1e-10, "Cq", err)))
         return rc;
     if ((rc = check_vec(n, sys->m, "m", 0, err)) || (rc = check_vec(n, sys->c, "c", 0, err)) ||
         (rc = check_vec(n, sys->k, "k", 0, err)) || (rc = check_vec(n, sys->gain, "gain", 1, err)) ||
@@ -60,12 +60,9 @@ int gfst_sscs_check(const gfst_sscs *sys, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
-                               gfst_err *err)
+/* Eq. (10)/(11) on a checked sys (the public functions check once, then call this). */
+static void coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc)
 {
-    int rc = gfst_sscs_check(sys, err);
-    if (rc)
-        return rc;
     int nm = sys->nm, n = sys->n;
     size_t nn = (size_t)nm * nm;
     memcpy(Mc, sys->Mq, nn * sizeof *Mc);
@@ -82,14 +79,23 @@ int gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, dou
                 Kc[IDX(a, b, nm)] += sys->k[i] * pab;
             }
         }
+}
+
+gfst_status gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
+                                       gfst_err *err)
+{
+    int rc = gfst_sscs_check(sys, err);
+    if (rc)
+        return rc;
+    coupled_matrices(sys, Mc, Cc, Kc);
     return GFST_OK;
 }
 
 /* Second-order modal system M qdd + C qd + K q = P' F with P (np x nm):
  * A = [0 I; -M\K -M\C] (2nm x 2nm), B = [0; M\P'] (2nm x np).  Also returns
  * X = M \ [K C P'] (nm x (2nm+np)) when X is not NULL. */
-static int modal_first_order(int nm, int np, const double *M, const double *C, const double *K,
-                             const double *P, double *A, double *B, double *X, gfst_err *err)
+static gfst_status modal_first_order(int nm, int np, const double *M, const double *C, const double *K,
+                                     const double *P, double *A, double *B, double *X, gfst_err *err)
 {
     size_t nn = (size_t)nm * nm;
     int nrhs = 2 * nm + np, n2 = 2 * nm;
@@ -139,10 +145,40 @@ int gfst_sscs_nstates(const gfst_sscs *sys)
     return 2 * sys->nm + na;
 }
 
+/* Rows of r = Z_c Phi_e q = k Phi_e q + c Phi_e qdot + m Phi_e qddot for the modal system
+ * M qddot + C qdot + K q = Phi_e' F, with X = M \ [K C Phi_e'] (modal_first_order):
+ * r = [k Phi_e - m Phi_e Xk, c Phi_e - m Phi_e Xc] x + m Phi_e Xp F,  x = [q; qdot].
+ * Writes Cx = sign r_x (rows 0..n-1 of an ldc-row matrix, 2nm columns) and
+ * Df = I + sign r_F (n x n, leading dimension ldd). */
+static void interface_rows(const gfst_sscs *sys, const double *X, double sign, double *Cx, int ldc,
+                           double *Df, int ldd)
+{
+    int nm = sys->nm, n = sys->n;
+    size_t nn = (size_t)nm * nm;
+    const double *Xk = X, *Xc = X + nn, *Xp = X + 2 * nn;
+    for (int i = 0; i < n; i++) {
+        for (int b = 0; b < nm; b++) {
+            double sk = 0.0, sc = 0.0;
+            for (int a = 0; a < nm; a++) {
+                sk += sys->Phi_e[IDX(i, a, n)] * Xk[IDX(a, b, nm)];
+                sc += sys->Phi_e[IDX(i, a, n)] * Xc[IDX(a, b, nm)];
+            }
+            Cx[IDX(i, b, ldc)] = sign * (sys->k[i] * sys->Phi_e[IDX(i, b, n)] - sys->m[i] * sk);
+            Cx[IDX(i, nm + b, ldc)] = sign * (sys->c[i] * sys->Phi_e[IDX(i, b, n)] - sys->m[i] * sc);
+        }
+        for (int j = 0; j < n; j++) {
+            double sp = 0.0;
+            for (int a = 0; a < nm; a++)
+                sp += sys->Phi_e[IDX(i, a, n)] * Xp[IDX(a, j, nm)];
+            Df[IDX(i, j, ldd)] = (i == j) + sign * sys->m[i] * sp;
+        }
+    }
+}
+
 /* F_c -> [f_er; z_rows] state space of Eq. (16)/(18) without the amplifiers.
  * As (2nm)^2, Bs 2nm x n, Cs (n+nrows) x 2nm, Ds (n+nrows) x n. */
-static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, double *As,
-                    double *Bs, double *Cs, double *Ds, gfst_err *err)
+static gfst_status force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, double *As,
+                            double *Bs, double *Cs, double *Ds, gfst_err *err)
 {
     int nm = sys->nm, n = sys->n, ny = n + nrows, rc;
     size_t nn = (size_t)nm * nm;
@@ -154,31 +190,13 @@ static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, dou
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
     }
     double *Cc = Mc + nn, *Kc = Cc + nn;
-    rc = gfst_sscs_coupled_matrices(sys, Mc, Cc, Kc, err);
-    if (!rc)
-        rc = modal_first_order(nm, n, Mc, Cc, Kc, sys->Phi_e, As, Bs, X, err);
+    coupled_matrices(sys, Mc, Cc, Kc);
+    rc = modal_first_order(nm, n, Mc, Cc, Kc, sys->Phi_e, As, Bs, X, err);
     if (!rc) {
-        const double *Xk = X, *Xc = X + nn, *Xp = X + 2 * nn;
         /* Eq. (18): f_er = F_c - (m s^2 + c s + k) Phi_e q, with qdd from the coupled equation. */
         memset(Cs, 0, (size_t)ny * 2 * nm * sizeof *Cs);
         memset(Ds, 0, (size_t)ny * n * sizeof *Ds);
-        for (int i = 0; i < n; i++) {
-            for (int b = 0; b < nm; b++) {
-                double sk = 0.0, sc = 0.0;
-                for (int a = 0; a < nm; a++) {
-                    sk += sys->Phi_e[IDX(i, a, n)] * Xk[IDX(a, b, nm)];
-                    sc += sys->Phi_e[IDX(i, a, n)] * Xc[IDX(a, b, nm)];
-                }
-                Cs[IDX(i, b, ny)] = -sys->k[i] * sys->Phi_e[IDX(i, b, n)] + sys->m[i] * sk;
-                Cs[IDX(i, nm + b, ny)] = -sys->c[i] * sys->Phi_e[IDX(i, b, n)] + sys->m[i] * sc;
-            }
-            for (int j = 0; j < n; j++) {
-                double sp = 0.0;
-                for (int a = 0; a < nm; a++)
-                    sp += sys->Phi_e[IDX(i, a, n)] * Xp[IDX(a, j, nm)];
-                Ds[IDX(i, j, ny)] = (i == j) - sys->m[i] * sp;
-            }
-        }
+        interface_rows(sys, X, -1.0, Cs, ny, Ds, ny);
         for (int r = 0; r < nrows; r++)
             for (int b = 0; b < nm; b++)
                 Cs[IDX(n + r, b, ny)] = Phi_rows[IDX(r, b, nrows)];
@@ -188,15 +206,15 @@ static int force_ss(const gfst_sscs *sys, int nrows, const double *Phi_rows, dou
     return rc;
 }
 
-int gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
-                          double *A, double *B, double *C, double *D, gfst_err *err)
+gfst_status gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
+                                  double *A, double *B, double *C, double *D, gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)
         return rc;
     if (nrows < 0 || (nrows > 0 && !Phi_rows))
         return gfst_fail(err, GFST_EARG, "rows", "rows must select rows of Phi");
-    if (nrows > 0 && (rc = gfst_check_finite((size_t)nrows * sys->nm, Phi_rows, "Phi", err)))
+    if (nrows > 0 && (rc = gfst_la_check_finite((size_t)nrows * sys->nm, Phi_rows, "Phi", err)))
         return rc;
     int nm = sys->nm, n = sys->n, n2 = 2 * nm, ny = n + nrows;
     int nx = gfst_sscs_nstates(sys);
@@ -253,7 +271,7 @@ static double complex amp_factor(const gfst_sscs *sys, int j, double complex s)
     return wa > 0.0 ? sys->gain[j] * s / (s + wa) : sys->gain[j];
 }
 
-static int check_freqs(int nf, const double *f_hz, gfst_err *err)
+static gfst_status check_freqs(int nf, const double *f_hz, gfst_err *err)
 {
     if (nf < 0 || (nf > 0 && !f_hz))
         return gfst_fail(err, GFST_EARG, "f_hz", "f_hz is missing");
@@ -265,8 +283,8 @@ static int check_freqs(int nf, const double *f_hz, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *G,
-                        gfst_err *err)
+gfst_status gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *G,
+                                gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -287,7 +305,7 @@ int gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double
         s[j] = I * 2.0 * M_PI * f_hz[j];
     /* F_c -> f_er by poles and residues of the coupled state matrix (fast path),
      * then the amplifier factor per input column. */
-    if ((rc = gfst_ss_freqresp(n2, n, n, As, Bs, Cs, Ds, nf, s, G, err)))
+    if ((rc = gfst_la_ss_freqresp(n2, n, n, As, Bs, Cs, Ds, nf, s, G, err)))
         goto done;
     for (int f = 0; f < nf; f++)
         for (int j = 0; j < n; j++) {
@@ -304,8 +322,8 @@ done:
     return rc;
 }
 
-int gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
-                               double complex *G, gfst_err *err)
+gfst_status gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
+                                       double complex *G, gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -321,8 +339,7 @@ int gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
         goto done;
     }
     double *Cc = Mc + nn, *Kc = Cc + nn;
-    if ((rc = gfst_sscs_coupled_matrices(sys, Mc, Cc, Kc, err)))
-        goto done;
+    coupled_matrices(sys, Mc, Cc, Kc);
     for (int f = 0; f < nf; f++) {
         double complex s = I * 2.0 * M_PI * f_hz[f];
         for (size_t i = 0; i < nn; i++)
@@ -355,8 +372,8 @@ done:
     return rc;
 }
 
-int gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *Gi,
-                          gfst_err *err)
+gfst_status gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *Gi,
+                                  gfst_err *err)
 {
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
@@ -386,7 +403,7 @@ int gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, doub
             C[IDX(i, b, n)] = sys->Phi_e[IDX(i, b, n)];
     for (int j = 0; j < nf; j++)
         s[j] = I * 2.0 * M_PI * f_hz[j];
-    if ((rc = gfst_ss_freqresp(n2, n, n, A, B, C, D, nf, s, Gi, err)))
+    if ((rc = gfst_la_ss_freqresp(n2, n, n, A, B, C, D, nf, s, Gi, err)))
         goto done;
     /* Eq. (23)-(24): u_c = (g a)^-1 [Z_c H_e + I] f_e, Z_c = m s^2 + c s + k per shaker. */
     for (int f = 0; f < nf; f++) {
@@ -407,6 +424,82 @@ done:
     return rc;
 }
 
+int gfst_sscs_inverse_nstates(const gfst_sscs *sys, double fc_hz)
+{
+    int nh = 0;
+    for (int i = 0; i < sys->n; i++)
+        nh += sys->fa_hz[i] > 0.0 || fc_hz > 0.0;
+    return 2 * sys->nm + nh;
+}
+
+gfst_status gfst_sscs_inverse_state_space(const gfst_sscs *sys, double fc_hz, double *A, double *B,
+                                          double *C, double *D, gfst_err *err)
+{
+    int rc = gfst_sscs_check(sys, err);
+    if (rc)
+        return rc;
+    int nm = sys->nm, n = sys->n, n2 = 2 * nm, nx = gfst_sscs_inverse_nstates(sys, fc_hz);
+    if (!isfinite(fc_hz) || fc_hz < 0.0)
+        return gfst_fail(err, GFST_EARG, "corner", "corner must be finite and non-negative");
+    for (int i = 0; i < n; i++)
+        if (sys->fa_hz[i] > 0.0 && fc_hz >= sys->fa_hz[i])
+            return gfst_fail(err, GFST_EARG, "corner",
+                             "corner (%g Hz) must lie below every amplifier corner (fa(%d) = %g Hz)",
+                             fc_hz, i + 1, sys->fa_hz[i]);
+    double *As = malloc((size_t)n2 * n2 * sizeof *As);
+    double *Bs = malloc((size_t)n2 * n * sizeof *Bs);
+    double *X = malloc((size_t)nm * (2 * nm + n) * sizeof *X);
+    double *Cy = malloc((size_t)n * n2 * sizeof *Cy);
+    double *Dy = malloc((size_t)n * n * sizeof *Dy);
+    if (!As || !Bs || !X || !Cy || !Dy) {
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+        goto done;
+    }
+    /* Eq. (23): y = [Z_c Phi_e H_q Phi_e' + I] f_e with the structure alone (Mq, Cq, Kq),
+     * whose poles are the inverse's (section 2.3). */
+    if ((rc = modal_first_order(nm, n, sys->Mq, sys->Cq, sys->Kq, sys->Phi_e, As, Bs, X, err)))
+        goto done;
+    interface_rows(sys, X, 1.0, Cy, n, Dy, n);
+    memset(A, 0, (size_t)nx * nx * sizeof *A);
+    memset(B, 0, (size_t)nx * n * sizeof *B);
+    memset(C, 0, (size_t)n * nx * sizeof *C);
+    for (int j = 0; j < n2; j++)
+        for (int i = 0; i < n2; i++)
+            A[IDX(i, j, nx)] = As[IDX(i, j, n2)];
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n2; i++)
+            B[IDX(i, j, nx)] = Bs[IDX(i, j, n2)];
+    /* Eq. (24)-(25): u_i = y_i / (g_i a_i(s)), 1/a = (s + wa)/s, times the high-pass
+     * s/(s + wc) common to all channels (so that G_u Gi = s/(s + wc) I):
+     * (s + wa)/(s + wc) = 1 + (wa - wc)/(s + wc), one state x_h' = -wc x_h + y_i
+     * (wa = 0 for a pure-gain amplifier; no state when wa = wc = 0). */
+    double wc = 2.0 * M_PI * fc_hz;
+    int ih = n2;
+    for (int i = 0; i < n; i++) {
+        double rg = 1.0 / sys->gain[i], wa = 2.0 * M_PI * sys->fa_hz[i];
+        for (int j = 0; j < n2; j++)
+            C[IDX(i, j, n)] = rg * Cy[IDX(i, j, n)];
+        for (int j = 0; j < n; j++)
+            D[IDX(i, j, n)] = rg * Dy[IDX(i, j, n)];
+        if (wa > 0.0 || wc > 0.0) {
+            A[IDX(ih, ih, nx)] = -wc;
+            for (int j = 0; j < n2; j++)
+                A[IDX(ih, j, nx)] = Cy[IDX(i, j, n)];
+            for (int j = 0; j < n; j++)
+                B[IDX(ih, j, nx)] = Dy[IDX(i, j, n)];
+            C[IDX(i, ih, n)] = rg * (wa - wc);
+            ih++;
+        }
+    }
+done:
+    free(As);
+    free(Bs);
+    free(X);
+    free(Cy);
+    free(Dy);
+    return rc;
+}
+
 typedef struct mode_root {
     double w;    /* undamped-equivalent frequency |lambda| [rad/s] */
     double zeta; /* -Re(lambda) / |lambda| */
@@ -424,8 +517,8 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
-                            gfst_err *err)
+gfst_status gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
+                                    gfst_err *err)
 {
     int rc = gfst_sscs_check(sys, err);
     if (rc)
@@ -445,10 +538,9 @@ int gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, do
         goto done;
     }
     double *Cc = Mc + nn, *Kc = Cc + nn;
-    if ((rc = gfst_sscs_coupled_matrices(sys, Mc, Cc, Kc, err)))
-        goto done;
+    coupled_matrices(sys, Mc, Cc, Kc);
     /* Eq. (12): Kc Phi_g = w^2 Mc Phi_g. */
-    if ((rc = gfst_sym_eig_gen(nm, Kc, Mc, nm, w2, Phi_g, err)))
+    if ((rc = gfst_la_sym_eig_gen(nm, Kc, Mc, nm, w2, Phi_g, err)))
         goto done;
     for (int i = 0; i < nm; i++)
         f_hz[i] = sqrt(fmax(w2[i], 0.0)) / (2.0 * M_PI);

@@ -24,10 +24,12 @@ typedef struct gfst_ktable {
     double *m2;    /* second derivatives, same layout */
 } gfst_ktable;
 
-int gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
-                     const double complex *Q, gfst_err *err);
+gfst_status gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
+                             const double complex *Q, gfst_err *err);
 /* re, im: nel values at k (no allocation). */
 void gfst_ktable_eval(const gfst_ktable *t, double k, double *re, double *im);
+/* The same and the derivatives d/dk (dre, dim: nel values each). */
+void gfst_ktable_eval_d(const gfst_ktable *t, double k, double *re, double *im, double *dre, double *dim);
 void gfst_ktable_free(gfst_ktable *t);
 
 /* Results of a flutter sweep. */
@@ -44,20 +46,42 @@ typedef struct gfst_flutter_res {
  * M, C, K: n x n; Q: n x n x nk at the tabulated k; V: nv positive increasing.
  * s: n x nv roots (caller-allocated), modes tracked from the in-vacuo roots by a linear
  * predictor in V and the nearest root. */
-int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
-                    int nk, const double *k, const double complex *Q,
-                    int nv, const double *V, double rho, double b,
-                    double complex *s, gfst_flutter_res *res, gfst_err *err);
+gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
+                            int nk, const double *k, const double complex *Q,
+                            int nv, const double *V, double rho, double b,
+                            double complex *s, gfst_flutter_res *res, gfst_err *err);
+
+/* p-k method by root tracking: the same roots as gfst_flutter_pk (the fixed points of its
+ * k iteration), started at V[0] by it, then followed over V by a predictor (quadratic
+ * extrapolation of the last speeds taken) and Newton iteration on the determinant of
+ *   F(s) = s^2 M + s (C - qinf (b/V) QI(k) / k) + K - qinf QR(k),  k = Im(s) b / V
+ * (= s^2 M + s C + K - qinf Q(k) on the axis), its derivative tr(F^-1 dF) from one LU per
+ * iteration and Q, dQ/dk from the splines.  The speed step is halved while a Newton
+ * iteration fails or a root comes nearer to another than a quarter (from its prediction)
+ * or half (from its last value) of their distance, so roots do not swap; at 1e-6 of the
+ * grid step the failing modes take the k iteration up to the next grid speed and their
+ * followed[] flag (n values, 1 = tracked to the end) is cleared.  Past a branch point on
+ * the real axis the less stable real root is kept.
+ * steps: the first maxsteps speeds taken (may be NULL if maxsteps = 0); *nsteps: their
+ * number (may exceed maxsteps; nsteps may be NULL).  progress (may be NULL) is called
+ * with progress_ctx after each grid speed: done = 1..nv of total = nv. */
+typedef void (*gfst_progress_fn)(void *ctx, int done, int total);
+gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
+                                  int nk, const double *k, const double complex *Q,
+                                  int nv, const double *V, double rho, double b,
+                                  double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
+                                  gfst_progress_fn progress, void *progress_ctx,
+                                  gfst_flutter_res *res, gfst_err *err);
 
 /* Eigenvalues of the aeroelastic state space over V, x = [q; qd; lag states]:
  *   (M - qinf (b/V)^2 A2) qdd + (C - qinf (b/V) A1) qd + (K - qinf A0) q = qinf D xa,
  *   xa' = (V/b) R xa + E qd,   R = diag(Rd)  (ns lag states, A0..A2 n x n, D n x ns, E ns x n).
  * s: n x nv structural roots, tracked by a greedy nearest assignment to predicted roots. */
-int gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
-                    int ns, const double *A0, const double *A1, const double *A2,
-                    const double *D, const double *E, const double *Rd,
-                    int nv, const double *V, double rho, double b,
-                    double complex *s, gfst_flutter_res *res, gfst_err *err);
+gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
+                            int ns, const double *A0, const double *A1, const double *A2,
+                            const double *D, const double *E, const double *Rd,
+                            int nv, const double *V, double rho, double b,
+                            double complex *s, gfst_flutter_res *res, gfst_err *err);
 
 #ifdef __cplusplus
 }

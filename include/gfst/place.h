@@ -57,31 +57,31 @@ typedef struct gfst_place_data {
 /* Rows of the spline of all candidates at na aero points (na x m each): values Bz and
  * streamwise slopes Bx (may be NULL), in the candidates' frame.  For GFST_PLACE_GAF,
  * Qc(:,:,j) is the condensed force of Eq. 31 with these rows in place of the splines. */
-int gfst_place_basis(int spline, int ncand, const double *xy, int na, const double *xy_aero,
-                     double *Bz, double *Bx, gfst_err *err);
+gfst_status gfst_place_basis(int spline, int ncand, const double *xy, int na, const double *xy_aero,
+                             double *Bz, double *Bx, gfst_err *err);
 
 /* The GFST_PLACE_MODES data from the mode shapes at ncp control points (phi_cp and its
  * streamwise slope phi_cpx, ncp x nmodes) and nlp load points (phi_lp): Gz, Gx, Ge
  * (m x m), Rz, Rx, Re (m x nmodes), nz, nx, ne (nmodes).  Candidates must be distinct (and
  * collinear for the beam spline); no mode may vanish at the aero points. */
-int gfst_place_factor(int spline, int ncand, const double *xy, int ncp, const double *xy_cp,
-                      int nlp, const double *xy_lp, int nmodes, const double *phi_cp,
-                      const double *phi_cpx, const double *phi_lp, double *Gz, double *Gx,
-                      double *Ge, double *Rz, double *Rx, double *Re, double *nz, double *nx,
-                      double *ne, gfst_err *err);
+gfst_status gfst_place_factor(int spline, int ncand, const double *xy, int ncp, const double *xy_cp,
+                              int nlp, const double *xy_lp, int nmodes, const double *phi_cp,
+                              const double *phi_cpx, const double *phi_lp, double *Gz, double *Gx,
+                              double *Ge, double *Rz, double *Rx, double *Re, double *nz, double *nx,
+                              double *ne, gfst_err *err);
 
 /* J of nsub subsets: row s of imeas (nsub x nmeas, column-major) holds nmeas distinct
  * indices, row s of iexc (nsub x nexc) nexc distinct ones (the two sets may share
  * candidates).  A subset whose spline is undetermined (collinear points for the plate
  * spline, a singular system) has J = Inf; bad indices or counts are errors. */
-int gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas, int nexc,
-                         const int *iexc, double *J, gfst_err *err);
+gfst_status gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas,
+                                 int nexc, const int *iexc, double *J, gfst_err *err);
 
 /* GFST_PLACE_GAF data: the condensed generalised force Phi_e' Q_em(k_j) Phi_m of a subset
  * (Q: nmodes x nmodes x nk), the quantity its objective compares with Qhh.  An undetermined
  * spline is GFST_ESINGULAR. */
-int gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
-                         const int *iexc, double complex *Q, gfst_err *err);
+gfst_status gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
+                                 const int *iexc, double complex *Q, gfst_err *err);
 
 /* Genetic algorithm over index subsets. */
 typedef struct gfst_place_ga_opts {
@@ -114,9 +114,9 @@ gfst_place_ga_opts gfst_place_ga_default_opts(void);
  * early; rows beyond are NaN); *nevals objective evaluations (distinct subsets: a subset
  * met again is not evaluated again).  No feasible subset found: GFST_EARG naming the
  * constraint; no finite J: GFST_ENOCONV. */
-int gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const gfst_place_ga_opts *o,
-                  int *meas, int *exc, double *J, double *history, int *ngen, long *nevals,
-                  gfst_err *err);
+gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const gfst_place_ga_opts *o,
+                          int *meas, int *exc, double *J, double *history, int *ngen, long *nevals,
+                          gfst_err *err);
 
 #ifdef __cplusplus
 }

@@ -26,7 +26,7 @@ static gfst_uff_file read_ok(const char *path, unsigned flags)
     return f;
 }
 
-static int parse_str(const char *s, unsigned flags, gfst_uff_file *f, gfst_err *e)
+static gfst_status parse_str(const char *s, unsigned flags, gfst_uff_file *f, gfst_err *e)
 {
     gfst_err_clear(e);
     return gfst_uff_parse(s, strlen(s), "mem.uff", flags, f, e);
