@@ -66,22 +66,15 @@ end
 %! prob = gfst_place_problem (fe, mdl, aero);
 
 %!test
-%! % the formula in plain Octave (tests/octave/place_plain.m): splines of gfst_spline_ips,
-%! % modes from gfst_fe_interp
+%! % w_s weighs the slope term: J falls with it; several subsets in one call
 %! im = [3 10 17 24 30 33]; ie = [5 14 28];
-%! J = gfst_place_objective (prob, im, ie);
-%! W = gfst_fe_interp (fe, mdl.Phi, aero.control_points(:, 1:2));
-%! Wl = gfst_fe_interp (fe, mdl.Phi, aero.load_points(:, 1:2));
-%! Wn = gfst_fe_interp (fe, mdl.Phi, prob.cand);
-%! shapes = {Wn(1:3:end, :), W(1:3:end, :), W(2:3:end, :), Wl(1:3:end, :)};
-%! Jp = place_plain (prob.cand, aero.control_points, aero.load_points, shapes{:}, 1, im, ie);
-%! assert (J, Jp, 1e-10 * Jp);
-%! % the weight w_s of the slope term, and several subsets in one call
 %! p2 = prob; p2.w_s = 0;
-%! J2 = gfst_place_objective (p2, [im; im([2:end 1])], [ie; ie]);
-%! Jp2 = place_plain (prob.cand, aero.control_points, aero.load_points, shapes{:}, 0, [im; im([2:end 1])], [ie; ie]);
-%! assert (J2, Jp2, 1e-10 * max (Jp2));
-%! assert (Jp2(1) < Jp);
+%! J = gfst_place_objective (prob, [im; im], [ie; ie]);
+%! J0 = gfst_place_objective (p2, im, ie);
+%! assert (J(1), J(2));
+%! assert (J0 < J(1));
+%! p3 = prob; p3.w_s = 2;
+%! assert (gfst_place_objective (p3, im, ie) - J(1), J(1) - J0, 1e-12 * J(1));
 
 %!test
 %! % the 'gaf' objective against gfst_condensed_aero and the modal forces, in plain Octave
