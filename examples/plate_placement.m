@@ -10,7 +10,7 @@
 % Phi_e' Qem Phi_m against the modal one, and the flutter of the ideal condensed system
 % (the structure under the condensed forces, p-k on Phi_e' Qem Phi_m) against the flutter
 % of the modal forces (p-k on the modal GAF).  Plate, mesh, wall image and the modes kept:
-% paper_plate.m.  Writes ../out/plate_placement.png.
+% paper_plate.m.  'none': no flutter from 150 to 900 m/s.  Writes ../out/plate_placement.png.
 % Run from examples/:  octave-cli plate_placement.m
 warning ('off', 'Octave:gnuplot-graphics');
 addpath ('../octave');
@@ -78,8 +78,12 @@ fprintf ('\nIdeal condensed system vs the modal-GAF flutter (%.1f m/s, %.2f Hz);
 fprintf ('%5s %5s %9s %9s %10s %9s %9s\n', 'n_exc', 'n_meas', 'J', 'GAF err', 'V_F (m/s)', 'dV_F', 'f_F (Hz)');
 for a = 1:ne
   for c = 1:nm
-    fprintf ('%5d %5d %9.4f %9.3f %10.1f %8.1f%% %9.2f\n', n_exc(a), n_meas(c), J(a, c), Jg(a, c), ...
-             Vf(a, c), 100 * err(a, c), ff(a, c));
+    if isnan (Vf(a, c))
+      fprintf ('%5d %5d %9.4f %9.3f %10s %9s %9s\n', n_exc(a), n_meas(c), J(a, c), Jg(a, c), 'none', '-', '-');
+    else
+      fprintf ('%5d %5d %9.4f %9.3f %10.1f %8.1f%% %9.2f\n', n_exc(a), n_meas(c), J(a, c), Jg(a, c), ...
+               Vf(a, c), 100 * err(a, c), ff(a, c));
+    end
   end
 end
 % smallest counts within tol (fewest points, then fewest shakers), both V_F and f_F
