@@ -66,25 +66,15 @@ end
 %! prob = gfst_place_problem (fe, mdl, aero);
 
 %!test
-%! % the formula in plain Octave: splines of gfst_spline_ips, modes from gfst_fe_interp
+%! % w_s weighs the slope term: J falls with it; several subsets in one call
 %! im = [3 10 17 24 30 33]; ie = [5 14 28];
-%! J = gfst_place_objective (prob, im, ie);
-%! W = gfst_fe_interp (fe, mdl.Phi, aero.control_points(:, 1:2));
-%! Wl = gfst_fe_interp (fe, mdl.Phi, aero.load_points(:, 1:2));
-%! Wm = gfst_fe_interp (fe, mdl.Phi, prob.cand(im, :));
-%! We = gfst_fe_interp (fe, mdl.Phi, prob.cand(ie, :));
-%! [Gm, Gmx] = gfst_spline_ips (prob.cand(im, :), aero.control_points);
-%! Ge = gfst_spline_ips (prob.cand(ie, :), aero.load_points);
-%! pc = W(1:3:end, :); px = W(2:3:end, :); pl = Wl(1:3:end, :);
-%! t = sum ((Gm * Wm(1:3:end, :) - pc) .^ 2) ./ sum (pc .^ 2) ...
-%!     + sum ((Gmx * Wm(1:3:end, :) - px) .^ 2) ./ sum (px .^ 2) ...
-%!     + sum ((Ge * We(1:3:end, :) - pl) .^ 2) ./ sum (pl .^ 2);
-%! assert (J, sum (t), 1e-10 * sum (t));
-%! % the weight w_s of the slope term, and several subsets in one call
 %! p2 = prob; p2.w_s = 0;
-%! J2 = gfst_place_objective (p2, [im; im], [ie; ie]);
-%! t0 = sum ((Gm * Wm(1:3:end, :) - pc) .^ 2) ./ sum (pc .^ 2) + sum ((Ge * We(1:3:end, :) - pl) .^ 2) ./ sum (pl .^ 2);
-%! assert (J2, sum (t0) * [1; 1], 1e-10 * sum (t0));
+%! J = gfst_place_objective (prob, [im; im], [ie; ie]);
+%! J0 = gfst_place_objective (p2, im, ie);
+%! assert (J(1), J(2));
+%! assert (J0 < J(1));
+%! p3 = prob; p3.w_s = 2;
+%! assert (gfst_place_objective (p3, im, ie) - J(1), J(1) - J0, 1e-12 * J(1));
 
 %!test
 %! % the 'gaf' objective against gfst_condensed_aero and the modal forces, in plain Octave

@@ -140,7 +140,8 @@ typedef struct work {
     gfst_spline_frame f;              /* the candidates' frame */
     int np, mmax;
     double *xs, *ys, *C, *Ym, *Ye;
-    lapack_int *ipiv;
+    lapack_int *ipiv;                 /* 2 mmax: pivots, and the condition estimate's iwork */
+    double *lwork;                    /* 4 mmax */
     int *gm, *ge;                     /* the subsets' columns in the factored data */
     double complex *T, *Qk;
 } work;
@@ -153,6 +154,7 @@ static void work_free(work *w)
     free(w->Ym);
     free(w->Ye);
     free(w->ipiv);
+    free(w->lwork);
     free(w->gm);
     free(w->ge);
     free(w->T);
@@ -172,12 +174,13 @@ static gfst_status work_new(const gfst_place_data *d, int nmax, work *w, gfst_er
     w->C = malloc((size_t)m * m * sizeof *w->C);
     w->Ym = malloc((size_t)m * d->nmodes * sizeof *w->Ym);
     w->Ye = malloc((size_t)m * d->nmodes * sizeof *w->Ye);
-    w->ipiv = malloc((size_t)m * sizeof *w->ipiv);
+    w->ipiv = malloc(2 * (size_t)m * sizeof *w->ipiv);
+    w->lwork = malloc(4 * (size_t)m * sizeof *w->lwork);
     w->gm = malloc((size_t)m * sizeof *w->gm);
     w->ge = malloc((size_t)m * sizeof *w->ge);
     w->T = malloc((size_t)m * d->nmodes * sizeof *w->T);
     w->Qk = malloc((size_t)d->nmodes * d->nmodes * sizeof *w->Qk);
-    if (!w->xs || !w->ys || !w->C || !w->Ym || !w->Ye || !w->ipiv || !w->gm || !w->ge || !w->T || !w->Qk) {
+    if (!w->xs || !w->ys || !w->C || !w->Ym || !w->Ye || !w->ipiv || !w->lwork || !w->gm || !w->ge || !w->T || !w->Qk) {
         work_free(w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
     }
@@ -198,7 +201,7 @@ static int solve_set(work *w, int n, const int *idx, double *Y, int *g)
     if (gfst_spline_points(d->spline, n, w->xs, w->ys, "set", &fs, NULL) != GFST_OK)
         return 1;   /* collinear (plate spline) or coincident points */
     gfst_spline_system(&w->f, n, w->xs, w->ys, w->C, m);
-    if (gfst_spline_lu(m, w->C, w->ipiv, "set", NULL) != GFST_OK)
+    if (gfst_spline_lu(m, w->C, w->ipiv, w->lwork, w->ipiv + m, "set", NULL) != GFST_OK)
         return 1;
     for (int i = 0; i < d->nmodes; i++) {
         double *y = Y + (size_t)m * i;
@@ -207,7 +210,7 @@ static int solve_set(work *w, int n, const int *idx, double *Y, int *g)
         for (int q = 0; q < n; q++)
             y[np + q] = d->phi[idx[q] + (size_t)nc * i];
     }
-    LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', m, d->nmodes, w->C, m, w->ipiv, Y, m);
+    LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', m, d->nmodes, w->C, m, w->ipiv, Y, m);
     for (int q = 0; q < np; q++)
         g[q] = q;
     for (int q = 0; q < n; q++)
@@ -311,19 +314,33 @@ static gfst_status check_set(const gfst_place_data *d, int n, const int *idx, co
     return GFST_OK;
 }
 
-gfst_status gfst_place_objective(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
-                                 const int *iexc, double *J, gfst_err *err)
+gfst_status gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas,
+                                 int nexc, const int *iexc, double *J, gfst_err *err)
 {
     int rc;
-    if ((rc = check_data(d, err)) || (rc = check_set(d, nmeas, imeas, "imeas", err)) ||
-        (rc = check_set(d, nexc, iexc, "iexc", err)))
+    if ((rc = check_data(d, err)))
         return rc;
+    if (nsub < 1 || !imeas || !iexc || !J)
+        return gfst_fail(err, GFST_ESIZE, "nsub", "there must be at least one subset");
+    int *m = malloc(((size_t)nmeas + nexc + 2) * sizeof *m), *e = m + nmeas + 1;
     work w;
-    if ((rc = work_new(d, nmeas > nexc ? nmeas : nexc, &w, err)))
+    if (!m)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    if ((rc = work_new(d, nmeas > nexc ? nmeas : nexc, &w, err))) {
+        free(m);
         return rc;
-    *J = evaluate(&w, nmeas, imeas, nexc, iexc);
+    }
+    for (int s = 0; s < nsub && !rc; s++) {
+        for (int q = 0; q < nmeas; q++)
+            m[q] = imeas[s + (size_t)nsub * q];
+        for (int q = 0; q < nexc; q++)
+            e[q] = iexc[s + (size_t)nsub * q];
+        if (!(rc = check_set(d, nmeas, m, "imeas", err)) && !(rc = check_set(d, nexc, e, "iexc", err)))
+            J[s] = evaluate(&w, nmeas, m, nexc, e);
+    }
     work_free(&w);
-    return GFST_OK;
+    free(m);
+    return rc;
 }
 
 gfst_status gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
@@ -413,7 +430,8 @@ typedef struct ga {
     long nevals;
     double best;
     int *bestg;
-    int *tmp;                       /* 2 ng scratch */
+    int *tmp;                       /* 3 (ng + 1) scratch */
+    int *trial;                     /* ng: a trial genome of the local search */
 } ga;
 
 static int dist_ok(const ga *s, const part *pt, int c, const int *set, int n, int skip)
@@ -554,6 +572,44 @@ static double fitness(ga *s, const int *g)
     return J;
 }
 
+/* First-improvement local search from genome g (J its objective): single points moved to
+ * one of their nearest candidates while J falls; returns the final J. */
+static double polish(ga *s, int *g, double J)
+{
+    int *t = s->trial;
+    for (int pass = 0; pass < 100; pass++) {
+        int improved = 0;
+        for (int k = 0; k < 2; k++) {
+            const part *pt = &s->p[k];
+            int off = k ? s->p[0].n : 0;
+            for (int q = 0; q < pt->n; q++) {
+                int cur = g[off + q];
+                if (pt->isfixed[cur])
+                    continue;
+                for (int j = 0; j < GA_KNN; j++) {
+                    int c = s->knn[(size_t)GA_KNN * cur + j];
+                    if (c < 0 || !pt->allow[c] || pt->isfixed[c] || member(c, g + off, pt->n, -1) ||
+                        !dist_ok(s, pt, c, g + off, pt->n, q))
+                        continue;
+                    memcpy(t, g, (size_t)s->ng * sizeof *t);
+                    t[off + q] = c;
+                    sort_int(t + off, pt->n);
+                    double Jt = fitness(s, t);
+                    if (Jt < J) {
+                        memcpy(g, t, (size_t)s->ng * sizeof *g);
+                        J = Jt;
+                        improved = 1;
+                        break;
+                    }
+                }
+            }
+        }
+        if (!improved)
+            break;
+    }
+    return J;
+}
+
 static int tournament(ga *s, const double *J, int P, int t)
 {
     int w = rng_int(&s->r, P);
@@ -593,6 +649,7 @@ static void ga_free(ga *s)
     free(s->used);
     free(s->bestg);
     free(s->tmp);
+    free(s->trial);
     work_free(&s->w);
 }
 
@@ -679,6 +736,7 @@ gfst_place_ga_opts gfst_place_ga_default_opts(void)
     o.tournament = 3;
     o.elite = 2;
     o.stall = 0;
+    o.local = 10;
     o.crossover = 0.9;
     o.mutation = -1.0;
     o.seed = 1;
@@ -699,6 +757,8 @@ static gfst_status check_opts(const gfst_place_ga_opts *o, gfst_err *err)
         return gfst_fail(err, GFST_EARG, "elite", "elite must be from 0 to population - 1");
     if (o->stall < 0)
         return gfst_fail(err, GFST_EARG, "stall", "stall must not be negative");
+    if (o->local < 0)
+        return gfst_fail(err, GFST_EARG, "local", "local must not be negative");
     if (!(o->crossover >= 0.0 && o->crossover <= 1.0))
         return gfst_fail(err, GFST_EARG, "crossover", "crossover must lie in [0, 1]");
     if (!(o->mutation <= 1.0) || isnan(o->mutation))
@@ -745,12 +805,13 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
     s.knn = malloc((size_t)GA_KNN * d->ncand * sizeof *s.knn);
     s.bestg = malloc((size_t)ng * sizeof *s.bestg);
     s.tmp = malloc(3 * (size_t)(ng + 1) * sizeof *s.tmp);
+    s.trial = malloc((size_t)ng * sizeof *s.trial);
     pop = malloc((size_t)P * ng * sizeof *pop);
     nxt = malloc((size_t)P * ng * sizeof *nxt);
     PJ = malloc((size_t)P * sizeof *PJ);
     NJ = malloc((size_t)P * sizeof *NJ);
     rk = malloc((size_t)P * sizeof *rk);
-    if (!s.keys || !s.vals || !s.used || !s.knn || !s.bestg || !s.tmp || !pop || !nxt || !PJ || !NJ || !rk) {
+    if (!s.keys || !s.vals || !s.used || !s.knn || !s.bestg || !s.tmp || !s.trial || !pop || !nxt || !PJ || !NJ || !rk) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
         goto done;
     }
@@ -812,6 +873,9 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
                 mutate_one(&s, c);
             NJ[i] = fitness(&s, c);
         }
+        /* memetic step: the local search refines the best individual now and then */
+        if (o->local > 0 && o->elite > 0 && (gen + 1) % o->local == 0 && isfinite(NJ[0]))
+            NJ[0] = polish(&s, nxt, NJ[0]);
         int *t = pop;
         pop = nxt;
         nxt = t;
@@ -824,6 +888,10 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
     if (history)
         for (int g = gen + 1; g <= G; g++)
             history[g] = history[(size_t)G + 1 + g] = NAN;
+    if (o->local > 0 && isfinite(s.best)) {
+        memcpy(s.tmp, s.bestg, (size_t)ng * sizeof *s.tmp);
+        polish(&s, s.tmp, s.best);   /* fitness() keeps the best ever in s.bestg */
+    }
     if (!isfinite(s.best)) {
         rc = gfst_fail(err, GFST_ENOCONV, "cand",
                        "every subset the genetic algorithm met has an undetermined spline (J = Inf)");

@@ -70,11 +70,12 @@ gfst_status gfst_place_factor(int spline, int ncand, const double *xy, int ncp, 
                               double *Ge, double *Rz, double *Rx, double *Re, double *nz, double *nx,
                               double *ne, gfst_err *err);
 
-/* J of one subset: nmeas distinct indices imeas, nexc distinct indices iexc (the two sets
- * may share candidates).  A subset whose spline is undetermined (collinear points for the plate
+/* J of nsub subsets: row s of imeas (nsub x nmeas, column-major) holds nmeas distinct
+ * indices, row s of iexc (nsub x nexc) nexc distinct ones (the two sets may share
+ * candidates).  A subset whose spline is undetermined (collinear points for the plate
  * spline, a singular system) has J = Inf; bad indices or counts are errors. */
-gfst_status gfst_place_objective(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
-                                 const int *iexc, double *J, gfst_err *err);
+gfst_status gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas,
+                                 int nexc, const int *iexc, double *J, gfst_err *err);
 
 /* GFST_PLACE_GAF data: the condensed generalised force Phi_e' Q_em(k_j) Phi_m of a subset
  * (Q: nmodes x nmodes x nk), the quantity its objective compares with Qhh.  An undetermined
@@ -89,6 +90,9 @@ typedef struct gfst_place_ga_opts {
     int tournament;      /* tournament size (>= 1) */
     int elite;           /* best individuals copied unchanged (0 .. population - 1) */
     int stall;           /* stop after this many generations without improvement (0: never) */
+    int local;           /* every this many generations, and at the end, a local search from
+                          * the best (points moved to their 8 nearest candidates while J
+                          * falls); 0: none */
     double crossover;    /* probability that a child mixes two parents (else copies one) */
     double mutation;     /* probability per free gene of a move (< 0: 1 / (nmeas + nexc)) */
     uint64_t seed;       /* random stream (same seed, same result) */
@@ -99,8 +103,9 @@ typedef struct gfst_place_ga_opts {
     const int *fixed_meas, *fixed_exc;
 } gfst_place_ga_opts;
 
-/* Defaults: population 50, generations 100, tournament 3, elite 2, no stall stop,
- * crossover 0.9, mutation 1/(nmeas + nexc), seed 1, no constraints. */
+/* Defaults: population 50, generations 100, tournament 3, elite 2, no stall stop, local
+ * search every 10 generations, crossover 0.9, mutation 1/(nmeas + nexc), seed 1, no
+ * constraints. */
 gfst_place_ga_opts gfst_place_ga_default_opts(void);
 
 /* Run the GA.  Outputs: the best subset meas (nmeas), exc (nexc), sorted, and its J
