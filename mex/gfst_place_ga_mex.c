@@ -1,7 +1,8 @@
 /* [meas, exc, J, history, nevals, ngen] = gfst_place_ga_mex(prob, nmeas, nexc, opts): the
  * genetic algorithm of gfst_place_points.  opts: population, generations, tournament,
  * elite, stall, local, crossover, mutation, seed, dmin_meas, dmin_exc, allow_meas, allow_exc
- * (ncand flags), fixed_meas, fixed_exc (1-based). */
+ * (ncand flags), fixed_meas, fixed_exc (1-based).  cb: a function handle called as cb(g)
+ * after each generation g = 0..generations, or []. */
 #include <math.h>
 
 #include "gfst_mex_place.h"
@@ -49,10 +50,19 @@ static mxArray *index_row(const int *idx, int n)
     return a;
 }
 
+/* Progress: feval(cb, generation). */
+static void progress_cb(void *ctx, int done, int total)
+{
+    (void)total;
+    mxArray *in[2] = {(mxArray *)ctx, mxCreateDoubleScalar(done)};
+    mexCallMATLAB(0, NULL, 2, in, "feval");
+    mxDestroyArray(in[1]);
+}
+
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_place_points";
-    gfst_mex_nargs(fn, nrhs, 4, 4, nlhs, 6);
+    gfst_mex_nargs(fn, nrhs, 4, 5, nlhs, 6);
     gfst_place_data d;
     gfst_mex_place_data(fn, prhs[0], &d);
     int nmeas = (int)gfst_mex_scalar(fn, prhs[1], "nmeas"), nexc = (int)gfst_mex_scalar(fn, prhs[2], "nexc");
@@ -81,6 +91,12 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     g.fixed_exc = opt_index(fn, o, "fixed_exc", nc, &g.nfixed_exc);
     if (g.generations < 0 || g.generations > 1000000)
         gfst_mex_error(fn, "gfst:badValue", "generations must be an integer from 0 to 1e6");
+    if (nrhs > 4 && !mxIsEmpty(prhs[4])) {
+        if (!mxIsClass(prhs[4], "function_handle"))
+            gfst_mex_error(fn, "gfst:badType", "the progress callback must be a function handle");
+        g.progress = progress_cb;
+        g.progress_ctx = (void *)prhs[4];
+    }
     int *meas = gfst_mex_alloc(fn, (size_t)nmeas * sizeof *meas);
     int *exc = gfst_mex_alloc(fn, (size_t)nexc * sizeof *exc);
     double J, *hist;

@@ -39,6 +39,8 @@
 % @item 'fixed'
 % struct with fields @code{meas} and/or @code{exc}: candidates always chosen (counted in
 % @var{nmeas}, @var{nexc})
+% @item 'progress'
+% true: print one updating line over the generations (default false)
 % @end table
 %
 % @var{sel} has @code{meas}, @code{exc} (sorted indices), @code{xy_meas}, @code{xy_exc}
@@ -71,7 +73,7 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
     error ('gfst:badValue', '%s: nexc (%d) must not exceed the number of candidates (%d)', fn, nexc, nc);
   end
   o = gfst_opts (fn, struct ('population', 50, 'generations', 100, 'tournament', 3, 'elite', 2, ...
-                             'crossover', 0.9, 'mutation', [], 'stall', 0, 'local_search', 10, 'seed', 1, ...
+                             'crossover', 0.9, 'mutation', [], 'stall', 0, 'local_search', 10, 'seed', 1, 'progress', false, ...
                              'min_distance', 0, 'exclude', [], 'fixed', struct ()), varargin);
   gfst_check (fn, 'population', o.population, 'real', 'scalar', 'integer', 'range', [4 1e5]);
   gfst_check (fn, 'generations', o.generations, 'real', 'scalar', 'integer', 'range', [0 1e6]);
@@ -99,8 +101,15 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
               'elite', o.elite, 'stall', o.stall, 'local', o.local_search, 'crossover', o.crossover, 'mutation', o.mutation, ...
               'seed', o.seed, 'dmin_meas', dmin(1), 'dmin_exc', dmin(2), 'allow_meas', double (allow_m), ...
               'allow_exc', double (allow_e), 'fixed_meas', fix_m, 'fixed_exc', fix_e);
+  gfst_check (fn, 'progress', o.progress, 'scalar');
+  h = gfst_progress ('start', 'genetic algorithm, generations', o.generations, o.progress);
+  cb = [];
+  if o.progress
+    cb = @(g) gfst_progress ('update', h, g);
+  end
   try
-    [m, e, J, hist, nev, ngen] = gfst_place_ga_mex (prob, nmeas, nexc, c);
+    [m, e, J, hist, nev, ngen] = gfst_place_ga_mex (prob, nmeas, nexc, c, cb);
+    gfst_progress ('done', h);
   catch err
     % the C library names its fields; the user gave min_distance, exclude and fixed
     msg = regexprep (err.message, 'dmin_(meas|exc)', 'min_distance');
@@ -184,6 +193,16 @@ end
 %! prob = gfst_place_problem (fe, mdl, aero);
 %! [gx, gy] = meshgrid ([0.55 0.7 0.85 1.0], [0.08 0.2 0.32 0.44]);
 %! prob16 = gfst_place_problem (fe, mdl, aero, [gx(:) gy(:)], 'modes', 1:3);
+
+%!test
+%! % 'progress': one line rewritten per generation, the same result, quiet by default
+%! out = evalc ('[s1, i1] = gfst_place_points (prob16, 3, 3, ''generations'', 4, ''progress'', true);');
+%! lines = strsplit (out, char (13));
+%! assert (~isempty (strfind (lines{2}, 'genetic algorithm, generations: 0/4')));
+%! assert (~isempty (regexp (lines{end}, '4/4 \(100%\), done in [0-9.]+ s', 'once')));
+%! [s2, i2] = gfst_place_points (prob16, 3, 3, 'generations', 4);
+%! assert ([s1.meas s1.exc s1.J], [s2.meas s2.exc s2.J]);
+%! assert (evalc ('gfst_place_points (prob16, 3, 3, ''generations'', 4);'), '');
 
 %!test
 %! % 3 + 3 points out of 16: the GA finds the exhaustive optimum in at least 9 of 10 seeds,

@@ -845,6 +845,8 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
             history[gen] = nf ? b : INFINITY;
             history[(size_t)G + 1 + gen] = nf ? sum / nf : NAN;
         }
+        if (o->progress)
+            o->progress(o->progress_ctx, gen, G);
         if (gen == G || (o->stall > 0 && since >= o->stall))
             break;
         for (int i = 0; i < P; i++) {

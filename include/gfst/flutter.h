@@ -65,7 +65,6 @@ gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const doubl
  * steps: the first maxsteps speeds taken (may be NULL if maxsteps = 0); *nsteps: their
  * number (may exceed maxsteps; nsteps may be NULL).  progress (may be NULL) is called
  * with progress_ctx after each grid speed: done = 1..nv of total = nv. */
-typedef void (*gfst_progress_fn)(void *ctx, int done, int total);
 gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
                                   int nk, const double *k, const double complex *Q,
                                   int nv, const double *V, double rho, double b,

@@ -101,11 +101,13 @@ typedef struct gfst_place_ga_opts {
     const unsigned char *allow_exc;
     int nfixed_meas, nfixed_exc;         /* candidates always in the set (counted in nmeas, nexc) */
     const int *fixed_meas, *fixed_exc;
+    gfst_progress_fn progress;           /* called after each generation (done = 0..generations), */
+    void *progress_ctx;                  /* or NULL */
 } gfst_place_ga_opts;
 
 /* Defaults: population 50, generations 100, tournament 3, elite 2, no stall stop, local
  * search every 10 generations, crossover 0.9, mutation 1/(nmeas + nexc), seed 1, no
- * constraints. */
+ * constraints, no progress callback. */
 gfst_place_ga_opts gfst_place_ga_default_opts(void);
 
 /* Run the GA.  Outputs: the best subset meas (nmeas), exc (nexc), sorted, and its J

@@ -51,6 +51,9 @@ gfst_status gfst_fail(gfst_err *e, int code, const char *arg, const char *fmt, .
 /* Clear an error record. */
 void gfst_err_clear(gfst_err *e);
 
+/* Progress of long work: called with its context after each unit (done of total). */
+typedef void (*gfst_progress_fn)(void *ctx, int done, int total);
+
 #ifdef __cplusplus
 }
 #endif
