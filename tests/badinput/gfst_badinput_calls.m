@@ -1,0 +1,124 @@
+function [calls, F] = gfst_badinput_calls ()
+% [calls, F] = gfst_badinput_calls (): one valid call per public function, for the
+% bad-input matrix.  calls(i).fn is the function, calls(i).nout its number of outputs,
+% calls(i).args a string that evaluates (with the fixtures F in scope) to the cell of
+% valid arguments.  To cover a new function add one line to the table below (and a
+% fixture to F if it needs a model).  Models are small so that each case runs fast.
+  F = fixtures ();
+  tab = {
+    % function                  nout  arguments
+    'gfst_aero_mesh',             1,  '{F.panel}'
+    'gfst_block',                 1,  '{F.d0, ''k'', ''gain'', ''K'', [1 2; 3 4]}'
+    'gfst_condensed_aero',        1,  '{F.aero, 0.2, [0.05 0.4], 0.375, F.xm, F.xe}'
+    'gfst_connect',               1,  '{F.dck, ''c'', ''k.u''}'
+    'gfst_coupled_modes',         3,  '{F.sys}'
+    'gfst_db2gain',               1,  '{[28.4 26.7]}'
+    'gfst_diagram',               1,  '{}'
+    'gfst_dlm',                   1,  '{F.aero, 0.5, [0 0.4], 0.375}'
+    'gfst_dlm_kernel',            2,  '{[1.3 -0.7 2], [0.4 0.8 -1.5], [0.3 -0.2 0.7], 0.2, -0.3, 0.5, 1.7}'
+    'gfst_fe_beam',               1,  '{[0 0 0], [1 2 2], F.sec, F.mat, 4}'
+    'gfst_fe_clamp',              1,  '{F.fe, ''edge'', 4}'
+    'gfst_fe_dof',                3,  '{F.fec, [0.74 0.52; 1 1], ''w''}'
+    'gfst_fe_interp',             2,  '{F.fec, F.Phi_fe, [0.5 0.25; 0.31 0.47]}'
+    'gfst_fe_mass',               1,  '{F.fe, [0.3 0.4; 1 1], [0.023 0.05]}'
+    'gfst_fe_matrices',           2,  '{F.fec}'
+    'gfst_fe_plate',              1,  '{[0 0; 2 0; 2 1; 0 1], 0.01, 70e9, 0.3, 2700, 4, 2}'
+    'gfst_fe_plot',               1,  '{F.fec, F.u_fe}'
+    'gfst_fe_spring',             1,  '{F.feb, [1 5], ''w'', 1000}'
+    'gfst_flutter_pk',            1,  '{F.Mh, zeros(2), F.Kh, F.k, F.Q, F.V, 1, 1}'
+    'gfst_flutter_ss',            1,  '{F.Mh, zeros(2), F.Kh, F.rfa, F.V, 1, 1}'
+    'gfst_force_frf',             1,  '{F.sys, [0 0.5 1.7 3.2 10]}'
+    'gfst_frf_estimate',          2,  '{F.u_est, F.y_est, 100, ''nfft'', 64}'
+    'gfst_frf_stepped_sine',      2,  '{F.u_st, F.y_st, 200, F.st}'
+    'gfst_gaf',                   1,  '{F.aero, 0.2, [0 0.3], 0.375, F.xs, F.Phi_s}'
+    'gfst_inverse_frf',           1,  '{F.sys, [0.5 1.7 3.2]}'
+    'gfst_linearize',             1,  '{F.dloop}'
+    'gfst_modal',                 1,  '{diag([2 1 1]), [300 -100 0; -100 200 -100; 0 -100 100], 3, 0.02}'
+    'gfst_modal_from_modes',      1,  '{[10 25], 0.02, [1 0.5; 0.3 -1; 0.1 0.2], [2 3]}'
+    'gfst_plot_vg',               1,  '{F.fl}'
+    'gfst_rfa',                   1,  '{F.k, F.Q, ''roger'', [-0.2; -0.9]}'
+    'gfst_rfa_eval',              1,  '{F.rfa, [0 0.3 2]}'
+    'gfst_rfa_ss',                1,  '{F.rfa, 80, 0.5, 1500}'
+    'gfst_save_plot',             0,  '{F.fig, [tempname() ''.png''], [320 240]}'
+    'gfst_set_param',             1,  '{F.dk, ''k'', ''K'', 5}'
+    'gfst_shaker',                1,  '{[0.153 0.238], [6340.5 8439.8], [2.056 3.048], [26.3 21.6]}'
+    'gfst_shaker_identify',       1,  '{F.t_id, F.y1_id, F.y2_id, 0.1}'
+    'gfst_signal_burst_random',   2,  '{1000, 0.5, 2, ''burst'', 0.6, ''seed'', 7}'
+    'gfst_signal_chirp',          2,  '{1000, 0.5, 5, 80}'
+    'gfst_signal_stepped_sine',   3,  '{200, [3 4 5]}'
+    'gfst_simulate',              1,  '{F.dlag, 0.5, 1e-2}'
+    'gfst_spline_beam',           2,  '{F.xs_beam, [0 0.05; 0.5 0.3; 1 0.5]}'
+    'gfst_spline_ips',            2,  '{[0 0; 1 0; 0 1; 1 1; 0.3 0.6; 0.8 0.2], [0.5 0.5; 2 -1; 0.1 0.9]}'
+    'gfst_ss_simulate',           2,  '{F.ss, ones(50, 1), 50}'
+    'gfst_sscs',                  1,  '{F.mdl, F.sh, [3 1]}'
+    'gfst_sscs_ss',               1,  '{F.sys, [1 2]}'
+    'gfst_theodorsen',            2,  '{[0 0.1 0.5], -0.2}'
+    'gfst_uff_read',              1,  '{F.uff_file}'
+    'gfst_uff_write',             0,  '{[tempname() ''.uff''], F.uff_ds}'
+  };
+  calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3));
+end
+
+function F = fixtures ()
+  F.panel = struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.25 1.5 0], 'c4', 0.5, 'nspan', 4, 'nchord', 3);
+  F.aero = gfst_aero_mesh (F.panel);
+  F.xm = [0.1 0.1; 0.9 0.2; 0.4 1.4; 0.7 1.3];
+  F.xe = [0.2 0.3; 0.8 0.4; 0.5 1.2];
+  F.xs = [F.xm; F.xe];
+  F.Phi_s = [ones(7, 1), -(F.xs(:, 1) - 0.3)];
+  F.d0 = gfst_diagram ();
+  F.dk = gfst_block (F.d0, 'k', 'gain', 'K', 2);
+  F.dck = gfst_block (F.dk, 'c', 'constant');
+  d = gfst_block (F.d0, 'u', 'step');
+  d = gfst_block (d, 'lag', 'transfer_function', 'num', 1, 'den', [0.5 1]);
+  d = gfst_block (d, 'y', 'logger');
+  d = gfst_connect (d, 'u', 'lag');
+  F.dlag = gfst_connect (d, 'lag', 'y');
+  d = gfst_block (F.d0, 'r', 'constant', 'value', 0);
+  d = gfst_block (d, 'e', 'sum', 'signs', '+-');
+  d = gfst_block (d, 'p', 'transfer_function', 'num', 2, 'den', [1 3 0]);
+  d = gfst_block (d, 'y', 'logger');
+  d = gfst_connect (d, 'r', 'e.1');
+  d = gfst_connect (d, 'p', 'e.2');
+  d = gfst_connect (d, 'e', 'p');
+  F.dloop = gfst_connect (d, 'p', 'y');
+  M = diag ([1 2 1.5]); K = [400 -200 0; -200 500 -300; 0 -300 300];
+  F.mdl = gfst_modal (M, K, 3, 0.02);
+  F.sh = gfst_shaker ([0.1 0.2], [50 80], [0.5 0.7], [3 5], 'fa', [0 2]);
+  F.sys = gfst_sscs (F.mdl, F.sh, [3 1]);
+  F.sec = struct ('A', 1e-4, 'Iy', 2e-9, 'Iz', 3e-9, 'J', 4e-9);
+  F.mat = struct ('E', 70e9, 'G', 26e9, 'rho', 2700);
+  F.fe = gfst_fe_plate ([0 0; 2 0; 2 1; 0 1], 0.01, 70e9, 0.3, 2700, 4, 2);
+  F.fec = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 70e9, 0.3, 2700, 2, 2), 'edge', 1);
+  F.Phi_fe = reshape (mod (1:2*size (F.fec.dof, 1), 7) / 7, [], 2);
+  F.u_fe = F.Phi_fe(:, 1);
+  F.feb = gfst_fe_beam ([0 0 0], [1 0 0], struct ('A', 1e-4, 'Iy', 1e-9), struct ('E', 70e9, 'rho', 2700), 4, 'planar');
+  % typical section (Hodges and Pierce), Theodorsen forces
+  a = -1/5; xt = 0.1; mu = 20; r2 = 6/25; sig = 2/5; m = mu * pi;
+  F.Mh = m * [1 xt; xt r2];  F.Kh = m * diag ([sig^2, r2]);
+  F.k = [0, logspace(-2, log10 (2), 12)]';
+  F.Q = gfst_theodorsen (F.k, a);
+  F.V = linspace (0.5, 3, 11);
+  F.rfa = gfst_rfa (F.k, F.Q, 'ms', 2);
+  F.fl = gfst_flutter_pk (F.Mh, zeros (2), F.Kh, F.k, F.Q, F.V, 1, 1);
+  F.ss = struct ('A', -3, 'B', 2, 'C', 1, 'D', 0);
+  n = 512;
+  u = sin ((1:n)' * [0.3 0.71]) + cos ((1:n)' * [1.1 0.37]);
+  F.u_est = u;
+  F.y_est = u * [1 0.5; -0.3 2].' + 0.01 * cos ((1:n)' * [2.3 0.9]);
+  [F.u_st, ~, F.st] = gfst_signal_stepped_sine (200, [3 4 5], 'duration', [0.5 0.5], 'settle', 0.1);
+  F.y_st = 2 * F.u_st;
+  fs = 1024; F.t_id = (0:1/fs:1)';
+  w1 = sqrt (6340.5 / 0.153); z1 = 2.056 / (2 * sqrt (6340.5 * 0.153));
+  w2 = sqrt (6340.5 / 0.253); z2 = 2.056 / (2 * sqrt (6340.5 * 0.253));
+  F.y1_id = exp (-z1 * w1 * F.t_id) .* cos (w1 * sqrt (1 - z1^2) * F.t_id);
+  F.y2_id = exp (-z2 * w2 * F.t_id) .* cos (w2 * sqrt (1 - z2^2) * F.t_id);
+  F.xs_beam = [0.2 * ones(5, 1), [0; 0.1; 0.25; 0.4; 0.55]];
+  F.fig = figure ('visible', 'off');
+  plot (F.fig, 1:10, (1:10).^2);
+  root = fileparts (fileparts (fileparts (mfilename ('fullpath'))));
+  F.uff_file = fullfile (root, 'tests', 'data', 'uff', 'dataset58_ascii_time.uff');
+  h.type = 58; h.func_type = 4; h.rsp_node = 3; h.rsp_dir = 3;
+  h.abscissa_inc = 0.5; h.data = [1+2i; 3-1i; 0.5i];
+  F.uff_ds = {h};
+end
