@@ -17,7 +17,7 @@ function d = gfst_block (d, name, type, varargin)
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_block');
   end
-  check_diagram (fn, d);
+  d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'name', name, 'string', 'nonempty');
   gfst_check (fn, 'type', type, 'string', 'nonempty');
   if isempty (regexp (name, '^[A-Za-z][A-Za-z0-9_]{0,30}$', 'once'))
@@ -43,12 +43,6 @@ function d = gfst_block (d, name, type, varargin)
   d.blocks(k).name = name;
   d.blocks(k).type = type;
   d.blocks(k).params = params;
-end
-
-function check_diagram (fn, d)
-  if ~(isstruct (d) && isfield (d, 'blocks') && isfield (d, 'links'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
 end
 
 %!test

@@ -30,9 +30,7 @@ function Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, varargin)
   if nargin < 6
     gfst_usage ('gfst_condensed_aero');
   end
-  if ~isstruct (aero) || ~isfield (aero, 'control_points')
-    error ('gfst:badType', '%s: aero must be a mesh from gfst_aero_mesh', fn);
-  end
+  aero = gfst_validate_aero (fn, 'aero', aero);
   opt = gfst_dlm_options (fn, varargin);
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');

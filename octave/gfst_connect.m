@@ -15,9 +15,7 @@ function d = gfst_connect (d, from, to)
   if nargin ~= 3
     gfst_usage ('gfst_connect');
   end
-  if ~(isstruct (d) && isfield (d, 'blocks') && isfield (d, 'links'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
+  d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'from', from, 'string', 'nonempty');
   gfst_check (fn, 'to', to, 'string', 'nonempty');
   names = {d.blocks.name};

@@ -14,7 +14,7 @@ function [f_hz, zeta, Phi_c] = gfst_coupled_modes (sys)
   if nargin ~= 1
     gfst_usage ('gfst_coupled_modes');
   end
-  gfst_sscs_arg ('gfst_coupled_modes', sys);
+  sys = gfst_validate_sys ('gfst_coupled_modes', 'sys', sys);
   [f_hz, zeta, Phi_g] = gfst_sscs_mex ('modes', sys);
   if nargout > 2
     Phi_c = sys.Phi * Phi_g;

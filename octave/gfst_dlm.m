@@ -62,7 +62,7 @@ function [A, info] = gfst_dlm (aero, mach, k, b, varargin)
   if nargin < 4
     gfst_usage ('gfst_dlm');
   end
-  check_aero (fn, aero);
+  aero = gfst_validate_aero (fn, 'aero', aero);
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   if mach >= 1
     error ('gfst:outOfRange', '%s: mach must be below 1 (subsonic DLM)', fn);
@@ -73,12 +73,6 @@ function [A, info] = gfst_dlm (aero, mach, k, b, varargin)
   [A, t] = gfst_dlm_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
                          opt.sym, opt.scheme, opt.approx, opt.threads, opt.output);
   info = struct ('t_aic', t(1), 't_solve', t(2));
-end
-
-function check_aero (fn, aero)
-  if ~isstruct (aero) || ~isfield (aero, 'panel_data') || ~isfield (aero, 'span_div')
-    error ('gfst:badType', '%s: aero must be a mesh from gfst_aero_mesh', fn);
-  end
 end
 
 %!shared aero, rect

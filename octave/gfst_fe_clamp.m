@@ -23,7 +23,7 @@ function fe = gfst_fe_clamp (fe, varargin)
   if nargin < 2
     gfst_usage ('gfst_fe_clamp');
   end
-  gfst_fe_check_model (fn, fe);
+  fe = gfst_validate_fe (fn, 'fe', fe);
   args = varargin;
   dirs = 1:fe.ndof_node;
   k = find (cellfun (@(a) ischar (a) && strcmp (a, 'dirs'), args));

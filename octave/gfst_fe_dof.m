@@ -18,7 +18,7 @@ function [row, node, dist] = gfst_fe_dof (fe, xyz, dir)
   if nargin < 2 || nargin > 3
     gfst_usage ('gfst_fe_dof');
   end
-  gfst_fe_check_model (fn, fe);
+  fe = gfst_validate_fe (fn, 'fe', fe);
   if nargin < 3
     if fe.kind_code == 3
       dir = 'uz';

@@ -33,6 +33,7 @@ function [W, N] = gfst_fe_interp (fe, Phi, xy)
   if nargin ~= 3
     gfst_usage ('gfst_fe_interp');
   end
+  fe = gfst_validate_fe (fn, 'fe', fe);
   [pts, tol] = gfst_fe_points (fn, fe, 'xy', xy);
   nfull = numel (fe.fixed);
   nfree = size (fe.dof, 1);

@@ -22,6 +22,7 @@ function fe = gfst_fe_mass (fe, xyz, m, Jrot)
   if nargin < 4
     Jrot = 0;
   end
+  fe = gfst_validate_fe (fn, 'fe', fe);
   [pts, tol] = gfst_fe_points (fn, fe, 'xyz', xyz);
   np = size (pts, 1);
   gfst_check (fn, 'm', m, 'real', 'finite', 'nonnegative');

@@ -18,7 +18,7 @@ function [M, K] = gfst_fe_matrices (fe, form)
   if nargin < 1 || nargin > 2
     gfst_usage ('gfst_fe_matrices');
   end
-  gfst_fe_check_model (fn, fe);
+  fe = gfst_validate_fe (fn, 'fe', fe);
   dense = false;
   if nargin > 1
     if ~(ischar (form) && strcmp (form, 'full'))

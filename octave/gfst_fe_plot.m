@@ -17,7 +17,7 @@ function h = gfst_fe_plot (fe, u, ax)
   if nargin < 2 || nargin > 3
     gfst_usage ('gfst_fe_plot');
   end
-  gfst_fe_check_model (fn, fe);
+  fe = gfst_validate_fe (fn, 'fe', fe);
   if nargin < 3
     ax = gca ();
   end

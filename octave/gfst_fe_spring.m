@@ -11,7 +11,7 @@ function fe = gfst_fe_spring (fe, nodes, dir, k)
   if nargin ~= 4
     gfst_usage ('gfst_fe_spring');
   end
-  gfst_fe_check_model (fn, fe);
+  fe = gfst_validate_fe (fn, 'fe', fe);
   gfst_check (fn, 'nodes', nodes, 'real', 'nonempty', 'vector', 'integer', 'range', [1 size(fe.nodes, 1)]);
   d = gfst_fe_dirs (fn, fe, dir);
   if numel (d) ~= 1

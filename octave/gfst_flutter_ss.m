@@ -35,7 +35,7 @@ function fl = gfst_flutter_ss (Mhh, Chh, Khh, rfa, V, rho, b)
   gfst_check (fn, 'V', V, 'real', 'finite', 'vector', 'nonempty', 'positive', 'increasing');
   gfst_check (fn, 'rho', rho, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
-  gfst_rfa_eval (rfa, []);   % validates the struct
+  rfa = gfst_validate_rfa (fn, 'rfa', rfa);
   if ~isequal (size (rfa.A0), [n n])
     error ('gfst:badSize', '%s: rfa must be %d x %d like Mhh (it is %s)', fn, n, n, mat2str (size (rfa.A0)));
   end

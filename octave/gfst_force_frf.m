@@ -20,7 +20,7 @@ function G = gfst_force_frf (sys, f_hz)
   if nargin ~= 2
     gfst_usage ('gfst_force_frf');
   end
-  gfst_sscs_arg (fn, sys);
+  sys = gfst_validate_sys (fn, 'sys', sys);
   gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
   G = gfst_sscs_mex ('frf', sys, f_hz(:));
 end

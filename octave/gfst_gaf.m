@@ -31,14 +31,13 @@ function Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   if nargin < 6
     gfst_usage ('gfst_gaf');
   end
+  Phi_struct = gfst_numeric (fn, 'Phi_struct', Phi_struct);
   gfst_check (fn, 'Phi_struct', Phi_struct, 'real', 'finite', 'nonempty');
   if size (Phi_struct, 1) ~= size (xy_struct, 1)
     error ('gfst:badSize', '%s: Phi_struct must have one row per structural point (%d)', fn, size (xy_struct, 1));
   end
   opt = gfst_dlm_options (fn, varargin);
-  if ~isstruct (aero) || ~isfield (aero, 'control_points')
-    error ('gfst:badType', '%s: aero must be a mesh from gfst_aero_mesh', fn);
-  end
+  aero = gfst_validate_aero (fn, 'aero', aero);
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');

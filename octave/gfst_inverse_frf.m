@@ -18,7 +18,7 @@ function Gi = gfst_inverse_frf (sys, f_hz)
   if nargin ~= 2
     gfst_usage ('gfst_inverse_frf');
   end
-  gfst_sscs_arg (fn, sys);
+  sys = gfst_validate_sys (fn, 'sys', sys);
   gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
   Gi = gfst_sscs_mex ('inverse', sys, f_hz(:));
 end

@@ -25,9 +25,7 @@ function lin = gfst_linearize (d, inputs, outputs)
   if nargin ~= 1 && nargin ~= 3
     gfst_usage ('gfst_linearize');
   end
-  if ~(isstruct (d) && isfield (d, 'blocks') && isfield (d, 'links'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
+  d = gfst_validate_diagram (fn, 'd', d);
   if nargin < 3
     inputs = {};
     outputs = {};

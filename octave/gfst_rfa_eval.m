@@ -11,7 +11,8 @@ function Qfit = gfst_rfa_eval (rfa, k)
   if nargin ~= 2
     gfst_usage ('gfst_rfa_eval');
   end
-  check_rfa (fn, rfa);
+  rfa = gfst_validate_rfa (fn, 'rfa', rfa);
+  k = gfst_numeric (fn, 'k', k);
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector');
   [nr, nc] = size (rfa.A0);
   r = diag (rfa.R);
@@ -22,27 +23,6 @@ function Qfit = gfst_rfa_eval (rfa, k)
     if ~isempty (r)
       Qfit(:,:,j) = Qfit(:,:,j) + (rfa.D .* (p ./ (p - r)).') * rfa.E;
     end
-  end
-end
-
-function check_rfa (fn, rfa)
-  gfst_check (fn, 'rfa', rfa, 'struct');
-  f = {'A0', 'A1', 'A2', 'D', 'E', 'R'};
-  for i = 1:numel (f)
-    if ~isfield (rfa, f{i})
-      error ('gfst:badValue', '%s: rfa has no field ''%s''', fn, f{i});
-    end
-  end
-  [nr, nc] = size (rfa.A0);
-  ns = size (rfa.R, 1);
-  if ~isequal (size (rfa.A1), [nr nc]) || ~isequal (size (rfa.A2), [nr nc]) || ...
-     size (rfa.D, 1) ~= nr || size (rfa.D, 2) ~= ns || ~isequal (size (rfa.E), [ns nc]) || ...
-     ~isequal (size (rfa.R), [ns ns])
-    error ('gfst:badSize', '%s: rfa has inconsistent sizes', fn);
-  end
-  offd = rfa.R - diag (diag (rfa.R));
-  if any (offd(:) ~= 0)
-    error ('gfst:badValue', '%s: rfa.R must be diagonal', fn);
   end
 end
 

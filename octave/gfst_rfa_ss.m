@@ -23,7 +23,7 @@ function ss = gfst_rfa_ss (rfa, V, b, qinf)
   if nargin ~= 4
     gfst_usage ('gfst_rfa_ss');
   end
-  gfst_rfa_eval (rfa, []);   % validates the struct
+  rfa = gfst_validate_rfa (fn, 'rfa', rfa);
   gfst_check (fn, 'V', V, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'qinf', qinf, 'real', 'finite', 'scalar', 'nonnegative');
@@ -71,4 +71,4 @@ end
 
 %!error <V must be positive> gfst_rfa_ss (struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), -3, 1, 1)
 %!error <strictly negative> gfst_rfa_ss (struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', 0.5), 3, 1, 1)
-%!error <rfa must be a struct> gfst_rfa_ss (3, 3, 1, 1)
+%!error <rfa must be the struct returned by gfst_rfa> gfst_rfa_ss (3, 3, 1, 1)

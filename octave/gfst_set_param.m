@@ -10,9 +10,7 @@ function d = gfst_set_param (d, block, varargin)
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_set_param');
   end
-  if ~(isstruct (d) && isfield (d, 'blocks'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
+  d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'block', block, 'string', 'nonempty');
   k = find (strcmp ({d.blocks.name}, block));
   if isempty (k)

@@ -24,9 +24,7 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_simulate');
   end
-  if ~(isstruct (d) && isfield (d, 'blocks') && isfield (d, 'links'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
+  d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'tfinal', tfinal, 'real', 'scalar', 'finite', 'nonnegative');
   gfst_check (fn, 'dt', dt, 'real', 'scalar', 'finite', 'positive');
   opts = struct ('solver', 0);

@@ -25,28 +25,13 @@ function sys = gfst_sscs (mdl, sh, exc)
   if nargin ~= 3
     gfst_usage ('gfst_sscs');
   end
-  gfst_check (fn, 'mdl', mdl, 'struct');
-  need = {'Phi', 'Mq', 'Cq', 'Kq'};
-  for i = 1:numel (need)
-    if ~isfield (mdl, need{i})
-      error ('gfst:badValue', '%s: mdl has no field ''%s'' (make it with gfst_modal)', fn, need{i});
-    end
-  end
-  gfst_check (fn, 'sh', sh, 'struct', 'nonempty');
-  need = {'m', 'k', 'c', 'gain', 'fa'};
-  for i = 1:numel (need)
-    if ~isfield (sh, need{i})
-      error ('gfst:badValue', '%s: sh has no field ''%s'' (make it with gfst_shaker)', fn, need{i});
-    end
-  end
+  mdl = gfst_validate_modal (fn, 'mdl', mdl);
+  sh = gfst_validate_shaker (fn, 'sh', sh);
   nm = size (mdl.Mq, 1);
-  gfst_check (fn, 'mdl.Mq', mdl.Mq, 'real', 'finite', 'square', 'symmetric');
-  gfst_check (fn, 'mdl.Cq', mdl.Cq, 'real', 'finite', 'size', [nm nm], 'symmetric');
-  gfst_check (fn, 'mdl.Kq', mdl.Kq, 'real', 'finite', 'size', [nm nm], 'symmetric');
-  gfst_check (fn, 'mdl.Phi', mdl.Phi, 'real', 'finite', 'size', [NaN nm]);
   n = numel (sh);
   ndof = size (mdl.Phi, 1);
-  gfst_check (fn, 'exc', exc, 'real', 'vector', 'integer', 'numel', n, 'range', [1 ndof]);
+  exc = gfst_numeric (fn, 'exc', exc);
+  gfst_check (fn, 'exc', exc, 'real', 'finite', 'nonempty', 'vector', 'integer', 'numel', n, 'range', [1 ndof]);
   if numel (unique (exc)) ~= numel (exc)
     error ('gfst:badValue', '%s: exc must not repeat a DOF (two shakers on one point)', fn);
   end
@@ -90,4 +75,4 @@ end
 %!error <mdl.Mq must be symmetric> gfst_sscs (setfield (mdl, 'Mq', [1 2 0; 0 1 0; 0 0 1]), sh, [1 2])
 %!error <Mq must be positive definite> gfst_sscs (setfield (mdl, 'Mq', -eye (3)), sh, [1 2])
 %!error <mdl.Kq must be finite> gfst_sscs (setfield (mdl, 'Kq', NaN (3)), sh, [1 2])
-%!error <m\(1\) must be non-negative> gfst_sscs (mdl, setfield (sh, {1}, 'm', -1), [1 2])
+%!error <sh\(1\).m must not be negative> gfst_sscs (mdl, setfield (sh, {1}, 'm', -1), [1 2])

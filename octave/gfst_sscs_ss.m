@@ -22,7 +22,7 @@ function ss = gfst_sscs_ss (sys, rows)
   if nargin < 1 || nargin > 2
     gfst_usage ('gfst_sscs_ss');
   end
-  gfst_sscs_arg (fn, sys);
+  sys = gfst_validate_sys (fn, 'sys', sys);
   if nargin < 2
     rows = [];
   end

@@ -2,7 +2,8 @@ function [pts, tol] = gfst_fe_points (fn, fe, name, xyz)
 % [pts, tol] = gfst_fe_points (fn, fe, name, xyz): points in the coordinates the FE
 % kernels take (plate: n x 2; beams: n x 3, or one column of distances along the
 % beam from p0) and the geometric tolerance for "on the structure".
-  gfst_fe_check_model (fn, fe);
+% FE must have passed gfst_validate_fe.
+  xyz = gfst_numeric (fn, name, xyz);
   gfst_check (fn, name, xyz, 'real', 'finite', 'nonempty');
   if ndims (xyz) ~= 2
     error ('gfst:badSize', '%s: %s must be a matrix with one point per row', fn, name);

@@ -34,8 +34,11 @@ function counts = gfst_badinput_run (varargin)
   % number of cases per function (generated here from the same valid calls)
   [calls, F] = gfst_badinput_calls ();
   ncase = zeros (1, numel (calls));
+  labels = cell (1, numel (calls));
   for fi = sel
-    ncase(fi) = rows (gfst_badinput_cases (eval (calls(fi).args)));
+    cs = gfst_badinput_cases (eval (calls(fi).args));
+    ncase(fi) = rows (cs);
+    labels{fi} = cs(:, 1);
   end
   close all;
   classes = {'gfst', 'other', 'nonfinite', 'accepted', 'hang', 'crash'};
@@ -48,6 +51,7 @@ function counts = gfst_badinput_run (varargin)
       fi = queue(1); queue(1) = [];
       res{fi} = struct ('cls', zeros (ncase(fi), 1), 'label', {cell(ncase(fi), 1)}, ...
                         'msg', {cell(ncase(fi), 1)}, 'stderr', {cell(ncase(fi), 1)});
+      res{fi}.label = labels{fi};
       file = fullfile (o.out, sprintf ('%s.log', calls(fi).fn));
       if exist (file, 'file')
         delete (file);
@@ -164,7 +168,6 @@ end
 
 function r = mark (r, i, cls, msg)
   r.cls(i) = cls;
-  r.label{i} = '';
   r.msg{i} = msg;
 end
 
