@@ -175,4 +175,6 @@ end
 %!error <rho must be positive> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, -1.2, 1)
 %!error <Khh must be 2 x 2> gfst_flutter_pk (eye (2), zeros (2), eye (3), [0 0.1], zeros (2,2,2), 1, 1, 1)
 %!error <V must be strictly increasing> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), [2 1], 1, 1)
-%!error <singular> gfst_flutter_pk (zeros (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1)
+%!error <Mhh must be positive definite> gfst_flutter_pk (zeros (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1)
+%!error <Mhh must be positive definite> gfst_flutter_pk (-eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1)
+%!error <dynamic pressure> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1e308, 1)

@@ -348,6 +348,34 @@ static int check_common(int n, const double *M, const double *C, const double *K
         return gfst_fail(err, GFST_EARG, "rho", "the air density rho must be positive");
     if (!(b > 0.0) || !isfinite(b))
         return gfst_fail(err, GFST_EARG, "b", "the reference length b must be positive");
+    /* Scale: the products formed below (rho V^2 / 2, V / b, the eigenproblem's squared
+       norms) must not overflow, or NaN reaches LAPACK (dgebal's XERBLA). */
+    const double big = 1e100;
+    const char *nm[3] = {"Mhh", "Chh", "Khh"};
+    const double *mat[3] = {M, C, K};
+    for (int m = 0; m < 3; m++)
+        for (size_t i = 0; i < nn; i++)
+            if (fabs(mat[m][i]) > big)
+                return gfst_fail(err, GFST_ENONFINITE, nm[m], "%s has an entry above 1e100 in magnitude "
+                                 "(the eigenproblem would overflow): scale the units", nm[m]);
+    /* a mass matrix that is not positive definite gives no physical roots (NaN damping) */
+    double *S = malloc(nn * sizeof *S);
+    if (!S)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+            S[i + (size_t)j * n] = 0.5 * (M[i + (size_t)j * n] + M[j + (size_t)i * n]);
+    lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', n, S, n);
+    free(S);
+    if (info != 0)
+        return gfst_fail(err, GFST_ENOTPD, "Mhh", "Mhh must be positive definite");
+    double vmax = V[nv - 1], vmin = V[0];
+    if (!(0.5 * rho * vmax * vmax <= big))
+        return gfst_fail(err, GFST_ENONFINITE, "rho", "the dynamic pressure rho V^2 / 2 = %g at V = %g "
+                         "is above 1e100 (it would overflow): scale the units", 0.5 * rho * vmax * vmax, vmax);
+    if (!(vmax / b <= big) || !(b / vmin <= big))
+        return gfst_fail(err, GFST_ENONFINITE, "b", "V / b must lie between 1e-100 and 1e100 "
+                         "(it would overflow): scale the units");
     return GFST_OK;
 }
 
@@ -438,6 +466,8 @@ int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
         return gfst_fail(err, GFST_ESIZE, "k", "at least two reduced frequencies are needed");
     if ((rc = gfst_check_kgrid(nk, k, err)) != GFST_OK)
         return rc;
+    if (!(k[nk - 1] <= 1e100))
+        return gfst_fail(err, GFST_ENONFINITE, "k", "k must not exceed 1e100 (the spline would overflow)");
     size_t nn = (size_t)n * n;
     pkctx c;
     memset(&c, 0, sizeof c);
@@ -466,6 +496,10 @@ int gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
     for (size_t i = 0; i < nn * nk; i++)
         if (!isfinite(creal(Q[i])) || !isfinite(cimag(Q[i]))) {
             rc = gfst_fail(err, GFST_ENONFINITE, "Qhh", "Qhh has a NaN or Inf value");
+            goto done;
+        } else if (!(cabs(Q[i]) <= 1e100)) {
+            rc = gfst_fail(err, GFST_ENONFINITE, "Qhh", "Qhh has an entry above 1e100 in magnitude "
+                           "(it would overflow): scale the units");
             goto done;
         }
     memcpy(rhs, K, nn * sizeof *rhs);
@@ -617,6 +651,16 @@ int gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
         (rc = gfst_check_finite((size_t)n * ns, E, "rfa.E", err)) ||
         (rc = gfst_check_finite((size_t)ns, Rd, "rfa.R", err)))
         return rc;
+    {
+        const char *nm[6] = {"rfa.A0", "rfa.A1", "rfa.A2", "rfa.D", "rfa.E", "rfa.R"};
+        const double *mat[6] = {A0, A1, A2, D, E, Rd};
+        size_t len[6] = {nn, nn, nn, (size_t)n * ns, (size_t)n * ns, (size_t)ns};
+        for (int m = 0; m < 6; m++)
+            for (size_t i = 0; i < len[m]; i++)
+                if (fabs(mat[m][i]) > 1e100)
+                    return gfst_fail(err, GFST_ENONFINITE, nm[m], "%s has an entry above 1e100 in magnitude "
+                                     "(it would overflow): scale the units", nm[m]);
+    }
     for (int j = 0; j < ns; j++)
         if (!(Rd[j] < 0.0))
             return gfst_fail(err, GFST_EARG, "rfa.R", "lag roots must be strictly negative");

@@ -1,10 +1,19 @@
-function gfst_check(fn, name, x, varargin)
-% gfst_check(fn, name, x, prop, ...): raise a gfst: error naming argument NAME of
-% function FN unless X has every listed property.  Properties:
+function x = gfst_check(fn, name, x, varargin)
+% x = gfst_check(fn, name, x, prop, ...): raise a gfst: error naming argument NAME of
+% function FN unless X has every listed property.  Integer, single, logical and sparse
+% numbers are converted to full double when the caller takes the output x; called
+% without an output, integer and single values are refused (gfst:badType), since
+% Octave's integer and single arithmetic would not mix with the doubles.  Properties:
 %   'numeric' 'real' 'finite' 'nonempty' 'scalar' 'vector' 'square' 'symmetric'
 %   'integer' 'positive' 'nonnegative' 'nonsparse' 'string' 'struct'
 %   'size', [r c] (NaN for any)   'numel', n   'range', [lo hi] (inclusive)
 %   'open01'  (0 < x < 1)   'increasing' (strictly)
+  if nargout > 0 && (isnumeric(x) || islogical(x))
+    x = double(full(x));
+  elseif (isinteger(x) || isa(x, 'single')) && any(strcmp(varargin, 'real') | strcmp(varargin, 'numeric') ...
+                                                   | strcmp(varargin, 'finite'))
+    fail(fn, 'gfst:badType', '%s must be double (it is %s: convert it with double())', name, class(x));
+  end
   i = 1;
   while i <= numel(varargin)
     p = varargin{i};
@@ -43,15 +52,15 @@ function gfst_check(fn, name, x, varargin)
           fail(fn, 'gfst:notSymmetric', '%s must be symmetric', name);
         end
       case 'integer'
-        if ~all(x(:) == round(x(:)))
+        if ~(isnumeric(x) || islogical(x)) || ~all(x(:) == round(x(:)))
           fail(fn, 'gfst:badValue', '%s must hold integers', name);
         end
       case 'positive'
-        if ~all(x(:) > 0)
+        if ~(isnumeric(x) || islogical(x)) || ~all(x(:) > 0)
           fail(fn, 'gfst:badValue', '%s must be positive', name);
         end
       case 'nonnegative'
-        if ~all(x(:) >= 0)
+        if ~(isnumeric(x) || islogical(x)) || ~all(x(:) >= 0)
           fail(fn, 'gfst:badValue', '%s must not be negative', name);
         end
       case 'nonsparse'

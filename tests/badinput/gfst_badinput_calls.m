@@ -4,6 +4,8 @@ function [calls, F] = gfst_badinput_calls ()
 % calls(i).args a string that evaluates (with the fixtures F in scope) to the cell of
 % valid arguments.  To cover a new function add one line to the table below (and a
 % fixture to F if it needs a model).  Models are small so that each case runs fast.
+% calls(i).nan_ok lists the outputs that may be NaN or Inf by contract (e.g. no
+% flutter speed in the range), which are not counted as silent non-finite results.
   F = fixtures ();
   tab = {
     % function                  nout  arguments
@@ -56,7 +58,15 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_uff_read',              1,  '{F.uff_file}'
     'gfst_uff_write',             0,  '{[tempname() ''.uff''], F.uff_ds}'
   };
-  calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3));
+  nan_ok = struct ('gfst_flutter_pk', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
+                   'gfst_flutter_ss', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
+                   'gfst_shaker', {{'out{1}.f_hz', 'out{1}.zeta'}});
+  calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3), 'nan_ok', {{}});
+  for i = 1:numel (calls)
+    if isfield (nan_ok, calls(i).fn)
+      calls(i).nan_ok = nan_ok.(calls(i).fn);
+    end
+  end
 end
 
 function F = fixtures ()

@@ -13,7 +13,7 @@ function gfst_badinput_child (fi, start, stride, outfile)
   cases = gfst_badinput_cases (args);
   o = cell (1, c.nout);
   [o{:}] = feval (c.fn, args{:});
-  base = nonfinite_paths (o, 'out');
+  base = [nonfinite_paths(o, 'out'), c.nan_ok];
   figs = F.fig;
   plots = ~isempty (strfind (c.fn, 'plot'));
   fid = fopen (outfile, 'a');

@@ -53,8 +53,10 @@ function counts = gfst_badinput_run (varargin)
                         'msg', {cell(ncase(fi), 1)}, 'stderr', {cell(ncase(fi), 1)});
       res{fi}.label = labels{fi};
       file = fullfile (o.out, sprintf ('%s.log', calls(fi).fn));
-      if exist (file, 'file')
-        delete (file);
+      for f = {file, [file '.err']}
+        if exist (f{1}, 'file')
+          delete (f{1});
+        end
       end
       s = struct ('pid', 0, 'fi', fi, 'file', file, 'errfile', [file '.err'], 'pos', 0, 'last', 0, 'since', 0);
       s = launch (s, 1, o, root, here);

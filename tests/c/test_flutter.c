@@ -83,7 +83,15 @@ static void test_flutter_bad(void **state)
     assert_int_equal(gfst_flutter_ss(1, M, C, K, 1, Z, Z, Z, one, one, Rpos, 2, V, 1.0, 1.0, s, &r, &e), GFST_EARG);
     assert_string_equal(e.arg, "rfa.R");
     double M0[1] = {0};
-    assert_int_equal(gfst_flutter_pk(1, M0, C, K, 2, k, Q, 2, V, 1.0, 1.0, s, &r, &e), GFST_ESINGULAR);
+    assert_int_equal(gfst_flutter_pk(1, M0, C, K, 2, k, Q, 2, V, 1.0, 1.0, s, &r, &e), GFST_ENOTPD);
+    double Mneg[1] = {-2};
+    assert_int_equal(gfst_flutter_pk(1, Mneg, C, K, 2, k, Q, 2, V, 1.0, 1.0, s, &r, &e), GFST_ENOTPD);
+    assert_string_equal(e.arg, "Mhh");
+    /* products that would overflow are refused before LAPACK (no XERBLA) */
+    assert_int_equal(gfst_flutter_pk(1, M, C, K, 2, k, Q, 2, V, 1e308, 1.0, s, &r, &e), GFST_ENONFINITE);
+    assert_string_equal(e.arg, "rho");
+    assert_int_equal(gfst_flutter_pk(1, M, C, K, 2, k, Q, 2, V, 1.0, 1e308, s, &r, &e), GFST_ENONFINITE);
+    assert_string_equal(e.arg, "b");
 }
 
 int main(void)
