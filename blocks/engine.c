@@ -673,6 +673,7 @@ void gfst_sim_opts_default(gfst_sim_opts *o)
     o->atol = 1e-9;
     o->hmin = 0.0;
     o->t0 = 0.0;
+    o->maxsteps = 1000000;
 }
 
 /* Outputs of every block in execution order; discrete blocks only at hits. */
@@ -731,6 +732,27 @@ static int check_states(gfst_diagram *d, double t, gfst_err *err)
     return GFST_OK;
 }
 
+/* After a major step: discrete states and outputs must be finite (a discrete block
+ * that diverges, or NaN passed on by a block), naming the first block where they are not. */
+static int check_major(gfst_diagram *d, double t, gfst_err *err)
+{
+    for (int j = 0; j < d->nblk; j++) {
+        const gfst_block *b = d->blk[j];
+        for (int i = 0; i < b->nd; i++)
+            if (!isfinite(b->xd[i]))
+                return gfst_fail(err, GFST_ENONFINITE, b->name,
+                                 "discrete state %d of block '%s' became NaN or Inf at t = %g",
+                                 i + 1, b->name, t);
+        for (int p = 0; p < b->nout; p++)
+            for (int i = 0; i < b->out[p].width; i++)
+                if (!isfinite(b->y[p][i]))
+                    return gfst_fail(err, GFST_ENONFINITE, b->name,
+                                     "output '%s' of block '%s' became NaN or Inf at t = %g",
+                                     b->out[p].name, b->name, t);
+    }
+    return GFST_OK;
+}
+
 static void rk4_step(gfst_diagram *d, double t, double h)
 {
     int n = d->nx;
@@ -779,8 +801,13 @@ static int dp45_interval(gfst_diagram *d, double t, double dt, gfst_err *err)
         k[s] = x0 + (size_t)(s + 1) * n;
     double tend = t + dt, h = d->h > 0.0 ? fmin(d->h, dt) : dt;
     double hmin = d->opts.hmin > 0.0 ? d->opts.hmin : 1e-12 * fmax(dt, fabs(tend));
+    long maxsteps = d->opts.maxsteps > 0 ? d->opts.maxsteps : 1000000;
     eval_derivs(d, t, k[0]);
     while (t < tend - 1e-12 * dt) {
+        if (d->stats.steps + d->stats.rejected >= maxsteps)
+            return gfst_fail(err, GFST_ENOCONV, "maxsteps",
+                             "dp45: %ld steps (maxsteps) reached at t = %g: the diagram is stiff or the "
+                             "tolerances are tight (use 'rk4' with a small dt, or raise maxsteps)", maxsteps, t);
         double hh = fmin(h, tend - t);
         if (tend - t - hh < 1e-9 * dt)
             hh = tend - t;
@@ -856,6 +883,8 @@ int gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gfst_sim_o
     d->k = 0;
     d->h = 0.0;
     major_step(d);
+    if ((rc = check_major(d, d->opts.t0, err)) != GFST_OK)
+        return rc;
     d->started = 1;
     return GFST_OK;
 }
@@ -892,7 +921,9 @@ int gfst_diagram_step(gfst_diagram *d, gfst_err *err)
     }
     d->k++;
     major_step(d);
-    return GFST_OK;
+    if ((rc = check_major(d, t + d->dt, err)) != GFST_OK)
+        d->started = 0;
+    return rc;
 }
 
 int gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, const gfst_sim_opts *opts,

@@ -594,8 +594,10 @@ static void sat_outputs(gfst_block *b, double t)
 {
     (void)t;
     sat_data *s = b->data;
-    for (int i = 0; i < b->out[0].width; i++)
-        b->y[0][i] = fmin(vp(&s->hi, i), fmax(vp(&s->lo, i), b->u[0][i]));
+    for (int i = 0; i < b->out[0].width; i++) {
+        double u = b->u[0][i];   /* NaN passes through (fmin/fmax would drop it) */
+        b->y[0][i] = isnan(u) ? u : fmin(vp(&s->hi, i), fmax(vp(&s->lo, i), u));
+    }
 }
 static const gfst_block_type type_saturation = {
     .name = "saturation", .params = sat_params, .configure = sat_configure, .outputs = sat_outputs,

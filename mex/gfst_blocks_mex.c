@@ -141,6 +141,11 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
         o.atol = gfst_mex_scalar(fn, v, "atol");
     if ((v = gfst_mex_field_opt(prhs[4], "hmin")))
         o.hmin = gfst_mex_scalar(fn, v, "hmin");
+    if ((v = gfst_mex_field_opt(prhs[4], "maxsteps")))
+    {
+        double m = gfst_mex_scalar(fn, v, "maxsteps");
+        o.maxsteps = m >= 1e18 ? (long)1e18 : (long)m;
+    }
     gfst_diagram *d = build(fn, prhs[1]);
     gfst_err e;
     gfst_err_clear(&e);

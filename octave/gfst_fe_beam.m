@@ -46,11 +46,13 @@ function fe = gfst_fe_beam (p0, p1, section, material, ne, kind)
   if nargin < 6
     kind = 'frame';
   end
-  gfst_check (fn, 'p0', p0, 'real', 'finite', 'numel', 3);
-  gfst_check (fn, 'p1', p1, 'real', 'finite', 'numel', 3);
+  p0 = gfst_check (fn, 'p0', p0, 'real', 'finite', 'numel', 3);
+  p1 = gfst_check (fn, 'p1', p1, 'real', 'finite', 'numel', 3);
   gfst_check (fn, 'section', section, 'struct');
   gfst_check (fn, 'material', material, 'struct');
-  gfst_check (fn, 'ne', ne, 'real', 'scalar', 'integer', 'positive');
+  ne = gfst_check (fn, 'ne', ne, 'real', 'finite', 'scalar', 'integer', 'positive');
+  % nodes, DOF table and fixed flags: about 150 bytes per element for a frame
+  gfst_mem_check (fn, sprintf ('a beam of %g elements', ne), 150 * (ne + 1));
   gfst_check (fn, 'kind', kind, 'string');
   switch kind
     case 'frame'
@@ -81,7 +83,7 @@ function fe = gfst_fe_beam (p0, p1, section, material, ne, kind)
       error ('gfst:badValue', '%s: %s is missing', fn, arg);
     end
     v = s.(need{i, 2});
-    gfst_check (fn, arg, v, 'real', 'finite', 'scalar', 'positive');
+    v = gfst_check (fn, arg, v, 'real', 'finite', 'scalar', 'positive');
     vals.(need{i, 2}) = v;
   end
 

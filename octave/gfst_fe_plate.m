@@ -52,6 +52,7 @@ function fe = gfst_fe_plate (corners, t, E, nu, rho, nx, ny)
   gfst_check (fn, 'rho', rho, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'nx', nx, 'real', 'scalar', 'integer', 'positive');
   gfst_check (fn, 'ny', ny, 'real', 'scalar', 'integer', 'positive');
+  gfst_mem_check (fn, sprintf ('a plate of %g x %g elements', nx, ny), 200 * (nx + 1) * (ny + 1));
   [nodes, elems] = gfst_fe_mesh_mex (double (corners), double (nx), double (ny));
 
   fe.kind = 'plate';

@@ -34,8 +34,11 @@ function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps)
   if numel (y) ~= nr || nr < 1
     error ('gfst:badSize', '%s: u and y must hold the same number of runs', fn);
   end
-  gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
+  fs = gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'steps', steps, 'struct');
+  if ~isscalar (steps)
+    error ('gfst:badSize', '%s: steps must be one struct (the schedule of gfst_signal_stepped_sine)', fn);
+  end
   for fld = {'f_hz', 't_start', 'duration', 'settle'}
     if ~isfield (steps, fld{1})
       error ('gfst:badValue', '%s: steps has no field ''%s''', fn, fld{1});
@@ -43,19 +46,25 @@ function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps)
   end
   f = steps.f_hz(:);
   ns = numel (f);
-  gfst_check (fn, 'steps.f_hz', f, 'real', 'finite', 'positive', 'nonempty');
-  gfst_check (fn, 'steps.t_start', steps.t_start, 'real', 'finite', 'nonnegative', 'numel', ns);
-  gfst_check (fn, 'steps.duration', steps.duration, 'real', 'finite', 'positive', 'numel', ns);
-  gfst_check (fn, 'steps.settle', steps.settle, 'real', 'finite', 'nonnegative', 'numel', ns);
+  f = gfst_check (fn, 'steps.f_hz', f, 'real', 'finite', 'positive', 'nonempty');
+  if any (f >= fs / 2)
+    error ('gfst:outOfRange', '%s: steps.f_hz must lie below the Nyquist frequency fs/2 = %g Hz (%g Hz does not)', ...
+           fn, fs / 2, max (f));
+  end
+  steps.t_start = gfst_check (fn, 'steps.t_start', steps.t_start, 'real', 'finite', 'nonnegative', 'numel', ns);
+  steps.duration = gfst_check (fn, 'steps.duration', steps.duration, 'real', 'finite', 'positive', 'numel', ns);
+  steps.settle = gfst_check (fn, 'steps.settle', steps.settle, 'real', 'finite', 'nonnegative', 'numel', ns);
   for r = 1:nr
+    u{r} = gfst_check (fn, 'u', u{r}, 'real', 'finite', 'nonempty');
+    y{r} = gfst_check (fn, 'y', y{r}, 'real', 'finite');
     if isvector (u{r})
       u{r} = u{r}(:);
     end
     if isvector (y{r})
       y{r} = y{r}(:);
     end
-    gfst_check (fn, 'u', u{r}, 'real', 'finite', 'nonempty');
-    gfst_check (fn, 'y', y{r}, 'real', 'finite', 'size', [size(u{r}, 1) NaN]);
+    gfst_check (fn, 'u', u{r}, 'size', [NaN NaN]);
+    gfst_check (fn, 'y', y{r}, 'size', [size(u{r}, 1) NaN]);
   end
   ni = size (u{1}, 2);
   no = size (y{1}, 2);
@@ -90,6 +99,10 @@ function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps)
     for r = 1:nr
       Ua(:, r, k) = u{r}(idx, :).' * e;
       Ya(:, r, k) = y{r}(idx, :).' * e;
+    end
+    if rank (Ua(:, :, k)) < ni
+      error ('gfst:singular', '%s: the input amplitudes of step %d (%.4g Hz) are zero or dependent', ...
+             fn, k, f(k));
     end
     H(:, :, k) = Ya(:, :, k) / Ua(:, :, k);
   end

@@ -22,7 +22,20 @@ function h = gfst_plot_vg (fl, h)
       error ('gfst:badValue', '%s: fl has no field ''%s''', fn, need{i});
     end
   end
-  if size (fl.damping, 2) ~= numel (fl.V) || ~isequal (size (fl.freq_hz), size (fl.damping))
+  if ~isscalar (fl)
+    error ('gfst:badSize', '%s: fl must be one flutter result (from gfst_flutter_pk or gfst_flutter_ss)', fn);
+  end
+  fl.V = gfst_check (fn, 'fl.V', fl.V, 'real', 'finite', 'vector', 'nonempty');
+  fl.damping = gfst_check (fn, 'fl.damping', fl.damping, 'real');
+  fl.freq_hz = gfst_check (fn, 'fl.freq_hz', fl.freq_hz, 'real');
+  fl.Vf = gfst_check (fn, 'fl.Vf', fl.Vf, 'real', 'scalar');
+  fl.ff = gfst_check (fn, 'fl.ff', fl.ff, 'real', 'scalar');
+  if isfield (fl, 'divergence') && ~(isstruct (fl.divergence) && isscalar (fl.divergence) && ...
+                                     isfield (fl.divergence, 'V') && isnumeric (fl.divergence.V) && ...
+                                     isreal (fl.divergence.V) && isscalar (fl.divergence.V))
+    error ('gfst:badValue', '%s: fl.divergence must be a struct with a scalar V', fn);
+  end
+  if ndims (fl.damping) ~= 2 || size (fl.damping, 2) ~= numel (fl.V) || ~isequal (size (fl.freq_hz), size (fl.damping))
     error ('gfst:badSize', '%s: fl.damping and fl.freq_hz must have one column per velocity', fn);
   end
   if nargin < 2

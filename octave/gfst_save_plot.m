@@ -16,10 +16,13 @@ function gfst_save_plot (h, file, size_px)
   if nargin < 3
     size_px = [900 600];
   end
-  if ~ishghandle (h)
+  if ~(isnumeric (h) && isreal (h) && isscalar (h) && ishghandle (h) && strcmp (get (h, 'type'), 'figure'))
     error ('gfst:badValue', 'gfst_save_plot: h must be a figure handle');
   end
   gfst_check ('gfst_save_plot', 'file', file, 'string', 'nonempty');
+  % bounded: gnuplot dies on huge canvases and leaves Octave waiting for good
+  size_px = gfst_check ('gfst_save_plot', 'size_px', size_px, 'real', 'finite', 'integer', 'numel', 2, ...
+                        'range', [16 8000]);
   d = fileparts (file);
   if ~isempty (d) && ~exist (d, 'dir')
     mkdir (d);
@@ -53,3 +56,4 @@ end
 %! delete (f);
 
 %!error <h must be a figure handle> gfst_save_plot (-12345, 'x.png')
+%!error <size_px must lie in \[16, 8000\]> gfst_save_plot (figure ('visible', 'off'), 'x.png', [1e6 1e6])

@@ -18,6 +18,9 @@ function d = gfst_set_param (d, block, varargin)
   end
   params = d.blocks(k).params;
   for i = 1:2:numel (varargin)
+    if ~(ischar (varargin{i}) && isrow (varargin{i}) && isvarname (varargin{i}))
+      error ('gfst:badType', '%s: parameter names must be strings (argument %d)', fn, i + 2);
+    end
     params.(varargin{i}) = varargin{i + 1};
   end
   params = gfst_block_params (fn, block, d.blocks(k).type, params);

@@ -36,7 +36,11 @@ function [u, t] = gfst_signal_burst_random (fs, T_frame, nframes, varargin)
   if o.band(2) <= o.band(1)
     error ('gfst:badValue', '%s: band must be [f_lo f_hi] with f_lo < f_hi', fn);
   end
+  gfst_check (fn, 'nframes', nframes, 'finite');
+  gfst_check (fn, 'channels', o.channels, 'finite');
   nframe = round (T_frame * fs);
+  gfst_mem_check (fn, sprintf ('u and t (%g samples x %d channels)', nframe * nframes, o.channels), ...
+                  8 * nframe * nframes * (o.channels + 1) + 16 * nframe);
   nb = round (o.burst * nframe);
   if nb < 8
     error ('gfst:badValue', '%s: the burst must span at least 8 samples (it has %d)', fn, nb);

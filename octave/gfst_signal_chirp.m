@@ -32,7 +32,13 @@ function [u, t] = gfst_signal_chirp (fs, T, f0, f1, varargin)
   gfst_check (fn, 'repeats', o.repeats, 'real', 'scalar', 'integer', 'positive');
   gfst_check (fn, 'gap', o.gap, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'ramp', o.ramp, 'real', 'scalar', 'range', [0 0.5]);
+  gfst_check (fn, 'repeats', o.repeats, 'finite');
   n = round (T * fs);
+  ntot = (n + round (o.gap * fs)) * o.repeats;
+  gfst_mem_check (fn, sprintf ('u and t (%g samples)', ntot), 8 * (4 * n + 2 * ntot));
+  if n < 1
+    error ('gfst:badValue', '%s: T * fs must give at least one sample', fn);
+  end
   tt = (0:n - 1)' / fs;
   switch lower (o.shape)
     case 'linear'

@@ -48,6 +48,10 @@ function [u, t, steps] = gfst_signal_stepped_sine (fs, f_hz, varargin)
     o.lead_in = o.duration(2);
   end
   gfst_check (fn, 'lead_in', o.lead_in, 'real', 'finite', 'scalar', 'nonnegative');
+  gfst_check (fn, 'channels', o.channels, 'finite');
+  ntot = (numel (f_hz) * max (o.duration) + o.lead_in) * fs;
+  gfst_mem_check (fn, sprintf ('u and t (%g samples x %d channels)', ntot, o.channels), ...
+                  8 * ntot * (o.channels + 3));
   f = f_hz(:);
   w = zeros (size (f));
   for fm = o.modes(:)'

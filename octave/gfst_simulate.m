@@ -10,7 +10,10 @@
 % most @var{dt}, landing on every grid point).  Discrete blocks run at their
 % sample times, which must be multiples of @var{dt}, and hold their outputs
 % in between.  Options: @code{'rtol'} [1e-6], @code{'atol'} [1e-9],
-% @code{'hmin'} (dp45 only).
+% @code{'hmin'}, @code{'maxsteps'} [1e6] (dp45 only: a run that needs more steps,
+% accepted and rejected, stops with @code{gfst:noConvergence}, e.g. a stiff diagram).
+% A state, discrete state or block output that becomes NaN or Inf stops the run
+% with @code{gfst:notFinite} naming the block.
 %
 % @var{r}.t is the time grid (column); @var{r}.@var{name} holds the samples
 % of logger @var{name}, one row per sample, taken at
@@ -27,6 +30,7 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
   d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'tfinal', tfinal, 'real', 'scalar', 'finite', 'nonnegative');
   gfst_check (fn, 'dt', dt, 'real', 'scalar', 'finite', 'positive');
+  gfst_mem_check (fn, sprintf ('the time grid (%g steps)', tfinal / dt), 16 * (tfinal / dt + 1));
   opts = struct ('solver', 0);
   for i = 1:2:numel (varargin)
     key = varargin{i};
@@ -48,6 +52,9 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
       case {'rtol', 'atol', 'hmin'}
         gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
         opts.(lower (key)) = double (val);
+      case 'maxsteps'
+        val = gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive', 'integer');
+        opts.maxsteps = val;
       otherwise
         error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
     end

@@ -36,25 +36,17 @@ function [y, xend] = gfst_ss_simulate (ss, u, fs, varargin)
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_ss_simulate');
   end
-  gfst_check (fn, 'ss', ss, 'struct');
-  for f = {'A', 'B', 'C', 'D'}
-    if ~isfield (ss, f{1})
-      error ('gfst:badValue', '%s: ss has no field ''%s''', fn, f{1});
-    end
-  end
-  A = full (ss.A); B = full (ss.B); C = full (ss.C); D = full (ss.D);
+  ss = gfst_validate_ss (fn, 'ss', ss);
+  A = ss.A; B = ss.B; C = ss.C; D = ss.D;
   nx = size (A, 1);
-  gfst_check (fn, 'ss.A', A, 'real', 'finite', 'size', [nx nx]);
   nu = size (B, 2);
-  gfst_check (fn, 'ss.B', B, 'real', 'finite', 'size', [nx nu]);
   ny = size (C, 1);
-  gfst_check (fn, 'ss.C', C, 'real', 'finite', 'size', [ny nx]);
-  gfst_check (fn, 'ss.D', D, 'real', 'finite', 'size', [ny nu]);
   if isvector (u) && nu == 1
     u = u(:);
   end
-  gfst_check (fn, 'u', u, 'real', 'finite', 'size', [NaN nu]);
-  gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
+  u = gfst_check (fn, 'u', u, 'real', 'finite', 'size', [NaN nu]);
+  fs = gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
+  gfst_mem_check (fn, sprintf ('y (%d x %d samples)', rows (u), ny), 8 * rows (u) * ny);
   hold_type = 'zoh';
   x0 = [];
   for i = 1:2:numel (varargin)

@@ -2,6 +2,7 @@
 #include "gfst/lsim.h"
 
 #include <cblas.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -44,6 +45,13 @@ int gfst_dlsim(int nx, int nu, int ny, const double *Ad, const double *B0, const
             cblas_dgemv(CblasColMajor, CblasNoTrans, ny, nx, 1.0, C, ny, x, 1, 1.0, yk, 1);
         for (int i = 0; i < ny; i++)
             y[k + (size_t)n * i] = yk[i];
+        for (int i = 0; i < nx + ny; i++)
+            if (!isfinite(i < nx ? x[i] : yk[i - nx])) {
+                free(x);
+                return gfst_fail(err, GFST_ENONFINITE, "sys", "%s %d became NaN or Inf at sample %d "
+                                 "(the discretised system is unstable)", i < nx ? "state" : "output",
+                                 i < nx ? i + 1 : i - nx + 1, k + 1);
+            }
         if (nx > 0) {
             cblas_dgemv(CblasColMajor, CblasNoTrans, nx, nx, 1.0, Ad, nx, x, 1, 0.0, xn, 1);
             cblas_dgemv(CblasColMajor, CblasNoTrans, nx, nu, 1.0, B0, nx, uk, 1, 1.0, xn, 1);

@@ -190,6 +190,7 @@ typedef struct gfst_sim_opts {
     double rtol, atol;   /* DP45 tolerances */
     double hmin;         /* DP45 smallest step (fails below it) */
     double t0;
+    long maxsteps;       /* DP45 steps (accepted + rejected) per run; <= 0: 1e6 */
 } gfst_sim_opts;
 
 void gfst_sim_opts_default(gfst_sim_opts *o);

@@ -39,6 +39,11 @@ function fe = gfst_validate_fe (fn, argname, fe)
   gfst_check (fn, a ('elems'), el, 'real', 'finite', 'nonempty', 'size', [NaN nper(code)], ...
               'integer', 'range', [1 nn]);
   fe.elems = el;
+  if code == 1 && isfield (fe, 'corners')
+    fe.corners = mesh_sources (fn, a, fe);
+  end
+  names = {{'w', 'rx', 'ry'}, {'w', 'theta'}, {'ux', 'uy', 'uz', 'rx', 'ry', 'rz'}};
+  fe.dof_names = names{code};
   fe.prop = properties (fn, a, fe, code);
   if code > 1
     fe.length = norm (nodes(end, :) - nodes(1, :));
@@ -70,6 +75,13 @@ function fe = gfst_validate_fe (fn, argname, fe)
   gfst_check (fn, [a('springs') ' (stiffness, column 3)'], sp(:, 3), 'nonnegative');
   fe.springs = sp;
   fe = gfst_fe_update_dof (fe);
+end
+
+function c = mesh_sources (fn, a, fe)
+% the plate's outline (gfst_fe_clamp finds edges by it); the nodes may be moved from
+% the generated mesh (distorted meshes), so they are not compared with it
+  c = gfst_numeric (fn, a ('corners'), fe.corners);
+  gfst_check (fn, a ('corners'), c, 'real', 'finite', 'size', [4 2]);
 end
 
 function p = properties (fn, a, fe, code)
