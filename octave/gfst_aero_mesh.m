@@ -41,7 +41,7 @@
 % @seealso{gfst_dlm, gfst_gaf, gfst_condensed_aero}
 % @end deftypefn
 
-function aero = gfst_aero_mesh (panels)
+function aero = gfst_aero_mesh (panels, varargin)
   if nargin ~= 1
     gfst_usage ('gfst_aero_mesh');
   end

@@ -45,6 +45,7 @@ function Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, varargin)
   % Qem(:,:,j) = G_e' S D_j^-1 (G_m' + i k/b G_m), in C with an LU solve per k
   Qem = gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
                              opt.sym, opt.scheme, opt.approx, opt.threads, Gm, Gmx, Ge);
+  gfst_finite_out (fn, 'Qem', Qem);
 end
 
 %!shared aero, xm, xe

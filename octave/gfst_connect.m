@@ -10,7 +10,7 @@
 % @seealso{gfst_diagram, gfst_block, gfst_simulate}
 % @end deftypefn
 
-function d = gfst_connect (d, from, to)
+function d = gfst_connect (d, from, to, varargin)
   fn = 'gfst_connect';
   if nargin ~= 3
     gfst_usage ('gfst_connect');

@@ -10,7 +10,7 @@
 % @seealso{gfst_sscs, gfst_force_frf}
 % @end deftypefn
 
-function [f_hz, zeta, Phi_c] = gfst_coupled_modes (sys)
+function [f_hz, zeta, Phi_c] = gfst_coupled_modes (sys, varargin)
   if nargin ~= 1
     gfst_usage ('gfst_coupled_modes');
   end
@@ -19,6 +19,9 @@ function [f_hz, zeta, Phi_c] = gfst_coupled_modes (sys)
   if nargout > 2
     Phi_c = sys.Phi * Phi_g;
   end
+  gfst_finite_out ('gfst_coupled_modes', 'f_hz', f_hz);
+  gfst_finite_out ('gfst_coupled_modes', 'zeta', zeta);
+  gfst_finite_out ('gfst_coupled_modes', 'Phi_g', Phi_g);
 end
 
 %!test

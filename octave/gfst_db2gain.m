@@ -7,12 +7,13 @@
 % @seealso{gfst_shaker}
 % @end deftypefn
 
-function g = gfst_db2gain (dB)
+function g = gfst_db2gain (dB, varargin)
   if nargin ~= 1
     gfst_usage ('gfst_db2gain');
   end
   gfst_check ('gfst_db2gain', 'dB', dB, 'real', 'finite');
   g = 10 .^ (dB / 20);
+  gfst_finite_out ('gfst_db2gain', 'g', g);
 end
 
 %!assert (gfst_db2gain (20), 10, 1e-14)

@@ -64,7 +64,7 @@
 % @seealso{gfst_block, gfst_connect, gfst_simulate, gfst_linearize, gfst_set_param}
 % @end deftypefn
 
-function d = gfst_diagram ()
+function d = gfst_diagram (varargin)
   if nargin ~= 0
     gfst_usage ('gfst_diagram');
   end
@@ -77,4 +77,4 @@ end
 %! assert (numel (d.blocks), 0);
 %! assert (size (d.links), [0 2]);
 
-%!error <called with too many inputs> gfst_diagram (1)
+%!error <wrong number of arguments> gfst_diagram (1)

@@ -82,6 +82,8 @@ function [P1, P2, S1, S2] = gfst_dlm_kernel (x0, y0, z0, gr, gs, mach, kr, impl)
   on = (r1 <= 1e-12 * abs (x0));
   P1(on) = 2 * (1 - ex(on)) .* T1(on) .* (x0(on) > 0);
   P2(on) = 0;
+  gfst_finite_out (fn, 'P1', P1);
+  gfst_finite_out (fn, 'P2', P2);
 end
 
 function [I1, I2] = integrals (u1, k1, which)

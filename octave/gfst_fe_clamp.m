@@ -50,8 +50,12 @@ function fe = gfst_fe_clamp (fe, varargin)
         if numel (args) ~= 2
           error ('gfst:badArgCount', '%s: ''edge'' takes one edge number', fn);
         end
-        gfst_check (fn, 'k', args{2}, 'real', 'scalar', 'integer', 'range', [1 4]);
+        ke = gfst_check (fn, 'k', args{2}, 'real', 'scalar', 'integer', 'range', [1 4]);
+        if ~isfield (fe, 'corners')
+          error ('gfst:badValue', '%s: ''edge'' needs fe.corners (a model from gfst_fe_plate)', fn);
+        end
         c = fe.corners;
+        args{2} = ke;
         nodes = on_segment (fe.nodes, c(args{2}, :), c(mod (args{2}, 4) + 1, :), tol);
       case 'line'
         if numel (args) ~= 3

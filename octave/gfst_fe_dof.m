@@ -13,7 +13,7 @@
 % @seealso{gfst_fe_interp, gfst_fe_matrices}
 % @end deftypefn
 
-function [row, node, dist] = gfst_fe_dof (fe, xyz, dir)
+function [row, node, dist] = gfst_fe_dof (fe, xyz, dir, varargin)
   fn = 'gfst_fe_dof';
   if nargin < 2 || nargin > 3
     gfst_usage ('gfst_fe_dof');
@@ -45,6 +45,7 @@ function [row, node, dist] = gfst_fe_dof (fe, xyz, dir)
     row(i) = cand(k);
     node(i) = fe.dof(cand(k), 1);
   end
+  gfst_finite_out (fn, 'dist', dist);
 end
 
 %!test

@@ -28,7 +28,7 @@
 % @seealso{gfst_fe_dof, gfst_fe_matrices, gfst_modal}
 % @end deftypefn
 
-function [W, N] = gfst_fe_interp (fe, Phi, xy)
+function [W, N] = gfst_fe_interp (fe, Phi, xy, varargin)
   fn = 'gfst_fe_interp';
   if nargin ~= 3
     gfst_usage ('gfst_fe_interp');

@@ -64,6 +64,8 @@ function [M, K] = gfst_fe_matrices (fe, form)
     M = full (M);
     K = full (K);
   end
+  gfst_finite_out (fn, 'M', M);
+  gfst_finite_out (fn, 'K', K);
 end
 
 %!test

@@ -37,7 +37,7 @@
 % @seealso{gfst_fe_beam, gfst_fe_clamp, gfst_fe_mass, gfst_fe_matrices, gfst_fe_interp, gfst_fe_dof}
 % @end deftypefn
 
-function fe = gfst_fe_plate (corners, t, E, nu, rho, nx, ny)
+function fe = gfst_fe_plate (corners, t, E, nu, rho, nx, ny, varargin)
   fn = 'gfst_fe_plate';
   if nargin ~= 7
     gfst_usage ('gfst_fe_plate');

@@ -12,7 +12,7 @@
 % @seealso{gfst_fe_interp, gfst_save_plot}
 % @end deftypefn
 
-function h = gfst_fe_plot (fe, u, ax)
+function h = gfst_fe_plot (fe, u, ax, varargin)
   fn = 'gfst_fe_plot';
   if nargin < 2 || nargin > 3
     gfst_usage ('gfst_fe_plot');
@@ -20,9 +20,14 @@ function h = gfst_fe_plot (fe, u, ax)
   fe = gfst_validate_fe (fn, 'fe', fe);
   if nargin < 3
     ax = gca ();
+  elseif ~(isnumeric (ax) && isreal (ax) && isscalar (ax) && isaxes (ax))
+    error ('gfst:badValue', '%s: ax must be an axes handle', fn);
   end
   nfull = numel (fe.fixed);
-  gfst_check (fn, 'u', u, 'real', 'finite', 'vector');
+  u = gfst_check (fn, 'u', u, 'real', 'finite', 'vector');
+  if max (abs (fe.nodes(:))) > 1e100 || max (abs (u)) > 1e100
+    error ('gfst:outOfRange', '%s: fe.nodes and u must stay below 1e100 in magnitude to be plotted', fn);
+  end
   if numel (u) == size (fe.dof, 1)
     full_u = zeros (nfull, 1);
     full_u(~fe.fixed) = u;

@@ -6,7 +6,7 @@
 % @seealso{gfst_fe_mass, gfst_fe_clamp, gfst_fe_dof}
 % @end deftypefn
 
-function fe = gfst_fe_spring (fe, nodes, dir, k)
+function fe = gfst_fe_spring (fe, nodes, dir, k, varargin)
   fn = 'gfst_fe_spring';
   if nargin ~= 4
     gfst_usage ('gfst_fe_spring');

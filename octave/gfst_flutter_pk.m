@@ -41,7 +41,7 @@
 % @seealso{gfst_flutter_ss, gfst_plot_vg, gfst_theodorsen}
 % @end deftypefn
 
-function fl = gfst_flutter_pk (Mhh, Chh, Khh, k, Qhh, V, rho, b)
+function fl = gfst_flutter_pk (Mhh, Chh, Khh, k, Qhh, V, rho, b, varargin)
   fn = 'gfst_flutter_pk';
   if nargin ~= 8
     gfst_usage ('gfst_flutter_pk');

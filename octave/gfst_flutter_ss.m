@@ -23,7 +23,7 @@
 % @seealso{gfst_flutter_pk, gfst_rfa, gfst_rfa_ss, gfst_plot_vg}
 % @end deftypefn
 
-function fl = gfst_flutter_ss (Mhh, Chh, Khh, rfa, V, rho, b)
+function fl = gfst_flutter_ss (Mhh, Chh, Khh, rfa, V, rho, b, varargin)
   fn = 'gfst_flutter_ss';
   if nargin ~= 7
     gfst_usage ('gfst_flutter_ss');

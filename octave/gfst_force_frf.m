@@ -15,7 +15,7 @@
 % @seealso{gfst_sscs, gfst_inverse_frf, gfst_sscs_ss}
 % @end deftypefn
 
-function G = gfst_force_frf (sys, f_hz)
+function G = gfst_force_frf (sys, f_hz, varargin)
   fn = 'gfst_force_frf';
   if nargin ~= 2
     gfst_usage ('gfst_force_frf');
@@ -23,6 +23,7 @@ function G = gfst_force_frf (sys, f_hz)
   sys = gfst_validate_sys (fn, 'sys', sys);
   gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
   G = gfst_sscs_mex ('frf', sys, f_hz(:));
+  gfst_finite_out (fn, 'G', G);
 end
 
 %!shared sys

@@ -50,10 +50,10 @@ function [H, coh, f, info] = gfst_frf_estimate (u, y, fs, varargin)
   if nargin < 3
     gfst_usage ('gfst_frf_estimate');
   end
-  if isvector (u)
+  if isnumeric (u) && isvector (u)
     u = u(:);
   end
-  if isvector (y)
+  if isnumeric (y) && isvector (y)
     y = y(:);
   end
   % NaN and Inf are found in C, in the pass that reads the records.  The checks are
@@ -111,6 +111,15 @@ function [H, coh, f, info] = gfst_frf_estimate (u, y, fs, varargin)
     H = H2;
   else
     H = H1;
+  end
+  % bins without excitation give NaN (documented); all bins NaN, or Inf, is an error,
+  % diagnosed after the fact to keep the common case free of extra passes
+  if any (isinf (H(:))) || any (isinf (coh(:))) || ~any (isfinite (H(:))) || ~any (isfinite (coh(:)))
+    if max (abs (u(:))) > 1e100 || max (abs (y(:))) > 1e100
+      error ('gfst:notFinite', '%s: u or y is too large (above 1e100): the spectra overflow', fn);
+    end
+    error ('gfst:singular', ['%s: no frequency bin has a non-singular spectrum (an input or output ' ...
+           'has no power, or the inputs are dependent)'], fn);
   end
   nf = floor (o.nfft / 2) + 1;
   f = (0:nf-1)' * fs / o.nfft;

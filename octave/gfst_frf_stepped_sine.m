@@ -19,7 +19,7 @@
 % @seealso{gfst_signal_stepped_sine, gfst_frf_estimate}
 % @end deftypefn
 
-function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps)
+function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps, varargin)
   fn = 'gfst_frf_stepped_sine';
   if nargin ~= 4
     gfst_usage ('gfst_frf_stepped_sine');
@@ -44,9 +44,9 @@ function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps)
       error ('gfst:badValue', '%s: steps has no field ''%s''', fn, fld{1});
     end
   end
-  f = steps.f_hz(:);
+  f = gfst_check (fn, 'steps.f_hz', steps.f_hz, 'real', 'finite', 'positive', 'nonempty');
+  f = f(:);
   ns = numel (f);
-  f = gfst_check (fn, 'steps.f_hz', f, 'real', 'finite', 'positive', 'nonempty');
   if any (f >= fs / 2)
     error ('gfst:outOfRange', '%s: steps.f_hz must lie below the Nyquist frequency fs/2 = %g Hz (%g Hz does not)', ...
            fn, fs / 2, max (f));

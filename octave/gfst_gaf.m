@@ -52,6 +52,7 @@ function Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   Q = gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
                            opt.sym, opt.scheme, opt.approx, opt.threads, ...
                            Gzc * Phi_struct, Gxc * Phi_struct, Gzl * Phi_struct);
+  gfst_finite_out (fn, 'Q', Q);
 end
 
 %!shared aero, xy

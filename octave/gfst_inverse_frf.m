@@ -13,7 +13,7 @@
 % @seealso{gfst_force_frf, gfst_sscs}
 % @end deftypefn
 
-function Gi = gfst_inverse_frf (sys, f_hz)
+function Gi = gfst_inverse_frf (sys, f_hz, varargin)
   fn = 'gfst_inverse_frf';
   if nargin ~= 2
     gfst_usage ('gfst_inverse_frf');
@@ -21,6 +21,7 @@ function Gi = gfst_inverse_frf (sys, f_hz)
   sys = gfst_validate_sys (fn, 'sys', sys);
   gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
   Gi = gfst_sscs_mex ('inverse', sys, f_hz(:));
+  gfst_finite_out (fn, 'Gi', Gi);
 end
 
 %!shared sys

@@ -30,7 +30,7 @@
 % @seealso{gfst_modal_from_modes, gfst_sscs}
 % @end deftypefn
 
-function mdl = gfst_modal (M, K, nmodes, zeta)
+function mdl = gfst_modal (M, K, nmodes, zeta, varargin)
   fn = 'gfst_modal';
   if nargin < 3 || nargin > 4
     gfst_usage ('gfst_modal');

@@ -12,7 +12,7 @@
 % @seealso{gfst_modal, gfst_sscs}
 % @end deftypefn
 
-function mdl = gfst_modal_from_modes (freq_hz, zeta, Phi, mq)
+function mdl = gfst_modal_from_modes (freq_hz, zeta, Phi, mq, varargin)
   fn = 'gfst_modal_from_modes';
   if nargin < 3 || nargin > 4
     gfst_usage ('gfst_modal_from_modes');
@@ -38,6 +38,8 @@ function mdl = gfst_modal_from_modes (freq_hz, zeta, Phi, mq)
   mdl.Mq = diag (mq);
   mdl.Cq = diag (2 * zeta .* omega .* mq);
   mdl.Kq = diag (omega.^2 .* mq);
+  gfst_finite_out (fn, 'mdl.Kq', mdl.Kq);
+  gfst_finite_out (fn, 'mdl.Cq', mdl.Cq);
 end
 
 %!test

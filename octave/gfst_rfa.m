@@ -88,6 +88,8 @@ function rfa = gfst_rfa (k, Q, method, lags, varargin)
       error ('gfst:badValue', '%s: lags must be a count (integer >= 0) or strictly negative roots', fn);
     end
     nl = lags;
+    % the least-squares matrix: 2 nk rows per element, 3 + nl columns (Roger: x nr states)
+    gfst_mem_check (fn, sprintf ('the fit with %g lag states', nl), 16 * numel (Q) * (3 + nl) * size (Q, 1));
     roots = -1.7 * max (k) * ((1:nl)' / (nl + 1)).^2;
     optimise = opt.optimise;
   else
@@ -177,6 +179,10 @@ function rfa = fit_once (k, Q, imethod, roots, Q0, kc, Qc, W, opt, nr, nc)
   rfa.err.element = se ./ max (sd, 1e-6 * max (sd(:)) + realmin);
   rfa.err.max_abs = max (abs (Qf - Q), [], 3);
   rfa.err.total = norm (dif(:)) / max (norm (dat(:)), realmin);
+  for f = {'A0', 'A1', 'A2', 'D', 'E'}
+    gfst_finite_out ('gfst_rfa', ['rfa.' f{1}], rfa.(f{1}));
+  end
+  gfst_finite_out ('gfst_rfa', 'rfa.err', [rfa.err.element(:); rfa.err.total]);
 end
 
 function opt = parse_options (fn, args, nr, nc, nk)

@@ -6,7 +6,7 @@
 % @seealso{gfst_rfa, gfst_rfa_ss}
 % @end deftypefn
 
-function Qfit = gfst_rfa_eval (rfa, k)
+function Qfit = gfst_rfa_eval (rfa, k, varargin)
   fn = 'gfst_rfa_eval';
   if nargin ~= 2
     gfst_usage ('gfst_rfa_eval');
@@ -24,6 +24,7 @@ function Qfit = gfst_rfa_eval (rfa, k)
       Qfit(:,:,j) = Qfit(:,:,j) + (rfa.D .* (p ./ (p - r)).') * rfa.E;
     end
   end
+  gfst_finite_out (fn, 'Qfit', Qfit);
 end
 
 %!test

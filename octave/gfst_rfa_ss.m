@@ -18,7 +18,7 @@
 % @seealso{gfst_rfa, gfst_flutter_ss}
 % @end deftypefn
 
-function ss = gfst_rfa_ss (rfa, V, b, qinf)
+function ss = gfst_rfa_ss (rfa, V, b, qinf, varargin)
   fn = 'gfst_rfa_ss';
   if nargin ~= 4
     gfst_usage ('gfst_rfa_ss');
@@ -41,6 +41,9 @@ function ss = gfst_rfa_ss (rfa, V, b, qinf)
   ss.qinf = qinf;
   ss.nz = nc;
   ss.ny = nr;
+  gfst_finite_out (fn, 'ss.D', ss.D);
+  gfst_finite_out (fn, 'ss.C', ss.C);
+  gfst_finite_out (fn, 'ss.A', ss.A);
 end
 
 %!test

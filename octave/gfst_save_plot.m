@@ -9,14 +9,14 @@
 % @seealso{print}
 % @end deftypefn
 
-function gfst_save_plot (h, file, size_px)
+function gfst_save_plot (h, file, size_px, varargin)
   if nargin < 2 || nargin > 3
     gfst_usage ('gfst_save_plot');
   end
   if nargin < 3
     size_px = [900 600];
   end
-  if ~(isnumeric (h) && isreal (h) && isscalar (h) && ishghandle (h) && strcmp (get (h, 'type'), 'figure'))
+  if ~(isa (h, 'double') && isreal (h) && isscalar (h) && ishghandle (h) && strcmp (get (h, 'type'), 'figure'))
     error ('gfst:badValue', 'gfst_save_plot: h must be a figure handle');
   end
   gfst_check ('gfst_save_plot', 'file', file, 'string', 'nonempty');

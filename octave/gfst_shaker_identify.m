@@ -109,6 +109,11 @@ function id = gfst_shaker_identify (t, y_free, y_mass, dm, varargin)
   id.resid = [fit1.rms_residual, fit2.rms_residual];
   id.resid_free = reshape (r1, size (y_free));
   id.resid_mass = reshape (r2, size (y_mass));
+  gfst_finite_out (fn, 'the identified m, k, c', [m k c]);
+  if ~(m > 0 && k > 0)
+    error ('gfst:badValue', '%s: the identified mass or stiffness is not positive (m = %g, k = %g): check t, the records and dm', ...
+           fn, m, k);
+  end
   id.shaker = gfst_shaker (m, k, c);
 end
 

@@ -23,12 +23,12 @@ function [u, t] = gfst_signal_burst_random (fs, T_frame, nframes, varargin)
   if nargin < 3
     gfst_usage ('gfst_signal_burst_random');
   end
-  gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
-  gfst_check (fn, 'T_frame', T_frame, 'real', 'finite', 'scalar', 'positive');
-  gfst_check (fn, 'nframes', nframes, 'real', 'scalar', 'integer', 'positive');
+  fs = gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
+  T_frame = gfst_check (fn, 'T_frame', T_frame, 'real', 'finite', 'scalar', 'positive');
+  nframes = gfst_check (fn, 'nframes', nframes, 'real', 'scalar', 'integer', 'positive');
   o = gfst_opts (fn, struct ('channels', 1, 'burst', 0.5, 'band', [0 fs/2.56], 'rms', 1, ...
                              'seed', 0), varargin);
-  gfst_check (fn, 'channels', o.channels, 'real', 'scalar', 'integer', 'positive');
+  o.channels = gfst_check (fn, 'channels', o.channels, 'real', 'scalar', 'integer', 'positive');
   gfst_check (fn, 'burst', o.burst, 'real', 'scalar', 'range', [0 1]);
   gfst_check (fn, 'band', o.band, 'real', 'finite', 'numel', 2, 'range', [0 fs/2]);
   gfst_check (fn, 'rms', o.rms, 'real', 'finite', 'scalar', 'positive');

@@ -19,7 +19,7 @@
 % @seealso{gfst_spline_ips}
 % @end deftypefn
 
-function [Gz, Gx] = gfst_spline_beam (xy_struct, xy_aero)
+function [Gz, Gx] = gfst_spline_beam (xy_struct, xy_aero, varargin)
   fn = 'gfst_spline_beam';
   if nargin ~= 2
     gfst_usage ('gfst_spline_beam');
@@ -30,6 +30,8 @@ function [Gz, Gx] = gfst_spline_beam (xy_struct, xy_aero)
     error ('gfst:badSize', '%s: xy_struct and xy_aero must have at least 2 columns (x, y)', fn);
   end
   [Gz, Gx] = gfst_spline_mex (1, full (double (xy_struct(:, 1:2))), full (double (xy_aero(:, 1:2))));
+  gfst_finite_out (fn, 'Gz', Gz);
+  gfst_finite_out (fn, 'Gx', Gx);
 end
 
 %!test

@@ -21,12 +21,14 @@
 % @seealso{gfst_spline_beam, gfst_gaf, gfst_condensed_aero}
 % @end deftypefn
 
-function [Gz, Gx] = gfst_spline_ips (xy_struct, xy_aero)
+function [Gz, Gx] = gfst_spline_ips (xy_struct, xy_aero, varargin)
   if nargin ~= 2
     gfst_usage ('gfst_spline_ips');
   end
   [xs, xa] = spline_args ('gfst_spline_ips', xy_struct, xy_aero);
   [Gz, Gx] = gfst_spline_mex (0, xs, xa);
+  gfst_finite_out ('gfst_spline_ips', 'Gz', Gz);
+  gfst_finite_out ('gfst_spline_ips', 'Gx', Gx);
 end
 
 function [xs, xa] = spline_args (fn, xy_struct, xy_aero)

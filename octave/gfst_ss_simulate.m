@@ -41,10 +41,11 @@ function [y, xend] = gfst_ss_simulate (ss, u, fs, varargin)
   nx = size (A, 1);
   nu = size (B, 2);
   ny = size (C, 1);
+  u = gfst_check (fn, 'u', u, 'real', 'finite');
   if isvector (u) && nu == 1
     u = u(:);
   end
-  u = gfst_check (fn, 'u', u, 'real', 'finite', 'size', [NaN nu]);
+  gfst_check (fn, 'u', u, 'size', [NaN nu]);
   fs = gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
   gfst_mem_check (fn, sprintf ('y (%d x %d samples)', rows (u), ny), 8 * rows (u) * ny);
   hold_type = 'zoh';

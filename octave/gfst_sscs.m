@@ -20,7 +20,7 @@
 % @seealso{gfst_modal, gfst_shaker, gfst_coupled_modes, gfst_force_frf}
 % @end deftypefn
 
-function sys = gfst_sscs (mdl, sh, exc)
+function sys = gfst_sscs (mdl, sh, exc, varargin)
   fn = 'gfst_sscs';
   if nargin ~= 3
     gfst_usage ('gfst_sscs');
@@ -50,6 +50,9 @@ function sys = gfst_sscs (mdl, sh, exc)
   sys.nmodes = nm;
   % C checks definiteness and signs, and builds Eq. 10/11.
   [sys.Mc, sys.Cc, sys.Kc] = gfst_sscs_mex ('matrices', sys);
+  gfst_finite_out (fn, 'sys.Mc', sys.Mc);
+  gfst_finite_out (fn, 'sys.Cc', sys.Cc);
+  gfst_finite_out (fn, 'sys.Kc', sys.Kc);
 end
 
 %!shared mdl, sh

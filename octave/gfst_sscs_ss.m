@@ -17,7 +17,7 @@
 % @seealso{gfst_sscs, gfst_force_frf}
 % @end deftypefn
 
-function ss = gfst_sscs_ss (sys, rows)
+function ss = gfst_sscs_ss (sys, rows, varargin)
   fn = 'gfst_sscs_ss';
   if nargin < 1 || nargin > 2
     gfst_usage ('gfst_sscs_ss');
@@ -40,6 +40,10 @@ function ss = gfst_sscs_ss (sys, rows)
   ss.inputs = arrayfun (@(i) sprintf ('u_c%d', i), 1:n, 'UniformOutput', false);
   ss.outputs = [arrayfun(@(i) sprintf ('f_er%d', i), 1:n, 'UniformOutput', false), ...
                 arrayfun(@(r) sprintf ('z%d', r), rows(:)', 'UniformOutput', false)];
+  gfst_finite_out (fn, 'ss.A', ss.A);
+  gfst_finite_out (fn, 'ss.B', ss.B);
+  gfst_finite_out (fn, 'ss.C', ss.C);
+  gfst_finite_out (fn, 'ss.D', ss.D);
 end
 
 %!shared sys

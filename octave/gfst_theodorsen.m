@@ -25,7 +25,7 @@
 % @seealso{gfst_flutter_pk, gfst_rfa}
 % @end deftypefn
 
-function [Q, Ck] = gfst_theodorsen (k, a)
+function [Q, Ck] = gfst_theodorsen (k, a, varargin)
   fn = 'gfst_theodorsen';
   if nargin ~= 2
     gfst_usage ('gfst_theodorsen');
@@ -46,6 +46,7 @@ function [Q, Ck] = gfst_theodorsen (k, a)
   Q(2,1,:) = -2*pi * a * k.^2 + 4*pi * (a + 0.5) * Ck .* ik;
   Q(2,2,:) = 2*pi * ((1/8 + a^2) * k.^2 - (0.5 - a) * ik) + 4*pi * (a + 0.5) * Ck .* (1 + (0.5 - a) * ik);
   Ck = Ck(:);
+  gfst_finite_out (fn, 'Q', Q);
 end
 
 %!test

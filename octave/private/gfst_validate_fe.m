@@ -82,6 +82,11 @@ function c = mesh_sources (fn, a, fe)
 % the generated mesh (distorted meshes), so they are not compared with it
   c = gfst_numeric (fn, a ('corners'), fe.corners);
   gfst_check (fn, a ('corners'), c, 'real', 'finite', 'size', [4 2]);
+  for f = {'nx', 'ny'}
+    if isfield (fe, f{1})
+      gfst_check (fn, a (f{1}), fe.(f{1}), 'real', 'finite', 'scalar', 'integer', 'positive');
+    end
+  end
 end
 
 function p = properties (fn, a, fe, code)
