@@ -31,7 +31,7 @@ EXC_BIN  := $(patsubst examples/c/%.c,$(BUILD)/examples/%,$(EXC_SRC))
 
 HDR      := $(wildcard include/gfst/*.h) $(wildcard blocks/*.h) $(wildcard src/*.h)
 
-.PHONY: all lib mex tests deps check check-c check-octave check-asan demo bench clean dist examples-c fuzz
+.PHONY: all lib mex tests deps check check-c check-octave check-asan check-asan-mex check-badinput demo bench clean dist examples-c fuzz
 
 all: lib mex tests examples-c
 
@@ -85,6 +85,11 @@ check-asan: deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDLIBS_GFST="-llapacke -lopenblas -lfftw3 -lm -fopenmp -fsanitize=address,undefined" tests
 	BUILD=build/asan ASAN_OPTIONS=detect_leaks=1 sh scripts/check.sh c
+
+# The whole bad-input matrix (tests/badinput: every public function's generated bad
+# inputs in child processes, table by class); make check runs every 15th case.
+check-badinput: lib mex
+	BADINPUT_STRIDE=1 sh scripts/check.sh badinput
 
 demo: deps
 	$(MAKE) all

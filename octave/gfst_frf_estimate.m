@@ -19,7 +19,8 @@
 % @code{gfst_force_frf}); @var{f} (nf x 1) are the bin frequencies @code{(0:nfft/2)' fs/nfft}.
 % @var{coh} (no x nf) is the multiple coherence of each output with all inputs,
 % @code{(H1 Gyu')_ii / Gyy_ii}; for one input it is the ordinary coherence.
-% Bins without excitation (singular @code{Guu}) give NaN.
+% Bins without excitation (singular @code{Guu}), or coherences of an output without
+% power there, give NaN.
 %
 % Options (a struct, or name-value pairs):
 % @table @code

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Run the C unit tests (cmocka, TAP output) and the Octave tests; end with one
 # summary line "N passed, N failed" and a non-zero exit on any failure.
-# Usage: check.sh [c|octave|all]
+# Usage: check.sh [c|octave|badinput|all]
 what=${1:-all}
 BUILD=${BUILD:-build}
 OCTAVE=${OCTAVE:-octave-cli}
@@ -65,6 +65,22 @@ if [ "$what" = all ] || [ "$what" = octave ]; then
     fi
     i=$((i + 1))
   done
+fi
+
+if [ "$what" = all ] || [ "$what" = badinput ]; then
+  # bad-input matrix (tests/badinput): a fixed sample here (every STRIDE-th case);
+  # the whole matrix is make check-badinput
+  stride=${BADINPUT_STRIDE:-15}
+  echo "== Bad-input matrix (every ${stride}th case)"
+  if $OCTAVE --no-gui --norc --no-history --eval "addpath('$top/tests/badinput'); exit(~gfst_badinput_check($stride))" \
+      > "$BUILD/logs/badinput.out" 2>&1; then
+    pass=$((pass + 1))
+    tail -3 "$BUILD/logs/badinput.out"
+  else
+    fail=$((fail + 1))
+    echo "  FAIL bad-input matrix: see $BUILD/logs/badinput.out"
+    grep '^NEW\|^total' "$BUILD/logs/badinput.out" | head -40
+  fi
 fi
 
 echo "$pass passed, $fail failed"

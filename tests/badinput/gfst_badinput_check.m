@@ -11,11 +11,10 @@ function ok = gfst_badinput_check (stride)
   gfst_badinput_run ('stride', stride);
   root = fileparts (fileparts (here));
   out = fullfile (root, 'build', 'badinput', 'cases.tsv');
-  c = textscan (fileread (out), '%s %s %s %s %[^\n]', 'Delimiter', "\t", 'Whitespace', '');
+  c = rows_of (out, 6);
   bad = ~ismember (c{3}, {'gfst', 'accepted'});
   got = strcat (c{1}, ':', c{4});
-  k = textscan (fileread (fullfile (here, 'known.tsv')), '%s %s', 'Delimiter', "\t", ...
-                'CommentStyle', '%', 'Whitespace', '');
+  k = rows_of (fullfile (here, 'known.tsv'), 2);
   known = strcat (k{1}, ':', k{2});
   new = find (bad & ~ismember (got, known));
   fixed = ~bad & ismember (got, known);
@@ -25,4 +24,19 @@ function ok = gfst_badinput_check (stride)
   printf ('%d defects listed in known.tsv are fixed: remove them from it\n', sum (fixed));
   ok = isempty (new);
   printf ('bad-input matrix: %d new defects\n', numel (new));
+end
+
+function c = rows_of (file, nf)
+% the tab-separated fields of the lines of FILE, lines starting with '%' left out,
+% as nf cell columns
+  L = strsplit (fileread (file), "\n");
+  L = L(~cellfun (@isempty, L) & ~strncmp (L, '%', 1));
+  c = repmat ({cell(numel (L), 1)}, 1, nf);
+  for i = 1:numel (L)
+    f = strsplit (L{i}, "\t");
+    f(end+1:nf) = {''};
+    for j = 1:nf
+      c{j}{i} = f{j};
+    end
+  end
 end
