@@ -86,6 +86,12 @@ check-asan: deps
 	  LDLIBS_GFST="-llapacke -lopenblas -lfftw3 -lm -fopenmp -fsanitize=address,undefined" tests
 	BUILD=build/asan ASAN_OPTIONS=detect_leaks=1 sh scripts/check.sh c
 
+# The Octave tests with ASan+UBSan MEX files (libasan preloaded into octave-cli).
+check-asan-mex: deps
+	$(MAKE) BUILD=build/asan OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+	  LDLIBS_GFST="-llapacke -lopenblas -lfftw3 -lm -fopenmp -fsanitize=address,undefined" lib
+	sh scripts/check_asan_mex.sh
+
 # The whole bad-input matrix (tests/badinput: every public function's generated bad
 # inputs in child processes, table by class); make check runs every 15th case.
 check-badinput: lib mex
