@@ -35,6 +35,7 @@ function Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, varargin)
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
+  gfst_mem_check (fn, sprintf ('the AIC (%d boxes squared, %d k)', aero.nbox, numel (k)), 32 * aero.nbox^2);
   if strcmp (opt.spline, 'beam')
     [Gm, Gmx] = gfst_spline_beam (xy_meas, aero.control_points);
     Ge = gfst_spline_beam (xy_exc, aero.load_points);

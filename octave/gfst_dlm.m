@@ -69,6 +69,7 @@ function [A, info] = gfst_dlm (aero, mach, k, b, varargin)
   end
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
+  gfst_mem_check (fn, sprintf ('the AIC inverses (%d boxes squared x %d k)', aero.nbox, numel (k)), 16 * aero.nbox^2 * (numel (k) + 2));
   opt = gfst_dlm_options (fn, varargin);
   [A, t] = gfst_dlm_mex (aero.panel_data, aero.span_div, aero.chord_div, mach, k(:)', b, ...
                          opt.sym, opt.scheme, opt.approx, opt.threads, opt.output);

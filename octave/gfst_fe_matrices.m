@@ -27,6 +27,12 @@ function [M, K] = gfst_fe_matrices (fe, form)
     dense = true;
   end
   nd = fe.ndof_node * size (fe.nodes, 1);
+  % triplets I, J, K, M of every element matrix, then the sparse matrices
+  ne = size (fe.elems, 1) * (size (fe.elems, 2) * fe.ndof_node)^2;
+  gfst_mem_check (fn, sprintf ('the assembly (%g element matrix entries)', ne), 64 * ne);
+  if dense
+    gfst_mem_check (fn, sprintf ('full %d x %d matrices', nd, nd), 16 * nd^2);
+  end
   [I, J, Kv, Mv] = gfst_fe_assemble_mex (fe.kind_code, fe.nodes, fe.elems, fe.prop);
   K = sparse (I, J, Kv, nd, nd);
   M = sparse (I, J, Mv, nd, nd);

@@ -21,7 +21,9 @@ function G = gfst_force_frf (sys, f_hz, varargin)
     gfst_usage ('gfst_force_frf');
   end
   sys = gfst_validate_sys (fn, 'sys', sys);
-  gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
+  f_hz = gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
+  gfst_mem_check (fn, sprintf ('G (%d x %d x %d frequencies)', sys.n, sys.n, numel (f_hz)), ...
+                  32 * sys.n^2 * numel (f_hz));
   G = gfst_sscs_mex ('frf', sys, f_hz(:));
   gfst_finite_out (fn, 'G', G);
 end

@@ -25,6 +25,8 @@ function aero = gfst_aero_build (fn, name, panels)
     sdiv{p} = division (fn, P, 'span_div', P.nspan, nm);
     cdiv{p} = division (fn, P, 'chord_div', P.nchord, nm);
   end
+  nb = sum (pd(:, 9) .* pd(:, 10));
+  gfst_mem_check (fn, sprintf ('a mesh of %g boxes', nb), 8 * 24 * nb);
   [area, ld, ctrl, nrm, chord, ea, eb, dih] = gfst_aero_mesh_mex (pd, sdiv, cdiv);
   aero.nbox = numel (area);
   aero.area = area;
