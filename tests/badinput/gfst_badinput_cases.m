@@ -2,7 +2,8 @@ function cases = gfst_badinput_cases (args)
 % cases = gfst_badinput_cases (args): bad variants of the valid argument list ARGS,
 % as an n x 2 cell {label, argument cell}.  Labels: 'nargin-k' (the last k
 % arguments left out), 'extra' (one more), 'argI:kind' (argument I replaced) and
-% 'argI.field:kind' (a field of a struct argument removed or corrupted).
+% 'argI.field:kind' (a field of a struct argument removed or corrupted, down to
+% fields of fields of fields: 'arg1.blocks.params.K:NaN' changes d.blocks(1).params.K).
   cases = cell (0, 2);
   n = numel (args);
   for k = 1:n
@@ -17,17 +18,47 @@ function cases = gfst_badinput_cases (args)
       cases(end+1, :) = {sprintf('arg%d:%s', i, vs{j, 1}), a};
     end
     if isstruct (x) && ~isempty (x)
-      f = fieldnames (x);
-      for q = 1:numel (f)
-        a = args; a{i} = rmfield (x, f{q});
-        cases(end+1, :) = {sprintf('arg%d.%s:removed', i, f{q}), a};
-        vs = variants (x(1).(f{q}));
-        for j = 1:rows (vs)
-          s = x;
-          s(1).(f{q}) = vs{j, 2};
-          a = args; a{i} = s;
-          cases(end+1, :) = {sprintf('arg%d.%s:%s', i, f{q}, vs{j, 1}), a};
-        end
+      sc = field_cases (x, sprintf ('arg%d', i), 1);
+    elseif iscell (x) && ~isempty (x) && isstruct (x{1}) && ~isempty (x{1})
+      % a cell of structs (e.g. UFF datasets): the fields of the first one
+      sc = field_cases (x{1}, sprintf ('arg%d{1}', i), 1);
+      for j = 1:rows (sc)
+        c = x; c{1} = sc{j, 2}; sc{j, 2} = c;
+      end
+    else
+      sc = cell (0, 2);
+    end
+    for j = 1:rows (sc)
+      a = args; a{i} = sc{j, 2};
+      cases(end+1, :) = {sc{j, 1}, a};
+    end
+  end
+end
+
+function sc = field_cases (x, name, depth)
+% struct X with each field removed or replaced, and (two levels further down) the
+% fields of struct fields (e.g. a diagram's blocks(1).params.K), as {label, struct}
+  sc = cell (0, 2);
+  f = fieldnames (x);
+  for q = 1:numel (f)
+    sc(end+1, :) = {sprintf('%s.%s:removed', name, f{q}), rmfield(x, f{q})};
+    v = x(1).(f{q});
+    vs = variants (v);
+    if depth > 1
+      vs = vs(ismember (vs(:, 1), {'empty', 'string', 'cell', 'NaN', 'NaN-elem', 'negative', ...
+                                   'int32', 'shortened', 'nul', 'number'}), :);
+    end
+    for j = 1:rows (vs)
+      s = x;
+      s(1).(f{q}) = vs{j, 2};
+      sc(end+1, :) = {sprintf('%s.%s:%s', name, f{q}, vs{j, 1}), s};
+    end
+    if isstruct (v) && ~isempty (v) && depth < 3
+      sub = field_cases (v, sprintf ('%s.%s', name, f{q}), depth + 1);
+      for j = 1:rows (sub)
+        s = x;
+        s(1).(f{q}) = sub{j, 2};
+        sc(end+1, :) = {sub{j, 1}, s};
       end
     end
   end
