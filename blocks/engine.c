@@ -733,11 +733,12 @@ static int check_states(gfst_diagram *d, double t, gfst_err *err)
 }
 
 /* After a major step: discrete states and outputs must be finite (a discrete block
- * that diverges, or NaN passed on by a block), naming the first block where they are not. */
+ * that diverges, or NaN passed on by a block), naming the first block where they are
+ * not, in evaluation order (the origin, not a block it feeds). */
 static int check_major(gfst_diagram *d, double t, gfst_err *err)
 {
     for (int j = 0; j < d->nblk; j++) {
-        const gfst_block *b = d->blk[j];
+        const gfst_block *b = d->blk[d->order[j]];
         for (int i = 0; i < b->nd; i++)
             if (!isfinite(b->xd[i]))
                 return gfst_fail(err, GFST_ENONFINITE, b->name,

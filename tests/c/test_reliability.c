@@ -35,6 +35,30 @@ static void test_discrete_divergence(void **state)
     gfst_diagram_free(d);
 }
 
+static void test_origin_named(void **state)
+{
+    (void)state;
+    /* blocks added downstream first: the error names the diverging block, the origin */
+    gfst_diagram *d = gfst_diagram_new();
+    OK(gfst_diagram_add_block(d, "s", "saturation", NULL));
+    OK(gfst_diagram_add_block(d, "k", "gain", NULL));
+    OK(gfst_diagram_add_block(d, "p", "discrete_state_space", NULL));
+    OK(gfst_diagram_add_block(d, "u", "step", NULL));
+    setv(d, "k", "K", 2.0);
+    setv(d, "p", "A", 4.0);
+    setv(d, "p", "B", 1.0);
+    setv(d, "p", "C", 1.0);
+    setv(d, "p", "D", 0.0);
+    setv(d, "p", "sample_time", 0.1);
+    OK(gfst_diagram_connect(d, "u", "p", NULL));
+    OK(gfst_diagram_connect(d, "p", "k", NULL));
+    OK(gfst_diagram_connect(d, "k", "s", NULL));
+    gfst_err e;
+    assert_int_equal(gfst_diagram_simulate(d, 100.0, 0.1, NULL, &e), GFST_ENONFINITE);
+    assert_string_equal(e.arg, "p");
+    gfst_diagram_free(d);
+}
+
 static void test_dp45_maxsteps(void **state)
 {
     (void)state;
@@ -77,6 +101,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_discrete_divergence),
+        cmocka_unit_test(test_origin_named),
         cmocka_unit_test(test_dp45_maxsteps),
         cmocka_unit_test(test_dlsim_divergence),
     };
