@@ -19,8 +19,9 @@ function counts = gfst_badinput_run (varargin)
   if isempty (o.out)
     o.out = fullfile (root, 'build', 'badinput');
   end
-  if ~exist (o.out, 'dir')
-    mkdir (o.out);
+  o.out = make_absolute_filename (o.out);
+  if ~exist (fullfile (o.out, 'cwd'), 'dir')
+    mkdir (fullfile (o.out, 'cwd'));   % the children's working folder (files the cases write)
   end
   addpath (fullfile (root, 'octave'));
   addpath (here);
@@ -107,9 +108,9 @@ end
 function s = launch (s, start, o, root, here)
   ev = sprintf ('addpath(''%s''); addpath(''%s''); gfst_badinput_child(%d, %d, %d, ''%s'')', ...
                 fullfile (root, 'octave'), here, s.fi, start, o.stride, s.file);
-  cmd = sprintf (['ulimit -v %d; OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 exec setsid %s ' ...
+  cmd = sprintf (['cd ''%s'' && ulimit -v %d && OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 exec setsid %s ' ...
                   '--no-gui --norc --no-history --eval "%s" >> %s 2>&1'], ...
-                 o.mem_mb * 1024, o.octave, ev, s.errfile);
+                 fullfile (o.out, 'cwd'), o.mem_mb * 1024, o.octave, ev, s.errfile);
   s.pid = system (cmd, false, 'async');
   s.last = 0;
   s.since = tic;
