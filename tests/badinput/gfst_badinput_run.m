@@ -6,16 +6,20 @@ function counts = gfst_badinput_run (varargin)
 % Options: 'jobs' (parallel children, 2), 'timeout' (s per case, 10), 'mem_mb' (the
 % children's address space, 3000), 'stride' (run every stride-th case, 1 = all),
 % 'only' (cell of function names), 'out' (folder for the logs, build/badinput),
-% 'octave' (the child command, octave-cli).
+% 'octave' (the child command, octave-cli), 'root' (the tree whose octave/ folder is
+% tested, default this one; e.g. build/asan-mex/root for sanitized MEX files).
 % Classes: gfst (clean gfst: error), other (any other error), nonfinite (silent NaN or
 % Inf), accepted (finite result), hang (timeout), crash (the child died).
   o = struct ('jobs', 2, 'timeout', 10, 'mem_mb', 3000, 'stride', 1, 'only', {{}}, ...
-              'out', '', 'octave', 'octave-cli');
+              'out', '', 'octave', 'octave-cli', 'root', '');
   for i = 1:2:numel (varargin)
     o.(varargin{i}) = varargin{i+1};
   end
   here = fileparts (mfilename ('fullpath'));
   root = fileparts (fileparts (here));
+  if ~isempty (o.root)
+    root = make_absolute_filename (o.root);
+  end
   if isempty (o.out)
     o.out = fullfile (root, 'build', 'badinput');
   end
@@ -108,9 +112,13 @@ end
 function s = launch (s, start, o, root, here)
   ev = sprintf ('addpath(''%s''); addpath(''%s''); gfst_badinput_child(%d, %d, %d, ''%s'')', ...
                 fullfile (root, 'octave'), here, s.fi, start, o.stride, s.file);
-  cmd = sprintf (['cd ''%s'' && ulimit -v %d && OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 exec setsid %s ' ...
+  lim = '';
+  if isfinite (o.mem_mb)   % Inf: no limit (AddressSanitizer reserves terabytes of address space)
+    lim = sprintf ('ulimit -v %d && ', o.mem_mb * 1024);
+  end
+  cmd = sprintf (['cd ''%s'' && %sOMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 exec setsid %s ' ...
                   '--no-gui --norc --no-history --eval "%s" >> %s 2>&1'], ...
-                 fullfile (o.out, 'cwd'), o.mem_mb * 1024, o.octave, ev, s.errfile);
+                 fullfile (o.out, 'cwd'), lim, o.octave, ev, s.errfile);
   s.pid = system (cmd, false, 'async');
   s.last = 0;
   s.since = tic;
