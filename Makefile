@@ -45,7 +45,7 @@ INCLUDEDIR ?= $(PREFIX)/include
 PCDIR      ?= $(LIBDIR)/pkgconfig
 
 .PHONY: all lib mex tests deps need-deps check check-c check-octave check-asan check-install \
-        check-pkg demo bench clean dist contents install uninstall examples-c fuzz
+        check-pkg check-asan-mex check-badinput demo bench clean dist contents install uninstall examples-c fuzz
 
 all: lib mex tests examples-c $(BENCH_BIN)
 
@@ -126,6 +126,17 @@ check-asan: need-deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDLIBS_GFST="-llapacke -lopenblas -lfftw3 -lm -fopenmp -fsanitize=address,undefined" tests
 	BUILD=build/asan ASAN_OPTIONS=detect_leaks=1 sh scripts/check.sh c
+
+# The Octave tests with ASan+UBSan MEX files (libasan preloaded into octave-cli).
+check-asan-mex: need-deps
+	$(MAKE) BUILD=build/asan OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+	  LDLIBS_GFST="-llapacke -lopenblas -lfftw3 -lm -fopenmp -fsanitize=address,undefined" lib
+	sh scripts/check_asan_mex.sh
+
+# The whole bad-input matrix (tests/badinput: every public function's generated bad
+# inputs in child processes, table by class); make check runs every 15th case.
+check-badinput: lib mex
+	BADINPUT_STRIDE=1 sh scripts/check.sh badinput
 
 demo: need-deps
 	$(MAKE) all

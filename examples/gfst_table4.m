@@ -165,6 +165,7 @@ for i = 1:numel (mults)
     fprintf ('%-36s %s %s\n', ['  ' names{j}], table4_vf (R{i, j}.t, r_ideal.t), table4_vf (R{i, j}.e, r_ideal.e));
   end
 end
+t_table = toc (t_all) - t_model - t_ctrl;
 % how much of the uncontrolled loop's error each controller removes (eig)
 fprintf ('\nShare of the no-control loop''s speed error that the controller removes (eig):\n');
 fprintf ('%-12s %12s %14s %14s %14s\n', 'shakers', 'no control', 'controller 1', 'controller 2', 'model-based');
@@ -243,19 +244,19 @@ for d = delays
 end
 
 % ---- Sampled force path --------------------------------------------------------------------
-% the condensed force and controller 1 discretised together (gfst_rt_discretise: the
-% system of the C real-time step), held one sample for the compute delay; RK4 at 1e-4 s
-if any (strcmp ('fs', fieldnames (gfst_loop (sys, meas, rfa, 'ideal'))))
-  fprintf ('\nForce path sampled (condensed force + controller, ZOH, one-sample compute delay):\n');
-  fprintf ('%10s %35s %35s\n', 'rate (kHz)', 'ideal: time V, f, vs continuous', 'controller 1: eig V, f, vs continuous');
-  for fsamp = rates
-    li = gfst_loop (sys, meas, rfa, 'ideal', opts{:}, 'fs', fsamp);
-    l1 = gfst_loop (sys, meas, rfa, ctrl{1}.c1, opts{:}, 'fs', fsamp);
-    ri = table4_flutter (li, [50 Vb(2)], true);
-    r1 = table4_flutter (l1, [50 Vb(2)], false);
-    fprintf ('%10g %s %s\n', fsamp / 1e3, table4_vf (ri.t, r_ideal.e), table4_vf (r1.e, r_ideal.e));
-  end
+% the condensed force (and the controller) run at a sample rate fs with the output applied
+% one sample later (compute delay), the plant continuous (RK4 at 1e-4 s); 'time' method
+t_s = tic;
+fprintf ('\nForce path sampled at fs (zero-order hold, one-sample compute delay); time method:\n');
+fprintf ('%10s %35s %35s\n', 'fs (kHz)', 'ideal: V, f, vs continuous', 'controller 1: V, f, vs continuous');
+for fsamp = rates
+  li = gfst_loop (sys, meas, rfa, 'ideal', opts{:}, 'fs', fsamp);
+  l1 = gfst_loop (sys, meas, rfa, ctrl{1}.c1, opts{:}, 'fs', fsamp);
+  ri = gfst_loop_flutter (li, [50 Vb(2)], 'method', 'time');
+  r1 = gfst_loop_flutter (l1, [50 Vb(2)], 'method', 'time');
+  fprintf ('%10g %s %s\n', fsamp / 1e3, table4_vf (ri, r_ideal.t), table4_vf (r1, R{1, 1}.t));
 end
+t_sampled = toc (t_s);
 
 % ---- Figures --------------------------------------------------------------------------------
 % Figure 16: z at measurement point 1 just below flutter (controller 1) and its spectrum
@@ -294,4 +295,6 @@ title ('Growth rate of the least-damped root (lines: eig; markers: time-domain t
 gfst_save_plot (h, fullfile (outdir, 'gfst_table4_growth.png'));
 close (h);
 fprintf ('\nPlots: out/gfst_table4_fig16.png, out/gfst_table4_growth.png\n');
-fprintf ('Time: model %.1f s, identification and controllers %.1f s, all %.1f s\n', t_model, t_ctrl, toc (t_all));
+fprintf ('Time: model %.1f s, identification and controllers %.1f s, Table 4 rows (both methods) %.1f s,\n', ...
+         t_model, t_ctrl, t_table);
+fprintf ('sampled study %.1f s, all %.1f s\n', t_sampled, toc (t_all));

@@ -33,13 +33,12 @@ function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, va
   if nargin < 6
     gfst_usage ('gfst_condensed_aero');
   end
-  if ~isstruct (aero) || ~isfield (aero, 'control_points')
-    error ('gfst:badType', '%s: aero must be a mesh from gfst_aero_mesh', fn);
-  end
+  aero = gfst_validate_aero (fn, 'aero', aero);
   opt = gfst_dlm_options (fn, varargin);
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
+  gfst_mem_check (fn, sprintf ('the AIC (%d boxes squared, %d k)', aero.nbox, numel (k)), 32 * aero.nbox^2);
   if strcmp (opt.spline, 'beam')
     [Gm, Gmx] = gfst_spline_beam (xy_meas, aero.control_points);
     Ge = gfst_spline_beam (xy_exc, aero.load_points);
@@ -51,6 +50,7 @@ function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, va
   Qem = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
                       mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, Gm, Gmx, Ge), ...
                       k, opt.progress);
+  gfst_finite_out (fn, 'Qem', Qem);
   if nargout > 1
     res = gfst_aero_result ('make', Qem, k, b, mach);
   end

@@ -10,14 +10,12 @@
 % @seealso{gfst_diagram, gfst_block, gfst_simulate}
 % @end deftypefn
 
-function d = gfst_connect (d, from, to)
+function d = gfst_connect (d, from, to, varargin)
   fn = 'gfst_connect';
   if nargin ~= 3
     gfst_usage ('gfst_connect');
   end
-  if ~(isstruct (d) && isfield (d, 'blocks') && isfield (d, 'links'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
+  d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'from', from, 'string', 'nonempty');
   gfst_check (fn, 'to', to, 'string', 'nonempty');
   names = {d.blocks.name};

@@ -36,7 +36,7 @@ function [E, m] = gfst_ctrl_effect (sys, ctrl, f, band)
   if nargin < 3 || nargin > 4
     gfst_usage (fn);
   end
-  gfst_sscs_arg (fn, sys);
+  sys = gfst_validate_sys (fn, 'sys', sys);
   ctrl = gfst_validate_ctrl (fn, 'ctrl', ctrl);
   n = numel (sys.m);
   if size (ctrl.D, 1) ~= n

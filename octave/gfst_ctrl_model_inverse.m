@@ -41,7 +41,7 @@ function ctrl = gfst_ctrl_model_inverse (sys, varargin)
   if nargin < 1 || mod (numel (varargin), 2) ~= 0
     gfst_usage (fn);
   end
-  gfst_sscs_arg (fn, sys);
+  sys = gfst_validate_sys (fn, 'sys', sys);
   o = gfst_opts (fn, struct ('corner', []), varargin);
   fa = sys.fa(:)';
   if isempty (o.corner)

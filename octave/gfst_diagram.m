@@ -80,8 +80,12 @@
 % @seealso{gfst_block, gfst_connect, gfst_simulate, gfst_linearize, gfst_set_param}
 % @end deftypefn
 
-function d = gfst_diagram (what)
+function d = gfst_diagram (varargin)
+  if nargin > 1
+    gfst_usage ('gfst_diagram');
+  end
   if nargin == 1
+    what = varargin{1};
     if ~(ischar (what) && strcmp (what, 'types'))
       error ('gfst:badValue', 'gfst_diagram: the only argument accepted is ''types''');
     end
@@ -116,5 +120,5 @@ end
 %! assert (items(:), reg(:, 1));
 %! assert (helps(:), reg(:, 2));
 
-%!error <called with too many inputs> gfst_diagram (1, 2)
+%!error <wrong number of arguments> gfst_diagram (1, 2)
 %!error <only argument accepted is 'types'> gfst_diagram ('blocks')

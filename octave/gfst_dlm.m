@@ -65,25 +65,20 @@ function [A, info] = gfst_dlm (aero, mach, k, b, varargin)
   if nargin < 4
     gfst_usage ('gfst_dlm');
   end
-  check_aero (fn, aero);
+  aero = gfst_validate_aero (fn, 'aero', aero);
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   if mach >= 1
     error ('gfst:outOfRange', '%s: mach must be below 1 (subsonic DLM)', fn);
   end
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
+  gfst_mem_check (fn, sprintf ('the AIC inverses (%d boxes squared x %d k)', aero.nbox, numel (k)), 16 * aero.nbox^2 * (numel (k) + 2));
   opt = gfst_dlm_options (fn, varargin);
   [A, t] = gfst_dlm_by_k (fn, @(kk) gfst_dlm_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
                          mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, opt.output), ...
                          k, opt.progress);
   info = struct ('t_aic', t(1), 't_solve', t(2));
   info = gfst_aero_result ('make', A, k, b, mach, info);
-end
-
-function check_aero (fn, aero)
-  if ~isstruct (aero) || ~isfield (aero, 'panel_data') || ~isfield (aero, 'span_div')
-    error ('gfst:badType', '%s: aero must be a mesh from gfst_aero_mesh', fn);
-  end
 end
 
 %!shared aero, rect

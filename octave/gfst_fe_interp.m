@@ -28,11 +28,12 @@
 % @seealso{gfst_fe_dof, gfst_fe_matrices, gfst_modal}
 % @end deftypefn
 
-function [W, N] = gfst_fe_interp (fe, Phi, xy)
+function [W, N] = gfst_fe_interp (fe, Phi, xy, varargin)
   fn = 'gfst_fe_interp';
   if nargin ~= 3
     gfst_usage ('gfst_fe_interp');
   end
+  fe = gfst_validate_fe (fn, 'fe', fe);
   [pts, tol] = gfst_fe_points (fn, fe, 'xy', xy);
   nfull = numel (fe.fixed);
   nfree = size (fe.dof, 1);

@@ -18,7 +18,7 @@ function [M, K] = gfst_fe_matrices (fe, form)
   if nargin < 1 || nargin > 2
     gfst_usage ('gfst_fe_matrices');
   end
-  gfst_fe_check_model (fn, fe);
+  fe = gfst_validate_fe (fn, 'fe', fe);
   dense = false;
   if nargin > 1
     if ~(ischar (form) && strcmp (form, 'full'))
@@ -27,6 +27,12 @@ function [M, K] = gfst_fe_matrices (fe, form)
     dense = true;
   end
   nd = fe.ndof_node * size (fe.nodes, 1);
+  % triplets I, J, K, M of every element matrix, then the sparse matrices
+  ne = size (fe.elems, 1) * (size (fe.elems, 2) * fe.ndof_node)^2;
+  gfst_mem_check (fn, sprintf ('the assembly (%g element matrix entries)', ne), 64 * ne);
+  if dense
+    gfst_mem_check (fn, sprintf ('full %d x %d matrices', nd, nd), 16 * nd^2);
+  end
   [I, J, Kv, Mv] = gfst_fe_assemble_mex (fe.kind_code, fe.nodes, fe.elems, fe.prop);
   K = sparse (I, J, Kv, nd, nd);
   M = sparse (I, J, Mv, nd, nd);
@@ -64,6 +70,8 @@ function [M, K] = gfst_fe_matrices (fe, form)
     M = full (M);
     K = full (K);
   end
+  gfst_finite_out (fn, 'M', M);
+  gfst_finite_out (fn, 'K', K);
 end
 
 %!test

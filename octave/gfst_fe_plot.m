@@ -21,7 +21,7 @@ function h = gfst_fe_plot (fe, u, varargin)
   if nargin < 2
     gfst_usage ('gfst_fe_plot');
   end
-  gfst_fe_check_model (fn, fe);
+  fe = gfst_validate_fe (fn, 'fe', fe);
   ax = [];
   if mod (numel (varargin), 2) == 1
     ax = varargin{1};
@@ -38,7 +38,10 @@ function h = gfst_fe_plot (fe, u, varargin)
     ax = gca ();
   end
   nfull = numel (fe.fixed);
-  gfst_check (fn, 'u', u, 'real', 'finite', 'vector');
+  u = gfst_check (fn, 'u', u, 'real', 'finite', 'vector');
+  if max (abs (fe.nodes(:))) > 1e100 || max (abs (u)) > 1e100
+    error ('gfst:outOfRange', '%s: fe.nodes and u must stay below 1e100 in magnitude to be plotted', fn);
+  end
   if numel (u) == size (fe.dof, 1)
     full_u = zeros (nfull, 1);
     full_u(~fe.fixed) = u;

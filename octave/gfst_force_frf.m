@@ -15,14 +15,17 @@
 % @seealso{gfst_sscs, gfst_inverse_frf, gfst_sscs_ss}
 % @end deftypefn
 
-function G = gfst_force_frf (sys, f_hz)
+function G = gfst_force_frf (sys, f_hz, varargin)
   fn = 'gfst_force_frf';
   if nargin ~= 2
     gfst_usage ('gfst_force_frf');
   end
-  gfst_sscs_arg (fn, sys);
-  gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
+  sys = gfst_validate_sys (fn, 'sys', sys);
+  f_hz = gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
+  gfst_mem_check (fn, sprintf ('G (%d x %d x %d frequencies)', sys.n, sys.n, numel (f_hz)), ...
+                  32 * sys.n^2 * numel (f_hz));
   G = gfst_sscs_mex ('frf', sys, f_hz(:));
+  gfst_finite_out (fn, 'G', G);
 end
 
 %!shared sys

@@ -36,17 +36,17 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   if nargin < 6
     gfst_usage ('gfst_gaf');
   end
+  Phi_struct = gfst_numeric (fn, 'Phi_struct', Phi_struct);
   gfst_check (fn, 'Phi_struct', Phi_struct, 'real', 'finite', 'nonempty');
   if size (Phi_struct, 1) ~= size (xy_struct, 1)
     error ('gfst:badSize', '%s: Phi_struct must have one row per structural point (%d)', fn, size (xy_struct, 1));
   end
   opt = gfst_dlm_options (fn, varargin);
-  if ~isstruct (aero) || ~isfield (aero, 'control_points')
-    error ('gfst:badType', '%s: aero must be a mesh from gfst_aero_mesh', fn);
-  end
+  aero = gfst_validate_aero (fn, 'aero', aero);
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
+  gfst_mem_check (fn, sprintf ('the AIC (%d boxes squared, %d k)', aero.nbox, numel (k)), 32 * aero.nbox^2);
   if strcmp (opt.spline, 'beam')
     [Gzc, Gxc] = gfst_spline_beam (xy_struct, aero.control_points);
     Gzl = gfst_spline_beam (xy_struct, aero.load_points);
@@ -58,6 +58,7 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   Q = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
                     mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, ...
                     Gzc * Phi_struct, Gxc * Phi_struct, Gzl * Phi_struct), k, opt.progress);
+  gfst_finite_out (fn, 'Q', Q);
   if nargout > 1
     res = gfst_aero_result ('make', Q, k, b, mach);
   end

@@ -37,9 +37,7 @@ function lin = gfst_linearize (d, varargin)
   if nargin < 1 || ~(numel (args) == 0 || numel (args) == 2)
     gfst_usage ('gfst_linearize');
   end
-  if ~(isstruct (d) && isfield (d, 'blocks') && isfield (d, 'links'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
+  d = gfst_validate_diagram (fn, 'd', d);
   if isempty (args)
     args = {{}, {}};
   end

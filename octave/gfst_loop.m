@@ -42,7 +42,7 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_loop');
   end
-  gfst_sscs_arg (fn, sys);
+  sys = gfst_validate_sys (fn, 'sys', sys);
   ndof = size (sys.Phi, 1);
   gfst_check (fn, 'meas', meas, 'real', 'vector', 'integer', 'range', [1 ndof]);
   nexc = numel (sys.m);

@@ -12,7 +12,7 @@
 % @seealso{gfst_modal, gfst_sscs}
 % @end deftypefn
 
-function mdl = gfst_modal_from_modes (freq_hz, zeta, Phi, mq)
+function mdl = gfst_modal_from_modes (freq_hz, zeta, Phi, mq, varargin)
   fn = 'gfst_modal_from_modes';
   if nargin < 3 || nargin > 4
     gfst_usage ('gfst_modal_from_modes');
@@ -29,6 +29,8 @@ function mdl = gfst_modal_from_modes (freq_hz, zeta, Phi, mq)
   gfst_check (fn, 'Phi', Phi, 'real', 'finite', 'size', [NaN nm]);
   gfst_check (fn, 'mq', mq, 'real', 'finite', 'vector', 'positive', 'numel', nm);
   mdl = gfst_modal_struct (freq_hz, 2*pi * freq_hz(:), zeta, Phi, mq);
+  gfst_finite_out (fn, 'mdl.Kq', mdl.Kq);
+  gfst_finite_out (fn, 'mdl.Cq', mdl.Cq);
 end
 
 %!test

@@ -65,20 +65,15 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
     varargin = [{cand}, varargin];
     cand = [];
   end
-  gfst_fe_check_model (fn, fe);
+  fe = gfst_validate_fe (fn, 'fe', fe);
   if fe.kind_code ~= 1
     error ('gfst:unsupported', '%s: fe must be a plate model (gfst_fe_plate): the boxes need the plate''s modes', fn);
   end
-  if ~isstruct (mdl) || ~isfield (mdl, 'Phi')
-    error ('gfst:badType', '%s: mdl must be a modal model from gfst_modal', fn);
-  end
-  gfst_check (fn, 'mdl.Phi', mdl.Phi, 'real', 'finite', 'nonempty');
+  mdl = gfst_validate_modal (fn, 'mdl', mdl);
   if size (mdl.Phi, 1) ~= size (fe.dof, 1)
     error ('gfst:badSize', '%s: mdl.Phi must have one row per free DOF of fe (%d)', fn, size (fe.dof, 1));
   end
-  if ~isstruct (aero) || ~all (isfield (aero, {'control_points', 'load_points', 'panels'}))
-    error ('gfst:badType', '%s: aero must be a mesh from gfst_aero_mesh', fn);
-  end
+  aero = gfst_validate_aero (fn, 'aero', aero);
   o = gfst_opts (fn, struct ('modes', 1:size (mdl.Phi, 2), 'spline', 'ips', 'w_s', 1, ...
                              'objective', 'modes', 'k', [0 0.1 0.2 0.4 0.8], 'b', [], ...
                              'mach', 0, 'sym', 'none'), varargin);

@@ -12,9 +12,7 @@ function d = gfst_set_param (d, block, varargin)
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_set_param');
   end
-  if ~(isstruct (d) && isfield (d, 'blocks'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
+  d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'block', block, 'string', 'nonempty');
   k = find (strcmp ({d.blocks.name}, block));
   if isempty (k)
@@ -22,6 +20,9 @@ function d = gfst_set_param (d, block, varargin)
   end
   params = d.blocks(k).params;
   for i = 1:2:numel (varargin)
+    if ~(ischar (varargin{i}) && isrow (varargin{i}) && isvarname (varargin{i}))
+      error ('gfst:badType', '%s: parameter names must be strings (argument %d)', fn, i + 2);
+    end
     params.(varargin{i}) = varargin{i + 1};
   end
   params = gfst_block_params (fn, block, d.blocks(k).type, params);

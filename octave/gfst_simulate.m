@@ -10,8 +10,11 @@
 % most @var{dt}, landing on every grid point).  Discrete blocks run at their
 % sample times, which must be multiples of @var{dt}, and hold their outputs
 % in between.  Options: @code{'rtol'} [1e-6], @code{'atol'} [1e-9],
-% @code{'hmin'} (dp45 only), @code{'algebraic'}: @code{'error'} (default) or
-% @code{'solve'}.
+% @code{'hmin'}, @code{'maxsteps'} [1e6] (dp45 only: a run that needs more steps,
+% accepted and rejected, stops with @code{gfst:noConvergence}, e.g. a stiff diagram),
+% @code{'algebraic'}: @code{'error'} (default) or @code{'solve'}.
+% A state, discrete state or block output that becomes NaN or Inf stops the run
+% with @code{gfst:notFinite} naming the block.
 %
 % An algebraic loop is a cycle through direct-feedthrough ports.  By default
 % it is an error (@code{gfst:algebraicLoop}) naming the ports of the loop.
@@ -34,11 +37,10 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_simulate');
   end
-  if ~(isstruct (d) && isfield (d, 'blocks') && isfield (d, 'links'))
-    error ('gfst:badType', '%s: d must be a diagram from gfst_diagram', fn);
-  end
+  d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'tfinal', tfinal, 'real', 'scalar', 'finite', 'nonnegative');
   gfst_check (fn, 'dt', dt, 'real', 'scalar', 'finite', 'positive');
+  gfst_mem_check (fn, sprintf ('the time grid (%g steps)', tfinal / dt), 16 * (tfinal / dt + 1));
   opts = struct ('solver', 0);
   for i = 1:2:numel (varargin)
     key = varargin{i};
@@ -62,6 +64,9 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
       case {'rtol', 'atol', 'hmin'}
         gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
         opts.(lower (key)) = double (val);
+      case 'maxsteps'
+        val = gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive', 'integer');
+        opts.maxsteps = val;
       otherwise
         error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
     end

@@ -40,11 +40,14 @@ function [y, xend] = gfst_ss_simulate (sys, u, fs, varargin)
   [A, B, C, D] = gfst_ss_arg (fn, 'sys', sys, 'continuous');
   nx = size (A, 1);
   nu = size (B, 2);
+  ny = size (C, 1);
+  u = gfst_check (fn, 'u', u, 'real', 'finite');
   if isvector (u) && nu == 1
     u = u(:);
   end
-  gfst_check (fn, 'u', u, 'real', 'finite', 'size', [NaN nu]);
-  gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
+  gfst_check (fn, 'u', u, 'size', [NaN nu]);
+  fs = gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
+  gfst_mem_check (fn, sprintf ('y (%d x %d samples)', rows (u), ny), 8 * rows (u) * ny);
   o = gfst_opts (fn, struct ('hold', 'zoh', 'x0', []), varargin);
   gfst_check (fn, 'hold', o.hold, 'string');
   if ~any (strcmpi (o.hold, {'zoh', 'foh'}))

@@ -1,8 +1,9 @@
 #!/bin/sh
 # Run the C unit tests (cmocka, TAP output) and the Octave tests; end with one
 # summary line "N passed, N failed" and a non-zero exit on any failure.
-# Usage: check.sh [c|octave|install|pkg|all]
-#   install: make install + a C program built with pkg-config; pkg: the Octave package.
+# Usage: check.sh [c|octave|install|pkg|badinput|all]
+#   install: make install + a C program built with pkg-config; pkg: the Octave package;
+#   badinput: a fixed sample of the bad-input matrix (BADINPUT_STRIDE, default 15).
 what=${1:-all}
 BUILD=${BUILD:-build}
 OCTAVE=${OCTAVE:-octave-cli}
@@ -89,6 +90,21 @@ if [ "$what" = all ] || [ "$what" = pkg ]; then
   echo "== Octave package (make dist, pkg install, pkg load)"
   v=$(sed -n 's/^#define GFST_VERSION "\(.*\)"/\1/p' include/gfst/gfst.h)
   run_one check-pkg sh -c "${MAKE:-make} -s dist && sh scripts/check-pkg.sh gfst-$v.tar.gz"
+fi
+if [ "$what" = all ] || [ "$what" = badinput ]; then
+  # bad-input matrix (tests/badinput): a fixed sample here (every STRIDE-th case);
+  # the whole matrix is make check-badinput
+  stride=${BADINPUT_STRIDE:-15}
+  echo "== Bad-input matrix (every ${stride}th case)"
+  if $OCTAVE --no-gui --norc --no-history --eval "addpath('$top/tests/badinput'); exit(~gfst_badinput_check($stride))" \
+      > "$BUILD/logs/badinput.out" 2>&1; then
+    pass=$((pass + 1))
+    tail -3 "$BUILD/logs/badinput.out"
+  else
+    fail=$((fail + 1))
+    echo "  FAIL bad-input matrix: see $BUILD/logs/badinput.out"
+    grep '^NEW\|^total' "$BUILD/logs/badinput.out" | head -40
+  fi
 fi
 
 echo "$pass passed, $fail failed"

@@ -12,7 +12,7 @@ function loop = gfst_validate_loop(fn, argname, loop)
       error('gfst:badValue', '%s: %s has no field ''%s'' (make it with gfst_loop)', fn, argname, need{i});
     end
   end
-  gfst_sscs_arg(fn, loop.sys);
+  loop.sys = gfst_validate_sys(fn, [argname '.sys'], loop.sys);
   nexc = numel(loop.sys.m);
   gfst_check(fn, [argname '.meas'], loop.meas, 'real', 'vector', 'integer', 'range', ...
              [1 size(loop.sys.Phi, 1)]);
