@@ -51,7 +51,7 @@ function ctrl = gfst_ctrl_decoupling (fit, varargin)
   if nargin < 1 || mod (numel (varargin), 2) ~= 0
     gfst_usage (fn);
   end
-  gfst_validate_fit (fn, 'fit', fit);
+  fit = gfst_validate_fit (fn, 'fit', fit);
   o = gfst_opts (fn, struct ('form', 'direct'), varargin);
   gfst_check (fn, 'form', o.form, 'string');
   if ~any (strcmpi (o.form, {'direct', 'loop'}))

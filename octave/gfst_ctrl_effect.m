@@ -31,7 +31,7 @@
 % @seealso{gfst_ctrl_decoupling, gfst_ctrl_model_inverse, gfst_force_frf}
 % @end deftypefn
 
-function [E, m] = gfst_ctrl_effect (sys, ctrl, f, band)
+function [E, m] = gfst_ctrl_effect (sys, ctrl, f, band, varargin)
   fn = 'gfst_ctrl_effect';
   if nargin < 3 || nargin > 4
     gfst_usage (fn);

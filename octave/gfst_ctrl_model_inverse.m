@@ -59,6 +59,9 @@ function ctrl = gfst_ctrl_model_inverse (sys, varargin)
     end
   end
   [ctrl.A, ctrl.B, ctrl.C, ctrl.D] = gfst_sscs_mex ('inverse_ss', sys, fc);
+  for f = {'A', 'B', 'C', 'D'}
+    gfst_finite_out (fn, ['ctrl.' f{1}], ctrl.(f{1}));
+  end
   ctrl = gfst_ctrl_finish (ctrl, 'model_inverse');
   ctrl.corner = fc;
 end

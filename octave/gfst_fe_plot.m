@@ -57,7 +57,7 @@ function h = gfst_fe_plot (fe, u, varargin)
     case 1
       w = U(:, 1);
       if strcmpi (o.style, 'contour')
-        h = plate_contour (ax, fe, w);
+        h = plate_contour (fn, ax, fe, w);
       else
         s = 0.15 * span / max (max (abs (w)), realmin);
         % two triangles per element: gnuplot draws only triangular 3-D patches
@@ -92,8 +92,14 @@ function h = gfst_fe_plot (fe, u, varargin)
   end
 end
 
-function h = plate_contour (ax, fe, w)
+function h = plate_contour (fn, ax, fe, w)
   % the mesh is structured: node (i, j) is row j*(nx+1) + i + 1 (gfst_fe_plate)
+  nn = size (fe.nodes, 1);
+  if ~(isfield (fe, 'nx') && isfield (fe, 'ny') && isscalar (fe.nx) && isscalar (fe.ny) && ...
+       (fe.nx + 1) * (fe.ny + 1) == nn)
+    error ('gfst:badValue', '%s: fe.nx and fe.ny must give (nx + 1) (ny + 1) = %d nodes, as gfst_fe_plate makes them', ...
+           fn, nn);
+  end
   X = reshape (fe.nodes(:, 1), fe.nx + 1, fe.ny + 1);
   Y = reshape (fe.nodes(:, 2), fe.nx + 1, fe.ny + 1);
   W = reshape (w, fe.nx + 1, fe.ny + 1);

@@ -29,7 +29,7 @@
 % @seealso{gfst_loop, gfst_loop_flutter, gfst_simulate, gfst_set_param}
 % @end deftypefn
 
-function d = gfst_loop_diagram (loop, V)
+function d = gfst_loop_diagram (loop, V, varargin)
   fn = 'gfst_loop_diagram';
   if nargin ~= 2
     gfst_usage ('gfst_loop_diagram');

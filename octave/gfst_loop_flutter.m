@@ -51,7 +51,10 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     key = varargin{i};
     val = varargin{i + 1};
     if ~ischar (key) || ~isfield (o, key)
-      error ('gfst:badValue', '%s: unknown option ''%s''', fn, num2str (key));
+      if ischar (key)
+        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
+      end
+      error ('gfst:badType', '%s: option names must be strings', fn);
     end
     switch key
       case 'method'

@@ -36,7 +36,7 @@
 % @seealso{gfst_place_problem, gfst_place_points, gfst_condensed_aero}
 % @end deftypefn
 
-function [J, Qc] = gfst_place_objective (prob, imeas, iexc)
+function [J, Qc] = gfst_place_objective (prob, imeas, iexc, varargin)
   fn = 'gfst_place_objective';
   if nargin ~= 3
     gfst_usage ('gfst_place_objective');

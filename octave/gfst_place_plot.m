@@ -24,6 +24,9 @@ function h = gfst_place_plot (prob, sel, info, h)
   end
   gfst_check (fn, 'sel.meas', sel.meas, 'real', 'vector', 'nonempty', 'integer', 'range', [1 nc]);
   gfst_check (fn, 'sel.exc', sel.exc, 'real', 'vector', 'nonempty', 'integer', 'range', [1 nc]);
+  if isfield (sel, 'J')
+    gfst_check (fn, 'sel.J', sel.J, 'real', 'scalar');
+  end
   if nargin < 3
     info = [];
   end

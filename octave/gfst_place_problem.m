@@ -69,7 +69,11 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
   if fe.kind_code ~= 1
     error ('gfst:unsupported', '%s: fe must be a plate model (gfst_fe_plate): the boxes need the plate''s modes', fn);
   end
-  mdl = gfst_validate_modal (fn, 'mdl', mdl);
+  % only the mode shapes are used: a struct with Phi is enough
+  if ~isstruct (mdl) || ~isscalar (mdl) || ~isfield (mdl, 'Phi')
+    error ('gfst:badType', '%s: mdl must be a modal model from gfst_modal (a struct with Phi)', fn);
+  end
+  mdl.Phi = gfst_check (fn, 'mdl.Phi', mdl.Phi, 'real', 'finite', 'nonempty');
   if size (mdl.Phi, 1) ~= size (fe.dof, 1)
     error ('gfst:badSize', '%s: mdl.Phi must have one row per free DOF of fe (%d)', fn, size (fe.dof, 1));
   end
@@ -110,10 +114,10 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
   prob.cand = cand;
   prob.phi_cand = phi_cand;
   prob.modes = modes;
+  prob.freq_hz = [];   % for labels only
   if isfield (mdl, 'freq_hz')
+    gfst_check (fn, 'mdl.freq_hz', mdl.freq_hz, 'real', 'finite', 'numel', size (mdl.Phi, 2));
     prob.freq_hz = mdl.freq_hz(modes);
-  else
-    prob.freq_hz = NaN (numel (modes), 1);
   end
   prob.spline = lower (o.spline);
   prob.objective = lower (o.objective);
@@ -135,6 +139,9 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
   if strcmp (prob.objective, 'modes')
     [f.Gz, f.Gx, f.Ge, f.Rz, f.Rx, f.Re, f.nz, f.nx, f.ne] = ...
         gfst_place_factor_mex (code, cand, xy_cp, xy_lp, phi_cp, phi_cpx, phi_lp);
+    for g = fieldnames (f)'
+      gfst_finite_out (fn, ['prob.factor.' g{1}], f.(g{1}));
+    end
     prob.factor = f;
   else
     gfst_check (fn, 'k', o.k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');

@@ -30,6 +30,9 @@ function S = gfst_rfa_ss (rfa, V, b, qinf, varargin)
   gfst_check (fn, 'qinf', qinf, 'real', 'finite', 'scalar', 'nonnegative');
   [S.A, S.B, S.C, S.D] = gfst_rfa_mex ('ss', rfa.A0, rfa.A1, rfa.A2, rfa.D, rfa.E, ...
                                            diag (rfa.R), V, b, qinf);
+  gfst_finite_out (fn, 'S.D', S.D);
+  gfst_finite_out (fn, 'S.C', S.C);
+  gfst_finite_out (fn, 'S.A', S.A);
   [nr, nc] = size (rfa.A0);
   S.V = V;
   S.b = b;

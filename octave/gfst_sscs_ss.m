@@ -40,10 +40,10 @@ function S = gfst_sscs_ss (sys, rows, varargin)
   S.inputs = arrayfun (@(i) sprintf ('u_c%d', i), 1:n, 'UniformOutput', false);
   S.outputs = [arrayfun(@(i) sprintf ('f_er%d', i), 1:n, 'UniformOutput', false), ...
                 arrayfun(@(r) sprintf ('z%d', r), rows(:)', 'UniformOutput', false)];
-  gfst_finite_out (fn, 'ss.A', ss.A);
-  gfst_finite_out (fn, 'ss.B', ss.B);
-  gfst_finite_out (fn, 'ss.C', ss.C);
-  gfst_finite_out (fn, 'ss.D', ss.D);
+  gfst_finite_out (fn, 'S.A', S.A);
+  gfst_finite_out (fn, 'S.B', S.B);
+  gfst_finite_out (fn, 'S.C', S.C);
+  gfst_finite_out (fn, 'S.D', S.D);
 end
 
 %!shared sys

@@ -11,12 +11,12 @@
 % @seealso{gfst_tf_fit}
 % @end deftypefn
 
-function H = gfst_tf_eval (fit, f)
+function H = gfst_tf_eval (fit, f, varargin)
   fn = 'gfst_tf_eval';
   if nargin ~= 2
     gfst_usage (fn);
   end
-  gfst_validate_fit (fn, 'fit', fit);
+  fit = gfst_validate_fit (fn, 'fit', fit);
   gfst_check (fn, 'f', f, 'real', 'finite', 'vector');
   H = gfst_ctrl_mex ('eval', fn, fit.poles(:), fit.residues, fit.D, double (f(:)));
   H = reshape (H, size (fit.D, 1), size (fit.D, 2), numel (f));

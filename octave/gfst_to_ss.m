@@ -30,6 +30,9 @@ function sys = gfst_to_ss (s)
     return;
   end
   [A, B, C, D, info] = gfst_ss_arg (fn, 's', s);
+  if ~(exist ('ss', 'file') || exist ('ss', 'class')) && ~isempty (pkg ('list', 'control'))
+    pkg load control   % installed but not loaded
+  end
   if ~(exist ('ss', 'file') || exist ('ss', 'class'))
     error ('gfst:unsupported', '%s: needs the control package (pkg install -forge control; pkg load control)', fn);
   end

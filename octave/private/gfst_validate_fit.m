@@ -1,7 +1,10 @@
-function gfst_validate_fit (fn, argname, s)
-% gfst_validate_fit (fn, argname, s): raise a gfst: error naming ARGNAME.field of
+function s = gfst_validate_fit (fn, argname, s)
+% s = gfst_validate_fit (fn, argname, s): raise a gfst: error naming ARGNAME.field of
 % function FN unless S is a transfer-function fit as gfst_tf_fit returns it: fields
-% poles (order x 1), residues (no x ni x order) and D (no x ni), finite.
+% poles (order x 1), residues (no x ni x order) and D (no x ni), finite; its summary
+% fields (band, rms, max_err, iterations, order, stable, converged, proper), when
+% present, finite.  Returns S with D full and its state space A, B, C recomputed from
+% the poles and residues (never trusted stale).
   if ~(isstruct (s) && isscalar (s))
     error ('gfst:badType', '%s: %s must be a fit struct from gfst_tf_fit', fn, argname);
   end
@@ -13,6 +16,7 @@ function gfst_validate_fit (fn, argname, s)
       error ('gfst:badValue', '%s: %s.%s must be numeric and finite', fn, argname, f{1});
     end
   end
+  s.D = full (double (s.D));
   if ~isreal (s.D) || ndims (s.D) > 2 || isempty (s.D)
     error ('gfst:badValue', '%s: %s.D must be a real no x ni matrix', fn, argname);
   end
@@ -25,4 +29,18 @@ function gfst_validate_fit (fn, argname, s)
     error ('gfst:badValue', '%s: %s.residues must be %d x %d x %d (outputs x inputs x poles)', ...
            fn, argname, no, ni, n);
   end
+  for f = {'band', 'rms', 'max_err', 'iterations', 'order', 'stable', 'converged'}
+    if isfield (s, f{1}) && ~((isnumeric (s.(f{1})) || islogical (s.(f{1}))) && ...
+                              ~isempty (s.(f{1})) && all (isfinite (double (s.(f{1})(:)))))
+      error ('gfst:badValue', '%s: %s.%s must be numeric and finite (make the fit with gfst_tf_fit)', ...
+             fn, argname, f{1});
+    end
+  end
+  if isfield (s, 'band') && ~(numel (s.band) == 2 && s.band(1) < s.band(2))
+    error ('gfst:badValue', '%s: %s.band must be [fmin fmax] with fmin < fmax', fn, argname);
+  end
+  if isfield (s, 'proper') && ~(ischar (s.proper) && any (strcmp (s.proper, {'biproper', 'strict'})))
+    error ('gfst:badValue', '%s: %s.proper must be ''biproper'' or ''strict''', fn, argname);
+  end
+  [s.A, s.B, s.C] = gfst_ctrl_mex ('ss', fn, double (s.poles(:)), double (s.residues), s.D);
 end

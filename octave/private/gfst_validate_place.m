@@ -8,7 +8,14 @@ function prob = gfst_validate_place (fn, argname, prob)
   if ~isstruct (prob) || ~isscalar (prob) || ~all (isfield (prob, need))
     error ('gfst:badType', '%s: %s must be a placement problem made by gfst_place_problem', fn, argname);
   end
-  gfst_check (fn, a ('cand'), prob.cand, 'real', 'finite', 'nonempty', 'size', [NaN 2]);
+  prob.cand = gfst_check (fn, a ('cand'), prob.cand, 'real', 'finite', 'nonempty', 'size', [NaN 2]);
+  prob.aero = gfst_validate_aero (fn, a ('aero'), prob.aero);
+  if ~isempty (prob.outline)
+    prob.outline = gfst_check (fn, a ('outline'), prob.outline, 'real', 'finite', 'size', [NaN 2]);
+    if max (abs (prob.outline(:))) > 1e100
+      error ('gfst:outOfRange', '%s: %s must stay below 1e100 in magnitude', fn, a ('outline'));
+    end
+  end
   nc = size (prob.cand, 1);
   gfst_check (fn, a ('phi_cand'), prob.phi_cand, 'real', 'finite', 'nonempty', 'size', [nc NaN]);
   nm = size (prob.phi_cand, 2);

@@ -26,4 +26,7 @@ function sys = gfst_validate_sys (fn, argname, sys)
   sys.n = n;
   sys.nmodes = size (sys.Mq, 1);
   [sys.Mc, sys.Cc, sys.Kc] = gfst_sscs_mex ('matrices', sys);
+  gfst_finite_out (fn, [argname '.Mc'], sys.Mc);
+  gfst_finite_out (fn, [argname '.Cc'], sys.Cc);
+  gfst_finite_out (fn, [argname '.Kc'], sys.Kc);
 end

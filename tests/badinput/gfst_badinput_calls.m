@@ -57,10 +57,27 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_theodorsen',            2,  '{[0 0.1 0.5], -0.2}'
     'gfst_uff_read',              1,  '{F.uff_file}'
     'gfst_uff_write',             0,  '{[tempname() ''.uff''], F.uff_ds}'
+    'gfst_tf_fit',                1,  '{F.f_fit, F.H_fit, [0.5 5], 4}'
+    'gfst_tf_eval',               1,  '{F.fit, [1 2 3]}'
+    'gfst_ctrl_decoupling',       1,  '{F.fit}'
+    'gfst_ctrl_inverse_fit',      1,  '{F.f_fit, F.Hi_fit, [0.5 5], 4}'
+    'gfst_ctrl_model_inverse',    1,  '{F.sys}'
+    'gfst_ctrl_effect',           2,  '{F.sys, F.ctrl, [0.5 1 2 3], [1 3]}'
+    'gfst_loop',                  1,  '{F.sys, [1 2 3], F.rfa_c, ''ideal'', ''tf'', 0.2}'
+    'gfst_loop_diagram',          1,  '{F.loop, 20}'
+    'gfst_loop_eig',              1,  '{F.loop, 20}'
+    'gfst_loop_flutter',          1,  '{F.loop, [1 30], ''method'', ''eig''}'
+    'gfst_rt_discretise',         1,  '{F.rfa_c, 20, 1, 1.2, eye(2), 1000}'
+    'gfst_place_problem',         1,  '{F.fe_p, F.mdl_fe, F.aero_p}'
+    'gfst_place_objective',       1,  '{F.prob, [1 2 3], [4 5 6]}'
+    'gfst_place_points',          1,  '{F.prob, 3, 3, ''generations'', 3, ''population'', 6}'
+    'gfst_place_plot',            1,  '{F.prob, F.sel}'
+    'gfst_to_ss',                 1,  '{F.ss}'
   };
   nan_ok = struct ('gfst_flutter_pk', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
                    'gfst_flutter_ss', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
-                   'gfst_shaker', {{'out{1}.f_hz', 'out{1}.zeta'}});
+                   'gfst_shaker', {{'out{1}.f_hz', 'out{1}.zeta'}}, ...
+                   'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff'}});
   calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3), 'nan_ok', {{}});
   for i = 1:numel (calls)
     if isfield (nan_ok, calls(i).fn)
@@ -102,6 +119,21 @@ function F = fixtures ()
   F.fec = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 70e9, 0.3, 2700, 2, 2), 'edge', 1);
   F.Phi_fe = reshape (mod (1:2*size (F.fec.dof, 1), 7) / 7, [], 2);
   F.u_fe = F.Phi_fe(:, 1);
+  % controllers, loop, placement (issues 10-12)
+  F.f_fit = (0.5:0.25:5)';
+  F.H_fit = gfst_force_frf (F.sys, F.f_fit);
+  F.Hi_fit = gfst_inverse_frf (F.sys, F.f_fit);
+  F.fit = gfst_tf_fit (F.f_fit, F.H_fit, [0.5 5], 4);
+  F.ctrl = gfst_ctrl_model_inverse (F.sys);
+  F.rfa_c = struct ('A0', [1 0 0.5; 0 1 0], 'A1', 0.1 * ones (2, 3), 'A2', zeros (2, 3), ...
+                    'D', [0.2; 0.1], 'E', [0 0.3 0.1], 'R', -0.5);
+  F.loop = gfst_loop (F.sys, [1 2 3], F.rfa_c, 'ideal', 'tf', 0.2);
+  F.aero_p = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0 1 0], 'c4', 1, 'nspan', 2, 'nchord', 2));
+  [Mf, Kf] = gfst_fe_matrices (gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 70e9, 0.3, 2700, 4, 4), 'edge', 1));
+  F.fe_p = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 70e9, 0.3, 2700, 4, 4), 'edge', 1);
+  F.mdl_fe = gfst_modal (Mf, Kf, 3, 0.02);
+  F.prob = gfst_place_problem (F.fe_p, F.mdl_fe, F.aero_p);
+  F.sel = gfst_place_points (F.prob, 3, 3, 'generations', 3, 'population', 6);
   F.feb = gfst_fe_beam ([0 0 0], [1 0 0], struct ('A', 1e-4, 'Iy', 1e-9), struct ('E', 70e9, 'rho', 2700), 4, 'planar');
   % typical section (Hodges and Pierce), Theodorsen forces
   a = -1/5; xt = 0.1; mu = 20; r2 = 6/25; sig = 2/5; m = mu * pi;

@@ -64,7 +64,7 @@ end
 %!error <diagonal of rfa.R\) must be strictly negative> gfst_rfa_eval (setfield (rfa, 'R', 0.4), 0.1)
 %!error <rfa.lags must be the roots> gfst_rfa_eval (setfield (rfa, 'lags', -3), 0.1)
 %!error <freq_hz must be double \(it is int32> gfst_modal_from_modes (int32 ([1 2]), 0.01, eye (2))
-%!error <ss.B must be 1 x 1 \(it is 2 x 1\)> gfst_ss_simulate (struct ('A', -1, 'B', [1; 1], 'C', 1, 'D', 0), ones (4, 1), 10)
+%!error <sys.B must be 1 x 1 \(it is 2 x 1\)> gfst_ss_simulate (struct ('A', -1, 'B', [1; 1], 'C', 1, 'D', 0), ones (4, 1), 10)
 %!error <wrong number of arguments> gfst_aero_mesh (1, 2)
 
 %!error <block 'p' became NaN or Inf>
