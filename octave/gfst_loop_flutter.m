@@ -46,15 +46,13 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
   end
   loop = gfst_validate_loop (fn, 'loop', loop);
   gfst_check (fn, 'V', Vb, 'real', 'finite', 'numel', 2, 'positive', 'increasing');
-  o = struct ('method', 'time', 'burst', 0.2, 'pade', 4, 'tol', [], 'maxiter', 60, 'progress', false);
-  for i = 1:2:numel (varargin)
-    key = varargin{i};
-    val = varargin{i + 1};
-    if ~ischar (key) || ~isfield (o, key)
-      if ischar (key)
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
-      end
-      error ('gfst:badType', '%s: option names must be strings', fn);
+  o = gfst_opts (fn, struct ('method', 'time', 'burst', 0.2, 'pade', 4, 'tol', [], 'maxiter', 60, ...
+                             'progress', false), varargin);
+  for key = fieldnames (o)'
+    key = key{1};
+    val = o.(key);
+    if isempty (val)
+      continue;
     end
     switch key
       case 'method'
@@ -68,7 +66,6 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
       case 'progress'
         gfst_check (fn, key, val, 'scalar');
     end
-    o.(key) = val;
   end
   time = strcmp (o.method, 'time');
   if time && o.burst >= 0.5 * loop.tf

@@ -41,35 +41,22 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
   gfst_check (fn, 'tfinal', tfinal, 'real', 'scalar', 'finite', 'nonnegative');
   gfst_check (fn, 'dt', dt, 'real', 'scalar', 'finite', 'positive');
   gfst_mem_check (fn, sprintf ('the time grid (%g steps)', tfinal / dt), 16 * (tfinal / dt + 1));
-  opts = struct ('solver', 0);
-  for i = 1:2:numel (varargin)
-    key = varargin{i};
-    val = varargin{i + 1};
-    if ~ischar (key)
-      error ('gfst:badType', '%s: option names must be strings', fn);
+  % defaults of the C engine (gfst_sim_opts_default) where empty
+  o = gfst_opts (fn, struct ('solver', 'rk4', 'rtol', [], 'atol', [], 'hmin', [], 'maxsteps', [], ...
+                             'algebraic', 'error'), varargin);
+  gfst_check (fn, 'solver', o.solver, 'string');
+  if ~any (strcmpi (o.solver, {'rk4', 'dp45'}))
+    error ('gfst:badValue', '%s: solver must be ''rk4'' or ''dp45'' (got ''%s'')', fn, o.solver);
+  end
+  opts = struct ('solver', double (strcmpi (o.solver, 'dp45')), 'algebraic', gfst_algebraic_opt (fn, o.algebraic));
+  for f = {'rtol', 'atol', 'hmin'}
+    if ~isempty (o.(f{1}))
+      gfst_check (fn, f{1}, o.(f{1}), 'real', 'scalar', 'finite', 'positive');
+      opts.(f{1}) = double (o.(f{1}));
     end
-    switch lower (key)
-      case 'solver'
-        gfst_check (fn, 'solver', val, 'string');
-        switch lower (val)
-          case 'rk4'
-            opts.solver = 0;
-          case 'dp45'
-            opts.solver = 1;
-          otherwise
-            error ('gfst:badValue', '%s: solver must be ''rk4'' or ''dp45'' (got ''%s'')', fn, val);
-        end
-      case 'algebraic'
-        opts.algebraic = gfst_algebraic_opt (fn, val);
-      case {'rtol', 'atol', 'hmin'}
-        gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
-        opts.(lower (key)) = double (val);
-      case 'maxsteps'
-        val = gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive', 'integer');
-        opts.maxsteps = val;
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
-    end
+  end
+  if ~isempty (o.maxsteps)
+    opts.maxsteps = gfst_check (fn, 'maxsteps', o.maxsteps, 'real', 'scalar', 'finite', 'positive', 'integer');
   end
   [r, stats] = gfst_blocks_mex ('simulate', d, double (tfinal), double (dt), opts);
 end

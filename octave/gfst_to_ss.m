@@ -20,7 +20,7 @@
 % @seealso{gfst_sscs_ss, gfst_rfa_ss, gfst_linearize, gfst_ss_simulate}
 % @end deftypefn
 
-function sys = gfst_to_ss (s)
+function sys = gfst_to_ss (s, varargin)
   fn = 'gfst_to_ss';
   if nargin ~= 1
     gfst_usage (fn);

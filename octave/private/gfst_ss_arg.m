@@ -41,6 +41,13 @@ function [A, B, C, D, info] = gfst_ss_arg (fn, argname, s, want)
     error ('gfst:badType', ['%s: %s must be a state space: a struct with fields A, B, C, D ', ...
            'or an ss or tf object of the control package'], fn, argname);
   end
+  M = {A, B, C, D};
+  nm = {'A', 'B', 'C', 'D'};
+  for i = 1:4
+    if ~(isnumeric (M{i}) || islogical (M{i}))
+      error ('gfst:badType', '%s: %s.%s must be a real matrix', fn, argname, nm{i});
+    end
+  end
   A = full (double (A)); B = full (double (B)); C = full (double (C)); D = full (double (D));
   nx = size (A, 1);
   gfst_check (fn, [argname '.A'], A, 'real', 'finite', 'size', [nx nx]);

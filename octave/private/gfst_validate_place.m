@@ -9,6 +9,9 @@ function prob = gfst_validate_place (fn, argname, prob)
     error ('gfst:badType', '%s: %s must be a placement problem made by gfst_place_problem', fn, argname);
   end
   prob.cand = gfst_check (fn, a ('cand'), prob.cand, 'real', 'finite', 'nonempty', 'size', [NaN 2]);
+  if max (abs (prob.cand(:))) > 1e100
+    error ('gfst:outOfRange', '%s: %s must stay below 1e100 in magnitude', fn, a ('cand'));
+  end
   prob.aero = gfst_validate_aero (fn, a ('aero'), prob.aero);
   if ~isempty (prob.outline)
     prob.outline = gfst_check (fn, a ('outline'), prob.outline, 'real', 'finite', 'size', [NaN 2]);
