@@ -29,11 +29,14 @@ TEST_UTIL := $(wildcard tests/c/testutil.c)
 EXC_SRC  := $(sort $(wildcard examples/c/*.c))
 EXC_BIN  := $(patsubst examples/c/%.c,$(BUILD)/examples/%,$(EXC_SRC))
 
+BENCH_SRC := $(sort $(wildcard bench/*.c))
+BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
+
 HDR      := $(wildcard include/gfst/*.h) $(wildcard blocks/*.h) $(wildcard src/*.h)
 
 .PHONY: all lib mex tests deps check check-c check-octave check-asan demo bench clean dist examples-c fuzz
 
-all: lib mex tests examples-c
+all: lib mex tests examples-c $(BENCH_BIN)
 
 lib: $(LIB)
 mex: $(MEX_OUT)
@@ -64,6 +67,11 @@ octave/private/%.mex: mex/%.c $(MEX_UTIL) $(MEX_HDR) $(LIB) $(HDR)
 $(BUILD)/tests/%: tests/c/%.c $(TEST_UTIL) $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -Itests/c -o $@ $< $(TEST_UTIL) $(LIB) -lcmocka $(LDLIBS_GFST)
+
+# C benchmark programs (bench/*.c), run from their bench/bench_*.m by make bench
+$(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
 
 $(BUILD)/examples/%: examples/c/%.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)

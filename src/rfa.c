@@ -278,6 +278,9 @@ int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
             for (int i = 0; i < nr; i++)
                 Qfit[i + (size_t)nr * j + (size_t)nr * nc * q] =
                     eval_element(nr, nc, ns, A0, A1, A2, D, E, Rd, i, j, k[q]);
+    for (size_t i = 0; i < (size_t)nr * nc * nk; i++)
+        if (!isfinite(creal(Qfit[i])) || !isfinite(cimag(Qfit[i])))
+            return gfst_fail(err, GFST_ENONFINITE, "Qfit", "Qfit overflows (a NaN or Inf value): scale the units or k");
     return GFST_OK;
 }
 
@@ -321,6 +324,15 @@ int gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, cons
         Dm[na + i] = qinf * bv * A1[i];
         Dm[2 * na + i] = qinf * bv * bv * A2[i];
     }
+    for (int j = 0; j < ns; j++)
+        if (!isfinite(A[j + (size_t)ns * j]))
+            return gfst_fail(err, GFST_ENONFINITE, "V", "the lag-state matrix (V/b) R overflows: scale the units");
+    for (size_t i = 0; i < nd; i++)
+        if (!isfinite(C[i]))
+            return gfst_fail(err, GFST_ENONFINITE, "qinf", "qinf D overflows: scale the units");
+    for (size_t i = 0; i < 3 * na; i++)
+        if (!isfinite(Dm[i]))
+            return gfst_fail(err, GFST_ENONFINITE, "qinf", "qinf [A0, (b/V) A1, (b/V)^2 A2] overflows: scale the units");
     return GFST_OK;
 }
 
@@ -435,6 +447,22 @@ static int fit_roger_all(fitctx *c, double *T, double *A0, double *A1, double *A
     return GFST_OK;
 }
 
+/* Minimum-state half step: theta shared by the elements of row idx (by_row, theta = row
+ * of D, lag scales from E) or of column idx (theta = column of E, scales from D). */
+static int solve_shared(fitctx *c, int by_row, int idx, int ns, const double *D, const double *E, double *cl,
+                        double *theta, double *rcond)
+{
+    int row = 0, n = by_row ? c->nc : c->nr;
+    for (int t = 0; t < n; t++) {
+        int i = by_row ? idx : t, j = by_row ? t : idx;
+        for (int l = 0; l < c->L; l++)
+            cl[l] = by_row ? E[l + (size_t)ns * j] : D[i + (size_t)c->nr * l];
+        if (element_append(c, i, j, cl, &row) != GFST_OK)
+            return GFST_ELAPACK;
+    }
+    return solve_stacked(c, row, theta, rcond);
+}
+
 int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
                  int nlag, const double *r, const gfst_rfa_opts *opts,
                  double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
@@ -543,16 +571,7 @@ int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *
         rcond = 1.0;
         /* D step: row i of D shared by the elements (i, :). */
         for (int i = 0; i < nr; i++) {
-            int row = 0;
-            for (int j = 0; j < nc; j++) {
-                for (int l = 0; l < nlag; l++)
-                    cl[l] = E[l + (size_t)ns * j];
-                if (element_append(&c, i, j, cl, &row) != GFST_OK) {
-                    rc = gfst_fail(err, GFST_ELAPACK, "Q", "a QR factorisation failed");
-                    goto done;
-                }
-            }
-            if (solve_stacked(&c, row, theta, &rcs) != GFST_OK) {
+            if (solve_shared(&c, 1, i, ns, D, E, cl, theta, &rcs) != GFST_OK) {
                 rc = gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
                 goto done;
             }
@@ -562,16 +581,7 @@ int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *
         }
         /* E step: column j of E shared by the elements (:, j); then the quadratic part. */
         for (int j = 0; j < nc; j++) {
-            int row = 0;
-            for (int i = 0; i < nr; i++) {
-                for (int l = 0; l < nlag; l++)
-                    cl[l] = D[i + (size_t)nr * l];
-                if (element_append(&c, i, j, cl, &row) != GFST_OK) {
-                    rc = gfst_fail(err, GFST_ELAPACK, "Q", "a QR factorisation failed");
-                    goto done;
-                }
-            }
-            if (solve_stacked(&c, row, theta, &rcs) != GFST_OK) {
+            if (solve_shared(&c, 0, j, ns, D, E, cl, theta, &rcs) != GFST_OK) {
                 rc = gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
                 goto done;
             }

@@ -12,6 +12,10 @@
 extern "C" {
 #endif
 
+/* E = exp(A), A n x n: scaling and squaring with the degree-13 Pade approximant
+ * (Higham, SIAM J. Matrix Anal. Appl. 26(4), 2005, Alg. 2.3).  A and E may not alias. */
+int gfst_la_expm(int n, const double *A, double *E, gfst_err *err);
+
 /* GFST_OK if all n values are finite, else GFST_ENONFINITE naming arg. */
 int gfst_check_finite(size_t n, const double *x, const char *arg, gfst_err *err);
 
