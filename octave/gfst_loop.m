@@ -20,15 +20,15 @@
 % density [1.225], @code{'noise'} standard deviation of the white noise added to
 % each f_e, N [1], @code{'seed'} [0], @code{'delay'} a transport delay in the
 % force path, s [0], @code{'dt'} the RK4 step [1e-4], @code{'tf'} the length of a
-% run [2], @code{'fs'}, Hz [0]: when positive, the force computation runs
-% sampled, as on a rig: the condensed force (its RFA state space discretised with
-% a zero-order hold at 1/fs) and the controller run at fs, and their result is
-% applied @code{'compute_delay'} samples later [1] (an integer >= 1: a rig
-% computes for at least one sample); 1/fs must be a multiple of @code{dt}.  A
-% discrete controller (field @code{Ts} > 0, without fs) must have a sample time
-% that @code{dt} divides; it runs with the same compute delay.  Sampled loops
-% have no continuous-time eigenvalues: use the @code{'time'} method of
-% @code{gfst_loop_flutter}.
+% run [2], @code{'fs'}, Hz [0]: when positive, the force path runs sampled, as
+% on a rig: the condensed force and the controller in series, discretised at fs
+% with a zero-order hold on the measured [z_m; zdot_m; zddot_m]
+% (@code{gfst_rt_discretise}, the system of the C real-time step), their output
+% u_c applied one sample later (@code{'compute_delay'}, true [the default]; false
+% is refused: a sample computed and applied at the same instant makes an
+% algebraic loop across the sample hit); 1/fs must be a multiple of @code{dt}.
+% A discrete controller (field @code{Ts} > 0, without fs) must have a sample time
+% that @code{dt} divides; it runs with a one-sample compute delay.
 %
 % @var{loop} keeps these (fields @code{sys}, @code{meas}, @code{Phi_m},
 % @code{rfa}, @code{ctrl}, @code{mode}, and the options); the diagram at a speed
@@ -52,7 +52,7 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
                  'rfa', struct ('A0', rfa.A0, 'A1', rfa.A1, 'A2', rfa.A2, 'D', rfa.D, ...
                                 'E', rfa.E, 'R', rfa.R), ...
                  'ctrl', [], 'mode', '', 'b', 1, 'rho', 1.225, 'noise', 1, 'seed', 0, ...
-                 'delay', 0, 'dt', 1e-4, 'tf', 2, 'fs', 0, 'compute_delay', 1);
+                 'delay', 0, 'dt', 1e-4, 'tf', 2, 'fs', 0, 'compute_delay', true);
   if ischar (ctrl)
     if ~any (strcmp (ctrl, {'ideal', 'open'}))
       error ('gfst:badValue', '%s: ctrl must be a controller struct, ''ideal'' or ''open'' (got ''%s'')', fn, ctrl);
@@ -80,13 +80,19 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
       case {'noise', 'delay', 'fs'}
         gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'nonnegative');
       case 'compute_delay'
-        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 1000]);
+        if ~(isscalar (val) && (islogical (val) || isnumeric (val)) && any (val == [0 1]))
+          error ('gfst:badValue', '%s: compute_delay must be true or false', fn);
+        end
+        val = logical (val);
       case 'seed'
         gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'nonnegative');
       otherwise
         error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
     end
-    loop.(key) = double (val);
+    if ~islogical (val)
+      val = double (val);
+    end
+    loop.(key) = val;
   end
   loop = gfst_validate_loop (fn, 'loop', loop);
   if loop.fs > 0
@@ -96,6 +102,9 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
     end
     if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
       error ('gfst:badValue', '%s: give either fs or a discrete controller (ctrl.Ts), not both', fn);
+    end
+    if ~loop.compute_delay
+      error ('gfst:unsupported', '%s: compute_delay false with fs > 0 is not supported (a force computed and applied at the same sample hit is an algebraic loop across the hit; a rig needs at least one sample)', fn);
     end
   end
   if strcmp (loop.mode, 'ctrl')
@@ -148,7 +157,8 @@ end
 %!error <dt \(0.003\) must divide the sample time ctrl.Ts> gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 0.01), 'dt', 0.003, 'tf', 0.3)
 %!error <dt \(0.003\) must divide loop.tf|loop.dt \(0.003\) must divide> gfst_loop (sys, [1 2 3], rfa, 'open', 'dt', 0.003)
 %!error <dt \(0.0001\) must divide the sample time 1/fs> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 3000)
-%!error <compute_delay must lie in> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'compute_delay', 0)
+%!error <compute_delay false with fs> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'compute_delay', false)
+%!error <compute_delay must be true or false> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'compute_delay', 2)
 %!error <b must be positive> gfst_loop (sys, [1 2 3], rfa, 'open', 'b', 0)
 %!error <meas> gfst_loop (sys, [1 9], rfa, 'open')
 %!error <unknown option 'speed'> gfst_loop (sys, [1 2 3], rfa, 'open', 'speed', 3)

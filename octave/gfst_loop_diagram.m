@@ -11,13 +11,15 @@
 % @code{ctrl} (the controller, or a unit gain for the ideal and open loops), and
 % the loggers @code{z1} (z at measurement point 1), @code{fe} (the commanded
 % force f_e with noise) and @code{fer} (the shakers' forces f_er).  A discrete
-% controller (@code{ctrl.Ts} > 0) runs at its sample time with a compute delay
-% of @code{loop.compute_delay} samples, as on a rig: the voltages computed at a
-% sample are applied that many samples later and held.  With @code{loop.fs} > 0
-% the force computation is sampled: @code{aero} is then a
-% @code{discrete_state_space} (the RFA state space at @var{V} with a zero-order
-% hold at 1/fs) fed by the block @code{zmux} ([z_m; zdot_m; zddot_m]), and
-% @code{ctrl} (the controller, or a unit gain) runs at fs with the compute delay.
+% controller (@code{ctrl.Ts} > 0) runs at its sample time with a one-sample
+% compute delay, as on a rig: the voltages computed at a sample are applied at
+% the next one and held.  With @code{loop.fs} > 0 the force path is sampled as
+% the C real-time step runs it: @code{aero} is then the
+% @code{discrete_state_space} of @code{gfst_rt_discretise} (condensed force and
+% controller in series at @var{V}, zero-order hold on [z_m; zdot_m; zddot_m] from
+% the block @code{zmux}, one-sample compute delay), its output is u_c, the noise
+% is added to it (for the ideal and open loops that is f_e) and @code{ctrl} is a
+% unit gain.
 %
 % The loop is algebraic (the SSCS, the RFA and a biproper controller have
 % feedthrough), so simulate and linearise it with the loop solved:
@@ -49,16 +51,18 @@ function d = gfst_loop_diagram (loop, V)
   d = gfst_diagram ();
   d = gfst_block (d, 'plant', 'sscs', 'Mq', s.Mq, 'Cq', s.Cq, 'Kq', s.Kq, 'Phi_e', s.Phi_e, ...
                   sh{:}, 'Phi_m', loop.Phi_m);
-  Ts = loop.fs > 0;
-  if Ts
+  Ts = 0;
+  if loop.fs > 0
+    % the sampled force path as the C real-time step runs it: aero and controller
+    % in series, zero-order hold on [z; zdot; zddot], one-sample compute delay
     Ts = 1 / loop.fs;
-    % Eq. 33 at V, zero-order hold: [Ad Bd; 0 I] = expm ([A B; 0 0] Ts)
-    a = gfst_rfa_ss (r, V, loop.b, 0.5 * loop.rho * V^2);
-    na = size (a.A, 1);
-    nu = size (a.B, 2);
-    E = expm ([a.A, a.B; zeros(nu, na + nu)] * Ts);
-    d = gfst_block (d, 'aero', 'discrete_state_space', 'A', E(1:na, 1:na), 'B', E(1:na, na+1:end), ...
-                    'C', a.C, 'D', a.D, 'sample_time', Ts);
+    c = eye (n);
+    if strcmp (loop.mode, 'ctrl')
+      c = loop.ctrl;
+    end
+    sd = gfst_rt_discretise (r, V, loop.b, loop.rho, c, loop.fs, 'delay', true);
+    d = gfst_block (d, 'aero', 'discrete_state_space', 'A', sd.A, 'B', sd.B, 'C', sd.C, ...
+                    'D', sd.D, 'sample_time', Ts);
     d = gfst_block (d, 'zmux', 'mux', 'inputs', 3);
   else
     d = gfst_block (d, 'aero', 'rfa_aero', 'A0', r.A0, 'A1', r.A1, 'A2', r.A2, 'D', r.D, ...
@@ -69,33 +73,20 @@ function d = gfst_loop_diagram (loop, V)
   d = gfst_block (d, 'window', 'step', 'time', 2 * loop.tf, 'initial', ones(1, n), 'final', 0);
   d = gfst_block (d, 'nwin', 'product');
   d = gfst_block (d, 'fsum', 'sum');
-  if strcmp (loop.mode, 'ctrl')
+  if strcmp (loop.mode, 'ctrl') && Ts == 0
     c = loop.ctrl;
-  else
-    c = struct ('A', zeros (0, 0), 'B', zeros (0, n), 'C', zeros (n, 0), 'D', eye (n), 'Ts', 0);
-  end
-  if Ts
-    c.Ts = Ts;
-  end
-  if strcmp (loop.mode, 'ctrl') || Ts
     if c.Ts > 0
-      % a rig's sampled controller: u_c computed at a sample is applied nd samples
-      % later, states [x; u_c(k-1); ...; u_c(k-nd)] (a shift register)
+      % a rig's sampled controller: u_c computed at a sample is applied at the next
+      % one (one-sample compute delay), states [x; u_c held]
       nx = size (c.A, 1);
-      nd = loop.compute_delay;
-      Ad = zeros (nx + nd * n);
-      Ad(1:nx, 1:nx) = c.A;
-      Ad(nx+1:nx+n, 1:nx) = c.C;
-      Ad(nx+n+1:end, nx+1:nx+(nd-1)*n) = eye ((nd - 1) * n);
-      Cd = [zeros(n, nx + (nd - 1) * n), eye(n)];
-      d = gfst_block (d, 'ctrl', 'discrete_state_space', 'A', Ad, ...
-                      'B', [c.B; c.D; zeros((nd - 1) * n, n)], 'C', Cd, 'D', zeros (n), ...
+      d = gfst_block (d, 'ctrl', 'discrete_state_space', 'A', [c.A, zeros(nx, n); c.C, zeros(n)], ...
+                      'B', [c.B; c.D], 'C', [zeros(n, nx), eye(n)], 'D', zeros (n), ...
                       'sample_time', c.Ts);
     else
       d = gfst_block (d, 'ctrl', 'state_space', 'A', c.A, 'B', c.B, 'C', c.C, 'D', c.D);
     end
   else
-    d = gfst_block (d, 'ctrl', 'gain', 'K', eye (n));
+    d = gfst_block (d, 'ctrl', 'gain', 'K', eye (n));   % (sampled: the controller is in 'aero')
   end
   d = gfst_block (d, 'pick1', 'gain', 'K', [1, zeros(1, nmeas - 1)]);
   d = gfst_block (d, 'z1', 'logger');
@@ -172,21 +163,21 @@ end
 %! assert (abs (r.z1(2)) < 1e-15 && abs (r.z1(3)) > 0);
 
 %!test
-%! % the force computation sampled at 1 kHz (dt = 1e-4): the sampled blocks, and the
-%! % structure at rest until the first computed force is applied at t = 1 ms
-%! ls = gfst_loop (loop.sys, [1 2 3], loop.rfa, 'ideal', 'b', 0.2, 'fs', 1000, 'tf', 0.05);
+%! % the force path sampled at 1 kHz: the system of gfst_rt_discretise, and the
+%! % structure driven only by the noise until the first computed force at 1 ms
+%! ls = gfst_loop (loop.sys, [1 2 3], loop.rfa, 'open', 'b', 0.2, 'fs', 1000, 'tf', 0.05);
 %! d = gfst_loop_diagram (ls, 3);
-%! assert (d.blocks(strcmp ({d.blocks.name}, 'aero')).type, 'discrete_state_space');
-%! assert (d.blocks(strcmp ({d.blocks.name}, 'ctrl')).params.sample_time, 1e-3);
+%! a = d.blocks(strcmp ({d.blocks.name}, 'aero'));
+%! sd = gfst_rt_discretise (loop.rfa, 3, 0.2, 1.225, eye (2), 1000, 'delay', true);
+%! assert (a.type, 'discrete_state_space');
+%! assert ({a.params.A, a.params.B, a.params.C, a.params.D, a.params.sample_time}, ...
+%!         {sd.A, sd.B, sd.C, sd.D, 1e-3});
 %! r = gfst_simulate (d, 0.05, 1e-4, 'algebraic', 'solve');
-%! assert (all (all (r.fer(1:10, :) == 0)));
-%! assert (r.fer(11, :), r.fe(1, :), 1e-12);
-%! % three samples of compute delay: the first force reaches the structure at 3 ms
-%! l3 = gfst_loop (loop.sys, [1 2 3], loop.rfa, 'ideal', 'b', 0.2, 'fs', 1000, 'compute_delay', 3, 'tf', 0.05);
-%! r3 = gfst_simulate (gfst_loop_diagram (l3, 3), 0.05, 1e-4, 'algebraic', 'solve');
-%! assert (all (all (r3.fer(1:30, :) == 0)));
-%! assert (r3.fer(31, :), r3.fe(1, :), 1e-12);
-%! assert (r3.fer(41, :), r3.fe(11, :), 1e-12);
+%! d0 = d;
+%! d0.blocks(strcmp ({d.blocks.name}, 'aero')).params.C(:) = 0;   % no force path
+%! r0 = gfst_simulate (d0, 0.05, 1e-4, 'algebraic', 'solve');
+%! assert (r.z1(1:11), r0.z1(1:11), 1e-15);
+%! assert (abs (r.z1(12) - r0.z1(12)) > 1e-12 * abs (r0.z1(12)));
 
 %!error <gfst_loop_diagram: V must be positive> gfst_loop_diagram (loop, 0)
 %!error <loop must be a loop struct> gfst_loop_diagram (1, 2)

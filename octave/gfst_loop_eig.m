@@ -11,8 +11,12 @@
 % [N/N] Pade approximation of exp(-s delay) per force channel, order @var{N}
 % [4] (the all-pass phase is exact to about (w delay)^(2N+1) / 10^(2N)).
 % @var{lin} is the linearisation (@code{A}, @code{B}, @code{C}, @code{D}).
-% A discrete controller cannot be linearised in continuous time
-% (@code{gfst:unsupported}).
+% With @code{loop.fs} > 0 the sampled loop is discretised exactly over one
+% sample (the plant by the matrix exponential with the held u_c, the force
+% path as it runs); @var{lin} then has the discrete closed-loop matrix @code{A}
+% and @code{Ts}, and @var{lambda} = log (z) / Ts for its eigenvalues z (roots
+% at z = 0, pure delays, are left out; frequencies alias above fs / 2).  A
+% discrete controller (@code{ctrl.Ts}) is refused (@code{gfst:unsupported}).
 % @seealso{gfst_loop, gfst_loop_flutter, gfst_linearize}
 % @end deftypefn
 
@@ -28,10 +32,14 @@ function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
   end
   loop = gfst_validate_loop (fn, 'loop', loop);
   gfst_check (fn, 'V', V, 'real', 'scalar', 'finite', 'positive');
-  if (strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0) || loop.fs > 0
-    error ('gfst:unsupported', '%s: a sampled loop (loop.fs or ctrl.Ts > 0) has no continuous-time eigenvalues; simulate it instead', fn);
+  if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
+    error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts > 0) has no continuous-time eigenvalues; use fs, or simulate the loop', fn);
   end
   d = gfst_loop_diagram (loop, V);
+  if loop.fs > 0
+    [lambda, lin] = sampled_eig (loop, d, N);
+    return;
+  end
   if loop.delay > 0
     k = find (strcmp ({d.blocks.name}, 'delay'));
     [A, B, C, D] = gfst_pade_ss (loop.delay, N, numel (loop.sys.m));
@@ -39,7 +47,43 @@ function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
     d.blocks(k).params = struct ('A', A, 'B', B, 'C', C, 'D', D);
   end
   lin = gfst_linearize (d, 'algebraic', 'solve');
-  lambda = eig (lin.A);
+  lambda = sorted (eig (lin.A));
+end
+
+% The sampled loop over one sample Ts, exactly: the plant (the diagram's block,
+% linearised) driven by the held u_c, discretised by the matrix exponential; the
+% force path (the diagram's discrete block) sees [z; zdot; zddot] at the samples.
+function [lambda, lin] = sampled_eig (loop, d, N)
+  Ts = 1 / loop.fs;
+  n = numel (loop.sys.m);
+  dp = gfst_block (gfst_diagram (), 'u', 'constant', 'value', zeros(1, n));
+  dp.blocks(2) = d.blocks(strcmp ({d.blocks.name}, 'plant'));
+  dp = gfst_connect (dp, 'u', 'plant.u_c');
+  lp = gfst_linearize (dp, {'u.y'}, {'plant.z_m', 'plant.zdot_m', 'plant.zddot_m'});
+  Ap = lp.A;  Bp = lp.B;  Cz = lp.C;  Dz = lp.D;
+  if loop.delay > 0   % the force path's transport delay, before the plant
+    [Ad, Bd, Cd, Dd] = gfst_pade_ss (loop.delay, N, n);
+    Ap = [Ap, Bp * Cd; zeros(size (Ad, 1), size (Ap, 2)), Ad];
+    Bp = [Bp * Dd; Bd];
+    Cz = [Cz, Dz * Cd];
+    Dz = Dz * Dd;
+  end
+  np = size (Ap, 1);
+  E = expm ([Ap, Bp; zeros(n, np + n)] * Ts);
+  Phi = E(1:np, 1:np);
+  Gam = E(1:np, np+1:end);
+  f = d.blocks(strcmp ({d.blocks.name}, 'aero')).params;
+  % u_c = C xf + D (Cz xp + Dz u_c) at a sample
+  G = inv (eye (n) - f.D * Dz);
+  Uxp = G * f.D * Cz;
+  Uxf = G * f.C;
+  lin.A = [Phi + Gam * Uxp, Gam * Uxf; f.B * (Cz + Dz * Uxp), f.A + f.B * Dz * Uxf];
+  lin.Ts = Ts;
+  z = eig (lin.A);
+  lambda = sorted (log (z(abs (z) > 0)) / Ts);   % roots at z = 0 (pure delays) left out
+end
+
+function lambda = sorted (lambda)
   [~, i] = sort (real (lambda), 'descend');
   lambda = lambda(i);
 end
@@ -86,5 +130,4 @@ end
 
 %!error <V must be positive> gfst_loop_eig (loop, -1)
 %!error <N must lie in> gfst_loop_eig (loop, 1, 'pade', 0)
-%!error <sampled loop> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, 'ideal', 'fs', 1000), 1)
-%!error <sampled loop> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), 1)
+%!error <discrete controller> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), 1)

@@ -28,8 +28,9 @@
 % Options: @code{'burst'}, @code{'pade'}, @code{'tol'}, @code{'maxiter'} [60],
 % @code{'progress'} (a progress line of the trials) [false].
 %
-% A sampled loop (@code{loop.fs} or a discrete controller) takes the
-% @code{'time'} method only.
+% A sampled loop (@code{loop.fs} > 0) takes both methods (@code{'eig'} on the
+% loop discretised exactly, @code{gfst_loop_eig}); a discrete controller
+% (@code{ctrl.Ts}) the @code{'time'} method only.
 %
 % @var{res} has @code{Vf}, @code{ff}, @code{method}, and per trial (in the
 % order run) @code{V}, @code{growth}, @code{freq}; for @code{'time'} also
@@ -267,15 +268,24 @@ end
 %! assert (abs (ro.ff / re.ff - 1) > 0.02);
 
 %!test
-%! % the force computation sampled at 2 kHz (zero-order hold, one-sample compute
-%! % delay) flutters like the continuous loop with a delay of 1.5 samples
+%! % the force path sampled at 2 kHz (zero-order hold, one-sample compute delay):
+%! % 'time' against 'eig' (the loop discretised exactly), and both against the
+%! % continuous loop with a delay of 1.5 samples (hold + compute)
 %! ls = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'fs', 2000);
 %! rs = gfst_loop_flutter (ls, [70 100], 'method', 'time');
+%! es = gfst_loop_flutter (ls, [70 100], 'method', 'eig');
+%! assert (abs (rs.Vf / es.Vf - 1) < 2e-3);
+%! assert (abs (rs.ff / es.ff - 1) < 5e-3);
 %! ld = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'delay', 0.75e-3);
 %! rd = gfst_loop_flutter (ld, [70 100], 'method', 'eig');
-%! assert (abs (rs.Vf / rd.Vf - 1) < 1e-3);
-%! assert (abs (rs.ff / rd.ff - 1) < 1e-3);
-%! assert (rs.Vf < 0.9 * re.Vf);
+%! assert (abs (es.Vf / rd.Vf - 1) < 1e-3);
+%! assert (abs (es.ff / rd.ff - 1) < 1e-3);
+%! assert (es.Vf < 0.9 * re.Vf);
+%! % a fast rate tends to the continuous loop
+%! lf = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'fs', 1e5, 'dt', 1e-5);
+%! ef = gfst_loop_flutter (lf, [90 110], 'method', 'eig');
+%! assert (abs (ef.Vf / re.Vf - 1) < 3e-3);
+%! assert (abs (ef.Vf / re.Vf - 1) < abs (es.Vf / re.Vf - 1) / 10);
 
 %!test
 %! % a bracket without a sign change: a warning, NaN, and the two trials

@@ -31,8 +31,9 @@ function loop = gfst_validate_loop(fn, argname, loop)
   for f = {'noise', 'delay', 'seed', 'fs'}
     gfst_check(fn, [argname '.' f{1}], loop.(f{1}), 'real', 'scalar', 'finite', 'nonnegative');
   end
-  gfst_check(fn, [argname '.compute_delay'], loop.compute_delay, 'real', 'scalar', 'integer', ...
-             'range', [1 1000]);
+  if ~(isscalar(loop.compute_delay) && islogical(loop.compute_delay))
+    error('gfst:badType', '%s: %s.compute_delay must be true or false', fn, argname);
+  end
   if abs(loop.tf / loop.dt - round(loop.tf / loop.dt)) > 1e-6 * loop.tf / loop.dt
     error('gfst:badValue', '%s: %s.dt (%g) must divide %s.tf (%g)', fn, argname, loop.dt, argname, loop.tf);
   end
