@@ -83,7 +83,7 @@ static int self_loop(const gfst_diagram *d, int v)
     return 0;
 }
 
-int gfst_alg_order(gfst_diagram *d, gfst_err *err)
+gfst_status gfst_alg_order(gfst_diagram *d, gfst_err *err)
 {
     int n = d->nblk, rc = GFST_OK;
     tarjan t = {0};
@@ -153,7 +153,7 @@ static void group_names(const gfst_diagram *d, const gfst_alg_group *g, char *bu
 /* Pass order of a group: Kahn over its internal feedthrough inputs; when no
  * block is ready, tear the unresolved internal feedthrough inputs of the block
  * where they are narrowest.  torn[k of block] marks the torn inputs. */
-static int tear_order(gfst_diagram *d, gfst_alg_group *g, unsigned char **torn, gfst_err *err)
+static gfst_status tear_order(gfst_diagram *d, gfst_alg_group *g, unsigned char **torn, gfst_err *err)
 {
     int nb = g->nblk, *blk = d->order + g->first;
     int *out = malloc(((size_t)nb + 1) * sizeof *out);
@@ -241,7 +241,7 @@ static int tear_order(gfst_diagram *d, gfst_alg_group *g, unsigned char **torn, 
     return GFST_OK;
 }
 
-static int setup_group(gfst_diagram *d, gfst_alg_group *g, gfst_err *err)
+static gfst_status setup_group(gfst_diagram *d, gfst_alg_group *g, gfst_err *err)
 {
     char names[200];
     int nb = g->nblk, *blk = d->order + g->first, rc = GFST_OK;
@@ -367,7 +367,7 @@ done:
     return rc;
 }
 
-int gfst_alg_setup(gfst_diagram *d, gfst_err *err)
+gfst_status gfst_alg_setup(gfst_diagram *d, gfst_err *err)
 {
     int rc = GFST_OK, nmax = 0;
     for (int g = 0; g < d->ngrp && rc == GFST_OK; g++) {

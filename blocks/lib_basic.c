@@ -1,5 +1,6 @@
 /* Sources, static maps, memory blocks and the logger (registered in registry.c). */
 #include "engine_internal.h"
+#include "rng_internal.h"   /* src/ (lib/ in the Octave package) */
 
 #include <cblas.h>
 #include <math.h>
@@ -15,7 +16,7 @@ typedef struct vparam {
     double def;
 } vparam;
 
-static int get_vparam(gfst_block *b, const char *name, double def, vparam *p, gfst_err *err)
+static gfst_status get_vparam(gfst_block *b, const char *name, double def, vparam *p, gfst_err *err)
 {
     int r, c;
     int rc = gfst_block_param_num(b, name, &r, &c, &p->v, err);
@@ -34,8 +35,8 @@ static double vp(const vparam *p, int i)
 }
 
 /* The signal width given by vector parameters (each scalar or of one length). */
-static int common_width(gfst_block *b, int np, const vparam *ps, const char *const *names,
-                        int *w, gfst_err *err)
+static gfst_status common_width(gfst_block *b, int np, const vparam *ps, const char *const *names,
+                                int *w, gfst_err *err)
 {
     *w = 1;
     for (int i = 0; i < np; i++)
@@ -54,8 +55,8 @@ typedef struct source_data {
     vparam p[5];
 } source_data;
 
-static int source_configure(gfst_block *b, const char *const *names, const double *defs, int np,
-                            gfst_err *err)
+static gfst_status source_configure(gfst_block *b, const char *const *names, const double *defs, int np,
+                                    gfst_err *err)
 {
     source_data *s = calloc(1, sizeof *s);
     if (!s)
@@ -74,7 +75,7 @@ static int source_configure(gfst_block *b, const char *const *names, const doubl
 
 /* ---- constant */
 static const char *const constant_params[] = {"value", NULL};
-static int constant_configure(gfst_block *b, gfst_err *err)
+static gfst_status constant_configure(gfst_block *b, gfst_err *err)
 {
     const double defs[] = {1.0};
     return source_configure(b, constant_params, defs, 1, err);
@@ -95,7 +96,7 @@ const gfst_block_type gfst_type_constant = {
  * on the step time see the value before it (left limit), so a step on the grid
  * costs RK4 no accuracy. */
 static const char *const step_params[] = {"time", "initial", "final", NULL};
-static int step_configure(gfst_block *b, gfst_err *err)
+static gfst_status step_configure(gfst_block *b, gfst_err *err)
 {
     const double defs[] = {0.0, 0.0, 1.0};
     return source_configure(b, step_params, defs, 3, err);
@@ -115,7 +116,7 @@ const gfst_block_type gfst_type_step = {
 
 /* ---- sine: amplitude sin(2 pi frequency t + phase) + bias */
 static const char *const sine_params[] = {"amplitude", "frequency", "phase", "bias", NULL};
-static int sine_configure(gfst_block *b, gfst_err *err)
+static gfst_status sine_configure(gfst_block *b, gfst_err *err)
 {
     const double defs[] = {1.0, 1.0, 0.0, 0.0};
     return source_configure(b, sine_params, defs, 4, err);
@@ -133,7 +134,7 @@ const gfst_block_type gfst_type_sine = {
 
 /* ---- chirp: linear sweep f(t) = f0 + (f1 - f0) t / t1, phase 2 pi (f0 t + (f1 - f0) t^2 / (2 t1)) */
 static const char *const chirp_params[] = {"amplitude", "f0", "f1", "t1", "phase", NULL};
-static int chirp_configure(gfst_block *b, gfst_err *err)
+static gfst_status chirp_configure(gfst_block *b, gfst_err *err)
 {
     const double defs[] = {1.0, 0.0, 10.0, 1.0, 0.0};
     int rc = source_configure(b, chirp_params, defs, 5, err);
@@ -168,24 +169,9 @@ typedef struct noise_data {
     double spare;
 } noise_data;
 
-static uint64_t rotl(uint64_t x, int k)
-{
-    return (x << k) | (x >> (64 - k));
-}
-static uint64_t xoshiro_next(uint64_t *s)
-{
-    uint64_t r = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
-    s[2] ^= s[0];
-    s[3] ^= s[1];
-    s[1] ^= s[2];
-    s[0] ^= s[3];
-    s[2] ^= t;
-    s[3] = rotl(s[3], 45);
-    return r;
-}
 static double uniform01(uint64_t *s)
 {
-    return ((double)(xoshiro_next(s) >> 11) + 0.5) * 0x1.0p-53;   /* (0, 1) */
+    return ((double)(gfst_rng_next(s) >> 11) + 0.5) * 0x1.0p-53;   /* (0, 1) */
 }
 /* Marsaglia polar method. */
 static double gauss(noise_data *n)
@@ -207,7 +193,7 @@ static double gauss(noise_data *n)
 }
 
 static const char *const noise_params[] = {"variance", "seed", "sample_time", NULL};
-static int noise_configure(gfst_block *b, gfst_err *err)
+static gfst_status noise_configure(gfst_block *b, gfst_err *err)
 {
     noise_data *n = calloc(1, sizeof *n);
     if (!n)
@@ -242,18 +228,11 @@ static void noise_draw(gfst_block *b)
     for (int i = 0; i < b->nd; i++)
         b->xd[i] = sqrt(vp(&n->var, i)) * gauss(n);
 }
-static int noise_init(gfst_block *b, gfst_err *err)
+static gfst_status noise_init(gfst_block *b, gfst_err *err)
 {
     (void)err;
     noise_data *n = b->data;
-    uint64_t z = n->seed;
-    for (int i = 0; i < 4; i++) {   /* splitmix64 */
-        z += 0x9e3779b97f4a7c15ULL;
-        uint64_t r = z;
-        r = (r ^ (r >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        r = (r ^ (r >> 27)) * 0x94d049bb133111ebULL;
-        n->s[i] = r ^ (r >> 31);
-    }
+    gfst_rng_seed(n->s, n->seed);
     n->have_spare = 0;
     noise_draw(b);
     return GFST_OK;
@@ -279,7 +258,7 @@ typedef struct gain_data {
     const double *K;
 } gain_data;
 static const char *const gain_params[] = {"K", NULL};
-static int gain_configure(gfst_block *b, gfst_err *err)
+static gfst_status gain_configure(gfst_block *b, gfst_err *err)
 {
     gain_data *g = calloc(1, sizeof *g);
     if (!g)
@@ -313,7 +292,7 @@ static void gain_outputs(gfst_block *b, double t)
         gfst_matvec(g->r, g->c, g->K, g->r, b->u[0], 0, b->y[0]);
     }
 }
-static int gain_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status gain_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)A;
     (void)B;
@@ -336,8 +315,8 @@ typedef struct sum_data {
     double sign[64];
 } sum_data;
 
-static int signed_inputs(gfst_block *b, const char *param, const char *def, char plus, char minus,
-                         gfst_err *err)
+static gfst_status signed_inputs(gfst_block *b, const char *param, const char *def, char plus, char minus,
+                                 gfst_err *err)
 {
     const gfst_param *p = gfst_block_param(b, param);
     const char *s = def;
@@ -374,7 +353,7 @@ static void first_known_propagate(gfst_block *b)
         b->out[0].width = b->in[k].width;
 }
 
-static int same_width_setup(gfst_block *b, gfst_err *err)
+static gfst_status same_width_setup(gfst_block *b, gfst_err *err)
 {
     for (int k = 0; k < b->nin; k++)
         if (b->in[k].width != b->out[0].width)
@@ -385,7 +364,7 @@ static int same_width_setup(gfst_block *b, gfst_err *err)
 }
 
 static const char *const sum_params[] = {"signs", NULL};
-static int sum_configure(gfst_block *b, gfst_err *err)
+static gfst_status sum_configure(gfst_block *b, gfst_err *err)
 {
     return signed_inputs(b, "signs", "++", '+', '-', err);
 }
@@ -404,7 +383,7 @@ static void sum_outputs(gfst_block *b, double t)
             y[i] += sg * u[i];
     }
 }
-static int sum_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status sum_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)A;
     (void)B;
@@ -424,7 +403,7 @@ const gfst_block_type gfst_type_sum = {
 };
 
 static const char *const product_params[] = {"ops", NULL};
-static int product_configure(gfst_block *b, gfst_err *err)
+static gfst_status product_configure(gfst_block *b, gfst_err *err)
 {
     return signed_inputs(b, "ops", "**", '*', '/', err);
 }
@@ -441,7 +420,7 @@ static void product_outputs(gfst_block *b, double t)
     }
 }
 /* d y / d u_k = prod over the other inputs, times -1/u_k^2 for a divisor. */
-static int product_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status product_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)A;
     (void)B;
@@ -471,7 +450,7 @@ const gfst_block_type gfst_type_product = {
 
 /* ---- mux (inputs stacked) and demux (split by widths) */
 static const char *const mux_params[] = {"inputs", NULL};
-static int mux_configure(gfst_block *b, gfst_err *err)
+static gfst_status mux_configure(gfst_block *b, gfst_err *err)
 {
     double n;
     int rc = gfst_block_param_scalar(b, "inputs", 2.0, &n, err);
@@ -520,7 +499,7 @@ const gfst_block_type gfst_type_mux = {
 };
 
 static const char *const demux_params[] = {"widths", NULL};
-static int demux_configure(gfst_block *b, gfst_err *err)
+static gfst_status demux_configure(gfst_block *b, gfst_err *err)
 {
     int r, c, rc;
     const double *w;
@@ -553,7 +532,7 @@ typedef struct sat_data {
     vparam lo, hi;
 } sat_data;
 static const char *const sat_params[] = {"lower", "upper", NULL};
-static int sat_configure(gfst_block *b, gfst_err *err)
+static gfst_status sat_configure(gfst_block *b, gfst_err *err)
 {
     sat_data *s = calloc(1, sizeof *s);
     if (!s)
@@ -599,7 +578,7 @@ typedef struct delay_data {
     double *buf;
 } delay_data;
 static const char *const delay_params[] = {"delay", "initial", NULL};
-static int delay_configure(gfst_block *b, gfst_err *err)
+static gfst_status delay_configure(gfst_block *b, gfst_err *err)
 {
     delay_data *dd = calloc(1, sizeof *dd);
     if (!dd)
@@ -616,7 +595,7 @@ static int delay_configure(gfst_block *b, gfst_err *err)
     b->every_step = 1;
     return GFST_OK;
 }
-static int delay_setup(gfst_block *b, gfst_err *err)
+static gfst_status delay_setup(gfst_block *b, gfst_err *err)
 {
     delay_data *dd = b->data;
     dd->w = b->in[0].width;
@@ -635,7 +614,7 @@ static int delay_setup(gfst_block *b, gfst_err *err)
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory for the delay buffer");
     return GFST_OK;
 }
-static int delay_init(gfst_block *b, gfst_err *err)
+static gfst_status delay_init(gfst_block *b, gfst_err *err)
 {
     (void)err;
     ((delay_data *)b->data)->nrec = 0;
@@ -684,7 +663,7 @@ static void delay_terminate(gfst_block *b)
 {
     free(((delay_data *)b->data)->buf);
 }
-static int delay_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
+static gfst_status delay_jacobian(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err)
 {
     (void)A;
     (void)B;
@@ -708,7 +687,7 @@ typedef struct logger_data {
     double *rec;
 } logger_data;
 static const char *const logger_params[] = {"decimation", NULL};
-static int logger_configure(gfst_block *b, gfst_err *err)
+static gfst_status logger_configure(gfst_block *b, gfst_err *err)
 {
     logger_data *l = calloc(1, sizeof *l);
     if (!l)
@@ -726,7 +705,7 @@ static int logger_configure(gfst_block *b, gfst_err *err)
     snprintf(b->in[0].name, GFST_NAME_MAX, "u");
     return GFST_OK;
 }
-static int logger_setup(gfst_block *b, gfst_err *err)
+static gfst_status logger_setup(gfst_block *b, gfst_err *err)
 {
     logger_data *l = b->data;
     l->w = b->in[0].width;
@@ -738,7 +717,7 @@ static int logger_setup(gfst_block *b, gfst_err *err)
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory for %ld log records", l->cap);
     return GFST_OK;
 }
-static int logger_init(gfst_block *b, gfst_err *err)
+static gfst_status logger_init(gfst_block *b, gfst_err *err)
 {
     (void)err;
     ((logger_data *)b->data)->n = 0;

@@ -1,7 +1,7 @@
 % Unsteady aerodynamics of the paper's trapezoidal plate (section 4.1, Eq. 31, Figures 14
 % and 15): doublet-lattice mesh, plate modes from the FE module, generalised aerodynamic
 % forces Q(k), and the condensed force matrix Qem(k) from measured displacements to
-% shaker forces.  Run from examples/:  octave-cli plate_aero.m
+% shaker forces.  Run from examples/:  octave-cli --no-history plate_aero.m
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
 addpath ('../octave');
 
@@ -34,11 +34,11 @@ fprintf ('Plate: %d x %d MITC4 elements; DLM: %d boxes (%d x %d), area %.4f m^2,
 fprintf ('Modes (Hz):'); fprintf (' %.2f', mdl.freq_hz); fprintf ('\n\n');
 
 % Generalised aerodynamic forces (q_inf * Q * eta is the modal force)
-Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct);
+Q = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, 'sym', P.sym);   % wall image at y = 0
 % Check the spline route against the FE shape functions at the boxes (exact mode shapes)
 Wc = gfst_fe_interp (fe, mdl.Phi, aero.control_points(:, 1:2));
 Wl = gfst_fe_interp (fe, mdl.Phi, aero.load_points(:, 1:2));
-A = gfst_dlm (aero, mach, k, b);
+A = gfst_dlm (aero, mach, k, b, 'sym', P.sym);
 Qfe = zeros (size (Q));
 for j = 1:numel (k)
   Qfe(:, :, j) = (Wl(1:3:end, :))' * (aero.area .* (A(:, :, j) * (Wc(2:3:end, :) + 1i * k(j) / b * Wc(1:3:end, :))));
@@ -55,7 +55,7 @@ fprintf ('Spline (IPS from %d nodes) vs FE shape functions at the boxes: max |dQ
          size (xy_struct, 1), max (abs (Q(:) - Qfe(:))) / max (abs (Q(:))));
 
 % Condensed force matrix of Eq. (31): f_e = q_inf * Qem(k) * z_m
-Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc);
+Qem = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, 'sym', P.sym);
 jk = find (k == 0.2);
 fprintf ('Condensed matrix Qem at k = %.2f (shaker force / (q_inf * measured displacement), m)\n', k(jk));
 for i = 1:size (xy_exc, 1)
@@ -94,11 +94,11 @@ h = figure ('visible', 'off');
 subplot (1, 2, 1);
 plot (k, squeeze (real (Q(1, 1, :))), 'o-', k, squeeze (imag (Q(1, 1, :))), 's-', ...
       k, squeeze (real (Q(2, 2, :))), 'o--', k, squeeze (imag (Q(2, 2, :))), 's--');
-xlabel ('k'); ylabel ('Q'); legend ('Re Q11', 'Im Q11', 'Re Q22', 'Im Q22', 'location', 'southwest');
+xlabel ('reduced frequency k = \omega b / V (-)'); ylabel ('Q (m^2/kg: mass-normalised modes)'); legend ('Re Q11', 'Im Q11', 'Re Q22', 'Im Q22', 'location', 'southwest');
 title ('generalised forces');
 subplot (1, 2, 2);
 plot (k, squeeze (abs (Qem(1, :, :)))', 'o-');
-xlabel ('k'); ylabel ('|Qem(1, m)| (m)'); legend (arrayfun (@(i) sprintf ('m%d', i), 1:size (xy_meas, 1), 'UniformOutput', false), 'location', 'northwest');
+xlabel ('reduced frequency k = \omega b / V (-)'); ylabel ('|Qem(1, m)| (m)'); legend (arrayfun (@(i) sprintf ('m%d', i), 1:size (xy_meas, 1), 'UniformOutput', false), 'location', 'northwest');
 title ('condensed force on shaker 1');
 gfst_save_plot (h, '../out/plate_aero_gaf.png', [1000 450]);
 close (h);

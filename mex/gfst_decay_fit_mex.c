@@ -1,5 +1,5 @@
 /* [fit, resid] = gfst_decay_fit_mex(t, y, skip): one free-decay record (skip < 0: automatic).
- * [m, k, c] = gfst_decay_fit_mex('shaker', f1, f2, zeta1, dm): gfst_shaker_from_decay (Eq. 26, 28). */
+ * [m, k, c] = gfst_decay_fit_mex('shaker', f1, f2, zeta1, dm): gfst_ident_shaker_from_decay (Eq. 26, 28). */
 #include <string.h>
 
 #include "gfst_mex.h"
@@ -14,7 +14,7 @@ static void shaker(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     double v[3];
     gfst_err err;
     gfst_err_clear(&err);
-    if (gfst_shaker_from_decay(f1, f2, zeta1, dm, &v[0], &v[1], &v[2], &err) != GFST_OK)
+    if (gfst_ident_shaker_from_decay(f1, f2, zeta1, dm, &v[0], &v[1], &v[2], &err) != GFST_OK)
         gfst_mex_raise(fn, &err);
     for (int i = 0; i < 3 && i < (nlhs > 1 ? nlhs : 1); i++)
         plhs[i] = mxCreateDoubleScalar(v[i]);
@@ -45,7 +45,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_decay_fit fit;
     gfst_err err;
     gfst_err_clear(&err);
-    if (gfst_fit_free_decay((int)n, t, y, skip < 0 ? -1 : (int)skip, &fit, resid, &err))
+    if (gfst_ident_free_decay((int)n, t, y, skip < 0 ? -1 : (int)skip, &fit, resid, &err))
         gfst_mex_raise(fn, &err);
     const char *names[] = {"f_hz", "zeta", "fd_hz", "sigma", "amplitude", "phase", "offset",
                            "rms_residual", "snr_db", "skip", "iterations"};

@@ -281,6 +281,14 @@ end
 %! assert (abs (es.Vf / rd.Vf - 1) < 1e-3);
 %! assert (abs (es.ff / rd.ff - 1) < 1e-3);
 %! assert (es.Vf < 0.9 * re.Vf);
+%! % with a controller in the sampled force path (discretised in series with it)
+%! c = struct ('A', [-200 0; 0 -300], 'B', eye (2), 'C', [50 0; 0 80], 'D', 0.9 * eye (2));
+%! lc = gfst_loop (sys, [1 2], rfa, c, 'b', 0.5, 'fs', 2000);
+%! rc = gfst_loop_flutter (lc, [60 100], 'method', 'time');
+%! ec = gfst_loop_flutter (lc, [60 100], 'method', 'eig');
+%! assert (abs (rc.Vf / ec.Vf - 1) < 2e-3);
+%! assert (abs (rc.ff / ec.ff - 1) < 5e-3);
+%! assert (abs (ec.Vf / es.Vf - 1) > 0.05);
 %! % a fast rate tends to the continuous loop
 %! lf = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'fs', 1e5, 'dt', 1e-5);
 %! ef = gfst_loop_flutter (lf, [90 110], 'method', 'eig');

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int gfst_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
+gfst_status gfst_la_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
 {
     for (size_t i = 0; i < n; i++)
         if (!isfinite(x[i]))
@@ -16,7 +16,7 @@ int gfst_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err)
+gfst_status gfst_la_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err)
 {
     double amax = 0.0;
     for (size_t i = 0; i < (size_t)n * (size_t)n; i++)
@@ -30,8 +30,8 @@ int gfst_check_symmetric(int n, const double *A, double rtol, const char *arg, g
     return GFST_OK;
 }
 
-int gfst_sym_eig_gen(int n, const double *K, const double *M, int nev,
-                     double *w2, double *Phi, gfst_err *err)
+gfst_status gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev,
+                                double *w2, double *Phi, gfst_err *err)
 {
     if (n < 1 || nev < 1 || nev > n)
         return gfst_fail(err, GFST_EARG, "nmodes",
@@ -69,7 +69,7 @@ done:
     return rc;
 }
 
-void gfst_pr_free(gfst_pr *pr)
+void gfst_la_pr_free(gfst_pr *pr)
 {
     if (!pr)
         return;
@@ -79,9 +79,9 @@ void gfst_pr_free(gfst_pr *pr)
     memset(pr, 0, sizeof *pr);
 }
 
-int gfst_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
-                    const double *C, const double *D, double rcond_min,
-                    gfst_pr *pr, gfst_err *err)
+gfst_status gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
+                               const double *C, const double *D, double rcond_min,
+                               gfst_pr *pr, gfst_err *err)
 {
     memset(pr, 0, sizeof *pr);
     if (nx < 0 || nu < 1 || ny < 1)
@@ -181,12 +181,12 @@ done:
     free(Ct);
     free(ipiv);
     if (rc != GFST_OK)
-        gfst_pr_free(pr);
+        gfst_la_pr_free(pr);
     return rc;
 }
 
-int gfst_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
-                 double complex *H, gfst_err *err)
+gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
+                            double complex *H, gfst_err *err)
 {
     enum { CHUNK = 256 };
     int nx = pr->nx, m = pr->ny * pr->nu;
@@ -211,9 +211,9 @@ int gfst_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
     return GFST_OK;
 }
 
-int gfst_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
-                            const double *C, const double *D, int nf,
-                            const double complex *s, double complex *H, gfst_err *err)
+gfst_status gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
+                                       const double *C, const double *D, int nf,
+                                       const double complex *s, double complex *H, gfst_err *err)
 {
     size_t nxs = (size_t)nx;
     double complex *Z = malloc((nxs * nxs + 1) * sizeof *Z);
@@ -257,24 +257,24 @@ done:
     return rc;
 }
 
-int gfst_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
-                     const double *C, const double *D, int nf,
-                     const double complex *s, double complex *H, gfst_err *err)
+gfst_status gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
+                                const double *C, const double *D, int nf,
+                                const double complex *s, double complex *H, gfst_err *err)
 {
     gfst_pr pr;
     /* Below ~1e-8 the residues lose more digits than a direct solve would. */
-    int rc = gfst_pr_from_ss(nx, nu, ny, A, B, C, D, 1e-8, &pr, NULL);
+    int rc = gfst_la_pr_from_ss(nx, nu, ny, A, B, C, D, 1e-8, &pr, NULL);
     if (rc == GFST_OK) {
-        rc = gfst_pr_eval(&pr, nf, s, H, err);
-        gfst_pr_free(&pr);
+        rc = gfst_la_pr_eval(&pr, nf, s, H, err);
+        gfst_la_pr_free(&pr);
         return rc;
     }
     if (rc == GFST_ENOMEM)
         return gfst_fail(err, rc, "", "out of memory for a %d-state system", nx);
-    return gfst_ss_freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
+    return gfst_la_ss_freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
 }
 
-int gfst_la_expm(int n, const double *A, double *E, gfst_err *err)
+gfst_status gfst_la_expm(int n, const double *A, double *E, gfst_err *err)
 {
     /* Pade [13/13] coefficients b_0..b_13 and theta_13 (Higham 2005, Table 2.3). */
     static const double b[14] = {64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
@@ -287,7 +287,7 @@ int gfst_la_expm(int n, const double *A, double *E, gfst_err *err)
     if (!A || !E)
         return gfst_fail(err, GFST_EARG, "A", "A and E must not be NULL");
     size_t nn = (size_t)n * n;
-    int rc = gfst_check_finite(nn, A, "A", err);
+    int rc = gfst_la_check_finite(nn, A, "A", err);
     if (rc)
         return rc;
     double *w = malloc(7 * nn * sizeof *w);

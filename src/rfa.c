@@ -48,7 +48,7 @@ static double complex lag_term(double k, double r)
     return den > 0.0 ? (k * k - I * k * r) / den : 0.0;
 }
 
-static int setup_constraints(fitctx *c, double kc, gfst_err *err)
+static gfst_status setup_constraints(fitctx *c, double kc, gfst_err *err)
 {
     double Ba[9];   /* p x 3, ld 3 */
     c->p = 0;
@@ -267,9 +267,9 @@ static double complex eval_element(int nr, int nc, int ns, const double *A0, con
     return v;
 }
 
-int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
-                  const double *A2, const double *D, const double *E, const double *Rd,
-                  int nk, const double *k, double complex *Qfit, gfst_err *err)
+gfst_status gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
+                          const double *A2, const double *D, const double *E, const double *Rd,
+                          int nk, const double *k, double complex *Qfit, gfst_err *err)
 {
     if (nr < 1 || nc < 1 || ns < 0 || nk < 0)
         return gfst_fail(err, GFST_ESIZE, "rfa", "the fitted matrices have invalid sizes");
@@ -284,9 +284,9 @@ int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
     return GFST_OK;
 }
 
-int gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, const double *A2,
-                const double *D, const double *E, const double *Rd, double V, double b, double qinf,
-                double *A, double *B, double *C, double *Dm, gfst_err *err)
+gfst_status gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, const double *A2,
+                        const double *D, const double *E, const double *Rd, double V, double b, double qinf,
+                        double *A, double *B, double *C, double *Dm, gfst_err *err)
 {
     if (nr < 1 || nc < 1 || ns < 0)
         return gfst_fail(err, GFST_ESIZE, "rfa", "the fitted matrices have invalid sizes (%d x %d, %d lag states)",
@@ -301,9 +301,9 @@ int gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, cons
         return gfst_fail(err, GFST_EARG, "qinf", "qinf must be non-negative and finite");
     size_t na = (size_t)nr * nc, nd = (size_t)nr * ns, ne = (size_t)ns * nc;
     int rc;
-    if ((rc = gfst_check_finite(na, A0, "rfa.A0", err)) || (rc = gfst_check_finite(na, A1, "rfa.A1", err)) ||
-        (rc = gfst_check_finite(na, A2, "rfa.A2", err)) || (rc = gfst_check_finite(nd, D, "rfa.D", err)) ||
-        (rc = gfst_check_finite(ne, E, "rfa.E", err)) || (rc = gfst_check_finite((size_t)ns, Rd, "rfa.R", err)))
+    if ((rc = gfst_la_check_finite(na, A0, "rfa.A0", err)) || (rc = gfst_la_check_finite(na, A1, "rfa.A1", err)) ||
+        (rc = gfst_la_check_finite(na, A2, "rfa.A2", err)) || (rc = gfst_la_check_finite(nd, D, "rfa.D", err)) ||
+        (rc = gfst_la_check_finite(ne, E, "rfa.E", err)) || (rc = gfst_la_check_finite((size_t)ns, Rd, "rfa.R", err)))
         return rc;
     for (int j = 0; j < ns; j++)
         if (!(Rd[j] < 0.0))
@@ -360,8 +360,8 @@ static void store_a(int nr, int i, int j, const double *a, double *A0, double *A
     A2[e] = a[2];
 }
 
-static int check_inputs(int nr, int nc, int nk, const double *k, const double complex *Q,
-                        int nlag, const double *r, const gfst_rfa_opts *o, gfst_err *err)
+static gfst_status check_inputs(int nr, int nc, int nk, const double *k, const double complex *Q,
+                                int nlag, const double *r, const gfst_rfa_opts *o, gfst_err *err)
 {
     if (nr < 1 || nc < 1)
         return gfst_fail(err, GFST_ESIZE, "Q", "Q must not be empty");
@@ -399,7 +399,7 @@ static int check_inputs(int nr, int nc, int nk, const double *k, const double co
     return GFST_OK;
 }
 
-int gfst_check_kgrid(int nk, const double *k, gfst_err *err)
+gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err)
 {
     for (int q = 0; q < nk; q++) {
         if (!isfinite(k[q]) || k[q] < 0.0)
@@ -426,8 +426,8 @@ static void ctx_free(fitctx *c)
 }
 
 /* Roger fit of every element: lag coefficients into T (L x nr x nc) and the quadratic part. */
-static int fit_roger_all(fitctx *c, double *T, double *A0, double *A1, double *A2,
-                         double *rcond, gfst_err *err)
+static gfst_status fit_roger_all(fitctx *c, double *T, double *A0, double *A1, double *A2,
+                                 double *rcond, gfst_err *err)
 {
     double cl[64], theta[64], a[3], rc;
     for (int l = 0; l < c->L; l++)
@@ -463,10 +463,10 @@ static int solve_shared(fitctx *c, int by_row, int idx, int ns, const double *D,
     return solve_stacked(c, row, theta, rcond);
 }
 
-int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
-                 int nlag, const double *r, const gfst_rfa_opts *opts,
-                 double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
-                 double *rcond_out, int *iters_out, gfst_err *err)
+gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
+                         int nlag, const double *r, const gfst_rfa_opts *opts,
+                         double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
+                         double *rcond_out, int *iters_out, gfst_err *err)
 {
     gfst_rfa_opts o0 = {0};
     const gfst_rfa_opts *o = opts ? opts : &o0;

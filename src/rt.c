@@ -27,7 +27,7 @@ void gfst_rt_free(gfst_rt *rt)
     free(rt);
 }
 
-static int check_ctrl(const gfst_rt_ctrl *c, int ne, gfst_err *err)
+static gfst_status check_ctrl(const gfst_rt_ctrl *c, int ne, gfst_err *err)
 {
     if (!c)
         return gfst_fail(err, GFST_EARG, "ctrl", "ctrl is NULL");
@@ -37,18 +37,18 @@ static int check_ctrl(const gfst_rt_ctrl *c, int ne, gfst_err *err)
         return gfst_fail(err, GFST_EARG, "ctrl", "a controller matrix is NULL");
     size_t nc = (size_t)c->nc;
     int rc;
-    if ((rc = gfst_check_finite(nc * nc, c->Ac, "ctrl.A", err)) ||
-        (rc = gfst_check_finite(nc * ne, c->Bc, "ctrl.B", err)) ||
-        (rc = gfst_check_finite((size_t)ne * nc, c->Cc, "ctrl.C", err)) ||
-        (rc = gfst_check_finite((size_t)ne * ne, c->Dc, "ctrl.D", err)))
+    if ((rc = gfst_la_check_finite(nc * nc, c->Ac, "ctrl.A", err)) ||
+        (rc = gfst_la_check_finite(nc * ne, c->Bc, "ctrl.B", err)) ||
+        (rc = gfst_la_check_finite((size_t)ne * nc, c->Cc, "ctrl.C", err)) ||
+        (rc = gfst_la_check_finite((size_t)ne * ne, c->Dc, "ctrl.D", err)))
         return rc;
     return GFST_OK;
 }
 
 /* Series connection, x = [xa; xc]:  A = [Aa 0; Bc Ca Ac],  B = [Ba; Bc Da],
  * C = [Dc Ca  Cc],  D = Dc Da;  then ZOH of (A, B) at T. */
-static int build(gfst_rt *rt, const gfst_rt_aero *a, const gfst_rt_ctrl *c, double T, int delay,
-                 double *w, gfst_err *err)
+static gfst_status build(gfst_rt *rt, const gfst_rt_aero *a, const gfst_rt_ctrl *c, double T, int delay,
+                         double *w, gfst_err *err)
 {
     int ns = a->ns, nc = c->nc, ne = a->ne, nu = 3 * a->nm, n0 = ns + nc, nx = rt->nx, ld = rt->ny + nx;
     double qinf = 0.5 * a->rho * a->V * a->V;
@@ -102,8 +102,8 @@ static int build(gfst_rt *rt, const gfst_rt_aero *a, const gfst_rt_ctrl *c, doub
     return GFST_OK;
 }
 
-int gfst_rt_create(const gfst_rt_aero *aero, const gfst_rt_ctrl *ctrl, double fs, int delay,
-                   gfst_rt **out, gfst_err *err)
+gfst_status gfst_rt_create(const gfst_rt_aero *aero, const gfst_rt_ctrl *ctrl, double fs, int delay,
+                           gfst_rt **out, gfst_err *err)
 {
     if (!out)
         return gfst_fail(err, GFST_EARG, "rt", "the output pointer is NULL");

@@ -27,7 +27,7 @@ typedef struct gfst_rfa_opts {
 } gfst_rfa_opts;
 
 /* GFST_OK if the nk reduced frequencies are finite, >= 0 and strictly increasing. */
-int gfst_check_kgrid(int nk, const double *k, gfst_err *err);
+gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err);
 
 /* Number of lag states of the fitted form: nlag (MS) or nr*nlag (Roger). */
 int gfst_rfa_nstates(int method, int nr, int nlag);
@@ -39,24 +39,24 @@ int gfst_rfa_nstates(int method, int nr, int nlag);
  * rcond: smallest reciprocal condition number (columns equilibrated) of the linear
  * least-squares problems solved (0 if one was rank-deficient: the lag set is ill-chosen).
  * iters: minimum-state iterations done (0 for Roger).  Either may be NULL. */
-int gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
-                 int nlag, const double *r, const gfst_rfa_opts *opts,
-                 double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
-                 double *rcond, int *iters, gfst_err *err);
+gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
+                         int nlag, const double *r, const gfst_rfa_opts *opts,
+                         double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
+                         double *rcond, int *iters, gfst_err *err);
 
 /* Qfit(:,:,j) = Q(i k_j) of a fitted form (ns lag states, R diagonal Rd). */
-int gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
-                  const double *A2, const double *D, const double *E, const double *Rd,
-                  int nk, const double *k, double complex *Qfit, gfst_err *err);
+gfst_status gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
+                          const double *A2, const double *D, const double *E, const double *Rd,
+                          int nk, const double *k, double complex *Qfit, gfst_err *err);
 
 /* State space of the fitted form at velocity V (paper Eq. 33), force f = qinf Q(s b/V) z:
  *   x' = A x + B u,  f = C x + Dm u,  u = [z; z'; z''] (3 nc inputs), ns lag states,
  *   A = (V/b) diag(Rd), B = [0 E 0], C = qinf D, Dm = qinf [A0, (b/V) A1, (b/V)^2 A2].
  * Requires V > 0, b > 0, qinf >= 0 and Rd < 0.  Outputs caller-allocated (column-major):
  * A ns x ns, B ns x 3nc, C nr x ns, Dm nr x 3nc.  No allocation. */
-int gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, const double *A2,
-                const double *D, const double *E, const double *Rd, double V, double b, double qinf,
-                double *A, double *B, double *C, double *Dm, gfst_err *err);
+gfst_status gfst_rfa_ss(int nr, int nc, int ns, const double *A0, const double *A1, const double *A2,
+                        const double *D, const double *E, const double *Rd, double V, double b, double qinf,
+                        double *A, double *B, double *C, double *Dm, gfst_err *err);
 
 #ifdef __cplusplus
 }

@@ -38,8 +38,8 @@ typedef struct gfst_rt_ctrl {
 
 /* Discretise at fs samples per second; delay = 1 for the one-sample compute delay, else 0.
  * *rt receives the new object (free with gfst_rt_free); all states start at zero. */
-int gfst_rt_create(const gfst_rt_aero *aero, const gfst_rt_ctrl *ctrl, double fs, int delay,
-                   gfst_rt **rt, gfst_err *err);
+gfst_status gfst_rt_create(const gfst_rt_aero *aero, const gfst_rt_ctrl *ctrl, double fs, int delay,
+                           gfst_rt **rt, gfst_err *err);
 
 /* One sample: z, zdot, zddot (nm each) in, u_c (ne) out.  No allocation. */
 void gfst_rt_step(gfst_rt *rt, const double *z, const double *zdot, const double *zddot, double *u_c);

@@ -46,7 +46,7 @@ static const double *logged(gfst_diagram *d, const char *name, long *n, int *w)
     return v;
 }
 
-static int run(gfst_diagram *d, double tf, double dt, int solver, gfst_err *e)
+static gfst_status run(gfst_diagram *d, double tf, double dt, int solver, gfst_err *e)
 {
     gfst_sim_opts o;
     gfst_sim_opts_default(&o);
@@ -645,7 +645,7 @@ static void test_sampled_data_loop(void **state)
 
 /* A user block type that is a state space underneath, with matrices from a
  * parameter V (as the aerodynamic RFA block will be): x'' = -(k0 - V) x - c x'. */
-static int vss_configure(gfst_block *b, gfst_err *err)
+static gfst_status vss_configure(gfst_block *b, gfst_err *err)
 {
     double V;
     int rc = gfst_block_param_scalar(b, "V", 0.0, &V, err);
