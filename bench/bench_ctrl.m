@@ -3,8 +3,8 @@ function bench_ctrl ()
 % gfst_tf_fit (C) against a plain Octave vector fitting of the same algorithm (relaxed
 % VF, QR per entry, the same starting poles, iterations and best-iteration rule) and
 % against invfreqs (signal package) over the nine entries, in the same run.  Times are
-% process CPU times (cputime, best of several runs): the machine is shared, so wall
-% clocks measure the other users as much as the code.
+% process CPU times (cputime, best of several interleaved runs): the machine is shared,
+% so wall clocks measure the other users as much as the code.
   nf = 500; N = 20; niter = 10;
   % a 3-shaker system on a 12-mode structure: 24 structural poles in 5-100 Hz, so the
   % 20-pole fit is not exact
@@ -18,18 +18,21 @@ function bench_ctrl ()
   w = 2*pi*f;
   p0 = start_poles (N, w(1), w(end));
 
-  t_c = Inf;
+  % interleaved runs, each after settle (): OpenBLAS's idle worker threads spin for
+  % about 0.1 s after a threaded call, and that CPU time would be charged to whatever
+  % is timed next (measured: 2x on gfst_tf_fit right after gfst_force_frf)
+  t_c = Inf; t_o = Inf;
   for r = 1:5
+    settle ();
     t0 = cputime ();
     fit = gfst_tf_fit (f, H, band, N, 'iterations', niter, 'tol', 0, 'poles', p0);
     t_c = min (t_c, cputime () - t0);
-  end
-
-  t_o = Inf;
-  for r = 1:3
-    t0 = cputime ();
-    [po, Ro, Do] = vf_plain (2i*pi*f, H, p0, niter);
-    t_o = min (t_o, cputime () - t0);
+    if r <= 3
+      settle ();
+      t0 = cputime ();
+      [po, Ro, Do] = vf_plain (2i*pi*f, H, p0, niter);
+      t_o = min (t_o, cputime () - t0);
+    end
   end
   Ho = reshape (Do(:) + reshape (Ro, 9, N) * (1 ./ (2i*pi*f.' - po)), 3, 3, []);
   Hc = gfst_tf_eval (fit, f);
@@ -39,6 +42,7 @@ function bench_ctrl ()
   if ~isempty (ver ('signal'))
     pkg load signal
     Hq = zeros (size (H));
+    settle ();
     t0 = cputime ();
     for i = 1:3
       for j = 1:3
@@ -63,6 +67,11 @@ function bench_ctrl ()
     fprintf ('  invfreqs, 9 SISO entries %7.4f s   ratio %6.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
              t_i, t_i / t_c, e_i, nunst);
   end
+end
+
+function settle ()
+  % let idle BLAS worker threads stop spinning (wall time, no CPU)
+  pause (0.25);
 end
 
 function p = start_poles (N, wmin, wmax)

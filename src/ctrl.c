@@ -10,6 +10,12 @@
 
 #include "gfst/la.h"
 
+/* OpenBLAS's thread count, weak: absent with another BLAS. */
+int openblas_get_num_threads(void);
+void openblas_set_num_threads(int num_threads);
+#pragma weak openblas_get_num_threads
+#pragma weak openblas_set_num_threads
+
 #define IDX(i, j, ld) ((size_t)(i) + (size_t)(ld) * (size_t)(j))
 
 /* Below this |d~| the relaxed sigma is degenerate; re-solve with sigma(inf) = 1. */
@@ -207,8 +213,9 @@ static gfst_status check_fit_args(int no, int ni, int nf, const double *f_hz, co
 /* Workspace of one fit, sized once. */
 typedef struct vf_work {
     int K, N, Ne, Nc, ncol;
-    double complex *s, *Phi, *pnew, *pbest, *Hf;
-    double *M, *X, *Tq, *work, *AA, *AA0, *bb, *scale, *Z, *wr, *wi, *bvec;
+    double complex *s, *Phi, *pnew, *pbest, *Hf, *WH;
+    double *M, *X, *Tq, *work, *AA, *AA0, *bb, *scale, *Z, *wr, *wi, *bvec, *wk;
+    double hn2; /* sum |W H|^2 */
     int *kind;
     lapack_int lwork;
     pole_unit *units;
@@ -236,6 +243,8 @@ static void vf_free(vf_work *w)
     free(w->pnew);
     free(w->pbest);
     free(w->Hf);
+    free(w->WH);
+    free(w->wk);
     free(w->M);
     free(w->X);
     free(w->Tq);
@@ -253,7 +262,7 @@ static void vf_free(vf_work *w)
 }
 
 static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int common, const double *f_hz,
-                            gfst_err *err)
+                            const double complex *H, const double *W, gfst_err *err)
 {
     memset(w, 0, sizeof *w);
     w->K = K;
@@ -267,6 +276,8 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
     w->pnew = malloc((size_t)N * sizeof *w->pnew);
     w->pbest = malloc((size_t)N * sizeof *w->pbest);
     w->Hf = malloc((size_t)Ne * K * sizeof *w->Hf);
+    w->WH = malloc((size_t)Ne * K * sizeof *w->WH);
+    w->wk = malloc((size_t)K * sizeof *w->wk);
     w->M = malloc((size_t)2 * K * ncolM * sizeof *w->M);
     w->Tq = malloc((size_t)w->ncol * w->ncol * sizeof *w->Tq);
     w->AA = malloc(rows * (N + 1) * sizeof *w->AA);
@@ -279,13 +290,23 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
     w->bvec = malloc((size_t)N * sizeof *w->bvec);
     w->kind = malloc((size_t)N * sizeof *w->kind);
     w->units = malloc((size_t)N * sizeof *w->units);
-    if (!w->s || !w->Phi || !w->pnew || !w->pbest || !w->Hf || !w->M || !w->Tq || !w->AA || !w->AA0 || !w->bb ||
+    if (!w->s || !w->Phi || !w->pnew || !w->pbest || !w->Hf || !w->WH || !w->wk || !w->M || !w->Tq || !w->AA || !w->AA0 || !w->bb ||
         !w->scale || !w->Z || !w->wr || !w->wi || !w->bvec || !w->kind || !w->units) {
         vf_free(w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
     }
     for (int k = 0; k < K; k++)
         w->s[k] = I * 2.0 * M_PI * f_hz[k];
+    /* The weighted data, fixed over the iterations: WH(:, e) = W h_e, entry by entry. */
+    w->hn2 = 0.0;
+    for (int e = 0; e < Ne; e++)
+        for (int k = 0; k < K; k++) {
+            double complex wh = (W ? W[e + (size_t)Ne * k] : 1.0) * H[e + (size_t)Ne * k];
+            w->WH[k + (size_t)K * e] = wh;
+            w->hn2 += creal(wh * conj(wh));
+        }
+    for (int k = 0; k < K; k++)
+        w->wk[k] = W ? W[(size_t)Ne * k] : 1.0;
     /* scratch of dgemqrt: (columns of Q) x (right-hand sides) */
     size_t nb = common ? (size_t)Ne * (N + 1) : 1;
     size_t lw = (size_t)w->ncol * (nb > (size_t)Ne ? nb : (size_t)Ne);
@@ -305,34 +326,45 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
     return GFST_OK;
 }
 
+/* -a b into (re, im), by the textbook product: the operands are finite, so C's
+ * Inf/NaN recovery of complex multiplication (Annex G) is not needed here. */
+static inline void neg_cmul(double complex a, double complex b, double *re, double *im)
+{
+    double ar = creal(a), ai = cimag(a), br = creal(b), bi = cimag(b);
+    *re = ai * bi - ar * br;
+    *im = -(ar * bi + ai * br);
+}
+
 /* The per-entry QR of Deschrijver et al. (2008): for each entry e, QR of
  * [Phi_w, 1_w, -diag(w h_e) [Phi, 1]] (real and imaginary rows) keeps only the block
- * R22 of the sigma unknowns, stacked into w->AA.  Returns sum |w h|^2 in *hn2. */
-static gfst_status r22_per_entry(vf_work *w, const double complex *H, const double *W, double *hn2,
-                                 gfst_err *err)
+ * R22 of the sigma unknowns, stacked into w->AA.  The last column of R22_e holds the
+ * part of w h_e outside the residue columns, so *sse = sum_e |R22_e(:, end)|^2 is the
+ * weighted squared error of the residue fit with the same poles. */
+static gfst_status r22_per_entry(vf_work *w, const double *W, double *sse, gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, ncol = w->ncol, N1 = N + 1, K2 = 2 * K;
     int rows = Ne * N1 + 1;
-    double hnorm2 = 0.0;
+    double *M = w->M, acc = 0.0;
     for (int e = 0; e < Ne; e++) {
-        double *M = w->M;
+        const double complex *wh = w->WH + (size_t)K * e;
+        for (int n = 0; n < N; n++) {
+            const double complex *ph = w->Phi + (size_t)K * n;
+            double *vr = M + IDX(0, n, K2), *ur = M + IDX(0, Nc + n, K2);
+            for (int k = 0; k < K; k++) {
+                double wk = W[e + (size_t)Ne * k];
+                vr[k] = wk * creal(ph[k]);
+                vr[K + k] = wk * cimag(ph[k]);
+                neg_cmul(wh[k], ph[k], ur + k, ur + K + k);
+            }
+        }
+        double *one = M + IDX(0, N, K2), *hr = M + IDX(0, Nc + N, K2);
         for (int k = 0; k < K; k++) {
-            double wk = W ? W[e + (size_t)Ne * k] : 1.0;
-            double complex wh = wk * H[e + (size_t)Ne * k];
-            hnorm2 += creal(wh * conj(wh));
-            for (int n = 0; n < N; n++) {
-                double complex v = wk * w->Phi[IDX(k, n, K)], u = -wh * w->Phi[IDX(k, n, K)];
-                M[IDX(k, n, K2)] = creal(v);
-                M[IDX(K + k, n, K2)] = cimag(v);
-                M[IDX(k, Nc + n, K2)] = creal(u);
-                M[IDX(K + k, Nc + n, K2)] = cimag(u);
-            }
             if (Nc > N) {
-                M[IDX(k, N, K2)] = wk;
-                M[IDX(K + k, N, K2)] = 0.0;
+                one[k] = W[e + (size_t)Ne * k];
+                one[K + k] = 0.0;
             }
-            M[IDX(k, Nc + N, K2)] = -creal(wh);
-            M[IDX(K + k, Nc + N, K2)] = -cimag(wh);
+            hr[k] = -creal(wh[k]);
+            hr[K + k] = -cimag(wh[k]);
         }
         lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, ncol, M, K2, w->Tq, ncol);
         if (info != 0)
@@ -340,8 +372,10 @@ static gfst_status r22_per_entry(vf_work *w, const double complex *H, const doub
         for (int c = 0; c < N1; c++)
             for (int r = 0; r <= c; r++)
                 w->AA[IDX(e * N1 + r, c, rows)] = M[IDX(Nc + r, Nc + c, K2)];
+        for (int r = 0; r <= N; r++)
+            acc += M[IDX(Nc + r, Nc + N, K2)] * M[IDX(Nc + r, Nc + N, K2)];
     }
-    *hn2 = hnorm2;
+    *sse = acc;
     return GFST_OK;
 }
 
@@ -350,35 +384,36 @@ static gfst_status r22_per_entry(vf_work *w, const double complex *H, const doub
  * computed once and applied to the sigma columns of all entries in one blocked call
  * (dgemqrt); each entry then needs only the QR of its trailing (2K - Nc) x (N + 1)
  * block.  Mathematically the per-entry QR above, at a fraction of the work. */
-static gfst_status r22_common(vf_work *w, const double complex *H, const double *W, double *hn2,
-                              gfst_err *err)
+static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
     int rows = Ne * N1 + 1, nb = Ne * N1;
-    double *A1 = w->M, *X = w->X;
-    double hnorm2 = 0.0;
-    for (int k = 0; k < K; k++) {
-        double wk = W ? W[(size_t)Ne * k] : 1.0;
-        for (int n = 0; n < N; n++) {
-            double complex v = wk * w->Phi[IDX(k, n, K)];
-            A1[IDX(k, n, K2)] = creal(v);
-            A1[IDX(K + k, n, K2)] = cimag(v);
+    double *A1 = w->M, *X = w->X, acc = 0.0;
+    for (int n = 0; n < N; n++) {
+        const double complex *ph = w->Phi + (size_t)K * n;
+        double *vr = A1 + IDX(0, n, K2);
+        for (int k = 0; k < K; k++) {
+            vr[k] = w->wk[k] * creal(ph[k]);
+            vr[K + k] = w->wk[k] * cimag(ph[k]);
         }
-        if (Nc > N) {
-            A1[IDX(k, N, K2)] = wk;
+    }
+    if (Nc > N)
+        for (int k = 0; k < K; k++) {
+            A1[IDX(k, N, K2)] = w->wk[k];
             A1[IDX(K + k, N, K2)] = 0.0;
         }
-        for (int e = 0; e < Ne; e++) {
-            double complex wh = wk * H[e + (size_t)Ne * k];
-            hnorm2 += creal(wh * conj(wh));
-            double *Xe = X + IDX(0, e * N1, K2);
-            for (int n = 0; n < N; n++) {
-                double complex u = -wh * w->Phi[IDX(k, n, K)];
-                Xe[IDX(k, n, K2)] = creal(u);
-                Xe[IDX(K + k, n, K2)] = cimag(u);
-            }
-            Xe[IDX(k, N, K2)] = -creal(wh);
-            Xe[IDX(K + k, N, K2)] = -cimag(wh);
+    for (int e = 0; e < Ne; e++) {
+        const double complex *wh = w->WH + (size_t)K * e;
+        for (int n = 0; n < N; n++) {
+            const double complex *ph = w->Phi + (size_t)K * n;
+            double *ur = X + IDX(0, e * N1 + n, K2);
+            for (int k = 0; k < K; k++)
+                neg_cmul(wh[k], ph[k], ur + k, ur + K + k);
+        }
+        double *hr = X + IDX(0, e * N1 + N, K2);
+        for (int k = 0; k < K; k++) {
+            hr[k] = -creal(wh[k]);
+            hr[K + k] = -cimag(wh[k]);
         }
     }
     lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, Nc, A1, K2, w->Tq, Nc);
@@ -389,33 +424,36 @@ static gfst_status r22_common(vf_work *w, const double complex *H, const double 
         return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrt3/dgemqrt failed (info %d)", (int)info);
     for (int e = 0; e < Ne; e++) {
         double *T = X + IDX(Nc, e * N1, K2);
-        /* recursive QR (BLAS 3): R only, T is scratch */
-        info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2 - Nc, N1, T, K2, w->Tq, N1);
+        /* blocked QR, R only (blocks of 4 columns measured fastest for these narrow
+         * blocks, ahead of the recursive dgeqrt3) */
+        int bs = N1 < 4 ? N1 : 4;
+        info = LAPACKE_dgeqrt_work(LAPACK_COL_MAJOR, K2 - Nc, N1, bs, T, K2, w->Tq, bs, w->work);
         if (info != 0)
             return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrf failed (info %d)", (int)info);
         for (int c = 0; c < N1; c++)
             for (int r = 0; r <= c; r++)
                 w->AA[IDX(e * N1 + r, c, rows)] = T[IDX(r, c, K2)];
+        for (int r = 0; r <= N; r++)
+            acc += T[IDX(r, N, K2)] * T[IDX(r, N, K2)];
     }
-    *hn2 = hnorm2;
+    *sse = acc;
     return GFST_OK;
 }
 
 /* One pole relocation (relaxed VF, Gustavsen 2006): the stacked R22 of the entries plus
  * the relaxation row Re sum_k sigma(s_k) = K give sigma = d~ + sum c~ phi, whose zeros
- * are the new poles. */
-static gfst_status vf_relocate(vf_work *w, const double complex *H, const double *W, double complex *p,
+ * are the new poles.  *sse: the weighted squared error of the residue fit with p. */
+static gfst_status vf_relocate(vf_work *w, const double *W, double complex *p, double *sse,
                                gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, N1 = N + 1;
     int rows = Ne * N1 + 1, rc;
     vf_basis(K, w->s, N, p, w->kind, w->Phi);
     memset(w->AA, 0, (size_t)rows * N1 * sizeof *w->AA);
-    double hnorm2 = 0.0;
-    if ((rc = w->X ? r22_common(w, H, W, &hnorm2, err) : r22_per_entry(w, H, W, &hnorm2, err)))
+    if ((rc = w->X ? r22_common(w, sse, err) : r22_per_entry(w, W, sse, err)))
         return rc;
     /* Relaxation row, scaled like the data (Gustavsen 2006). */
-    double scl = sqrt(hnorm2) / K;
+    double scl = sqrt(w->hn2) / K;
     for (int n = 0; n < N; n++) {
         double sum = 0.0;
         for (int k = 0; k < K; k++)
@@ -465,30 +503,36 @@ static gfst_status vf_relocate(vf_work *w, const double complex *H, const double
 }
 
 /* Residues and D for fixed poles: weighted linear least squares per entry (one solve with
- * every entry as a right-hand side when the weights are common). */
-static gfst_status vf_residues(vf_work *w, const double complex *H, const double *W, int common,
-                               const double complex *p, double complex *res, double *D, gfst_err *err)
+ * every entry as a right-hand side when the weights are common).  *sse: the weighted
+ * squared error sum |W (Hfit - H)|^2, the least-squares residual (rows Nc.. of Q' w h). */
+static gfst_status vf_residues(vf_work *w, const double *W, int common, const double complex *p,
+                               double complex *res, double *D, double *sse, gfst_err *err)
 {
     int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, K2 = 2 * K;
     int nrhs = common ? Ne : 1;
-    double *M = w->M, *X = w->M + (size_t)K2 * Nc;
+    double *M = w->M, *X = w->M + (size_t)K2 * Nc, acc = 0.0;
     vf_basis(K, w->s, N, p, w->kind, w->Phi);
     for (int e0 = 0; e0 < Ne; e0 += nrhs) {
-        for (int k = 0; k < K; k++) {
-            double wk = W ? W[e0 + (size_t)Ne * k] : 1.0;
-            for (int n = 0; n < N; n++) {
-                double complex v = wk * w->Phi[IDX(k, n, K)];
-                M[IDX(k, n, K2)] = creal(v);
-                M[IDX(K + k, n, K2)] = cimag(v);
+        for (int n = 0; n < N; n++) {
+            const double complex *ph = w->Phi + (size_t)K * n;
+            double *vr = M + IDX(0, n, K2);
+            for (int k = 0; k < K; k++) {
+                double wk = W ? W[e0 + (size_t)Ne * k] : 1.0;
+                vr[k] = wk * creal(ph[k]);
+                vr[K + k] = wk * cimag(ph[k]);
             }
-            if (Nc > N) {
-                M[IDX(k, N, K2)] = wk;
+        }
+        if (Nc > N)
+            for (int k = 0; k < K; k++) {
+                M[IDX(k, N, K2)] = W ? W[e0 + (size_t)Ne * k] : 1.0;
                 M[IDX(K + k, N, K2)] = 0.0;
             }
-            for (int r = 0; r < nrhs; r++) {
-                double complex wh = wk * H[e0 + r + (size_t)Ne * k];
-                X[IDX(k, r, K2)] = creal(wh);
-                X[IDX(K + k, r, K2)] = cimag(wh);
+        for (int r = 0; r < nrhs; r++) {
+            const double complex *wh = w->WH + (size_t)K * (e0 + r);
+            double *xr = X + IDX(0, r, K2);
+            for (int k = 0; k < K; k++) {
+                xr[k] = creal(wh[k]);
+                xr[K + k] = cimag(wh[k]);
             }
         }
         for (int c = 0; c < Nc; c++) {
@@ -514,33 +558,27 @@ static gfst_status vf_residues(vf_work *w, const double complex *H, const double
                 }
             }
             D[e] = Nc > N ? x[N] * w->scale[N] : 0.0;
+            acc += cblas_ddot(K2 - Nc, x + Nc, 1, x + Nc, 1);
         }
     }
+    *sse = acc;
     return GFST_OK;
 }
 
-/* Residues and D for the poles p (sorted in place), the fitted response in w->Hf and
- * the weighted squared error sum |W (Hfit - H)|^2 in *e. */
-static gfst_status vf_fit_error(vf_work *w, int no, int ni, const double complex *H, const double *W,
-                                int common, double complex *p, double complex *res, double *D,
-                                const double *f_hz, double *e, gfst_err *err)
+/* Sorts the poles p, finds their residues and D and the fitted response in w->Hf. */
+static gfst_status vf_final(vf_work *w, int no, int ni, const double *W, int common,
+                            double complex *p, double complex *res, double *D, const double *f_hz,
+                            gfst_err *err)
 {
     int N = w->N, rc;
-    size_t n = (size_t)w->Ne * w->K;
+    double sse;
     if ((rc = pole_kinds(N, p, w->kind, "poles", err)))
         return rc;
     sort_poles(N, p, w->kind, w->units);
     if ((rc = pole_kinds(N, p, w->kind, "poles", err)) ||
-        (rc = vf_residues(w, H, W, common, p, res, D, err)) ||
+        (rc = vf_residues(w, W, common, p, res, D, &sse, err)) ||
         (rc = gfst_tf_eval(no, ni, N, p, res, D, w->K, f_hz, w->Hf, err)))
         return rc;
-    double sum = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        double complex d = w->Hf[i] - H[i];
-        double wi = W ? W[i] : 1.0;
-        sum += (creal(d) * creal(d) + cimag(d) * cimag(d)) * wi * wi;
-    }
-    *e = sum;
     return GFST_OK;
 }
 
@@ -563,39 +601,52 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
                     common = 0;
                     break;
                 }
-    if ((rc = vf_alloc(&w, K, N, Ne, o.strict, common, f_hz, err)))
+    if ((rc = vf_alloc(&w, K, N, Ne, o.strict, common, f_hz, H, W, err)))
         return rc;
-    if (poles0) {
+    /* The matrices here are too small for OpenBLAS's threads to pay (on a loaded machine
+     * they double the CPU time): one thread during the fit, the caller's count restored. */
+    int nthr = openblas_get_num_threads && openblas_set_num_threads ? openblas_get_num_threads() : 1;
+    if (nthr > 1)
+        openblas_set_num_threads(1);
+    if (poles0)
         memcpy(poles, poles0, (size_t)N * sizeof *poles);
-        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
-            goto done;
-    } else {
+    else
         start_poles(N, 2.0 * M_PI * f_hz[0], 2.0 * M_PI * f_hz[K - 1], poles);
-    }
+    if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
+        goto done;
     /* VF need not converge when the order is too low for the data (the poles wander):
-     * the poles of the relocation with the smallest weighted error are kept. */
-    double best = INFINITY, err_w;
+     * the poles of the relocation with the smallest weighted error are kept.  The error
+     * of a relocation's poles comes with the next relocation (its residue columns are
+     * those of the residue fit), the last one's from its residue fit. */
+    double best = INFINITY, sse;
     int it = 0, converged = 0;
     for (it = 0; it < o.max_iter && !converged;) {
-        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)) ||
-            (rc = vf_relocate(&w, H, W, poles, err)))
+        if ((rc = vf_relocate(&w, W, poles, &sse, err)))
             goto done;
+        if (it > 0 && sse < best) {
+            best = sse;
+            memcpy(w.pbest, poles, (size_t)N * sizeof *poles);
+        }
         it++;
         for (int n = 0; n < N; n++)
             if (o.stable && creal(w.pnew[n]) > 0.0)
                 w.pnew[n] = -creal(w.pnew[n]) + I * cimag(w.pnew[n]);
         converged = pole_change(N, w.pnew, poles) <= o.tol;
         memcpy(poles, w.pnew, (size_t)N * sizeof *poles);
-        if ((rc = vf_fit_error(&w, no, ni, H, W, common, poles, res, D, f_hz, &err_w, err)))
+        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
             goto done;
-        if (err_w < best) {
-            best = err_w;
-            memcpy(w.pbest, poles, (size_t)N * sizeof *poles);
-        }
+        sort_poles(N, poles, w.kind, w.units);
+        if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
+            goto done;
     }
-    if (it > 0)
+    if (it > 0) {
+        if ((rc = vf_residues(&w, W, common, poles, res, D, &sse, err)))
+            goto done;
+        if (sse < best)
+            memcpy(w.pbest, poles, (size_t)N * sizeof *poles);
         memcpy(poles, w.pbest, (size_t)N * sizeof *poles);
-    if ((rc = vf_fit_error(&w, no, ni, H, W, common, poles, res, D, f_hz, &err_w, err)))
+    }
+    if ((rc = vf_final(&w, no, ni, W, common, poles, res, D, f_hz, err)))
         goto done;
     if (stats) {
         double se = 0.0, sh = 0.0, emax = 0.0, hmax = 0.0;
@@ -612,6 +663,8 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
         stats->converged = converged;
     }
 done:
+    if (nthr > 1)
+        openblas_set_num_threads(nthr);
     vf_free(&w);
     return rc;
 }
