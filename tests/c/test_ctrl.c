@@ -87,6 +87,47 @@ static void test_fit_exact(void **state)
     free(d);
 }
 
+/* Order 4 for the 6-pole system: VF does not settle, so the rule "keep the poles of the
+ * relocation with the smallest error" decides.  The poles after j relocations, p_j, are
+ * chained one relocation per call (max_iter 1 from p_(j-1)); the error of each, e_j,
+ * from a fit without relocation (max_iter 0: residues only).  A fit of k relocations
+ * must return the best of p_1 .. p_k, with rms min(e_1 .. e_k). */
+static void test_fit_best_iteration(void **state)
+{
+    (void)state;
+    enum { NO4 = 4, KMAX = 6 };
+    sysdata *d = malloc(sizeof *d);
+    make_system(d);
+    double complex pj[NO4], pk[NO4], R[4 * NO4];
+    double D[4], emin = INFINITY;
+    gfst_tf_stats st;
+    gfst_tf_opts o = gfst_tf_opts_default();
+    o.tol = 0.0;
+    int changed = 0, worse = 0;
+    for (int k = 1; k <= KMAX; k++) {
+        o.max_iter = 1;
+        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, k > 1 ? pj : NULL, &o, pk, R,
+                                     D, &st, NULL),
+                         GFST_OK);
+        memcpy(pj, pk, sizeof pj);
+        o.max_iter = 0;
+        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, pj, &o, pk, R, D, &st, NULL),
+                         GFST_OK);
+        changed += k > 1 && st.rms < emin;
+        worse += st.rms > emin * (1.0 + 1e-8);
+        emin = fmin(emin, st.rms);
+        o.max_iter = k;
+        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, NULL, &o, pk, R, D, &st, NULL),
+                         GFST_OK);
+        assert_int_equal(st.iterations, k);
+        assert_close(st.rms, emin, 1e-9 * emin);
+    }
+    /* the case is not trivial: some later relocation improved on the first, and some
+     * was worse than an earlier one (so the best is not simply the last) */
+    assert_true(changed > 0 && worse > 0);
+    free(d);
+}
+
 static void test_state_space_and_inverse(void **state)
 {
     (void)state;
@@ -189,6 +230,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fit_exact),
+        cmocka_unit_test(test_fit_best_iteration),
         cmocka_unit_test(test_state_space_and_inverse),
         cmocka_unit_test(test_model_inverse),
         cmocka_unit_test(test_bad_input),
