@@ -40,7 +40,9 @@ typedef struct gfst_tf_stats {
  * positive imaginary part first), NULL for pairs spread over the band.  The poles of
  * the relocation with the smallest weighted error are kept (an order too low for the
  * data need not converge).  Outputs: poles (order, same pairing, by frequency),
- * res (no x ni x order), D (no x ni, zero when strict).  nf >= order + 1. */
+ * res (no x ni x order), D (no x ni, zero when strict).  nf >= order + 1.
+ * With OpenBLAS, the call sets its thread count to 1 and restores the caller's on return
+ * (a process-wide setting: do not call BLAS from other threads meanwhile). */
 gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
                         const double *W, int order, const double complex *poles0,
                         const gfst_tf_opts *opts, double complex *poles, double complex *res,
