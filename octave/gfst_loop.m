@@ -68,32 +68,23 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
     loop.ctrl = c;
     loop.mode = 'ctrl';
   end
-  for i = 1:2:numel (varargin)
-    key = varargin{i};
-    val = varargin{i + 1};
-    if ~ischar (key)
-      error ('gfst:badType', '%s: option names must be strings', fn);
-    end
-    switch key
-      case {'b', 'rho', 'dt', 'tf'}
-        gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
-      case {'noise', 'delay', 'fs'}
-        gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'nonnegative');
-      case 'compute_delay'
-        if ~(isscalar (val) && (islogical (val) || isnumeric (val)) && any (val == [0 1]))
-          error ('gfst:badValue', '%s: compute_delay must be true or false', fn);
-        end
-        val = logical (val);
-      case 'seed'
-        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'nonnegative');
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
-    end
-    if ~islogical (val)
-      val = double (val);
-    end
-    loop.(key) = val;
+  o = gfst_opts (fn, struct ('b', 1, 'rho', 1.225, 'noise', 1, 'seed', 0, 'delay', 0, 'dt', 1e-4, ...
+                             'tf', 2, 'fs', 0, 'compute_delay', true), varargin);
+  for key = {'b', 'rho', 'dt', 'tf'}
+    gfst_check (fn, key{1}, o.(key{1}), 'real', 'scalar', 'finite', 'positive');
   end
+  for key = {'noise', 'delay', 'fs'}
+    gfst_check (fn, key{1}, o.(key{1}), 'real', 'scalar', 'finite', 'nonnegative');
+  end
+  gfst_check (fn, 'seed', o.seed, 'real', 'scalar', 'integer', 'nonnegative');
+  v = o.compute_delay;
+  if ~(isscalar (v) && (islogical (v) || isnumeric (v)) && any (v == [0 1]))
+    error ('gfst:badValue', '%s: compute_delay must be true or false', fn);
+  end
+  for key = {'b', 'rho', 'noise', 'seed', 'delay', 'dt', 'tf', 'fs'}
+    loop.(key{1}) = double (o.(key{1}));
+  end
+  loop.compute_delay = logical (v);
   loop = gfst_validate_loop (fn, 'loop', loop);
   if loop.fs > 0
     r = 1 / (loop.fs * loop.dt);

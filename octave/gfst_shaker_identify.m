@@ -54,19 +54,10 @@ function id = gfst_shaker_identify (t, y_free, y_mass, dm, varargin)
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_shaker_identify');
   end
-  skip = -1;
-  for i = 1:2:numel (varargin)
-    key = varargin{i};
-    if ~ischar (key)
-      error ('gfst:badType', '%s: option names must be strings', fn);
-    end
-    switch lower (key)
-      case 'skip'
-        skip = varargin{i+1};
-        gfst_check (fn, 'skip', skip, 'real', 'scalar', 'integer', 'nonnegative');
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
-    end
+  o = gfst_opts (fn, struct ('skip', -1), varargin);   % -1: chosen from the record
+  skip = o.skip;
+  if skip ~= -1
+    gfst_check (fn, 'skip', skip, 'real', 'scalar', 'integer', 'nonnegative');
   end
   if iscell (t)
     if numel (t) ~= 2
