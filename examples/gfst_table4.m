@@ -65,7 +65,18 @@ W = gfst_fe_interp (fe, mdl.Phi, fe.nodes);
 pk = gfst_flutter_pk (mdl, gaf, linspace (Vb(1), Vb(2), 101), P.rho_air);
 [~, cond] = gfst_condensed_aero (aero, P.mach, k, P.b, fe.nodes(node_m, 1:2), fe.nodes(node_e, 1:2), ...
                                  'sym', P.sym);
-rfa = gfst_rfa (cond, 'ms', nlag, 'exact_k0', true);
+% the condensed generalised force Phi_e' Q_em Phi_m by p-k: what the ideal loop must give
+Pm = mdl.Phi(meas, :);
+Pe = mdl.Phi(exc, :);
+Qc = zeros (size (Pe, 2), size (Pm, 2), numel (k));
+for j = 1:numel (k)
+  Qc(:, :, j) = Pe' * cond.Q(:, :, j) * Pm;
+end
+pkc = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, k, Qc, linspace (Vb(1), Vb(2), 101), P.rho_air, P.b);
+% minimum-state RFA exact at k = 0 and at that flutter point (the RFA's own error would
+% otherwise move the loop's flutter by 1-2 %, more than the controllers do)
+kF = 2 * pi * pkc.ff * P.b / pkc.Vf;
+rfa = gfst_rfa (cond, 'ms', nlag, 'exact_k0', true, 'exact_at', kF);
 opts = {'b', P.b, 'rho', P.rho_air, 'noise', noise};
 gains = ones (size (P.m_c));
 shakers = @(mult) gfst_shaker (mult * P.m_c, P.k_c, P.c_c, gains, 'fa', P.fa);
@@ -75,8 +86,9 @@ t_model = toc (t_all);
 
 fprintf ('Plate: %d x %d MITC4, modes %s (%s Hz); DLM %d boxes with the wall image\n', P.nx, P.ny, ...
          mat2str (P.modes_kept), strtrim (sprintf ('%.1f ', mdl.freq_hz)), aero.nbox);
-fprintf ('Points (GA, paper_plate(''four'')): %d measurement, %d excitation; condensed RFA: %d lags, error %.2g\n', ...
+fprintf ('Points (GA, paper_plate(''four'')): %d measurement, %d excitation; condensed RFA: %d lags, error %.2g,\n', ...
          numel (meas), numel (exc), nlag, rfa.err.total);
+fprintf ('exact at k = 0 and at the condensed forces'' p-k flutter, k_F = %.3f\n', kF);
 fprintf ('Air %.3f kg/m^3, Mach %g; gains 1, amplifier corners %s Hz; noise %g N on each force\n\n', ...
          P.rho_air, P.mach, mat2str (P.fa), noise);
 
@@ -146,6 +158,8 @@ fprintf ('%-36s %17s %18s %8.1f %8.1f\n', 'paper: controller 1 (10-60 Hz)', '', 
 fprintf ('%-36s %17s %18s %8.1f %8.1f\n', 'paper: controller 2 (35-45 Hz)', '', '', paper(3, :));
 pkres = struct ('Vf', pk.Vf, 'ff', pk.ff, 'growth', []);
 fprintf ('%-36s %17s %18s %s\n', sprintf ('theoretical: modal forces, p-k'), '-', '', table4_vf (pkres, r_ideal.e));
+fprintf ('%-36s %17s %18s %s\n', sprintf ('condensed forces, p-k'), '-', '', ...
+         table4_vf (struct ('Vf', pkc.Vf, 'ff', pkc.ff, 'growth', []), r_ideal.e));
 fprintf ('%-36s %s %s\n', 'ideal loop (condensed forces)', table4_vf (r_ideal.t, r_ideal.t), table4_vf (r_ideal.e, r_ideal.e));
 R = cell (numel (mults), numel (names));
 for i = 1:numel (mults)
