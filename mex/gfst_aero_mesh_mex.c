@@ -22,10 +22,5 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
                        copy_out(m.normal, n, 3), copy_out(m.chord, n, 1), copy_out(m.edge_a, n, 3),
                        copy_out(m.edge_b, n, 3), copy_out(m.dihedral, n, 1)};
     gfst_dlm_mesh_free(&m);
-    for (int i = 0; i < 8; i++) {
-        if (i < (nlhs > 0 ? nlhs : 1))
-            plhs[i] = out[i];
-        else
-            mxDestroyArray(out[i]);
-    }
+    gfst_mex_outputs(nlhs, plhs, out, 8);
 }

@@ -144,11 +144,5 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     }
     if (rc != GFST_OK)
         gfst_mex_raise(fn, &err);
-    int nout = nlhs > 0 ? nlhs : 1;
-    for (int i = 0; i < 4; i++) {
-        if (i < nout)
-            plhs[i] = out[i];
-        else if (out[i])
-            mxDestroyArray(out[i]);
-    }
+    gfst_mex_outputs(nlhs, plhs, out, 4);
 }

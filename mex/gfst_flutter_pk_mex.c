@@ -4,15 +4,6 @@
 #include "gfst_mex.h"
 #include "gfst/flutter.h"
 
-/* Progress: feval(cb, done). */
-static void progress_cb(void *ctx, int done, int total)
-{
-    (void)total;
-    mxArray *in[2] = {(mxArray *)ctx, mxCreateDoubleScalar(done)};
-    mexCallMATLAB(0, NULL, 2, in, "feval");
-    mxDestroyArray(in[1]);
-}
-
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_flutter_pk";
@@ -49,7 +40,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_err err;
     gfst_err_clear(&err);
     int st = track ? gfst_flutter_pk_track((int)n, M, C, K, (int)nk, k, Q, (int)nv, V, rho, b, s, followed,
-                                           maxsteps, steps, &nsteps, cb ? progress_cb : NULL, (void *)cb, &res, &err)
+                                           maxsteps, steps, &nsteps, cb ? gfst_mex_progress : NULL, (void *)cb, &res, &err)
                    : gfst_flutter_pk((int)n, M, C, K, (int)nk, k, Q, (int)nv, V, rho, b, s, &res, &err);
     mxFree(Q);
     if (st != GFST_OK) {

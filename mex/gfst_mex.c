@@ -185,3 +185,22 @@ void *gfst_mex_alloc(const char *fn, size_t bytes)
         gfst_mex_error(fn, "gfst:outOfMemory", "cannot allocate %zu bytes", bytes);
     return p;
 }
+
+void gfst_mex_outputs(int nlhs, mxArray *plhs[], mxArray **out, int n)
+{
+    int nout = nlhs > 0 ? nlhs : 1;
+    for (int i = 0; i < n; i++) {
+        if (i < nout)
+            plhs[i] = out[i];
+        else if (out[i])
+            mxDestroyArray(out[i]);
+    }
+}
+
+void gfst_mex_progress(void *ctx, int done, int total)
+{
+    (void)total;
+    mxArray *in[2] = {(mxArray *)ctx, mxCreateDoubleScalar(done)};
+    mexCallMATLAB(0, NULL, 2, in, "feval");
+    mxDestroyArray(in[1]);
+}

@@ -58,4 +58,11 @@ mxArray *gfst_mex_new_complex3(size_t d1, size_t d2, size_t d3, double complex *
 /* mxMalloc that raises gfst:outOfMemory instead of returning NULL. */
 void *gfst_mex_alloc(const char *fn, size_t bytes);
 
+/* Hand the n outputs out[] (NULL allowed) to plhs, which holds max(nlhs, 1) slots, and free
+ * the rest. */
+void gfst_mex_outputs(int nlhs, mxArray *plhs[], mxArray **out, int n);
+
+/* A gfst_progress_fn for the C library: feval(ctx, done), ctx a function handle. */
+void gfst_mex_progress(void *ctx, int done, int total);
+
 #endif

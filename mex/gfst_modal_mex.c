@@ -23,12 +23,7 @@ static void modal_matrices(int nlhs, mxArray *plhs[], int nrhs, const mxArray *p
     gfst_err_clear(&err);
     if (gfst_modal_matrices((int)nm, omega, (int)nz, zeta, mq, M[0], M[1], M[2], &err) != GFST_OK)
         gfst_mex_raise(fn, &err);
-    for (int i = 0; i < 3; i++) {
-        if (i < (nlhs > 1 ? nlhs : 1))
-            plhs[i] = out[i];
-        else
-            mxDestroyArray(out[i]);
-    }
+    gfst_mex_outputs(nlhs, plhs, out, 3);
 }
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])

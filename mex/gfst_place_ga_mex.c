@@ -50,15 +50,6 @@ static mxArray *index_row(const int *idx, int n)
     return a;
 }
 
-/* Progress: feval(cb, generation). */
-static void progress_cb(void *ctx, int done, int total)
-{
-    (void)total;
-    mxArray *in[2] = {(mxArray *)ctx, mxCreateDoubleScalar(done)};
-    mexCallMATLAB(0, NULL, 2, in, "feval");
-    mxDestroyArray(in[1]);
-}
-
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_place_points";
@@ -94,7 +85,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     if (nrhs > 4 && !mxIsEmpty(prhs[4])) {
         if (!mxIsClass(prhs[4], "function_handle"))
             gfst_mex_error(fn, "gfst:badType", "the progress callback must be a function handle");
-        g.progress = progress_cb;
+        g.progress = gfst_mex_progress;
         g.progress_ctx = (void *)prhs[4];
     }
     int *meas = gfst_mex_alloc(fn, (size_t)nmeas * sizeof *meas);
@@ -111,10 +102,5 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     }
     mxArray *out[6] = {index_row(meas, nmeas), index_row(exc, nexc), mxCreateDoubleScalar(J), h,
                        mxCreateDoubleScalar((double)nev), mxCreateDoubleScalar(ngen)};
-    for (int i = 0; i < 6; i++) {
-        if (i < (nlhs > 1 ? nlhs : 1))
-            plhs[i] = out[i];
-        else
-            mxDestroyArray(out[i]);
-    }
+    gfst_mex_outputs(nlhs, plhs, out, 6);
 }

@@ -61,12 +61,7 @@ static void rfa_ss(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_err_clear(&err);
     if (gfst_rfa_ss(f.nr, f.nc, f.ns, f.A0, f.A1, f.A2, f.D, f.E, f.Rd, V, b, qinf, A, B, C, Dm, &err) != GFST_OK)
         gfst_mex_raise(fn, &err);
-    for (int i = 0; i < 4; i++) {
-        if (i < (nlhs > 1 ? nlhs : 1))
-            plhs[i] = out[i];
-        else
-            mxDestroyArray(out[i]);
-    }
+    gfst_mex_outputs(nlhs, plhs, out, 4);
 }
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])

@@ -44,10 +44,5 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     out[3] = gfst_mex_new_real((size_t)ny, (size_t)nu, &M[3]);
     gfst_rt_matrices(rt, M[0], M[1], M[2], M[3]);
     gfst_rt_free(rt);
-    for (int i = 0; i < 4; i++) {
-        if (i < (nlhs > 1 ? nlhs : 1))
-            plhs[i] = out[i];
-        else
-            mxDestroyArray(out[i]);
-    }
+    gfst_mex_outputs(nlhs, plhs, out, 4);
 }
