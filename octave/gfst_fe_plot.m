@@ -95,6 +95,12 @@ end
 function h = plate_contour (fn, ax, fe, w)
   % the mesh is structured: node (i, j) is row j*(nx+1) + i + 1 (gfst_fe_plate)
   nn = size (fe.nodes, 1);
+  if ~(isfield (fe, 'corners') && isnumeric (fe.corners) && size (fe.corners, 2) == 2)
+    error ('gfst:badValue', '%s: fe.corners must hold the plate''s corners (n x 2), as gfst_fe_plate makes them', fn);
+  end
+  if ~(max (fe.nodes(:, 1)) > min (fe.nodes(:, 1)) && max (fe.nodes(:, 2)) > min (fe.nodes(:, 2)))
+    error ('gfst:badValue', '%s: fe.nodes must span an area to be plotted', fn);
+  end
   if ~(isfield (fe, 'nx') && isfield (fe, 'ny') && isscalar (fe.nx) && isscalar (fe.ny) && ...
        (fe.nx + 1) * (fe.ny + 1) == nn)
     error ('gfst:badValue', '%s: fe.nx and fe.ny must give (nx + 1) (ny + 1) = %d nodes, as gfst_fe_plate makes them', ...
