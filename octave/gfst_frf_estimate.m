@@ -131,61 +131,43 @@ function [H, coh, f, info] = gfst_frf_estimate (u, y, fs, varargin)
 end
 
 function o = parse_opts (fn, n, varargin)
-  o = struct ('nfft', max (2, 2^floor (log2 (max (n / 4, 2)))), 'window', 'hann', ...
-              'overlap', [], 'estimator', 'H1');
-  if numel (varargin) == 1 && isstruct (varargin{1}) && isscalar (varargin{1})
-    s = varargin{1};
-    names = fieldnames (s);
-    args = [names'; struct2cell(s)'];
-  elseif numel (varargin) == 1 && isempty (varargin{1})
+  args = varargin;
+  if numel (args) == 1 && isempty (args{1})
     args = {};
-  else
-    args = varargin;
   end
-  if mod (numel (args), 2) ~= 0
-    error ('gfst:badArgCount', '%s: options must be a struct or name-value pairs', fn);
+  o = gfst_opts (fn, struct ('nfft', max (2, 2^floor (log2 (max (n / 4, 2)))), 'window', 'hann', ...
+                             'overlap', [], 'estimator', 'H1'), args);
+  % cheap tests first: this runs once per estimate, often in loops
+  val = o.nfft;
+  if ~(isnumeric (val) && isreal (val) && isscalar (val) && val == round (val) && val >= 2 && val <= n)
+    gfst_check (fn, 'nfft', val, 'real', 'scalar', 'integer', 'range', [2 n]);
   end
-  for i = 1:2:numel (args)
-    key = args{i};
-    val = args{i+1};
-    if ~ischar (key)
-      error ('gfst:badType', '%s: option names must be strings', fn);
+  o.nfft = double (val);
+  val = o.window;
+  if ~(ischar (val) && (isrow (val) || isempty (val)))
+    gfst_check (fn, 'window', val, 'string');
+  end
+  if ~any (strcmpi (val, {'hann', 'rect'}))
+    error ('gfst:badValue', '%s: window must be ''hann'' or ''rect''', fn);
+  end
+  o.window = lower (val);
+  val = o.overlap;
+  if ~isempty (val)
+    if ~(isnumeric (val) && isreal (val) && isscalar (val) && isfinite (val))
+      gfst_check (fn, 'overlap', val, 'real', 'scalar', 'finite');
     end
-    switch lower (key)
-      case 'nfft'
-        if ~(isnumeric (val) && isreal (val) && isscalar (val) && val == round (val) && ...
-             val >= 2 && val <= n)
-          gfst_check (fn, 'nfft', val, 'real', 'scalar', 'integer', 'range', [2 n]);
-        end
-        o.nfft = double (val);
-      case 'window'
-        if ~(ischar (val) && (isrow (val) || isempty (val)))
-          gfst_check (fn, 'window', val, 'string');
-        end
-        if ~any (strcmpi (val, {'hann', 'rect'}))
-          error ('gfst:badValue', '%s: window must be ''hann'' or ''rect''', fn);
-        end
-        o.window = lower (val);
-      case 'overlap'
-        if ~(isnumeric (val) && isreal (val) && isscalar (val) && isfinite (val))
-          gfst_check (fn, 'overlap', val, 'real', 'scalar', 'finite');
-        end
-        if ~(val >= 0 && val < 1)
-          error ('gfst:outOfRange', '%s: overlap must be a fraction in [0, 1)', fn);
-        end
-        o.overlap = val;
-      case 'estimator'
-        if ~(ischar (val) && (isrow (val) || isempty (val)))
-          gfst_check (fn, 'estimator', val, 'string');
-        end
-        if ~any (strcmpi (val, {'H1', 'H2'}))
-          error ('gfst:badValue', '%s: estimator must be ''H1'' or ''H2''', fn);
-        end
-        o.estimator = upper (val);
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
+    if ~(val >= 0 && val < 1)
+      error ('gfst:outOfRange', '%s: overlap must be a fraction in [0, 1)', fn);
     end
   end
+  val = o.estimator;
+  if ~(ischar (val) && (isrow (val) || isempty (val)))
+    gfst_check (fn, 'estimator', val, 'string');
+  end
+  if ~any (strcmpi (val, {'H1', 'H2'}))
+    error ('gfst:badValue', '%s: estimator must be ''H1'' or ''H2''', fn);
+  end
+  o.estimator = upper (val);
   if isempty (o.overlap)
     o.overlap = 0.5 * strcmp (o.window, 'hann');
   end

@@ -206,43 +206,30 @@ function rfa = fit_once (k, Q, imethod, roots, Q0, kc, Qc, W, opt, nr, nc)
 end
 
 function opt = parse_options (fn, args, nr, nc, nk)
-  opt = struct ('exact_k0', false, 'exact_at', [], 'weights', [], 'optimise', false, ...
-                'maxiter', 200, 'tol', 1e-10);
-  if mod (numel (args), 2) ~= 0
-    error ('gfst:badArgCount', '%s: options must be name, value pairs', fn);
-  end
-  for i = 1:2:numel (args)
-    name = args{i};
-    v = args{i+1};
-    gfst_check (fn, 'option name', name, 'string');
-    switch lower (name)
-      case 'exact_k0'
-        gfst_check (fn, 'exact_k0', v, 'scalar');
-        opt.exact_k0 = logical (v);
-      case 'exact_at'
-        if ~isempty (v)
-          gfst_check (fn, 'exact_at', v, 'real', 'finite', 'scalar', 'positive');
-        end
-        opt.exact_at = v;
-      case 'weights'
-        gfst_check (fn, 'weights', v, 'real', 'finite', 'nonnegative');
-        if ~(isequal (size (v), [nr nc]) || isequal (size (v), [nr nc nk]) || (nk == 1 && isequal (size (v), [nr nc])))
-          error ('gfst:badSize', '%s: weights must be nr x nc or nr x nc x numel(k)', fn);
-        end
-        opt.weights = v;
-      case {'optimise', 'optimize'}
-        gfst_check (fn, 'optimise', v, 'scalar');
-        opt.optimise = logical (v);
-      case 'maxiter'
-        gfst_check (fn, 'maxiter', v, 'real', 'scalar', 'integer', 'positive');
-        opt.maxiter = v;
-      case 'tol'
-        gfst_check (fn, 'tol', v, 'real', 'scalar', 'positive');
-        opt.tol = v;
-      otherwise
-        error ('gfst:badValue', '%s: unknown option ''%s''', fn, name);
+  % 'optimize' is accepted for 'optimise'
+  for i = 1:2:numel (args) - 1
+    if ischar (args{i}) && strcmpi (args{i}, 'optimize')
+      args{i} = 'optimise';
     end
   end
+  opt = gfst_opts (fn, struct ('exact_k0', false, 'exact_at', [], 'weights', [], 'optimise', false, ...
+                               'maxiter', 200, 'tol', 1e-10), args);
+  gfst_check (fn, 'exact_k0', opt.exact_k0, 'scalar');
+  opt.exact_k0 = logical (opt.exact_k0);
+  if ~isempty (opt.exact_at)
+    gfst_check (fn, 'exact_at', opt.exact_at, 'real', 'finite', 'scalar', 'positive');
+  end
+  v = opt.weights;
+  if ~isempty (v)
+    gfst_check (fn, 'weights', v, 'real', 'finite', 'nonnegative');
+    if ~(isequal (size (v), [nr nc]) || isequal (size (v), [nr nc nk]) || (nk == 1 && isequal (size (v), [nr nc])))
+      error ('gfst:badSize', '%s: weights must be nr x nc or nr x nc x numel(k)', fn);
+    end
+  end
+  gfst_check (fn, 'optimise', opt.optimise, 'scalar');
+  opt.optimise = logical (opt.optimise);
+  gfst_check (fn, 'maxiter', opt.maxiter, 'real', 'scalar', 'integer', 'positive');
+  gfst_check (fn, 'tol', opt.tol, 'real', 'scalar', 'positive');
 end
 
 %!shared k, Qex, A0, A1, A2, D, E, r
