@@ -54,15 +54,7 @@ function sh = gfst_shaker (m, k, c, varargin)
   gfst_check (fn, 'fa', vals{5}, 'nonnegative');
   sh = struct ('m', num2cell (vals{1}), 'k', num2cell (vals{2}), 'c', num2cell (vals{3}), ...
                'gain', num2cell (vals{4}), 'fa', num2cell (vals{5}));
-  for i = 1:n
-    if sh(i).m > 0
-      sh(i).f_hz = sqrt (sh(i).k / sh(i).m) / (2*pi);
-      sh(i).zeta = sh(i).c / (2 * sqrt (sh(i).k * sh(i).m));
-    else
-      sh(i).f_hz = Inf;
-      sh(i).zeta = NaN;
-    end
-  end
+  sh = gfst_shaker_modes (sh);
 end
 
 %!test

@@ -22,12 +22,6 @@ function sh = gfst_validate_shaker (fn, argname, sh)
       sh(j).(need{i}) = v;
     end
     gfst_shaker_values (fn, a, sh(j).m, sh(j).k, sh(j).c, sh(j).gain, sh(j).fa);
-    if sh(j).m > 0
-      sh(j).f_hz = sqrt (sh(j).k / sh(j).m) / (2*pi);
-      sh(j).zeta = sh(j).c / (2 * sqrt (sh(j).k * sh(j).m));
-    else
-      sh(j).f_hz = Inf;
-      sh(j).zeta = NaN;
-    end
   end
+  sh = gfst_shaker_modes (sh);
 end
