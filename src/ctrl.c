@@ -7,6 +7,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "gfst/la.h"
 
@@ -23,7 +26,7 @@ void openblas_set_num_threads(int num_threads);
 
 gfst_tf_opts gfst_tf_opts_default(void)
 {
-    gfst_tf_opts o = {.strict = 0, .stable = 1, .max_iter = 30, .tol = 1e-10};
+    gfst_tf_opts o = {.strict = 0, .stable = 1, .max_iter = 30, .tol = 1e-10, .nthreads = 0};
     return o;
 }
 
@@ -99,10 +102,12 @@ static void vf_pole_blocks(int N, const double complex *p, const int *kind, doub
 }
 
 /* Eigenvalues of the real N x N matrix Z (overwritten) into p, pairs adjacent with the
- * positive imaginary part first (dgeev's order). */
-static gfst_status real_eig(int N, double *Z, double *wr, double *wi, double complex *p, gfst_err *err)
+ * positive imaginary part first (dgeev's order); work (lwork) sized by dgeev's query. */
+static gfst_status real_eig(int N, double *Z, double *wr, double *wi, double complex *p,
+                            double *work, lapack_int lwork, gfst_err *err)
 {
-    lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', N, Z, N, wr, wi, NULL, 1, NULL, 1);
+    lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', N, Z, N, wr, wi, NULL, 1,
+                                         NULL, 1, work, lwork);
     if (info != 0)
         return gfst_fail(err, GFST_ELAPACK, "H", "dgeev failed in the pole relocation (info %d)",
                          (int)info);
@@ -205,6 +210,8 @@ static gfst_status check_fit_args(int no, int ni, int nf, const double *f_hz, co
                                  W[i]);
     if (!o || o->max_iter < 0 || !(o->tol >= 0.0))
         return gfst_fail(err, GFST_EARG, "iterations", "iterations must be >= 0 and tol >= 0");
+    if (o->nthreads < 0)
+        return gfst_fail(err, GFST_EARG, "nthreads", "nthreads must be >= 0 (0: the OpenMP default)");
     if (f_hz[nf - 1] <= 0.0)
         return gfst_fail(err, GFST_EARG, "f", "f must hold a positive frequency");
     return GFST_OK;
@@ -212,12 +219,17 @@ static gfst_status check_fit_args(int no, int ni, int nf, const double *f_hz, co
 
 /* Workspace of one fit, sized once. */
 typedef struct vf_work {
-    int K, N, Ne, Nc, ncol;
+    int K, N, Ne, Nc, ncol, nth;
     double complex *s, *Phi, *pnew, *pbest, *Hf, *WH;
     double *M, *X, *Tq, *work, *AA, *AA0, *bb, *scale, *Z, *wr, *wi, *bvec, *wk;
+    double *V, *Tv;    /* the reflectors of [Phi_w, 1_w] as full matrices: 2K x Nc, Nc x Nc */
+    double *tw, *esse; /* per-thread scratch slices (tws doubles each), per-entry sse */
+    size_t tws;
+    int *einfo;
     double hn2; /* sum |W H|^2 */
     int *kind;
-    lapack_int lwork;
+    lapack_int lwork, elwork;
+    double *ework; /* dgeev's */
     pole_unit *units;
 } vf_work;
 
@@ -247,6 +259,8 @@ static void vf_free(vf_work *w)
     free(w->wk);
     free(w->M);
     free(w->X);
+    free(w->V);
+    free(w->Tv);
     free(w->Tq);
     free(w->work);
     free(w->AA);
@@ -259,12 +273,18 @@ static void vf_free(vf_work *w)
     free(w->bvec);
     free(w->kind);
     free(w->units);
+    free(w->ework);
+    free(w->tw);
+    free(w->esse);
+    free(w->einfo);
 }
 
-static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int common, const double *f_hz,
-                            const double complex *H, const double *W, gfst_err *err)
+static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int common, int nth,
+                            const double *f_hz, const double complex *H, const double *W,
+                            gfst_err *err)
 {
     memset(w, 0, sizeof *w);
+    w->nth = nth;
     w->K = K;
     w->N = N;
     w->Ne = Ne;
@@ -313,13 +333,28 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
     w->lwork = (lapack_int)lw;
     if (common) {
         w->X = malloc((size_t)2 * K * nb * sizeof *w->X);
-        if (!w->X) {
+        w->V = malloc((size_t)2 * K * w->Nc * sizeof *w->V);
+        w->Tv = malloc((size_t)w->Nc * w->Nc * sizeof *w->Tv);
+        /* per thread: two Nc x (N + 1) products, dgeqrt's T and work, 4 x (N + 1) each;
+         * slices of whole cache lines, so every thread's scratch is aligned alike */
+        w->tws = ((size_t)(N + 1) * (2 * w->Nc + 8) + 7) & ~(size_t)7;
+        w->tw = aligned_alloc(64, (size_t)nth * w->tws * sizeof *w->tw);
+        w->esse = malloc((size_t)Ne * sizeof *w->esse);
+        w->einfo = malloc((size_t)Ne * sizeof *w->einfo);
+        if (!w->X || !w->V || !w->Tv || !w->tw || !w->esse || !w->einfo) {
             vf_free(w);
             return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
         }
     }
     w->work = malloc((size_t)w->lwork * sizeof *w->work);
-    if (!w->work) {
+    double q = 0.0;
+    if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', N, w->Z, N, w->wr, w->wi, NULL, 1, NULL, 1,
+                           &q, -1) == 0 && q >= 1.0)
+        w->elwork = (lapack_int)q;
+    else
+        w->elwork = 4 * (lapack_int)N; /* dgeev's documented minimum without vectors: 3N */
+    w->ework = malloc((size_t)w->elwork * sizeof *w->ework);
+    if (!w->work || !w->ework) {
         vf_free(w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
     }
@@ -381,60 +416,107 @@ static gfst_status r22_per_entry(vf_work *w, const double *W, double *sse, gfst_
 
 /* The same R22 blocks when the weights are common to all entries: the residue columns
  * [Phi_w, 1_w] are then the same for every entry, so their Householder reflectors are
- * computed once and applied to the sigma columns of all entries in one blocked call
- * (dgemqrt); each entry then needs only the QR of its trailing (2K - Nc) x (N + 1)
- * block.  Mathematically the per-entry QR above, at a fraction of the work. */
+ * computed once (dgeqrt3) and applied to each entry's sigma columns (dgemqrt); each entry
+ * then needs only the QR of its trailing (2K - Nc) x (N + 1) block.  Mathematically the
+ * per-entry QR above, at a fraction of the work.  The entries are shared out over the
+ * OpenMP threads, each entry by the same calls on the same data whatever thread runs it,
+ * so the result does not depend on the thread count. */
 static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
 {
-    int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
-    int rows = Ne * N1 + 1, nb = Ne * N1;
-    double *A1 = w->M, *X = w->X, acc = 0.0;
-    for (int n = 0; n < N; n++) {
-        const double complex *ph = w->Phi + (size_t)K * n;
-        double *vr = A1 + IDX(0, n, K2);
-        for (int k = 0; k < K; k++) {
-            vr[k] = w->wk[k] * creal(ph[k]);
-            vr[K + k] = w->wk[k] * cimag(ph[k]);
+    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
+    const int rows = Ne * N1 + 1;
+    double *A1 = w->M, *X = w->X;
+    lapack_int info1 = 0;
+#pragma omp parallel num_threads(w->nth) if (w->nth > 1)
+    {
+#pragma omp single nowait
+        {
+            for (int n = 0; n < N; n++) {
+                const double complex *ph = w->Phi + (size_t)K * n;
+                double *vr = A1 + IDX(0, n, K2);
+                for (int k = 0; k < K; k++) {
+                    vr[k] = w->wk[k] * creal(ph[k]);
+                    vr[K + k] = w->wk[k] * cimag(ph[k]);
+                }
+            }
+            if (Nc > N)
+                for (int k = 0; k < K; k++) {
+                    A1[IDX(k, N, K2)] = w->wk[k];
+                    A1[IDX(K + k, N, K2)] = 0.0;
+                }
+            info1 = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, Nc, A1, K2, w->Tv, Nc);
+            /* Q = I - V T V' with V unit lower trapezoidal, T upper triangular, written out
+             * in full so that Q' X_e takes three dgemm (no OpenBLAS buffer, whose lock
+             * the threads would contend for in dgemqrt's dtrmm) */
+            for (int j = 0; j < Nc; j++) {
+                double *v = w->V + IDX(0, j, K2);
+                for (int i = 0; i < j; i++)
+                    v[i] = 0.0;
+                v[j] = 1.0;
+                memcpy(v + j + 1, A1 + IDX(j + 1, j, K2), (size_t)(K2 - j - 1) * sizeof *v);
+                for (int i = j + 1; i < Nc; i++)
+                    w->Tv[IDX(i, j, Nc)] = 0.0;
+            }
+        }
+#pragma omp for schedule(dynamic, 1) nowait
+        for (int e = 0; e < Ne; e++) {
+            const double complex *wh = w->WH + (size_t)K * e;
+            for (int n = 0; n < N; n++) {
+                const double complex *ph = w->Phi + (size_t)K * n;
+                double *ur = X + IDX(0, e * N1 + n, K2);
+                for (int k = 0; k < K; k++)
+                    neg_cmul(wh[k], ph[k], ur + k, ur + K + k);
+            }
+            double *hr = X + IDX(0, e * N1 + N, K2);
+            for (int k = 0; k < K; k++) {
+                hr[k] = -creal(wh[k]);
+                hr[K + k] = -cimag(wh[k]);
+            }
+        }
+#pragma omp barrier
+#ifdef _OPENMP
+        double *tw = w->tw + w->tws * (size_t)omp_get_thread_num();
+#else
+        double *tw = w->tw;
+#endif
+        double *w1 = tw, *w2 = w1 + (size_t)Nc * N1, *tt = w2 + (size_t)Nc * N1,
+               *wt = tt + (size_t)4 * N1;
+#pragma omp for schedule(dynamic, 1)
+        for (int e = 0; e < Ne; e++) {
+            double *Xe = X + IDX(0, e * N1, K2), *T = Xe + Nc;
+            lapack_int info = info1;
+            if (info == 0) {
+                /* X_e <- Q' X_e = X_e - V (T' (V' X_e)) */
+                cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, N1, K2, 1.0, w->V, K2,
+                            Xe, K2, 0.0, w1, Nc);
+                cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, N1, Nc, 1.0, w->Tv, Nc,
+                            w1, Nc, 0.0, w2, Nc);
+                cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, N1, Nc, -1.0, w->V,
+                            K2, w2, Nc, 1.0, Xe, K2);
+            }
+            /* blocked QR, R only (blocks of 4 columns measured fastest for these narrow
+             * blocks, ahead of the recursive dgeqrt3) */
+            int bs = N1 < 4 ? N1 : 4;
+            if (info == 0)
+                info = LAPACKE_dgeqrt_work(LAPACK_COL_MAJOR, K2 - Nc, N1, bs, T, K2, tt, bs, wt);
+            w->einfo[e] = (int)info;
+            double acc = 0.0;
+            if (info == 0) {
+                for (int c = 0; c < N1; c++)
+                    for (int r = 0; r <= c; r++)
+                        w->AA[IDX(e * N1 + r, c, rows)] = T[IDX(r, c, K2)];
+                for (int r = 0; r <= N; r++)
+                    acc += T[IDX(r, N, K2)] * T[IDX(r, N, K2)];
+            }
+            w->esse[e] = acc;
         }
     }
-    if (Nc > N)
-        for (int k = 0; k < K; k++) {
-            A1[IDX(k, N, K2)] = w->wk[k];
-            A1[IDX(K + k, N, K2)] = 0.0;
-        }
+    double acc = 0.0;
     for (int e = 0; e < Ne; e++) {
-        const double complex *wh = w->WH + (size_t)K * e;
-        for (int n = 0; n < N; n++) {
-            const double complex *ph = w->Phi + (size_t)K * n;
-            double *ur = X + IDX(0, e * N1 + n, K2);
-            for (int k = 0; k < K; k++)
-                neg_cmul(wh[k], ph[k], ur + k, ur + K + k);
-        }
-        double *hr = X + IDX(0, e * N1 + N, K2);
-        for (int k = 0; k < K; k++) {
-            hr[k] = -creal(wh[k]);
-            hr[K + k] = -cimag(wh[k]);
-        }
-    }
-    lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, Nc, A1, K2, w->Tq, Nc);
-    if (info == 0)
-        info = LAPACKE_dgemqrt_work(LAPACK_COL_MAJOR, 'L', 'T', K2, nb, Nc, Nc, A1, K2, w->Tq, Nc,
-                                    X, K2, w->work);
-    if (info != 0)
-        return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrt3/dgemqrt failed (info %d)", (int)info);
-    for (int e = 0; e < Ne; e++) {
-        double *T = X + IDX(Nc, e * N1, K2);
-        /* blocked QR, R only (blocks of 4 columns measured fastest for these narrow
-         * blocks, ahead of the recursive dgeqrt3) */
-        int bs = N1 < 4 ? N1 : 4;
-        info = LAPACKE_dgeqrt_work(LAPACK_COL_MAJOR, K2 - Nc, N1, bs, T, K2, w->Tq, bs, w->work);
-        if (info != 0)
-            return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrf failed (info %d)", (int)info);
-        for (int c = 0; c < N1; c++)
-            for (int r = 0; r <= c; r++)
-                w->AA[IDX(e * N1 + r, c, rows)] = T[IDX(r, c, K2)];
-        for (int r = 0; r <= N; r++)
-            acc += T[IDX(r, N, K2)] * T[IDX(r, N, K2)];
+        if (w->einfo[e] != 0)
+            return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrt3/dgeqrt failed (info %d)",
+                             w->einfo[e]);
+        acc += w->esse[e];
     }
     *sse = acc;
     return GFST_OK;
@@ -493,7 +575,7 @@ static gfst_status vf_relocate(vf_work *w, const double *W, double complex *p, d
     for (int j = 0; j < N; j++)
         for (int i = 0; i < N; i++)
             w->Z[IDX(i, j, N)] -= w->bvec[i] * ct[j] / dt;
-    rc = real_eig(N, w->Z, w->wr, w->wi, w->pnew, err);
+    rc = real_eig(N, w->Z, w->wr, w->wi, w->pnew, w->ework, w->elwork, err);
     if (rc)
         return rc;
     for (int n = 0; n < N; n++)
@@ -565,8 +647,9 @@ static gfst_status vf_residues(vf_work *w, const double *W, int common, const do
     return GFST_OK;
 }
 
-/* Sorts the poles p, finds their residues and D and the fitted response in w->Hf. */
-static gfst_status vf_final(vf_work *w, int no, int ni, const double *W, int common,
+/* Sorts the poles p, finds their residues and D (kept when fresh says res and D already
+ * hold those of p and sorting leaves p as it is) and the fitted response in w->Hf. */
+static gfst_status vf_final(vf_work *w, int no, int ni, const double *W, int common, int fresh,
                             double complex *p, double complex *res, double *D, const double *f_hz,
                             gfst_err *err)
 {
@@ -574,9 +657,11 @@ static gfst_status vf_final(vf_work *w, int no, int ni, const double *W, int com
     double sse;
     if ((rc = pole_kinds(N, p, w->kind, "poles", err)))
         return rc;
+    memcpy(w->pnew, p, (size_t)N * sizeof *p);
     sort_poles(N, p, w->kind, w->units);
+    fresh = fresh && memcmp(w->pnew, p, (size_t)N * sizeof *p) == 0;
     if ((rc = pole_kinds(N, p, w->kind, "poles", err)) ||
-        (rc = vf_residues(w, W, common, p, res, D, &sse, err)) ||
+        (!fresh && (rc = vf_residues(w, W, common, p, res, D, &sse, err))) ||
         (rc = gfst_tf_eval(no, ni, N, p, res, D, w->K, f_hz, w->Hf, err)))
         return rc;
     return GFST_OK;
@@ -601,12 +686,21 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
                     common = 0;
                     break;
                 }
-    if ((rc = vf_alloc(&w, K, N, Ne, o.strict, common, f_hz, H, W, err)))
+    int nth = o.nthreads > 0 ? o.nthreads : 1;
+#ifdef _OPENMP
+    if (o.nthreads <= 0)
+        nth = omp_get_max_threads();
+#else
+    nth = 1;
+#endif
+    if (nth > Ne)
+        nth = Ne;
+    if ((rc = vf_alloc(&w, K, N, Ne, o.strict, common, nth, f_hz, H, W, err)))
         return rc;
     /* The matrices here are too small for OpenBLAS's threads to pay (on a loaded machine
      * they double the CPU time): one thread during the fit, the caller's count restored. */
-    int nthr = openblas_get_num_threads && openblas_set_num_threads ? openblas_get_num_threads() : 1;
-    if (nthr > 1)
+    int nblas = openblas_get_num_threads && openblas_set_num_threads ? openblas_get_num_threads() : 1;
+    if (nblas > 1)
         openblas_set_num_threads(1);
     if (poles0)
         memcpy(poles, poles0, (size_t)N * sizeof *poles);
@@ -639,14 +733,17 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
         if ((rc = pole_kinds(N, poles, w.kind, "poles", err)))
             goto done;
     }
+    int fresh = 0; /* res and D are those of poles */
     if (it > 0) {
         if ((rc = vf_residues(&w, W, common, poles, res, D, &sse, err)))
             goto done;
-        if (sse < best)
+        if (sse < best) {
             memcpy(w.pbest, poles, (size_t)N * sizeof *poles);
+            fresh = 1;
+        }
         memcpy(poles, w.pbest, (size_t)N * sizeof *poles);
     }
-    if ((rc = vf_final(&w, no, ni, W, common, poles, res, D, f_hz, err)))
+    if ((rc = vf_final(&w, no, ni, W, common, fresh, poles, res, D, f_hz, err)))
         goto done;
     if (stats) {
         double se = 0.0, sh = 0.0, emax = 0.0, hmax = 0.0;
@@ -663,8 +760,8 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
         stats->converged = converged;
     }
 done:
-    if (nthr > 1)
-        openblas_set_num_threads(nthr);
+    if (nblas > 1)
+        openblas_set_num_threads(nblas);
     vf_free(&w);
     return rc;
 }

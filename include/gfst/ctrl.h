@@ -19,9 +19,11 @@ typedef struct gfst_tf_opts {
     int stable;   /* 1: reflect unstable poles into the left half plane every iteration */
     int max_iter; /* at most this many pole relocations (>= 1) */
     double tol;   /* converged when no pole moves by more than tol relative to its size */
+    int nthreads; /* OpenMP threads for the per-entry QRs; 0: the OpenMP default.  The
+                   * result does not depend on it (each entry gets the same calls) */
 } gfst_tf_opts;
 
-/* Defaults: biproper, stable, 30 iterations, tol 1e-10. */
+/* Defaults: biproper, stable, 30 iterations, tol 1e-10, default threads. */
 gfst_tf_opts gfst_tf_opts_default(void);
 
 /* Fit statistics over the fitted samples (unweighted). */
@@ -41,8 +43,10 @@ typedef struct gfst_tf_stats {
  * the relocation with the smallest weighted error are kept (an order too low for the
  * data need not converge).  Outputs: poles (order, same pairing, by frequency),
  * res (no x ni x order), D (no x ni, zero when strict).  nf >= order + 1.
- * With OpenBLAS, the call sets its thread count to 1 and restores the caller's on return
- * (a process-wide setting: do not call BLAS from other threads meanwhile). */
+ * With common weights (W NULL or the same for every entry) the entries' QRs run on
+ * opts->nthreads OpenMP threads.  With OpenBLAS, the call sets OpenBLAS's own thread count
+ * to 1 and restores the caller's on return (a process-wide setting: do not call BLAS from
+ * other threads meanwhile). */
 gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
                         const double *W, int order, const double complex *poles0,
                         const gfst_tf_opts *opts, double complex *poles, double complex *res,

@@ -128,6 +128,46 @@ static void test_fit_best_iteration(void **state)
     free(d);
 }
 
+/* The entries' QRs are shared out over OpenMP threads: the fit must be bitwise the same
+ * whatever their number.  Order 4 for the 6-pole system, 12 relocations: the poles wander,
+ * so a difference in the last bit would grow into a visible one. */
+static void test_fit_threads(void **state)
+{
+    (void)state;
+    enum { NO4 = 4 };
+    sysdata *d = malloc(sizeof *d);
+    make_system(d);
+    for (int k = 0; k < NO * NI * NF; k++)
+        d->H[k] *= 1.0 + 0.01 * sin(0.7 * k); /* a perturbation no 4-pole fit matches */
+    gfst_tf_opts o = gfst_tf_opts_default();
+    o.max_iter = 12;
+    o.tol = 0.0;
+    double complex p[4][NO4], R[4][4 * NO4];
+    double D[4][4];
+    gfst_tf_stats st[4];
+    const int nth[4] = {1, 2, 3, 0};
+    for (int t = 0; t < 4; t++) {
+        o.nthreads = nth[t];
+        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, NULL, &o, p[t], R[t], D[t],
+                                     &st[t], NULL),
+                         GFST_OK);
+        assert_int_equal(st[t].iterations, 12);
+        assert_memory_equal(p[t], p[0], sizeof p[0]);
+        assert_memory_equal(R[t], R[0], sizeof R[0]);
+        assert_memory_equal(D[t], D[0], sizeof D[0]);
+        assert_memory_equal(&st[t].rms, &st[0].rms, sizeof st[0].rms);
+    }
+    /* the fit is a fit: error near the perturbation, not zero and not wild */
+    assert_true(st[0].rms > 1e-4 && st[0].rms < 0.2);
+    gfst_err err;
+    o.nthreads = -1;
+    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, NULL, &o, p[0], R[0], D[0],
+                                 NULL, &err),
+                     GFST_EARG);
+    assert_string_equal(err.arg, "nthreads");
+    free(d);
+}
+
 static void test_state_space_and_inverse(void **state)
 {
     (void)state;
@@ -231,6 +271,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fit_exact),
         cmocka_unit_test(test_fit_best_iteration),
+        cmocka_unit_test(test_fit_threads),
         cmocka_unit_test(test_state_space_and_inverse),
         cmocka_unit_test(test_model_inverse),
         cmocka_unit_test(test_bad_input),
