@@ -2,9 +2,13 @@ function bench_ctrl ()
 % Transfer-function fitting of a 3 x 3 force FRF, 500 frequencies in the band, 20 poles:
 % gfst_tf_fit (C) against a plain Octave vector fitting of the same algorithm (relaxed
 % VF, QR per entry, the same starting poles, iterations and best-iteration rule) and
-% against invfreqs (signal package) over the nine entries, in the same run.  Times are
-% process CPU times (cputime, best of several interleaved runs): the machine is shared,
-% so wall clocks measure the other users as much as the code.
+% against invfreqs (signal package) over the nine entries, in the same run.
+% gfst_tf_fit shares its per-entry QRs over OpenMP threads (the default: OMP_NUM_THREADS
+% or the cores) and is timed on one thread and on the default; the plain Octave VF runs
+% with Octave's BLAS threads.  Times are the best of several interleaved runs, as wall
+% clock (tic/toc: what the user waits for, and the only clock that shows threads) and as
+% process CPU time (cputime: the work, less exposed to the other users of a shared
+% machine but charged with every thread's spin-waiting).
   nf = 500; N = 20; niter = 10;
   % a 3-shaker system on a 12-mode structure: 24 structural poles in 5-100 Hz, so the
   % 20-pole fit is not exact
@@ -17,21 +21,25 @@ function bench_ctrl ()
   band = [5 100];
   w = 2*pi*f;
   p0 = start_poles (N, w(1), w(end));
+  nthr = nproc ();          % OpenMP's default count (nproc honours OMP_NUM_THREADS)
+  nblas = blas_threads ();
 
   % interleaved runs, each after settle (): OpenBLAS's idle worker threads spin for
   % about 0.1 s after a threaded call, and that CPU time would be charged to whatever
   % is timed next (measured: 2x on gfst_tf_fit right after gfst_force_frf)
-  t_c = Inf; t_o = Inf;
-  for r = 1:5
-    settle ();
-    t0 = cputime ();
-    fit = gfst_tf_fit (f, H, band, N, 'iterations', niter, 'tol', 0, 'poles', p0);
-    t_c = min (t_c, cputime () - t0);
-    if r <= 3
+  fitc = @(nt) gfst_tf_fit (f, H, band, N, 'iterations', niter, 'tol', 0, 'poles', p0, 'threads', nt);
+  tc = Inf (2, 2); to = Inf (1, 2);     % [wall cpu]; rows: 1 thread, nthr threads
+  for r = 1:7
+    for k = 1:2
       settle ();
-      t0 = cputime ();
-      [po, Ro, Do] = vf_plain (2i*pi*f, H, p0, niter);
-      t_o = min (t_o, cputime () - t0);
+      [fit, tw, tu] = timed (fitc, 1 + (k == 2) * (nthr - 1));
+      tc(k, :) = min (tc(k, :), [tw tu]);
+    end
+    if r <= 4
+      settle ();
+      [out, tw, tu] = timed (@(~) vf_plain3 (2i*pi*f, H, p0, niter), 0);
+      to = min (to, [tw tu]);
+      [po, Ro, Do] = out{:};
     end
   end
   Ho = reshape (Do(:) + reshape (Ro, 9, N) * (1 ./ (2i*pi*f.' - po)), 3, 3, []);
@@ -57,15 +65,44 @@ function bench_ctrl ()
 
   fprintf ('vector fitting, 3 x 3 FRF, %d frequencies in %g-%g Hz, %d poles, %d iterations\n', ...
            nf, band, N, niter);
-  fprintf ('  gfst_tf_fit (C)          %8.4f s                    rms %.2e  (%d RHP poles)\n', ...
-           t_c, rms (Hc), nnz (real (fit.poles) >= 0));
-  fprintf ('  plain Octave VF          %8.4f s   ratio %6.1f x   rms %.2e  (max pole diff %.1e)  target >= 20 x\n', ...
-           t_o, t_o / t_c, rms (Ho), max (abs (sort_by_freq (po) - fit.poles) ./ abs (fit.poles)));
+  fprintf ('  (best of 7 / 4 interleaved runs; wall clock and process CPU time)\n');
+  fprintf ('  gfst_tf_fit (C), 1 thread     wall %7.2f ms   cpu %7.2f ms   rms %.2e  (%d RHP poles)\n', ...
+           1e3 * tc(1, :), rms (Hc), nnz (real (fit.poles) >= 0));
+  fprintf ('  gfst_tf_fit (C), %d threads    wall %7.2f ms   cpu %7.2f ms\n', nthr, 1e3 * tc(2, :));
+  fprintf ('  plain Octave VF, %d BLAS thr.  wall %7.2f ms   cpu %7.2f ms   rms %.2e  (max pole diff %.1e)\n', ...
+           nblas, 1e3 * to, rms (Ho), max (abs (sort_by_freq (po) - fit.poles) ./ abs (fit.poles)));
+  fprintf ('  ratio plain Octave / gfst_tf_fit: wall %.1f x (%d threads), %.1f x (1 thread); cpu %.1f x, %.1f x  target >= 20 x\n', ...
+           to(1) / tc(2, 1), nthr, to(1) / tc(1, 1), to(2) / tc(2, 2), to(2) / tc(1, 2));
   if isnan (t_i)
     fprintf ('  signal package not installed: invfreqs not measured\n');
   else
-    fprintf ('  invfreqs, 9 SISO entries %7.4f s   ratio %6.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
-             t_i, t_i / t_c, e_i, nunst);
+    fprintf ('  invfreqs, 9 SISO entries      cpu %7.2f ms   ratio to gfst_tf_fit (cpu, %d threads) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
+             1e3 * t_i, nthr, t_i / tc(2, 2), e_i, nunst);
+  end
+end
+
+function [out, tw, tu] = timed (fn, arg)
+  t0 = cputime ();
+  tic ();
+  out = fn (arg);
+  tw = toc ();
+  tu = cputime () - t0;
+end
+
+function out = vf_plain3 (s, H, p, niter)
+  [po, R, D] = vf_plain (s, H, p, niter);
+  out = {po, R, D};
+end
+
+function n = blas_threads ()
+  % OpenBLAS's count: OPENBLAS_NUM_THREADS, GOTO_NUM_THREADS, OMP_NUM_THREADS, the cores
+  n = nproc ('all');
+  for v = {'OPENBLAS_NUM_THREADS', 'GOTO_NUM_THREADS', 'OMP_NUM_THREADS'}
+    x = str2double (getenv (v{1}));
+    if isfinite (x) && x > 0
+      n = x;
+      return;
+    end
   end
 end
 

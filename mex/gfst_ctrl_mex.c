@@ -1,5 +1,6 @@
 /* Dispatcher over the controller C API (include/gfst/ctrl.h); fn names the caller in errors.
- *   [poles, res, D, stats] = gfst_ctrl_mex('fit', fn, f, H, W, order, poles0, [strict stable iters tol])
+ *   [poles, res, D, stats] = gfst_ctrl_mex('fit', fn, f, H, W, order, poles0,
+ *                                          [strict stable iters tol threads])
  *   H             = gfst_ctrl_mex('eval', fn, poles, res, D, f)
  *   [A, B, C, D]  = gfst_ctrl_mex('ss', fn, poles, res, D)
  *   [A, B, C, D]  = gfst_ctrl_mex('inverse', fn, A, B, C, D)
@@ -71,9 +72,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
                 gfst_mex_error(fn, "gfst:badSize", "poles must have order (%d) elements", N);
             p0 = gfst_mex_complex_copy(fn, prhs[6], "poles", mxGetM(prhs[6]), GFST_ANY);
         }
-        const double *ov = gfst_mex_real(fn, prhs[7], "opts", 1, 4);
+        const double *ov = gfst_mex_real(fn, prhs[7], "opts", 1, 5);
         gfst_tf_opts o = {.strict = ov[0] != 0.0, .stable = ov[1] != 0.0,
-                          .max_iter = (int)ov[2], .tol = ov[3]};
+                          .max_iter = (int)ov[2], .tol = ov[3], .nthreads = (int)ov[4]};
         size_t Nz = N > 0 ? (size_t)N : 0;
         double complex *poles, *res;
         double *D, *st;

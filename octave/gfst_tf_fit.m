@@ -37,6 +37,10 @@
 % @item 'poles'
 % starting poles (order x 1, conjugate pairs adjacent); default: pairs
 % -w/100 +- i w spread evenly over the band (and one real pole when order is odd).
+% @item 'threads'
+% OpenMP threads for the per-entry QRs (with uniform or per-frequency weights); 0
+% (default): OpenMP's default, @code{OMP_NUM_THREADS} or the number of cores.  The
+% fit is the same, to the last bit, for any number.
 % @end table
 %
 % @var{fit} has @code{poles} (order x 1, ordered by frequency, pairs with the positive
@@ -154,6 +158,14 @@ end
 %! b = gfst_tf_fit (f, H, [1 60], 6, 'weights', repmat (reshape (w, 1, 1, []), 3, 3));
 %! assert (a.poles, b.poles, 1e-8 * max (abs (a.poles)));
 
+%!test
+%! % the entries' QRs on 1 or 2 threads: the same fit to the last bit (order 8 for the
+%! % 12-pole system, 15 relocations: the poles wander, a last-bit difference would grow)
+%! a = gfst_tf_fit (f, H, [1 60], 8, 'iterations', 15, 'tol', 0, 'threads', 1);
+%! b = gfst_tf_fit (f, H, [1 60], 8, 'iterations', 15, 'tol', 0, 'threads', 2);
+%! assert (isequal (a.poles, b.poles) && isequal (a.residues, b.residues) && isequal (a.D, b.D));
+%! assert (a.rms > 1e-4 && a.rms < 0.5);
+
 %!error <band \[0.5 60\] Hz must lie within the data> gfst_tf_fit (f, H, [0.5 60], 4)
 %!error <order 12 needs at least 13 frequencies> gfst_tf_fit (f, H, [1 3], 12)
 %!error <order must be positive> gfst_tf_fit (f, H, [1 60], 0)
@@ -169,3 +181,5 @@ end
 %!error <poles must have 4 elements> gfst_tf_fit (f, H, [1 60], 4, 'poles', [-1 -2])
 %!error <followed by its conjugate> gfst_tf_fit (f, H, [1 60], 2, 'poles', [-1+2i; -1+2i])
 %!error id=gfst:badArgCount gfst_tf_fit (f, H, [1 60])
+%!error <threads must not be negative> gfst_tf_fit (f, H, [1 60], 4, 'threads', -1)
+%!error <threads must hold integers> gfst_tf_fit (f, H, [1 60], 4, 'threads', 1.5)

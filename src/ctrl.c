@@ -327,25 +327,26 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
         }
     for (int k = 0; k < K; k++)
         w->wk[k] = W ? W[(size_t)Ne * k] : 1.0;
-    /* scratch of dgemqrt: (columns of Q) x (right-hand sides) */
-    size_t nb = common ? (size_t)Ne * (N + 1) : 1;
-    size_t lw = (size_t)w->ncol * (nb > (size_t)Ne ? nb : (size_t)Ne);
-    w->lwork = (lapack_int)lw;
+    /* scratch of ls_qr's dgemqrt: (columns of Q) x (right-hand sides, at most Ne) */
+    w->lwork = (lapack_int)w->ncol * Ne;
     if (common) {
-        w->X = malloc((size_t)2 * K * nb * sizeof *w->X);
+        w->X = malloc((size_t)2 * K * Ne * (N + 1) * sizeof *w->X);
         w->V = malloc((size_t)2 * K * w->Nc * sizeof *w->V);
         w->Tv = malloc((size_t)w->Nc * w->Nc * sizeof *w->Tv);
-        /* per thread: two Nc x (N + 1) products, dgeqrt's T and work, 4 x (N + 1) each;
-         * slices of whole cache lines, so every thread's scratch is aligned alike */
-        w->tws = ((size_t)(N + 1) * (2 * w->Nc + 8) + 7) & ~(size_t)7;
-        w->tw = aligned_alloc(64, (size_t)nth * w->tws * sizeof *w->tw);
-        w->esse = malloc((size_t)Ne * sizeof *w->esse);
-        w->einfo = malloc((size_t)Ne * sizeof *w->einfo);
-        if (!w->X || !w->V || !w->Tv || !w->tw || !w->esse || !w->einfo) {
+        if (!w->X || !w->V || !w->Tv) {
             vf_free(w);
             return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
         }
     }
+    /* per thread: with common weights two Nc x (N + 1) products and dgeqrt's T and work,
+     * 4 x (N + 1) each; else an entry's 2K x ncol matrix and its T.  Slices of whole
+     * cache lines, so every thread's scratch is aligned alike. */
+    w->tws = common ? (size_t)(N + 1) * (2 * w->Nc + 8)
+                    : (size_t)w->ncol * (2 * (size_t)K + w->ncol);
+    w->tws = (w->tws + 7) & ~(size_t)7;
+    w->tw = aligned_alloc(64, (size_t)nth * w->tws * sizeof *w->tw);
+    w->esse = malloc((size_t)Ne * sizeof *w->esse);
+    w->einfo = malloc((size_t)Ne * sizeof *w->einfo);
     w->work = malloc((size_t)w->lwork * sizeof *w->work);
     double q = 0.0;
     if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', N, w->Z, N, w->wr, w->wi, NULL, 1, NULL, 1,
@@ -354,7 +355,7 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
     else
         w->elwork = 4 * (lapack_int)N; /* dgeev's documented minimum without vectors: 3N */
     w->ework = malloc((size_t)w->elwork * sizeof *w->ework);
-    if (!w->work || !w->ework) {
+    if (!w->work || !w->ework || !w->tw || !w->esse || !w->einfo) {
         vf_free(w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
     }
@@ -370,6 +371,21 @@ static inline void neg_cmul(double complex a, double complex b, double *re, doub
     *im = -(ar * bi + ai * br);
 }
 
+/* After the entries' QRs: the first failure, or *sse = the sum of the entries' errors
+ * (in entry order, whatever thread computed each). */
+static gfst_status r22_sum(const vf_work *w, double *sse, gfst_err *err)
+{
+    double acc = 0.0;
+    for (int e = 0; e < w->Ne; e++) {
+        if (w->einfo[e] != 0)
+            return gfst_fail(err, GFST_ELAPACK, "H", "the QR of entry %d failed (info %d)", e + 1,
+                             w->einfo[e]);
+        acc += w->esse[e];
+    }
+    *sse = acc;
+    return GFST_OK;
+}
+
 /* The per-entry QR of Deschrijver et al. (2008): for each entry e, QR of
  * [Phi_w, 1_w, -diag(w h_e) [Phi, 1]] (real and imaginary rows) keeps only the block
  * R22 of the sigma unknowns, stacked into w->AA.  The last column of R22_e holds the
@@ -377,10 +393,16 @@ static inline void neg_cmul(double complex a, double complex b, double *re, doub
  * weighted squared error of the residue fit with the same poles. */
 static gfst_status r22_per_entry(vf_work *w, const double *W, double *sse, gfst_err *err)
 {
-    int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, ncol = w->ncol, N1 = N + 1, K2 = 2 * K;
-    int rows = Ne * N1 + 1;
-    double *M = w->M, acc = 0.0;
+    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, ncol = w->ncol, N1 = N + 1, K2 = 2 * K;
+    const int rows = Ne * N1 + 1;
+#pragma omp parallel for num_threads(w->nth) if (w->nth > 1) schedule(dynamic, 1)
     for (int e = 0; e < Ne; e++) {
+#ifdef _OPENMP
+        double *M = w->tw + w->tws * (size_t)omp_get_thread_num();
+#else
+        double *M = w->tw;
+#endif
+        double *Tq = M + (size_t)K2 * ncol;
         const double complex *wh = w->WH + (size_t)K * e;
         for (int n = 0; n < N; n++) {
             const double complex *ph = w->Phi + (size_t)K * n;
@@ -401,17 +423,19 @@ static gfst_status r22_per_entry(vf_work *w, const double *W, double *sse, gfst_
             hr[k] = -creal(wh[k]);
             hr[K + k] = -cimag(wh[k]);
         }
-        lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, ncol, M, K2, w->Tq, ncol);
-        if (info != 0)
-            return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrt3 failed (info %d)", (int)info);
-        for (int c = 0; c < N1; c++)
-            for (int r = 0; r <= c; r++)
-                w->AA[IDX(e * N1 + r, c, rows)] = M[IDX(Nc + r, Nc + c, K2)];
-        for (int r = 0; r <= N; r++)
-            acc += M[IDX(Nc + r, Nc + N, K2)] * M[IDX(Nc + r, Nc + N, K2)];
+        lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, ncol, M, K2, Tq, ncol);
+        w->einfo[e] = (int)info;
+        double acc = 0.0;
+        if (info == 0) {
+            for (int c = 0; c < N1; c++)
+                for (int r = 0; r <= c; r++)
+                    w->AA[IDX(e * N1 + r, c, rows)] = M[IDX(Nc + r, Nc + c, K2)];
+            for (int r = 0; r <= N; r++)
+                acc += M[IDX(Nc + r, Nc + N, K2)] * M[IDX(Nc + r, Nc + N, K2)];
+        }
+        w->esse[e] = acc;
     }
-    *sse = acc;
-    return GFST_OK;
+    return r22_sum(w, sse, err);
 }
 
 /* The same R22 blocks when the weights are common to all entries: the residue columns
@@ -511,15 +535,7 @@ static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
             w->esse[e] = acc;
         }
     }
-    double acc = 0.0;
-    for (int e = 0; e < Ne; e++) {
-        if (w->einfo[e] != 0)
-            return gfst_fail(err, GFST_ELAPACK, "H", "dgeqrt3/dgeqrt failed (info %d)",
-                             w->einfo[e]);
-        acc += w->esse[e];
-    }
-    *sse = acc;
-    return GFST_OK;
+    return r22_sum(w, sse, err);
 }
 
 /* One pole relocation (relaxed VF, Gustavsen 2006): the stacked R22 of the entries plus

@@ -159,6 +159,21 @@ static void test_fit_threads(void **state)
     }
     /* the fit is a fit: error near the perturbation, not zero and not wild */
     assert_true(st[0].rms > 1e-4 && st[0].rms < 0.2);
+    /* the same with weights per entry (a QR of each entry's whole matrix) */
+    double *W = malloc(sizeof(double) * NO * NI * NF);
+    for (int i = 0; i < NO * NI * NF; i++)
+        W[i] = 1.0 / cabs(d->H[i]);
+    for (int t = 0; t < 4; t++) {
+        o.nthreads = nth[t];
+        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, W, NO4, NULL, &o, p[t], R[t], D[t],
+                                     &st[t], NULL),
+                         GFST_OK);
+        assert_memory_equal(p[t], p[0], sizeof p[0]);
+        assert_memory_equal(R[t], R[0], sizeof R[0]);
+        assert_memory_equal(D[t], D[0], sizeof D[0]);
+    }
+    assert_true(st[0].rms > 1e-4 && st[0].rms < 0.2);
+    free(W);
     gfst_err err;
     o.nthreads = -1;
     assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, NULL, &o, p[0], R[0], D[0],
