@@ -40,7 +40,8 @@
 % @item 'threads'
 % OpenMP threads for the per-entry QRs (with uniform or per-frequency weights); 0
 % (default): OpenMP's default, @code{OMP_NUM_THREADS} or the number of cores.  The
-% fit is the same, to the last bit, for any number.
+% fit is the same, to the last bit, for any number.  While another program keeps a
+% core busy, 1 is faster (waiting OpenMP threads spin and lose their turn).
 % @end table
 %
 % @var{fit} has @code{poles} (order x 1, ordered by frequency, pairs with the positive

@@ -20,7 +20,9 @@ typedef struct gfst_tf_opts {
     int max_iter; /* at most this many pole relocations (>= 1) */
     double tol;   /* converged when no pole moves by more than tol relative to its size */
     int nthreads; /* OpenMP threads for the per-entry QRs; 0: the OpenMP default.  The
-                   * result does not depend on it (each entry gets the same calls) */
+                   * result does not depend on it (each entry gets the same calls).
+                   * Use 1 while another process keeps a core busy: libgomp's waiting
+                   * threads spin, and each join then waits a time slice */
 } gfst_tf_opts;
 
 /* Defaults: biproper, stable, 30 iterations, tol 1e-10, default threads. */
