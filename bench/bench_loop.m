@@ -27,7 +27,7 @@ function loop = run_case (nm, ns, nc)
   tc = inf;  cc = inf;
   for k = 1:5
     t0 = tic;  c0 = cputime ();
-    r = gfst_simulate (d, tf, dt, 'algebraic', 'solve');
+    [r, st] = gfst_simulate (d, tf, dt, 'algebraic', 'solve');
     tc = min (tc, toc (t0));
     cc = min (cc, cputime () - c0);
   end
@@ -35,11 +35,18 @@ function loop = run_case (nm, ns, nc)
   to = inf;  co = inf;
   for k = 1:3   % best of 3, as for the engine (the machine is shared)
     t0 = tic;  c0 = cputime ();
-    z1 = octave_loop (loop, V, r.wlog, dt, nsteps);
+    z1 = octave_loop (loop, V, r.wlog, dt, nsteps, false);
     to = min (to, toc (t0) * tf / t_oct);
     co = min (co, (cputime () - c0) * tf / t_oct);
   end
   err = max (abs (z1 - r.z1(1:nsteps + 1))) / max (abs (r.z1(1:nsteps + 1)));
+  tfz = inf;
+  for k = 1:3
+    t0 = tic;
+    z1f = octave_loop (loop, V, r.wlog, dt, nsteps, true);
+    tfz = min (tfz, toc (t0) * tf / t_oct);
+  end
+  errf = max (abs (z1f - r.z1(1:nsteps + 1))) / max (abs (r.z1(1:nsteps + 1)));
   lam = gfst_loop_eig (loop, V);
   fprintf ('GFST loop: %d states, %d steps of %g s, at V = %g m/s (max real part of the roots %.3f 1/s)\n', ...
            numel (lam), round (tf / dt), dt, V, max (real (lam)));
@@ -49,6 +56,9 @@ function loop = run_case (nm, ns, nc)
   fprintf ('CPU time (less sensitive to other jobs on the machine): %.3f s vs %.1f s: ratio %.0f\n', ...
            cc, co, co / cc);
   fprintf ('relative difference of z1 over %g s: %.1e\n', t_oct, err);
+  fprintf ('gfst_simulate fused its stages: %d (x'' = A x + B w, assembled at the start)\n', st.fused);
+  fprintf ('for comparison, the same fused algorithm in Octave (closed loop assembled once, then\n');
+  fprintf ('RK4 on it): %.2f s for %g s: ratio %.0f (difference %.1e)\n', tfz, tf, tfz / tc, errf);
 end
 
 function [loop, V] = bench_case (dt, tf, nm, ns, nc)
@@ -75,7 +85,7 @@ end
 % Cp xp + Dp u; aero xa' = Aa xa + Ba Z, fe = Ca xa + Da Z (Z = [z; zd; zdd]);
 % controller xc' = Ac xc + Bc (fe + w), u = Cc xc + Dc (fe + w).  The signals
 % (u, fe) solve [I, -Dc; -Da Dz, I] [u; fe] = [Cc xc + Dc w; Ca xa + Da Cz xp].
-function z1 = octave_loop (loop, V, w, dt, nsteps)
+function z1 = octave_loop (loop, V, w, dt, nsteps, fused)
   P = gfst_sscs_ss (loop.sys, loop.meas);
   s = loop.sys;
   n = numel (s.m);
@@ -91,6 +101,31 @@ function z1 = octave_loop (loop, V, w, dt, nsteps)
   ip = 1:np;  ia = np + (1:na);  ic = np + na + (1:nc);
   x = zeros (np + na + nc, 1);
   z1 = zeros (nsteps + 1, 1);
+  if nargin > 5 && fused
+    % x' = Acl x + Bcl w, columns by the same right-hand side
+    nx = numel (x);
+    Acl = zeros (nx);  Bcl = zeros (nx, n);
+    wk = zeros (n, 1);
+    for j = 1:nx
+      e = zeros (nx, 1);  e(j) = 1;
+      Acl(:, j) = rhs (e);
+    end
+    for j = 1:n
+      wk = zeros (n, 1);  wk(j) = 1;
+      Bcl(:, j) = rhs (x);
+    end
+    for k = 1:nsteps + 1
+      z1(k) = Pm(1, :) * x(1:nm);
+      if k > nsteps
+        break;
+      end
+      bw = Bcl * w(k, :).';
+      k1 = Acl * x + bw;  k2 = Acl * (x + 0.5 * dt * k1) + bw;
+      k3 = Acl * (x + 0.5 * dt * k2) + bw;  k4 = Acl * (x + dt * k3) + bw;
+      x = x + dt / 6 * (k1 + 2 * (k2 + k3) + k4);
+    end
+    return;
+  end
   for k = 1:nsteps + 1
     wk = w(k, :).';
     z1(k) = Pm(1, :) * x(1:nm);

@@ -73,26 +73,26 @@ gfst_status gfst_block_param_scalar(const gfst_block *b, const char *name, doubl
     return GFST_OK;
 }
 
+__attribute__((target_clones("avx2", "default")))
 void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
                  double *restrict y)
 {
-    if ((long)r * c > 256) {
+    if ((long)r * c > 4096) {
         cblas_dgemv(CblasColMajor, CblasNoTrans, r, c, 1.0, A, lda, x, 1, add ? 1.0 : 0.0, y, 1);
-        return;
-    }
-    if (r < 8) {   /* few rows: one dot product per row */
-        for (int i = 0; i < r; i++) {
-            double acc = add ? y[i] : 0.0;
-            for (int j = 0; j < c; j++)
-                acc += A[i + (size_t)lda * j] * x[j];
-            y[i] = acc;
-        }
         return;
     }
     if (!add)
         for (int i = 0; i < r; i++)
             y[i] = 0.0;
-    for (int j = 0; j < c; j++) {
+    /* four columns per pass: y is read and written once per four products */
+    int j = 0;
+    for (; j + 4 <= c; j += 4) {
+        const double *a0 = A + (size_t)lda * j, *a1 = a0 + lda, *a2 = a1 + lda, *a3 = a2 + lda;
+        double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
+        for (int i = 0; i < r; i++)
+            y[i] += (a0[i] * x0 + a1[i] * x1) + (a2[i] * x2 + a3[i] * x3);
+    }
+    for (; j < c; j++) {
         const double *a = A + (size_t)lda * j;
         double v = x[j];
         for (int i = 0; i < r; i++)
@@ -169,6 +169,7 @@ static void free_compiled(gfst_diagram *d)
     free(d->xd);
     free(d->ws);
     gfst_alg_free(d);
+    gfst_fuse_free(d);
     d->order = NULL;
     d->sig = d->x = d->xd = d->ws = NULL;
     d->started = 0;
@@ -726,6 +727,7 @@ void gfst_sim_opts_default(gfst_sim_opts *o)
     o->hmin = 0.0;
     o->t0 = 0.0;
     o->maxsteps = 1000000;
+    o->fuse = 1;
 }
 
 /* Outputs of every block in execution order; discrete blocks only at hits. */
@@ -812,24 +814,35 @@ static gfst_status check_major(gfst_diagram *d, double t, gfst_err *err)
     return GFST_OK;
 }
 
+/* One solver stage at t: outputs (all blocks, or only the sources when fused;
+ * skipped for a stage at the major step, whose outputs are current), then the
+ * derivatives. */
+static void stage(gfst_diagram *d, double t, int at_major, double *dx)
+{
+    if (d->fused) {
+        gfst_fuse_stage(d, t, !at_major, dx);
+        return;
+    }
+    if (!at_major)
+        gfst_eval_outputs(d, t);
+    eval_derivs(d, t, dx);
+}
+
 static void rk4_step(gfst_diagram *d, double t, double h)
 {
     int n = d->nx;
     double *x = d->x, *x0 = d->ws, *k1 = x0 + n, *k2 = k1 + n, *k3 = k2 + n, *k4 = k3 + n;
     memcpy(x0, x, (size_t)n * sizeof *x);
-    eval_derivs(d, t, k1);
+    stage(d, t, 1, k1);
     for (int i = 0; i < n; i++)
         x[i] = x0[i] + 0.5 * h * k1[i];
-    gfst_eval_outputs(d, t + 0.5 * h);
-    eval_derivs(d, t + 0.5 * h, k2);
+    stage(d, t + 0.5 * h, 0, k2);
     for (int i = 0; i < n; i++)
         x[i] = x0[i] + 0.5 * h * k2[i];
-    gfst_eval_outputs(d, t + 0.5 * h);
-    eval_derivs(d, t + 0.5 * h, k3);
+    stage(d, t + 0.5 * h, 0, k3);
     for (int i = 0; i < n; i++)
         x[i] = x0[i] + h * k3[i];
-    gfst_eval_outputs(d, t + h);
-    eval_derivs(d, t + h, k4);
+    stage(d, t + h, 0, k4);
     for (int i = 0; i < n; i++)
         x[i] = x0[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
     d->stats.steps++;
@@ -861,7 +874,7 @@ static gfst_status dp45_interval(gfst_diagram *d, double t, double dt, gfst_err 
     double tend = t + dt, h = d->h > 0.0 ? fmin(d->h, dt) : dt;
     double hmin = d->opts.hmin > 0.0 ? d->opts.hmin : 1e-12 * fmax(dt, fabs(tend));
     long maxsteps = d->opts.maxsteps > 0 ? d->opts.maxsteps : 1000000;
-    eval_derivs(d, t, k[0]);
+    stage(d, t, 1, k[0]);
     while (t < tend - 1e-12 * dt) {
         if (d->stats.steps + d->stats.rejected >= maxsteps)
             return gfst_fail(err, GFST_ENOCONV, "maxsteps",
@@ -878,8 +891,7 @@ static gfst_status dp45_interval(gfst_diagram *d, double t, double dt, gfst_err 
                     acc += dp_a[s][j] * k[j][i];
                 x[i] = x0[i] + hh * acc;
             }
-            gfst_eval_outputs(d, t + dp_c[s] * hh);
-            eval_derivs(d, t + dp_c[s] * hh, k[s]);
+            stage(d, t + dp_c[s] * hh, 0, k[s]);
         }
         /* x now holds the 5th-order solution (stage 7 is evaluated there: FSAL). */
         double e2 = 0.0;
@@ -936,9 +948,12 @@ gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gf
     if (rc)
         return rc;
     rc = gfst_diagram_init_states(d, err);
+    if (rc == GFST_OK)
+        rc = gfst_fuse_setup(d, err);
     if (rc)
         return rc;
     memset(&d->stats, 0, sizeof d->stats);
+    d->stats.fused = d->fused;
     d->k = 0;
     d->h = 0.0;
     major_step(d);

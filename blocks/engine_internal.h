@@ -61,6 +61,11 @@ struct gfst_diagram {
     gfst_alg_group *grp;
     int *grp_of;              /* per block: its group, or -1 */
     double *ws_alg;           /* work vector of the largest group */
+    int fused;                /* stages by one state space (gfst_sim_opts.fuse) */
+    int fuse_nsrc, fuse_nw;
+    int *fuse_src;            /* the source blocks, in execution order */
+    int *fuse_w;              /* signals w that the lti blocks read from sources */
+    double *fuse_M;           /* [A B] (nx x (nx + nw)), then z = [x; w] */
 };
 
 /* The built-in types (blocks/lib_*.c), listed in blocks/registry.c. */
@@ -71,9 +76,10 @@ extern const gfst_block_type gfst_type_constant, gfst_type_step, gfst_type_sine,
     gfst_type_zero_order_hold, gfst_type_transport_delay, gfst_type_logger, gfst_type_sscs,
     gfst_type_rfa_aero;
 
-/* y = A x (+ y when add), A r x c column-major (leading dimension lda): plain
- * loops below ~256 entries, where a BLAS call costs more than the products
- * (measured in bench/bench_blocks.m and bench/bench_loop.m), dgemv above. */
+/* y = A x (+ y when add), A r x c column-major (leading dimension lda): loops
+ * over four columns at a time (AVX2 clone where the CPU has it) below 4096
+ * entries, where a BLAS call costs more than the products (measured in
+ * bench/bench_loop.m), dgemv above. */
 void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
                  double *restrict y);
 
@@ -92,6 +98,11 @@ gfst_status gfst_alg_order(gfst_diagram *d, gfst_err *err);
 gfst_status gfst_alg_setup(gfst_diagram *d, gfst_err *err);
 void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t);
 void gfst_alg_free(gfst_diagram *d);
+
+/* Fused stages (blocks/linearize.c): set up at start when the diagram allows it. */
+gfst_status gfst_fuse_setup(gfst_diagram *d, gfst_err *err);
+void gfst_fuse_stage(gfst_diagram *d, double t, int eval_src, double *dx);
+void gfst_fuse_free(gfst_diagram *d);
 
 gfst_status gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int linearizing, gfst_err *err);
 gfst_status gfst_diagram_init_states(gfst_diagram *d, gfst_err *err);

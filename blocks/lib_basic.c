@@ -307,7 +307,7 @@ static gfst_status gain_jacobian(gfst_block *b, double *A, double *B, double *C,
 }
 const gfst_block_type gfst_type_gain = {
     .name = "gain", .params = gain_params, .configure = gain_configure,
-    .outputs = gain_outputs, .jacobian = gain_jacobian,
+    .outputs = gain_outputs, .jacobian = gain_jacobian, .lti = 1,
 };
 
 /* ---- sum with signs ('+-+'), and product with ops ('**', or '*' and '/' mixed) */
@@ -399,7 +399,7 @@ static gfst_status sum_jacobian(gfst_block *b, double *A, double *B, double *C, 
 const gfst_block_type gfst_type_sum = {
     .name = "sum", .params = sum_params, .configure = sum_configure,
     .propagate = first_known_propagate, .setup = same_width_setup, .outputs = sum_outputs,
-    .jacobian = sum_jacobian,
+    .jacobian = sum_jacobian, .lti = 1,
 };
 
 static const char *const product_params[] = {"ops", NULL};
@@ -495,7 +495,7 @@ static void concat_outputs(gfst_block *b, double t)
 }
 const gfst_block_type gfst_type_mux = {
     .name = "mux", .params = mux_params, .configure = mux_configure, .propagate = mux_propagate,
-    .outputs = concat_outputs, .jacobian = gfst_identity_jacobian,
+    .outputs = concat_outputs, .jacobian = gfst_identity_jacobian, .lti = 1,
 };
 
 static const char *const demux_params[] = {"widths", NULL};
@@ -524,7 +524,7 @@ static gfst_status demux_configure(gfst_block *b, gfst_err *err)
 }
 const gfst_block_type gfst_type_demux = {
     .name = "demux", .params = demux_params, .configure = demux_configure,
-    .outputs = concat_outputs, .jacobian = gfst_identity_jacobian,
+    .outputs = concat_outputs, .jacobian = gfst_identity_jacobian, .lti = 1,
 };
 
 /* ---- saturation: clamp to [lower, upper] (no Jacobian: the engine differentiates) */

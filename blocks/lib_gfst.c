@@ -121,7 +121,7 @@ const gfst_block_type gfst_type_sscs = {
     .name = "sscs", .params = sscs_params, .configure = sscs_configure,
     .init = gfst_block_ss_init, .outputs = gfst_block_ss_outputs,
     .derivatives = gfst_block_ss_derivatives, .terminate = gfst_block_ss_terminate,
-    .jacobian = gfst_block_ss_jacobian,
+    .jacobian = gfst_block_ss_jacobian, .lti = 1,
 };
 
 /* ---- rfa_aero: inputs z_m, zdot_m, zddot_m (nc each), output f_e (nr);
@@ -269,5 +269,5 @@ static void aero_terminate(gfst_block *b)
 const gfst_block_type gfst_type_rfa_aero = {
     .name = "rfa_aero", .params = aero_params, .configure = aero_configure,
     .outputs = aero_outputs, .derivatives = aero_derivatives, .jacobian = aero_jacobian,
-    .terminate = aero_terminate,
+    .terminate = aero_terminate, .lti = 1,
 };

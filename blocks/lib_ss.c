@@ -21,6 +21,10 @@ typedef struct ss_core {
     int *rowptr, *col;
     double *val;
     const double **src;   /* per nonzero: the x or u entry it multiplies (set at init) */
+    /* dense M in bands of rows with one span of nonzero columns (the identity and
+     * Phi_m rows of a modal model touch a few columns only) */
+    int nband;
+    int *band;            /* per band: first row, rows, first column, columns */
     double *x0, *z, *xn;
 } ss_core;
 
@@ -33,6 +37,7 @@ static void ss_free(ss_core *s)
     free(s->col);
     free(s->val);
     free(s->src);
+    free(s->band);
     free(s->x0);
     free(s->z);
     free(s->xn);
@@ -41,6 +46,53 @@ static void ss_free(ss_core *s)
 void gfst_block_ss_terminate(gfst_block *b)
 {
     ss_free(b->data);
+}
+
+/* Bands of consecutive rows of M that share one span of nonzero columns; a row
+ * joins the band above when the wider span costs fewer products than a band of
+ * its own (plus a call's worth, ~16).  Bands never cross row nx (the derivative
+ * and the output products are separate calls). */
+static gfst_status ss_bands(ss_core *s)
+{
+    int R = s->nx + s->ny, K = s->nx + s->nu, nb = 0;
+    s->band = calloc(4 * (size_t)R + 4, sizeof *s->band);
+    if (!s->band)
+        return GFST_ENOMEM;
+    for (int i = 0; i < R; i++) {
+        int lo = 0, nc = 0;   /* this row's span (nc = 0: a zero row) */
+        for (int j = 0; j < K; j++)
+            if (s->M[i + (size_t)R * j] != 0.0) {
+                if (nc == 0)
+                    lo = j;
+                nc = j - lo + 1;
+            }
+        int *cur = s->band + 4 * (nb - 1);
+        if (nb > 0 && i != s->nx) {
+            int mlo = lo, mnc = nc;
+            if (cur[3] > 0 && nc > 0) {
+                int hi = lo + nc > cur[2] + cur[3] ? lo + nc : cur[2] + cur[3];
+                mlo = lo < cur[2] ? lo : cur[2];
+                mnc = hi - mlo;
+            } else if (cur[3] > 0) {
+                mlo = cur[2];
+                mnc = cur[3];
+            }
+            long merged = (long)(cur[1] + 1) * mnc, apart = (long)cur[1] * cur[3] + nc + 16;
+            if (merged <= apart) {
+                cur[1]++;
+                cur[2] = mlo;
+                cur[3] = mnc;
+                continue;
+            }
+        }
+        int *nw = s->band + 4 * nb++;
+        nw[0] = i;
+        nw[1] = 1;
+        nw[2] = lo;
+        nw[3] = nc;
+    }
+    s->nband = nb;
+    return GFST_OK;
 }
 
 gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
@@ -89,6 +141,7 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
         }
     if (x0)
         memcpy(s->x0, x0, (size_t)nx * sizeof *x0);
+    gfst_status rc0;
     size_t nnz = 0;
     for (size_t i = 0; i < (size_t)R * K; i++)
         nnz += s->M[i] != 0.0;
@@ -115,6 +168,8 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
         }
         s->rowptr[R] = p;
     }
+    if (!s->sparse && (rc0 = ss_bands(s)) != GFST_OK)
+        return gfst_fail(err, rc0, b->name, "out of memory");
     if (nx > 1 && nu == 1 && ny == 1) {
         int ok = 1;
         double sup = s->M[0 + (size_t)R * 1];
@@ -167,7 +222,7 @@ gfst_status gfst_block_ss_init(gfst_block *b, gfst_err *err)
 /* out = M(r0 : r0+nr-1, :) * z */
 static void ss_rows(const ss_core *s, int r0, int nr, double *out)
 {
-    int R = s->nx + s->ny, K = s->nx + s->nu;
+    int R = s->nx + s->ny;
     if (nr == 0)
         return;
     if (s->sparse) {
@@ -180,10 +235,17 @@ static void ss_rows(const ss_core *s, int r0, int nr, double *out)
                 acc += v[p] * *src[p];
             out[i] = acc;
         }
-    } else if (K == 0) {
-        memset(out, 0, (size_t)nr * sizeof *out);
     } else {
-        gfst_matvec(nr, K, s->M + r0, R, s->z, 0, out);
+        for (int k = 0; k < s->nband; k++) {
+            const int *bd = s->band + 4 * k;
+            if (bd[0] < r0 || bd[0] >= r0 + nr)
+                continue;   /* bands start and end inside [0, nx) or [nx, R) */
+            double *o = out + (bd[0] - r0);
+            if (bd[3] == 0)
+                memset(o, 0, (size_t)bd[1] * sizeof *o);
+            else
+                gfst_matvec(bd[1], bd[3], s->M + bd[0] + (size_t)R * bd[2], R, s->z + bd[2], 0, o);
+        }
     }
 }
 
@@ -339,7 +401,7 @@ const gfst_block_type gfst_type_state_space = {
     .name = "state_space", .params = ss_params, .configure = state_space_configure,
     .init = gfst_block_ss_init, .outputs = gfst_block_ss_outputs,
     .derivatives = gfst_block_ss_derivatives, .terminate = gfst_block_ss_terminate,
-    .jacobian = gfst_block_ss_jacobian,
+    .jacobian = gfst_block_ss_jacobian, .lti = 1,
 };
 
 const gfst_block_type gfst_type_discrete_state_space = {
@@ -546,7 +608,7 @@ const gfst_block_type gfst_type_transfer_function = {
     .name = "transfer_function", .params = tf_params, .configure = tf_configure,
     .init = gfst_block_ss_init, .outputs = gfst_block_ss_outputs,
     .derivatives = gfst_block_ss_derivatives, .terminate = gfst_block_ss_terminate,
-    .jacobian = gfst_block_ss_jacobian,
+    .jacobian = gfst_block_ss_jacobian, .lti = 1,
 };
 
 const gfst_block_type gfst_type_discrete_transfer_function = {

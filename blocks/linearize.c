@@ -6,6 +6,7 @@
  * loop: Db P is nilpotent),  Y + S w = G (Cb x + S w), hence
  *   A = Ab + Bb P G Cb,  B = Bb P G S,  C = T G Cb,  D = T G S. */
 #include "engine_internal.h"
+#include "blas_threads_internal.h"
 
 #include <cblas.h>
 #include <lapacke.h>
@@ -129,88 +130,36 @@ void gfst_lin_free(gfst_lin *lin)
     memset(lin, 0, sizeof *lin);
 }
 
-gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
-                                   const char *const *outputs, gfst_lin *lin, gfst_err *err)
+/* The blocks' Jacobians stacked and closed (header comment) at time t: blocks
+ * where use[i] (use NULL: all but pure sources and sinks), perturbations w at
+ * the points pin.  Allocates *A (nx x nx), *B (nx x nw) and *Z = G [Cb S]
+ * (nsig x (nx + nw)), the signals' sensitivities to x and w (the signals of
+ * blocks left out are 0, unless they are points). */
+static gfst_status lin_assemble(gfst_diagram *d, double t, const unsigned char *use, int np_in,
+                                const point *pin, double **A, double **B, double **Z, gfst_err *err)
 {
-    if (!d || !lin)
-        return gfst_fail(err, GFST_EARG, "d", "no diagram");
-    memset(lin, 0, sizeof *lin);
-    double dt = d->dt > 0.0 ? d->dt : 1.0;
-    int rc = gfst_diagram_compile(d, dt, 0, 1, err);
-    if (rc)
-        return rc;
-    if ((rc = gfst_diagram_init_states(d, err)))
-        return rc;
-    double t = d->opts.t0;
-    for (int i = 0; i < d->nblk; i++)
-        d->blk[i]->hit = d->blk[i]->period > 0;
-    gfst_eval_outputs(d, t);
-
-    int nx = d->nx, nY = d->nsig, nU = d->nu;
-    /* the chosen points */
-    int np_in = 0, np_out = 0, cap_in = nin, cap_out = nout;
-    if (nin == 0)
-        for (int i = 0; i < d->nblk; i++)
-            if (d->blk[i]->nin == 0 && d->blk[i]->nx == 0)
-                cap_in += d->blk[i]->nout;
-    if (nout == 0)
-        for (int i = 0; i < d->nblk; i++)
-            if (gfst_block_is_logger(d->blk[i]))
-                cap_out++;
-    point *pin = calloc((size_t)cap_in + 1, sizeof *pin), *pout = calloc((size_t)cap_out + 1, sizeof *pout);
-    double *Ab = calloc((size_t)nx * nx + 1, sizeof(double));
-    double *BbP = calloc((size_t)nx * nY + 1, sizeof(double));
-    double *Cb = NULL, *DbP = calloc((size_t)nY * nY + 1, sizeof(double));
-    int *piv = calloc((size_t)nY + 1, sizeof *piv);
-    lin->state_block = calloc((size_t)nx + 1, sizeof *lin->state_block);
-    if (!pin || !pout || !Ab || !BbP || !DbP || !piv || !lin->state_block) {
-        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-        goto done;
-    }
-    for (int k = 0; k < nin && rc == GFST_OK; k++)
-        rc = signal_point(d, inputs[k], &pin[np_in++], err);
-    for (int k = 0; k < nout && rc == GFST_OK; k++)
-        rc = signal_point(d, outputs[k], &pout[np_out++], err);
-    if (rc)
-        goto done;
-    if (nin == 0)
-        for (int i = 0; i < d->nblk; i++) {
-            gfst_block *b = d->blk[i];
-            if (b->nin == 0 && b->nx == 0)
-                for (int j = 0; j < b->nout; j++)
-                    pin[np_in++] = (point){(int)(b->y[j] - d->sig), b->out[j].width};
-        }
-    if (nout == 0)
-        for (int i = 0; i < d->nblk; i++) {
-            gfst_block *b = d->blk[i];
-            if (gfst_block_is_logger(b)) {
-                const gfst_block *s = d->blk[REC(b)->src_blk[0]];
-                pout[np_out++] = (point){(int)(s->y[REC(b)->src_port[0]] - d->sig), b->in[0].width};
-            }
-        }
-    int nw = 0, nz = 0;
+    int nx = d->nx, nY = d->nsig, nw = 0, rc = GFST_OK;
     for (int k = 0; k < np_in; k++)
         nw += pin[k].w;
-    for (int k = 0; k < np_out; k++)
-        nz += pout[k].w;
-    /* Z = [Cb S] (nY x (nx + nw)), overwritten by G [Cb S] */
     int nr = nx + nw;
-    Cb = calloc((size_t)nY * nr + 1, sizeof(double));
-    if (!Cb) {
+    double *Ab = calloc((size_t)nx * nx + 1, sizeof(double));
+    double *BbP = calloc((size_t)nx * nY + 1, sizeof(double));
+    double *DbP = calloc((size_t)nY * nY + 1, sizeof(double));
+    double *Cb = calloc((size_t)nY * nr + 1, sizeof(double));
+    int *piv = calloc((size_t)nY + 1, sizeof *piv);
+    *A = calloc((size_t)nx * nx + 1, sizeof(double));
+    *B = calloc((size_t)nx * nw + 1, sizeof(double));
+    *Z = NULL;
+    if (!Ab || !BbP || !DbP || !Cb || !piv || !*A || !*B) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
         goto done;
     }
-    {
-        int c = nx;
-        for (int k = 0; k < np_in; k++)
-            for (int q = 0; q < pin[k].w; q++, c++)
-                Cb[(pin[k].off + q) + (size_t)nY * c] = 1.0;
-    }
+    for (int c = nx, k = 0; k < np_in; k++)
+        for (int q = 0; q < pin[k].w; q++, c++)
+            Cb[(pin[k].off + q) + (size_t)nY * c] = 1.0;
     for (int i = 0; i < d->nblk && rc == GFST_OK; i++) {
         gfst_block *b = d->blk[i];
-        for (int q = 0; q < b->nx; q++)
-            lin->state_block[REC(b)->x_off + q] = i;
-        if (b->nx == 0 && (b->nout == 0 || b->nin == 0))
+        if (use ? !use[i] : (b->nx == 0 && (b->nout == 0 || b->nin == 0)))
             continue;   /* sources and sinks: nothing depends on x or u */
         int bx = b->nx, bu = REC(b)->nu_tot, by = REC(b)->ny_tot;
         double *jA = calloc((size_t)bx * bx + 1, sizeof(double)), *jB = calloc((size_t)bx * bu + 1, sizeof(double));
@@ -250,7 +199,6 @@ gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *
     }
     if (rc)
         goto done;
-    (void)nU;
     /* (I - Db P) Z = [Cb S] */
     for (size_t i = 0; i < (size_t)nY * nY; i++)
         DbP[i] = -DbP[i];
@@ -264,47 +212,246 @@ gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *
             goto done;
         }
     }
-    lin->nx = nx;
-    lin->nu = nw;
-    lin->ny = nz;
-    lin->A = calloc((size_t)nx * nx + 1, sizeof(double));
-    lin->B = calloc((size_t)nx * nw + 1, sizeof(double));
-    lin->C = calloc((size_t)nz * nx + 1, sizeof(double));
-    lin->D = calloc((size_t)nz * nw + 1, sizeof(double));
-    if (!lin->A || !lin->B || !lin->C || !lin->D) {
+    /* [A B] = [Ab 0] + Bb P Z */
+    memcpy(*A, Ab, (size_t)nx * nx * sizeof(double));
+    if (nx > 0 && nY > 0) {
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nx, nx, nY, 1.0, BbP, nx, Cb, nY, 1.0,
+                    *A, nx);
+        if (nw > 0)
+            cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nx, nw, nY, 1.0, BbP, nx,
+                        Cb + (size_t)nY * nx, nY, 0.0, *B, nx);
+    }
+    *Z = Cb;
+    Cb = NULL;
+done:
+    if (rc) {
+        free(*A);
+        free(*B);
+        *A = *B = NULL;
+    }
+    free(Ab);
+    free(BbP);
+    free(DbP);
+    free(Cb);
+    free(piv);
+    return rc;
+}
+
+gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
+                                   const char *const *outputs, gfst_lin *lin, gfst_err *err)
+{
+    if (!d || !lin)
+        return gfst_fail(err, GFST_EARG, "d", "no diagram");
+    memset(lin, 0, sizeof *lin);
+    double dt = d->dt > 0.0 ? d->dt : 1.0;
+    int rc = gfst_diagram_compile(d, dt, 0, 1, err);
+    if (rc)
+        return rc;
+    if ((rc = gfst_diagram_init_states(d, err)))
+        return rc;
+    double t = d->opts.t0;
+    for (int i = 0; i < d->nblk; i++)
+        d->blk[i]->hit = d->blk[i]->period > 0;
+    gfst_eval_outputs(d, t);
+
+    int nx = d->nx, nY = d->nsig;
+    /* the chosen points */
+    int np_in = 0, np_out = 0, cap_in = nin, cap_out = nout;
+    if (nin == 0)
+        for (int i = 0; i < d->nblk; i++)
+            if (d->blk[i]->nin == 0 && d->blk[i]->nx == 0)
+                cap_in += d->blk[i]->nout;
+    if (nout == 0)
+        for (int i = 0; i < d->nblk; i++)
+            if (gfst_block_is_logger(d->blk[i]))
+                cap_out++;
+    point *pin = calloc((size_t)cap_in + 1, sizeof *pin), *pout = calloc((size_t)cap_out + 1, sizeof *pout);
+    double *Z = NULL;
+    lin->state_block = calloc((size_t)nx + 1, sizeof *lin->state_block);
+    if (!pin || !pout || !lin->state_block) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
         goto done;
     }
-    /* [A B] = [Ab 0] + Bb P Z */
-    memcpy(lin->A, Ab, (size_t)nx * nx * sizeof(double));
-    if (nx > 0 && nY > 0) {
-        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nx, nx, nY, 1.0, BbP, nx, Cb, nY, 1.0,
-                    lin->A, nx);
-        if (nw > 0)
-            cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nx, nw, nY, 1.0, BbP, nx,
-                        Cb + (size_t)nY * nx, nY, 0.0, lin->B, nx);
-    }
-    /* [C D] = T Z */
-    {
-        int r = 0;
-        for (int k = 0; k < np_out; k++)
-            for (int q = 0; q < pout[k].w; q++, r++) {
-                for (int c = 0; c < nx; c++)
-                    lin->C[r + (size_t)nz * c] = Cb[(pout[k].off + q) + (size_t)nY * c];
-                for (int c = 0; c < nw; c++)
-                    lin->D[r + (size_t)nz * c] = Cb[(pout[k].off + q) + (size_t)nY * (nx + c)];
+    for (int k = 0; k < nin && rc == GFST_OK; k++)
+        rc = signal_point(d, inputs[k], &pin[np_in++], err);
+    for (int k = 0; k < nout && rc == GFST_OK; k++)
+        rc = signal_point(d, outputs[k], &pout[np_out++], err);
+    if (rc)
+        goto done;
+    if (nin == 0)
+        for (int i = 0; i < d->nblk; i++) {
+            gfst_block *b = d->blk[i];
+            if (b->nin == 0 && b->nx == 0)
+                for (int j = 0; j < b->nout; j++)
+                    pin[np_in++] = (point){(int)(b->y[j] - d->sig), b->out[j].width};
+        }
+    if (nout == 0)
+        for (int i = 0; i < d->nblk; i++) {
+            gfst_block *b = d->blk[i];
+            if (gfst_block_is_logger(b)) {
+                const gfst_block *s = d->blk[REC(b)->src_blk[0]];
+                pout[np_out++] = (point){(int)(s->y[REC(b)->src_port[0]] - d->sig), b->in[0].width};
             }
+        }
+    int nw = 0, nz = 0;
+    for (int k = 0; k < np_in; k++)
+        nw += pin[k].w;
+    for (int k = 0; k < np_out; k++)
+        nz += pout[k].w;
+    for (int i = 0; i < d->nblk; i++)
+        for (int q = 0; q < d->blk[i]->nx; q++)
+            lin->state_block[REC(d->blk[i])->x_off + q] = i;
+    lin->nx = nx;
+    lin->nu = nw;
+    lin->ny = nz;
+    lin->C = calloc((size_t)nz * nx + 1, sizeof(double));
+    lin->D = calloc((size_t)nz * nw + 1, sizeof(double));
+    if (!lin->C || !lin->D) {
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+        goto done;
     }
+    if ((rc = lin_assemble(d, t, NULL, np_in, pin, &lin->A, &lin->B, &Z, err)))
+        goto done;
+    /* [C D] = T Z */
+    for (int r = 0, k = 0; k < np_out; k++)
+        for (int q = 0; q < pout[k].w; q++, r++) {
+            for (int c = 0; c < nx; c++)
+                lin->C[r + (size_t)nz * c] = Z[(pout[k].off + q) + (size_t)nY * c];
+            for (int c = 0; c < nw; c++)
+                lin->D[r + (size_t)nz * c] = Z[(pout[k].off + q) + (size_t)nY * (nx + c)];
+        }
 done:
     if (rc)
         gfst_lin_free(lin);
     free(pin);
     free(pout);
-    free(Ab);
-    free(BbP);
-    free(Cb);
-    free(DbP);
-    free(piv);
+    free(Z);
     d->started = 0;
     return rc;
+}
+
+/* ---------------------------------------------------------------- fused stages */
+
+void gfst_fuse_free(gfst_diagram *d)
+{
+    free(d->fuse_src);
+    free(d->fuse_w);
+    free(d->fuse_M);
+    d->fuse_src = d->fuse_w = NULL;
+    d->fuse_M = NULL;
+    d->fused = 0;
+}
+
+/* Sources: blocks without states whose inputs all come from sources (found to a
+ * fixed point, any order of the blocks).  The rest must be loggers, or
+ * continuous lti blocks; then x' = A x + B w, w the source signals that the lti
+ * blocks read.  Anything else (a delay, a product of states, a discrete block)
+ * leaves d->fused 0 and the stages block by block. */
+gfst_status gfst_fuse_setup(gfst_diagram *d, gfst_err *err)
+{
+    gfst_fuse_free(d);
+    if (!d->opts.fuse || d->nx == 0)
+        return GFST_OK;
+    int nb = d->nblk, rc = GFST_OK;
+    unsigned char *src = calloc((size_t)nb + 1, 1), *lti = calloc((size_t)nb + 1, 1);
+    int *seen = calloc((size_t)d->nsig + 1, sizeof *seen);
+    point *pin = calloc((size_t)d->nsig + 1, sizeof *pin);
+    double *A = NULL, *B = NULL, *Z = NULL;
+    if (!src || !lti || !seen || !pin) {
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+        goto done;
+    }
+    for (int changed = 1; changed;) {
+        changed = 0;
+        for (int i = 0; i < nb; i++) {
+            gfst_block *b = d->blk[i];
+            if (src[i] || b->nx > 0 || gfst_block_is_logger(b))
+                continue;
+            int ok = 1;
+            for (int k = 0; k < b->nin && ok; k++)
+                ok = src[REC(b)->src_blk[k]];
+            if (ok)
+                src[i] = changed = 1;
+        }
+    }
+    for (int i = 0; i < nb; i++) {
+        const gfst_block *b = d->blk[i];
+        if (src[i] || gfst_block_is_logger(b))
+            continue;
+        if (!b->type->lti || !b->type->jacobian || b->nd > 0 || b->period > 0)
+            goto done;   /* not fusable: block by block */
+        lti[i] = 1;
+    }
+    /* the source signals the lti blocks read, each once */
+    int np = 0, nw = 0;
+    for (int i = 0; i < nb; i++) {
+        const gfst_block *b = d->blk[i];
+        if (!lti[i])
+            continue;
+        for (int k = 0; k < b->nin; k++) {
+            const gfst_block *s = d->blk[REC(b)->src_blk[k]];
+            if (!src[REC(b)->src_blk[k]])
+                continue;
+            int off = (int)(s->y[REC(b)->src_port[k]] - d->sig);
+            if (seen[off])
+                continue;
+            seen[off] = 1;
+            pin[np++] = (point){off, b->in[k].width};
+            nw += b->in[k].width;
+        }
+    }
+    int nthr = gfst_blas_threads_one();
+    rc = lin_assemble(d, d->opts.t0, lti, np, pin, &A, &B, &Z, err);
+    gfst_blas_threads_restore(nthr);
+    if (rc)
+        goto done;
+    int nx = d->nx, ns = 0;
+    for (int i = 0; i < nb; i++)
+        ns += src[i];
+    d->fuse_M = calloc((size_t)nx * (nx + nw) + (size_t)(nx + nw) + 1, sizeof *d->fuse_M);
+    d->fuse_w = calloc((size_t)nw + 1, sizeof *d->fuse_w);
+    d->fuse_src = calloc((size_t)ns + 1, sizeof *d->fuse_src);
+    if (!d->fuse_M || !d->fuse_w || !d->fuse_src) {
+        gfst_fuse_free(d);
+        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+        goto done;
+    }
+    memcpy(d->fuse_M, A, (size_t)nx * nx * sizeof *A);
+    memcpy(d->fuse_M + (size_t)nx * nx, B, (size_t)nx * nw * sizeof *B);
+    for (int k = 0, c = 0; k < np; k++)
+        for (int q = 0; q < pin[k].w; q++)
+            d->fuse_w[c++] = pin[k].off + q;
+    d->fuse_nw = nw;
+    d->fuse_nsrc = 0;
+    for (int i = 0; i < nb; i++)   /* in execution order */
+        if (src[d->order[i]])
+            d->fuse_src[d->fuse_nsrc++] = d->order[i];
+    d->fused = 1;
+done:
+    free(src);
+    free(lti);
+    free(seen);
+    free(pin);
+    free(A);
+    free(B);
+    free(Z);
+    return rc;
+}
+
+/* A fused stage at t: the sources' outputs (when eval_src), then dx = A x + B w. */
+void gfst_fuse_stage(gfst_diagram *d, double t, int eval_src, double *dx)
+{
+    if (eval_src)
+        for (int i = 0; i < d->fuse_nsrc; i++) {
+            gfst_block *b = d->blk[d->fuse_src[i]];
+            if (b->type->outputs && (b->period == 0 || b->hit))
+                b->type->outputs(b, t);
+        }
+    int nx = d->nx, nw = d->fuse_nw;
+    double *z = d->fuse_M + (size_t)nx * (nx + nw);
+    memcpy(z, d->x, (size_t)nx * sizeof *z);
+    for (int c = 0; c < nw; c++)
+        z[nx + c] = d->sig[d->fuse_w[c]];
+    gfst_matvec(nx, nx + nw, d->fuse_M, nx, z, 0, dx);
+    d->stats.rhs_evals++;
 }

@@ -152,6 +152,8 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
         o.atol = gfst_mex_scalar(fn, v, "atol");
     if ((v = gfst_mex_field_opt(prhs[4], "hmin")))
         o.hmin = gfst_mex_scalar(fn, v, "hmin");
+    if ((v = gfst_mex_field_opt(prhs[4], "fuse")))
+        o.fuse = gfst_mex_scalar(fn, v, "fuse") != 0.0;
     if ((v = gfst_mex_field_opt(prhs[4], "maxsteps")))
     {
         double m = gfst_mex_scalar(fn, v, "maxsteps");
@@ -203,11 +205,12 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     if (nlhs > 1) {
         gfst_sim_stats s;
         gfst_diagram_stats(d, &s);
-        const char *sf[] = {"steps", "rejected", "rhs_evals"};
-        mxArray *st = mxCreateStructMatrix(1, 1, 3, sf);
+        const char *sf[] = {"steps", "rejected", "rhs_evals", "fused"};
+        mxArray *st = mxCreateStructMatrix(1, 1, 4, sf);
         mxSetField(st, 0, "steps", mxCreateDoubleScalar((double)s.steps));
         mxSetField(st, 0, "rejected", mxCreateDoubleScalar((double)s.rejected));
         mxSetField(st, 0, "rhs_evals", mxCreateDoubleScalar((double)s.rhs_evals));
+        mxSetField(st, 0, "fused", mxCreateLogicalScalar(s.fused != 0));
         plhs[1] = st;
     }
     mxFree(names);

@@ -69,7 +69,10 @@ typedef struct gfst_port {
  *            the current point, nu/ny the summed input/output widths
  *            (gfst_block_widths), arrays
  *            zeroed by the caller.  Without it the engine differentiates
- *            outputs/derivatives numerically. */
+ *            outputs/derivatives numerically.
+ * lti:       1 when the block is linear and time-invariant (its jacobian is
+ *            exact everywhere and never changes during a run): such blocks may
+ *            be stepped together as one state space (gfst_sim_opts.fuse). */
 typedef struct gfst_block_type {
     const char *name;
     const char *const *params;   /* NULL-terminated accepted parameter names */
@@ -82,6 +85,7 @@ typedef struct gfst_block_type {
     void (*update)(gfst_block *b, double t);
     void (*terminate)(gfst_block *b);
     gfst_status (*jacobian)(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err);
+    unsigned char lti;
 } gfst_block_type;
 
 /* A block instance.  Types read and write the public fields below. */
@@ -200,6 +204,12 @@ typedef struct gfst_sim_opts {
     double hmin;         /* DP45 smallest step (fails below it) */
     double t0;
     long maxsteps;       /* DP45 steps (accepted + rejected) per run; <= 0: 1e6 */
+    /* 1 (default): when every block is a source (no states, inputs only from
+     * sources), a logger, or linear time-invariant (lti), the solver's stages
+     * evaluate the sources and one closed-loop x' = A x + B w, assembled at start
+     * from the blocks' Jacobians (algebraic loops solved); outputs and logging at
+     * the major steps stay block by block.  The same solution to rounding. */
+    int fuse;
 } gfst_sim_opts;
 
 void gfst_sim_opts_default(gfst_sim_opts *o);
@@ -220,6 +230,7 @@ double gfst_diagram_time(const gfst_diagram *d);
 
 typedef struct gfst_sim_stats {
     long steps, rejected, rhs_evals;
+    int fused;   /* 1 when the run's stages were fused (gfst_sim_opts.fuse) */
 } gfst_sim_stats;
 void gfst_diagram_stats(const gfst_diagram *d, gfst_sim_stats *s);
 

@@ -258,19 +258,45 @@ static void test_solved_loop_allocates_nothing(void **state)
     for (size_t i = 0; i < sizeof gl / sizeof gl[0]; i++)
         OK(gfst_diagram_connect(d, gl[i][0], gl[i][1], NULL));
     OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    /* block by block, then fused (sources + one state space): the same records */
+    double *rec[2][2] = {{NULL, NULL}, {NULL, NULL}};
+    long nrec = 0;
+    for (int fuse = 0; fuse < 2; fuse++)
+        for (int solver = 0; solver < 2; solver++) {
+            gfst_sim_opts o;
+            gfst_sim_opts_default(&o);
+            o.solver = solver;
+            o.fuse = fuse;
+            OK(gfst_diagram_start(d, 1e-3, 300, &o, NULL));
+            gfst_sim_stats st;
+            gfst_diagram_stats(d, &st);
+            assert_int_equal(st.fused, fuse);
+            n_alloc = 0;
+            counting = 1;
+            int rc = GFST_OK;
+            for (int k = 0; k < 300 && rc == GFST_OK; k++)
+                rc = gfst_diagram_step(d, NULL);
+            counting = 0;
+            OK(rc);
+            assert_int_equal(n_alloc, 0);
+            int w, dec;
+            const double *y;
+            OK(gfst_diagram_log(d, "zl", &nrec, &w, &dec, &y, NULL));
+            assert_int_equal(nrec, 301);
+            rec[fuse][solver] = malloc((size_t)nrec * w * sizeof *y);
+            assert_non_null(rec[fuse][solver]);
+            memcpy(rec[fuse][solver], y, (size_t)nrec * w * sizeof *y);
+        }
     for (int solver = 0; solver < 2; solver++) {
-        gfst_sim_opts o;
-        gfst_sim_opts_default(&o);
-        o.solver = solver;
-        OK(gfst_diagram_start(d, 1e-3, 300, &o, NULL));
-        n_alloc = 0;
-        counting = 1;
-        int rc = GFST_OK;
-        for (int k = 0; k < 300 && rc == GFST_OK; k++)
-            rc = gfst_diagram_step(d, NULL);
-        counting = 0;
-        OK(rc);
-        assert_int_equal(n_alloc, 0);
+        double dmax = 0.0, ymax = 0.0;
+        for (long k = 0; k < nrec; k++) {
+            dmax = fmax(dmax, fabs(rec[1][solver][k] - rec[0][solver][k]));
+            ymax = fmax(ymax, fabs(rec[0][solver][k]));
+        }
+        assert_true(ymax > 0.0);
+        assert_true(dmax <= (solver == 0 ? 1e-12 : 1e-9) * ymax);
+        free(rec[0][solver]);
+        free(rec[1][solver]);
     }
     gfst_diagram_free(d);
 }
