@@ -34,54 +34,25 @@ outdir = '../out';
 t_all = tic;
 
 % ---- This example's own choices ----------------------------------------------------------
-P = paper_plate ('four');
-k = [0, logspace(-2, log10 (3), 24)]';   % reduced frequencies of the tabulated forces
-nlag = 6;                                % minimum-state lag states of the condensed RFA
-Vb = [300 800];                          % speed bracket of the flutter searches [m/s]
-noise = 1;                               % white noise on each condensed force [N]
+% the plant, its aerodynamics, the ideal loop and the virtual test: paper_plate_loop.m
+% (points paper_plate ('four'), modes 1-4, DLM with the wall image, condensed RFA 6 lags,
+% speed bracket 300-800 m/s, 1 N of noise on each force, stepped sine 1-60 Hz)
 heavy = [5 10];                          % heavier shakers: moving masses times these
 band1 = [10 60];                         % controller 1 (paper)
-order1 = 5;                              % two poles per coupled mode in or near the band
-order2 = 2;                              % and one for the amplifier corners (plate_controllers.m)
-orders = 1:8;                            % controller 1 fitted with these orders
+orders1 = 5:10;                          % controller 1: the lowest of these orders (from two
+rms1 = 0.01;                             % poles per coupled mode and one for the corners) that
+                                         % fits the FRF to 1 % RMS in band, stable (test data only)
+order2 = 2;                              % controller 2: one mode's worth in its 10 Hz band
+orders = 1:10;                           % controller 1 fitted with these orders
 delays = [0 0.1 0.2 0.5 1 2] * 1e-3;     % loop delays [s]
 rates = [1 2 5 10] * 1e3;                % sample rates of the force path [Hz]
-test = struct ('fs', 2048, 'f_steps', 1:0.1:60, 'duration', [1 3], 'amplitude', [0.1 0.3], ...
-               'noise', 0.01, 'seed', 300);   % the virtual stepped sine (paper 3.2)
 paper = [516.7 40.1; 512.7 40.0; 515.8 40.0];   % Table 4: theoretical, controller 1, 2
 % -------------------------------------------------------------------------------------------
 
-% ---- Structure, aerodynamics -------------------------------------------------------------
-fe = gfst_fe_plate (P.corners, P.thick, P.E, P.nu, P.rho, P.nx, P.ny);
-fe = gfst_fe_clamp (fe, 'edge', 1);
-[exc, node_e] = gfst_fe_dof (fe, P.xy_exc);
-fe = gfst_fe_mass (fe, fe.nodes(node_e, :), P.m_sensor);
-[meas, node_m] = gfst_fe_dof (fe, P.xy_meas);
-[M, K] = gfst_fe_matrices (fe);
-mdl = gfst_modal (M, K, max (P.modes_kept), P.zeta);
-aero = gfst_aero_mesh (P.panel);
-W = gfst_fe_interp (fe, mdl.Phi, fe.nodes);
-[~, gaf] = gfst_gaf (aero, P.mach, k, P.b, fe.nodes, W(1:3:end, :), 'sym', P.sym);
-pk = gfst_flutter_pk (mdl, gaf, linspace (Vb(1), Vb(2), 101), P.rho_air);
-[~, cond] = gfst_condensed_aero (aero, P.mach, k, P.b, fe.nodes(node_m, 1:2), fe.nodes(node_e, 1:2), ...
-                                 'sym', P.sym);
-% the condensed generalised force Phi_e' Q_em Phi_m by p-k: what the ideal loop must give
-Pm = mdl.Phi(meas, :);
-Pe = mdl.Phi(exc, :);
-Qc = zeros (size (Pe, 2), size (Pm, 2), numel (k));
-for j = 1:numel (k)
-  Qc(:, :, j) = Pe' * cond.Q(:, :, j) * Pm;
-end
-pkc = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, k, Qc, linspace (Vb(1), Vb(2), 101), P.rho_air, P.b);
-% minimum-state RFA exact at k = 0 and at that flutter point (the RFA's own error would
-% otherwise move the loop's flutter by 1-2 %, more than the controllers do)
-kF = 2 * pi * pkc.ff * P.b / pkc.Vf;
-rfa = gfst_rfa (cond, 'ms', nlag, 'exact_k0', true, 'exact_at', kF);
-opts = {'b', P.b, 'rho', P.rho_air, 'noise', noise};
-gains = ones (size (P.m_c));
-shakers = @(mult) gfst_shaker (mult * P.m_c, P.k_c, P.c_c, gains, 'fa', P.fa);
-sys = gfst_sscs (mdl, shakers (1), exc);
-ideal = gfst_loop (sys, meas, rfa, 'ideal', opts{:});
+L = paper_plate_loop ();
+P = L.P; fe = L.fe; M = L.M; K = L.K; mdl = L.mdl; aero = L.aero; k = L.k; nlag = L.nlag;
+exc = L.exc; meas = L.meas; pk = L.pk; pkc = L.pkc; kF = L.kF; rfa = L.rfa; opts = L.opts;
+shakers = L.shakers; sys = L.sys; ideal = L.ideal; Vb = L.Vb; test = L.test; noise = L.noise;
 t_model = toc (t_all);
 
 fprintf ('Plate: %d x %d MITC4, modes %s (%s Hz); DLM %d boxes with the wall image\n', P.nx, P.ny, ...
@@ -108,10 +79,11 @@ for i = 1:numel (mults)
     Hi(:, :, j) = inv (H(:, :, j));
   end
   c = struct ();
-  c.c1 = gfst_ctrl_decoupling (gfst_tf_fit (f, H, band1, order1));
+  [fit1, order1(i)] = table4_fit_order (f, H, band1, orders1, rms1);
+  c.c1 = gfst_ctrl_decoupling (fit1);
   c.c2 = gfst_ctrl_decoupling (gfst_tf_fit (f, H, band2, order2));
   c.c2p = gfst_ctrl_decoupling (gfst_tf_fit (f, H, band2p, order2));
-  c.inv = gfst_ctrl_inverse_fit (f, Hi, band1, order1);
+  c.inv = gfst_ctrl_inverse_fit (f, Hi, band1, order1(i));
   c.model = gfst_ctrl_model_inverse (s);
   plant{i} = s;
   ctrl{i} = c;
@@ -122,17 +94,17 @@ for i = 1:numel (mults)
   if i == 1
     fH = f; H1 = H; idn1 = idn;
   end
-  if i == 2
-    fH5 = f; H5 = H;
-  end
+  fHs{i} = f; Hs{i} = H;
 end
 fprintf ('Stepped sine per plant: %d steps of 1-60 Hz, %.0f s per shaker run, %g %% noise (FRF error %.2g %%)\n', ...
          numel (fH), idn1.seconds, 100 * test.noise, 100 * idn1.rel_err);
-fprintf ('Controllers (decoupling, corrected Eq. 34): 1 over %d-%d Hz, order %d; 2 over %d-%d Hz (around this\n', ...
-         band1, order1, band2);
+fprintf ('Controllers (decoupling, corrected Eq. 34): 1 over %d-%d Hz, order %s (shakers x%s: the lowest\n', ...
+         band1, mat2str (order1), mat2str (mults));
+fprintf ('order that fits the measured FRF to %g %% RMS in band with a stable controller); 2 over %d-%d Hz (around this\n', ...
+         100 * rms1, band2);
 fprintf ('plate''s %.1f Hz flutter), order %d, and the same over the paper''s 35-45 Hz; inverse fit: %d-%d Hz,\n', ...
          ff, order2, band1);
-fprintf ('order %d; model-based: Eq. 25 with a high-pass at %.2g Hz for the amplifier corner.\n', order1, ...
+fprintf ('order as controller 1; model-based: Eq. 25 with a high-pass at %.2g Hz for the amplifier corner.\n', ...
          ctrl{1}.model.corner);
 fprintf ('Their control effect on the measured FRF in band (worst | |E_ii| - 1 |, |E_ij|; worst arg E_ii):\n');
 fprintf ('%-10s %-26s %-26s %-26s\n', 'shakers', sprintf ('controller 1 (%d-%d Hz)', band1), ...
@@ -201,10 +173,21 @@ fprintf ('time vs eig over the rows: at most %.2g %% in speed, %.2g %% in freque
 
 % model-based inverse without amplifier corners: exactly the ideal loop (the controller's
 % poles cancel the shaker-structure zeros)
-s0 = gfst_sscs (mdl, gfst_shaker (P.m_c, P.k_c, P.c_c, gains), exc);
+s0 = gfst_sscs (mdl, gfst_shaker (P.m_c, P.k_c, P.c_c, ones (size (P.m_c))), exc);
 r0 = table4_flutter (gfst_loop (s0, meas, rfa, gfst_ctrl_model_inverse (s0), opts{:}), Vb, false);
 fprintf ('model-based controller, amplifiers without corner: V %.4f m/s vs ideal %.4f (%.1e)\n', ...
          r0.e.Vf, r_ideal.e.Vf, abs (r0.e.Vf / r_ideal.e.Vf - 1));
+% with the corners, the exact inverse has a pole at s = 0; its high-pass at fc costs
+% a phase of fc / f at the flutter frequency, so the row converges linearly in fc
+fcs = ctrl{1}.model.corner * [1 0.1 0.01];
+dv = zeros (size (fcs));
+for j = 1:numel (fcs)
+  rj = gfst_loop_flutter (gfst_loop (plant{1}, meas, rfa, gfst_ctrl_model_inverse (plant{1}, 'corner', fcs(j)), ...
+                                     opts{:}), Vb, 'method', 'eig');
+  dv(j) = rj.Vf / r_ideal.e.Vf - 1;
+end
+fprintf ('model-based controller, amplifier corners on, high-pass at %s Hz: %s vs the ideal loop\n', ...
+         mat2str (fcs, 2), mat2str (dv, 3));
 
 % ---- Why these points and modes ----------------------------------------------------------
 P3 = paper_plate ();
@@ -224,21 +207,18 @@ fprintf ('Ideal loop on the 4 + 5 points with 8 modes: %s: the points cannot see
 plant_ss = gfst_sscs_ss (sys);
 fprintf ('\nController 1 (decoupling, %d-%d Hz) of several orders (the plant has %d states); eig:\n', band1, ...
          size (plant_ss.A, 1));
-fprintf ('%6s   %-48s   %-48s\n', 'order', 'paper''s shakers: stable, in-band effect, V, f', ...
-         sprintf ('shakers x%g: stable, in-band effect, V, f', mults(2)));
+fprintf ('%6s   %-44s', 'order', 'paper''s shakers: stable, in-band effect, V, f');
+fprintf ('   %-44s', sprintf ('shakers x%g', mults(2)), sprintf ('shakers x%g', mults(3)));
+fprintf ('\n');
 w = warning ('off', 'gfst:unstableController');
 for q = orders
   row = sprintf ('%6d', q);
-  for i = 1:2
-    if i == 1
-      fq = fH; Hq = H1;
-    else
-      fq = fH5; Hq = H5;
-    end
+  for i = 1:numel (mults)
+    fq = fHs{i}; Hq = Hs{i};
     cq = gfst_ctrl_decoupling (gfst_tf_fit (fq, Hq, band1, q));
     em = table4_effect (fq, Hq, cq, band1);
     rq = table4_flutter (gfst_loop (plant{i}, meas, rfa, cq, opts{:}), Vb, false);
-    row = [row, sprintf('   %-3s %7.2f %% %s', ifelse_str (cq.stable, 'yes', 'NO'), 100 * em, table4_vf (rq.e, r_ideal.e))];
+    row = [row, sprintf('   %-3s %6.1f %% %s', ifelse_str (cq.stable, 'yes', 'NO'), 100 * em, table4_vf (rq.e, r_ideal.e))];
   end
   fprintf ('%s\n', row);
 end
