@@ -11,13 +11,8 @@
 #include <omp.h>
 #endif
 
+#include "blas_threads_internal.h"
 #include "gfst/la.h"
-
-/* OpenBLAS's thread count, weak: absent with another BLAS. */
-int openblas_get_num_threads(void);
-void openblas_set_num_threads(int num_threads);
-#pragma weak openblas_get_num_threads
-#pragma weak openblas_set_num_threads
 
 #define IDX(i, j, ld) ((size_t)(i) + (size_t)(ld) * (size_t)(j))
 
@@ -715,9 +710,7 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
         return rc;
     /* The matrices here are too small for OpenBLAS's threads to pay (on a loaded machine
      * they double the CPU time): one thread during the fit, the caller's count restored. */
-    int nblas = openblas_get_num_threads && openblas_set_num_threads ? openblas_get_num_threads() : 1;
-    if (nblas > 1)
-        openblas_set_num_threads(1);
+    int nblas = gfst_blas_threads_one();
     if (poles0)
         memcpy(poles, poles0, (size_t)N * sizeof *poles);
     else
@@ -776,8 +769,7 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
         stats->converged = converged;
     }
 done:
-    if (nblas > 1)
-        openblas_set_num_threads(nblas);
+    gfst_blas_threads_restore(nblas);
     vf_free(&w);
     return rc;
 }
