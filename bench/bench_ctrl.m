@@ -68,16 +68,16 @@ function bench_ctrl ()
   fprintf ('  (best of 7 / 4 interleaved runs; wall clock and process CPU time)\n');
   fprintf ('  gfst_tf_fit (C), 1 thread     wall %7.2f ms   cpu %7.2f ms   rms %.2e  (%d RHP poles)\n', ...
            1e3 * tc(1, :), rms (Hc), nnz (real (fit.poles) >= 0));
-  fprintf ('  gfst_tf_fit (C), %d threads    wall %7.2f ms   cpu %7.2f ms\n', nthr, 1e3 * tc(2, :));
+  fprintf ('  gfst_tf_fit (C), %d thread(s) wall %7.2f ms   cpu %7.2f ms   (OpenMP default)\n', nthr, 1e3 * tc(2, :));
   fprintf ('  plain Octave VF, %d BLAS thr.  wall %7.2f ms   cpu %7.2f ms   rms %.2e  (max pole diff %.1e)\n', ...
            nblas, 1e3 * to, rms (Ho), max (abs (sort_by_freq (po) - fit.poles) ./ abs (fit.poles)));
-  fprintf ('  ratio plain Octave / gfst_tf_fit: wall %.1f x (%d threads), %.1f x (1 thread); cpu %.1f x, %.1f x  target >= 20 x\n', ...
+  fprintf ('  ratio plain Octave / gfst_tf_fit: wall %.1f x (%d thread(s)), %.1f x (1 thread); cpu %.1f x, %.1f x  target >= 20 x\n', ...
            to(1) / tc(2, 1), nthr, to(1) / tc(1, 1), to(2) / tc(2, 2), to(2) / tc(1, 2));
   if isnan (t_i)
     fprintf ('  signal package not installed: invfreqs not measured\n');
   else
-    fprintf ('  invfreqs, 9 SISO entries      cpu %7.2f ms   ratio to gfst_tf_fit (cpu, %d threads) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
-             1e3 * t_i, nthr, t_i / tc(2, 2), e_i, nunst);
+    fprintf ('  invfreqs, 9 SISO entries      cpu %7.2f ms   ratio to gfst_tf_fit (cpu, 1 thread) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
+             1e3 * t_i, t_i / tc(1, 2), e_i, nunst);
   end
 end
 
