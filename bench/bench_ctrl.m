@@ -3,8 +3,8 @@ function bench_ctrl ()
 % gfst_tf_fit (C) against a plain Octave vector fitting of the same algorithm (relaxed
 % VF, QR per entry, the same starting poles, iterations and best-iteration rule) and
 % against invfreqs (signal package) over the nine entries, in the same run.
-% gfst_tf_fit shares its per-entry QRs over OpenMP threads (the default: OMP_NUM_THREADS
-% or the cores) and is timed on one thread and on the default; the plain Octave VF runs
+% gfst_tf_fit can share its per-entry QRs over OpenMP threads (its default is one; 0:
+% OMP_NUM_THREADS or the cores) and is timed on one thread and on the OpenMP default; the plain Octave VF runs
 % with Octave's BLAS threads.  Times are the best of several interleaved runs, as wall
 % clock (tic/toc: what the user waits for, and the only clock that shows threads) and as
 % process CPU time (cputime: the work, less exposed to the other users of a shared

@@ -38,10 +38,11 @@
 % starting poles (order x 1, conjugate pairs adjacent); default: pairs
 % -w/100 +- i w spread evenly over the band (and one real pole when order is odd).
 % @item 'threads'
-% OpenMP threads for the per-entry QRs (with uniform or per-frequency weights); 0
-% (default): OpenMP's default, @code{OMP_NUM_THREADS} or the number of cores.  The
-% fit is the same, to the last bit, for any number.  While another program keeps a
-% core busy, 1 is faster (waiting OpenMP threads spin and lose their turn).
+% OpenMP threads for the per-entry QRs (with uniform or per-frequency weights): 1
+% (default), or 0 for OpenMP's default (@code{OMP_NUM_THREADS} or the number of
+% cores).  The fit is the same, to the last bit, for any number.  Two threads gain
+% about 25 % on an idle machine, but while another program keeps a core busy they
+% are about 9 times slower (waiting OpenMP threads spin and lose their turn).
 % @end table
 %
 % @var{fit} has @code{poles} (order x 1, ordered by frequency, pairs with the positive

@@ -21,7 +21,7 @@
 
 gfst_tf_opts gfst_tf_opts_default(void)
 {
-    gfst_tf_opts o = {.strict = 0, .stable = 1, .max_iter = 30, .tol = 1e-10, .nthreads = 0};
+    gfst_tf_opts o = {.strict = 0, .stable = 1, .max_iter = 30, .tol = 1e-10, .nthreads = 1};
     return o;
 }
 

@@ -19,7 +19,8 @@ typedef struct gfst_tf_opts {
     int stable;   /* 1: reflect unstable poles into the left half plane every iteration */
     int max_iter; /* at most this many pole relocations (>= 1) */
     double tol;   /* converged when no pole moves by more than tol relative to its size */
-    int nthreads; /* OpenMP threads for the per-entry QRs; 0: the OpenMP default.  The
+    int nthreads; /* OpenMP threads for the per-entry QRs (default 1; 0: the OpenMP
+                   * default; 2 gains ~25 % on an idle 2-core machine only).  The
                    * result does not depend on it (each entry gets the same calls).
                    * Use 1 while another process keeps a core busy: libgomp's waiting
                    * threads spin, and each join then waits a time slice */

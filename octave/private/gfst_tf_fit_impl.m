@@ -21,7 +21,7 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   end
   gfst_check (fn, 'order', order, 'real', 'scalar', 'integer', 'positive');
   o = gfst_opts (fn, struct ('proper', 'biproper', 'stable', true, 'iterations', 30, ...
-                             'tol', 1e-10, 'weights', 'uniform', 'poles', [], 'threads', 0), args);
+                             'tol', 1e-10, 'weights', 'uniform', 'poles', [], 'threads', 1), args);
   gfst_check (fn, 'proper', o.proper, 'string');
   if ~any (strcmpi (o.proper, {'biproper', 'strict'}))
     error ('gfst:badValue', '%s: proper must be ''biproper'' or ''strict'' (got ''%s'')', fn, o.proper);
