@@ -72,9 +72,10 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
                 gfst_mex_error(fn, "gfst:badSize", "poles must have order (%d) elements", N);
             p0 = gfst_mex_complex_copy(fn, prhs[6], "poles", mxGetM(prhs[6]), GFST_ANY);
         }
-        const double *ov = gfst_mex_real(fn, prhs[7], "opts", 1, 5);
+        const double *ov = gfst_mex_real(fn, prhs[7], "opts", 1, 6);
         gfst_tf_opts o = {.strict = ov[0] != 0.0, .stable = ov[1] != 0.0,
-                          .max_iter = (int)ov[2], .tol = ov[3], .nthreads = (int)ov[4]};
+                          .max_iter = (int)ov[2], .tol = ov[3], .nthreads = (int)ov[4],
+                          .sigma_qr = ov[5] != 0.0};
         size_t Nz = N > 0 ? (size_t)N : 0;
         double complex *poles, *res;
         double *D, *st;

@@ -12,9 +12,14 @@
 % H(s) ~ D + sum_k residues(:,:,k) / (s - poles(k)),   s = 2 pi i f
 % @end example
 % Method: vector fitting with relaxation (Gustavsen and Semlyen 1999; Gustavsen 2006)
-% with the fast QR per entry of Deschrijver et al. (2008), in C over LAPACK (with
-% weights common to all entries, the reflectors of the shared residue columns are
-% computed once for all entries: the same result with less work).  Each
+% with the fast QR per entry of Deschrijver et al. (2008), in C over LAPACK.  With
+% weights common to all entries (uniform or per frequency) the pole-relocation least
+% squares is by default solved from its normal equations, built for all entries with
+% one matrix product and refined against residuals computed through the QR of the
+% residue columns until the correction is below 1e-10 (corrected semi-normal equations,
+% Bjorck 1996): the least-squares solution of the per-entry QRs to rounding, at about
+% half the work; the QRs take over in a relocation where the normal equations are
+% singular (more poles than the data hold).  Each
 % iteration relocates the poles to the zeros of the weighting function sigma; unstable
 % poles are reflected into the left half plane (@code{'stable'}).  The residues and
 % @code{D} follow from a linear least squares with the poles.  When the order is too low
@@ -43,6 +48,11 @@
 % cores).  The fit is the same, to the last bit, for any number.  Two threads gain
 % about 25 % on an idle machine, but while another program keeps a core busy they
 % are about 9 times slower (waiting OpenMP threads spin and lose their turn).
+% @item 'sigma'
+% how each relocation's least squares is solved: @code{'normal'} (default; the refined
+% normal equations where the weights are common to all entries, the QRs elsewhere) or
+% @code{'qr'} (the entries' QRs always, the reference route).  Both give the same fit
+% to rounding (poles to about 1e-12 relative).
 % @end table
 %
 % @var{fit} has @code{poles} (order x 1, ordered by frequency, pairs with the positive
@@ -97,6 +107,20 @@ end
 %! assert (max (abs (Hf(:) - Ht(:))) / max (abs (Ht(:))) < 1e-10);
 %! assert (fit.D, Dt, 1e-8);
 %! assert (fit.rms < 1e-10);
+
+%!test
+%! % the two routes of the relocation least squares give the same fit; the normal
+%! % equations also where the QRs must take over (14 poles for a 12-pole system)
+%! Hn = H .* (1 + 0.01 * sin (reshape (1:numel (H), size (H))));
+%! for ord = [8 12 14]
+%!   a = gfst_tf_fit (f, Hn, [1 60], ord, 'sigma', 'normal', 'iterations', 8, 'tol', 0);
+%!   b = gfst_tf_fit (f, Hn, [1 60], ord, 'sigma', 'qr', 'iterations', 8, 'tol', 0);
+%!   assert (a.poles, b.poles, 1e-9 * max (abs (b.poles)));
+%!   assert (a.rms, b.rms, 1e-9 * b.rms);
+%! end
+%! a = gfst_tf_fit (f, H, [1 60], 14, 'sigma', 'normal', 'iterations', 5, 'tol', 0);
+%! b = gfst_tf_fit (f, H, [1 60], 14, 'sigma', 'qr', 'iterations', 5, 'tol', 0);
+%! assert (a.rms < 1e-9 && b.rms < 1e-9);
 
 %!test
 %! % the real state space equals the pole-residue form (plain Octave)
@@ -185,3 +209,5 @@ end
 %!error id=gfst:badArgCount gfst_tf_fit (f, H, [1 60])
 %!error <threads must not be negative> gfst_tf_fit (f, H, [1 60], 4, 'threads', -1)
 %!error <threads must hold integers> gfst_tf_fit (f, H, [1 60], 4, 'threads', 1.5)
+%!error <sigma must be 'normal' or 'qr'> gfst_tf_fit (f, H, [1 60], 4, 'sigma', 'lu')
+%!error <sigma must be a string> gfst_tf_fit (f, H, [1 60], 4, 'sigma', 1)

@@ -4,6 +4,7 @@
 
 #include <cblas.h>
 #include <lapacke.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,9 +20,30 @@
 /* Below this |d~| the relaxed sigma is degenerate; re-solve with sigma(inf) = 1. */
 #define VF_DTILDE_MIN 1e-8
 
+/* Frequencies per block of the sigma columns in sigma_gram (a block of 9 entries and
+ * 20 poles, 2 x 64 x 189 doubles, stays in L2) */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(GFST_NO_TARGET_CLONES)
+#define CTRL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define CTRL_CLONES
+#endif
+
+#ifndef VF_KBLOCK
+#define VF_KBLOCK 64
+#endif
+#ifndef VF_SLICES
+#define VF_SLICES 4
+#endif
+
+/* sigma_gram refines its solution until the relative correction is below this */
+#define VF_REFINE_TOL 1e-10
+
+/* sigma_gram is given up after this many failures in a row */
+#define VF_GRAM_TRIES 2
+
 gfst_tf_opts gfst_tf_opts_default(void)
 {
-    gfst_tf_opts o = {.strict = 0, .stable = 1, .max_iter = 30, .tol = 1e-10, .nthreads = 1};
+    gfst_tf_opts o = {.strict = 0, .stable = 1, .max_iter = 30, .tol = 1e-10, .nthreads = 1, .sigma_qr = 0};
     return o;
 }
 
@@ -215,6 +237,8 @@ static gfst_status check_fit_args(int no, int ni, int nf, const double *f_hz, co
 /* Workspace of one fit, sized once. */
 typedef struct vf_work {
     int K, N, Ne, Nc, ncol, nth;
+    int gram; /* > 0: try sigma_gram first (the failures in a row it may still have) */
+    int nnormal; /* relocations solved by sigma_gram */
     double complex *s, *Phi, *pnew, *pbest, *Hf, *WH;
     double *M, *X, *Tq, *work, *AA, *AA0, *bb, *scale, *Z, *wr, *wi, *bvec, *wk;
     double *V, *Tv;    /* the reflectors of [Phi_w, 1_w] as full matrices: 2K x Nc, Nc x Nc */
@@ -222,6 +246,10 @@ typedef struct vf_work {
     size_t tws;
     int *einfo;
     double hn2; /* sum |W H|^2 */
+    /* the normal-equation route of the sigma step (common weights; see sigma_gram) */
+    double *Q1, *Tall, *Bw, *Nm, *Ns, *Zr, *Zt, *gs, *rr, *gv, *yv, *dy, *somega;
+    double *Phis, *whs, *ua, *tpart; /* [Phi, 1] and w h (2K x N+1, 2K x Ne), 2 x 2K scratch */
+    void *gblock; /* the one allocation behind them */
     int *kind;
     lapack_int lwork, elwork;
     double *ework; /* dgeev's */
@@ -272,6 +300,7 @@ static void vf_free(vf_work *w)
     free(w->tw);
     free(w->esse);
     free(w->einfo);
+    free(w->gblock);
 }
 
 static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int common, int nth,
@@ -325,12 +354,47 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
     /* scratch of ls_qr's dgemqrt: (columns of Q) x (right-hand sides, at most Ne) */
     w->lwork = (lapack_int)w->ncol * Ne;
     if (common) {
-        w->X = malloc((size_t)2 * K * Ne * (N + 1) * sizeof *w->X);
+        /* the QR route's sigma columns, or sigma_gram's slices of blocks */
+        size_t nx = (size_t)Ne * (N + 1) * (K > VF_SLICES * VF_KBLOCK ? 2 * (size_t)K : 2 * VF_SLICES * VF_KBLOCK);
+        w->X = malloc(nx * sizeof *w->X);
         w->V = malloc((size_t)2 * K * w->Nc * sizeof *w->V);
         w->Tv = malloc((size_t)w->Nc * w->Nc * sizeof *w->Tv);
-        if (!w->X || !w->V || !w->Tv) {
+        /* one block for the normal-equation route's arrays */
+        size_t N1 = (size_t)N + 1, K2 = 2 * (size_t)K, nc = (size_t)w->Nc;
+        size_t nd = K2 * nc + nc * Ne * N1 + K2 * N1 + 2 * N1 * N1 + K2 * Ne + nc * Ne +
+                    5 * N1 + K + K2 * N1 + K2 * Ne + 2 * K2 + VF_SLICES * nc * Ne * N1;
+        w->gblock = malloc(nd * sizeof(double));
+        if (!w->X || !w->V || !w->Tv || !w->gblock) {
             vf_free(w);
             return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
+        }
+        w->Q1 = w->gblock;
+        w->Tall = w->Q1 + K2 * nc;
+        w->Bw = w->Tall + nc * Ne * N1;
+        w->Nm = w->Bw + K2 * N1;
+        w->Ns = w->Nm + N1 * N1;
+        w->Zr = w->Ns + N1 * N1;
+        w->Zt = w->Zr + K2 * Ne;
+        w->gs = w->Zt + nc * Ne;
+        w->rr = w->gs + N1;
+        w->gv = w->rr + N1;
+        w->yv = w->gv + N1;
+        w->dy = w->yv + N1;
+        w->somega = w->dy + N1;
+        w->Phis = w->somega + K;
+        w->whs = w->Phis + K2 * N1;
+        w->ua = w->whs + K2 * Ne;
+        w->tpart = w->ua + 2 * K2;
+        for (int e = 0; e < Ne; e++)
+            for (int k = 0; k < K; k++) {
+                w->whs[IDX(k, e, K2)] = creal(w->WH[k + (size_t)K * e]);
+                w->whs[IDX(K + k, e, K2)] = cimag(w->WH[k + (size_t)K * e]);
+            }
+        for (int k = 0; k < K; k++) {
+            double a = 0.0;
+            for (int e = 0; e < Ne; e++)
+                a += creal(w->WH[k + (size_t)K * e] * conj(w->WH[k + (size_t)K * e]));
+            w->somega[k] = sqrt(a);
         }
     }
     /* per thread: with common weights two Nc x (N + 1) products and dgeqrt's T and work,
@@ -433,6 +497,60 @@ static gfst_status r22_per_entry(vf_work *w, const double *W, double *sse, gfst_
     return r22_sum(w, sse, err);
 }
 
+/* With common weights: the QR (dgeqrt3) of the residue columns A1 = [Phi_w, 1_w] (real
+ * and imaginary rows) into w->M, its reflectors written out in full, Q = I - V T V' with
+ * V (2K x Nc) unit lower trapezoidal in w->V and T (Nc x Nc) upper triangular in w->Tv,
+ * so that products with Q are plain dgemm (no OpenBLAS buffer, whose lock threads would
+ * contend for in dgemqrt's dtrmm).  Returns LAPACK's info. */
+static int residue_reflectors(vf_work *w)
+{
+    const int K = w->K, N = w->N, Nc = w->Nc, K2 = 2 * K;
+    double *A1 = w->M;
+    for (int n = 0; n < N; n++) {
+        const double complex *ph = w->Phi + (size_t)K * n;
+        double *vr = A1 + IDX(0, n, K2);
+        for (int k = 0; k < K; k++) {
+            vr[k] = w->wk[k] * creal(ph[k]);
+            vr[K + k] = w->wk[k] * cimag(ph[k]);
+        }
+    }
+    if (Nc > N)
+        for (int k = 0; k < K; k++) {
+            A1[IDX(k, N, K2)] = w->wk[k];
+            A1[IDX(K + k, N, K2)] = 0.0;
+        }
+    lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, Nc, A1, K2, w->Tv, Nc);
+    for (int j = 0; j < Nc; j++) {
+        double *v = w->V + IDX(0, j, K2);
+        for (int i = 0; i < j; i++)
+            v[i] = 0.0;
+        v[j] = 1.0;
+        memcpy(v + j + 1, A1 + IDX(j + 1, j, K2), (size_t)(K2 - j - 1) * sizeof *v);
+        for (int i = j + 1; i < Nc; i++)
+            w->Tv[IDX(i, j, Nc)] = 0.0;
+    }
+    return (int)info;
+}
+
+/* Entry e's sigma columns X_e = -diag(w h_e) [Phi, 1] (real and imaginary rows) into
+ * columns e (N + 1) .. of w->X. */
+static void sigma_columns(vf_work *w, int e)
+{
+    const int K = w->K, N = w->N, N1 = N + 1, K2 = 2 * K;
+    const double complex *wh = w->WH + (size_t)K * e;
+    for (int n = 0; n < N; n++) {
+        const double complex *ph = w->Phi + (size_t)K * n;
+        double *ur = w->X + IDX(0, e * N1 + n, K2);
+        for (int k = 0; k < K; k++)
+            neg_cmul(wh[k], ph[k], ur + k, ur + K + k);
+    }
+    double *hr = w->X + IDX(0, e * N1 + N, K2);
+    for (int k = 0; k < K; k++) {
+        hr[k] = -creal(wh[k]);
+        hr[K + k] = -cimag(wh[k]);
+    }
+}
+
 /* The same R22 blocks when the weights are common to all entries: the residue columns
  * [Phi_w, 1_w] are then the same for every entry, so their Householder reflectors are
  * computed once (dgeqrt3) and applied to each entry's sigma columns (dgemqrt); each entry
@@ -444,54 +562,15 @@ static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
 {
     const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
     const int rows = Ne * N1 + 1;
-    double *A1 = w->M, *X = w->X;
+    double *X = w->X;
     lapack_int info1 = 0;
 #pragma omp parallel num_threads(w->nth) if (w->nth > 1)
     {
 #pragma omp single nowait
-        {
-            for (int n = 0; n < N; n++) {
-                const double complex *ph = w->Phi + (size_t)K * n;
-                double *vr = A1 + IDX(0, n, K2);
-                for (int k = 0; k < K; k++) {
-                    vr[k] = w->wk[k] * creal(ph[k]);
-                    vr[K + k] = w->wk[k] * cimag(ph[k]);
-                }
-            }
-            if (Nc > N)
-                for (int k = 0; k < K; k++) {
-                    A1[IDX(k, N, K2)] = w->wk[k];
-                    A1[IDX(K + k, N, K2)] = 0.0;
-                }
-            info1 = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, Nc, A1, K2, w->Tv, Nc);
-            /* Q = I - V T V' with V unit lower trapezoidal, T upper triangular, written out
-             * in full so that Q' X_e takes three dgemm (no OpenBLAS buffer, whose lock
-             * the threads would contend for in dgemqrt's dtrmm) */
-            for (int j = 0; j < Nc; j++) {
-                double *v = w->V + IDX(0, j, K2);
-                for (int i = 0; i < j; i++)
-                    v[i] = 0.0;
-                v[j] = 1.0;
-                memcpy(v + j + 1, A1 + IDX(j + 1, j, K2), (size_t)(K2 - j - 1) * sizeof *v);
-                for (int i = j + 1; i < Nc; i++)
-                    w->Tv[IDX(i, j, Nc)] = 0.0;
-            }
-        }
+        info1 = residue_reflectors(w);
 #pragma omp for schedule(dynamic, 1) nowait
-        for (int e = 0; e < Ne; e++) {
-            const double complex *wh = w->WH + (size_t)K * e;
-            for (int n = 0; n < N; n++) {
-                const double complex *ph = w->Phi + (size_t)K * n;
-                double *ur = X + IDX(0, e * N1 + n, K2);
-                for (int k = 0; k < K; k++)
-                    neg_cmul(wh[k], ph[k], ur + k, ur + K + k);
-            }
-            double *hr = X + IDX(0, e * N1 + N, K2);
-            for (int k = 0; k < K; k++) {
-                hr[k] = -creal(wh[k]);
-                hr[K + k] = -cimag(wh[k]);
-            }
-        }
+        for (int e = 0; e < Ne; e++)
+            sigma_columns(w, e);
 #pragma omp barrier
 #ifdef _OPENMP
         double *tw = w->tw + w->tws * (size_t)omp_get_thread_num();
@@ -533,6 +612,213 @@ static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
     return r22_sum(w, sse, err);
 }
 
+/* One block of kc frequencies of the sigma columns, X_e = -diag(w h_e) [Phi, 1], real
+ * rows then imaginary rows (2 kc x Ne (N + 1), leading dimension 2 kc), from wh and ph
+ * (2K rows: real then imaginary parts) starting at the block's first frequency.  Cloned
+ * for AVX2 (no FMA contraction in C11 mode: the same round-off on every machine). */
+CTRL_CLONES
+static void sigma_block(int K, int Ne, int N1, int kc, const double *restrict wh,
+                        const double *restrict ph, double *restrict xb)
+{
+    const int K2 = 2 * K, ld = 2 * kc;
+    for (int e = 0; e < Ne; e++) {
+        const double *hr = wh + IDX(0, e, K2), *hi = hr + K;
+        for (int n = 0; n < N1; n++) {
+            const double *pr = ph + IDX(0, n, K2), *pi = pr + K;
+            double *xr = xb + IDX(0, e * N1 + n, ld), *xi = xr + kc;
+#pragma omp simd
+            for (int k = 0; k < kc; k++) {
+                xr[k] = hi[k] * pi[k] - hr[k] * pr[k];
+                xi[k] = -(hr[k] * pi[k] + hi[k] * pr[k]);
+            }
+        }
+    }
+}
+
+/* S x for the normal-equation route: w->Zr(:, e) = P X_e x (P = I - Q1 Q1', the
+ * projection off the residue columns), with X_e x = -w h_e u, u = [Phi, 1] x. */
+static void sigma_apply(vf_work *w, const double *x)
+{
+    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, K2 = 2 * K;
+    const double *ur = w->ua, *ui = w->ua + K;
+    cblas_dgemv(CblasColMajor, CblasNoTrans, K2, N + 1, 1.0, w->Phis, K2, x, 1, 0.0, w->ua, 1);
+    for (int e = 0; e < Ne; e++) {
+        const double *hr = w->whs + IDX(0, e, K2), *hi = hr + K;
+        double *zr = w->Zr + IDX(0, e, K2), *zi = zr + K;
+        #pragma omp simd
+        for (int k = 0; k < K; k++) {
+            zr[k] = hi[k] * ui[k] - hr[k] * ur[k];
+            zi[k] = -(hr[k] * ui[k] + hi[k] * ur[k]);
+        }
+    }
+    /* Q1' X_e x = T_e x: the products with Q1' are known already */
+    for (int e = 0; e < Ne; e++)
+        cblas_dgemv(CblasColMajor, CblasNoTrans, Nc, N + 1, 1.0, w->Tall + IDX(0, e * (N + 1), Nc),
+                    Nc, x, 1, 0.0, w->Zt + IDX(0, e, Nc), 1);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, Ne, Nc, -1.0, w->Q1, K2, w->Zt,
+                Nc, 1.0, w->Zr, K2);
+}
+
+/* g = sum_e X_e' z_e for z_e = w->Zr(:, e): -[Phi, 1]' (sum_e conj(w h_e) z_e) in real
+ * and imaginary rows. */
+static void sigma_adjoint(vf_work *w, double *g)
+{
+    const int K = w->K, N = w->N, Ne = w->Ne, K2 = 2 * K;
+    double *ar = w->ua + K2, *ai = ar + K;
+    memset(ar, 0, (size_t)K2 * sizeof *ar);
+    for (int e = 0; e < Ne; e++) {
+        const double *hr = w->whs + IDX(0, e, K2), *hi = hr + K;
+        const double *zr = w->Zr + IDX(0, e, K2), *zi = zr + K;
+        #pragma omp simd
+        for (int k = 0; k < K; k++) {
+            ar[k] += hr[k] * zr[k] + hi[k] * zi[k];
+            ai[k] += hr[k] * zi[k] - hi[k] * zr[k];
+        }
+    }
+    cblas_dgemv(CblasColMajor, CblasTrans, K2, N + 1, -1.0, w->Phis, K2, ar, 1, 0.0, g, 1);
+}
+
+/* The relaxed sigma step by the normal equations of the stacked blocks, for common
+ * weights: sum_e R22_e' R22_e = sum_e X_e' P X_e = G - sum_e T_e' T_e with
+ * G = sum_e X_e' X_e = Re([Phi, 1]^H diag(sum_e |w h_e|^2) [Phi, 1]) (one Gram for all
+ * entries) and T_e = Q1' X_e (one dgemm for all entries): about a third of the work of
+ * the QRs of the entries' trailing blocks.  The normal equations lose accuracy (they
+ * square the condition number, and G - T'T cancels), so the solution is refined with
+ * residuals computed through P itself (corrected semi-normal equations, Bjorck 1996,
+ * section 6.6.5) until the correction is at rounding level: the least-squares solution
+ * of the QR route to its accuracy.  Returns 0 with ct (N) and *dt, or 1 when this route
+ * does not apply (Cholesky fails, the refinement stalls, or d~ is degenerate): the caller
+ * then takes the QR route.  *sse as r22_common's, from explicit residuals. */
+static int sigma_gram(vf_work *w, double *sse, double *ct, double *dt)
+{
+    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
+    const int NN = Ne * N1;
+    if (residue_reflectors(w) != 0)
+        return 1;
+    for (int n = 0; n <= N; n++) {
+        const double complex *ph = w->Phi + (size_t)K * n;
+        double *b = w->Phis + IDX(0, n, K2);
+        for (int k = 0; k < K; k++) {
+            b[k] = n < N ? creal(ph[k]) : 1.0;
+            b[K + k] = n < N ? cimag(ph[k]) : 0.0;
+        }
+    }
+    /* Q1 = the first Nc columns of I - V T V' = E - V (T V1'), V1 = V(0:Nc-1, :) */
+    double *TV = w->Ns; /* Nc x Nc scratch (Nc <= N1) */
+    for (int j = 0; j < Nc; j++)
+        memcpy(TV + IDX(0, j, Nc), w->Tv + IDX(0, j, Nc), (size_t)Nc * sizeof *TV);
+    cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, Nc, Nc, 1.0, w->V,
+                K2, TV, Nc);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, Nc, Nc, -1.0, w->V, K2, TV, Nc,
+                0.0, w->Q1, K2);
+    for (int j = 0; j < Nc; j++)
+        w->Q1[IDX(j, j, K2)] += 1.0;
+    /* T_all = Q1' X_all by blocks of VF_KBLOCK frequencies, each block of X_all formed
+     * just before its product so that it is still in cache (X_all whole is
+     * 2K x Ne (N + 1)).  The blocks go in VF_SLICES fixed slices, each summed into its own
+     * partial T, the partials then summed in slice order: the same sums for any number of
+     * threads. */
+    const int nblk = (K + VF_KBLOCK - 1) / VF_KBLOCK;
+#pragma omp parallel for num_threads(w->nth) if (w->nth > 1) schedule(static, 1)
+    for (int sl = 0; sl < VF_SLICES; sl++) {
+        double *xb = w->X + (size_t)sl * 2 * VF_KBLOCK * NN, *part = w->tpart + (size_t)sl * Nc * NN;
+        int b0 = sl * nblk / VF_SLICES, b1 = (sl + 1) * nblk / VF_SLICES;
+        if (b0 == b1)
+            memset(part, 0, (size_t)Nc * NN * sizeof *part);
+        for (int b = b0; b < b1; b++) {
+            int k0 = b * VF_KBLOCK, kc = K - k0 < VF_KBLOCK ? K - k0 : VF_KBLOCK, ld = 2 * kc;
+            sigma_block(K, Ne, N1, kc, w->whs + k0, w->Phis + k0, xb);
+            cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, NN, kc, 1.0, w->Q1 + k0, K2,
+                        xb, ld, b > b0 ? 1.0 : 0.0, part, Nc);
+            cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, NN, kc, 1.0,
+                        w->Q1 + K + k0, K2, xb + kc, ld, 1.0, part, Nc);
+        }
+    }
+    memcpy(w->Tall, w->tpart, (size_t)Nc * NN * sizeof *w->Tall);
+    for (int sl = 1; sl < VF_SLICES; sl++)
+        cblas_daxpy(Nc * NN, 1.0, w->tpart + (size_t)sl * Nc * NN, 1, w->Tall, 1);
+    /* residue-fit errors P w h_e, explicitly (no cancellation) */
+    for (int e = 0; e < Ne; e++) {
+        for (int k = 0; k < K; k++) {
+            w->Zr[IDX(k, e, K2)] = -creal(w->WH[k + (size_t)K * e]);
+            w->Zr[IDX(K + k, e, K2)] = -cimag(w->WH[k + (size_t)K * e]);
+        }
+        memcpy(w->Zt + IDX(0, e, Nc), w->Tall + IDX(0, e * N1 + N, Nc), (size_t)Nc * sizeof *w->Zt);
+    }
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, Ne, Nc, -1.0, w->Q1, K2, w->Zt, Nc,
+                1.0, w->Zr, K2);
+    *sse = cblas_ddot(K2 * Ne, w->Zr, 1, w->Zr, 1);
+    /* G into Nm (upper triangle), then - T_e' T_e */
+    for (int n = 0; n <= N; n++)
+        for (int k = 0; k < K; k++) {
+            w->Bw[IDX(k, n, K2)] = w->somega[k] * w->Phis[IDX(k, n, K2)];
+            w->Bw[IDX(K + k, n, K2)] = w->somega[k] * w->Phis[IDX(K + k, n, K2)];
+        }
+    cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, N1, K2, 1.0, w->Bw, K2, 0.0, w->Nm, N1);
+    for (int e = 0; e < Ne; e++)
+        cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, N1, Nc, -1.0, w->Tall + IDX(0, e * N1, Nc),
+                    Nc, 1.0, w->Nm, N1);
+    /* the relaxation row, as in vf_relocate's QR route */
+    double scl = sqrt(w->hn2) / K, bK = scl * K;
+    for (int n = 0; n < N; n++) {
+        double sum = 0.0;
+        for (int k = 0; k < K; k++)
+            sum += creal(w->Phi[IDX(k, n, K)]);
+        w->rr[n] = scl * sum;
+    }
+    w->rr[N] = bK;
+    cblas_dsyr(CblasColMajor, CblasUpper, N1, 1.0, w->rr, 1, w->Nm, N1);
+    /* column scaling (the QR route's), Cholesky of the scaled matrix */
+    for (int c = 0; c < N1; c++) {
+        if (!(w->Nm[IDX(c, c, N1)] > 0.0))
+            return 1;
+        w->gs[c] = 1.0 / sqrt(w->Nm[IDX(c, c, N1)]);
+    }
+    for (int j = 0; j < N1; j++)
+        for (int i = 0; i <= j; i++)
+            w->Ns[IDX(i, j, N1)] = w->gs[i] * w->Nm[IDX(i, j, N1)] * w->gs[j];
+    if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', N1, w->Ns, N1) != 0)
+        return 1;
+    for (int c = 0; c < N1; c++)
+        w->yv[c] = w->gs[c] * w->rr[c] * bK;
+    if (LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'U', N1, 1, w->Ns, N1, w->yv, N1) != 0)
+        return 1;
+    /* refinement: y += Ns^-1 D S~' (b - S~ D y), S~ = [S; relaxation row] */
+    double step = INFINITY;
+    for (int it = 0; it < 6; it++) {
+        double prev = step;
+        for (int c = 0; c < N1; c++)
+            w->gv[c] = w->gs[c] * w->yv[c];
+        double rho_r = bK - cblas_ddot(N1, w->rr, 1, w->gv, 1);
+        sigma_apply(w, w->gv);
+        sigma_adjoint(w, w->dy);
+        for (int c = 0; c < N1; c++)
+            w->dy[c] = w->gs[c] * (rho_r * w->rr[c] - w->dy[c]);
+        if (LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'U', N1, 1, w->Ns, N1, w->dy, N1) != 0)
+            return 1;
+        double dmax = 0.0, ymax = 0.0;
+        for (int c = 0; c < N1; c++) {
+            w->yv[c] += w->dy[c];
+            dmax = fmax(dmax, fabs(w->dy[c]));
+            ymax = fmax(ymax, fabs(w->yv[c]));
+        }
+        step = ymax > 0.0 ? dmax / ymax : INFINITY;
+        /* done once the correction is below VF_REFINE_TOL, or where the corrections
+         * stop shrinking (the least squares' own sensitivity to rounding) */
+        if (step <= VF_REFINE_TOL || step > 0.25 * prev)
+            break;
+    }
+    if (!(step <= VF_REFINE_TOL))
+        return 1;
+    for (int c = 0; c < N1; c++)
+        w->gv[c] = w->gs[c] * w->yv[c];
+    if (fabs(w->gv[N]) < VF_DTILDE_MIN)
+        return 1;
+    memcpy(ct, w->gv, (size_t)N * sizeof *ct);
+    *dt = w->gv[N];
+    return 0;
+}
+
 /* One pole relocation (relaxed VF, Gustavsen 2006): the stacked R22 of the entries plus
  * the relaxation row Re sum_k sigma(s_k) = K give sigma = d~ + sum c~ phi, whose zeros
  * are the new poles.  *sse: the weighted squared error of the residue fit with p. */
@@ -542,6 +828,16 @@ static gfst_status vf_relocate(vf_work *w, const double *W, double complex *p, d
     int K = w->K, N = w->N, Ne = w->Ne, N1 = N + 1;
     int rows = Ne * N1 + 1, rc;
     vf_basis(K, w->s, N, p, w->kind, w->Phi);
+    double dt, *ct = w->bb;
+    if (w->X && w->gram > 0) {
+        if (sigma_gram(w, sse, ct, &dt) == 0) {
+            w->gram = VF_GRAM_TRIES;
+            w->nnormal++;
+            goto zeros;
+        }
+        w->gram--; /* rank deficiency tends to persist: after VF_GRAM_TRIES failures in a
+                    * row the QR route only */
+    }
     memset(w->AA, 0, (size_t)rows * N1 * sizeof *w->AA);
     if ((rc = w->X ? r22_common(w, sse, err) : r22_per_entry(w, W, sse, err)))
         return rc;
@@ -566,8 +862,7 @@ static gfst_status vf_relocate(vf_work *w, const double *W, double complex *p, d
     int info = ls_qr(rows, N1, 1, w->AA, rows, w->bb, rows, w->Tq, w->work);
     if (info != 0)
         return gfst_fail(err, GFST_ESINGULAR, "H", "the sigma least squares is rank deficient");
-    double dt = w->bb[N] * w->scale[N];
-    double *ct = w->bb;
+    dt = w->bb[N] * w->scale[N];
     if (fabs(dt) < VF_DTILDE_MIN) {
         /* Non-relaxed VF (1999): sigma(inf) = d~ = 1, without the relaxation row. */
         int r0 = rows - 1;
@@ -580,6 +875,7 @@ static gfst_status vf_relocate(vf_work *w, const double *W, double complex *p, d
     }
     for (int n = 0; n < N; n++)
         ct[n] *= w->scale[n];
+zeros:
     /* Zeros of sigma: eig(Ap - b c~' / d~). */
     memset(w->Z, 0, (size_t)N * N * sizeof *w->Z);
     vf_pole_blocks(N, p, w->kind, w->Z, N, w->bvec);
@@ -710,6 +1006,7 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
         return rc;
     /* The matrices here are too small for OpenBLAS's threads to pay (on a loaded machine
      * they double the CPU time): one thread during the fit, the caller's count restored. */
+    w.gram = o.sigma_qr ? 0 : VF_GRAM_TRIES;
     int nblas = gfst_blas_threads_one();
     if (poles0)
         memcpy(poles, poles0, (size_t)N * sizeof *poles);
@@ -767,6 +1064,7 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
         stats->max_err = hmax > 0.0 ? emax / hmax : emax;
         stats->iterations = it;
         stats->converged = converged;
+        stats->normal_steps = w.nnormal;
     }
 done:
     gfst_blas_threads_restore(nblas);

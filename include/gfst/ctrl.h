@@ -24,6 +24,10 @@ typedef struct gfst_tf_opts {
                    * result does not depend on it (each entry gets the same calls).
                    * Use 1 while another process keeps a core busy: libgomp's waiting
                    * threads spin, and each join then waits a time slice */
+    int sigma_qr; /* 1: every sigma step by the QRs of the entries' blocks; 0 (default):
+                   * with weights common to all entries, by normal equations refined
+                   * to the same least-squares solution (about 3x less work), the QRs
+                   * where that route fails */
 } gfst_tf_opts;
 
 /* Defaults: biproper, stable, 30 iterations, tol 1e-10, default threads. */
@@ -35,6 +39,8 @@ typedef struct gfst_tf_stats {
     double max_err; /* max |Hfit - H| / max |H| */
     int iterations; /* pole relocations done */
     int converged;  /* 1 when the poles moved by less than tol in the last one */
+    int normal_steps; /* relocations solved by the refined normal equations (the rest by
+                       * the entries' QRs; see gfst_tf_opts.sigma_qr) */
 } gfst_tf_stats;
 
 /* Common-pole rational fit of H (no x ni x nf, column-major) at f_hz (nf, >= 0) by

@@ -21,7 +21,7 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   end
   gfst_check (fn, 'order', order, 'real', 'scalar', 'integer', 'positive');
   o = gfst_opts (fn, struct ('proper', 'biproper', 'stable', true, 'iterations', 30, ...
-                             'tol', 1e-10, 'weights', 'uniform', 'poles', [], 'threads', 1), args);
+                             'tol', 1e-10, 'weights', 'uniform', 'poles', [], 'threads', 1, 'sigma', 'normal'), args);
   gfst_check (fn, 'proper', o.proper, 'string');
   if ~any (strcmpi (o.proper, {'biproper', 'strict'}))
     error ('gfst:badValue', '%s: proper must be ''biproper'' or ''strict'' (got ''%s'')', fn, o.proper);
@@ -32,6 +32,10 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   gfst_check (fn, 'threads', o.threads, 'real', 'scalar', 'integer', 'nonnegative');
   if o.threads > 64
     error ('gfst:badValue', '%s: threads must lie in [0, 64] (got %d)', fn, o.threads);
+  end
+  gfst_check (fn, 'sigma', o.sigma, 'string');
+  if ~any (strcmpi (o.sigma, {'normal', 'qr'}))
+    error ('gfst:badValue', '%s: sigma must be ''normal'' or ''qr'' (got ''%s'')', fn, o.sigma);
   end
   sel = f >= band(1) & f <= band(2);
   K = nnz (sel);
@@ -50,7 +54,7 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   end
   strict = strcmpi (o.proper, 'strict');
   [fit.poles, fit.residues, fit.D, st] = gfst_ctrl_mex ('fit', fn, f(sel), Hb, W, order, p0, ...
-      [strict, logical(o.stable), o.iterations, o.tol, o.threads]);
+      [strict, logical(o.stable), o.iterations, o.tol, o.threads, strcmpi(o.sigma, 'qr')]);
   fit.residues = reshape (fit.residues, no, ni, order);
   [fit.A, fit.B, fit.C] = gfst_ctrl_mex ('ss', fn, fit.poles, fit.residues, fit.D);
   fit.rms = st(1);

@@ -128,8 +128,8 @@ static void test_fit_best_iteration(void **state)
     free(d);
 }
 
-/* The entries' QRs are shared out over OpenMP threads: the fit must be bitwise the same
- * whatever their number.  Order 4 for the 6-pole system, 12 relocations: the poles wander,
+/* The sigma step's work is shared out over OpenMP threads (blocks of frequencies in fixed
+ * slices, or the entries' QRs): the fit must be bitwise the same whatever their number.  Order 4 for the 6-pole system, 12 relocations: the poles wander,
  * so a difference in the last bit would grow into a visible one. */
 static void test_fit_threads(void **state)
 {
@@ -152,6 +152,7 @@ static void test_fit_threads(void **state)
                                      &st[t], NULL),
                          GFST_OK);
         assert_int_equal(st[t].iterations, 12);
+        assert_int_equal(st[t].normal_steps, 12); /* the normal-equation route throughout */
         assert_memory_equal(p[t], p[0], sizeof p[0]);
         assert_memory_equal(R[t], R[0], sizeof R[0]);
         assert_memory_equal(D[t], D[0], sizeof D[0]);
@@ -168,6 +169,7 @@ static void test_fit_threads(void **state)
         assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, W, NO4, NULL, &o, p[t], R[t], D[t],
                                      &st[t], NULL),
                          GFST_OK);
+        assert_int_equal(st[t].normal_steps, 0);
         assert_memory_equal(p[t], p[0], sizeof p[0]);
         assert_memory_equal(R[t], R[0], sizeof R[0]);
         assert_memory_equal(D[t], D[0], sizeof D[0]);
@@ -181,6 +183,48 @@ static void test_fit_threads(void **state)
                      GFST_EARG);
     assert_string_equal(err.arg, "nthreads");
     free(d);
+}
+
+/* The two routes of the sigma step (common weights): the refined normal equations and
+ * the entries' QRs solve the same least squares, so the fits agree to rounding: a fit
+ * that wanders (order 4, perturbed data), a strictly proper one, and an over-ordered fit
+ * of exact data (8 poles for 6), where the normal equations are singular and the QRs
+ * take over. */
+static void test_fit_sigma_routes(void **state)
+{
+    (void)state;
+    sysdata *d = malloc(sizeof *d), *dp = malloc(sizeof *dp);
+    make_system(d);
+    *dp = *d;
+    for (int k = 0; k < NO * NI * NF; k++)
+        dp->H[k] *= 1.0 + 0.01 * sin(0.7 * k);
+    struct { const sysdata *d; int order, strict, iters, all_normal; } cs[3] = {
+        {dp, 4, 0, 12, 1}, {dp, 5, 1, 12, 1}, {d, 8, 0, 6, 0}};
+    for (int c = 0; c < 3; c++) {
+        double complex p[2][8], R[2][4 * 8];
+        double D[2][4];
+        gfst_tf_stats st[2];
+        for (int r = 0; r < 2; r++) {
+            gfst_tf_opts o = gfst_tf_opts_default();
+            o.max_iter = cs[c].iters;
+            o.tol = 0.0;
+            o.strict = cs[c].strict;
+            o.sigma_qr = r;
+            assert_int_equal(gfst_tf_fit(NO, NI, NF, cs[c].d->f, cs[c].d->H, NULL, cs[c].order,
+                                         NULL, &o, p[r], R[r], D[r], &st[r], NULL),
+                             GFST_OK);
+        }
+        assert_int_equal(st[1].normal_steps, 0);
+        if (cs[c].all_normal)
+            assert_int_equal(st[0].normal_steps, cs[c].iters);
+        else
+            assert_true(st[0].normal_steps < cs[c].iters);
+        for (int n = 0; n < cs[c].order; n++)
+            assert_true(cabs(p[0][n] - p[1][n]) <= 1e-9 * cabs(p[1][n]));
+        assert_close(st[0].rms, st[1].rms, 1e-9 * st[1].rms + 1e-15);
+    }
+    free(d);
+    free(dp);
 }
 
 static void test_state_space_and_inverse(void **state)
@@ -287,6 +331,7 @@ int main(void)
         cmocka_unit_test(test_fit_exact),
         cmocka_unit_test(test_fit_best_iteration),
         cmocka_unit_test(test_fit_threads),
+        cmocka_unit_test(test_fit_sigma_routes),
         cmocka_unit_test(test_state_space_and_inverse),
         cmocka_unit_test(test_model_inverse),
         cmocka_unit_test(test_bad_input),
