@@ -3,9 +3,10 @@ function bench_ctrl ()
 % gfst_tf_fit (C) against a plain Octave vector fitting of the same algorithm (relaxed
 % VF, QR per entry, the same starting poles, iterations and best-iteration rule) and
 % against invfreqs (signal package) over the nine entries, in the same run.
-% gfst_tf_fit can share its per-entry QRs over OpenMP threads (its default is one; 0:
-% OMP_NUM_THREADS or the cores) and is timed on one thread and on the OpenMP default; the plain Octave VF runs
-% with Octave's BLAS threads.  Times are the best of several interleaved runs, as wall
+% gfst_tf_fit can share its work over OpenMP threads (its default is one; 0:
+% OMP_NUM_THREADS or the cores) and is timed on one thread and on the OpenMP default,
+% and also with 'sigma', 'qr' (the per-entry QRs instead of the refined normal
+% equations); the plain Octave VF runs with Octave's BLAS threads.  Times are the best of several interleaved runs, as wall
 % clock (tic/toc: what the user waits for, and the only clock that shows threads) and as
 % process CPU time (cputime: the work, less exposed to the other users of a shared
 % machine but charged with every thread's spin-waiting).
@@ -24,21 +25,45 @@ function bench_ctrl ()
   nthr = nproc ();          % OpenMP's default count (nproc honours OMP_NUM_THREADS)
   nblas = blas_threads ();
 
-  % interleaved runs, each after settle (): OpenBLAS's idle worker threads spin for
-  % about 0.1 s after a threaded call, and that CPU time would be charged to whatever
-  % is timed next (measured: 2x on gfst_tf_fit right after gfst_force_frf)
-  fitc = @(nt) gfst_tf_fit (f, H, band, N, 'iterations', niter, 'tol', 0, 'poles', p0, 'threads', nt);
-  tc = Inf (2, 2); to = Inf (1, 2);     % [wall cpu]; rows: 1 thread, nthr threads
+  % Interleaved rounds, each variant after settle (): OpenBLAS's idle worker threads
+  % spin for about 0.1 s after a threaded call, and that CPU time would be charged to
+  % whatever is timed next (measured: 2x on gfst_tf_fit right after gfst_force_frf).
+  % Each variant then runs back to back: the first call after the pause ("first", cold
+  % caches and clocks) and the best of the following ones ("warm"), both reported.
+  fitc = @(nt, sg) gfst_tf_fit (f, H, band, N, 'iterations', niter, 'tol', 0, 'poles', p0, ...
+                                'threads', nt, 'sigma', sg);
+  % rows: 1 thread, nthr threads, 1 thread with the QR route; columns: warm wall, warm
+  % cpu, first wall
+  tc = Inf (3, 3); to = Inf (1, 3);
   for r = 1:7
-    for k = 1:2
+    for k = 1:3
+      nt = 1 + (k == 2) * (nthr - 1);
+      sg = ifelse_str (k == 3, 'qr', 'normal');
       settle ();
-      [fit, tw, tu] = timed (fitc, 1 + (k == 2) * (nthr - 1));
-      tc(k, :) = min (tc(k, :), [tw tu]);
+      for c = 1:4
+        [fit_k, tw, tu] = timed (@(~) fitc (nt, sg), 0);
+        if c == 1
+          tc(k, 3) = min (tc(k, 3), tw);
+        else
+          tc(k, 1:2) = min (tc(k, 1:2), [tw tu]);
+        end
+      end
+      if k == 1
+        fit = fit_k;
+      elseif k == 3
+        fitq = fit_k;
+      end
     end
     if r <= 4
       settle ();
-      [out, tw, tu] = timed (@(~) vf_plain3 (2i*pi*f, H, p0, niter), 0);
-      to = min (to, [tw tu]);
+      for c = 1:2
+        [out, tw, tu] = timed (@(~) vf_plain3 (2i*pi*f, H, p0, niter), 0);
+        if c == 1
+          to(3) = min (to(3), tw);
+        else
+          to(1:2) = min (to(1:2), [tw tu]);
+        end
+      end
       [po, Ro, Do] = out{:};
     end
   end
@@ -65,19 +90,34 @@ function bench_ctrl ()
 
   fprintf ('vector fitting, 3 x 3 FRF, %d frequencies in %g-%g Hz, %d poles, %d iterations\n', ...
            nf, band, N, niter);
-  fprintf ('  (best of 7 / 4 interleaved runs; wall clock and process CPU time)\n');
-  fprintf ('  gfst_tf_fit (C), 1 thread     wall %7.2f ms   cpu %7.2f ms   rms %.2e  (%d RHP poles)\n', ...
+  fprintf ('  (interleaved rounds; warm: best of the calls after the first, wall clock and\n');
+  fprintf ('  process CPU time; first: the first call after 0.25 s idle, wall clock)\n');
+  pdiff = @(p) max (abs (sort_by_freq (p) - fit.poles) ./ abs (fit.poles));
+  fprintf ('  gfst_tf_fit (C), 1 thread      warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  rms %.2e  (%d RHP poles)\n', ...
            1e3 * tc(1, :), rms (Hc), nnz (real (fit.poles) >= 0));
-  fprintf ('  gfst_tf_fit (C), %d thread(s) wall %7.2f ms   cpu %7.2f ms   (OpenMP default)\n', nthr, 1e3 * tc(2, :));
-  fprintf ('  plain Octave VF, %d BLAS thr.  wall %7.2f ms   cpu %7.2f ms   rms %.2e  (max pole diff %.1e)\n', ...
-           nblas, 1e3 * to, rms (Ho), max (abs (sort_by_freq (po) - fit.poles) ./ abs (fit.poles)));
-  fprintf ('  ratio plain Octave / gfst_tf_fit: wall %.1f x (%d thread(s)), %.1f x (1 thread); cpu %.1f x, %.1f x  target >= 20 x\n', ...
-           to(1) / tc(2, 1), nthr, to(1) / tc(1, 1), to(2) / tc(2, 2), to(2) / tc(1, 2));
+  fprintf ('  gfst_tf_fit (C), %d thread(s)   warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  (OpenMP default)\n', ...
+           nthr, 1e3 * tc(2, :));
+  fprintf ('  gfst_tf_fit ''sigma'',''qr'', 1 th. warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  (the entries'' QRs; max pole diff %.1e)\n', ...
+           1e3 * tc(3, :), pdiff (fitq.poles));
+  fprintf ('  plain Octave VF, %d BLAS thr.   warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  rms %.2e  (max pole diff %.1e)\n', ...
+           nblas, 1e3 * to, rms (Ho), pdiff (po));
+  fprintf ('  ratio plain Octave / gfst_tf_fit, warm wall: %.1f x (1 thread), %.1f x (%d threads); cpu %.1f x (1 thread)  target >= 20 x\n', ...
+           to(1) / tc(1, 1), to(1) / tc(2, 1), nthr, to(2) / tc(1, 2));
+  fprintf ('  ratio, first call after idle: %.1f x (1 thread), %.1f x (%d threads)\n', ...
+           to(3) / tc(1, 3), to(3) / tc(2, 3), nthr);
   if isnan (t_i)
     fprintf ('  signal package not installed: invfreqs not measured\n');
   else
-    fprintf ('  invfreqs, 9 SISO entries      cpu %7.2f ms   ratio to gfst_tf_fit (cpu, 1 thread) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
+    fprintf ('  invfreqs, 9 SISO entries       cpu %7.2f ms   ratio to gfst_tf_fit (cpu, 1 thread) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
              1e3 * t_i, t_i / tc(1, 2), e_i, nunst);
+  end
+end
+
+function s = ifelse_str (c, a, b)
+  if c
+    s = a;
+  else
+    s = b;
   end
 end
 

@@ -1,7 +1,12 @@
 function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
 % fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args): the body of gfst_tf_fit
 % (see its help), with errors naming function FN and the FRF argument HNAME.
-  gfst_check (fn, 'f', f, 'real', 'finite', 'vector', 'nonempty', 'nonnegative', 'increasing');
+  % Valid arguments pass one cheap test each; anything else goes through gfst_check for
+  % its error message (its general loop would be a tenth of a small fit's time).
+  if ~(isa (f, 'double') && isreal (f) && isvector (f) && ~issparse (f) && f(1) >= 0 ...
+       && all (diff (f(:)) > 0) && isfinite (f(end)))
+    gfst_check (fn, 'f', f, 'real', 'finite', 'vector', 'nonempty', 'nonnegative', 'increasing');
+  end
   f = f(:);
   nf = numel (f);
   if ~isnumeric (H)
@@ -14,27 +19,40 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
     error ('gfst:badSize', '%s: %s must be no x ni x %d (one page per frequency of f)', fn, hname, nf);
   end
   gfst_check (fn, hname, H, 'finite');
-  gfst_check (fn, 'band', band, 'real', 'finite', 'numel', 2, 'nonnegative', 'increasing');
+  if ~(isa (band, 'double') && isreal (band) && numel (band) == 2 && band(1) >= 0 ...
+       && band(2) > band(1) && isfinite (band(2)))
+    gfst_check (fn, 'band', band, 'real', 'finite', 'numel', 2, 'nonnegative', 'increasing');
+  end
   if band(1) < f(1) || band(2) > f(end)
     error ('gfst:outOfRange', '%s: band [%g %g] Hz must lie within the data, [%g %g] Hz', ...
            fn, band(1), band(2), f(1), f(end));
   end
-  gfst_check (fn, 'order', order, 'real', 'scalar', 'integer', 'positive');
+  if ~is_count (order, 1)
+    gfst_check (fn, 'order', order, 'real', 'scalar', 'integer', 'positive');
+  end
   o = gfst_opts (fn, struct ('proper', 'biproper', 'stable', true, 'iterations', 30, ...
                              'tol', 1e-10, 'weights', 'uniform', 'poles', [], 'threads', 1, 'sigma', 'normal'), args);
-  gfst_check (fn, 'proper', o.proper, 'string');
-  if ~any (strcmpi (o.proper, {'biproper', 'strict'}))
+  if ~(ischar (o.proper) && any (strcmpi (o.proper, {'biproper', 'strict'})))
+    gfst_check (fn, 'proper', o.proper, 'string');
     error ('gfst:badValue', '%s: proper must be ''biproper'' or ''strict'' (got ''%s'')', fn, o.proper);
   end
-  gfst_check (fn, 'stable', o.stable, 'scalar');
-  gfst_check (fn, 'iterations', o.iterations, 'real', 'scalar', 'integer', 'nonnegative');
-  gfst_check (fn, 'tol', o.tol, 'real', 'scalar', 'finite', 'nonnegative');
-  gfst_check (fn, 'threads', o.threads, 'real', 'scalar', 'integer', 'nonnegative');
+  if ~isscalar (o.stable)
+    gfst_check (fn, 'stable', o.stable, 'scalar');
+  end
+  if ~is_count (o.iterations, 0)
+    gfst_check (fn, 'iterations', o.iterations, 'real', 'scalar', 'integer', 'nonnegative');
+  end
+  if ~(isa (o.tol, 'double') && isreal (o.tol) && isscalar (o.tol) && o.tol >= 0 && o.tol < Inf)
+    gfst_check (fn, 'tol', o.tol, 'real', 'scalar', 'finite', 'nonnegative');
+  end
+  if ~is_count (o.threads, 0)
+    gfst_check (fn, 'threads', o.threads, 'real', 'scalar', 'integer', 'nonnegative');
+  end
   if o.threads > 64
     error ('gfst:badValue', '%s: threads must lie in [0, 64] (got %d)', fn, o.threads);
   end
-  gfst_check (fn, 'sigma', o.sigma, 'string');
-  if ~any (strcmpi (o.sigma, {'normal', 'qr'}))
+  if ~(ischar (o.sigma) && any (strcmpi (o.sigma, {'normal', 'qr'})))
+    gfst_check (fn, 'sigma', o.sigma, 'string');
     error ('gfst:badValue', '%s: sigma must be ''normal'' or ''qr'' (got ''%s'')', fn, o.sigma);
   end
   sel = f >= band(1) & f <= band(2);
@@ -65,6 +83,11 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   fit.stable = all (real (fit.poles) < 0);
   fit.proper = lower (o.proper);
   fit.order = order;
+end
+
+function t = is_count (x, lo)
+  % a real double integer scalar >= lo (the fast test of gfst_check's 'integer')
+  t = isa (x, 'double') && isreal (x) && isscalar (x) && x >= lo && x == fix (x) && x < Inf;
 end
 
 function W = weights (fn, w, Hb, sel, szH)
