@@ -35,8 +35,11 @@
 #define VF_SLICES 4
 #endif
 
-/* sigma_gram refines its solution until the relative correction is below this */
-#define VF_REFINE_TOL 1e-10
+/* sigma_gram refines its solution until the relative correction is below
+ * VF_REFINE_TOL or stops shrinking; it accepts it when the last one is below
+ * VF_REFINE_ACCEPT */
+#define VF_REFINE_TOL 1e-14
+#define VF_REFINE_ACCEPT 1e-10
 
 /* sigma_gram is given up after this many failures in a row */
 #define VF_GRAM_TRIES 2
@@ -81,17 +84,31 @@ static inline double complex cinv(double complex z)
 static void vf_basis(int K, const double complex *s, int N, const double complex *p,
                      const int *kind, double complex *Phi)
 {
+    /* s = i om: 1/(s - p) = (-pr - i (om - pi)) / (pr^2 + (om - pi)^2), in real arithmetic
+     * (vectorised) */
     for (int n = 0; n < N; n++) {
         if (kind[n] == 2)
             continue;
-        for (int k = 0; k < K; k++) {
-            double complex a = cinv(s[k] - p[n]);
-            if (kind[n] == 0) {
-                Phi[IDX(k, n, K)] = a;
-            } else {
-                double complex b = cinv(s[k] - conj(p[n]));
-                Phi[IDX(k, n, K)] = a + b;
-                Phi[IDX(k, n + 1, K)] = I * (a - b);
+        double pr = creal(p[n]), pi = cimag(p[n]);
+        double *f1 = (double *)(Phi + IDX(0, n, K));
+        if (kind[n] == 0) {
+#pragma omp simd
+            for (int k = 0; k < K; k++) {
+                double y = cimag(s[k]) - pi, d = pr * pr + y * y;
+                f1[2 * k] = -pr / d;
+                f1[2 * k + 1] = -y / d;
+            }
+        } else {
+            double *f2 = (double *)(Phi + IDX(0, n + 1, K));
+#pragma omp simd
+            for (int k = 0; k < K; k++) {
+                double y = cimag(s[k]) - pi, d = pr * pr + y * y;
+                double z = cimag(s[k]) + pi, e = pr * pr + z * z;
+                double ar = -pr / d, ai = -y / d, br = -pr / e, bi = -z / e;
+                f1[2 * k] = ar + br; /* a + b */
+                f1[2 * k + 1] = ai + bi;
+                f2[2 * k] = bi - ai; /* i (a - b) */
+                f2[2 * k + 1] = ar - br;
             }
         }
     }
@@ -248,7 +265,10 @@ typedef struct vf_work {
     double hn2; /* sum |W H|^2 */
     /* the normal-equation route of the sigma step (common weights; see sigma_gram) */
     double *Q1, *Tall, *Bw, *Nm, *Ns, *Zr, *Zt, *gs, *rr, *gv, *yv, *dy, *somega;
-    double *Phis, *whs, *ua, *tpart; /* [Phi, 1] and w h (2K x N+1, 2K x Ne), 2 x 2K scratch */
+    double *Phis, *whs, *ua;
+    double complex *Cm, *Hv, *cv, *c0, *Gam, *invd; /* sigma_gram's Cauchy sums */
+    double *om; /* 2 pi f */
+    double dsmax; /* the largest step of s (rad/s) */ /* [Phi, 1] and w h (2K x N+1, 2K x Ne), 2 x 2K scratch */
     void *gblock; /* the one allocation behind them */
     int *kind;
     lapack_int lwork, elwork;
@@ -355,20 +375,26 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
     w->lwork = (lapack_int)w->ncol * Ne;
     if (common) {
         /* the QR route's sigma columns, or sigma_gram's slices of blocks */
-        size_t nx = (size_t)Ne * (N + 1) * (K > VF_SLICES * VF_KBLOCK ? 2 * (size_t)K : 2 * VF_SLICES * VF_KBLOCK);
-        w->X = malloc(nx * sizeof *w->X);
+        w->X = malloc((size_t)2 * K * Ne * (N + 1) * sizeof *w->X);
         w->V = malloc((size_t)2 * K * w->Nc * sizeof *w->V);
         w->Tv = malloc((size_t)w->Nc * w->Nc * sizeof *w->Tv);
         /* one block for the normal-equation route's arrays */
         size_t N1 = (size_t)N + 1, K2 = 2 * (size_t)K, nc = (size_t)w->Nc;
         size_t nd = K2 * nc + nc * Ne * N1 + K2 * N1 + 2 * N1 * N1 + K2 * Ne + nc * Ne +
-                    5 * N1 + K + K2 * N1 + K2 * Ne + 2 * K2 + VF_SLICES * nc * Ne * N1;
-        w->gblock = malloc(nd * sizeof(double));
+                    5 * N1 + K + K2 * N1 + K2 * Ne + 2 * K2 + K;
+        size_t nzc = (size_t)K * 2 * N + (size_t)K * (Ne + 1) + (size_t)(Ne + 1) * 2 * N + (Ne + 1) + N1 * N1 + (size_t)N * N;
+        w->gblock = malloc(nzc * sizeof(double complex) + nd * sizeof(double));
         if (!w->X || !w->V || !w->Tv || !w->gblock) {
             vf_free(w);
             return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
         }
-        w->Q1 = w->gblock;
+        w->Cm = w->gblock; /* the complex arrays first: alignment */
+        w->Hv = w->Cm + (size_t)K * 2 * N;
+        w->cv = w->Hv + (size_t)K * (Ne + 1);
+        w->c0 = w->cv + (size_t)(Ne + 1) * 2 * N;
+        w->Gam = w->c0 + (Ne + 1);
+        w->invd = w->Gam + N1 * N1;
+        w->Q1 = (double *)(w->invd + (size_t)N * N);
         w->Tall = w->Q1 + K2 * nc;
         w->Bw = w->Tall + nc * Ne * N1;
         w->Nm = w->Bw + K2 * N1;
@@ -384,7 +410,9 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
         w->Phis = w->somega + K;
         w->whs = w->Phis + K2 * N1;
         w->ua = w->whs + K2 * Ne;
-        w->tpart = w->ua + 2 * K2;
+        w->om = w->ua + 2 * K2;
+        for (int k = 0; k < K; k++)
+            w->om[k] = 2.0 * M_PI * f_hz[k];
         for (int e = 0; e < Ne; e++)
             for (int k = 0; k < K; k++) {
                 w->whs[IDX(k, e, K2)] = creal(w->WH[k + (size_t)K * e]);
@@ -396,6 +424,21 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
                 a += creal(w->WH[k + (size_t)K * e] * conj(w->WH[k + (size_t)K * e]));
             w->somega[k] = sqrt(a);
         }
+        /* the weights of sigma_gram's Cauchy sums: w w h_e (A1' X_e) and sum_e |w h_e|^2
+         * (sum_e X_e' X_e), and their plain sums */
+        for (int e = 0; e <= Ne; e++) {
+            double complex acc = 0.0;
+            for (int k = 0; k < K; k++) {
+                double complex v = e < Ne ? w->wk[k] * w->WH[k + (size_t)K * e]
+                                          : w->somega[k] * w->somega[k];
+                w->Hv[k + (size_t)K * e] = v;
+                acc += v;
+            }
+            w->c0[e] = acc;
+        }
+        w->dsmax = 0.0;
+        for (int k = 1; k < K; k++)
+            w->dsmax = fmax(w->dsmax, 2.0 * M_PI * (f_hz[k] - f_hz[k - 1]));
     }
     /* per thread: with common weights two Nc x (N + 1) products and dgeqrt's T and work,
      * 4 x (N + 1) each; else an entry's 2K x ncol matrix and its T.  Slices of whole
@@ -612,25 +655,92 @@ static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
     return r22_sum(w, sse, err);
 }
 
-/* One block of kc frequencies of the sigma columns, X_e = -diag(w h_e) [Phi, 1], real
- * rows then imaginary rows (2 kc x Ne (N + 1), leading dimension 2 kc), from wh and ph
- * (2K rows: real then imaginary parts) starting at the block's first frequency.  Cloned
- * for AVX2 (no FMA contraction in C11 mode: the same round-off on every machine). */
-CTRL_CLONES
-static void sigma_block(int K, int Ne, int N1, int kc, const double *restrict wh,
-                        const double *restrict ph, double *restrict xb)
+/* The (N + 1) x (N + 1) products Gamma = [Phi, 1]^H diag(v) [Phi, 1] for the Ne + 1
+ * weight vectors v of w->Hv, in closed form from Cauchy sums instead of K-term sums
+ * for each of the (N + 1)^2 entries.  With psi_n = 1/(s - p_n) and s = i omega,
+ * conj(psi_a) psi_b = (psi_b - 1/(s + conj p_a)) / -(p_b + conj p_a), so
+ *     Gamma_psi(a, b) = (c(-conj p_a) - c(p_b)) / (p_b + conj p_a),
+ *     Gamma_psi(a, N) = -c(-conj p_a),  Gamma_psi(N, b) = c(p_b),  Gamma_psi(N, N) = c0
+ * with c(z) = sum_k v_k / (s_k - z): one complex product (Ne + 1) x K x 2N.  Where
+ * |p_b + conj p_a| is within twice the largest frequency step the difference cancels
+ * (a pole within a step of the axis); those entries are summed directly.  The real
+ * basis is Phi = Psi B (B: 1 for a real pole, [1 i; 1 -i] for a pair).  Out: w->Tall
+ * (Nc x Ne (N + 1)) = A1' X_e = -Re(B^H Gamma_psi(v_e) B) (rows of the residue
+ * columns), and the upper triangle of w->Nm = sum_e X_e' X_e = Re(B^H Gamma_psi(v_Ne) B). */
+static void cauchy_grams(vf_work *w, const double complex *p)
 {
-    const int K2 = 2 * K, ld = 2 * kc;
-    for (int e = 0; e < Ne; e++) {
-        const double *hr = wh + IDX(0, e, K2), *hi = hr + K;
-        for (int n = 0; n < N1; n++) {
-            const double *pr = ph + IDX(0, n, K2), *pi = pr + K;
-            double *xr = xb + IDX(0, e * N1 + n, ld), *xi = xr + kc;
+    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, N2 = 2 * N, E1 = Ne + 1;
+    /* psi_n = 1/(i om - p_n) = (-pr - i (om - pi)) / (pr^2 + (om - pi)^2), and
+     * 1/(i om + conj p_n) = -conj(psi_n) */
+    for (int n = 0; n < N; n++) {
+        double *c1 = (double *)(w->Cm + (size_t)K * n), *c2 = (double *)(w->Cm + (size_t)K * (N + n));
+        const double *om = w->om;
+        double pr = creal(p[n]), pi = cimag(p[n]);
 #pragma omp simd
-            for (int k = 0; k < kc; k++) {
-                xr[k] = hi[k] * pi[k] - hr[k] * pr[k];
-                xi[k] = -(hr[k] * pi[k] + hi[k] * pr[k]);
+        for (int k = 0; k < K; k++) {
+            double y = om[k] - pi, d = pr * pr + y * y;
+            c1[2 * k] = -pr / d;
+            c1[2 * k + 1] = -y / d;
+            c2[2 * k] = pr / d;
+            c2[2 * k + 1] = -y / d;
+        }
+    }
+    /* 1 / (p_b + conj p_a), or 0 where the closed form would cancel (summed directly) */
+    double complex *inv = w->invd;
+    for (int b = 0; b < N; b++)
+        for (int a = 0; a < N; a++) {
+            double complex d = p[b] + conj(p[a]);
+            double dr = creal(d), di = cimag(d), m2 = dr * dr + di * di;
+            inv[IDX(a, b, N)] = m2 > 4.0 * w->dsmax * w->dsmax ? (dr - I * di) / m2 : 0.0;
+        }
+    const double complex one = 1.0, zero = 0.0;
+    cblas_zgemm(CblasColMajor, CblasTrans, CblasNoTrans, E1, N2, K, &one, w->Hv, K, w->Cm, K, &zero,
+                w->cv, E1);
+    double complex *G = w->Gam;
+    for (int e = 0; e < E1; e++) {
+        const double complex *cv = w->cv + e;
+        for (int b = 0; b < N; b++) {
+            for (int a = 0; a < N; a++) {
+                double complex id = inv[IDX(a, b, N)];
+                if (id != 0.0) {
+                    G[IDX(a, b, N1)] = (cv[(size_t)E1 * (N + a)] - cv[(size_t)E1 * b]) * id;
+                } else {
+                    const double complex *ca = w->Cm + (size_t)K * a, *cb = w->Cm + (size_t)K * b,
+                                         *v = w->Hv + (size_t)K * e;
+                    double complex acc = 0.0;
+                    for (int k = 0; k < K; k++)
+                        acc += conj(ca[k]) * v[k] * cb[k];
+                    G[IDX(a, b, N1)] = acc;
+                }
             }
+            G[IDX(N, b, N1)] = cv[(size_t)E1 * b];
+        }
+        for (int a = 0; a < N; a++)
+            G[IDX(a, N, N1)] = -cv[(size_t)E1 * (N + a)];
+        G[IDX(N, N, N1)] = w->c0[e];
+        /* G B (columns), then B^H G (rows) */
+        for (int n = 0; n < N; n++)
+            if (w->kind[n] == 1)
+                for (int r = 0; r < N1; r++) {
+                    double complex g1 = G[IDX(r, n, N1)], g2 = G[IDX(r, n + 1, N1)];
+                    G[IDX(r, n, N1)] = g1 + g2;
+                    G[IDX(r, n + 1, N1)] = I * (g1 - g2);
+                }
+        for (int n = 0; n < N; n++)
+            if (w->kind[n] == 1)
+                for (int c = 0; c < N1; c++) {
+                    double complex g1 = G[IDX(n, c, N1)], g2 = G[IDX(n + 1, c, N1)];
+                    G[IDX(n, c, N1)] = g1 + g2;
+                    G[IDX(n + 1, c, N1)] = -I * (g1 - g2);
+                }
+        if (e < Ne) {
+            for (int c = 0; c < N1; c++)
+                for (int r = 0; r < Nc; r++)
+                    w->Tall[IDX(r, e * N1 + c, Nc)] = -creal(G[IDX(r, c, N1)]);
+        } else {
+            for (int c = 0; c < N1; c++)
+                for (int r = 0; r <= c; r++)
+                    w->Nm[IDX(r, c, N1)] = creal(G[IDX(r, c, N1)]);
         }
     }
 }
@@ -651,10 +761,9 @@ static void sigma_apply(vf_work *w, const double *x)
             zi[k] = -(hr[k] * ui[k] + hi[k] * ur[k]);
         }
     }
-    /* Q1' X_e x = T_e x: the products with Q1' are known already */
-    for (int e = 0; e < Ne; e++)
-        cblas_dgemv(CblasColMajor, CblasNoTrans, Nc, N + 1, 1.0, w->Tall + IDX(0, e * (N + 1), Nc),
-                    Nc, x, 1, 0.0, w->Zt + IDX(0, e, Nc), 1);
+    /* Q1' (X_e x) itself, not T_e x: the residual must not inherit T's rounding */
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, Ne, K2, 1.0, w->Q1, K2, w->Zr, K2,
+                0.0, w->Zt, Nc);
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, Ne, Nc, -1.0, w->Q1, K2, w->Zt,
                 Nc, 1.0, w->Zr, K2);
 }
@@ -689,7 +798,7 @@ static void sigma_adjoint(vf_work *w, double *g)
  * of the QR route to its accuracy.  Returns 0 with ct (N) and *dt, or 1 when this route
  * does not apply (Cholesky fails, the refinement stalls, or d~ is degenerate): the caller
  * then takes the QR route.  *sse as r22_common's, from explicit residuals. */
-static int sigma_gram(vf_work *w, double *sse, double *ct, double *dt)
+static int sigma_gram(vf_work *w, const double complex *p, double *sse, double *ct, double *dt)
 {
     const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
     const int NN = Ne * N1;
@@ -713,30 +822,11 @@ static int sigma_gram(vf_work *w, double *sse, double *ct, double *dt)
                 0.0, w->Q1, K2);
     for (int j = 0; j < Nc; j++)
         w->Q1[IDX(j, j, K2)] += 1.0;
-    /* T_all = Q1' X_all by blocks of VF_KBLOCK frequencies, each block of X_all formed
-     * just before its product so that it is still in cache (X_all whole is
-     * 2K x Ne (N + 1)).  The blocks go in VF_SLICES fixed slices, each summed into its own
-     * partial T, the partials then summed in slice order: the same sums for any number of
-     * threads. */
-    const int nblk = (K + VF_KBLOCK - 1) / VF_KBLOCK;
-#pragma omp parallel for num_threads(w->nth) if (w->nth > 1) schedule(static, 1)
-    for (int sl = 0; sl < VF_SLICES; sl++) {
-        double *xb = w->X + (size_t)sl * 2 * VF_KBLOCK * NN, *part = w->tpart + (size_t)sl * Nc * NN;
-        int b0 = sl * nblk / VF_SLICES, b1 = (sl + 1) * nblk / VF_SLICES;
-        if (b0 == b1)
-            memset(part, 0, (size_t)Nc * NN * sizeof *part);
-        for (int b = b0; b < b1; b++) {
-            int k0 = b * VF_KBLOCK, kc = K - k0 < VF_KBLOCK ? K - k0 : VF_KBLOCK, ld = 2 * kc;
-            sigma_block(K, Ne, N1, kc, w->whs + k0, w->Phis + k0, xb);
-            cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, NN, kc, 1.0, w->Q1 + k0, K2,
-                        xb, ld, b > b0 ? 1.0 : 0.0, part, Nc);
-            cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, NN, kc, 1.0,
-                        w->Q1 + K + k0, K2, xb + kc, ld, 1.0, part, Nc);
-        }
-    }
-    memcpy(w->Tall, w->tpart, (size_t)Nc * NN * sizeof *w->Tall);
-    for (int sl = 1; sl < VF_SLICES; sl++)
-        cblas_daxpy(Nc * NN, 1.0, w->tpart + (size_t)sl * Nc * NN, 1, w->Tall, 1);
+    /* T_e = Q1' X_e = R1^-T A1' X_e, the Gram-type products A1' X_e = -Re(Phi^H
+     * diag(w w h_e) Phi) (and sum_e X_e' X_e, weights sum_e |w h_e|^2) from Cauchy sums */
+    cauchy_grams(w, p);
+    cblas_dtrsm(CblasColMajor, CblasLeft, CblasUpper, CblasTrans, CblasNonUnit, Nc, NN, 1.0, w->M,
+                K2, w->Tall, Nc);
     /* residue-fit errors P w h_e, explicitly (no cancellation) */
     for (int e = 0; e < Ne; e++) {
         for (int k = 0; k < K; k++) {
@@ -748,13 +838,7 @@ static int sigma_gram(vf_work *w, double *sse, double *ct, double *dt)
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, Ne, Nc, -1.0, w->Q1, K2, w->Zt, Nc,
                 1.0, w->Zr, K2);
     *sse = cblas_ddot(K2 * Ne, w->Zr, 1, w->Zr, 1);
-    /* G into Nm (upper triangle), then - T_e' T_e */
-    for (int n = 0; n <= N; n++)
-        for (int k = 0; k < K; k++) {
-            w->Bw[IDX(k, n, K2)] = w->somega[k] * w->Phis[IDX(k, n, K2)];
-            w->Bw[IDX(K + k, n, K2)] = w->somega[k] * w->Phis[IDX(K + k, n, K2)];
-        }
-    cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, N1, K2, 1.0, w->Bw, K2, 0.0, w->Nm, N1);
+    /* G (from cauchy_grams, in Nm), minus T_e' T_e */
     for (int e = 0; e < Ne; e++)
         cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, N1, Nc, -1.0, w->Tall + IDX(0, e * N1, Nc),
                     Nc, 1.0, w->Nm, N1);
@@ -808,7 +892,7 @@ static int sigma_gram(vf_work *w, double *sse, double *ct, double *dt)
         if (step <= VF_REFINE_TOL || step > 0.25 * prev)
             break;
     }
-    if (!(step <= VF_REFINE_TOL))
+    if (!(step <= VF_REFINE_ACCEPT))
         return 1;
     for (int c = 0; c < N1; c++)
         w->gv[c] = w->gs[c] * w->yv[c];
@@ -830,7 +914,7 @@ static gfst_status vf_relocate(vf_work *w, const double *W, double complex *p, d
     vf_basis(K, w->s, N, p, w->kind, w->Phi);
     double dt, *ct = w->bb;
     if (w->X && w->gram > 0) {
-        if (sigma_gram(w, sse, ct, &dt) == 0) {
+        if (sigma_gram(w, p, sse, ct, &dt) == 0) {
             w->gram = VF_GRAM_TRIES;
             w->nnormal++;
             goto zeros;
