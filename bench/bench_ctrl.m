@@ -40,7 +40,7 @@ function bench_ctrl ()
       nt = 1 + (k == 2) * (nthr - 1);
       sg = ifelse_str (k == 3, 'qr', 'normal');
       settle ();
-      for c = 1:4
+      for c = 1:6
         [fit_k, tw, tu] = timed (@(~) fitc (nt, sg), 0);
         if c == 1
           tc(k, 3) = min (tc(k, 3), tw);
@@ -56,7 +56,7 @@ function bench_ctrl ()
     end
     if r <= 4
       settle ();
-      for c = 1:2
+      for c = 1:3
         [out, tw, tu] = timed (@(~) vf_plain3 (2i*pi*f, H, p0, niter), 0);
         if c == 1
           to(3) = min (to(3), tw);

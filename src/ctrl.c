@@ -38,7 +38,7 @@
 /* sigma_gram refines its solution until the relative correction is below
  * VF_REFINE_TOL or stops shrinking; it accepts it when the last one is below
  * VF_REFINE_ACCEPT */
-#define VF_REFINE_TOL 1e-14
+#define VF_REFINE_TOL 1e-12
 #define VF_REFINE_ACCEPT 1e-10
 
 /* sigma_gram is given up after this many failures in a row */
@@ -1058,6 +1058,42 @@ static gfst_status vf_final(vf_work *w, int no, int ni, const double *W, int com
     return GFST_OK;
 }
 
+/* sum |Hf - H|^2, sum |H|^2, max |Hf - H|, max |H|: squared moduli without hypot where
+ * nothing overflows or underflows (the usual case), else cabs. */
+static void fit_errors(size_t n, const double complex *Hf, const double complex *H, double *se,
+                       double *sh, double *emax, double *hmax)
+{
+    double a = 0.0, b = 0.0, ea = 0.0, hb = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double complex d = Hf[i] - H[i];
+        double e = creal(d) * creal(d) + cimag(d) * cimag(d),
+               h = creal(H[i]) * creal(H[i]) + cimag(H[i]) * cimag(H[i]);
+        a += e;
+        b += h;
+        ea = fmax(ea, e);
+        hb = fmax(hb, h);
+    }
+    if (isfinite(a) && isfinite(b) && hb > 1e-290) {
+        *se = a;
+        *sh = b;
+        *emax = sqrt(ea);
+        *hmax = sqrt(hb);
+        return;
+    }
+    a = b = ea = hb = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double e = cabs(Hf[i] - H[i]), h = cabs(H[i]);
+        a += e * e;
+        b += h * h;
+        ea = fmax(ea, e);
+        hb = fmax(hb, h);
+    }
+    *se = a;
+    *sh = b;
+    *emax = ea;
+    *hmax = hb;
+}
+
 gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
                         const double *W, int order, const double complex *poles0,
                         const gfst_tf_opts *opts, double complex *poles, double complex *res,
@@ -1137,13 +1173,7 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
         goto done;
     if (stats) {
         double se = 0.0, sh = 0.0, emax = 0.0, hmax = 0.0;
-        for (size_t i = 0; i < (size_t)Ne * K; i++) {
-            double e = cabs(w.Hf[i] - H[i]), h = cabs(H[i]);
-            se += e * e;
-            sh += h * h;
-            emax = fmax(emax, e);
-            hmax = fmax(hmax, h);
-        }
+        fit_errors((size_t)Ne * K, w.Hf, H, &se, &sh, &emax, &hmax);
         stats->rms = sh > 0.0 ? sqrt(se / sh) : sqrt(se);
         stats->max_err = hmax > 0.0 ? emax / hmax : emax;
         stats->iterations = it;

@@ -185,6 +185,16 @@ done:
     return rc;
 }
 
+/* 1/z: conj(z)/|z|^2 where |z|^2 is safely in range, else C's division (which scales
+ * against overflow, and is several times slower) */
+static inline double complex recip(double complex z)
+{
+    double re = creal(z), im = cimag(z), d = re * re + im * im;
+    if (d > 1e-300 && d < 1e300)
+        return CMPLX(re / d, -im / d);
+    return 1.0 / z;
+}
+
 gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
                             double complex *H, gfst_err *err)
 {
@@ -198,7 +208,7 @@ gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
         int nc = nf - f0 < CHUNK ? nf - f0 : CHUNK;
         for (int j = 0; j < nc; j++)
             for (int k = 0; k < nx; k++)
-                R[k + (size_t)nx * j] = 1.0 / (s[f0 + j] - pr->lambda[k]);
+                R[k + (size_t)nx * j] = recip(s[f0 + j] - pr->lambda[k]);
         double complex *Hc = H + (size_t)m * f0;
         for (int j = 0; j < nc; j++)
             for (int i = 0; i < m; i++)
