@@ -41,6 +41,10 @@
 #define VF_REFINE_TOL 1e-12
 #define VF_REFINE_ACCEPT 1e-10
 
+/* cauchy_grams sums an entry directly where |p_b + conj p_a| is below this many
+ * frequency steps (the closed form would lose more than ~1e-13) */
+#define VF_CAUCHY_MIN 1e-2
+
 /* sigma_gram is given up after this many failures in a row */
 #define VF_GRAM_TRIES 2
 
@@ -266,7 +270,8 @@ typedef struct vf_work {
     /* the normal-equation route of the sigma step (common weights; see sigma_gram) */
     double *Q1, *Tall, *Bw, *Nm, *Ns, *Zr, *Zt, *gs, *rr, *gv, *yv, *dy, *somega;
     double *Phis, *whs, *ua;
-    double complex *Cm, *Hv, *cv, *c0, *Gam, *invd; /* sigma_gram's Cauchy sums */
+    double complex *Hv, *c0, *c12, *Gam, *invd; /* sigma_gram's Cauchy sums */
+    double *Ps, *Hs, *Mc;
     double *om; /* 2 pi f */
     double dsmax; /* the largest step of s (rad/s) */ /* [Phi, 1] and w h (2K x N+1, 2K x Ne), 2 x 2K scratch */
     void *gblock; /* the one allocation behind them */
@@ -381,18 +386,18 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
         /* one block for the normal-equation route's arrays */
         size_t N1 = (size_t)N + 1, K2 = 2 * (size_t)K, nc = (size_t)w->Nc;
         size_t nd = K2 * nc + nc * Ne * N1 + K2 * N1 + 2 * N1 * N1 + K2 * Ne + nc * Ne +
-                    5 * N1 + K + K2 * N1 + K2 * Ne + 2 * K2 + K;
-        size_t nzc = (size_t)K * 2 * N + (size_t)K * (Ne + 1) + (size_t)(Ne + 1) * 2 * N + (Ne + 1) + N1 * N1 + (size_t)N * N;
+                    5 * N1 + K + K2 * N1 + K2 * Ne + 2 * K2 + K + (size_t)K * 2 * N +
+                    (size_t)K * 2 * (Ne + 1) + (size_t)2 * (Ne + 1) * 2 * N;
+        size_t nzc = (size_t)K * (Ne + 1) + (Ne + 1) + 2 * (size_t)N + N1 * N1 + (size_t)N * N;
         w->gblock = malloc(nzc * sizeof(double complex) + nd * sizeof(double));
         if (!w->X || !w->V || !w->Tv || !w->gblock) {
             vf_free(w);
             return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
         }
-        w->Cm = w->gblock; /* the complex arrays first: alignment */
-        w->Hv = w->Cm + (size_t)K * 2 * N;
-        w->cv = w->Hv + (size_t)K * (Ne + 1);
-        w->c0 = w->cv + (size_t)(Ne + 1) * 2 * N;
-        w->Gam = w->c0 + (Ne + 1);
+        w->Hv = w->gblock; /* the complex arrays first: alignment */
+        w->c0 = w->Hv + (size_t)K * (Ne + 1);
+        w->c12 = w->c0 + (Ne + 1);
+        w->Gam = w->c12 + 2 * (size_t)N;
         w->invd = w->Gam + N1 * N1;
         w->Q1 = (double *)(w->invd + (size_t)N * N);
         w->Tall = w->Q1 + K2 * nc;
@@ -411,6 +416,9 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
         w->whs = w->Phis + K2 * N1;
         w->ua = w->whs + K2 * Ne;
         w->om = w->ua + 2 * K2;
+        w->Ps = w->om + K;
+        w->Hs = w->Ps + (size_t)K * 2 * N;
+        w->Mc = w->Hs + (size_t)K * 2 * (Ne + 1);
         for (int k = 0; k < K; k++)
             w->om[k] = 2.0 * M_PI * f_hz[k];
         for (int e = 0; e < Ne; e++)
@@ -432,6 +440,8 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
                 double complex v = e < Ne ? w->wk[k] * w->WH[k + (size_t)K * e]
                                           : w->somega[k] * w->somega[k];
                 w->Hv[k + (size_t)K * e] = v;
+                w->Hs[k + (size_t)K * e] = creal(v);
+                w->Hs[k + (size_t)K * (Ne + 1 + e)] = cimag(v);
                 acc += v;
             }
             w->c0[e] = acc;
@@ -661,28 +671,29 @@ static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
  * conj(psi_a) psi_b = (psi_b - 1/(s + conj p_a)) / -(p_b + conj p_a), so
  *     Gamma_psi(a, b) = (c(-conj p_a) - c(p_b)) / (p_b + conj p_a),
  *     Gamma_psi(a, N) = -c(-conj p_a),  Gamma_psi(N, b) = c(p_b),  Gamma_psi(N, N) = c0
- * with c(z) = sum_k v_k / (s_k - z): one complex product (Ne + 1) x K x 2N.  Where
- * |p_b + conj p_a| is within twice the largest frequency step the difference cancels
- * (a pole within a step of the axis); those entries are summed directly.  The real
+ * with c(z) = sum_k v_k / (s_k - z): one complex product (Ne + 1) x K x 2N.  The
+ * difference loses about eps ln(band / sigma) dw / sigma for a pole at sigma from the
+ * axis (dw the frequency step): where |p_b + conj p_a| < VF_CAUCHY_MIN dw the entry is
+ * summed directly.  The real
  * basis is Phi = Psi B (B: 1 for a real pole, [1 i; 1 -i] for a pair).  Out: w->Tall
  * (Nc x Ne (N + 1)) = A1' X_e = -Re(B^H Gamma_psi(v_e) B) (rows of the residue
  * columns), and the upper triangle of w->Nm = sum_e X_e' X_e = Re(B^H Gamma_psi(v_Ne) B). */
 static void cauchy_grams(vf_work *w, const double complex *p)
 {
-    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, N2 = 2 * N, E1 = Ne + 1;
-    /* psi_n = 1/(i om - p_n) = (-pr - i (om - pi)) / (pr^2 + (om - pi)^2), and
-     * 1/(i om + conj p_n) = -conj(psi_n) */
+    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, N2 = 2 * N, E1 = Ne + 1,
+              E2 = 2 * E1;
+    /* psi_n = 1/(i om - p_n) = (-pr - i (om - pi)) / (pr^2 + (om - pi)^2): real parts in
+     * columns 0..N-1 of Ps, imaginary parts in N..2N-1 */
+    double *Ps = w->Ps;
     for (int n = 0; n < N; n++) {
-        double *c1 = (double *)(w->Cm + (size_t)K * n), *c2 = (double *)(w->Cm + (size_t)K * (N + n));
+        double *cr = Ps + IDX(0, n, K), *ci = Ps + IDX(0, N + n, K);
         const double *om = w->om;
         double pr = creal(p[n]), pi = cimag(p[n]);
 #pragma omp simd
         for (int k = 0; k < K; k++) {
             double y = om[k] - pi, d = pr * pr + y * y;
-            c1[2 * k] = -pr / d;
-            c1[2 * k + 1] = -y / d;
-            c2[2 * k] = pr / d;
-            c2[2 * k + 1] = -y / d;
+            cr[k] = -pr / d;
+            ci[k] = -y / d;
         }
     }
     /* 1 / (p_b + conj p_a), or 0 where the closed form would cancel (summed directly) */
@@ -691,32 +702,43 @@ static void cauchy_grams(vf_work *w, const double complex *p)
         for (int a = 0; a < N; a++) {
             double complex d = p[b] + conj(p[a]);
             double dr = creal(d), di = cimag(d), m2 = dr * dr + di * di;
-            inv[IDX(a, b, N)] = m2 > 4.0 * w->dsmax * w->dsmax ? (dr - I * di) / m2 : 0.0;
+            inv[IDX(a, b, N)] = m2 > VF_CAUCHY_MIN * VF_CAUCHY_MIN * w->dsmax * w->dsmax
+                                    ? (dr - I * di) / m2 : 0.0;
         }
-    const double complex one = 1.0, zero = 0.0;
-    cblas_zgemm(CblasColMajor, CblasTrans, CblasNoTrans, E1, N2, K, &one, w->Hv, K, w->Cm, K, &zero,
-                w->cv, E1);
+    /* c(p_n) = sum v psi_n and c(-conj p_n) = -sum v conj(psi_n) (1/(s + conj p) =
+     * -conj(psi) on the axis) from the four real sums of [vr vi]' [psr psi]: one real
+     * product of half the work of the complex one */
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, E2, N2, K, 1.0, w->Hs, K, Ps, K, 0.0,
+                w->Mc, E2);
     double complex *G = w->Gam;
     for (int e = 0; e < E1; e++) {
-        const double complex *cv = w->cv + e;
+        /* c1[n] = c(p_n), c2[n] = c(-conj p_n) */
+        double complex *c1 = w->c12, *c2 = w->c12 + N;
+        for (int n = 0; n < N; n++) {
+            double A = w->Mc[IDX(e, n, E2)], B = w->Mc[IDX(E1 + e, N + n, E2)],
+                   C = w->Mc[IDX(e, N + n, E2)], D = w->Mc[IDX(E1 + e, n, E2)];
+            c1[n] = (A - B) + I * (C + D);
+            c2[n] = -(A + B) + I * (C - D);
+        }
         for (int b = 0; b < N; b++) {
             for (int a = 0; a < N; a++) {
                 double complex id = inv[IDX(a, b, N)];
                 if (id != 0.0) {
-                    G[IDX(a, b, N1)] = (cv[(size_t)E1 * (N + a)] - cv[(size_t)E1 * b]) * id;
+                    G[IDX(a, b, N1)] = (c2[a] - c1[b]) * id;
                 } else {
-                    const double complex *ca = w->Cm + (size_t)K * a, *cb = w->Cm + (size_t)K * b,
-                                         *v = w->Hv + (size_t)K * e;
+                    const double *ar = Ps + IDX(0, a, K), *ai = Ps + IDX(0, N + a, K),
+                                 *br = Ps + IDX(0, b, K), *bi = Ps + IDX(0, N + b, K);
+                    const double complex *v = w->Hv + (size_t)K * e;
                     double complex acc = 0.0;
                     for (int k = 0; k < K; k++)
-                        acc += conj(ca[k]) * v[k] * cb[k];
+                        acc += (ar[k] - I * ai[k]) * v[k] * (br[k] + I * bi[k]);
                     G[IDX(a, b, N1)] = acc;
                 }
             }
-            G[IDX(N, b, N1)] = cv[(size_t)E1 * b];
+            G[IDX(N, b, N1)] = c1[b];
         }
         for (int a = 0; a < N; a++)
-            G[IDX(a, N, N1)] = -cv[(size_t)E1 * (N + a)];
+            G[IDX(a, N, N1)] = -c2[a];
         G[IDX(N, N, N1)] = w->c0[e];
         /* G B (columns), then B^H G (rows) */
         for (int n = 0; n < N; n++)
