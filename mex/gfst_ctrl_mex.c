@@ -1,6 +1,7 @@
 /* Dispatcher over the controller C API (include/gfst/ctrl.h); fn names the caller in errors.
- *   [poles, res, D, stats] = gfst_ctrl_mex('fit', fn, f, H, W, order, poles0,
- *                                          [strict stable iters tol threads])
+ *   [poles, res, D, stats, A, B, C] = gfst_ctrl_mex('fit', fn, f, H, W, order, poles0,
+ *                                        [strict stable iters tol threads sigma_qr])
+ *                   (A, B, C: the real state space of the fit, as 'ss' gives it)
  *   H             = gfst_ctrl_mex('eval', fn, poles, res, D, f)
  *   [A, B, C, D]  = gfst_ctrl_mex('ss', fn, poles, res, D)
  *   [A, B, C, D]  = gfst_ctrl_mex('inverse', fn, A, B, C, D)
@@ -39,17 +40,17 @@ static void ss_args(const char *fn, const mxArray **p, const double **A, const d
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
-    gfst_mex_nargs("gfst_ctrl", nrhs, 2, 8, nlhs, 4);
+    gfst_mex_nargs("gfst_ctrl", nrhs, 2, 8, nlhs, 7);
     char cmd[16], fn[48];
     gfst_mex_string("gfst_ctrl", prhs[0], "command", cmd, sizeof cmd);
     gfst_mex_string("gfst_ctrl", prhs[1], "fn", fn, sizeof fn);
     gfst_err err;
     gfst_err_clear(&err);
     int rc = GFST_OK;
-    mxArray *out[4] = {NULL, NULL, NULL, NULL};
+    mxArray *out[7] = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
 
     if (strcmp(cmd, "fit") == 0) {
-        gfst_mex_nargs(fn, nrhs, 8, 8, nlhs, 4);
+        gfst_mex_nargs(fn, nrhs, 8, 8, nlhs, 7);
         size_t nf = mxGetNumberOfElements(prhs[2]), no, ni, n3;
         const double *f = gfst_mex_real(fn, prhs[2], "f", mxGetM(prhs[2]), mxGetN(prhs[2]));
         dims3(prhs[3], &no, &ni, &n3);
@@ -91,6 +92,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
             st[1] = stats.max_err;
             st[2] = stats.iterations;
             st[3] = stats.converged;
+        }
+        if (!rc && nlhs > 4) {
+            size_t nx = Nz * ni;
+            double *A, *B, *C;
+            out[4] = gfst_mex_new_real(nx, nx, &A);
+            out[5] = gfst_mex_new_real(nx, ni, &B);
+            out[6] = gfst_mex_new_real(no, nx, &C);
+            rc = gfst_tf_ss((int)no, (int)ni, N, poles, res, D, A, B, C, NULL, &err);
         }
     } else if (strcmp(cmd, "eval") == 0 || strcmp(cmd, "ss") == 0) {
         gfst_mex_nargs(fn, nrhs, 5, 6, nlhs, 4);
@@ -146,5 +155,5 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     }
     if (rc != GFST_OK)
         gfst_mex_raise(fn, &err);
-    gfst_mex_outputs(nlhs, plhs, out, 4);
+    gfst_mex_outputs(nlhs, plhs, out, 7);
 }

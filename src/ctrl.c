@@ -1261,7 +1261,8 @@ gfst_status gfst_tf_ss(int no, int ni, int order, const double complex *poles,
             }
         }
     }
-    memcpy(Dm, D, (size_t)Ne * sizeof *Dm);
+    if (Dm)
+        memcpy(Dm, D, (size_t)Ne * sizeof *Dm);
 done:
     free(kind);
     free(b);

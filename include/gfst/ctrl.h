@@ -69,7 +69,8 @@ gfst_status gfst_tf_eval(int no, int ni, int order, const double complex *poles,
 /* Real state space of the pole-residue form, one block of the order poles per input
  * (nx = order * ni): a real pole is a 1 x 1 block, a pair sigma +- i omega the block
  * [sigma omega; -omega sigma] with B = [2; 0] and C = [Re R, Im R].
- * A nx x nx, B nx x ni, C no x nx, Dm no x ni.  Needs the pairing of gfst_tf_fit. */
+ * A nx x nx, B nx x ni, C no x nx, Dm no x ni (a copy of D; NULL: not wanted).  Needs
+ * the pairing of gfst_tf_fit. */
 gfst_status gfst_tf_ss(int no, int ni, int order, const double complex *poles,
                        const double complex *res, const double *D, double *A, double *B, double *C,
                        double *Dm, gfst_err *err);

@@ -13,11 +13,18 @@ function o = gfst_opts (fn, o, args)
   if mod (numel (args), 2) ~= 0
     error ('gfst:badArgCount', '%s: options must be a struct or name-value pairs', fn);
   end
-  known = fieldnames (o);
+  known = [];
   for i = 1:2:numel (args)
     key = args{i};
     if ~ischar (key)
       error ('gfst:badType', '%s: option names must be strings', fn);
+    end
+    if isrow (key) && isfield (o, key)   % the usual spelling: no search
+      o.(key) = args{i+1};
+      continue;
+    end
+    if isempty (known)
+      known = fieldnames (o);
     end
     j = find (strcmpi (key, known), 1);
     if isempty (j)

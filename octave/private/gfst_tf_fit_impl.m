@@ -18,7 +18,9 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   if size (H, 3) ~= nf || ndims (H) > 3
     error ('gfst:badSize', '%s: %s must be no x ni x %d (one page per frequency of f)', fn, hname, nf);
   end
-  gfst_check (fn, hname, H, 'finite');
+  if ~all (isfinite (H(:)))
+    gfst_check (fn, hname, H, 'finite');
+  end
   if ~(isa (band, 'double') && isreal (band) && numel (band) == 2 && band(1) >= 0 ...
        && band(2) > band(1) && isfinite (band(2)))
     gfst_check (fn, 'band', band, 'real', 'finite', 'numel', 2, 'nonnegative', 'increasing');
@@ -71,10 +73,10 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
     p0 = double (o.poles(:));
   end
   strict = strcmpi (o.proper, 'strict');
-  [fit.poles, fit.residues, fit.D, st] = gfst_ctrl_mex ('fit', fn, f(sel), Hb, W, order, p0, ...
-      [strict, logical(o.stable), o.iterations, o.tol, o.threads, strcmpi(o.sigma, 'qr')]);
+  [fit.poles, fit.residues, fit.D, st, fit.A, fit.B, fit.C] = gfst_ctrl_mex ('fit', fn, f(sel), ...
+      Hb, W, order, p0, [strict, logical(o.stable), o.iterations, o.tol, o.threads, ...
+      strcmpi(o.sigma, 'qr')]);
   fit.residues = reshape (fit.residues, no, ni, order);
-  [fit.A, fit.B, fit.C] = gfst_ctrl_mex ('ss', fn, fit.poles, fit.residues, fit.D);
   fit.rms = st(1);
   fit.max_err = st(2);
   fit.band = band(:)';
