@@ -38,7 +38,7 @@
 /* sigma_gram refines its solution until the relative correction is below
  * VF_REFINE_TOL or stops shrinking; it accepts it when the last one is below
  * VF_REFINE_ACCEPT */
-#define VF_REFINE_TOL 1e-12
+#define VF_REFINE_TOL 1e-10
 #define VF_REFINE_ACCEPT 1e-10
 
 /* cauchy_grams sums an entry directly where |p_b + conj p_a| is below this many
@@ -551,11 +551,12 @@ static gfst_status r22_per_entry(vf_work *w, const double *W, double *sse, gfst_
 }
 
 /* With common weights: the QR (dgeqrt3) of the residue columns A1 = [Phi_w, 1_w] (real
- * and imaginary rows) into w->M, its reflectors written out in full, Q = I - V T V' with
- * V (2K x Nc) unit lower trapezoidal in w->V and T (Nc x Nc) upper triangular in w->Tv,
+ * and imaginary rows) into w->M (R1 above the diagonal, the reflectors below), T (Nc x Nc,
+ * upper triangular) in w->Tv, and with full_v the reflectors written out in full,
+ * Q = I - V T V' with V (2K x Nc) unit lower trapezoidal in w->V,
  * so that products with Q are plain dgemm (no OpenBLAS buffer, whose lock threads would
  * contend for in dgemqrt's dtrmm).  Returns LAPACK's info. */
-static int residue_reflectors(vf_work *w)
+static int residue_reflectors(vf_work *w, int full_v)
 {
     const int K = w->K, N = w->N, Nc = w->Nc, K2 = 2 * K;
     double *A1 = w->M;
@@ -573,14 +574,15 @@ static int residue_reflectors(vf_work *w)
             A1[IDX(K + k, N, K2)] = 0.0;
         }
     lapack_int info = LAPACKE_dgeqrt3_work(LAPACK_COL_MAJOR, K2, Nc, A1, K2, w->Tv, Nc);
-    for (int j = 0; j < Nc; j++) {
+    for (int j = 0; j < Nc; j++)
+        for (int i = j + 1; i < Nc; i++)
+            w->Tv[IDX(i, j, Nc)] = 0.0;
+    for (int j = 0; j < Nc && full_v; j++) {
         double *v = w->V + IDX(0, j, K2);
         for (int i = 0; i < j; i++)
             v[i] = 0.0;
         v[j] = 1.0;
         memcpy(v + j + 1, A1 + IDX(j + 1, j, K2), (size_t)(K2 - j - 1) * sizeof *v);
-        for (int i = j + 1; i < Nc; i++)
-            w->Tv[IDX(i, j, Nc)] = 0.0;
     }
     return (int)info;
 }
@@ -620,7 +622,7 @@ static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
 #pragma omp parallel num_threads(w->nth) if (w->nth > 1)
     {
 #pragma omp single nowait
-        info1 = residue_reflectors(w);
+        info1 = residue_reflectors(w, 1);
 #pragma omp for schedule(dynamic, 1) nowait
         for (int e = 0; e < Ne; e++)
             sigma_columns(w, e);
@@ -824,7 +826,7 @@ static int sigma_gram(vf_work *w, const double complex *p, double *sse, double *
 {
     const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
     const int NN = Ne * N1;
-    if (residue_reflectors(w) != 0)
+    if (residue_reflectors(w, 0) != 0)
         return 1;
     for (int n = 0; n <= N; n++) {
         const double complex *ph = w->Phi + (size_t)K * n;
@@ -834,21 +836,34 @@ static int sigma_gram(vf_work *w, const double complex *p, double *sse, double *
             b[K + k] = n < N ? cimag(ph[k]) : 0.0;
         }
     }
-    /* Q1 = the first Nc columns of I - V T V' = E - V (T V1'), V1 = V(0:Nc-1, :) */
+    /* Q1 = the first Nc columns of I - V T V' = E - V (T V1'), V = [V1; V2] the reflectors
+     * below the diagonal of w->M (V1 unit lower triangular) */
+    const double *A1 = w->M;
     double *TV = w->Ns; /* Nc x Nc scratch (Nc <= N1) */
     for (int j = 0; j < Nc; j++)
         memcpy(TV + IDX(0, j, Nc), w->Tv + IDX(0, j, Nc), (size_t)Nc * sizeof *TV);
-    cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, Nc, Nc, 1.0, w->V,
-                K2, TV, Nc);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, Nc, Nc, -1.0, w->V, K2, TV, Nc,
-                0.0, w->Q1, K2);
+    cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, Nc, Nc, 1.0, A1, K2,
+                TV, Nc);
+    for (int j = 0; j < Nc; j++)
+        memcpy(w->Q1 + IDX(0, j, K2), TV + IDX(0, j, Nc), (size_t)Nc * sizeof *TV);
+    cblas_dtrmm(CblasColMajor, CblasLeft, CblasLower, CblasNoTrans, CblasUnit, Nc, Nc, -1.0, A1, K2,
+                w->Q1, K2);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2 - Nc, Nc, Nc, -1.0, A1 + Nc, K2, TV,
+                Nc, 0.0, w->Q1 + Nc, K2);
     for (int j = 0; j < Nc; j++)
         w->Q1[IDX(j, j, K2)] += 1.0;
     /* T_e = Q1' X_e = R1^-T A1' X_e, the Gram-type products A1' X_e = -Re(Phi^H
-     * diag(w w h_e) Phi) (and sum_e X_e' X_e, weights sum_e |w h_e|^2) from Cauchy sums */
+     * diag(w w h_e) Phi) (and sum_e X_e' X_e, weights sum_e |w h_e|^2) from Cauchy sums;
+     * R1^-1 written out (a small triangle: a product beats a triangular solve here) */
     cauchy_grams(w, p);
-    cblas_dtrsm(CblasColMajor, CblasLeft, CblasUpper, CblasTrans, CblasNonUnit, Nc, NN, 1.0, w->M,
-                K2, w->Tall, Nc);
+    for (int j = 0; j < Nc; j++)
+        for (int i = 0; i < Nc; i++)
+            TV[IDX(i, j, Nc)] = i <= j ? A1[IDX(i, j, K2)] : 0.0;
+    if (LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'U', 'N', Nc, TV, Nc) != 0)
+        return 1;
+    memcpy(w->X, w->Tall, (size_t)Nc * NN * sizeof *w->X);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, NN, Nc, 1.0, TV, Nc, w->X, Nc, 0.0,
+                w->Tall, Nc);
     /* residue-fit errors P w h_e, explicitly (no cancellation) */
     for (int e = 0; e < Ne; e++) {
         for (int k = 0; k < K; k++) {
