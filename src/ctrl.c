@@ -45,6 +45,10 @@
  * frequency steps (the closed form would lose more than ~1e-13) */
 #define VF_CAUCHY_MIN 1e-2
 
+/* residue_basis keeps CholeskyQR2 where its first pass leaves Q' Q within this of the
+ * identity (columns' condition below ~1e7), else takes Householder */
+#define VF_CHOLQR_DEV 1e-3
+
 /* sigma_gram is given up after this many failures in a row */
 #define VF_GRAM_TRIES 2
 
@@ -271,7 +275,7 @@ typedef struct vf_work {
     double *Q1, *Tall, *Bw, *Nm, *Ns, *Zr, *Zt, *gs, *rr, *gv, *yv, *dy, *somega;
     double *Phis, *whs, *ua;
     double complex *Hv, *c0, *c12, *Gam, *invd; /* sigma_gram's Cauchy sums */
-    double *Ps, *Hs, *Mc;
+    double *Ps, *Hs, *Mc, *GA, *Ri, *R2; /* GA = A1' A1; Ri = R1^-1 (Q1 R1 = A1) */
     double *om; /* 2 pi f */
     double dsmax; /* the largest step of s (rad/s) */ /* [Phi, 1] and w h (2K x N+1, 2K x Ne), 2 x 2K scratch */
     void *gblock; /* the one allocation behind them */
@@ -387,16 +391,16 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
         size_t N1 = (size_t)N + 1, K2 = 2 * (size_t)K, nc = (size_t)w->Nc;
         size_t nd = K2 * nc + nc * Ne * N1 + K2 * N1 + 2 * N1 * N1 + K2 * Ne + nc * Ne +
                     5 * N1 + K + K2 * N1 + K2 * Ne + 2 * K2 + K + (size_t)K * 2 * N +
-                    (size_t)K * 2 * (Ne + 1) + (size_t)2 * (Ne + 1) * 2 * N;
-        size_t nzc = (size_t)K * (Ne + 1) + (Ne + 1) + 2 * (size_t)N + N1 * N1 + (size_t)N * N;
+                    (size_t)K * 2 * (Ne + 2) + (size_t)2 * (Ne + 2) * 2 * N + 3 * nc * nc;
+        size_t nzc = (size_t)K * (Ne + 2) + (Ne + 2) + 2 * (size_t)N + N1 * N1 + (size_t)N * N;
         w->gblock = malloc(nzc * sizeof(double complex) + nd * sizeof(double));
         if (!w->X || !w->V || !w->Tv || !w->gblock) {
             vf_free(w);
             return gfst_fail(err, GFST_ENOMEM, "", "out of memory for a fit of order %d", N);
         }
         w->Hv = w->gblock; /* the complex arrays first: alignment */
-        w->c0 = w->Hv + (size_t)K * (Ne + 1);
-        w->c12 = w->c0 + (Ne + 1);
+        w->c0 = w->Hv + (size_t)K * (Ne + 2);
+        w->c12 = w->c0 + (Ne + 2);
         w->Gam = w->c12 + 2 * (size_t)N;
         w->invd = w->Gam + N1 * N1;
         w->Q1 = (double *)(w->invd + (size_t)N * N);
@@ -418,7 +422,10 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
         w->om = w->ua + 2 * K2;
         w->Ps = w->om + K;
         w->Hs = w->Ps + (size_t)K * 2 * N;
-        w->Mc = w->Hs + (size_t)K * 2 * (Ne + 1);
+        w->Mc = w->Hs + (size_t)K * 2 * (Ne + 2);
+        w->GA = w->Mc + (size_t)2 * (Ne + 2) * 2 * N;
+        w->Ri = w->GA + nc * nc;
+        w->R2 = w->Ri + nc * nc;
         for (int k = 0; k < K; k++)
             w->om[k] = 2.0 * M_PI * f_hz[k];
         for (int e = 0; e < Ne; e++)
@@ -432,16 +439,17 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
                 a += creal(w->WH[k + (size_t)K * e] * conj(w->WH[k + (size_t)K * e]));
             w->somega[k] = sqrt(a);
         }
-        /* the weights of sigma_gram's Cauchy sums: w w h_e (A1' X_e) and sum_e |w h_e|^2
-         * (sum_e X_e' X_e), and their plain sums */
-        for (int e = 0; e <= Ne; e++) {
+        /* the weights of sigma_gram's Cauchy sums: w w h_e (A1' X_e), sum_e |w h_e|^2
+         * (sum_e X_e' X_e) and w^2 (A1' A1), and their plain sums */
+        for (int e = 0; e < Ne + 2; e++) {
             double complex acc = 0.0;
             for (int k = 0; k < K; k++) {
-                double complex v = e < Ne ? w->wk[k] * w->WH[k + (size_t)K * e]
-                                          : w->somega[k] * w->somega[k];
+                double complex v = e < Ne    ? w->wk[k] * w->WH[k + (size_t)K * e]
+                                   : e == Ne ? w->somega[k] * w->somega[k]
+                                             : w->wk[k] * w->wk[k];
                 w->Hv[k + (size_t)K * e] = v;
                 w->Hs[k + (size_t)K * e] = creal(v);
-                w->Hs[k + (size_t)K * (Ne + 1 + e)] = cimag(v);
+                w->Hs[k + (size_t)K * (Ne + 2 + e)] = cimag(v);
                 acc += v;
             }
             w->c0[e] = acc;
@@ -667,22 +675,23 @@ static gfst_status r22_common(vf_work *w, double *sse, gfst_err *err)
     return r22_sum(w, sse, err);
 }
 
-/* The (N + 1) x (N + 1) products Gamma = [Phi, 1]^H diag(v) [Phi, 1] for the Ne + 1
+/* The (N + 1) x (N + 1) products Gamma = [Phi, 1]^H diag(v) [Phi, 1] for the Ne + 2
  * weight vectors v of w->Hv, in closed form from Cauchy sums instead of K-term sums
  * for each of the (N + 1)^2 entries.  With psi_n = 1/(s - p_n) and s = i omega,
  * conj(psi_a) psi_b = (psi_b - 1/(s + conj p_a)) / -(p_b + conj p_a), so
  *     Gamma_psi(a, b) = (c(-conj p_a) - c(p_b)) / (p_b + conj p_a),
  *     Gamma_psi(a, N) = -c(-conj p_a),  Gamma_psi(N, b) = c(p_b),  Gamma_psi(N, N) = c0
- * with c(z) = sum_k v_k / (s_k - z): one complex product (Ne + 1) x K x 2N.  The
+ * with c(z) = sum_k v_k / (s_k - z): one complex product (Ne + 2) x K x 2N.  The
  * difference loses about eps ln(band / sigma) dw / sigma for a pole at sigma from the
  * axis (dw the frequency step): where |p_b + conj p_a| < VF_CAUCHY_MIN dw the entry is
  * summed directly.  The real
  * basis is Phi = Psi B (B: 1 for a real pole, [1 i; 1 -i] for a pair).  Out: w->Tall
  * (Nc x Ne (N + 1)) = A1' X_e = -Re(B^H Gamma_psi(v_e) B) (rows of the residue
- * columns), and the upper triangle of w->Nm = sum_e X_e' X_e = Re(B^H Gamma_psi(v_Ne) B). */
+ * columns), the upper triangle of w->Nm = sum_e X_e' X_e = Re(B^H Gamma_psi(v_Ne) B)
+ * and that of w->GA = A1' A1 (v = w^2, the residue columns). */
 static void cauchy_grams(vf_work *w, const double complex *p)
 {
-    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, N2 = 2 * N, E1 = Ne + 1,
+    const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, N2 = 2 * N, E1 = Ne + 2,
               E2 = 2 * E1;
     /* psi_n = 1/(i om - p_n) = (-pr - i (om - pi)) / (pr^2 + (om - pi)^2): real parts in
      * columns 0..N-1 of Ps, imaginary parts in N..2N-1 */
@@ -761,10 +770,14 @@ static void cauchy_grams(vf_work *w, const double complex *p)
             for (int c = 0; c < N1; c++)
                 for (int r = 0; r < Nc; r++)
                     w->Tall[IDX(r, e * N1 + c, Nc)] = -creal(G[IDX(r, c, N1)]);
-        } else {
+        } else if (e == Ne) {
             for (int c = 0; c < N1; c++)
                 for (int r = 0; r <= c; r++)
                     w->Nm[IDX(r, c, N1)] = creal(G[IDX(r, c, N1)]);
+        } else {
+            for (int c = 0; c < Nc; c++)
+                for (int r = 0; r < Nc; r++)
+                    w->GA[IDX(r, c, Nc)] = r <= c ? creal(G[IDX(r, c, N1)]) : 0.0;
         }
     }
 }
@@ -811,6 +824,78 @@ static void sigma_adjoint(vf_work *w, double *g)
     cblas_dgemv(CblasColMajor, CblasTrans, K2, N + 1, -1.0, w->Phis, K2, ar, 1, 0.0, g, 1);
 }
 
+/* Q1 R1 = A1, A1 = [Phi_w, 1_w] the residue columns (2K x Nc), for sigma_gram: Q1 into
+ * w->Q1, R1^-1 into w->Ri.  By CholeskyQR2 (Yamamoto et al. 2015) from the Gram A1' A1
+ * of cauchy_grams: R from its Cholesky factor, Q = A1 R^-1, repeated once on Q, which
+ * makes Q1 orthonormal to rounding while A1 is far from rank deficient (the first Q
+ * orthonormal within VF_CHOLQR_DEV; columns of partial fractions have condition
+ * numbers in the tens to thousands).  Otherwise, or if a Cholesky fails, by Householder
+ * (residue_reflectors).  Returns nonzero only if both fail. */
+static int residue_basis(vf_work *w)
+{
+    const int K = w->K, N = w->N, Nc = w->Nc, K2 = 2 * K;
+    double *Q = w->Q1, *Ri = w->Ri, *R2 = w->R2;
+    memcpy(Ri, w->GA, (size_t)Nc * Nc * sizeof *Ri);
+    int ok = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', Nc, Ri, Nc) == 0 &&
+             LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'U', 'N', Nc, Ri, Nc) == 0;
+    if (ok) {
+        /* Q = A1 R^-1 */
+        for (int n = 0; n < Nc; n++) {
+            const double *b = w->Phis + IDX(0, n, K2);
+            double *q = Q + IDX(0, n, K2);
+            for (int k = 0; k < K; k++) {
+                q[k] = w->wk[k] * b[k];
+                q[K + k] = w->wk[k] * b[K + k];
+            }
+        }
+        cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, K2, Nc, 1.0,
+                    Ri, Nc, Q, K2);
+        /* once more on Q: R2 = chol(Q' Q), Q1 = Q R2^-1, R1^-1 = R^-1 R2^-1 */
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, Nc, K2, 1.0, Q, K2, Q, K2, 0.0, R2,
+                    Nc);
+        /* the first pass must have left Q near orthonormal (the Gram's conditioning) */
+        double dev = 0.0;
+        for (int j = 0; j < Nc; j++)
+            for (int i = 0; i < Nc; i++) {
+                dev = fmax(dev, fabs(R2[IDX(i, j, Nc)] - (i == j)));
+                if (i > j)
+                    R2[IDX(i, j, Nc)] = 0.0;
+            }
+        ok = dev < VF_CHOLQR_DEV && LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', Nc, R2, Nc) == 0 &&
+             LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'U', 'N', Nc, R2, Nc) == 0;
+        if (ok) {
+            cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, K2, Nc,
+                        1.0, R2, Nc, Q, K2);
+            cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, Nc, Nc,
+                        1.0, R2, Nc, Ri, Nc);
+            return 0;
+        }
+    }
+    /* Householder: Q1 = the first Nc columns of I - V T V' = E - V (T V1'), V = [V1; V2]
+     * the reflectors below the diagonal of w->M (V1 unit lower triangular) */
+    (void)N;
+    if (residue_reflectors(w, 0) != 0)
+        return 1;
+    const double *A1 = w->M;
+    double *TV = R2; /* Nc x Nc scratch */
+    for (int j = 0; j < Nc; j++)
+        memcpy(TV + IDX(0, j, Nc), w->Tv + IDX(0, j, Nc), (size_t)Nc * sizeof *TV);
+    cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, Nc, Nc, 1.0, A1, K2,
+                TV, Nc);
+    for (int j = 0; j < Nc; j++)
+        memcpy(Q + IDX(0, j, K2), TV + IDX(0, j, Nc), (size_t)Nc * sizeof *TV);
+    cblas_dtrmm(CblasColMajor, CblasLeft, CblasLower, CblasNoTrans, CblasUnit, Nc, Nc, -1.0, A1, K2,
+                Q, K2);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2 - Nc, Nc, Nc, -1.0, A1 + Nc, K2, TV,
+                Nc, 0.0, Q + Nc, K2);
+    for (int j = 0; j < Nc; j++)
+        Q[IDX(j, j, K2)] += 1.0;
+    for (int j = 0; j < Nc; j++)
+        for (int i = 0; i < Nc; i++)
+            Ri[IDX(i, j, Nc)] = i <= j ? A1[IDX(i, j, K2)] : 0.0;
+    return LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'U', 'N', Nc, Ri, Nc) != 0;
+}
+
 /* The relaxed sigma step by the normal equations of the stacked blocks, for common
  * weights: sum_e R22_e' R22_e = sum_e X_e' P X_e = G - sum_e T_e' T_e with
  * G = sum_e X_e' X_e = Re([Phi, 1]^H diag(sum_e |w h_e|^2) [Phi, 1]) (one Gram for all
@@ -826,8 +911,6 @@ static int sigma_gram(vf_work *w, const double complex *p, double *sse, double *
 {
     const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;
     const int NN = Ne * N1;
-    if (residue_reflectors(w, 0) != 0)
-        return 1;
     for (int n = 0; n <= N; n++) {
         const double complex *ph = w->Phi + (size_t)K * n;
         double *b = w->Phis + IDX(0, n, K2);
@@ -836,33 +919,15 @@ static int sigma_gram(vf_work *w, const double complex *p, double *sse, double *
             b[K + k] = n < N ? cimag(ph[k]) : 0.0;
         }
     }
-    /* Q1 = the first Nc columns of I - V T V' = E - V (T V1'), V = [V1; V2] the reflectors
-     * below the diagonal of w->M (V1 unit lower triangular) */
-    const double *A1 = w->M;
-    double *TV = w->Ns; /* Nc x Nc scratch (Nc <= N1) */
-    for (int j = 0; j < Nc; j++)
-        memcpy(TV + IDX(0, j, Nc), w->Tv + IDX(0, j, Nc), (size_t)Nc * sizeof *TV);
-    cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasUnit, Nc, Nc, 1.0, A1, K2,
-                TV, Nc);
-    for (int j = 0; j < Nc; j++)
-        memcpy(w->Q1 + IDX(0, j, K2), TV + IDX(0, j, Nc), (size_t)Nc * sizeof *TV);
-    cblas_dtrmm(CblasColMajor, CblasLeft, CblasLower, CblasNoTrans, CblasUnit, Nc, Nc, -1.0, A1, K2,
-                w->Q1, K2);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2 - Nc, Nc, Nc, -1.0, A1 + Nc, K2, TV,
-                Nc, 0.0, w->Q1 + Nc, K2);
-    for (int j = 0; j < Nc; j++)
-        w->Q1[IDX(j, j, K2)] += 1.0;
-    /* T_e = Q1' X_e = R1^-T A1' X_e, the Gram-type products A1' X_e = -Re(Phi^H
-     * diag(w w h_e) Phi) (and sum_e X_e' X_e, weights sum_e |w h_e|^2) from Cauchy sums;
-     * R1^-1 written out (a small triangle: a product beats a triangular solve here) */
+    /* A1' X_e (in Tall), sum_e X_e' X_e (in Nm) and A1' A1 (in GA) from Cauchy sums */
     cauchy_grams(w, p);
-    for (int j = 0; j < Nc; j++)
-        for (int i = 0; i < Nc; i++)
-            TV[IDX(i, j, Nc)] = i <= j ? A1[IDX(i, j, K2)] : 0.0;
-    if (LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'U', 'N', Nc, TV, Nc) != 0)
+    /* Q1 R1 = A1, and R1^-1 in w->Ri */
+    if (residue_basis(w) != 0)
         return 1;
+    /* T_e = Q1' X_e = R1^-T A1' X_e (R1^-1 written out: a product beats a triangular
+     * solve for this small triangle) */
     memcpy(w->X, w->Tall, (size_t)Nc * NN * sizeof *w->X);
-    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, NN, Nc, 1.0, TV, Nc, w->X, Nc, 0.0,
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, NN, Nc, 1.0, w->Ri, Nc, w->X, Nc, 0.0,
                 w->Tall, Nc);
     /* residue-fit errors P w h_e, explicitly (no cancellation) */
     for (int e = 0; e < Ne; e++) {
