@@ -272,12 +272,18 @@ typedef struct vf_work {
     int *einfo;
     double hn2; /* sum |W H|^2 */
     /* the normal-equation route of the sigma step (common weights; see sigma_gram) */
-    double *Q1, *Tall, *Bw, *Nm, *Ns, *Zr, *Zt, *gs, *rr, *gv, *yv, *dy, *somega;
-    double *Phis, *whs, *ua;
-    double complex *Hv, *c0, *c12, *Gam, *invd; /* sigma_gram's Cauchy sums */
-    double *Ps, *Hs, *Mc, *GA, *Ri, *R2; /* GA = A1' A1; Ri = R1^-1 (Q1 R1 = A1) */
-    double *om; /* 2 pi f */
-    double dsmax; /* the largest step of s (rad/s) */ /* [Phi, 1] and w h (2K x N+1, 2K x Ne), 2 x 2K scratch */
+    double *Phis, *whs;     /* [Phi, 1] and w h, real rows then imaginary: 2K x (N+1), 2K x Ne */
+    double *Q1, *Ri, *R2;   /* Q1 R1 = A1 (2K x Nc), Ri = R1^-1, R2 scratch (Nc x Nc) */
+    double *GA, *Tall, *Nm; /* A1' A1; T_e = Q1' X_e (Nc x Ne (N+1)); the normal matrix */
+    double *Ns, *gs, *rr, *gv, *yv, *dy; /* its scaled Cholesky factor, scaling, relaxation
+                                          * row, solution and refinement vectors */
+    double *Zr, *Zt, *ua;   /* residuals (2K x Ne), Q1' residuals (Nc x Ne), 2 x 2K scratch */
+    double *somega, *om;    /* sqrt(sum_e |w h_e|^2) and 2 pi f (K) */
+    double complex *Hv, *c0, *c12, *Gam, *invd; /* cauchy_grams': its weights (K x Ne+2),
+                                                 * their sums, c values, Gamma, 1/(p + p~) */
+    double *Ps, *Hs, *Mc;   /* psi (K x 2N: real, imaginary), the weights split, the sums */
+    double dsmax;           /* the largest step of s (rad/s) */
+    int unitw;              /* all weights 1 */
     void *gblock; /* the one allocation behind them */
     int *kind;
     lapack_int lwork, elwork;
@@ -378,8 +384,11 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
             w->WH[k + (size_t)K * e] = wh;
             w->hn2 += creal(wh * conj(wh));
         }
-    for (int k = 0; k < K; k++)
+    w->unitw = 1;
+    for (int k = 0; k < K; k++) {
         w->wk[k] = W ? W[(size_t)Ne * k] : 1.0;
+        w->unitw = w->unitw && w->wk[k] == 1.0;
+    }
     /* scratch of ls_qr's dgemqrt: (columns of Q) x (right-hand sides, at most Ne) */
     w->lwork = (lapack_int)w->ncol * Ne;
     if (common) {
@@ -389,7 +398,7 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
         w->Tv = malloc((size_t)w->Nc * w->Nc * sizeof *w->Tv);
         /* one block for the normal-equation route's arrays */
         size_t N1 = (size_t)N + 1, K2 = 2 * (size_t)K, nc = (size_t)w->Nc;
-        size_t nd = K2 * nc + nc * Ne * N1 + K2 * N1 + 2 * N1 * N1 + K2 * Ne + nc * Ne +
+        size_t nd = K2 * nc + nc * Ne * N1 + 2 * N1 * N1 + K2 * Ne + nc * Ne +
                     5 * N1 + K + K2 * N1 + K2 * Ne + 2 * K2 + K + (size_t)K * 2 * N +
                     (size_t)K * 2 * (Ne + 2) + (size_t)2 * (Ne + 2) * 2 * N + 3 * nc * nc;
         size_t nzc = (size_t)K * (Ne + 2) + (Ne + 2) + 2 * (size_t)N + N1 * N1 + (size_t)N * N;
@@ -405,8 +414,7 @@ static gfst_status vf_alloc(vf_work *w, int K, int N, int Ne, int strict, int co
         w->invd = w->Gam + N1 * N1;
         w->Q1 = (double *)(w->invd + (size_t)N * N);
         w->Tall = w->Q1 + K2 * nc;
-        w->Bw = w->Tall + nc * Ne * N1;
-        w->Nm = w->Bw + K2 * N1;
+        w->Nm = w->Tall + nc * Ne * N1;
         w->Ns = w->Nm + N1 * N1;
         w->Zr = w->Ns + N1 * N1;
         w->Zt = w->Zr + K2 * Ne;
@@ -721,21 +729,28 @@ static void cauchy_grams(vf_work *w, const double complex *p)
      * product of half the work of the complex one */
     cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, E2, N2, K, 1.0, w->Hs, K, Ps, K, 0.0,
                 w->Mc, E2);
-    double complex *G = w->Gam;
+    /* the assembly in real arithmetic (split parts: no complex-multiply NaN branches) */
+    double *Gr = (double *)w->Gam, *Gi = Gr + (size_t)N1 * N1;
+    double *c1r = (double *)w->c12, *c1i = c1r + N, *c2r = c1i + N, *c2i = c2r + N;
+    const double *ir = (const double *)inv; /* interleaved: ir[2 m], ir[2 m + 1] */
     for (int e = 0; e < E1; e++) {
-        /* c1[n] = c(p_n), c2[n] = c(-conj p_n) */
-        double complex *c1 = w->c12, *c2 = w->c12 + N;
+        /* c1 = c(p_n), c2 = c(-conj p_n) */
         for (int n = 0; n < N; n++) {
             double A = w->Mc[IDX(e, n, E2)], B = w->Mc[IDX(E1 + e, N + n, E2)],
                    C = w->Mc[IDX(e, N + n, E2)], D = w->Mc[IDX(E1 + e, n, E2)];
-            c1[n] = (A - B) + I * (C + D);
-            c2[n] = -(A + B) + I * (C - D);
+            c1r[n] = A - B;
+            c1i[n] = C + D;
+            c2r[n] = -(A + B);
+            c2i[n] = C - D;
         }
         for (int b = 0; b < N; b++) {
             for (int a = 0; a < N; a++) {
-                double complex id = inv[IDX(a, b, N)];
-                if (id != 0.0) {
-                    G[IDX(a, b, N1)] = (c2[a] - c1[b]) * id;
+                size_t m = IDX(a, b, N);
+                double yr = ir[2 * m], yi = ir[2 * m + 1];
+                if (yr != 0.0 || yi != 0.0) {
+                    double xr = c2r[a] - c1r[b], xi = c2i[a] - c1i[b];
+                    Gr[IDX(a, b, N1)] = xr * yr - xi * yi;
+                    Gi[IDX(a, b, N1)] = xr * yi + xi * yr;
                 } else {
                     const double *ar = Ps + IDX(0, a, K), *ai = Ps + IDX(0, N + a, K),
                                  *br = Ps + IDX(0, b, K), *bi = Ps + IDX(0, N + b, K);
@@ -743,41 +758,52 @@ static void cauchy_grams(vf_work *w, const double complex *p)
                     double complex acc = 0.0;
                     for (int k = 0; k < K; k++)
                         acc += (ar[k] - I * ai[k]) * v[k] * (br[k] + I * bi[k]);
-                    G[IDX(a, b, N1)] = acc;
+                    Gr[IDX(a, b, N1)] = creal(acc);
+                    Gi[IDX(a, b, N1)] = cimag(acc);
                 }
             }
-            G[IDX(N, b, N1)] = c1[b];
+            Gr[IDX(N, b, N1)] = c1r[b];
+            Gi[IDX(N, b, N1)] = c1i[b];
         }
-        for (int a = 0; a < N; a++)
-            G[IDX(a, N, N1)] = -c2[a];
-        G[IDX(N, N, N1)] = w->c0[e];
-        /* G B (columns), then B^H G (rows) */
+        for (int a = 0; a < N; a++) {
+            Gr[IDX(a, N, N1)] = -c2r[a];
+            Gi[IDX(a, N, N1)] = -c2i[a];
+        }
+        Gr[IDX(N, N, N1)] = creal(w->c0[e]);
+        Gi[IDX(N, N, N1)] = cimag(w->c0[e]);
+        /* G B (columns: g1 + g2, i (g1 - g2)), then B^H G (rows: g1 + g2, -i (g1 - g2)) */
         for (int n = 0; n < N; n++)
             if (w->kind[n] == 1)
                 for (int r = 0; r < N1; r++) {
-                    double complex g1 = G[IDX(r, n, N1)], g2 = G[IDX(r, n + 1, N1)];
-                    G[IDX(r, n, N1)] = g1 + g2;
-                    G[IDX(r, n + 1, N1)] = I * (g1 - g2);
+                    size_t i1 = IDX(r, n, N1), i2 = IDX(r, n + 1, N1);
+                    double ar = Gr[i1], ai = Gi[i1], br = Gr[i2], bi = Gi[i2];
+                    Gr[i1] = ar + br;
+                    Gi[i1] = ai + bi;
+                    Gr[i2] = bi - ai;
+                    Gi[i2] = ar - br;
                 }
         for (int n = 0; n < N; n++)
             if (w->kind[n] == 1)
                 for (int c = 0; c < N1; c++) {
-                    double complex g1 = G[IDX(n, c, N1)], g2 = G[IDX(n + 1, c, N1)];
-                    G[IDX(n, c, N1)] = g1 + g2;
-                    G[IDX(n + 1, c, N1)] = -I * (g1 - g2);
+                    size_t i1 = IDX(n, c, N1), i2 = IDX(n + 1, c, N1);
+                    double ar = Gr[i1], ai = Gi[i1], br = Gr[i2], bi = Gi[i2];
+                    Gr[i1] = ar + br;
+                    Gi[i1] = ai + bi;
+                    Gr[i2] = ai - bi;
+                    Gi[i2] = br - ar;
                 }
         if (e < Ne) {
             for (int c = 0; c < N1; c++)
                 for (int r = 0; r < Nc; r++)
-                    w->Tall[IDX(r, e * N1 + c, Nc)] = -creal(G[IDX(r, c, N1)]);
+                    w->Tall[IDX(r, e * N1 + c, Nc)] = -Gr[IDX(r, c, N1)];
         } else if (e == Ne) {
             for (int c = 0; c < N1; c++)
                 for (int r = 0; r <= c; r++)
-                    w->Nm[IDX(r, c, N1)] = creal(G[IDX(r, c, N1)]);
+                    w->Nm[IDX(r, c, N1)] = Gr[IDX(r, c, N1)];
         } else {
             for (int c = 0; c < Nc; c++)
                 for (int r = 0; r < Nc; r++)
-                    w->GA[IDX(r, c, Nc)] = r <= c ? creal(G[IDX(r, c, N1)]) : 0.0;
+                    w->GA[IDX(r, c, Nc)] = r <= c ? Gr[IDX(r, c, N1)] : 0.0;
         }
     }
 }
@@ -839,17 +865,25 @@ static int residue_basis(vf_work *w)
     int ok = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', Nc, Ri, Nc) == 0 &&
              LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'U', 'N', Nc, Ri, Nc) == 0;
     if (ok) {
-        /* Q = A1 R^-1 */
-        for (int n = 0; n < Nc; n++) {
-            const double *b = w->Phis + IDX(0, n, K2);
-            double *q = Q + IDX(0, n, K2);
-            for (int k = 0; k < K; k++) {
-                q[k] = w->wk[k] * b[k];
-                q[K + k] = w->wk[k] * b[K + k];
+        /* Q = A1 R^-1 (A1 = [Phi, 1] itself with uniform weights) */
+        if (w->unitw) {
+            for (int j = 0; j < Nc; j++)
+                for (int i = j + 1; i < Nc; i++)
+                    Ri[IDX(i, j, Nc)] = 0.0;
+            cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, Nc, Nc, 1.0, w->Phis, K2, Ri,
+                        Nc, 0.0, Q, K2);
+        } else {
+            for (int n = 0; n < Nc; n++) {
+                const double *b = w->Phis + IDX(0, n, K2);
+                double *q = Q + IDX(0, n, K2);
+                for (int k = 0; k < K; k++) {
+                    q[k] = w->wk[k] * b[k];
+                    q[K + k] = w->wk[k] * b[K + k];
+                }
             }
+            cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, K2, Nc,
+                        1.0, Ri, Nc, Q, K2);
         }
-        cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, K2, Nc, 1.0,
-                    Ri, Nc, Q, K2);
         /* once more on Q: R2 = chol(Q' Q), Q1 = Q R2^-1, R1^-1 = R^-1 R2^-1 */
         cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, Nc, Nc, K2, 1.0, Q, K2, Q, K2, 0.0, R2,
                     Nc);
