@@ -3,13 +3,13 @@ function bench_ctrl ()
 % gfst_tf_fit (C) against a plain Octave vector fitting of the same algorithm (relaxed
 % VF, QR per entry, the same starting poles, iterations and best-iteration rule) and
 % against invfreqs (signal package) over the nine entries, in the same run.
-% gfst_tf_fit can share its work over OpenMP threads (its default is one; 0:
-% OMP_NUM_THREADS or the cores) and is timed on one thread and on the OpenMP default,
-% and also with 'sigma', 'qr' (the per-entry QRs instead of the refined normal
-% equations); the plain Octave VF runs with Octave's BLAS threads.  Times are the best of several interleaved runs, as wall
-% clock (tic/toc: what the user waits for, and the only clock that shows threads) and as
-% process CPU time (cputime: the work, less exposed to the other users of a shared
-% machine but charged with every thread's spin-waiting).
+% gfst_tf_fit is timed as called by default (the relocations by refined normal
+% equations) and with 'sigma', 'qr' (the per-entry QRs, the reference route, which can
+% share the entries over OpenMP threads: one, and the OpenMP default); the plain
+% Octave VF runs with Octave's BLAS threads.  Times are the best of several
+% interleaved runs, as wall clock (tic/toc: what the user waits for, and the only clock
+% that shows threads) and as process CPU time (cputime: the work, less exposed to the
+% other users of a shared machine but charged with every thread's spin-waiting).
   nf = 500; N = 20; niter = 10;
   % a 3-shaker system on a 12-mode structure: 24 structural poles in 5-100 Hz, so the
   % 20-pole fit is not exact
@@ -32,13 +32,13 @@ function bench_ctrl ()
   % caches and clocks) and the best of the following ones ("warm"), both reported.
   fitc = @(nt, sg) gfst_tf_fit (f, H, band, N, 'iterations', niter, 'tol', 0, 'poles', p0, ...
                                 'threads', nt, 'sigma', sg);
-  % rows: 1 thread, nthr threads, 1 thread with the QR route; columns: warm wall, warm
-  % cpu, first wall
+  % rows: the default (refined normal equations, 1 thread), the entries' QRs on 1
+  % thread and on nthr threads; columns: warm wall, warm cpu, first wall
   tc = Inf (3, 3); to = Inf (1, 3);
   for r = 1:7
     for k = 1:3
-      nt = 1 + (k == 2) * (nthr - 1);
-      sg = ifelse_str (k == 3, 'qr', 'normal');
+      nt = 1 + (k == 3) * (nthr - 1);
+      sg = ifelse_str (k >= 2, 'qr', 'normal');
       settle ();
       for c = 1:6
         [fit_k, tw, tu] = timed (@(~) fitc (nt, sg), 0);
@@ -50,7 +50,7 @@ function bench_ctrl ()
       end
       if k == 1
         fit = fit_k;
-      elseif k == 3
+      elseif k == 2
         fitq = fit_k;
       end
     end
@@ -93,22 +93,22 @@ function bench_ctrl ()
   fprintf ('  (interleaved rounds; warm: best of the calls after the first, wall clock and\n');
   fprintf ('  process CPU time; first: the first call after 0.25 s idle, wall clock)\n');
   pdiff = @(p) max (abs (sort_by_freq (p) - fit.poles) ./ abs (fit.poles));
-  fprintf ('  gfst_tf_fit (C), 1 thread      warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  rms %.2e  (%d RHP poles)\n', ...
+  fprintf ('  gfst_tf_fit (C)                warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  rms %.2e  (%d RHP poles)\n', ...
            1e3 * tc(1, :), rms (Hc), nnz (real (fit.poles) >= 0));
-  fprintf ('  gfst_tf_fit (C), %d thread(s)   warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  (OpenMP default)\n', ...
-           nthr, 1e3 * tc(2, :));
-  fprintf ('  gfst_tf_fit ''sigma'',''qr'', 1 th. warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  (the entries'' QRs; max pole diff %.1e)\n', ...
-           1e3 * tc(3, :), pdiff (fitq.poles));
+  fprintf ('  ... ''sigma'', ''qr'', 1 thread   warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  (the entries'' QRs; max pole diff %.1e)\n', ...
+           1e3 * tc(2, :), pdiff (fitq.poles));
+  fprintf ('  ... ''sigma'', ''qr'', %d thread(s) warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  (OpenMP default)\n', ...
+           nthr, 1e3 * tc(3, :));
   fprintf ('  plain Octave VF, %d BLAS thr.   warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  rms %.2e  (max pole diff %.1e)\n', ...
            nblas, 1e3 * to, rms (Ho), pdiff (po));
-  fprintf ('  ratio plain Octave / gfst_tf_fit, warm wall: %.1f x (1 thread), %.1f x (%d threads); cpu %.1f x (1 thread)  target >= 20 x\n', ...
-           to(1) / tc(1, 1), to(1) / tc(2, 1), nthr, to(2) / tc(1, 2));
-  fprintf ('  ratio, first call after idle: %.1f x (1 thread), %.1f x (%d threads)\n', ...
-           to(3) / tc(1, 3), to(3) / tc(2, 3), nthr);
+  fprintf ('  ratio plain Octave / gfst_tf_fit: warm wall %.1f x, cpu %.1f x, first call after idle %.1f x  target >= 20 x\n', ...
+           to(1) / tc(1, 1), to(2) / tc(1, 2), to(3) / tc(1, 3));
+  fprintf ('  ratio plain Octave / gfst_tf_fit ''sigma'', ''qr'': warm wall %.1f x (1 thread), %.1f x (%d threads)\n', ...
+           to(1) / tc(2, 1), to(1) / tc(3, 1), nthr);
   if isnan (t_i)
     fprintf ('  signal package not installed: invfreqs not measured\n');
   else
-    fprintf ('  invfreqs, 9 SISO entries       cpu %7.2f ms   ratio to gfst_tf_fit (cpu, 1 thread) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
+    fprintf ('  invfreqs, 9 SISO entries       cpu %7.2f ms   ratio to gfst_tf_fit (cpu) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
              1e3 * t_i, t_i / tc(1, 2), e_i, nunst);
   end
 end

@@ -14,12 +14,12 @@
 % Method: vector fitting with relaxation (Gustavsen and Semlyen 1999; Gustavsen 2006)
 % with the fast QR per entry of Deschrijver et al. (2008), in C over LAPACK.  With
 % weights common to all entries (uniform or per frequency) the pole-relocation least
-% squares is by default solved from its normal equations, built for all entries with
-% one matrix product and refined against residuals computed through the QR of the
-% residue columns until the correction is below 1e-10 (corrected semi-normal equations,
-% Bjorck 1996): the least-squares solution of the per-entry QRs to rounding, at about
-% half the work; the QRs take over in a relocation where the normal equations are
-% singular (more poles than the data hold).  Each
+% squares is by default solved from its normal equations, their Gram-type products
+% in closed form from Cauchy sums (work proportional to order, not its square) and
+% refined against residuals through an orthonormal basis of the residue columns
+% (corrected semi-normal equations, Bjorck 1996): the least-squares solution of the
+% per-entry QRs to rounding, about 4 times faster; the QRs take over in a relocation
+% where the normal equations are singular (more poles than the data hold).  Each
 % iteration relocates the poles to the zeros of the weighting function sigma; unstable
 % poles are reflected into the left half plane (@code{'stable'}).  The residues and
 % @code{D} follow from a linear least squares with the poles.  When the order is too low
@@ -43,16 +43,17 @@
 % starting poles (order x 1, conjugate pairs adjacent); default: pairs
 % -w/100 +- i w spread evenly over the band (and one real pole when order is odd).
 % @item 'threads'
-% OpenMP threads for the per-entry QRs (with uniform or per-frequency weights): 1
-% (default), or 0 for OpenMP's default (@code{OMP_NUM_THREADS} or the number of
-% cores).  The fit is the same, to the last bit, for any number.  Two threads gain
-% about 25 % on an idle machine, but while another program keeps a core busy they
-% are about 9 times slower (waiting OpenMP threads spin and lose their turn).
+% OpenMP threads for the per-entry QRs (@code{'sigma', 'qr'}, the relocations the
+% normal equations hand over, and per-entry weights): 1 (default), or 0 for OpenMP's
+% default (@code{OMP_NUM_THREADS} or the number of cores).  The fit is the same, to
+% the last bit, for any number.  Two threads gain about 25 % on an idle machine, but
+% while another program keeps a core busy they are about 9 times slower (waiting
+% OpenMP threads spin and lose their turn).
 % @item 'sigma'
 % how each relocation's least squares is solved: @code{'normal'} (default; the refined
 % normal equations where the weights are common to all entries, the QRs elsewhere) or
 % @code{'qr'} (the entries' QRs always, the reference route).  Both give the same fit
-% to rounding (poles to about 1e-12 relative).
+% to rounding (poles agree to about 1e-12 relative).
 % @end table
 %
 % @var{fit} has @code{poles} (order x 1, ordered by frequency, pairs with the positive
@@ -187,10 +188,13 @@ end
 %!test
 %! % the entries' QRs on 1 or 2 threads: the same fit to the last bit (order 8 for the
 %! % 12-pole system, 15 relocations: the poles wander, a last-bit difference would grow)
-%! a = gfst_tf_fit (f, H, [1 60], 8, 'iterations', 15, 'tol', 0, 'threads', 1);
-%! b = gfst_tf_fit (f, H, [1 60], 8, 'iterations', 15, 'tol', 0, 'threads', 2);
+%! a = gfst_tf_fit (f, H, [1 60], 8, 'iterations', 15, 'tol', 0, 'threads', 1, 'sigma', 'qr');
+%! b = gfst_tf_fit (f, H, [1 60], 8, 'iterations', 15, 'tol', 0, 'threads', 2, 'sigma', 'qr');
 %! assert (isequal (a.poles, b.poles) && isequal (a.residues, b.residues) && isequal (a.D, b.D));
 %! assert (a.rms > 1e-4 && a.rms < 0.5);
+%! % and the default route agrees with them to rounding
+%! c = gfst_tf_fit (f, H, [1 60], 8, 'iterations', 15, 'tol', 0);
+%! assert (c.poles, a.poles, 1e-9 * max (abs (a.poles)));
 
 %!error <band \[0.5 60\] Hz must lie within the data> gfst_tf_fit (f, H, [0.5 60], 4)
 %!error <order 12 needs at least 13 frequencies> gfst_tf_fit (f, H, [1 3], 12)

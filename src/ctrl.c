@@ -932,15 +932,17 @@ static int residue_basis(vf_work *w)
 
 /* The relaxed sigma step by the normal equations of the stacked blocks, for common
  * weights: sum_e R22_e' R22_e = sum_e X_e' P X_e = G - sum_e T_e' T_e with
- * G = sum_e X_e' X_e = Re([Phi, 1]^H diag(sum_e |w h_e|^2) [Phi, 1]) (one Gram for all
- * entries) and T_e = Q1' X_e (one dgemm for all entries): about a third of the work of
- * the QRs of the entries' trailing blocks.  The normal equations lose accuracy (they
- * square the condition number, and G - T'T cancels), so the solution is refined with
- * residuals computed through P itself (corrected semi-normal equations, Bjorck 1996,
- * section 6.6.5) until the correction is at rounding level: the least-squares solution
- * of the QR route to its accuracy.  Returns 0 with ct (N) and *dt, or 1 when this route
- * does not apply (Cholesky fails, the refinement stalls, or d~ is degenerate): the caller
- * then takes the QR route.  *sse as r22_common's, from explicit residuals. */
+ * G = sum_e X_e' X_e = Re([Phi, 1]^H diag(sum_e |w h_e|^2) [Phi, 1]) and
+ * T_e = Q1' X_e = R1^-T A1' X_e, the Gram-type products G and A1' X_e in closed form
+ * from Cauchy sums (cauchy_grams: O(K N Ne) work instead of O(K N^2 Ne)) and Q1 R1 = A1
+ * by residue_basis.  The normal equations lose accuracy (they square the condition
+ * number, and G - T'T cancels), so the solution is refined with residuals computed
+ * through P = I - Q1 Q1' itself (corrected semi-normal equations, Bjorck 1996, section
+ * 6.6.5) until the correction is below VF_REFINE_TOL: the least-squares solution of the
+ * QR route to its accuracy.  Returns 0 with ct (N) and *dt, or 1 when this route does
+ * not apply (a Cholesky fails, the refinement stalls above VF_REFINE_ACCEPT, or d~ is
+ * degenerate): the caller then takes the QR route.  *sse as r22_common's, from
+ * explicit residuals. */
 static int sigma_gram(vf_work *w, const double complex *p, double *sse, double *ct, double *dt)
 {
     const int K = w->K, N = w->N, Ne = w->Ne, Nc = w->Nc, N1 = N + 1, K2 = 2 * K;

@@ -19,15 +19,17 @@ typedef struct gfst_tf_opts {
     int stable;   /* 1: reflect unstable poles into the left half plane every iteration */
     int max_iter; /* at most this many pole relocations (>= 1) */
     double tol;   /* converged when no pole moves by more than tol relative to its size */
-    int nthreads; /* OpenMP threads for the per-entry QRs (default 1; 0: the OpenMP
-                   * default; 2 gains ~25 % on an idle 2-core machine only).  The
-                   * result does not depend on it (each entry gets the same calls).
-                   * Use 1 while another process keeps a core busy: libgomp's waiting
-                   * threads spin, and each join then waits a time slice */
+    int nthreads; /* OpenMP threads for the per-entry QRs (the sigma_qr route, the
+                   * fallback of the normal route, and per-entry weights; default 1;
+                   * 0: the OpenMP default).  The result does not depend on it (each
+                   * entry gets the same calls).  Use 1 while another process keeps a
+                   * core busy: libgomp's waiting threads spin, and each join then waits
+                   * a time slice */
     int sigma_qr; /* 1: every sigma step by the QRs of the entries' blocks; 0 (default):
-                   * with weights common to all entries, by normal equations refined
-                   * to the same least-squares solution (about 3x less work), the QRs
-                   * where that route fails */
+                   * with weights common to all entries, by normal equations formed in
+                   * closed form (Cauchy sums) and refined to the same least-squares
+                   * solution (poles agree to ~1e-12; about 4x faster), the QRs where
+                   * that route fails */
 } gfst_tf_opts;
 
 /* Defaults: biproper, stable, 30 iterations, tol 1e-10, default threads. */

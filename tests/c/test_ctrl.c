@@ -227,6 +227,48 @@ static void test_fit_sigma_routes(void **state)
     free(dp);
 }
 
+/* The normal route's special branches, against the truth and the QR route: a pole
+ * 0.002 from the axis (its Cauchy sums cancel, so cauchy_grams sums those entries
+ * directly), and starting poles 1e-9 apart (the residue columns are nearly dependent:
+ * CholeskyQR2 gives way to Householder).  A 1 x 1 system with exact samples. */
+static void test_fit_normal_branches(void **state)
+{
+    (void)state;
+    enum { N6 = 6 };
+    const double complex r[N6] = {3.0, 10 + 4 * I, 10 - 4 * I, -6 + 9 * I, -6 - 9 * I, 4.0};
+    double f[NF];
+    double complex H[NF];
+    for (int c = 0; c < 2; c++) {
+        double sig = c == 0 ? 0.002 : 4.0;
+        const double complex p[N6] = {-15.0, -2.0 + I * 2 * M_PI * 7, -2.0 - I * 2 * M_PI * 7,
+                                      -sig + I * 2 * M_PI * 19, -sig - I * 2 * M_PI * 19, -60.0};
+        for (int k = 0; k < NF; k++) {
+            f[k] = 0.5 + 39.5 * k / (NF - 1.0);
+            double complex s = I * 2 * M_PI * f[k];
+            H[k] = 1.2;
+            for (int n = 0; n < N6; n++)
+                H[k] += r[n] / (s - p[n]);
+        }
+        const double complex p0[N6] = {-1.0, -2 + I * 2 * M_PI * 10, -2 - I * 2 * M_PI * 10,
+                                       -2 + I * 2 * M_PI * 10 * (1 + 1e-9),
+                                       -2 - I * 2 * M_PI * 10 * (1 + 1e-9), -30.0};
+        double complex pp[2][N6], R[N6];
+        double D;
+        gfst_tf_stats st[2];
+        for (int q = 0; q < 2; q++) {
+            gfst_tf_opts o = gfst_tf_opts_default();
+            o.sigma_qr = q;
+            assert_int_equal(gfst_tf_fit(1, 1, NF, f, H, NULL, N6, c == 1 ? p0 : NULL, &o, pp[q], R,
+                                         &D, &st[q], NULL),
+                             GFST_OK);
+            assert_true(pole_err(pp[q], p, N6) < 1e-10);
+            assert_true(st[q].rms < 1e-12 && st[q].converged);
+        }
+        assert_true(st[0].normal_steps >= 1 && st[1].normal_steps == 0);
+        assert_true(pole_err(pp[0], pp[1], N6) < 1e-10);
+    }
+}
+
 static void test_state_space_and_inverse(void **state)
 {
     (void)state;
@@ -332,6 +374,7 @@ int main(void)
         cmocka_unit_test(test_fit_best_iteration),
         cmocka_unit_test(test_fit_threads),
         cmocka_unit_test(test_fit_sigma_routes),
+        cmocka_unit_test(test_fit_normal_branches),
         cmocka_unit_test(test_state_space_and_inverse),
         cmocka_unit_test(test_model_inverse),
         cmocka_unit_test(test_bad_input),
