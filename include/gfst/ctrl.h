@@ -46,7 +46,9 @@ typedef struct gfst_tf_stats {
 } gfst_tf_stats;
 
 /* Common-pole rational fit of H (no x ni x nf, column-major) at f_hz (nf, >= 0) by
- * vector fitting with relaxation (Gustavsen and Semlyen 1999, Gustavsen 2006) and a fast QR per entry (Deschrijver et al. 2008):
+ * vector fitting with relaxation (Gustavsen and Semlyen 1999, Gustavsen 2006) and the fast
+ * QR per entry (Deschrijver et al. 2008), or, with weights common to the entries, the same
+ * relocation least squares by refined normal equations (see gfst_tf_opts.sigma_qr):
  *     H(s) ~ D + sum_k R_k / (s - p_k),   s = 2 pi i f.
  * f_hz must increase strictly.  W (no x ni x nf, positive) weights each sample's error,
  * NULL for uniform.  poles0 (order) are the starting poles (conjugate pairs adjacent,
@@ -54,8 +56,8 @@ typedef struct gfst_tf_stats {
  * the relocation with the smallest weighted error are kept (an order too low for the
  * data need not converge).  Outputs: poles (order, same pairing, by frequency),
  * res (no x ni x order), D (no x ni, zero when strict).  nf >= order + 1.
- * With common weights (W NULL or the same for every entry) the entries' QRs run on
- * opts->nthreads OpenMP threads.  With OpenBLAS, the call sets OpenBLAS's own thread count
+ * The entries' QRs (the QR route, and with per-entry weights) run on opts->nthreads
+ * OpenMP threads.  With OpenBLAS, the call sets OpenBLAS's own thread count
  * to 1 and restores the caller's on return (a process-wide setting: do not call BLAS from
  * other threads meanwhile). */
 gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
