@@ -35,10 +35,11 @@ function bench_ctrl ()
   % rows: the default (refined normal equations, 1 thread), the entries' QRs on 1
   % thread and on nthr threads; columns: warm wall, warm cpu, first wall
   tc = Inf (3, 3); to = Inf (1, 3);
+  routes = {'normal', 'qr', 'qr'};
   for r = 1:7
     for k = 1:3
       nt = 1 + (k == 3) * (nthr - 1);
-      sg = ifelse_str (k >= 2, 'qr', 'normal');
+      sg = routes{k};
       settle ();
       for c = 1:6
         [fit_k, tw, tu] = timed (@(~) fitc (nt, sg), 0);
@@ -110,14 +111,6 @@ function bench_ctrl ()
   else
     fprintf ('  invfreqs, 9 SISO entries       cpu %7.2f ms   ratio to gfst_tf_fit (cpu) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
              1e3 * t_i, t_i / tc(1, 2), e_i, nunst);
-  end
-end
-
-function s = ifelse_str (c, a, b)
-  if c
-    s = a;
-  else
-    s = b;
   end
 end
 

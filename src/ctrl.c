@@ -20,21 +20,6 @@
 /* Below this |d~| the relaxed sigma is degenerate; re-solve with sigma(inf) = 1. */
 #define VF_DTILDE_MIN 1e-8
 
-/* Frequencies per block of the sigma columns in sigma_gram (a block of 9 entries and
- * 20 poles, 2 x 64 x 189 doubles, stays in L2) */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(GFST_NO_TARGET_CLONES)
-#define CTRL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CTRL_CLONES
-#endif
-
-#ifndef VF_KBLOCK
-#define VF_KBLOCK 64
-#endif
-#ifndef VF_SLICES
-#define VF_SLICES 4
-#endif
-
 /* sigma_gram refines its solution until the relative correction is below
  * VF_REFINE_TOL or stops shrinking; it accepts it when the last one is below
  * VF_REFINE_ACCEPT */
@@ -77,14 +62,6 @@ static gfst_status pole_kinds(int N, const double complex *p, int *kind, const c
         }
     }
     return GFST_OK;
-}
-
-/* 1 / z without the overflow-safe library division (|z| is far from the range limits
- * here: a frequency minus a pole). */
-static inline double complex cinv(double complex z)
-{
-    double re = creal(z), im = cimag(z), d = re * re + im * im;
-    return re / d - I * (im / d);
 }
 
 /* Real-coefficient basis of VF (Gustavsen and Semlyen 1999): 1/(s-a) for a real pole,
@@ -859,7 +836,7 @@ static void sigma_adjoint(vf_work *w, double *g)
  * (residue_reflectors).  Returns nonzero only if both fail. */
 static int residue_basis(vf_work *w)
 {
-    const int K = w->K, N = w->N, Nc = w->Nc, K2 = 2 * K;
+    const int K = w->K, Nc = w->Nc, K2 = 2 * K;
     double *Q = w->Q1, *Ri = w->Ri, *R2 = w->R2;
     memcpy(Ri, w->GA, (size_t)Nc * Nc * sizeof *Ri);
     int ok = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', Nc, Ri, Nc) == 0 &&
@@ -907,7 +884,6 @@ static int residue_basis(vf_work *w)
     }
     /* Householder: Q1 = the first Nc columns of I - V T V' = E - V (T V1'), V = [V1; V2]
      * the reflectors below the diagonal of w->M (V1 unit lower triangular) */
-    (void)N;
     if (residue_reflectors(w, 0) != 0)
         return 1;
     const double *A1 = w->M;
@@ -967,10 +943,8 @@ static int sigma_gram(vf_work *w, const double complex *p, double *sse, double *
                 w->Tall, Nc);
     /* residue-fit errors P w h_e, explicitly (no cancellation) */
     for (int e = 0; e < Ne; e++) {
-        for (int k = 0; k < K; k++) {
-            w->Zr[IDX(k, e, K2)] = -creal(w->WH[k + (size_t)K * e]);
-            w->Zr[IDX(K + k, e, K2)] = -cimag(w->WH[k + (size_t)K * e]);
-        }
+        for (int k = 0; k < K2; k++)
+            w->Zr[IDX(k, e, K2)] = -w->whs[IDX(k, e, K2)];
         memcpy(w->Zt + IDX(0, e, Nc), w->Tall + IDX(0, e * N1 + N, Nc), (size_t)Nc * sizeof *w->Zt);
     }
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, K2, Ne, Nc, -1.0, w->Q1, K2, w->Zt, Nc,
