@@ -62,9 +62,9 @@ function fe = gfst_fe_clamp (fe, varargin)
           error ('gfst:badArgCount', '%s: ''line'' takes two end points', fn);
         end
         d = size (fe.nodes, 2);
-        gfst_check (fn, 'p0', args{2}, 'real', 'finite', 'numel', d);
-        gfst_check (fn, 'p1', args{3}, 'real', 'finite', 'numel', d);
-        nodes = on_segment (fe.nodes, args{2}(:)', args{3}(:)', tol);
+        p0 = gfst_check (fn, 'p0', args{2}, 'real', 'finite', 'numel', d);
+        p1 = gfst_check (fn, 'p1', args{3}, 'real', 'finite', 'numel', d);
+        nodes = on_segment (fe.nodes, p0(:)', p1(:)', tol);
         if isempty (nodes)
           error ('gfst:notFound', '%s: no node lies on the line from p0 to p1', fn);
         end
@@ -72,8 +72,7 @@ function fe = gfst_fe_clamp (fe, varargin)
         if numel (args) ~= 2
           error ('gfst:badArgCount', '%s: ''point'' takes one matrix of points', fn);
         end
-        xyz = args{2};
-        gfst_check (fn, 'xyz', xyz, 'real', 'finite', 'size', [NaN size(fe.nodes, 2)]);
+        xyz = gfst_check (fn, 'xyz', args{2}, 'real', 'finite', 'size', [NaN size(fe.nodes, 2)]);
         nodes = zeros (size (xyz, 1), 1);
         for i = 1:size (xyz, 1)
           [dmin, nodes(i)] = min (sqrt (sum ((fe.nodes - xyz(i, :)) .^ 2, 2)));
@@ -133,6 +132,11 @@ end
 %!error <no node lies on the line> gfst_fe_clamp (fe, 'line', [5 5], [6 6])
 %!error <nodes must lie in> gfst_fe_clamp (fe, 16)
 %!error <dir.s. must name DOFs> gfst_fe_clamp (fe, 1, 'dirs', 'uz')
+%!error <dir.s. must be DOF names> gfst_fe_clamp (fe, 1, 'dirs', {{'w'}})
+%!error <dir.s. must be DOF names> gfst_fe_clamp (fe, 1, 'dirs', ['w'; 'w'])
+%!test
+%! % sparse end points are taken as the full ones
+%! assert (gfst_fe_clamp (fe, 'line', sparse ([2 0]), [2 1]).fixed, gfst_fe_clamp (fe, 'line', [2 0], [2 1]).fixed);
 %!error <no node at xyz> gfst_fe_clamp (fe, 'point', [0.1 0.1])
 %!error <fe must be a model> gfst_fe_clamp (struct ('a', 1), 1)
 %!error <the clamp must be given> gfst_fe_clamp (fe, 'circle', 1)

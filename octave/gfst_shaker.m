@@ -4,8 +4,8 @@
 % @deftypefnx {} {@var{sh} =} gfst_shaker (@dots{}, 'fa', @var{fa_hz})
 % Electrodynamic shakers as single-DOF moving bodies (paper Eq. 1-3).
 %
-% @var{m} moving mass [kg], @var{k} suspension stiffness [N/m] and @var{c} damping
-% [N s/m] are vectors with one entry per shaker (or scalars).  @var{gain} is the
+% @var{m} moving mass [kg] (positive), @var{k} suspension stiffness [N/m] (positive)
+% and @var{c} damping [N s/m] are vectors with one entry per shaker (or scalars).  @var{gain} is the
 % amplifier gain K_alpha K_beta in N/V (default 1; see @code{gfst_db2gain}).
 % @var{fa_hz} is the amplifier's low-frequency corner of Eq. 2: the Lorentz force is
 % @code{F_c = gain * s/(s + 2*pi*fa) * u_c}; 0 (the default) is a pure gain.
@@ -47,11 +47,7 @@ function sh = gfst_shaker (m, k, c, varargin)
     end
     vals{i} = vals{i}(:)' .* ones (1, n);
   end
-  gfst_check (fn, 'm', vals{1}, 'nonnegative');
-  gfst_check (fn, 'k', vals{2}, 'nonnegative');
-  gfst_check (fn, 'c', vals{3}, 'nonnegative');
-  gfst_check (fn, 'gain', vals{4}, 'positive');
-  gfst_check (fn, 'fa', vals{5}, 'nonnegative');
+  gfst_shaker_values (fn, '', vals{:});
   sh = struct ('m', num2cell (vals{1}), 'k', num2cell (vals{2}), 'c', num2cell (vals{3}), ...
                'gain', num2cell (vals{4}), 'fa', num2cell (vals{5}));
   sh = gfst_shaker_modes (sh);
@@ -73,7 +69,10 @@ end
 %! both = [sh, gfst_shaker(0.2, 2000, 2, 3)];
 %! assert ([both.gain], [1 3]);
 
-%!error <m must not be negative> gfst_shaker (-1, 1, 1)
+%!error <m must be positive> gfst_shaker (-1, 1, 1)
+%!error <m must be positive> gfst_shaker (0, 1, 1)
+%!error <k must be positive> gfst_shaker (1, 0, 1)
+%!error <option names must be strings> gfst_shaker ([0.153 0.238], [6340.5 8439.8], [2.056 3.048], [3 5], ['fa'; 'fa'], [0 2])
 %!error <gain must be positive> gfst_shaker (1, 1, 1, 0)
 %!error <k must be a scalar or have one entry> gfst_shaker ([1 1 1], [1 1], 1)
 %!error <unknown option> gfst_shaker (1, 1, 1, 'fb', 2)

@@ -5,7 +5,9 @@ function x = gfst_check(fn, name, x, varargin)
 % without an output, integer and single values are refused (gfst:badType), since
 % Octave's integer and single arithmetic would not mix with the doubles.  Properties:
 %   'numeric' 'real' 'finite' 'nonempty' 'scalar' 'vector' 'square' 'symmetric'
-%   'integer' 'positive' 'nonnegative' 'nonsparse' 'string' 'struct'
+%   'integer' (finite whole numbers) 'positive' 'nonnegative' 'nonsparse'
+%   'string' (a row of characters without NUL) 'struct' 'logical' (a scalar true or
+%   false: logical, or real 0 or 1) 'handle' (graphics handles)
 %   'size', [r c] (NaN for any)   'numel', n   'range', [lo hi] (inclusive)
 %   'open01'  (0 < x < 1)   'increasing' (strictly)
   if nargout > 0 && (isnumeric(x) || islogical(x))
@@ -52,8 +54,16 @@ function x = gfst_check(fn, name, x, varargin)
           fail(fn, 'gfst:notSymmetric', '%s must be symmetric', name);
         end
       case 'integer'
-        if ~(isnumeric(x) || islogical(x)) || ~all(x(:) == round(x(:)))
+        if ~(isnumeric(x) || islogical(x)) || ~isreal(x) || ~all(isfinite(x(:)) & x(:) == round(x(:)))
           fail(fn, 'gfst:badValue', '%s must hold integers', name);
+        end
+      case 'logical'
+        if ~(isscalar(x) && (islogical(x) || (isnumeric(x) && isreal(x) && (x == 0 || x == 1))))
+          fail(fn, 'gfst:badValue', '%s must be true or false', name);
+        end
+      case 'handle'
+        if isempty(x) || ~all(ishghandle(x(:)))
+          fail(fn, 'gfst:badValue', '%s must be a graphics handle (e.g. from figure or gca)', name);
         end
       case 'positive'
         if ~(isnumeric(x) || islogical(x)) || ~all(x(:) > 0)
@@ -69,7 +79,10 @@ function x = gfst_check(fn, name, x, varargin)
         end
       case 'string'
         if ~(ischar(x) && (isrow(x) || isempty(x)))
-          fail(fn, 'gfst:badType', '%s must be a string', name);
+          fail(fn, 'gfst:badType', '%s must be a string (a row of characters)', name);
+        end
+        if any(x == 0)
+          fail(fn, 'gfst:badValue', '%s must not contain a NUL character', name);
         end
       case 'struct'
         if ~isstruct(x)
@@ -118,3 +131,20 @@ function s = dimstr(x)
   s = sprintf('%d x ', size(x));
   s = s(1:end-3);
 end
+
+%!test
+%! assert (gfst_check ('f', 'x', int8 (3), 'integer'), 3);
+%! gfst_check ('f', 'flag', true, 'logical');
+%! gfst_check ('f', 'flag', 0, 'logical');
+%! gfst_check ('f', 's', 'abc', 'string');
+%!error <f: n must hold integers> gfst_check ('f', 'n', Inf, 'integer')
+%!error <f: n must hold integers> gfst_check ('f', 'n', 2 + 1i, 'integer')
+%!error <f: n must hold integers> gfst_check ('f', 'n', {1}, 'integer')
+%!error <f: flag must be true or false> gfst_check ('f', 'flag', NaN, 'logical')
+%!error <f: flag must be true or false> gfst_check ('f', 'flag', Inf, 'logical')
+%!error <f: flag must be true or false> gfst_check ('f', 'flag', 1 + 0.5i, 'logical')
+%!error <f: flag must be true or false> gfst_check ('f', 'flag', {true}, 'logical')
+%!error <f: flag must be true or false> gfst_check ('f', 'flag', [true true], 'logical')
+%!error <f: s must be a string> gfst_check ('f', 's', ['ab'; 'cd'], 'string')
+%!error <f: s must not contain a NUL> gfst_check ('f', 's', ['ab' char(0) 'c'], 'string')
+%!error <f: h must be a graphics handle> gfst_check ('f', 'h', 99999, 'handle')

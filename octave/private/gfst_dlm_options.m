@@ -23,12 +23,10 @@ function opt = gfst_dlm_options (fn, args)
       case 'output'
         opt.output = pick (fn, 'output', val, {'dcp', 'aic', 'lu'}, [0 1 2]);
       case 'progress'
-        if ~(isscalar (val) && (islogical (val) || isnumeric (val)))
-          error ('gfst:badType', '%s: progress must be true or false', fn);
-        end
+        gfst_check (fn, 'progress', val, 'logical');
         opt.progress = logical (val);
       case 'spline'
-        if ~ischar (val) || ~any (strcmpi (val, {'ips', 'beam'}))
+        if ~ischar (val) || ~isrow (val) || ~any (strcmpi (val, {'ips', 'beam'}))
           error ('gfst:badValue', '%s: spline must be ''ips'' or ''beam''', fn);
         end
         opt.spline = lower (val);
@@ -39,7 +37,7 @@ function opt = gfst_dlm_options (fn, args)
 end
 
 function v = pick (fn, name, val, names, codes)
-  if ischar (val)
+  if ischar (val) && isrow (val)
     j = find (strcmpi (val, names));
     if isempty (j)
       error ('gfst:badValue', '%s: %s must be one of: %s', fn, name, strjoin (names, ', '));

@@ -7,6 +7,10 @@ function d = gfst_fe_dirs (fn, fe, dirs)
   if iscell (dirs)
     d = zeros (1, numel (dirs));
     for i = 1:numel (dirs)
+      if ~(ischar (dirs{i}) && isrow (dirs{i}))
+        error ('gfst:badType', '%s: dir(s) must be DOF names (%s) as strings or a cell array of strings, or DOF indices', ...
+               fn, strjoin (fe.dof_names, ', '));
+      end
       k = find (strcmp (dirs{i}, fe.dof_names));
       if isempty (k)
         error ('gfst:badValue', '%s: dir(s) must name DOFs of this model (%s), not ''%s''', ...

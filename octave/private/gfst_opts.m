@@ -11,13 +11,21 @@ function o = gfst_opts (fn, o, args)
     end
   end
   if mod (numel (args), 2) ~= 0
+    if ischar (args{end}) && isrow (args{end})
+      error ('gfst:badArgCount', '%s: option ''%s'' has no value (options are name-value pairs)', fn, args{end});
+    end
     error ('gfst:badArgCount', '%s: options must be a struct or name-value pairs', fn);
   end
   known = [];
   for i = 1:2:numel (args)
     key = args{i};
-    if ~ischar (key)
-      error ('gfst:badType', '%s: option names must be strings', fn);
+    if ~(ischar (key) && isrow (key)) || any (key == 0)
+      error ('gfst:badType', '%s: option names must be strings (a row of characters), got %s', fn, argdesc (key));
+    end
+    v = args{i+1};
+    if ischar (v) && ~(isrow (v) || isempty (v))
+      error ('gfst:badType', '%s: option ''%s'' must be a string (a row of characters), not a %d x %d char matrix', ...
+             fn, key, rows (v), columns (v));
     end
     if isrow (key) && isfield (o, key)   % the usual spelling: no search
       o.(key) = args{i+1};
@@ -33,3 +41,22 @@ function o = gfst_opts (fn, o, args)
     o.(known{j}) = args{i+1};
   end
 end
+
+function s = argdesc (x)
+  if ischar (x)
+    s = sprintf ('a %d x %d char matrix', rows (x), columns (x));
+  else
+    s = sprintf ('a %s', class (x));
+  end
+end
+
+%!test
+%! o = gfst_opts ('f', struct ('a', 1, 'Bb', 'x'), {'a', 2, 'bb', 'y'});
+%! assert (o, struct ('a', 2, 'Bb', 'y'));
+%! o = gfst_opts ('f', struct ('a', 1), {struct('a', 3)});
+%! assert (o.a, 3);
+%!error <f: option 'b' has no value> gfst_opts ('f', struct ('a', 1, 'b', 2), {'a', 2, 'b'})
+%!error <f: unknown option 'c'> gfst_opts ('f', struct ('a', 1), {'c', 2})
+%!error <f: option names must be strings> gfst_opts ('f', struct ('a', 1), {['a'; 'a'], 2})
+%!error <f: option names must be strings> gfst_opts ('f', struct ('a', 1), {['a' char(0)], 2})
+%!error <f: option 'a' must be a string> gfst_opts ('f', struct ('a', 'x'), {'a', ['fa'; 'fa']})

@@ -1,7 +1,8 @@
 function sh = gfst_shaker_modes (sh)
 % sh = gfst_shaker_modes (sh): the derived fields of each shaker, natural frequency f_hz
 % = sqrt(k/m) / 2 pi and damping ratio zeta = c / (2 sqrt(k m)) of the moving body
-% (Inf and NaN for a massless one), from its m, k and c.
+% from its m, k and c (gfst_shaker_values requires m, k > 0; a massless body
+% left in a struct gives Inf and NaN).
   for j = 1:numel (sh)
     if sh(j).m > 0
       sh(j).f_hz = sqrt (sh(j).k / sh(j).m) / (2*pi);
