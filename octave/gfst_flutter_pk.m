@@ -119,7 +119,7 @@ function fl = gfst_flutter_pk (varargin)
     error ('gfst:badSize', '%s: Qhh must be %d x %d x numel(k) (%d), it is %s', fn, n, n, nk, ...
            mat2str (size (Qhh)));
   end
-  gfst_check (fn, 'progress', o.progress, 'scalar');
+  gfst_check (fn, 'progress', o.progress, 'logical');
   h = gfst_progress ('start', 'p-k flutter, speeds', numel (V), track && o.progress);
   cb = [];
   if h.on

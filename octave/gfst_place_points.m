@@ -101,7 +101,7 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
               'elite', o.elite, 'stall', o.stall, 'local', o.local_search, 'crossover', o.crossover, 'mutation', o.mutation, ...
               'seed', o.seed, 'dmin_meas', dmin(1), 'dmin_exc', dmin(2), 'allow_meas', double (allow_m), ...
               'allow_exc', double (allow_e), 'fixed_meas', fix_m, 'fixed_exc', fix_e);
-  gfst_check (fn, 'progress', o.progress, 'scalar');
+  gfst_check (fn, 'progress', o.progress, 'logical');
   h = gfst_progress ('start', 'genetic algorithm, generations', o.generations, o.progress);
   cb = [];
   if o.progress

@@ -74,7 +74,11 @@ function rfa = gfst_rfa (k, Q, method, lags, varargin)
     end
     lags = method;
     method = Q;
-    [k, Q, b, mach] = gfst_aero_result ('unpack', fn, 'res', k);
+    res = k;
+    [k, Q, b, mach] = gfst_aero_result ('unpack', fn, 'res', res);
+    if ~isfield (res, 'mach')
+      error ('gfst:badValue', '%s: res has no field ''mach'' (the RFA keeps it; make res with gfst_gaf, gfst_dlm or gfst_condensed_aero)', fn);
+    end
   elseif nargin < 4
     gfst_usage ('gfst_rfa');
   end
@@ -115,6 +119,13 @@ function rfa = gfst_rfa (k, Q, method, lags, varargin)
       error ('gfst:badValue', '%s: lags must be strictly negative lag roots (or their number)', fn);
     end
     roots = lags(:);
+    % equal given roots make equal least-squares columns (the optimiser's own
+    % search may still meet at a bound: rcond and gfst:illConditioned tell)
+    rs = sort (roots);
+    j = find (diff (rs) <= 1e-12 * abs (rs(2:end)), 1);
+    if ~isempty (j)
+      error ('gfst:badValue', '%s: lag roots must be distinct (two are %g)', fn, rs(j));
+    end
     optimise = opt.optimise;
   end
 
@@ -214,7 +225,7 @@ function opt = parse_options (fn, args, nr, nc, nk)
   end
   opt = gfst_opts (fn, struct ('exact_k0', false, 'exact_at', [], 'weights', [], 'optimise', false, ...
                                'maxiter', 200, 'tol', 1e-10), args);
-  gfst_check (fn, 'exact_k0', opt.exact_k0, 'scalar');
+  gfst_check (fn, 'exact_k0', opt.exact_k0, 'logical');
   opt.exact_k0 = logical (opt.exact_k0);
   if ~isempty (opt.exact_at)
     gfst_check (fn, 'exact_at', opt.exact_at, 'real', 'finite', 'scalar', 'positive');
@@ -226,10 +237,10 @@ function opt = parse_options (fn, args, nr, nc, nk)
       error ('gfst:badSize', '%s: weights must be nr x nc or nr x nc x numel(k)', fn);
     end
   end
-  gfst_check (fn, 'optimise', opt.optimise, 'scalar');
+  gfst_check (fn, 'optimise', opt.optimise, 'logical');
   opt.optimise = logical (opt.optimise);
-  gfst_check (fn, 'maxiter', opt.maxiter, 'real', 'scalar', 'integer', 'positive');
-  gfst_check (fn, 'tol', opt.tol, 'real', 'scalar', 'positive');
+  gfst_check (fn, 'maxiter', opt.maxiter, 'real', 'scalar', 'integer', 'range', [1 1e6]);
+  gfst_check (fn, 'tol', opt.tol, 'real', 'scalar', 'finite', 'positive');
 end
 
 %!shared k, Qex, A0, A1, A2, D, E, r
@@ -338,3 +349,19 @@ end
 %!error <exact_k0 needs k\(1\) = 0> gfst_rfa ([0.1 0.2 0.3], ones (2,2,3), 'ms', -0.1, 'exact_k0', true)
 %!error <weights must be> gfst_rfa ([0 0.1 0.2], ones (2,2,3), 'ms', -0.1, 'weights', ones (3,3))
 %!error <need at least> gfst_rfa ([0 0.1], ones (2,2,2), 'roger', [-0.1 -0.2 -0.3])
+%!error <res.b must be positive> gfst_rfa (struct ('Q', ones (2,2,3), 'k', [0 0.1 0.2], 'b', -1, 'mach', 0), 'roger', -0.1)
+%!error <res.b must be real> gfst_rfa (struct ('Q', ones (2,2,3), 'k', [0 0.1 0.2], 'b', 'x', 'mach', 0), 'roger', -0.1)
+%!error <res.mach must be finite> gfst_rfa (struct ('Q', ones (2,2,3), 'k', [0 0.1 0.2], 'b', 1, 'mach', NaN), 'roger', -0.1)
+%!error <res.mach must be real> gfst_rfa (struct ('Q', ones (2,2,3), 'k', [0 0.1 0.2], 'b', 1, 'mach', {{0}}), 'roger', -0.1)
+%!error <res has no field 'mach'> gfst_rfa (struct ('Q', ones (2,2,3), 'k', [0 0.1 0.2], 'b', 1), 'roger', -0.1)
+%!error <lag roots must be distinct> gfst_rfa ([0 0.1 0.2 0.3], ones (2,2,4), 'roger', [-0.2; -0.2])
+%!error <lag roots must be distinct> gfst_rfa ([0 0.1 0.2 0.3], ones (2,2,4), 'roger', [-0.2; -0.2 * (1 + 1e-14)])
+%!error <underdetermined> gfst_rfa ([0 0.1], ones (2,2,2), 'ms', [-0.1 -0.2 -0.3 -0.4])
+%!error <exact_k0 must be true or false> gfst_rfa ([0 0.1 0.2], ones (2,2,3), 'roger', -0.1, 'exact_k0', Inf)
+%!error <exact_k0 must be true or false> gfst_rfa ([0 0.1 0.2], ones (2,2,3), 'roger', -0.1, 'exact_k0', 1 + 0.5i)
+%!error <maxiter must lie in> gfst_rfa ([0 0.1 0.2], ones (2,2,3), 'roger', -0.1, 'maxiter', 1e308)
+%!test
+%! % two distinct lag roots 1e-6 apart are a legal (if ill-conditioned) choice
+%! r = gfst_rfa ([0 0.1 0.2 0.3 0.5], ones (2,2,5), 'roger', [-0.2; -0.2 * (1 + 1e-6)]);
+%! assert (numel (r.lags), 2);
+

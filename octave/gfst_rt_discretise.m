@@ -38,9 +38,7 @@ function sd = gfst_rt_discretise (rfa, V, b, rho, ctrl, fs, varargin)
   gfst_check (fn, 'rho', rho, 'real', 'finite', 'scalar', 'nonnegative');
   aero = gfst_rfa_ss (rfa, V, b, rho * V^2 / 2);   % checks rfa, V, b; names the inputs
   gfst_check (fn, 'fs', fs, 'real', 'finite', 'scalar', 'positive');
-  if ~(isscalar (o.delay) && (islogical (o.delay) || isnumeric (o.delay)) && any (o.delay == [0 1]))
-    error ('gfst:badValue', '%s: delay must be true or false', fn);
-  end
+  gfst_check (fn, 'delay', o.delay, 'logical');
   ne = size (rfa.A0, 1);
   if isnumeric (ctrl)
     gfst_check (fn, 'ctrl', ctrl, 'real', 'finite', 'size', [ne ne]);

@@ -65,7 +65,7 @@ function ds = gfst_uff_read (file, varargin)
   end
   gfst_check (fn, 'file', file, 'string', 'nonempty');
   o = gfst_opts (fn, struct ('strict', false), varargin);
-  gfst_check (fn, 'strict', o.strict, 'scalar');
+  gfst_check (fn, 'strict', o.strict, 'logical');
   [ds, warns] = gfst_uff_read_mex (file, double (logical (o.strict)));
   for i = 1:numel (warns)
     warning ('gfst:shortData', '%s: %s', fn, warns{i});
@@ -234,3 +234,5 @@ end
 %!error id=gfst:badType gfst_uff_read (3)
 %!error <unknown option> gfst_uff_read ('x.uff', 'bogus', 1)
 %!error id=gfst:parse gfst_uff_read (fullfile (fileparts (which ('gfst_uff_read')), 'gfst_uff_read.m'))
+%!error <strict must be true or false> gfst_uff_read ('x.uff', 'strict', NaN)
+%!error <strict must be true or false> gfst_uff_read ('x.uff', 'strict', {true})

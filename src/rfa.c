@@ -484,9 +484,12 @@ gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double c
     int m2 = 2 * nk, per = m2 - c.nt;
     int nmax = nr > nc ? nr : nc;
     int nsolve = o->method == GFST_RFA_ROGER ? 1 : (o->method == GFST_RFA_MS ? nmax : 1);
-    if (o->method == GFST_RFA_ROGER && per < nlag)
-        return gfst_fail(err, GFST_EARG, "lags", "%d lag roots need at least %d reduced frequencies",
-                         nlag, (nlag + c.nt + 1) / 2);
+    /* 2 real equations per k, one at k = 0 (its imaginary part is 0 = 0), for nt free
+     * A coefficients and nlag lag coefficients per element: fewer is underdetermined */
+    int k0row = k[0] == 0.0 ? 1 : 0;
+    if (per - k0row < nlag)
+        return gfst_fail(err, GFST_EARG, "lags", "%d lag roots need at least %d reduced frequencies "
+                         "(the fit would be underdetermined)", nlag, (nlag + c.nt + k0row + 1) / 2);
     c.mbig = (per * nsolve > nlag ? per * nsolve : nlag) + 1;
     size_t L1 = (size_t)(nlag > 0 ? nlag : 1);
     c.g = malloc((size_t)m2 * L1 * sizeof *c.g);
