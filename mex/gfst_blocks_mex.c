@@ -38,9 +38,12 @@ static void set_params(const char *fn, gfst_diagram *d, const char *bname, const
         int rc;
         if (v && mxIsChar(v)) {
             char buf[NAMELEN];
-            if (mxGetString(v, buf, sizeof buf) != 0) {
+            int sr = gfst_mex_string_get(v, buf, sizeof buf);
+            if (sr != GFST_MEX_STR_OK) {
                 gfst_diagram_free(d);
-                gfst_mex_error(fn, "gfst:badValue", "parameter '%s' of block '%s' is too long", pn, bname);
+                gfst_mex_error(fn, "gfst:badValue", "parameter '%s' of block '%s' must be %s", pn, bname,
+                               sr == GFST_MEX_STR_NUL ? "a string without NUL characters"
+                               : sr == GFST_MEX_STR_LONG ? "a shorter string" : "a row string");
             }
             rc = gfst_diagram_set_param_str(d, bname, pn, buf, &e);
         } else if (v && mxIsDouble(v) && !mxIsComplex(v) && !mxIsSparse(v) &&
@@ -86,8 +89,7 @@ static gfst_diagram *build(const char *fn, const mxArray *ds)
     for (size_t i = 0; i < nb; i++) {
         char name[NAMELEN], type[NAMELEN];
         const mxArray *n = mxGetField(blocks, i, "name"), *t = mxGetField(blocks, i, "type");
-        if (!n || !t || !mxIsChar(n) || !mxIsChar(t) || mxGetString(n, name, sizeof name) ||
-            mxGetString(t, type, sizeof type)) {
+        if (gfst_mex_string_get(n, name, sizeof name) || gfst_mex_string_get(t, type, sizeof type)) {
             gfst_diagram_free(d);
             gfst_mex_error(fn, "gfst:badType", "d.blocks(%zu) needs string fields name and type", i + 1);
         }
@@ -99,8 +101,7 @@ static gfst_diagram *build(const char *fn, const mxArray *ds)
     for (size_t l = 0; l < nl; l++) {
         char from[NAMELEN], to[NAMELEN];
         const mxArray *a = mxGetCell(links, l), *b = mxGetCell(links, l + nl);
-        if (!a || !b || !mxIsChar(a) || !mxIsChar(b) || mxGetString(a, from, sizeof from) ||
-            mxGetString(b, to, sizeof to)) {
+        if (gfst_mex_string_get(a, from, sizeof from) || gfst_mex_string_get(b, to, sizeof to)) {
             gfst_diagram_free(d);
             gfst_mex_error(fn, "gfst:badType", "d.links(%zu, :) must hold two port names", l + 1);
         }
@@ -225,7 +226,7 @@ static int names_of(const char *fn, const mxArray *a, const char *what, char ***
         return 0;
     if (mxIsChar(a)) {
         char **v = mxMalloc(sizeof *v);
-        v[0] = mxArrayToString(a);
+        v[0] = gfst_mex_string_dup(fn, a, what);
         *out = v;
         return 1;
     }
@@ -237,7 +238,7 @@ static int names_of(const char *fn, const mxArray *a, const char *what, char ***
         const mxArray *c = mxGetCell(a, i);
         if (!c || !mxIsChar(c))
             gfst_mex_error(fn, "gfst:badType", "%s{%zu} must be a string 'block.port'", what, i + 1);
-        v[i] = mxArrayToString(c);
+        v[i] = gfst_mex_string_dup(fn, c, what);
     }
     *out = v;
     return (int)n;

@@ -135,11 +135,45 @@ const mxArray *gfst_mex_field_opt(const mxArray *s, const char *field)
     return mxGetField(s, 0, field);
 }
 
+int gfst_mex_string_get(const mxArray *a, char *buf, size_t n)
+{
+    if (!a || !mxIsChar(a) || mxGetNumberOfDimensions(a) != 2 || (mxGetM(a) > 1) ||
+        (mxGetM(a) == 0 && mxGetN(a) != 0))
+        return GFST_MEX_STR_TYPE;
+    size_t len = mxGetNumberOfElements(a);
+    if (len >= n || mxGetString(a, buf, n) != 0)
+        return GFST_MEX_STR_LONG;
+    /* mxGetString stops at an embedded NUL: the C side would see a shorter name */
+    if (strlen(buf) != len)
+        return GFST_MEX_STR_NUL;
+    return GFST_MEX_STR_OK;
+}
+
 void gfst_mex_string(const char *fn, const mxArray *a, const char *name, char *buf, size_t n)
 {
-    if (!a || !mxIsChar(a) || mxGetString(a, buf, n) != 0)
-        gfst_mex_error(fn, "gfst:badType", "%s must be a string of fewer than %zu characters",
-                       name, n);
+    switch (gfst_mex_string_get(a, buf, n)) {
+    case GFST_MEX_STR_OK:
+        return;
+    case GFST_MEX_STR_NUL:
+        gfst_mex_error(fn, "gfst:badValue", "%s must not contain a NUL character", name);
+        break;
+    case GFST_MEX_STR_LONG:
+        gfst_mex_error(fn, "gfst:badValue", "%s must be a string of fewer than %zu characters", name, n);
+        break;
+    default:
+        gfst_mex_error(fn, "gfst:badType", "%s must be a string (a row of characters)", name);
+    }
+}
+
+char *gfst_mex_string_dup(const char *fn, const mxArray *a, const char *name)
+{
+    if (!a || !mxIsChar(a) || mxGetNumberOfDimensions(a) != 2 || mxGetM(a) > 1)
+        gfst_mex_error(fn, "gfst:badType", "%s must be a string (a row of characters)", name);
+    size_t len = mxGetNumberOfElements(a);
+    char *s = gfst_mex_alloc(fn, len + 1);
+    if (mxGetString(a, s, len + 1) != 0 || strlen(s) != len)
+        gfst_mex_error(fn, "gfst:badValue", "%s must not contain a NUL character", name);
+    return s;
 }
 
 mxArray *gfst_mex_new_real(size_t rows, size_t cols, double **data)

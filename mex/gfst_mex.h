@@ -45,8 +45,17 @@ const mxArray *gfst_mex_field(const char *fn, const mxArray *s, const char *snam
 /* The field, or NULL if the struct has no such field. */
 const mxArray *gfst_mex_field_opt(const mxArray *s, const char *field);
 
-/* A string argument into buf (size n). */
+/* A string argument (a row of characters, no NUL, fewer than n) into buf (size n),
+ * raising gfst:badType / gfst:badValue naming it otherwise. */
 void gfst_mex_string(const char *fn, const mxArray *a, const char *name, char *buf, size_t n);
+
+/* The same without raising (for callers that free before raising): GFST_MEX_STR_OK,
+ * or why it is refused. */
+enum { GFST_MEX_STR_OK = 0, GFST_MEX_STR_TYPE, GFST_MEX_STR_LONG, GFST_MEX_STR_NUL };
+int gfst_mex_string_get(const mxArray *a, char *buf, size_t n);
+
+/* A string of any length in mxMalloc'ed memory (freed with the call), refused as above. */
+char *gfst_mex_string_dup(const char *fn, const mxArray *a, const char *name);
 
 /* New real matrix / complex array (zero-filled), and a pointer to its data.
  * Always create complex outputs with these: Octave 7.3's mxCreate*(..., mxCOMPLEX)

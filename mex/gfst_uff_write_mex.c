@@ -77,6 +77,10 @@ static int get_str(conv *c, const mxArray *s, const char *name, const char *def,
     char *t = mxArrayToString(a);
     if (!t)
         return cfail(c, "gfst:badValue", "%s cannot be converted to text", name);
+    if (strlen(t) != n) {
+        mxFree(t);
+        return cfail(c, "gfst:badValue", "%s must not contain a NUL character", name);
+    }
     snprintf(dst, cap, "%s", t);
     mxFree(t);
     return 0;
@@ -394,6 +398,10 @@ static int conv_raw(conv *c, const mxArray *s, gfst_uff_raw *r)
             t = mxGetNumberOfElements(e) ? mxArrayToString(e) : NULL;
         else
             return cfail(c, "gfst:badType", "lines{%zu} must be a string", i + 1);
+        if (t && strlen(t) != mxGetNumberOfElements(e)) {
+            mxFree(t);
+            return cfail(c, "gfst:badValue", "lines{%zu} must not contain a NUL character", i + 1);
+        }
         const char *src = t ? t : "";
         r->lines[i] = malloc(strlen(src) + 1);
         if (!r->lines[i]) {

@@ -30,15 +30,21 @@ function h = gfst_place_plot (prob, sel, info, h)
   if nargin < 3
     info = [];
   end
-  if ~isempty (info) && ~(isstruct (info) && isfield (info, 'history') && size (info.history, 2) == 2)
-    error ('gfst:badType', '%s: info must be the second output of gfst_place_points (field history)', fn);
+  if ~isempty (info)
+    if ~(isstruct (info) && isscalar (info) && isfield (info, 'history'))
+      error ('gfst:badType', '%s: info must be the second output of gfst_place_points (field history)', fn);
+    end
+    gfst_check (fn, 'info.history', info.history, 'real', 'finite', 'nonempty', 'size', [NaN 2]);
+    info.history = double (full (info.history));
+    if ~isfield (info, 'evaluations')
+      error ('gfst:badType', '%s: info must be the second output of gfst_place_points (field evaluations)', fn);
+    end
+    info.evaluations = gfst_check (fn, 'info.evaluations', info.evaluations, 'real', 'finite', 'scalar', 'integer', 'nonnegative');
   end
   if nargin < 4
-    h = figure ('visible', 'off');
-  else
-    figure (h);
-    clf (h);
+    h = [];
   end
+  h = gfst_figure_arg (fn, 'h', h);
   fs = 7;
   if ~isempty (info)
     ax = subplot (1, 2, 1);
@@ -135,3 +141,16 @@ end
 
 %!error <sel must be a selection> gfst_place_plot (gfst_place_problem (gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 7e10, 0.3, 2700, 2, 2), 'edge', 1), struct ('Phi', ones (18, 1)), gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0 1 0], 'c4', 1, 'nspan', 2, 'nchord', 2))), 1)
 %!error <prob must be a placement problem> gfst_place_plot (struct (), struct ('meas', 1, 'exc', 1))
+%!test
+%! % a damaged info or a number that is no figure: errors naming the argument
+%! fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 4, 2), 'edge', 1);
+%! [M, K] = gfst_fe_matrices (fe);
+%! mdl = gfst_modal (M, K, 2, 0.01);
+%! aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 2, 'nchord', 2));
+%! prob = gfst_place_problem (fe, mdl, aero);
+%! sel = struct ('meas', [1 2 3], 'exc', [4 5]);
+%! fail ('gfst_place_plot (prob, sel, [], 99999)', 'h must be the handle of an existing figure');
+%! fail ('gfst_place_plot (prob, sel, struct (''history'', {{1, 2}}, ''evaluations'', 1))', 'info.history must be');
+%! fail ('gfst_place_plot (prob, sel, struct (''history'', [1 2 3], ''evaluations'', 1))', 'info.history must be');
+%! fail ('gfst_place_plot (prob, sel, struct (''history'', [1 2]))', 'field evaluations');
+%! fail ('gfst_place_plot (prob, sel, struct (''history'', [1 2], ''evaluations'', ''x''))', 'info.evaluations must be');

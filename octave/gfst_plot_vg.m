@@ -48,12 +48,7 @@ function h = gfst_plot_vg (fl, varargin)
   if ndims (fl.damping) ~= 2 || size (fl.damping, 2) ~= numel (fl.V) || ~isequal (size (fl.freq_hz), size (fl.damping))
     error ('gfst:badSize', '%s: fl.damping and fl.freq_hz must have one column per velocity', fn);
   end
-  if isempty (h)
-    h = figure ('visible', 'off');
-  else
-    figure (h);
-    clf (h);
-  end
+  h = gfst_figure_arg (fn, 'h', h);
   nm = size (fl.damping, 1);
   names = arrayfun (@(j) sprintf ('mode %d', j), 1:nm, 'UniformOutput', false);
   fs = 7;   % gnuplot's PNG output enlarges the default size 10
@@ -131,3 +126,5 @@ end
 %!error <unknown option 'unit'> gfst_plot_vg (struct ('V', 1), 'unit', 'kt')
 %!error <fl has no field> gfst_plot_vg (struct ('V', 1))
 %!error <one column per velocity> gfst_plot_vg (struct ('V', 1:3, 'damping', ones (2, 2), 'freq_hz', ones (2, 2), 'Vf', NaN, 'ff', NaN))
+%!error <h must be the handle of an existing figure> gfst_plot_vg (gfst_flutter_pk (eye (2), zeros (2), diag ([1 4]), [0 1], zeros (2,2,2), [1 2], 1, 1), 99999)
+

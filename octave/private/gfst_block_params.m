@@ -7,6 +7,10 @@ function params = gfst_block_params(fn, name, type, params)
   end
   names = fieldnames(params);
   for i = 1:numel(names)
+    if isempty(regexp(names{i}, '^[A-Za-z][A-Za-z0-9_]*$', 'once'))
+      error('gfst:badValue', '%s: parameter names of block ''%s'' must be identifiers (got ''%s'')', ...
+            fn, name, strrep(names{i}, char(0), '\0'));
+    end
     v = params.(names{i});
     if iscell(v) && any(strcmp(names{i}, {'num', 'den'}))
       continue;
