@@ -47,6 +47,8 @@ static int get_num(conv *c, const mxArray *s, const char *name, int required, do
     if (!mxIsDouble(a) || mxIsComplex(a) || mxIsSparse(a) || mxGetNumberOfElements(a) != 1)
         return cfail(c, "gfst:badType", "%s must be a real scalar", name);
     *out = mxGetDoubles(a)[0];
+    if (!isfinite(*out))   /* header numbers: a file cannot carry NaN or Inf for them */
+        return cfail(c, "gfst:notFinite", "%s must be finite", name);
     return 0;
 }
 

@@ -26,6 +26,9 @@ function [Gz, Gx] = gfst_spline_beam (xy_struct, xy_aero, varargin)
   end
   gfst_check (fn, 'xy_struct', xy_struct, 'real', 'finite', 'nonsparse');
   gfst_check (fn, 'xy_aero', xy_aero, 'real', 'finite', 'nonsparse');
+  if ndims (xy_struct) > 2 || ndims (xy_aero) > 2
+    error ('gfst:badSize', '%s: xy_struct and xy_aero must be n x 2 matrices of points (x, y), not 3-D arrays', fn);
+  end
   if size (xy_struct, 2) < 2 || size (xy_aero, 2) < 2
     error ('gfst:badSize', '%s: xy_struct and xy_aero must have at least 2 columns (x, y)', fn);
   end
@@ -61,3 +64,5 @@ end
 %!error <not collinear> gfst_spline_beam ([0 0; 1 0; 0 1], [0 0])
 %!error <coincide> gfst_spline_beam ([0 0; 0 0], [0 0])
 %!error <at least 2> gfst_spline_beam ([0 0], [0 0])
+%!error <must be n x 2 matrices> gfst_spline_beam ([0 0; 0 1], ones (2, 3, 2))
+

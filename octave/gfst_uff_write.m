@@ -141,3 +141,5 @@ end
 %!error <values must have n_data_per_node> gfst_uff_write ('x.uff', struct ('type', 55, 'node_nums', 1, 'values', [1 2 3], 'n_data_per_node', 6))
 %!error <format must be> gfst_uff_write ('x.uff', {}, 'format', 'fast')
 %!error id=gfst:io gfst_uff_write ('/nonexistent/dir/x.uff', {struct('type', 58, 'data', 1, 'abscissa_inc', 1)})
+%!error <abscissa_inc must be finite> gfst_uff_write ([tempname() '.uff'], {struct('type', 58, 'data', [1 2], 'abscissa_inc', Inf)})
+%!error <abscissa_min must be finite> gfst_uff_write ([tempname() '.uff'], {struct('type', 58, 'data', [1 2], 'abscissa_inc', 1, 'abscissa_min', NaN)})

@@ -237,6 +237,10 @@ static int write58(wctx *w, const gfst_uff_fn *f, unsigned flags)
         return bad(w, "data (and x when uneven) must be given");
     if (f->num_pts > 999999999ULL)
         return bad(w, "num_pts is too large");
+    /* the header's reals describe the abscissa: a reader could not use NaN or Inf */
+    if (!isfinite(f->abscissa_min) || !isfinite(f->abscissa_inc) || !isfinite(f->z_axis_value))
+        return gfst_fail(w->err, GFST_ENONFINITE, "datasets", "dataset %zu (type 58): abscissa_min, "
+                         "abscissa_inc and z_axis_value must be finite", w->index);
     int utf8_6 = valid_utf8(f->rsp_ent_name) && valid_utf8(f->ref_ent_name), utf8_ax[4];
     if ((st = check_text(w, f->rsp_ent_name, 10, utf8_6, "rsp_ent_name")) ||
         (st = check_text(w, f->ref_ent_name, 10, utf8_6, "ref_ent_name")))

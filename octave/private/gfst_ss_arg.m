@@ -69,14 +69,16 @@ function [A, B, C, D, info] = gfst_ss_arg (fn, argname, s, want)
     error ('gfst:unsupported', '%s: %s must be a continuous-time state space (its Ts is %g)', ...
            fn, argname, info.Ts);
   end
-  info.inputs = names_or_empty (info.inputs, nu);
-  info.outputs = names_or_empty (info.outputs, ny);
+  info.inputs = names_or_empty (fn, [argname '.inputs'], info.inputs, nu, 'input');
+  info.outputs = names_or_empty (fn, [argname '.outputs'], info.outputs, ny, 'output');
 end
 
-function c = names_or_empty (c, n)
+function c = names_or_empty (fn, name, c, n, what)
   c = c(:);
-  if numel (c) ~= n || all (cellfun (@isempty, c))
+  if isempty (c) || all (cellfun (@isempty, c))
     c = {};
+  elseif numel (c) ~= n
+    error ('gfst:badSize', '%s: %s must hold one name per %s (%d), not %d', fn, name, what, n, numel (c));
   end
 end
 
@@ -94,6 +96,7 @@ end
 %! assert (info.Ts, 0);
 %! assert (info.inputs, {'a'; 'b'});
 %! assert (info.outputs, {'y'; 'z'});
+%!error <s.inputs must hold one name per input \(2\), not 1> gfst_ss_arg ('f', 's', struct ('A', -2, 'B', [1 0], 'C', [3; 4], 'D', [0 1; 0 0], 'inputs', {{'a'}}))
 %!test
 %! [A, B, C, D, info] = gfst_ss_arg ('f', 's', struct ('A', [], 'B', [], 'C', [], 'D', 2));
 %! assert (size (A), [0 0]); assert (size (B), [0 1]); assert (size (C), [1 0]); assert (D, 2);

@@ -754,6 +754,13 @@ static void test_writer_checks(void **state)
     assert_true(g.ds[0].fn->data[3] == 4.0);
     gfst_uff_free(&g);
     free(buf);
+    d->fn->abscissa_inc = INFINITY;   /* a header real no reader could use */
+    assert_int_equal(gfst_uff_format(&f, 0, &buf, &len, &e), GFST_ENONFINITE);
+    assert_non_null(strstr(e.msg, "abscissa_inc"));
+    d->fn->abscissa_inc = 0.1;
+    d->fn->z_axis_value = NAN;
+    assert_int_equal(gfst_uff_format(&f, 0, &buf, &len, &e), GFST_ENONFINITE);
+    d->fn->z_axis_value = 0.0;
     d->fn->ord_data_type = 3;
     assert_int_equal(gfst_uff_format(&f, 0, &buf, &len, &e), GFST_EARG);
     d->fn->ord_data_type = 6;
