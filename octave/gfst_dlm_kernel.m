@@ -36,6 +36,17 @@ function [P1, P2, S1, S2] = gfst_dlm_kernel (x0, y0, z0, gr, gs, mach, kr, impl)
   end
   gfst_check (fn, 'kr', kr, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'impl', impl, 'string');
+  r0 = sqrt (x0(:).^2 + y0(:).^2 + z0(:).^2);
+  if any (r0 == 0)
+    error ('gfst:badValue', '%s: (x0, y0, z0) must not be (0, 0, 0): the kernel is singular on the sending point (offset %d)', ...
+           fn, find (r0 == 0, 1));
+  end
+  % exp(-i kr x0) and the kernel integrals lose every digit far beyond the DLM's
+  % range (a box must be short against the wavelength 2 pi / kr)
+  if kr * max (r0) > 1e8
+    error ('gfst:outOfRange', '%s: kr * distance must not exceed 1e8 (it is %g): the kernel has no accurate value there', ...
+           fn, kr * max (r0));
+  end
   if strcmpi (impl, 'c')
     [P1, P2] = gfst_dlm_kernel_mex (x0, y0, z0, gr, gs, mach, kr, 0);
     P1 = reshape (P1, size (x0));
@@ -164,3 +175,6 @@ end
 %!error <y0 must be> gfst_dlm_kernel (1, [1 2], 1, 0, 0, 0, 1)
 %!error <mach must be below 1> gfst_dlm_kernel (1, 1, 1, 0, 0, 1.2, 1)
 %!error <impl must be> gfst_dlm_kernel (1, 1, 1, 0, 0, 0, 1, 'foo')
+%!error <must not be \(0, 0, 0\)> gfst_dlm_kernel ([0 1], [0 0], [0 0], 0, 0, 0.5, 1)
+%!error <kr \* distance must not exceed> gfst_dlm_kernel (1, 0.5, 0, 0, 0, 0.5, 1e308)
+

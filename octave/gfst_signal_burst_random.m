@@ -76,6 +76,7 @@ function [u, t] = gfst_signal_burst_random (fs, T_frame, nframes, varargin)
     end
   end
   randn ('state', st);
+  gfst_finite_out (fn, 'u', u);   % an rms near realmax overflows at the peaks
   t = (0:size (u, 1) - 1)' / fs;
 end
 
@@ -111,3 +112,5 @@ end
 %!error <burst must lie in> gfst_signal_burst_random (100, 1, 2, 'burst', 1.5)
 %!error <unknown option> gfst_signal_burst_random (100, 1, 2, 'color', 'pink')
 %!error <nframes must hold integers> gfst_signal_burst_random (100, 1, 2.5)
+%!error id=gfst:notFinite gfst_signal_burst_random (1000, 2, 3, 'rms', 1e308)
+
