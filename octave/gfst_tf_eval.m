@@ -18,6 +18,9 @@ function H = gfst_tf_eval (fit, f, varargin)
   end
   fit = gfst_validate_fit (fn, 'fit', fit);
   gfst_check (fn, 'f', f, 'real', 'finite', 'vector');
+  % H (complex), the complex copy inside the gateway and f's copy, before any work
+  gfst_mem_check (fn, sprintf ('H (%d x %d x %d)', size (fit.D, 1), size (fit.D, 2), numel (f)), ...
+                  32 * numel (fit.D) * numel (f) + 8 * numel (f));
   H = gfst_ctrl_mex ('eval', fn, fit.poles(:), fit.residues, fit.D, double (f(:)));
   H = reshape (H, size (fit.D, 1), size (fit.D, 2), numel (f));
 end
