@@ -276,6 +276,17 @@ static int vacuum_roots(int n, const double *MiK, const double *MiC, double comp
     return rc;
 }
 
+/* 1 when every entry of x (n values) is at most 1e100 in magnitude: the state matrices
+ * built from M^-1 K etc. must leave dgeev's balancing room to square and sum them
+ * (NaN there reaches LAPACK's XERBLA). */
+static int within_scale(size_t n, const double *x)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!(fabs(x[i]) <= 1e100))
+            return 0;
+    return 1;
+}
+
 /* X = M^-1 B for nb columns (B n x nb), by LU; returns GFST_ESINGULAR if M is singular. */
 static int solve_m(int n, const double *M, int nb, const double *B, double *X, double *lu, lapack_int *ipiv)
 {
@@ -520,6 +531,11 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
         rc = gfst_fail(err, GFST_ESINGULAR, "Mhh", "Mhh must be non-singular");
         goto done;
     }
+    if (!within_scale(2 * nn, X)) {
+        rc = gfst_fail(err, GFST_ENONFINITE, "Mhh", "Mhh^-1 Khh or Mhh^-1 Chh has an entry above 1e100 "
+                       "(Mhh is tiny against Khh, Chh): scale the units");
+        goto done;
+    }
     memcpy(c->MiK, X, nn * sizeof *c->MiK);
     memcpy(c->MiC, X + nn, nn * sizeof *c->MiC);
     /* M^-1 Q(k_j): real and imaginary parts as 2n right-hand sides (LU reused). */
@@ -529,6 +545,11 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
             rhs[nn + i] = cimag(Q[i + nn * q]);
         }
         LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 2 * n, lu, n, ipiv, rhs, n);
+        if (!within_scale(2 * nn, rhs)) {
+            rc = gfst_fail(err, GFST_ENONFINITE, "Qhh", "Mhh^-1 Qhh has an entry above 1e100 (Mhh is tiny "
+                           "against Qhh): scale the units");
+            goto done;
+        }
         for (size_t i = 0; i < nn; i++)
             MiQ[i + nn * q] = rhs[i] + I * rhs[nn + i];
     }
@@ -919,6 +940,8 @@ static int ss_matrix(ssctx *c, double V)
         c->B[2 * nn + i] = -c->Ca[i];
     if (solve_m(n, c->Mb, 2 * n + ns, c->B, c->X, c->lu, c->ipiv) != GFST_OK)
         return GFST_ESINGULAR;
+    if (!within_scale((size_t)n * (2 * n + ns), c->X))
+        return GFST_ENONFINITE;
     double *A = c->w.A;
     memset(A, 0, (size_t)N * N * sizeof *A);
     for (int i = 0; i < n; i++)
@@ -1009,6 +1032,11 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
         rc = gfst_fail(err, GFST_ESINGULAR, "Mhh", "Mhh must be non-singular");
         goto done;
     }
+    if (!within_scale(2 * nn, MiKC)) {
+        rc = gfst_fail(err, GFST_ENONFINITE, "Mhh", "Mhh^-1 Khh or Mhh^-1 Chh has an entry above 1e100 "
+                       "(Mhh is tiny against Khh, Chh): scale the units");
+        goto done;
+    }
     if (vacuum_roots(n, MiKC, MiKC + nn, s0) != GFST_OK) {
         rc = gfst_fail(err, GFST_ELAPACK, "Khh", "the in-vacuo eigenvalue problem failed");
         goto done;
@@ -1021,6 +1049,9 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
         if (rc != GFST_OK) {
             rc = rc == GFST_ESINGULAR
                      ? gfst_fail(err, rc, "rfa.A2", "M - qinf (b/V)^2 A2 is singular at V = %g", V[iv])
+                 : rc == GFST_ENONFINITE
+                     ? gfst_fail(err, rc, "rfa", "the aeroelastic state matrix at V = %g has an entry above "
+                                 "1e100 (M - qinf (b/V)^2 A2 is nearly singular, or the scales are extreme)", V[iv])
                      : gfst_fail(err, rc, "rfa", "dgeev failed at V = %g", V[iv]);
             goto done;
         }
