@@ -56,8 +56,8 @@ function id = gfst_shaker_identify (t, y_free, y_mass, dm, varargin)
   end
   o = gfst_opts (fn, struct ('skip', -1), varargin);   % -1: chosen from the record
   skip = o.skip;
-  if skip ~= -1
-    gfst_check (fn, 'skip', skip, 'real', 'scalar', 'integer', 'nonnegative');
+  if ~(isnumeric (skip) && isscalar (skip) && skip == -1)
+    skip = gfst_check (fn, 'skip', skip, 'real', 'scalar', 'integer', 'nonnegative');
   end
   if iscell (t)
     if numel (t) ~= 2
@@ -192,3 +192,6 @@ end
 %!error <unknown option> gfst_shaker_identify ((0:99)', zeros (100,1), zeros (100,1), 1, 'foo', 1)
 %!error <t must be uniformly sampled> ...
 %! t = sort (rand (200, 1)); gfst_shaker_identify (t, sin (t), sin (t), 0.1)
+%!error <skip must be real> gfst_shaker_identify ((0:999)' / 1000, randn (1000, 1), randn (1000, 1), 0.1, 'skip', {0})
+%!error <skip must hold integers> gfst_shaker_identify ((0:999)' / 1000, randn (1000, 1), randn (1000, 1), 0.1, 'skip', Inf)
+
