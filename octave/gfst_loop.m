@@ -85,9 +85,6 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
     loop.(key{1}) = double (o.(key{1}));
   end
   loop.compute_delay = logical (v);
-  if loop.delay >= loop.tf
-    error ('gfst:outOfRange', '%s: delay (%g s) must be below the length of a run, tf (%g s)', fn, loop.delay, loop.tf);
-  end
   loop = gfst_validate_loop (fn, 'loop', loop);
   if loop.fs > 0
     r = 1 / (loop.fs * loop.dt);
@@ -168,4 +165,4 @@ end
 %!error <b must be positive> gfst_loop (sys, [1 2 3], rfa, 'open', 'b', 0)
 %!error <meas> gfst_loop (sys, [1 9], rfa, 'open')
 %!error <unknown option 'speed'> gfst_loop (sys, [1 2 3], rfa, 'open', 'speed', 3)
-%!error <delay \(1e\+09 s\) must be below the length of a run> gfst_loop (sys, [1 2 3], rfa, 'open', 'delay', 1e9)
+%!error <loop.delay \(1e\+09 s\) must be below the length of a run> gfst_loop (sys, [1 2 3], rfa, 'open', 'delay', 1e9)

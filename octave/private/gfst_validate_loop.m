@@ -40,4 +40,8 @@ function loop = gfst_validate_loop(fn, argname, loop)
   if loop.delay > 0 && loop.delay < loop.dt * (1 - 1e-9)
     error('gfst:badValue', '%s: %s.delay (%g) must be 0 or at least dt (%g)', fn, argname, loop.delay, loop.dt);
   end
+  if loop.delay >= loop.tf
+    error('gfst:outOfRange', '%s: %s.delay (%g s) must be below the length of a run, %s.tf (%g s)', ...
+          fn, argname, loop.delay, argname, loop.tf);
+  end
 end

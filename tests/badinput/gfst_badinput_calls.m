@@ -37,14 +37,14 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_linearize',             1,  '{F.dloop}'
     'gfst_modal',                 1,  '{diag([2 1 1]), [300 -100 0; -100 200 -100; 0 -100 100], 3, 0.02}'
     'gfst_modal_from_modes',      1,  '{[10 25], 0.02, [1 0.5; 0.3 -1; 0.1 0.2], [2 3]}'
-    'gfst_plot_vg',               1,  '{F.fl}'
-    'gfst_rfa',                   1,  '{F.k, F.Q, ''roger'', [-0.2; -0.9]}'
+    'gfst_plot_vg',               1,  '{F.fl, F.fig}'
+    'gfst_rfa',                   1,  '{F.k, F.Q, ''roger'', [-0.2; -0.9], ''exact_k0'', true}'
     'gfst_rfa_eval',              1,  '{F.rfa, [0 0.3 2]}'
     'gfst_rfa_ss',                1,  '{F.rfa, 80, 0.5, 1500}'
     'gfst_save_plot',             0,  '{F.fig, [tempname() ''.png''], [320 240]}'
     'gfst_set_param',             1,  '{F.dk, ''k'', ''K'', 5}'
-    'gfst_shaker',                1,  '{[0.153 0.238], [6340.5 8439.8], [2.056 3.048], [26.3 21.6]}'
-    'gfst_shaker_identify',       1,  '{F.t_id, F.y1_id, F.y2_id, 0.1}'
+    'gfst_shaker',                1,  '{[0.153 0.238], [6340.5 8439.8], [2.056 3.048], [26.3 21.6], ''fa'', [0 2]}'
+    'gfst_shaker_identify',       1,  '{F.t_id, F.y1_id, F.y2_id, 0.1, ''skip'', 2}'
     'gfst_signal_burst_random',   2,  '{1000, 0.5, 2, ''burst'', 0.6, ''seed'', 7}'
     'gfst_signal_chirp',          2,  '{1000, 0.5, 5, 80}'
     'gfst_signal_stepped_sine',   3,  '{200, [3 4 5]}'
@@ -55,7 +55,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_sscs',                  1,  '{F.mdl, F.sh, [3 1]}'
     'gfst_sscs_ss',               1,  '{F.sys, [1 2]}'
     'gfst_theodorsen',            2,  '{[0 0.1 0.5], -0.2}'
-    'gfst_uff_read',              1,  '{F.uff_file}'
+    'gfst_uff_read',              1,  '{F.uff_file, ''strict'', false}'
     'gfst_uff_write',             0,  '{[tempname() ''.uff''], F.uff_ds}'
     'gfst_tf_fit',                1,  '{F.f_fit, F.H_fit, [0.5 5], 4}'
     'gfst_tf_eval',               1,  '{F.fit, [1 2 3]}'
@@ -63,20 +63,19 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_ctrl_inverse_fit',      1,  '{F.f_fit, F.Hi_fit, [0.5 5], 4}'
     'gfst_ctrl_model_inverse',    1,  '{F.sys}'
     'gfst_ctrl_effect',           2,  '{F.sys, F.ctrl, [0.5 1 2 3], [1 3]}'
-    'gfst_loop',                  1,  '{F.sys, [1 2 3], F.rfa_c, ''ideal'', ''tf'', 0.2}'
+    'gfst_loop',                  1,  '{F.sys, [1 2 3], F.rfa_c, ''ideal'', ''tf'', 0.2, ''delay'', 0.01}'
     'gfst_loop_diagram',          1,  '{F.loop, 20}'
     'gfst_loop_eig',              1,  '{F.loop, 20}'
-    'gfst_loop_flutter',          1,  '{F.loop, [1 30], ''method'', ''eig''}'
+    'gfst_loop_flutter',          1,  '{F.loop, [1 30], ''method'', ''eig'', ''maxiter'', 30}'
     'gfst_rt_discretise',         1,  '{F.rfa_c, 20, 1, 1.2, eye(2), 1000}'
     'gfst_place_problem',         1,  '{F.fe_p, F.mdl_fe, F.aero_p}'
     'gfst_place_objective',       1,  '{F.prob, [1 2 3], [4 5 6]}'
     'gfst_place_points',          1,  '{F.prob, 3, 3, ''generations'', 3, ''population'', 6}'
-    'gfst_place_plot',            1,  '{F.prob, F.sel}'
+    'gfst_place_plot',            1,  '{F.prob, F.sel, F.info, F.fig}'
     'gfst_to_ss',                 1,  '{F.ss}'
   };
   nan_ok = struct ('gfst_flutter_pk', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
                    'gfst_flutter_ss', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
-                   'gfst_shaker', {{'out{1}.f_hz', 'out{1}.zeta'}}, ...
                    'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff'}});
   calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3), 'nan_ok', {{}});
   for i = 1:numel (calls)
@@ -133,7 +132,7 @@ function F = fixtures ()
   F.fe_p = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 70e9, 0.3, 2700, 4, 4), 'edge', 1);
   F.mdl_fe = gfst_modal (Mf, Kf, 3, 0.02);
   F.prob = gfst_place_problem (F.fe_p, F.mdl_fe, F.aero_p);
-  F.sel = gfst_place_points (F.prob, 3, 3, 'generations', 3, 'population', 6);
+  [F.sel, F.info] = gfst_place_points (F.prob, 3, 3, 'generations', 3, 'population', 6);
   F.feb = gfst_fe_beam ([0 0 0], [1 0 0], struct ('A', 1e-4, 'Iy', 1e-9), struct ('E', 70e9, 'rho', 2700), 4, 'planar');
   % typical section (Hodges and Pierce), Theodorsen forces
   a = -1/5; xt = 0.1; mu = 20; r2 = 6/25; sig = 2/5; m = mu * pi;
