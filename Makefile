@@ -45,7 +45,8 @@ INCLUDEDIR ?= $(PREFIX)/include
 PCDIR      ?= $(LIBDIR)/pkgconfig
 
 .PHONY: all lib mex tests deps need-deps check check-c check-octave check-asan check-install \
-        check-pkg check-asan-mex check-badinput demo bench clean dist contents install uninstall examples-c fuzz
+        check-pkg check-asan-mex check-badinput demo bench clean dist contents install uninstall examples-c fuzz \
+        fuzz-uff fuzz-blocks
 
 all: lib mex tests examples-c $(BENCH_BIN)
 
@@ -190,17 +191,36 @@ contents:
 clean:
 	rm -rf $(BUILD) octave/private/*.mex *.o gfst-*.tar.gz
 
-# Fuzz the UFF reader with libFuzzer (clang); not part of make check.
-# make fuzz FUZZ_SECONDS=300 ; tests/fuzz/corpus becomes a minimal set covering every
-# edge reached (old corpus + new finds); crashes are left in $(BUILD)/fuzz/crash-*.
-FUZZ_SECONDS ?= 120
-fuzz:
+# Fuzz the UFF reader and the block engine's parameter parsing with libFuzzer (clang),
+# FUZZ_SECONDS each; not part of make check (which replays both corpora).
+# make fuzz FUZZ_SECONDS=300 ; tests/fuzz/corpus and corpus_blocks become minimal sets
+# covering every edge reached (old corpus + new finds); crashes are left in
+# $(BUILD)/fuzz/crash-* (uff) and $(BUILD)/fuzz/blocks-crash-* (blocks).
+FUZZ_SECONDS ?= 60
+FUZZ_CC := clang -std=c11 -D_DEFAULT_SOURCE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -Iinclude
+fuzz: fuzz-uff fuzz-blocks
+
+fuzz-uff:
 	@mkdir -p $(BUILD)/fuzz/work
-	clang -std=c11 -D_DEFAULT_SOURCE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -Iinclude \
-	  -o $(BUILD)/fuzz/fuzz_uff tests/fuzz/fuzz_uff.c src/uff.c src/uff_read.c src/uff_write.c src/status.c -lm
+	$(FUZZ_CC) -o $(BUILD)/fuzz/fuzz_uff tests/fuzz/fuzz_uff.c src/uff.c src/uff_read.c src/uff_write.c src/status.c -lm
 	cp -n tests/fuzz/corpus/* tests/fuzz/regress/* $(BUILD)/fuzz/work/ 2>/dev/null || true
 	nice $(BUILD)/fuzz/fuzz_uff -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -rss_limit_mb=1024 \
 	  -artifact_prefix=$(BUILD)/fuzz/ $(BUILD)/fuzz/work
 	rm -rf $(BUILD)/fuzz/min && mkdir -p $(BUILD)/fuzz/min
 	$(BUILD)/fuzz/fuzz_uff -set_cover_merge=1 -use_counters=0 $(BUILD)/fuzz/min tests/fuzz/corpus $(BUILD)/fuzz/work
 	rm -f tests/fuzz/corpus/* && cp $(BUILD)/fuzz/min/* tests/fuzz/corpus/
+
+# the engine and its block library built with the fuzzer's instrumentation, the rest of
+# libgfst linked from the library
+fuzz-blocks: $(LIB)
+	@mkdir -p $(BUILD)/fuzz/work_blocks
+	rm -f $(BUILD)/fuzz/libsrc.a && ar rcs $(BUILD)/fuzz/libsrc.a $(filter $(BUILD)/obj/src/%,$(LIB_OBJ))
+	$(FUZZ_CC) -Iblocks -Isrc -o $(BUILD)/fuzz/fuzz_blocks tests/fuzz/fuzz_blocks.c $(wildcard blocks/*.c) \
+	  $(BUILD)/fuzz/libsrc.a -llapacke -lopenblas -lfftw3 -lm -lgomp
+	cp -n tests/fuzz/corpus_blocks/* $(BUILD)/fuzz/work_blocks/ 2>/dev/null || true
+	nice $(BUILD)/fuzz/fuzz_blocks -max_total_time=$(FUZZ_SECONDS) -max_len=512 -rss_limit_mb=1024 \
+	  -artifact_prefix=$(BUILD)/fuzz/blocks- $(BUILD)/fuzz/work_blocks
+	rm -rf $(BUILD)/fuzz/min_blocks && mkdir -p $(BUILD)/fuzz/min_blocks
+	$(BUILD)/fuzz/fuzz_blocks -set_cover_merge=1 -use_counters=0 $(BUILD)/fuzz/min_blocks tests/fuzz/corpus_blocks \
+	  $(BUILD)/fuzz/work_blocks
+	rm -f tests/fuzz/corpus_blocks/* && cp $(BUILD)/fuzz/min_blocks/* tests/fuzz/corpus_blocks/

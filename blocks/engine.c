@@ -73,7 +73,9 @@ gfst_status gfst_block_param_scalar(const gfst_block *b, const char *name, doubl
     return GFST_OK;
 }
 
+#if defined(__GNUC__) && !defined(__clang__)   /* clang 14 emits no clone resolver */
 __attribute__((target_clones("avx2", "default")))
+#endif
 void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
                  double *restrict y)
 {
