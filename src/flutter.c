@@ -291,11 +291,18 @@ static int solve_m(int n, const double *M, int nb, const double *B, double *X, d
 /* Root of one mode at velocity V from a predicted root. */
 typedef int (*solve_fn)(void *ctx, double V, double complex s_pred, double complex *s_out);
 
-/* Lowest crossing of g to > 0 over the sweep, refined by the Illinois method. */
+/* Neutral band of the damping g = 2 Re(s) / |s| (relative to |s|): an undamped root
+ * (e.g. below a coalescence, where Re s = 0 in exact arithmetic) gives |g| of rounding
+ * size, and its sign must not decide anything. */
+#define FLUTTER_GTOL 1e-9
+
+/* Lowest crossing of g out of the neutral band to g > FLUTTER_GTOL over the sweep, refined
+ * by the Illinois method while g is outside the band, by bisection on g > FLUTTER_GTOL once
+ * a point inside it is met (a neutral stretch below flutter). */
 static void find_flutter(void *ctx, solve_fn solve, int n, int nv, const double *V,
                          const double complex *s, gfst_flutter_res *res)
 {
-    const double gtol = 1e-9;
+    const double gtol = FLUTTER_GTOL;
     res->Vf = NAN;
     res->ff = NAN;
     res->mode = 0;
@@ -307,43 +314,45 @@ static void find_flutter(void *ctx, solve_fn solve, int n, int nv, const double 
                 continue;
             if (!isnan(res->Vf) && V[iv - 1] >= res->Vf)
                 break;
-            double a = V[iv - 1], b = V[iv], fa = ga, fb = gb, c = a;
-            double complex sc = sa;
-            if (!(fa < 0.0)) {
-                /* neutral below (undamped, e.g. coalescence): bisect on g > gtol */
-                for (int it = 0; it < 60 && b - a > 1e-13 * b; it++) {
-                    double cm = 0.5 * (a + b);
-                    double complex pred = sa + (cm - a) / (b - a) * (sb - sa), sm;
-                    if (solve(ctx, cm, pred, &sm) != GFST_OK)
-                        break;
-                    if (damping_of(sm) > gtol) {
-                        b = cm; sb = sm;
-                    } else {
-                        a = cm; sa = sm;
-                    }
-                }
-                c = b;
-                sc = sb;
-            } else {
-                for (int it = 0; it < 60; it++) {
-                    c = b - fb * (b - a) / (fb - fa);
-                    double complex pred = sa + (c - a) / (b - a) * (sb - sa);
-                    if (solve(ctx, c, pred, &sc) != GFST_OK)
-                        break;
-                    double fc = damping_of(sc);
-                    if (fc * fb < 0.0) {
-                        a = b; fa = fb; sa = sb;
-                    } else {
-                        fa *= 0.5;
-                    }
-                    b = c; fb = fc; sb = sc;
-                    if (fabs(fc) < 1e-13 || fabs(b - a) < 1e-13 * fabs(b))
-                        break;
+            /* lo: g <= gtol, hi: g > gtol */
+            double lo = V[iv - 1], hi = V[iv], flo = ga, fhi = gb;
+            double complex slo = sa, shi = sb;
+            int neutral = !(flo < -gtol), last = 0;   /* last: side replaced last, -1 lo, 1 hi */
+            for (int it = 0; it < 60 && !neutral && hi - lo > 1e-13 * hi; it++) {
+                double c = hi - fhi * (hi - lo) / (fhi - flo), fc;
+                double complex sc, pred = slo + (c - lo) / (hi - lo) * (shi - slo);
+                if (solve(ctx, c, pred, &sc) != GFST_OK)
+                    break;
+                fc = damping_of(sc);
+                if (fabs(fc) <= gtol) {   /* in the band: bisect on [c, hi] */
+                    lo = c; slo = sc;
+                    neutral = 1;
+                } else if (fc > gtol) {
+                    hi = c; fhi = fc; shi = sc;
+                    if (last == 1)
+                        flo *= 0.5;   /* Illinois: lo kept twice */
+                    last = 1;
+                } else {
+                    lo = c; flo = fc; slo = sc;
+                    if (last == -1)
+                        fhi *= 0.5;
+                    last = -1;
                 }
             }
-            if (isnan(res->Vf) || c < res->Vf) {
-                res->Vf = c;
-                res->ff = cimag(sc) / (2.0 * M_PI);
+            for (int it = 0; it < 60 && neutral && hi - lo > 1e-13 * hi; it++) {
+                double cm = 0.5 * (lo + hi);
+                double complex pred = slo + (cm - lo) / (hi - lo) * (shi - slo), sm;
+                if (solve(ctx, cm, pred, &sm) != GFST_OK)
+                    break;
+                if (damping_of(sm) > gtol) {
+                    hi = cm; shi = sm;
+                } else {
+                    lo = cm; slo = sm;
+                }
+            }
+            if (isnan(res->Vf) || hi < res->Vf) {
+                res->Vf = hi;
+                res->ff = cimag(shi) / (2.0 * M_PI);
                 res->mode = m + 1;
             }
             break;
