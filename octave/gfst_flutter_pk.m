@@ -31,7 +31,9 @@
 % derivative @code{det(F) tr(F^-1 dF)} comes from one LU per iteration (dQ/dk from
 % the splines).  The speed step is halved while Newton fails or a root would come
 % nearer another than a quarter (from its prediction) or a half (from its last
-% value) of their distance, so roots do not swap where frequencies come close.
+% value) of their distance to the nearest other root (the other modes' roots, every
+% root's conjugate and the real roots, untracked ones included), so roots do not swap
+% where frequencies come close nor reach the real axis within a step.
 % The roots are those of @code{'eig'} (to about 1e-10).
 % @code{'eig'}: at every speed and mode the eigenvalues of
 % @code{[0, I; -Mhh\(Khh - qinf real(Qhh)), -Mhh\(Chh - qinf (b/V) imag(Qhh)/k)]} are
@@ -57,9 +59,11 @@
 % @item zeta
 % damping ratio @code{-real(s) ./ abs(s)}
 % @item Vf, ff, flutter_mode
-% the lowest velocity at which a mode's damping crosses to positive with a non-zero
-% frequency, refined between grid points by regula falsi, its frequency (Hz) and
-% mode index; NaN (0) if none in the range
+% the lowest velocity at which a mode's damping leaves the neutral band
+% @code{|g| <= 1e-9} to positive with a non-zero frequency, refined between grid
+% points by the Illinois method (by bisection where the mode is neutral below, e.g.
+% undamped before a coalescence: no decision on the sign of a rounding-size g), its
+% frequency (Hz) and mode index; NaN (0) if none in the range
 % @item divergence
 % struct with @code{V} (lowest positive divergence speed, from
 % @code{det(Khh - qinf real(Qhh(0))) = 0}; NaN if none), @code{qinf} and @code{shape}
@@ -71,9 +75,14 @@
 % the speeds actually taken (row, at most the first 64 numel(V); with @code{'eig'}
 % the grid @var{V})
 % @item followed
-% n x 1 logical: the mode was followed by Newton iteration to the end (false if,
-% at the smallest step, it fell back to the k iteration somewhere, e.g. where a
-% pair of roots meets on the real axis); all true with @code{'eig'}
+% n x 1 logical: the mode never crossed a branch point, a double root where which
+% root it continues on is a choice and not continuity: a complex pair meeting on the
+% real axis, or two roots coalescing (or, rarely, Newton failing at the smallest
+% step).  There the step shrinks to 1e-6 of the grid step and the mode continues by
+% the k iteration, by one rule: of the roots as near its last root, it takes the
+% least stable (largest real part), so past a pair meeting on the real axis a mode
+% follows the real root that shows divergence (the other real root is not tracked;
+% @code{'eig'} applies the same rule).  All true with @code{'eig'}
 % @end table
 %
 % Example (FE modes @var{mdl}, DLM mesh @var{mesh}, mode shapes @var{Phi} at points @var{xy}):
@@ -304,7 +313,22 @@ end
 %! assert (tc.s, sf, 1e-9 * max (abs (sf(:))));
 %! assert (tc.Vf, tf.Vf, 1e-9 * tf.Vf);
 %! assert (ec.Vf, tf.Vf, 1e-9 * tf.Vf);
-%! assert (tc.followed([1 3:20]), true (19, 1));
+%! % followed: never crossed a branch point.  Modes 1 and 2 reach the real axis (mode 1
+%! % between 1030.8 and 1031 m/s, from the k = 0 eigenvalues; mode 2 diverges), the
+%! % others stay oscillatory
+%! assert (tc.followed, all (abs (imag (tc.s)) > 1e-9 * abs (tc.s), 2));
+%! assert (tc.followed, [false; false; true(18, 1)]);
+%! assert (imag (tc.s(1, 8)) > 1 && all (imag (tc.s(1, 9:end)) == 0));
+%! % past it mode 1 follows the less stable real root of its pair: the larger of the two
+%! % real eigenvalues of the k = 0 matrix near it (QI/k at k = 1e-4 max(k))
+%! n = 20; q = 0.5 * 1.225 * Vc(9)^2; nk = numel (kp);
+%! Qt = reshape (permute (aero.Q, [3 1 2]), nk, []);
+%! QR = real (reshape (interp1 (kp, Qt, 0, 'spline'), n, n));
+%! QI = imag (reshape (interp1 (kp, Qt, 1e-4 * kp(end), 'spline'), n, n)) / (1e-4 * kp(end));
+%! A = [zeros(n), eye(n); -mdl.Mq \ (mdl.Kq - q * QR), -mdl.Mq \ (mdl.Cq - q * (aero.b / Vc(9)) * QI)];
+%! e = eig (A); e = sort (real (e(imag (e) == 0 & abs (e - tc.s(1, 9)) < 300)));
+%! assert (numel (e), 2);
+%! assert (tc.s(1, 9), e(2), 1e-9 * abs (e(2)));
 %! assert (ec.s(18:19, 1:2), sf(18:19, 1:2), 1e-8 * abs (sf(19,1)));
 %! assert (ec.s(18:19, 3:end), sf([19 18], 3:end), 1e-8 * abs (sf(19,1)));
 %! assert (abs (ec.s(18,3) - ec.s(18,2)) > 10 * abs (tc.s(18,3) - tc.s(18,2)));

@@ -436,6 +436,7 @@ typedef struct pkctx {
     double *qr, *qi, *qi2;    /* n x n values at k */
     eigws w;
     int *excl;                /* 2n flags for nearest_root */
+    double complex *taken;    /* n roots held by other modes (pk_branch_root) */
     int maxit, nfail;
     /* tracking only: k derivatives, F, dF/ds, dF/dk (n x n), zgetri workspace */
     double *dqr, *dqi;
@@ -451,6 +452,7 @@ static void pk_free(pkctx *c)
     free(c->qi);
     free(c->qi2);
     free(c->excl);
+    free(c->taken);
     free(c->dqr);
     free(c->dqi);
     free(c->F);
@@ -499,6 +501,7 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
     c->qi = malloc(nn * sizeof *c->qi);
     c->qi2 = malloc(nn * sizeof *c->qi2);
     c->excl = malloc((size_t)2 * n * sizeof *c->excl);
+    c->taken = malloc((size_t)n * sizeof *c->taken);
     int wrc = eigws_init(&c->w, 2 * n), trc = 0;
     if (track) {
         c->dqr = malloc(nn * sizeof *c->dqr);
@@ -514,7 +517,7 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
         trc = !c->dqr || !c->dqi || !c->F || !c->Fs || !c->Fk || !c->zpiv || !c->zwork;
     }
     if (!lu || !ipiv || !rhs || !X || !MiQ || !c->MiK || !c->MiC || !c->qr || !c->qi || !c->qi2 ||
-        !c->excl || wrc || trc) {
+        !c->excl || !c->taken || wrc || trc) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
         goto done;
     }
@@ -574,6 +577,21 @@ static void pk_matrix(pkctx *c, double V, double k)
         }
 }
 
+/* A root is real when |Im s| <= PK_REAL_TOL |s|: Newton converges to 1e-11 |s|, and dgeev
+ * may return a nearly double real root as a pair with Im of rounding size; such a root is
+ * put on the axis, so that its sign or exact zero decides nothing. */
+#define PK_REAL_TOL 1e-9
+
+static int pk_is_real(double complex s)
+{
+    return fabs(cimag(s)) <= PK_REAL_TOL * cabs(s);
+}
+
+static double complex pk_real_snap(double complex s)
+{
+    return pk_is_real(s) ? creal(s) : s;
+}
+
 /* k iteration of one mode from a predicted root; with avoid, the first pick skips the
  * eigenvalue nearest to *avoid (a root already taken by another mode). */
 static int pk_iterate(pkctx *c, double V, double complex s_pred, const double complex *avoid,
@@ -607,8 +625,44 @@ static int pk_iterate(pkctx *c, double V, double complex s_pred, const double co
     }
     if (!converged)
         c->nfail++;
-    *s_out = s;
+    *s_out = pk_real_snap(s);
     return GFST_OK;
+}
+
+/* The branch rule, where a mode meets a branch point (a double root: a complex pair
+ * meeting on the real axis, or two roots coalescing) and which root it continues on is a
+ * choice, not continuity: of the roots (Im s >= 0) of c->w, the matrix of the k iteration
+ * that gave sr, about as near the last root cur as sr (within twice its distance) and not
+ * held by another mode (taken, nt values), the least stable (largest Re s); past a pair
+ * meeting on the real axis that is the real root that shows divergence.  A complex pick
+ * is refined by the k iteration (its k differs from that of c->w). */
+static int pk_branch_root(pkctx *c, double V, double complex cur, double complex sr,
+                          const double complex *taken, int nt, double complex *out)
+{
+    double d = 2.0 * cabs(sr - cur);
+    double complex best = sr;
+    int found = 0;
+    for (int i = 0; i < c->w.N; i++) {
+        double complex z = pk_real_snap(c->w.wr[i] + I * c->w.wi[i]);
+        if (cimag(z) < 0.0 || cabs(z - cur) > d)
+            continue;
+        int held = 0;
+        for (int j = 0; j < nt && !held; j++)
+            held = cabs(z - taken[j]) <= 1e-7 * fmax(cabs(z), 1e-300);
+        if (!held && (!found || creal(z) > creal(best))) {
+            best = z;
+            found = 1;
+        }
+    }
+    if (!found || cabs(best - sr) <= 1e-12 * fmax(cabs(sr), 1e-300)) {
+        *out = sr;
+        return GFST_OK;
+    }
+    if (cimag(best) == 0.0) {   /* a real eigenvalue of the k = 0 matrix is a p-k root */
+        *out = best;
+        return GFST_OK;
+    }
+    return pk_iterate(c, V, best, NULL, out);
 }
 
 static int pk_solve(void *vctx, double V, double complex s_pred, double complex *s_out)
@@ -625,6 +679,21 @@ static gfst_status pk_eig_step(pkctx *c, int iv, const double *V, double complex
     for (int m = 0; m < n; m++) {
         pred[m] = grid_predict(n, iv, V, s, s0, m);
         if (pk_iterate(c, V[iv], pred[m], NULL, &sv[m]) != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
+    }
+    /* A root that reached the real axis since the last grid speed takes the branch rule
+     * (pk_branch_root), as in tracking. */
+    for (int m = 0; m < n && iv > 0; m++) {
+        double complex last = s[m + (size_t)n * (iv - 1)], sr;
+        if (pk_is_real(last) || !pk_is_real(sv[m]))
+            continue;
+        if (pk_iterate(c, V[iv], pred[m], NULL, &sr) != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
+        int nt = 0;
+        for (int j = 0; j < n; j++)
+            if (j != m)
+                c->taken[nt++] = sv[j];
+        if (pk_branch_root(c, V[iv], last, sr, c->taken, nt, &sv[m]) != GFST_OK)
             return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
     }
     /* Two modes on one root: the one predicted farther from it looks again. */
@@ -679,6 +748,7 @@ static int pk_newton(pkctx *c, double V, double complex s0, double complex *s_ou
     size_t nn = (size_t)n * n;
     double qinf = 0.5 * c->rho * V * V, bv = c->b / V;
     double complex s = s0;
+    int snapped = 0;
     for (int it = 0; it < PK_NEWTON_MAXIT; it++) {
         if (cimag(s) < 0.0)
             s = conj(s);   /* F(conj s) = conj F(s): follow the root with Im s >= 0 */
@@ -721,10 +791,13 @@ static int pk_newton(pkctx *c, double V, double complex s0, double complex *s_ou
         if (!isfinite(creal(s)) || !isfinite(cimag(s)))
             return 0;
         if (cabs(ds) <= 1e-11 * cabs(s)) {
+            if (cimag(s) != 0.0 && pk_is_real(s) && !snapped) {
+                s = creal(s);   /* Newton from a real s stays real: converge on the axis */
+                snapped = 1;
+                continue;
+            }
             *s_out = cimag(s) < 0.0 ? conj(s) : s;
-            /* 0 < k < kfloor: next to a branch point on the real axis, left to the k iteration */
-            double kout = fabs(cimag(s)) * bv;
-            return !(kout > 0.0 && kout < c->kfloor);
+            return 1;
         }
     }
     return 0;
@@ -752,16 +825,43 @@ static double complex pk_extrapolate(int n, int nh, const double *Vh, const doub
     return p;
 }
 
-/* Past a branch point where a pair of roots meets on the real axis (from cur, complex, to
- * the real root sr of the last k iteration, whose matrix c->w held at k = 0): of the two
- * real roots about equally near cur, the less stable one, which shows divergence. */
-static double complex pk_less_stable_real(const pkctx *c, double complex cur, double complex sr)
+/* Distance of each root cur[m] (at V) to its nearest neighbour among all roots: the other
+ * modes' roots, every root's conjugate (its own too: a pair that may meet on the real
+ * axis) and the real roots, untracked ones included (the eigenvalues of the k = 0 matrix
+ * within 1e-6 of the axis; the one that is cur[m] itself excluded). */
+static int pk_neighbour_dist(pkctx *c, double V, const double complex *cur, double *dist)
 {
-    double d = cabs(sr - cur), best = creal(sr);
-    for (int i = 0; i < c->w.N; i++)
-        if (c->w.wi[i] == 0.0 && c->w.wr[i] > best && cabs(c->w.wr[i] - cur) <= 2.0 * d)
-            best = c->w.wr[i];
-    return best;
+    int n = c->n, N = c->w.N;
+    pk_matrix(c, V, 0.0);
+    if (eigws_run(&c->w) != GFST_OK)
+        return GFST_ELAPACK;
+    for (int m = 0; m < n; m++) {
+        double dm = INFINITY;
+        for (int j = 0; j < n; j++) {
+            if (j != m)
+                dm = fmin(dm, cabs(cur[j] - cur[m]));
+            if (j != m || !pk_is_real(cur[m]))
+                dm = fmin(dm, cabs(conj(cur[j]) - cur[m]));
+        }
+        int self = -1;   /* the real eigenvalue nearest a real cur[m] is cur[m] */
+        if (pk_is_real(cur[m])) {
+            double ds = INFINITY;
+            for (int i = 0; i < N; i++) {
+                double complex z = c->w.wr[i] + I * c->w.wi[i];
+                if (fabs(c->w.wi[i]) <= 1e-6 * cabs(z) && cabs(z - cur[m]) < ds) {
+                    ds = cabs(z - cur[m]);
+                    self = i;
+                }
+            }
+        }
+        for (int i = 0; i < N; i++) {
+            double complex z = c->w.wr[i] + I * c->w.wi[i];
+            if (i != self && fabs(c->w.wi[i]) <= 1e-6 * cabs(z))
+                dm = fmin(dm, cabs(z - cur[m]));
+        }
+        dist[m] = dm;
+    }
+    return GFST_OK;
 }
 
 gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
@@ -800,6 +900,7 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
     if (progress)
         progress(progress_ctx, 1, nv);
     double h = nv > 1 ? V[1] - V[0] : 0.0;
+    int fresh = 1;   /* the last roots changed: their neighbour distances are due */
     for (int iv = 1; iv < nv; iv++) {
         double hgrid = V[iv] - V[iv - 1], hmin = 1e-6 * hgrid, Vc = V[iv - 1];
         h = fmin(h, hgrid);
@@ -807,52 +908,59 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
         while (Vc < V[iv]) {
             double Vn = Vc + h > V[iv] - 1e-9 * hgrid ? V[iv] : Vc + h;
             const double complex *cur = Sh + (size_t)n * (nh - 1);
+            int nfail0 = c.nfail;   /* nfail counts grid speeds only */
             /* a step is accepted when every root lies nearer its prediction than a quarter,
              * and nearer its last value than half, of its distance to the nearest other
-             * root: roots cannot pass each other within a step */
-            for (int m = 0; m < n; m++) {
-                dist[m] = INFINITY;
-                for (int j = 0; j < n; j++)
-                    if (j != m)
-                        dist[m] = fmin(dist[m], cabs(cur[j] - cur[m]));
-            }
+             * root (pk_neighbour_dist): roots cannot pass each other, nor reach the real
+             * axis, within a step */
+            if (fresh && (rc = pk_neighbour_dist(&c, Vc, cur, dist)) != GFST_OK)
+                break;
+            fresh = 0;
             int all_ok = 1;
-            for (int m = 0; m < n; m++) {
+            for (int m = 0; m < n && rc == GFST_OK; m++) {
                 pred[m] = pk_extrapolate(n, nh, Vh, Sh, m, Vn);
-                if (passive[m])
-                    continue;
-                okm[m] = pk_newton(&c, Vn, pred[m], &snew[m]) && cabs(snew[m] - pred[m]) < 0.25 * dist[m] &&
-                         cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                if (passive[m]) {   /* k iteration from the last root, checked the same way */
+                    rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
+                    okm[m] = cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                } else {
+                    okm[m] = pk_newton(&c, Vn, pred[m], &snew[m]) && cabs(snew[m] - pred[m]) < 0.25 * dist[m] &&
+                             cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                }
                 all_ok = all_ok && okm[m];
                 if (!all_ok && Vn - Vc > hmin)
                     break;   /* this step will be halved anyway */
             }
             for (int m = 1; m < n && all_ok; m++)
                 for (int j = 0; j < m; j++)
-                    if (!passive[m] && !passive[j] && cabs(snew[m] - snew[j]) <= 1e-8 * cabs(snew[m]))
+                    if (cabs(snew[m] - snew[j]) <= 1e-8 * cabs(snew[m]))
                         all_ok = okm[m] = 0;
-            if (!all_ok && Vn - Vc > hmin) {
+            if (rc == GFST_OK && !all_ok && Vn - Vc > hmin) {
+                c.nfail = nfail0;
                 h = 0.5 * (Vn - Vc);
                 continue;
             }
-            /* At the smallest step the modes that still fail (e.g. at a branch point where
-             * a pair of roots meets on the real axis) take the k iteration up to V[iv]. */
-            for (int m = 0; m < n; m++)
-                if (!passive[m] && !okm[m])
-                    passive[m] = 1, followed[m] = 0;
-            int nfail0 = c.nfail;   /* nfail counts grid speeds only */
+            /* At the smallest step the modes that still fail (at a branch point: a pair
+             * meeting on the real axis, or two roots coalescing) take the k iteration from
+             * their last root (extrapolation is poor there) and the branch rule, and
+             * continue by the k iteration up to V[iv]. */
             for (int m = 0; m < n && rc == GFST_OK; m++) {
-                if (!passive[m])
+                if (okm[m])
                     continue;
-                /* from the last root (extrapolation is poor near a branch point), not on
-                 * a root another mode holds */
+                passive[m] = 1;
+                followed[m] = 0;
                 rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
-                if (rc == GFST_OK && cimag(snew[m]) == 0.0 && cimag(cur[m]) > 0.0)
-                    snew[m] = pk_less_stable_real(&c, cur[m], snew[m]);
-                for (int j = 0; j < n && rc == GFST_OK; j++)
-                    if (j != m && (!passive[j] || j < m) &&
+                int nt = 0;
+                for (int j = 0; j < n; j++)
+                    if (j != m && (j < m || okm[j]))
+                        c.taken[nt++] = snew[j];
+                if (rc == GFST_OK)
+                    rc = pk_branch_root(&c, Vn, cur[m], snew[m], c.taken, nt, &snew[m]);
+                for (int j = 0; j < n && rc == GFST_OK; j++)   /* not on a root another mode holds */
+                    if (j != m && (j < m || okm[j]) &&
                         cabs(snew[m] - snew[j]) <= 1e-7 * fmax(cabs(snew[m]), 1e-300))
                         rc = pk_iterate(&c, Vn, cur[m], &snew[j], &snew[m]);
+                for (int i = 0; i < nh; i++)   /* a fresh history: the predictor starts over */
+                    Sh[m + (size_t)n * i] = snew[m];
             }
             if (rc != GFST_OK) {
                 rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vn);
@@ -875,6 +983,11 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
                 steps[ns] = Vn;
             ns++;
             Vc = Vn;
+            fresh = 1;
+        }
+        if (rc != GFST_OK) {
+            rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vc);
+            goto done;
         }
         memcpy(s + (size_t)n * iv, Sh + (size_t)n * (nh - 1), (size_t)n * sizeof *s);
         if (progress)

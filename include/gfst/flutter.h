@@ -34,8 +34,10 @@ void gfst_ktable_free(gfst_ktable *t);
 
 /* Results of a flutter sweep. */
 typedef struct gfst_flutter_res {
-    double Vf, ff;  /* lowest velocity where a mode's damping crosses to > 0 with a
-                       non-zero frequency, refined between the grid points; NaN if none */
+    double Vf, ff;  /* lowest velocity where a mode's damping g leaves the neutral band
+                       |g| <= 1e-9 to g > 0 with a non-zero frequency, refined between the
+                       grid points (bisection on g > 1e-9 where g is neutral below, e.g.
+                       undamped before a coalescence); NaN if none */
     int mode;       /* its mode index (1-based), 0 if none */
     int nfail;      /* p-k points whose k iteration did not converge */
 } gfst_flutter_res;
@@ -58,10 +60,16 @@ gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const doubl
  * (= s^2 M + s C + K - qinf Q(k) on the axis), its derivative tr(F^-1 dF) from one LU per
  * iteration and Q, dQ/dk from the splines.  The speed step is halved while a Newton
  * iteration fails or a root comes nearer to another than a quarter (from its prediction)
- * or half (from its last value) of their distance, so roots do not swap; at 1e-6 of the
- * grid step the failing modes take the k iteration up to the next grid speed and their
- * followed[] flag (n values, 1 = tracked to the end) is cleared.  Past a branch point on
- * the real axis the less stable real root is kept.
+ * or half (from its last value) of their distance; the others are the other modes'
+ * roots, every root's conjugate (its own too) and all real roots (the eigenvalues of the
+ * k = 0 matrix), so roots neither swap nor reach the real axis within a step.  At 1e-6 of
+ * the grid step the modes that still fail are at a branch point (a double root: a complex
+ * pair meeting on the real axis, or two roots coalescing; rarely Newton failing there):
+ * they take the k iteration up to the next grid speed, and one rule picks the root they
+ * continue on: of the roots about as near the last root, the least stable (largest
+ * Re s), so past a pair meeting on the real axis the mode follows the real root that
+ * shows divergence.  followed[] (n values): 1 = the mode never crossed a branch point.
+ * A root with |Im s| <= 1e-9 |s| is taken as real (put on the axis).
  * steps: the first maxsteps speeds taken (may be NULL if maxsteps = 0); *nsteps: their
  * number (may exceed maxsteps; nsteps may be NULL).  progress (may be NULL) is called
  * with progress_ctx after each grid speed: done = 1..nv of total = nv. */
