@@ -190,6 +190,117 @@ static void test_track(void **state)
     assert_string_equal(e.arg, "steps");
 }
 
+/* 1e-15 relative noise on every non-zero input entry (real and imaginary parts apart),
+ * from a seeded generator (a state per call, no globals). */
+typedef struct noise { unsigned long long st; } noise;
+static void perturb(noise *g, size_t n, double *x, double complex *z)
+{
+    for (size_t i = 0; i < n; i++) {
+        double u[2];
+        for (int j = 0; j < 2; j++) {
+            g->st = g->st * 6364136223846793005ULL + 1442695040888963407ULL;
+            u[j] = 2.0 * ((double)(g->st >> 11) / 9007199254740992.0) - 1.0;
+        }
+        if (x)
+            x[i] *= 1.0 + 1e-15 * u[0];
+        else
+            z[i] = creal(z[i]) * (1.0 + 1e-15 * u[0]) + I * cimag(z[i]) * (1.0 + 1e-15 * u[1]);
+    }
+}
+
+/* The same roots (to 1e-9 of the largest), followed flags and flutter speed. */
+static void assert_same_sweep(int n, int nv, const double complex *s, const double complex *s0,
+                              const int *fl, const int *fl0, const gfst_flutter_res *r, const gfst_flutter_res *r0)
+{
+    double smax = 0.0;
+    for (int i = 0; i < n * nv; i++)
+        smax = fmax(smax, cabs(s0[i]));
+    assert_true(gfst_test_cmaxdiff((size_t)n * nv, s, s0) <= 1e-9 * smax);
+    for (int m = 0; fl && m < n; m++)
+        assert_int_equal(fl[m], fl0[m]);
+    assert_int_equal(r->mode, r0->mode);
+    assert_true((isnan(r->Vf) && isnan(r0->Vf)) || fabs(r->Vf - r0->Vf) <= 1e-9 * r0->Vf);
+}
+
+/* Decisions on rounding-level quantities (a damping zero in exact arithmetic below a
+ * coalescence; which real root a mode follows past a branch point) do not flip under
+ * 1e-15 input noise: 10 seeds on the coalescence case and the 3-mode divergence case,
+ * whose three pairs all reach the real axis: tracking gives the same roots, flags and
+ * Vf; the k iteration on the grid ('eig') and the state space the same Vf. */
+static void test_perturbed(void **state)
+{
+    (void)state;
+    enum { NK = 4, NV = 40, NK3 = 12, NV3 = 60, NSEED = 10 };
+    const double M0[4] = {1, 0, 0, 1}, K0[4] = {1, 0, 0, 4}, A00[4] = {0, -1, 1, 0}, rho = 1.2, b = 0.5;
+    double C[9] = {0}, k[NK] = {0, 0.5, 1, 2}, V[NV], Z[4] = {0}, dummy = 0;
+    double complex Q0[4 * NK];
+    for (int q = 0; q < NK; q++) {
+        Q0[0 + 4 * q] = 0; Q0[1 + 4 * q] = -1; Q0[2 + 4 * q] = 1; Q0[3 + 4 * q] = 0;
+    }
+    for (int i = 0; i < NV; i++)
+        V[i] = 0.1 + 0.05 * i;
+    /* divergence: M = diag(1 2 1), K = diag(4 50 300), Q = diag(-i k c - 0.1 k^2) + 0.02 on mode 2 */
+    const double M30[9] = {1, 0, 0, 0, 2, 0, 0, 0, 1}, K30[9] = {4, 0, 0, 0, 50, 0, 0, 0, 300}, cd[3] = {0.5, 1, 2};
+    double k3[NK3], V3[NV3];
+    double complex Q30[9 * NK3];
+    for (int j = 0; j < NK3; j++) {
+        k3[j] = 2.0 * j / (NK3 - 1);
+        for (int i = 0; i < 9; i++)
+            Q30[i + 9 * j] = 0;
+        for (int i = 0; i < 3; i++)
+            Q30[4 * i + 9 * j] = -I * k3[j] * cd[i] - 0.1 * k3[j] * k3[j];
+        Q30[4 + 9 * j] += 0.02;
+    }
+    for (int i = 0; i < NV3; i++)
+        V3[i] = 1 + 199.0 * i / (NV3 - 1);
+    double complex st0[2 * NV], se0[2 * NV], ss0[2 * NV], s30[3 * NV3], s3e0[3 * NV3];
+    gfst_flutter_res rt0, re0, rs0, r30, r3e0;
+    int ft0[2], f30[3];
+    assert_int_equal(gfst_flutter_pk_track(2, M0, C, K0, NK, k, Q0, NV, V, rho, b, st0, ft0, 0, NULL, NULL, NULL,
+                                           NULL, &rt0, NULL), GFST_OK);
+    assert_int_equal(gfst_flutter_pk(2, M0, C, K0, NK, k, Q0, NV, V, rho, b, se0, &re0, NULL), GFST_OK);
+    assert_int_equal(gfst_flutter_ss(2, M0, C, K0, 0, A00, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, ss0, &rs0,
+                                     NULL), GFST_OK);
+    assert_int_equal(gfst_flutter_pk_track(3, M30, C, K30, NK3, k3, Q30, NV3, V3, 1.2, 0.3, s30, f30, 0, NULL, NULL,
+                                           NULL, NULL, &r30, NULL), GFST_OK);
+    assert_int_equal(gfst_flutter_pk(3, M30, C, K30, NK3, k3, Q30, NV3, V3, 1.2, 0.3, s3e0, &r3e0, NULL), GFST_OK);
+    /* the reference answers: Vf exact; past the branch points the less stable real root,
+     * mode 2 diverged (its real root > 0 at the end), on both methods ('eig' on this coarse
+     * grid lets mode 3 jump between real roots, tracking does not) */
+    double Vexact = sqrt(2.0 * 1.5 / rho);
+    assert_close(rt0.Vf, Vexact, 1e-9);
+    assert_close(re0.Vf, Vexact, 1e-9);
+    assert_close(rs0.Vf, Vexact, 1e-9);
+    assert_true(creal(s30[3 * NV3 - 2]) > 0.0 && cimag(s30[3 * NV3 - 2]) == 0.0);
+    assert_int_equal(f30[0] + f30[1] + f30[2], 0);   /* all three pairs became real */
+    assert_true(creal(s3e0[3 * NV3 - 2]) > 0.0 && cimag(s3e0[3 * NV3 - 2]) == 0.0);
+    assert_cclose(s3e0[3 * NV3 - 2], s30[3 * NV3 - 2], 1e-9 * cabs(s30[3 * NV3 - 2]));
+    for (int seed = 1; seed <= NSEED; seed++) {
+        noise g = {0x9e3779b97f4a7c15ULL * (unsigned long long)seed};
+        double M[4], K[4], A0[4], M3[9], K3[9];
+        double complex Q[4 * NK], Q3[9 * NK3], st[2 * NV], se[2 * NV], ss[2 * NV], s3[3 * NV3], s3e[3 * NV3];
+        memcpy(M, M0, sizeof M); memcpy(K, K0, sizeof K); memcpy(A0, A00, sizeof A0); memcpy(Q, Q0, sizeof Q);
+        memcpy(M3, M30, sizeof M3); memcpy(K3, K30, sizeof K3); memcpy(Q3, Q30, sizeof Q3);
+        perturb(&g, 4, M, NULL); perturb(&g, 4, K, NULL); perturb(&g, 4, A0, NULL); perturb(&g, 4 * NK, NULL, Q);
+        perturb(&g, 9, M3, NULL); perturb(&g, 9, K3, NULL); perturb(&g, 9 * NK3, NULL, Q3);
+        gfst_flutter_res rt, re, rs, r3, r3e;
+        int ft[2], f3[3];
+        assert_int_equal(gfst_flutter_pk_track(2, M, C, K, NK, k, Q, NV, V, rho, b, st, ft, 0, NULL, NULL, NULL,
+                                               NULL, &rt, NULL), GFST_OK);
+        assert_same_sweep(2, NV, st, st0, ft, ft0, &rt, &rt0);
+        assert_int_equal(gfst_flutter_pk(2, M, C, K, NK, k, Q, NV, V, rho, b, se, &re, NULL), GFST_OK);
+        assert_close(re.Vf, re0.Vf, 1e-9 * re0.Vf);   /* its roots past a double root may swap modes */
+        assert_int_equal(gfst_flutter_ss(2, M, C, K, 0, A0, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, ss, &rs,
+                                         NULL), GFST_OK);
+        assert_close(rs.Vf, rs0.Vf, 1e-9 * rs0.Vf);
+        assert_int_equal(gfst_flutter_pk_track(3, M3, C, K3, NK3, k3, Q3, NV3, V3, 1.2, 0.3, s3, f3, 0, NULL, NULL,
+                                               NULL, NULL, &r3, NULL), GFST_OK);
+        assert_same_sweep(3, NV3, s3, s30, f3, f30, &r3, &r30);
+        assert_int_equal(gfst_flutter_pk(3, M3, C, K3, NK3, k3, Q3, NV3, V3, 1.2, 0.3, s3e, &r3e, NULL), GFST_OK);
+        assert_true(isnan(r3e.Vf));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -198,6 +309,7 @@ int main(void)
         cmocka_unit_test(test_flutter_bad),
         cmocka_unit_test(test_ktable_derivative),
         cmocka_unit_test(test_track),
+        cmocka_unit_test(test_perturbed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
