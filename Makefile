@@ -51,7 +51,7 @@ all: lib mex tests examples-c $(BENCH_BIN)
 
 lib: $(LIB) $(SOLIB)
 mex: $(MEX_OUT)
-tests: $(TEST_BIN)
+tests: $(TEST_BIN) $(BUILD)/openblas_core
 examples-c: $(EXC_BIN)
 
 $(BUILD)/obj/%.o: %.c $(HDR)
@@ -81,6 +81,11 @@ octave/private/%.mex: mex/%.c $(MEX_UTIL) $(MEX_HDR) $(LIB) $(HDR)
 $(BUILD)/tests/%: tests/c/%.c $(TEST_UTIL) $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -Itests/c -o $@ $< $(TEST_UTIL) $(LIB) -lcmocka $(LDLIBS_GFST)
+
+# the OpenBLAS core type in use, printed by scripts/check.sh before each pass
+$(BUILD)/openblas_core: scripts/openblas_core.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_GFST) -o $@ $< $(LDLIBS_GFST)
 
 # C benchmark programs (bench/*.c), run from their bench/bench_*.m by make bench
 $(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)

@@ -2,6 +2,8 @@
 # Run the C unit tests (cmocka, TAP output) and the Octave tests; end with one
 # summary line "N passed, N failed" and a non-zero exit on any failure.
 # Usage: check.sh [c|octave|install|pkg|badinput|all]
+#   all: the C and Octave tests under two OpenBLAS core types (GFST_CHECK_CORES), then
+#   the packaging and bad-input checks once.
 #   install: make install + a C program built with pkg-config; pkg: the Octave package;
 #   badinput: a fixed sample of the bad-input matrix (BADINPUT_STRIDE, default 15).
 what=${1:-all}
@@ -13,11 +15,17 @@ mkdir -p "$BUILD/logs"
 pass=0
 fail=0
 
-if [ "$what" = all ] || [ "$what" = c ]; then
+# the OpenBLAS kernels in use (OPENBLAS_CORETYPE, or the CPU's), as OpenBLAS reports them
+blas_core() {
+  if [ -x "$BUILD/openblas_core" ]; then "$BUILD/openblas_core"; else echo "unknown (no $BUILD/openblas_core)"; fi
+}
+
+# the C unit tests, their logs in $logs
+run_c() {
   echo "== C unit tests"
   for t in "$BUILD"/tests/test_*; do
     [ -x "$t" ] || continue
-    log="$BUILD/logs/$(basename "$t").log"
+    log="$logs/$(basename "$t").log"
     CMOCKA_MESSAGE_OUTPUT=TAP "$t" > "$log" 2>&1
     rc=$?
     p=$(grep -c '^ok ' "$log")
@@ -34,21 +42,22 @@ if [ "$what" = all ] || [ "$what" = c ]; then
       echo "  ok   $(basename "$t") ($p)"
     fi
   done
-fi
+}
 
-if [ "$what" = all ] || [ "$what" = octave ]; then
+# the Octave tests (two shards in parallel), their logs in $logs
+run_octave() {
   echo "== Octave tests"
   n=2
   i=1
   while [ $i -le $n ]; do
-    $OCTAVE --no-gui --norc --no-history --eval "addpath('$top/scripts'); gfst_run_tests('$BUILD/logs/octave-$i.log', $i, $n)" \
-      > "$BUILD/logs/octave-$i.out" 2>&1 &
+    $OCTAVE --no-gui --norc --no-history --eval "addpath('$top/scripts'); gfst_run_tests('$logs/octave-$i.log', $i, $n)" \
+      > "$logs/octave-$i.out" 2>&1 &
     i=$((i + 1))
   done
   wait
   i=1
   while [ $i -le $n ]; do
-    out="$BUILD/logs/octave-$i.out"
+    out="$logs/octave-$i.out"
     grep -v '^octave: ' "$out" | grep -v '^$'
     line=$(grep '^octave: [0-9]* passed, [0-9]* failed' "$out" | tail -1)
     if [ -z "$line" ]; then
@@ -62,11 +71,36 @@ if [ "$what" = all ] || [ "$what" = octave ]; then
       if [ "$f" -gt 0 ]; then
         # each failing block: the lines from its '*****' header to the '!!!!!' verdict
         awk '/^>>> /{file=$0; n=0} n>0{print; n--; next} /^\*\*\*\*\* /{blk=""} {blk=blk $0 "\n"} /^!!!/{printf "%s\n%s", file, blk; blk=""; n=6}' \
-          "$BUILD/logs/octave-$i.log" | head -80
+          "$logs/octave-$i.log" | head -80
       fi
     fi
     i=$((i + 1))
   done
+}
+
+# C and Octave tests once per OpenBLAS core type: results must not depend on the kernels.
+# "all" runs them under each of GFST_CHECK_CORES (default: Haswell and, on an AVX-512 CPU,
+# SkylakeX, otherwise Sandybridge), "c" and "octave" once under the environment's.
+if [ "$what" = all ]; then
+  if [ -z "${GFST_CHECK_CORES:-}" ]; then
+    other=Sandybridge
+    grep -q avx512f /proc/cpuinfo 2>/dev/null && other=SkylakeX
+    GFST_CHECK_CORES="Haswell $other"
+  fi
+  core0=${OPENBLAS_CORETYPE-__unset__}
+  for core in $GFST_CHECK_CORES; do
+    logs="$BUILD/logs/$core"
+    mkdir -p "$logs"
+    export OPENBLAS_CORETYPE="$core"
+    echo "== OpenBLAS core: $(blas_core) (OPENBLAS_CORETYPE=$core)"
+    run_c
+    run_octave
+  done
+  if [ "$core0" = __unset__ ]; then unset OPENBLAS_CORETYPE; else export OPENBLAS_CORETYPE="$core0"; fi
+elif [ "$what" = c ] || [ "$what" = octave ]; then
+  logs="$BUILD/logs"
+  echo "== OpenBLAS core: $(blas_core) (OPENBLAS_CORETYPE=${OPENBLAS_CORETYPE:-unset})"
+  if [ "$what" = c ]; then run_c; else run_octave; fi
 fi
 
 # one pass or fail per packaging check, its log in $BUILD/logs
