@@ -211,7 +211,12 @@ static int eigws_run(eigws *w)
     return info == 0 ? GFST_OK : GFST_ELAPACK;
 }
 
-/* The eigenvalue with Im >= 0 nearest to s; excluded[] marks taken ones (may be NULL). */
+/* Distances within this relative tolerance are a tie (e.g. a prediction on the axis
+ * between the pair leaving a coalescence, s = +-sigma + i w). */
+#define TIE_TOL 1e-9
+
+/* The eigenvalue with Im >= 0 nearest to s, of a tie the less stable (larger Re);
+ * excluded[] marks taken ones (may be NULL). */
 static int nearest_root(const eigws *w, double complex s, const int *excluded)
 {
     int best = -1;
@@ -220,8 +225,10 @@ static int nearest_root(const eigws *w, double complex s, const int *excluded)
         if (w->wi[i] < 0.0 || (excluded && excluded[i]))
             continue;
         double d = cabs(w->wr[i] + I * w->wi[i] - s);
-        if (d < dbest) {
-            dbest = d;
+        int tie = best >= 0 && fabs(d - dbest) <= TIE_TOL * fmax(d, dbest);
+        if (tie ? w->wr[i] > w->wr[best] : d < dbest) {
+            if (!tie || d < dbest)
+                dbest = d;
             best = i;
         }
     }
@@ -701,7 +708,8 @@ static gfst_status pk_eig_step(pkctx *c, int iv, const double *V, double complex
         for (int j = 0; j < m; j++) {
             if (cabs(sv[m] - sv[j]) > 1e-7 * fmax(cabs(sv[m]), 1e-300))
                 continue;
-            int redo = cabs(pred[m] - sv[m]) >= cabs(pred[j] - sv[j]) ? m : j;
+            double dm = cabs(pred[m] - sv[m]), dj = cabs(pred[j] - sv[j]);   /* a tie: m (> j) */
+            int redo = dm >= dj || fabs(dm - dj) <= TIE_TOL * fmax(dm, dj) ? m : j;
             double complex taken = sv[redo == m ? j : m];
             if (pk_iterate(c, V[iv], pred[redo], &taken, &sv[redo]) != GFST_OK)
                 return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);

@@ -225,8 +225,8 @@ static void assert_same_sweep(int n, int nv, const double complex *s, const doub
 /* Decisions on rounding-level quantities (a damping zero in exact arithmetic below a
  * coalescence; which real root a mode follows past a branch point) do not flip under
  * 1e-15 input noise: 10 seeds on the coalescence case and the 3-mode divergence case,
- * whose three pairs all reach the real axis: tracking gives the same roots, flags and
- * Vf; the k iteration on the grid ('eig') and the state space the same Vf. */
+ * whose three pairs all reach the real axis: the same roots, flags and Vf by tracking,
+ * by the k iteration on the grid ('eig') and (coalescence) by the state space. */
 static void test_perturbed(void **state)
 {
     (void)state;
@@ -289,15 +289,15 @@ static void test_perturbed(void **state)
                                                NULL, &rt, NULL), GFST_OK);
         assert_same_sweep(2, NV, st, st0, ft, ft0, &rt, &rt0);
         assert_int_equal(gfst_flutter_pk(2, M, C, K, NK, k, Q, NV, V, rho, b, se, &re, NULL), GFST_OK);
-        assert_close(re.Vf, re0.Vf, 1e-9 * re0.Vf);   /* its roots past a double root may swap modes */
+        assert_same_sweep(2, NV, se, se0, NULL, NULL, &re, &re0);
         assert_int_equal(gfst_flutter_ss(2, M, C, K, 0, A0, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, ss, &rs,
                                          NULL), GFST_OK);
-        assert_close(rs.Vf, rs0.Vf, 1e-9 * rs0.Vf);
+        assert_same_sweep(2, NV, ss, ss0, NULL, NULL, &rs, &rs0);
         assert_int_equal(gfst_flutter_pk_track(3, M3, C, K3, NK3, k3, Q3, NV3, V3, 1.2, 0.3, s3, f3, 0, NULL, NULL,
                                                NULL, NULL, &r3, NULL), GFST_OK);
         assert_same_sweep(3, NV3, s3, s30, f3, f30, &r3, &r30);
         assert_int_equal(gfst_flutter_pk(3, M3, C, K3, NK3, k3, Q3, NV3, V3, 1.2, 0.3, s3e, &r3e, NULL), GFST_OK);
-        assert_true(isnan(r3e.Vf));
+        assert_same_sweep(3, NV3, s3e, s3e0, NULL, NULL, &r3e, &r3e0);
     }
 }
 
