@@ -16,7 +16,8 @@
 % damping ratio per mode (column)
 % @item Phi
 % mode shapes, one row per DOF, mass-normalised (@code{Phi'*M*Phi = I}); each
-% column's largest component is positive
+% column's largest component is positive (of components equal in magnitude to 1e-8,
+% as in an antisymmetric mode of a symmetric structure, the first)
 % @item Mq, Cq, Kq
 % modal mass, damping and stiffness (paper Eq. 6): @code{I}, @code{diag(2*zeta.*omega)},
 % @code{diag(omega.^2)}
@@ -54,8 +55,10 @@ function mdl = gfst_modal (M, K, nmodes, zeta, varargin)
   else
     [omega, Phi] = gfst_modal_mex (full (M), full (K), nmodes);
   end
-  % A deterministic sign: the largest component of each mode is positive.
-  [~, imax] = max (abs (Phi), [], 1);
+  % A deterministic sign: the largest component of each mode is positive; of components
+  % equal in magnitude to 1e-8 (a symmetric structure's antisymmetric mode), the first.
+  a = abs (Phi);
+  [~, imax] = max (a >= (1 - 1e-8) * max (a, [], 1), [], 1);
   sgn = sign (Phi(sub2ind (size (Phi), imax, 1:nmodes)));
   sgn(sgn == 0) = 1;
   Phi = Phi .* sgn;
@@ -113,6 +116,19 @@ end
 %! mdl = gfst_modal (M, K, 2, [0.01 0.03]);
 %! assert (size (mdl.Phi), [3 2]);
 %! assert (mdl.zeta, [0.01; 0.03]);
+
+%!test
+%! % the sign convention does not flip on rounding: the antisymmetric mode of a
+%! % symmetric pair has equal components, the first is positive under 1e-15 noise
+%! K2 = [2 -1; -1 2];
+%! st = rand ('twister');
+%! for seed = 1:10
+%!   rand ('twister', seed);
+%!   Kp = K2 .* (1 + 1e-15 * (2 * rand (2) - 1));
+%!   mdl = gfst_modal (eye (2), (Kp + Kp') / 2, 2);
+%!   assert (mdl.Phi, [1 1; 1 -1] / sqrt (2), 1e-12);
+%! end
+%! rand ('twister', st);
 
 %!test
 %! % free-free: a rigid-body mode at zero frequency
