@@ -256,17 +256,24 @@ static int vacuum_roots(int n, const double *MiK, const double *MiC, double comp
         }
     }
     rc = eigws_run(&w);
+    /* Oscillatory: Im > 1e-6 of the largest |root|; below, a root is real (a rigid-body
+     * double zero comes out of dgeev as two reals or a pair of Im ~ sqrt(eps) |A|^(1/2),
+     * which must not decide the order of the modes). */
+    double smax = 0.0;
+    for (int i = 0; i < N && rc == GFST_OK; i++)
+        smax = fmax(smax, hypot(w.wr[i], w.wi[i]));
+    double wtol = 1e-6 * smax;
     for (int m = 0; m < n && rc == GFST_OK; m++) {
         int best = -1;
         for (int i = 0; i < N; i++) {   /* lowest positive frequency */
-            if (used[i] || !(w.wi[i] > 0.0))
+            if (used[i] || !(w.wi[i] > wtol))
                 continue;
             if (best < 0 || w.wi[i] < w.wi[best])
                 best = i;
         }
         if (best < 0)
             for (int i = 0; i < N; i++) {   /* real roots, nearest zero first */
-                if (used[i] || w.wi[i] != 0.0)
+                if (used[i] || fabs(w.wi[i]) > wtol)
                     continue;
                 if (best < 0 || fabs(w.wr[i]) < fabs(w.wr[best]))
                     best = i;
@@ -276,7 +283,7 @@ static int vacuum_roots(int n, const double *MiK, const double *MiC, double comp
             break;
         }
         used[best] = 1;
-        s0[m] = w.wr[best] + I * w.wi[best];
+        s0[m] = fabs(w.wi[best]) > wtol ? w.wr[best] + I * w.wi[best] : w.wr[best];
     }
     eigws_free(&w);
     free(used);
@@ -1154,7 +1161,8 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
                      : gfst_fail(err, rc, "rfa", "dgeev failed at V = %g", V[iv]);
             goto done;
         }
-        /* Greedy assignment: the closest (mode, root) pair first, each root used once. */
+        /* Greedy assignment: the closest (mode, root) pair first, each root used once
+         * (of distances equal to TIE_TOL, the lower mode first). */
         memset(taken, 0, (size_t)N * sizeof *taken);
         memset(done_m, 0, (size_t)n * sizeof *done_m);
         for (int a = 0; a < n; a++) {
@@ -1167,7 +1175,7 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
                 if (r < 0)
                     continue;
                 double d = cabs(c.w.wr[r] + I * c.w.wi[r] - pred[m]);
-                if (d < bd) {
+                if (bm < 0 || d < bd - TIE_TOL * bd) {
                     bd = d; bm = m; br = r;
                 }
             }

@@ -301,6 +301,37 @@ static void test_perturbed(void **state)
     }
 }
 
+/* A free-free pair (a rigid-body mode): its double zero root comes out of the in-vacuo
+ * eigenproblem as two reals or as a pair of rounding size; the modes' order (elastic
+ * first, by frequency; then the zero root) does not depend on which, under 1e-15 noise. */
+static void test_rigid_order(void **state)
+{
+    (void)state;
+    const double K0[4] = {1, -1, -1, 1}, M[4] = {1, 0, 0, 1}, C[4] = {0}, k[3] = {0, 1, 2}, V[3] = {1, 2, 3};
+    double complex Q[12] = {0}, s[6];
+    for (int q = 0; q < 3; q++)
+        Q[0 + 4 * q] = Q[3 + 4 * q] = -I * 0.1 * k[q];
+    for (int seed = 0; seed <= 10; seed++) {
+        noise g = {0x2545f4914f6cdd1dULL * (unsigned long long)(seed + 1)};
+        double K[4];
+        memcpy(K, K0, sizeof K);
+        if (seed > 0)
+            perturb(&g, 4, K, NULL);
+        K[2] = K[1];   /* symmetric */
+        gfst_flutter_res r;
+        for (int track = 0; track < 2; track++) {
+            int fl[2];
+            assert_int_equal(track ? gfst_flutter_pk_track(2, M, C, K, 3, k, Q, 3, V, 1.0, 1.0, s, fl, 0, NULL, NULL,
+                                                           NULL, NULL, &r, NULL)
+                                   : gfst_flutter_pk(2, M, C, K, 3, k, Q, 3, V, 1.0, 1.0, s, &r, NULL), GFST_OK);
+            for (int i = 0; i < 3; i++) {
+                assert_true(cimag(s[2 * i]) > 1.0);   /* the elastic mode, w ~ sqrt(2) */
+                assert_true(cabs(s[2 * i + 1]) < 1e-12);   /* the rigid-body mode */
+            }
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -310,6 +341,7 @@ int main(void)
         cmocka_unit_test(test_ktable_derivative),
         cmocka_unit_test(test_track),
         cmocka_unit_test(test_perturbed),
+        cmocka_unit_test(test_rigid_order),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
