@@ -211,7 +211,12 @@ static int eigws_run(eigws *w)
     return info == 0 ? GFST_OK : GFST_ELAPACK;
 }
 
-/* The eigenvalue with Im >= 0 nearest to s; excluded[] marks taken ones (may be NULL). */
+/* Distances within this relative tolerance are a tie (e.g. a prediction on the axis
+ * between the pair leaving a coalescence, s = +-sigma + i w). */
+#define TIE_TOL 1e-9
+
+/* The eigenvalue with Im >= 0 nearest to s, of a tie the less stable (larger Re);
+ * excluded[] marks taken ones (may be NULL). */
 static int nearest_root(const eigws *w, double complex s, const int *excluded)
 {
     int best = -1;
@@ -220,8 +225,10 @@ static int nearest_root(const eigws *w, double complex s, const int *excluded)
         if (w->wi[i] < 0.0 || (excluded && excluded[i]))
             continue;
         double d = cabs(w->wr[i] + I * w->wi[i] - s);
-        if (d < dbest) {
-            dbest = d;
+        int tie = best >= 0 && fabs(d - dbest) <= TIE_TOL * fmax(d, dbest);
+        if (tie ? w->wr[i] > w->wr[best] : d < dbest) {
+            if (!tie || d < dbest)
+                dbest = d;
             best = i;
         }
     }
@@ -249,17 +256,24 @@ static int vacuum_roots(int n, const double *MiK, const double *MiC, double comp
         }
     }
     rc = eigws_run(&w);
+    /* Oscillatory: Im > 1e-6 of the largest |root|; below, a root is real (a rigid-body
+     * double zero comes out of dgeev as two reals or a pair of Im ~ sqrt(eps) |A|^(1/2),
+     * which must not decide the order of the modes). */
+    double smax = 0.0;
+    for (int i = 0; i < N && rc == GFST_OK; i++)
+        smax = fmax(smax, hypot(w.wr[i], w.wi[i]));
+    double wtol = 1e-6 * smax;
     for (int m = 0; m < n && rc == GFST_OK; m++) {
         int best = -1;
         for (int i = 0; i < N; i++) {   /* lowest positive frequency */
-            if (used[i] || !(w.wi[i] > 0.0))
+            if (used[i] || !(w.wi[i] > wtol))
                 continue;
             if (best < 0 || w.wi[i] < w.wi[best])
                 best = i;
         }
         if (best < 0)
             for (int i = 0; i < N; i++) {   /* real roots, nearest zero first */
-                if (used[i] || w.wi[i] != 0.0)
+                if (used[i] || fabs(w.wi[i]) > wtol)
                     continue;
                 if (best < 0 || fabs(w.wr[i]) < fabs(w.wr[best]))
                     best = i;
@@ -269,7 +283,7 @@ static int vacuum_roots(int n, const double *MiK, const double *MiC, double comp
             break;
         }
         used[best] = 1;
-        s0[m] = w.wr[best] + I * w.wi[best];
+        s0[m] = fabs(w.wi[best]) > wtol ? w.wr[best] + I * w.wi[best] : w.wr[best];
     }
     eigws_free(&w);
     free(used);
@@ -302,11 +316,18 @@ static int solve_m(int n, const double *M, int nb, const double *B, double *X, d
 /* Root of one mode at velocity V from a predicted root. */
 typedef int (*solve_fn)(void *ctx, double V, double complex s_pred, double complex *s_out);
 
-/* Lowest crossing of g to > 0 over the sweep, refined by the Illinois method. */
+/* Neutral band of the damping g = 2 Re(s) / |s| (relative to |s|): an undamped root
+ * (e.g. below a coalescence, where Re s = 0 in exact arithmetic) gives |g| of rounding
+ * size, and its sign must not decide anything. */
+#define FLUTTER_GTOL 1e-9
+
+/* Lowest crossing of g out of the neutral band to g > FLUTTER_GTOL over the sweep, refined
+ * by the Illinois method while g is outside the band, by bisection on g > FLUTTER_GTOL once
+ * a point inside it is met (a neutral stretch below flutter). */
 static void find_flutter(void *ctx, solve_fn solve, int n, int nv, const double *V,
                          const double complex *s, gfst_flutter_res *res)
 {
-    const double gtol = 1e-9;
+    const double gtol = FLUTTER_GTOL;
     res->Vf = NAN;
     res->ff = NAN;
     res->mode = 0;
@@ -318,43 +339,45 @@ static void find_flutter(void *ctx, solve_fn solve, int n, int nv, const double 
                 continue;
             if (!isnan(res->Vf) && V[iv - 1] >= res->Vf)
                 break;
-            double a = V[iv - 1], b = V[iv], fa = ga, fb = gb, c = a;
-            double complex sc = sa;
-            if (!(fa < 0.0)) {
-                /* neutral below (undamped, e.g. coalescence): bisect on g > gtol */
-                for (int it = 0; it < 60 && b - a > 1e-13 * b; it++) {
-                    double cm = 0.5 * (a + b);
-                    double complex pred = sa + (cm - a) / (b - a) * (sb - sa), sm;
-                    if (solve(ctx, cm, pred, &sm) != GFST_OK)
-                        break;
-                    if (damping_of(sm) > gtol) {
-                        b = cm; sb = sm;
-                    } else {
-                        a = cm; sa = sm;
-                    }
-                }
-                c = b;
-                sc = sb;
-            } else {
-                for (int it = 0; it < 60; it++) {
-                    c = b - fb * (b - a) / (fb - fa);
-                    double complex pred = sa + (c - a) / (b - a) * (sb - sa);
-                    if (solve(ctx, c, pred, &sc) != GFST_OK)
-                        break;
-                    double fc = damping_of(sc);
-                    if (fc * fb < 0.0) {
-                        a = b; fa = fb; sa = sb;
-                    } else {
-                        fa *= 0.5;
-                    }
-                    b = c; fb = fc; sb = sc;
-                    if (fabs(fc) < 1e-13 || fabs(b - a) < 1e-13 * fabs(b))
-                        break;
+            /* lo: g <= gtol, hi: g > gtol */
+            double lo = V[iv - 1], hi = V[iv], flo = ga, fhi = gb;
+            double complex slo = sa, shi = sb;
+            int neutral = !(flo < -gtol), last = 0;   /* last: side replaced last, -1 lo, 1 hi */
+            for (int it = 0; it < 60 && !neutral && hi - lo > 1e-13 * hi; it++) {
+                double c = hi - fhi * (hi - lo) / (fhi - flo), fc;
+                double complex sc, pred = slo + (c - lo) / (hi - lo) * (shi - slo);
+                if (solve(ctx, c, pred, &sc) != GFST_OK)
+                    break;
+                fc = damping_of(sc);
+                if (fabs(fc) <= gtol) {   /* in the band: bisect on [c, hi] */
+                    lo = c; slo = sc;
+                    neutral = 1;
+                } else if (fc > gtol) {
+                    hi = c; fhi = fc; shi = sc;
+                    if (last == 1)
+                        flo *= 0.5;   /* Illinois: lo kept twice */
+                    last = 1;
+                } else {
+                    lo = c; flo = fc; slo = sc;
+                    if (last == -1)
+                        fhi *= 0.5;
+                    last = -1;
                 }
             }
-            if (isnan(res->Vf) || c < res->Vf) {
-                res->Vf = c;
-                res->ff = cimag(sc) / (2.0 * M_PI);
+            for (int it = 0; it < 60 && neutral && hi - lo > 1e-13 * hi; it++) {
+                double cm = 0.5 * (lo + hi);
+                double complex pred = slo + (cm - lo) / (hi - lo) * (shi - slo), sm;
+                if (solve(ctx, cm, pred, &sm) != GFST_OK)
+                    break;
+                if (damping_of(sm) > gtol) {
+                    hi = cm; shi = sm;
+                } else {
+                    lo = cm; slo = sm;
+                }
+            }
+            if (isnan(res->Vf) || hi < res->Vf) {
+                res->Vf = hi;
+                res->ff = cimag(shi) / (2.0 * M_PI);
                 res->mode = m + 1;
             }
             break;
@@ -438,6 +461,7 @@ typedef struct pkctx {
     double *qr, *qi, *qi2;    /* n x n values at k */
     eigws w;
     int *excl;                /* 2n flags for nearest_root */
+    double complex *taken;    /* n roots held by other modes (pk_branch_root) */
     int maxit, nfail;
     /* tracking only: k derivatives, F, dF/ds, dF/dk (n x n), zgetri workspace */
     double *dqr, *dqi;
@@ -453,6 +477,7 @@ static void pk_free(pkctx *c)
     free(c->qi);
     free(c->qi2);
     free(c->excl);
+    free(c->taken);
     free(c->dqr);
     free(c->dqi);
     free(c->F);
@@ -501,6 +526,7 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
     c->qi = malloc(nn * sizeof *c->qi);
     c->qi2 = malloc(nn * sizeof *c->qi2);
     c->excl = malloc((size_t)2 * n * sizeof *c->excl);
+    c->taken = malloc((size_t)n * sizeof *c->taken);
     int wrc = eigws_init(&c->w, 2 * n), trc = 0;
     if (track) {
         c->dqr = malloc(nn * sizeof *c->dqr);
@@ -516,7 +542,7 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
         trc = !c->dqr || !c->dqi || !c->F || !c->Fs || !c->Fk || !c->zpiv || !c->zwork;
     }
     if (!lu || !ipiv || !rhs || !X || !MiQ || !c->MiK || !c->MiC || !c->qr || !c->qi || !c->qi2 ||
-        !c->excl || wrc || trc) {
+        !c->excl || !c->taken || wrc || trc) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
         goto done;
     }
@@ -586,6 +612,21 @@ static void pk_matrix(pkctx *c, double V, double k)
         }
 }
 
+/* A root is real when |Im s| <= PK_REAL_TOL |s|: Newton converges to 1e-11 |s|, and dgeev
+ * may return a nearly double real root as a pair with Im of rounding size; such a root is
+ * put on the axis, so that its sign or exact zero decides nothing. */
+#define PK_REAL_TOL 1e-9
+
+static int pk_is_real(double complex s)
+{
+    return fabs(cimag(s)) <= PK_REAL_TOL * cabs(s);
+}
+
+static double complex pk_real_snap(double complex s)
+{
+    return pk_is_real(s) ? creal(s) : s;
+}
+
 /* k iteration of one mode from a predicted root; with avoid, the first pick skips the
  * eigenvalue nearest to *avoid (a root already taken by another mode). */
 static int pk_iterate(pkctx *c, double V, double complex s_pred, const double complex *avoid,
@@ -619,8 +660,44 @@ static int pk_iterate(pkctx *c, double V, double complex s_pred, const double co
     }
     if (!converged)
         c->nfail++;
-    *s_out = s;
+    *s_out = pk_real_snap(s);
     return GFST_OK;
+}
+
+/* The branch rule, where a mode meets a branch point (a double root: a complex pair
+ * meeting on the real axis, or two roots coalescing) and which root it continues on is a
+ * choice, not continuity: of the roots (Im s >= 0) of c->w, the matrix of the k iteration
+ * that gave sr, about as near the last root cur as sr (within twice its distance) and not
+ * held by another mode (taken, nt values), the least stable (largest Re s); past a pair
+ * meeting on the real axis that is the real root that shows divergence.  A complex pick
+ * is refined by the k iteration (its k differs from that of c->w). */
+static int pk_branch_root(pkctx *c, double V, double complex cur, double complex sr,
+                          const double complex *taken, int nt, double complex *out)
+{
+    double d = 2.0 * cabs(sr - cur);
+    double complex best = sr;
+    int found = 0;
+    for (int i = 0; i < c->w.N; i++) {
+        double complex z = pk_real_snap(c->w.wr[i] + I * c->w.wi[i]);
+        if (cimag(z) < 0.0 || cabs(z - cur) > d)
+            continue;
+        int held = 0;
+        for (int j = 0; j < nt && !held; j++)
+            held = cabs(z - taken[j]) <= 1e-7 * fmax(cabs(z), 1e-300);
+        if (!held && (!found || creal(z) > creal(best))) {
+            best = z;
+            found = 1;
+        }
+    }
+    if (!found || cabs(best - sr) <= 1e-12 * fmax(cabs(sr), 1e-300)) {
+        *out = sr;
+        return GFST_OK;
+    }
+    if (cimag(best) == 0.0) {   /* a real eigenvalue of the k = 0 matrix is a p-k root */
+        *out = best;
+        return GFST_OK;
+    }
+    return pk_iterate(c, V, best, NULL, out);
 }
 
 static int pk_solve(void *vctx, double V, double complex s_pred, double complex *s_out)
@@ -639,12 +716,28 @@ static gfst_status pk_eig_step(pkctx *c, int iv, const double *V, double complex
         if (pk_iterate(c, V[iv], pred[m], NULL, &sv[m]) != GFST_OK)
             return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
     }
+    /* A root that reached the real axis since the last grid speed takes the branch rule
+     * (pk_branch_root), as in tracking. */
+    for (int m = 0; m < n && iv > 0; m++) {
+        double complex last = s[m + (size_t)n * (iv - 1)], sr;
+        if (pk_is_real(last) || !pk_is_real(sv[m]))
+            continue;
+        if (pk_iterate(c, V[iv], pred[m], NULL, &sr) != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
+        int nt = 0;
+        for (int j = 0; j < n; j++)
+            if (j != m)
+                c->taken[nt++] = sv[j];
+        if (pk_branch_root(c, V[iv], last, sr, c->taken, nt, &sv[m]) != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
+    }
     /* Two modes on one root: the one predicted farther from it looks again. */
     for (int m = 1; m < n; m++)
         for (int j = 0; j < m; j++) {
             if (cabs(sv[m] - sv[j]) > 1e-7 * fmax(cabs(sv[m]), 1e-300))
                 continue;
-            int redo = cabs(pred[m] - sv[m]) >= cabs(pred[j] - sv[j]) ? m : j;
+            double dm = cabs(pred[m] - sv[m]), dj = cabs(pred[j] - sv[j]);   /* a tie: m (> j) */
+            int redo = dm >= dj || fabs(dm - dj) <= TIE_TOL * fmax(dm, dj) ? m : j;
             double complex taken = sv[redo == m ? j : m];
             if (pk_iterate(c, V[iv], pred[redo], &taken, &sv[redo]) != GFST_OK)
                 return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
@@ -691,6 +784,7 @@ static int pk_newton(pkctx *c, double V, double complex s0, double complex *s_ou
     size_t nn = (size_t)n * n;
     double qinf = 0.5 * c->rho * V * V, bv = c->b / V;
     double complex s = s0;
+    int snapped = 0;
     for (int it = 0; it < PK_NEWTON_MAXIT; it++) {
         if (cimag(s) < 0.0)
             s = conj(s);   /* F(conj s) = conj F(s): follow the root with Im s >= 0 */
@@ -733,10 +827,13 @@ static int pk_newton(pkctx *c, double V, double complex s0, double complex *s_ou
         if (!isfinite(creal(s)) || !isfinite(cimag(s)))
             return 0;
         if (cabs(ds) <= 1e-11 * cabs(s)) {
+            if (cimag(s) != 0.0 && pk_is_real(s) && !snapped) {
+                s = creal(s);   /* Newton from a real s stays real: converge on the axis */
+                snapped = 1;
+                continue;
+            }
             *s_out = cimag(s) < 0.0 ? conj(s) : s;
-            /* 0 < k < kfloor: next to a branch point on the real axis, left to the k iteration */
-            double kout = fabs(cimag(s)) * bv;
-            return !(kout > 0.0 && kout < c->kfloor);
+            return 1;
         }
     }
     return 0;
@@ -764,16 +861,43 @@ static double complex pk_extrapolate(int n, int nh, const double *Vh, const doub
     return p;
 }
 
-/* Past a branch point where a pair of roots meets on the real axis (from cur, complex, to
- * the real root sr of the last k iteration, whose matrix c->w held at k = 0): of the two
- * real roots about equally near cur, the less stable one, which shows divergence. */
-static double complex pk_less_stable_real(const pkctx *c, double complex cur, double complex sr)
+/* Distance of each root cur[m] (at V) to its nearest neighbour among all roots: the other
+ * modes' roots, every root's conjugate (its own too: a pair that may meet on the real
+ * axis) and the real roots, untracked ones included (the eigenvalues of the k = 0 matrix
+ * within 1e-6 of the axis; the one that is cur[m] itself excluded). */
+static int pk_neighbour_dist(pkctx *c, double V, const double complex *cur, double *dist)
 {
-    double d = cabs(sr - cur), best = creal(sr);
-    for (int i = 0; i < c->w.N; i++)
-        if (c->w.wi[i] == 0.0 && c->w.wr[i] > best && cabs(c->w.wr[i] - cur) <= 2.0 * d)
-            best = c->w.wr[i];
-    return best;
+    int n = c->n, N = c->w.N;
+    pk_matrix(c, V, 0.0);
+    if (eigws_run(&c->w) != GFST_OK)
+        return GFST_ELAPACK;
+    for (int m = 0; m < n; m++) {
+        double dm = INFINITY;
+        for (int j = 0; j < n; j++) {
+            if (j != m)
+                dm = fmin(dm, cabs(cur[j] - cur[m]));
+            if (j != m || !pk_is_real(cur[m]))
+                dm = fmin(dm, cabs(conj(cur[j]) - cur[m]));
+        }
+        int self = -1;   /* the real eigenvalue nearest a real cur[m] is cur[m] */
+        if (pk_is_real(cur[m])) {
+            double ds = INFINITY;
+            for (int i = 0; i < N; i++) {
+                double complex z = c->w.wr[i] + I * c->w.wi[i];
+                if (fabs(c->w.wi[i]) <= 1e-6 * cabs(z) && cabs(z - cur[m]) < ds) {
+                    ds = cabs(z - cur[m]);
+                    self = i;
+                }
+            }
+        }
+        for (int i = 0; i < N; i++) {
+            double complex z = c->w.wr[i] + I * c->w.wi[i];
+            if (i != self && fabs(c->w.wi[i]) <= 1e-6 * cabs(z))
+                dm = fmin(dm, cabs(z - cur[m]));
+        }
+        dist[m] = dm;
+    }
+    return GFST_OK;
 }
 
 gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
@@ -812,6 +936,7 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
     if (progress)
         progress(progress_ctx, 1, nv);
     double h = nv > 1 ? V[1] - V[0] : 0.0;
+    int fresh = 1;   /* the last roots changed: their neighbour distances are due */
     for (int iv = 1; iv < nv; iv++) {
         double hgrid = V[iv] - V[iv - 1], hmin = 1e-6 * hgrid, Vc = V[iv - 1];
         h = fmin(h, hgrid);
@@ -819,52 +944,59 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
         while (Vc < V[iv]) {
             double Vn = Vc + h > V[iv] - 1e-9 * hgrid ? V[iv] : Vc + h;
             const double complex *cur = Sh + (size_t)n * (nh - 1);
+            int nfail0 = c.nfail;   /* nfail counts grid speeds only */
             /* a step is accepted when every root lies nearer its prediction than a quarter,
              * and nearer its last value than half, of its distance to the nearest other
-             * root: roots cannot pass each other within a step */
-            for (int m = 0; m < n; m++) {
-                dist[m] = INFINITY;
-                for (int j = 0; j < n; j++)
-                    if (j != m)
-                        dist[m] = fmin(dist[m], cabs(cur[j] - cur[m]));
-            }
+             * root (pk_neighbour_dist): roots cannot pass each other, nor reach the real
+             * axis, within a step */
+            if (fresh && (rc = pk_neighbour_dist(&c, Vc, cur, dist)) != GFST_OK)
+                break;
+            fresh = 0;
             int all_ok = 1;
-            for (int m = 0; m < n; m++) {
+            for (int m = 0; m < n && rc == GFST_OK; m++) {
                 pred[m] = pk_extrapolate(n, nh, Vh, Sh, m, Vn);
-                if (passive[m])
-                    continue;
-                okm[m] = pk_newton(&c, Vn, pred[m], &snew[m]) && cabs(snew[m] - pred[m]) < 0.25 * dist[m] &&
-                         cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                if (passive[m]) {   /* k iteration from the last root, checked the same way */
+                    rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
+                    okm[m] = cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                } else {
+                    okm[m] = pk_newton(&c, Vn, pred[m], &snew[m]) && cabs(snew[m] - pred[m]) < 0.25 * dist[m] &&
+                             cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                }
                 all_ok = all_ok && okm[m];
                 if (!all_ok && Vn - Vc > hmin)
                     break;   /* this step will be halved anyway */
             }
             for (int m = 1; m < n && all_ok; m++)
                 for (int j = 0; j < m; j++)
-                    if (!passive[m] && !passive[j] && cabs(snew[m] - snew[j]) <= 1e-8 * cabs(snew[m]))
+                    if (cabs(snew[m] - snew[j]) <= 1e-8 * cabs(snew[m]))
                         all_ok = okm[m] = 0;
-            if (!all_ok && Vn - Vc > hmin) {
+            if (rc == GFST_OK && !all_ok && Vn - Vc > hmin) {
+                c.nfail = nfail0;
                 h = 0.5 * (Vn - Vc);
                 continue;
             }
-            /* At the smallest step the modes that still fail (e.g. at a branch point where
-             * a pair of roots meets on the real axis) take the k iteration up to V[iv]. */
-            for (int m = 0; m < n; m++)
-                if (!passive[m] && !okm[m])
-                    passive[m] = 1, followed[m] = 0;
-            int nfail0 = c.nfail;   /* nfail counts grid speeds only */
+            /* At the smallest step the modes that still fail (at a branch point: a pair
+             * meeting on the real axis, or two roots coalescing) take the k iteration from
+             * their last root (extrapolation is poor there) and the branch rule, and
+             * continue by the k iteration up to V[iv]. */
             for (int m = 0; m < n && rc == GFST_OK; m++) {
-                if (!passive[m])
+                if (okm[m])
                     continue;
-                /* from the last root (extrapolation is poor near a branch point), not on
-                 * a root another mode holds */
+                passive[m] = 1;
+                followed[m] = 0;
                 rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
-                if (rc == GFST_OK && cimag(snew[m]) == 0.0 && cimag(cur[m]) > 0.0)
-                    snew[m] = pk_less_stable_real(&c, cur[m], snew[m]);
-                for (int j = 0; j < n && rc == GFST_OK; j++)
-                    if (j != m && (!passive[j] || j < m) &&
+                int nt = 0;
+                for (int j = 0; j < n; j++)
+                    if (j != m && (j < m || okm[j]))
+                        c.taken[nt++] = snew[j];
+                if (rc == GFST_OK)
+                    rc = pk_branch_root(&c, Vn, cur[m], snew[m], c.taken, nt, &snew[m]);
+                for (int j = 0; j < n && rc == GFST_OK; j++)   /* not on a root another mode holds */
+                    if (j != m && (j < m || okm[j]) &&
                         cabs(snew[m] - snew[j]) <= 1e-7 * fmax(cabs(snew[m]), 1e-300))
                         rc = pk_iterate(&c, Vn, cur[m], &snew[j], &snew[m]);
+                for (int i = 0; i < nh; i++)   /* a fresh history: the predictor starts over */
+                    Sh[m + (size_t)n * i] = snew[m];
             }
             if (rc != GFST_OK) {
                 rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vn);
@@ -887,6 +1019,11 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
                 steps[ns] = Vn;
             ns++;
             Vc = Vn;
+            fresh = 1;
+        }
+        if (rc != GFST_OK) {
+            rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vc);
+            goto done;
         }
         memcpy(s + (size_t)n * iv, Sh + (size_t)n * (nh - 1), (size_t)n * sizeof *s);
         if (progress)
@@ -1055,7 +1192,8 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
                      : gfst_fail(err, rc, "rfa", "dgeev failed at V = %g", V[iv]);
             goto done;
         }
-        /* Greedy assignment: the closest (mode, root) pair first, each root used once. */
+        /* Greedy assignment: the closest (mode, root) pair first, each root used once
+         * (of distances equal to TIE_TOL, the lower mode first). */
         memset(taken, 0, (size_t)N * sizeof *taken);
         memset(done_m, 0, (size_t)n * sizeof *done_m);
         for (int a = 0; a < n; a++) {
@@ -1068,7 +1206,7 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
                 if (r < 0)
                     continue;
                 double d = cabs(c.w.wr[r] + I * c.w.wi[r] - pred[m]);
-                if (d < bd) {
+                if (bm < 0 || d < bd - TIE_TOL * bd) {
                     bd = d; bm = m; br = r;
                 }
             }
