@@ -31,10 +31,26 @@ function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
     gfst_check (fn, 'N', N, 'real', 'scalar', 'integer', 'range', [1 20]);
   end
   loop = gfst_validate_loop (fn, 'loop', loop);
-  gfst_check (fn, 'V', V, 'real', 'scalar', 'finite', 'positive');
+  gfst_check (fn, 'V', V, 'real', 'vector', 'finite', 'positive');
   if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
     error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts > 0) has no continuous-time eigenvalues; use fs, or simulate the loop', fn);
   end
+  if nargout < 2
+    % the parts that do not depend on V once, then A(V) per speed (gfst_loop_closed)
+    P = gfst_loop_parts (loop, N);
+    for j = 1:numel (V)
+      l = gfst_loop_roots (P, V(j));
+      if j == 1
+        lambda = NaN (numel (l), numel (V));
+      end
+      lambda(1:numel (l), j) = l;
+    end
+    return;
+  end
+  if ~isscalar (V)
+    error ('gfst:badSize', '%s: V must be a scalar when lin is asked for', fn);
+  end
+  % lin: the diagram's own linearisation (the reference the parts are tested against)
   d = gfst_loop_diagram (loop, V);
   if loop.fs > 0
     [lambda, lin] = sampled_eig (loop, d, N);

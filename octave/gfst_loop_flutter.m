@@ -82,11 +82,15 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     end
   end
   d = [];
+  P = [];
   if time
     d = gfst_loop_diagram (loop, Vb(1));
     d = gfst_set_param (d, 'window', 'time', o.burst);
+  else
+    P = gfst_loop_parts (loop, o.pade);   % A(V) from parts that do not depend on V
   end
   res = struct ('Vf', NaN, 'ff', NaN, 'method', o.method, 'V', [], 'growth', [], 'freq', [], ...
+                'real_growth', [], 'divergence', struct ('V', NaN, 'root', NaN), ...
                 't', [], 'z1', [], 'spectrum', struct ('f', [], 'amp', []));
   best = -Inf;
   % one progress line (octave/private/gfst_progress.m when it is there)
@@ -95,21 +99,81 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     say.h = gfst_progress ('start', sprintf ('gfst_loop_flutter (%s), trials', o.method), ...
                            o.maxiter + 2, true);
   end
-  [res, gl, best] = trial (res, loop, d, Vb(1), o, best, say);
-  [res, gh, best] = trial (res, loop, d, Vb(2), o, best, say);
-  if ~(gl < 0 && gh > 0)
+  ctx = struct ('loop', loop, 'd', d, 'P', P, 'o', o, 'say', say, 'time', time);
+  [res, best] = trial (res, ctx, Vb(1), best);
+  [res, best] = trial (res, ctx, Vb(2), best);
+  lo = 1;
+  hi = 2;
+  % divergence: the largest real root crosses zero (Vlo not diverging, Vhi diverging)
+  note = '';
+  if res.real_growth(2) > 0
+    res.divergence.root = res.real_growth(2);
+    if ~(res.real_growth(1) > 0)
+      [res, best, ja, jb] = refine (res, ctx, best, 1, 2, 'divergence');
+      ra = res.real_growth(ja);
+      rb = res.real_growth(jb);
+      if isfinite (ra) && isfinite (rb) && rb > ra
+        w = -ra / (rb - ra);
+      else
+        w = 0.5;
+      end
+      res.divergence.V = res.V(ja) + w * (res.V(jb) - res.V(ja));
+      note = sprintf ('; divergence at %g m/s', res.divergence.V);
+      if time   % the records above divergence show the divergence: flutter below it
+        hi = ja;
+      end
+    else
+      note = sprintf ('; the loop diverges at both ends (largest real root %g and %g 1/s)', ...
+                      res.real_growth(1), res.real_growth(2));
+      if time
+        hi = 0;
+      end
+    end
+  end
+  if hi == 0 || ~(res.growth(lo) < 0 && res.growth(hi) > 0)
     if ~isempty (say.h)
       gfst_progress ('done', say.h);
     end
+    if hi == 0
+      gh = NaN;
+    else
+      gh = res.growth(hi);
+    end
     warning ('gfst:noSignChange', ...
-             '%s: the growth rate does not change from negative to positive in [%g %g] m/s (%g and %g 1/s): no flutter found', ...
-             fn, Vb(1), Vb(2), gl, gh);
+             '%s: the growth rate does not change from negative to positive in [%g %g] m/s (%g and %g 1/s): no flutter found%s', ...
+             fn, Vb(1), res.V(max (hi, 1)), res.growth(lo), gh, note);
     return;
   end
-  a = Vb(1);
-  b = Vb(2);
-  fa = res.freq(1);
-  fb = res.freq(2);
+  [res, best, ja, jb] = refine (res, ctx, best, lo, hi, 'flutter');
+  a = res.V(ja);
+  b = res.V(jb);
+  gl = res.growth(ja);
+  gh = res.growth(jb);
+  if b > a
+    w = -gl / (gh - gl);
+  else
+    w = 0;
+  end
+  res.Vf = a + w * (b - a);
+  res.ff = res.freq(ja) + w * (res.freq(jb) - res.freq(ja));
+  if ~isempty (say.h)
+    gfst_progress ('done', say.h);
+  end
+end
+
+% Bracket refinement from trials ja (value < 0) and jb (value > 0) until narrower than
+% tol: secant through the last two trials; regula falsi when it leaves the bracket,
+% bisection when the bracket did not halve in the last two steps or a value is not
+% finite.  The value is the flutter growth rate, or for 'divergence' the largest real
+% root; a 'time' trial whose record diverges counts as unstable for flutter.
+% Returns the trials of the last bracket (ja = jb when a trial hit zero exactly).
+function [res, best, ja, jb] = refine (res, ctx, best, ja, jb, what)
+  o = ctx.o;
+  div = strcmp (what, 'divergence');
+  a = res.V(ja);
+  b = res.V(jb);
+  gl = value (res, ja, div);
+  gh = value (res, jb, div);
   p1 = [a gl];   % the last two trials, for the secant
   p2 = [b gh];
   width = b - a;
@@ -117,8 +181,6 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     if b - a <= o.tol
       break;
     end
-    % secant through the last two trials; regula falsi when it leaves the
-    % bracket, bisection when the bracket did not halve in the last two steps
     V = p2(1) - p2(2) * (p2(1) - p1(1)) / (p2(2) - p1(2));
     m = 1e-3 * (b - a);
     if ~(V > a + m && V < b - m)
@@ -130,70 +192,113 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
       end
       width = b - a;
     end
+    if ~(isfinite (gl) && isfinite (gh))
+      V = 0.5 * (a + b);
+    end
     V = min (max (V, a + m), b - m);
-    [res, g, best] = trial (res, loop, d, V, o, best, say);
+    [res, best] = trial (res, ctx, V, best);
+    j = numel (res.V);
+    g = value (res, j, div);
+    if div
+      up = g > 0;
+    else
+      up = g > 0 || (ctx.time && res.real_growth(j) > 0);
+    end
     p1 = p2;
     p2 = [V g];
     if g == 0
-      a = V;
-      b = V;
-      gl = 0;
-      fa = res.freq(end);
+      ja = j;
+      jb = j;
       break;
-    elseif g < 0
+    elseif ~up
       a = V;
       gl = g;
-      fa = res.freq(end);
+      ja = j;
     else
       b = V;
       gh = g;
-      fb = res.freq(end);
+      jb = j;
     end
-  end
-  if b > a
-    w = -gl / (gh - gl);
-  else
-    w = 0;
-  end
-  res.Vf = a + w * (b - a);
-  res.ff = fa + w * (fb - fa);
-  if ~isempty (say.h)
-    gfst_progress ('done', say.h);
   end
 end
 
-function [res, g, best] = trial (res, loop, d, V, o, best, say)
-  if isempty (d)
-    lam = gfst_loop_eig (loop, V, 'pade', o.pade);
-    osc = lam(abs (imag (lam)) > 1e-6 * abs (lam));
+function v = value (res, j, div)
+  if div
+    v = res.real_growth(j);
+  else
+    v = res.growth(j);
+  end
+end
+
+% One trial at V: the flutter growth rate g (oscillatory roots), its frequency f and
+% the divergence growth r (the largest real root; 'time': the growth rate of a
+% non-oscillating record, NaN when the record oscillates).
+function [res, best] = trial (res, ctx, V, best)
+  loop = ctx.loop;
+  o = ctx.o;
+  say = ctx.say;
+  if ~ctx.time
+    lam = gfst_loop_roots (ctx.P, V);
+    isreal_root = abs (imag (lam)) <= 1e-6 * abs (lam);
+    osc = lam(~isreal_root);
     if isempty (osc)
       osc = lam;
     end
     [g, i] = max (real (osc));
     f = abs (imag (osc(i))) / (2 * pi);
+    r = max ([-Inf; real(lam(isreal_root))]);
   else
+    d = ctx.d;
     if loop.fs > 0   % the discretised force depends on V: a new diagram
       d = gfst_set_param (gfst_loop_diagram (loop, V), 'window', 'time', o.burst);
     else
       d = gfst_set_param (d, 'aero', 'V', V);
     end
-    r = gfst_simulate (d, loop.tf, loop.dt, 'algebraic', 'solve');
-    [g, f, spec] = gfst_loop_growth (r.t, r.z1, o.burst);
-    if g < 0 && V > best
-      best = V;
-      res.t = r.t;
-      res.z1 = r.z1;
-      res.spectrum = spec;
+    [t, z1] = run_loop (d, loop);
+    r = gfst_loop_real_growth (t, z1, o.burst);
+    if r > 0   % the divergence dominates the record: no oscillation to measure
+      g = NaN;
+      f = NaN;
+    else
+      [g, f, spec] = gfst_loop_growth (t, z1, o.burst);
+      if g < 0 && V > best
+        best = V;
+        res.t = t;
+        res.z1 = z1;
+        res.spectrum = spec;
+      end
     end
   end
   res.V(end + 1, 1) = V;
   res.growth(end + 1, 1) = g;
   res.freq(end + 1, 1) = f;
+  res.real_growth(end + 1, 1) = r;
   if ~isempty (say.h)
     gfst_progress ('update', say.h, numel (res.V));
   elseif say.on
     fprintf ('gfst_loop_flutter (%s): V = %.4f m/s, growth %+.5g 1/s, %.3f Hz\n', o.method, V, g, f);
   end
+end
+
+% The loop's run; a record that overflows (a fast growth: the engine stops where a state
+% becomes NaN or Inf) is run again to 0.45 of that time, where |z| is at most about
+% sqrt (realmax), so the growth rate can be measured from it.
+function [t, z1] = run_loop (d, loop)
+  try
+    r = gfst_simulate (d, loop.tf, loop.dt, 'algebraic', 'solve');
+  catch err
+    tk = regexp (err.message, 'became NaN or Inf at t = ([-+0-9.eE]+)', 'tokens', 'once');
+    if ~strcmp (err.identifier, 'gfst:notFinite') || isempty (tk)
+      rethrow (err);
+    end
+    n = floor (0.45 * str2double (tk{1}) / loop.dt);
+    if n < 8
+      rethrow (err);
+    end
+    r = gfst_simulate (d, n * loop.dt, loop.dt, 'algebraic', 'solve');
+  end
+  t = r.t;
+  z1 = r.z1;
 end
 
 %!shared sys, rfa, loop, re
