@@ -413,6 +413,52 @@ end
 %! assert (~isempty (strfind (out, 'gfst_loop_flutter (eig)')));
 %! assert (r.Vf, re.Vf, 1e-6 * re.Vf);
 
+%!test
+%! % divergence: a third mode, uncoupled, with a destabilising aerodynamic stiffness
+%! % a3 diverges where Kq(3,3) - qinf a3 = 0 (closed form V_D = 80 m/s here), below the
+%! % flutter of modes 1-2; z1 (point 4) sees all modes.  'eig' reports both; 'time'
+%! % finds the divergence (its record overflows at 300 m/s: run again short) and no
+%! % flutter below it (the records above it show the divergence)
+%! mdl = gfst_modal_from_modes ([20 30 40], [0.02 0.02 0.02], [eye(3); 0.6 0.4 0.2]);
+%! s3 = gfst_sscs (mdl, gfst_shaker ([0.15 0.24 0.2], [6340 8440 7000], [2.1 3.0 2.5], [1 1 1]), [1 2 3]);
+%! VD = 80;
+%! a3 = 2 * s3.Kq(3,3) / (1.225 * VD^2);
+%! z = zeros (3, 1);
+%! r3 = struct ('A0', [z, blkdiag(1.6 * [0 1; -1 0] - 0.2 * eye (2), a3)], 'A1', [z, -0.1 * eye(3)], ...
+%!              'A2', [z, -0.002 * eye(3)], 'D', [0.05; -0.03; 0], 'E', [0 0.02 0.04 0], 'R', -0.3);
+%! l3 = gfst_loop (s3, [4 1 2 3], r3, 'ideal', 'b', 0.5, 'noise', 1);
+%! e3 = gfst_loop_flutter (l3, [60 300], 'method', 'eig');
+%! assert (e3.divergence.V, VD, 1e-7 * VD);
+%! lam = gfst_loop_eig (l3, 300);
+%! assert (e3.divergence.root, max (real (lam(imag (lam) == 0))), 1e-9 * abs (lam(1)));
+%! assert (e3.divergence.root > 500);
+%! % the flutter of modes 1-2 beside it, as without the third mode's stiffness
+%! r0 = r3;
+%! r0.A0(3, 4) = -a3;
+%! e0 = gfst_loop_flutter (gfst_loop (s3, [4 1 2 3], r0, 'ideal', 'b', 0.5), [60 300], 'method', 'eig');
+%! assert (isnan (e0.divergence.V));
+%! assert (e3.Vf, e0.Vf, 1e-6 * e0.Vf);
+%! assert (e3.ff, e0.ff, 1e-6 * e0.ff);
+%! % rounding-level noise on the inputs (the real-root test has a tolerance)
+%! rand ('seed', 1);
+%! for k = 1:3
+%!   rp = r3;
+%!   rp.A0 = r3.A0 .* (1 + 1e-15 * (rand (size (r3.A0)) - 0.5));
+%!   rp.A2 = r3.A2 .* (1 + 1e-15 * (rand (size (r3.A2)) - 0.5));
+%!   ep = gfst_loop_flutter (gfst_loop (s3, [4 1 2 3], rp, 'ideal', 'b', 0.5), [60 300], 'method', 'eig');
+%!   assert (ep.divergence.V, e3.divergence.V, 1e-9 * VD);
+%! end
+%! lastwarn ('');
+%! evalc ('t3 = gfst_loop_flutter (l3, [60 300], ''method'', ''time'');');
+%! [msg, id] = lastwarn ();
+%! assert (id, 'gfst:noSignChange');
+%! assert (~isempty (strfind (msg, 'no flutter found; divergence at 80.0')));
+%! assert (abs (t3.divergence.V / VD - 1) < 1e-3);
+%! assert (t3.divergence.root, e3.divergence.root, 0.01 * e3.divergence.root);
+%! assert (isnan (t3.Vf));
+%! assert (all (t3.real_growth(t3.V > t3.divergence.V) > 0));
+%! assert (all (isnan (t3.growth(t3.V > t3.divergence.V))));
+%! assert (all (t3.growth(t3.V < t3.divergence.V) < 0));
 %!warning <does not change from negative to positive> gfst_loop_flutter (loop, [60 80], 'method', 'eig');
 %!error <V must be positive> gfst_loop_flutter (loop, [-10 100])
 %!error <V must be strictly increasing> gfst_loop_flutter (loop, [100 90])
