@@ -8,6 +8,7 @@ function bench_loop ()
 % >= 100); then a larger one: 8 modes, 8 lags, a 12-state controller.
   loop = run_case (4, 6, 8);
   run_case (8, 8, 12);
+  plate_eig_rows ();
   % one flutter search of the first case by each method (Table 4 runs one per row and method)
   for m = {'eig', 'time'}
     t0 = tic;
@@ -15,6 +16,38 @@ function bench_loop ()
     fprintf ('gfst_loop_flutter (''%s'') in [300 1500] m/s: %.2f s, %d trials (Vf %.2f m/s, %.2f Hz)\n', ...
              m{1}, toc (t0), numel (r.V), r.Vf, r.ff);
   end
+end
+
+% ---- gate rows (issue 23): gfst_loop_flutter 'eig' on the plate's ideal loop ----------------
+% (examples/paper_plate_loop.m, as make demo's Table 4): the matrix A(V) from parts linearised
+% once, against the diagram route it replaced (build and linearise gfst_loop_diagram at each of
+% the same trial speeds, gfst_loop_eig with two outputs).  Rows: 'ROW <name> <measured> <unit>
+% target <op> <value>'.
+function plate_eig_rows ()
+  here = fileparts (mfilename ('fullpath'));
+  addpath (fullfile (here, '..', 'examples'));
+  L = paper_plate_loop ();
+  r = gfst_loop_flutter (L.ideal, L.Vb, 'method', 'eig');   % warm up
+  pause (0.2);   % let OpenBLAS's workers settle (DEVELOPING.md)
+  te = inf;
+  for k = 1:7
+    t0 = tic;
+    r = gfst_loop_flutter (L.ideal, L.Vb, 'method', 'eig');
+    te = min (te, toc (t0));
+  end
+  td = inf;
+  for k = 1:2
+    t0 = tic;
+    for j = 1:numel (r.V)
+      [lam, lin] = gfst_loop_eig (L.ideal, r.V(j));
+    end
+    td = min (td, toc (t0));
+  end
+  fprintf ('gfst_loop_flutter (''eig'') on the plate''s ideal loop: %.1f ms, %d trials of %d states (Vf %.4f m/s);\n', ...
+           1e3 * te, numel (r.V), numel (lam), r.Vf);
+  fprintf ('the diagram route at the same speeds: %.0f ms (ratio %.0f)\n', 1e3 * td, td / te);
+  fprintf ('ROW loop_flutter_eig_plate_ideal %.2f ms target < 20\n', 1e3 * te);
+  fprintf ('ROW loop_flutter_eig_vs_diagram_route %.1f x target >= 10\n', td / te);
 end
 
 function loop = run_case (nm, ns, nc)

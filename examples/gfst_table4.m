@@ -32,6 +32,7 @@ addpath ('../octave');
 set (0, 'defaultaxesfontsize', 8, 'defaulttextfontsize', 8);
 outdir = '../out';
 t_all = tic;
+c_all = cputime ();
 
 % ---- This example's own choices ----------------------------------------------------------
 % the plant, its aerodynamics, the ideal loop and the virtual test: paper_plate_loop.m
@@ -271,11 +272,11 @@ Vs = linspace (Vb(1), Vb(2), 51);
 lps = {ideal, gfst_loop(sys, meas, rfa, ctrl{1}.c1, opts{:}), gfst_loop(sys, meas, rfa, ctrl{1}.c2p, opts{:}), ...
        gfst_loop(plant{3}, meas, rfa, 'open', opts{:})};
 g = zeros (numel (Vs), numel (lps));
-for j = 1:numel (Vs)
-  for i = 1:numel (lps)
-    lam = gfst_loop_eig (lps{i}, Vs(j));
-    g(j, i) = max (real (lam(abs (imag (lam)) > 1)));
-  end
+for i = 1:numel (lps)
+  lam = gfst_loop_eig (lps{i}, Vs);   % one column per speed
+  gr = real (lam);
+  gr(~(abs (imag (lam)) > 1)) = -Inf;
+  g(:, i) = max (gr, [], 1)';
 end
 h = figure ('visible', 'off');
 plot (Vs, g(:, 1), 'k-', Vs, g(:, 2), 'b--', Vs, g(:, 3), 'r-.', Vs, g(:, 4), 'm:', ...
@@ -291,4 +292,4 @@ close (h);
 fprintf ('\nPlots: out/gfst_table4_fig16.png, out/gfst_table4_growth.png\n');
 fprintf ('Time: model %.1f s, identification and controllers %.1f s, Table 4 rows (both methods) %.1f s,\n', ...
          t_model, t_ctrl, t_table);
-fprintf ('sampled study %.1f s, all %.1f s\n', t_sampled, toc (t_all));
+fprintf ('sampled study %.1f s, all %.1f s, CPU %.1f s\n', t_sampled, toc (t_all), cputime () - c_all);

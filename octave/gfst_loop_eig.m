@@ -3,11 +3,18 @@
 % @deftypefnx {} {@var{lambda} =} gfst_loop_eig (@var{loop}, @var{V}, 'pade', @var{N})
 % @deftypefnx {} {[@var{lambda}, @var{lin}] =} gfst_loop_eig (@dots{})
 % Eigenvalues (1/s, largest real part first) of the closed GFST loop
-% @var{loop} (@code{gfst_loop}) at airspeed @var{V}.
+% @var{loop} (@code{gfst_loop}) at airspeed @var{V}.  A vector @var{V} gives
+% one column per speed (a sampled loop's columns padded with NaN where roots
+% at z = 0 are left out).
 %
-% The loop's diagram (@code{gfst_loop_diagram}) is linearised with its
-% algebraic loop solved (@code{gfst_linearize (d, 'algebraic', 'solve')}), so
-% the matrix is the one the simulation integrates.  A loop delay enters as the
+% The matrix is the one the simulation integrates: the loop's diagram
+% (@code{gfst_loop_diagram}) linearised with its algebraic loop solved
+% (@code{gfst_linearize (d, 'algebraic', 'solve')}).  With one output it is
+% assembled from parts linearised once (the loop opened at the condensed force,
+% the RFA's state space at each V: A = (V/b) R, B = [0 E 0], C = q_inf D,
+% D = q_inf [A0, (b/V) A1, (b/V)^2 A2], the algebraic loop closed in
+% closed form), equal to the diagram's to rounding; with @var{lin} asked for
+% (one speed) the diagram is built and linearised.  A loop delay enters as the
 % [N/N] Pade approximation of exp(-s delay) per force channel, order @var{N}
 % [4] (the all-pass phase is exact to about (w delay)^(2N+1) / 10^(2N)).
 % @var{lin} is the linearisation (@code{A}, @code{B}, @code{C}, @code{D}).

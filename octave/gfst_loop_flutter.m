@@ -19,24 +19,48 @@
 % loop delay by a Pade approximation of order @code{'pade'} [4]), the frequency
 % its imaginary part / 2 pi.
 %
+% The matrix of @code{'eig'} is assembled at each trial speed from parts
+% linearised once (the loop opened at the condensed force; the RFA's state space
+% is affine in V/b, q_inf and b/V), equal to the diagram's linearisation
+% (@code{gfst_loop_eig} with two outputs) to rounding.
+%
 % The flutter speed is the zero of the growth rate: the bracket must change
 % sign (otherwise a @code{gfst:noSignChange} warning, @code{Vf = ff = NaN}, and
-% the two trials are returned); then regula falsi (Illinois) steps, with
+% the trials are returned); then regula falsi (Illinois) steps, with
 % bisection when they stall, until the bracket is narrower than @code{'tol'}
 % [0.1 m/s for @code{'time'}, 1e-9 Vhi for @code{'eig'}]; Vf interpolates the
 % growth rate linearly in the last bracket and ff the frequency.
 % Options: @code{'burst'}, @code{'pade'}, @code{'tol'}, @code{'maxiter'} [60],
 % @code{'progress'} (a progress line of the trials) [false].
 %
+% Divergence (a real root crossing zero, as @code{fl.divergence} of
+% @code{gfst_flutter_pk}) is reported beside flutter in @code{res.divergence}:
+% @code{V}, the speed where the largest real root changes sign from negative at
+% Vlo to positive at Vhi (refined as the flutter speed; NaN when it does not), and
+% @code{root}, that root at Vhi (1/s; NaN when it is negative there).  For
+% @code{'eig'} a root is real when |imag| <= 1e-6 |lambda|.  For @code{'time'} the
+% real root is the growth rate of a record that keeps one sign over the second
+% half of its free response (the slope of log |z|; NaN for an oscillating
+% record); a record that overflows (the simulation stops at a NaN or Inf) is run
+% again to 0.45 of that time and measured there.  Such a record has no flutter
+% growth rate (@code{growth} and @code{freq} NaN), so with a divergence at Vhi
+% @code{'time'} searches flutter only below the divergence speed (above it the
+% divergence dominates the records) and sees a divergence only where the
+% real root outgrows any flutter, while @code{'eig'} searches both over the whole
+% bracket.  With a divergence and no flutter the @code{gfst:noSignChange}
+% warning names the divergence speed.
+%
 % A sampled loop (@code{loop.fs} > 0) takes both methods (@code{'eig'} on the
 % loop discretised exactly, @code{gfst_loop_eig}); a discrete controller
 % (@code{ctrl.Ts}) the @code{'time'} method only.
 %
-% @var{res} has @code{Vf}, @code{ff}, @code{method}, and per trial (in the
-% order run) @code{V}, @code{growth}, @code{freq}; for @code{'time'} also
-% @code{t}, @code{z1} and @code{spectrum} (fields @code{f}, @code{amp}: the
-% amplitude spectrum of the free response) at the fastest trial below flutter
-% (the paper's Figure 16).
+% @var{res} has @code{Vf}, @code{ff}, @code{method}, @code{divergence}, and per
+% trial (in the order run: the two ends, the divergence's, then the flutter's)
+% @code{V}, @code{growth}, @code{freq}, @code{real_growth} (the largest real
+% root, -Inf when there is none; @code{'time'}: NaN for an oscillating record);
+% for @code{'time'} also @code{t}, @code{z1} and @code{spectrum} (fields
+% @code{f}, @code{amp}: the amplitude spectrum of the free response) at the
+% fastest trial below flutter (the paper's Figure 16).
 % @seealso{gfst_loop, gfst_loop_eig, gfst_loop_diagram}
 % @end deftypefn
 
@@ -99,7 +123,14 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     say.h = gfst_progress ('start', sprintf ('gfst_loop_flutter (%s), trials', o.method), ...
                            o.maxiter + 2, true);
   end
-  ctx = struct ('loop', loop, 'd', d, 'P', P, 'o', o, 'say', say, 'time', time);
+  ctx = struct ('loop', loop, 'd', d, 'P', P, 'o', o, 'say', say, 'time', time, 'iaero', [], ...
+                'rtctrl', eye (numel (loop.sys.m)));
+  if time
+    ctx.iaero = find (strcmp ({d.blocks.name}, 'aero'));
+    if strcmp (loop.mode, 'ctrl')
+      ctx.rtctrl = loop.ctrl;
+    end
+  end
   [res, best] = trial (res, ctx, Vb(1), best);
   [res, best] = trial (res, ctx, Vb(2), best);
   lo = 1;
@@ -248,11 +279,18 @@ function [res, best] = trial (res, ctx, V, best)
     f = abs (imag (osc(i))) / (2 * pi);
     r = max ([-Inf; real(lam(isreal_root))]);
   else
+    % the diagram of gfst_loop_diagram at V: only the aero block's parameters depend
+    % on V (gfst_simulate validates the diagram it runs)
     d = ctx.d;
-    if loop.fs > 0   % the discretised force depends on V: a new diagram
-      d = gfst_set_param (gfst_loop_diagram (loop, V), 'window', 'time', o.burst);
+    k = ctx.iaero;
+    if loop.fs > 0   % the discretised force path (and controller) at V
+      sd = gfst_rt_discretise (loop.rfa, V, loop.b, loop.rho, ctx.rtctrl, loop.fs, 'delay', true);
+      d.blocks(k).params.A = sd.A;
+      d.blocks(k).params.B = sd.B;
+      d.blocks(k).params.C = sd.C;
+      d.blocks(k).params.D = sd.D;
     else
-      d = gfst_set_param (d, 'aero', 'V', V);
+      d.blocks(k).params.V = V;
     end
     [t, z1] = run_loop (d, loop);
     r = gfst_loop_real_growth (t, z1, o.burst);
