@@ -38,7 +38,7 @@ function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
     gfst_check (fn, 'N', N, 'real', 'scalar', 'integer', 'range', [1 20]);
   end
   loop = gfst_validate_loop (fn, 'loop', loop);
-  gfst_check (fn, 'V', V, 'real', 'vector', 'finite', 'positive');
+  gfst_check (fn, 'V', V, 'real', 'vector', 'nonempty', 'finite', 'positive');
   if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
     error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts > 0) has no continuous-time eigenvalues; use fs, or simulate the loop', fn);
   end
@@ -46,7 +46,7 @@ function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
     % the parts that do not depend on V once, then A(V) per speed (gfst_loop_closed)
     P = gfst_loop_parts (loop, N);
     for j = 1:numel (V)
-      l = gfst_loop_roots (P, V(j));
+      l = gfst_loop_roots (P, V(j), fn);
       if j == 1
         lambda = NaN (numel (l), numel (V));
       end
@@ -152,5 +152,7 @@ end
 %! assert (sort (imag (osc1)), sort (imag (osc0)), 1e-3 * max (abs (osc0)));
 
 %!error <V must be positive> gfst_loop_eig (loop, -1)
+%!error <V must not be empty|V must be non-empty|V must be a vector> gfst_loop_eig (loop, [])
+%!error <overflows> gfst_loop_eig (loop, 1e300)
 %!error <N must lie in> gfst_loop_eig (loop, 1, 'pade', 0)
 %!error <discrete controller> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), 1)

@@ -269,7 +269,7 @@ function [res, best] = trial (res, ctx, V, best)
   o = ctx.o;
   say = ctx.say;
   if ~ctx.time
-    lam = gfst_loop_roots (ctx.P, V);
+    lam = gfst_loop_roots (ctx.P, V, 'gfst_loop_flutter');
     isreal_root = abs (imag (lam)) <= 1e-6 * abs (lam);
     osc = lam(~isreal_root);
     if isempty (osc)

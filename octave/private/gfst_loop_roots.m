@@ -1,10 +1,11 @@
-function lambda = gfst_loop_roots(P, V)
-% lambda = gfst_loop_roots (P, V): the closed-loop eigenvalues (1/s, largest real part
+function lambda = gfst_loop_roots(P, V, fn)
+% lambda = gfst_loop_roots (P, V, fn): the closed-loop eigenvalues (1/s, largest real part
 % first) of the GFST loop at airspeed V from its parts P = gfst_loop_parts (loop, N):
 % eig of gfst_loop_closed (P, V), or for a sampled loop (P.fs > 0) log (z) / Ts of the
 % one-sample map (roots at z = 0, pure delays, left out), as gfst_loop_eig documents.
+% A matrix that overflows raises gfst:notFinite naming the caller fn.
   if P.fs == 0
-    lambda = eig(gfst_loop_closed(P, V));
+    A = gfst_loop_closed(P, V);
   else
     Ts = 1 / P.fs;
     n = size(P.Dz, 2);
@@ -16,6 +17,13 @@ function lambda = gfst_loop_roots(P, V)
     Uxp = G * fD * P.Cz;
     Uxf = G * fC;
     A = [P.Phi + P.Gam * Uxp, P.Gam * Uxf; fB * (P.Cz + P.Dz * Uxp), fA + fB * P.Dz * Uxf];
+  end
+  if ~all(isfinite(A(:)))
+    error('gfst:notFinite', '%s: the closed-loop matrix at V = %g overflows (a NaN or Inf value): scale the units', fn, V);
+  end
+  if P.fs == 0
+    lambda = eig(A);
+  else
     z = eig(A);
     lambda = log(z(abs(z) > 0)) / Ts;
   end
