@@ -165,14 +165,15 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     if ~isempty (say.h)
       gfst_progress ('done', say.h);
     end
-    if hi == 0
-      gh = NaN;
-    else
+    gh = NaN;
+    Vtop = Vb(2);
+    if hi > 0
       gh = res.growth(hi);
+      Vtop = res.V(hi);
     end
     warning ('gfst:noSignChange', ...
              '%s: the growth rate does not change from negative to positive in [%g %g] m/s (%g and %g 1/s): no flutter found%s', ...
-             fn, Vb(1), res.V(max (hi, 1)), res.growth(lo), gh, note);
+             fn, Vb(1), Vtop, res.growth(lo), gh, note);
     return;
   end
   [res, best, ja, jb] = refine (res, ctx, best, lo, hi, 'flutter');
