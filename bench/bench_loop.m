@@ -30,11 +30,14 @@ function plate_eig_rows ()
   r = gfst_loop_flutter (L.ideal, L.Vb, 'method', 'eig');   % warm up
   pause (0.2);   % let OpenBLAS's workers settle (DEVELOPING.md)
   te = inf;
-  for k = 1:7
+  c0 = cputime ();
+  nrep = 15;
+  for k = 1:nrep
     t0 = tic;
     r = gfst_loop_flutter (L.ideal, L.Vb, 'method', 'eig');
     te = min (te, toc (t0));
   end
+  ce = (cputime () - c0) / nrep;   % CPU time per call: less sensitive to other jobs
   td = inf;
   for k = 1:2
     t0 = tic;
@@ -46,7 +49,9 @@ function plate_eig_rows ()
   fprintf ('gfst_loop_flutter (''eig'') on the plate''s ideal loop: %.1f ms, %d trials of %d states (Vf %.4f m/s);\n', ...
            1e3 * te, numel (r.V), numel (lam), r.Vf);
   fprintf ('the diagram route at the same speeds: %.0f ms (ratio %.0f)\n', 1e3 * td, td / te);
+  fprintf ('CPU time per search: %.1f ms\n', 1e3 * ce);
   fprintf ('ROW loop_flutter_eig_plate_ideal %.2f ms target < 20\n', 1e3 * te);
+  fprintf ('ROW loop_flutter_eig_plate_ideal_cpu %.2f ms target < 20\n', 1e3 * ce);
   fprintf ('ROW loop_flutter_eig_vs_diagram_route %.1f x target >= 10\n', td / te);
 end
 

@@ -471,6 +471,9 @@ end
 %! lam = gfst_loop_eig (l3, 300);
 %! assert (e3.divergence.root, max (real (lam(imag (lam) == 0))), 1e-9 * abs (lam(1)));
 %! assert (e3.divergence.root > 500);
+%! % no control: the shaker's spring k_3 adds to the static stiffness of mode 3
+%! eo = gfst_loop_flutter (gfst_loop (s3, [4 1 2 3], r3, 'open', 'b', 0.5), [60 300], 'method', 'eig');
+%! assert (eo.divergence.V, VD * sqrt ((s3.Kq(3,3) + s3.k(3)) / s3.Kq(3,3)), 1e-7 * VD);
 %! % the flutter of modes 1-2 beside it, as without the third mode's stiffness
 %! r0 = r3;
 %! r0.A0(3, 4) = -a3;
