@@ -11,9 +11,10 @@ function A = gfst_loop_closed(P, V)
   Da = qinf * [P.A0, bv * P.A1, (bv * bv) * P.A2];
   Ca = qinf * P.Dlag;
   ia = P.ia;
-  F = (eye(size(Da, 1)) - Da * P.D) \ (Da * P.C);   % f_e = F x (x with xa = 0) + Fa xa
-  Fa = (eye(size(Da, 1)) - Da * P.D) \ Ca;
-  F(:, ia) = Fa;
+  % f_e = F x: the columns of the open path's states, then those of the lag states
+  F = (eye(size(Da, 1)) - Da * P.D) \ [Da * P.C, Ca];
+  F(:, ia) = F(:, end - numel(ia) + 1:end);
+  F = F(:, 1:size(P.C, 2));
   A = P.A + P.B * F;
   Z = P.C + P.D * F;   % Z = [z; zdot; zddot] as rows over x
   A(ia, :) = P.E * Z(nz + 1:2 * nz, :);
