@@ -154,5 +154,6 @@ end
 %!error <V must be positive> gfst_loop_eig (loop, -1)
 %!error <V must not be empty|V must be non-empty|V must be a vector> gfst_loop_eig (loop, [])
 %!error <overflows> gfst_loop_eig (loop, 1e300)
+%!error <V must be a scalar when lin is asked for> [l, lin] = gfst_loop_eig (loop, [1 2]);
 %!error <N must lie in> gfst_loop_eig (loop, 1, 'pade', 0)
 %!error <discrete controller> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), 1)
