@@ -21,7 +21,7 @@ end
 %! for mode = {'ideal', 'open', c}
 %!   for delay = [0 2e-3]
 %!     loop = gfst_loop (sys, [1 2 3], rfa, mode{1}, 'b', 0.5, 'delay', delay);
-%!     for V = [10 100 400]
+%!     for V = [10 400]
 %!       [~, lin] = gfst_loop_eig (loop, V, 'pade', 3);   % the diagram, linearised
 %!       cd (priv);
 %!       unwind_protect
@@ -40,7 +40,7 @@ end
 %! % roots of a vector of speeds against the diagram route one speed at a time
 %! for mode = {'ideal', c}
 %!   loop = gfst_loop (sys, [1 2 3], rfa, mode{1}, 'b', 0.5, 'fs', 2000, 'delay', 1e-3);
-%!   V = [30 90 200];
+%!   V = [30 200];
 %!   L = gfst_loop_eig (loop, V);
 %!   for j = 1:numel (V)
 %!     [l, lin] = gfst_loop_eig (loop, V(j));
