@@ -111,6 +111,9 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     d = gfst_loop_diagram (loop, Vb(1));
     d = gfst_set_param (d, 'window', 'time', o.burst);
   else
+    if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
+      error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts > 0) has no continuous-time eigenvalues; use fs, or the ''time'' method', fn);
+    end
     P = gfst_loop_parts (loop, o.pade);   % A(V) from parts that do not depend on V
   end
   res = struct ('Vf', NaN, 'ff', NaN, 'method', o.method, 'V', [], 'growth', [], 'freq', [], ...
@@ -507,3 +510,4 @@ end
 %!error <method must be 'time' or 'eig'> gfst_loop_flutter (loop, [90 110], 'method', 'pk')
 %!error <burst \(1.5 s\) must be less than half> gfst_loop_flutter (loop, [90 110], 'burst', 1.5)
 %!error <unknown option 'speed'> gfst_loop_flutter (loop, [90 110], 'speed', 1)
+%!error <discrete controller> gfst_loop_flutter (gfst_loop (sys, [1 2], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), [90 110], 'method', 'eig')
