@@ -3,11 +3,18 @@
 % @deftypefnx {} {@var{lambda} =} gfst_loop_eig (@var{loop}, @var{V}, 'pade', @var{N})
 % @deftypefnx {} {[@var{lambda}, @var{lin}] =} gfst_loop_eig (@dots{})
 % Eigenvalues (1/s, largest real part first) of the closed GFST loop
-% @var{loop} (@code{gfst_loop}) at airspeed @var{V}.
+% @var{loop} (@code{gfst_loop}) at airspeed @var{V}.  A vector @var{V} gives
+% one column per speed (a sampled loop's columns padded with NaN where roots
+% at z = 0 are left out).
 %
-% The loop's diagram (@code{gfst_loop_diagram}) is linearised with its
-% algebraic loop solved (@code{gfst_linearize (d, 'algebraic', 'solve')}), so
-% the matrix is the one the simulation integrates.  A loop delay enters as the
+% The matrix is the one the simulation integrates: the loop's diagram
+% (@code{gfst_loop_diagram}) linearised with its algebraic loop solved
+% (@code{gfst_linearize (d, 'algebraic', 'solve')}).  With one output it is
+% assembled from parts linearised once (the loop opened at the condensed force,
+% the RFA's state space at each V: A = (V/b) R, B = [0 E 0], C = q_inf D,
+% D = q_inf [A0, (b/V) A1, (b/V)^2 A2], the algebraic loop closed in
+% closed form), equal to the diagram's to rounding; with @var{lin} asked for
+% (one speed) the diagram is built and linearised.  A loop delay enters as the
 % [N/N] Pade approximation of exp(-s delay) per force channel, order @var{N}
 % [4] (the all-pass phase is exact to about (w delay)^(2N+1) / 10^(2N)).
 % @var{lin} is the linearisation (@code{A}, @code{B}, @code{C}, @code{D}).
@@ -31,10 +38,26 @@ function [lambda, lin] = gfst_loop_eig (loop, V, varargin)
     gfst_check (fn, 'N', N, 'real', 'scalar', 'integer', 'range', [1 20]);
   end
   loop = gfst_validate_loop (fn, 'loop', loop);
-  gfst_check (fn, 'V', V, 'real', 'scalar', 'finite', 'positive');
+  gfst_check (fn, 'V', V, 'real', 'vector', 'nonempty', 'finite', 'positive');
   if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
     error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts > 0) has no continuous-time eigenvalues; use fs, or simulate the loop', fn);
   end
+  if nargout < 2
+    % the parts that do not depend on V once, then A(V) per speed (gfst_loop_closed)
+    P = gfst_loop_parts (loop, N);
+    for j = 1:numel (V)
+      l = gfst_loop_roots (P, V(j), fn);
+      if j == 1
+        lambda = NaN (numel (l), numel (V));
+      end
+      lambda(1:numel (l), j) = l;
+    end
+    return;
+  end
+  if ~isscalar (V)
+    error ('gfst:badSize', '%s: V must be a scalar when lin is asked for', fn);
+  end
+  % lin: the diagram's own linearisation (the reference the parts are tested against)
   d = gfst_loop_diagram (loop, V);
   if loop.fs > 0
     [lambda, lin] = sampled_eig (loop, d, N);
@@ -129,5 +152,8 @@ end
 %! assert (sort (imag (osc1)), sort (imag (osc0)), 1e-3 * max (abs (osc0)));
 
 %!error <V must be positive> gfst_loop_eig (loop, -1)
+%!error <V must not be empty|V must be non-empty|V must be a vector> gfst_loop_eig (loop, [])
+%!error <overflows> gfst_loop_eig (loop, 1e300)
+%!error <V must be a scalar when lin is asked for> [l, lin] = gfst_loop_eig (loop, [1 2]);
 %!error <N must lie in> gfst_loop_eig (loop, 1, 'pade', 0)
 %!error <discrete controller> gfst_loop_eig (gfst_loop (sys, [1 2 3], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), 1)

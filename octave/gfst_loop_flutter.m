@@ -19,24 +19,48 @@
 % loop delay by a Pade approximation of order @code{'pade'} [4]), the frequency
 % its imaginary part / 2 pi.
 %
+% The matrix of @code{'eig'} is assembled at each trial speed from parts
+% linearised once (the loop opened at the condensed force; the RFA's state space
+% is affine in V/b, q_inf and b/V), equal to the diagram's linearisation
+% (@code{gfst_loop_eig} with two outputs) to rounding.
+%
 % The flutter speed is the zero of the growth rate: the bracket must change
 % sign (otherwise a @code{gfst:noSignChange} warning, @code{Vf = ff = NaN}, and
-% the two trials are returned); then regula falsi (Illinois) steps, with
+% the trials are returned); then regula falsi (Illinois) steps, with
 % bisection when they stall, until the bracket is narrower than @code{'tol'}
 % [0.1 m/s for @code{'time'}, 1e-9 Vhi for @code{'eig'}]; Vf interpolates the
 % growth rate linearly in the last bracket and ff the frequency.
 % Options: @code{'burst'}, @code{'pade'}, @code{'tol'}, @code{'maxiter'} [60],
 % @code{'progress'} (a progress line of the trials) [false].
 %
+% Divergence (a real root crossing zero, as @code{fl.divergence} of
+% @code{gfst_flutter_pk}) is reported beside flutter in @code{res.divergence}:
+% @code{V}, the speed where the largest real root changes sign from negative at
+% Vlo to positive at Vhi (refined as the flutter speed; NaN when it does not), and
+% @code{root}, that root at Vhi (1/s; NaN when it is negative there).  For
+% @code{'eig'} a root is real when |imag| <= 1e-6 |lambda|.  For @code{'time'} the
+% real root is the growth rate of a record that keeps one sign over the second
+% half of its free response (the slope of log |z|; NaN for an oscillating
+% record); a record that overflows (the simulation stops at a NaN or Inf) is run
+% again to 0.45 of that time and measured there.  Such a record has no flutter
+% growth rate (@code{growth} and @code{freq} NaN), so with a divergence at Vhi
+% @code{'time'} searches flutter only below the divergence speed (above it the
+% divergence dominates the records) and sees a divergence only where the
+% real root outgrows any flutter, while @code{'eig'} searches both over the whole
+% bracket.  With a divergence and no flutter the @code{gfst:noSignChange}
+% warning names the divergence speed.
+%
 % A sampled loop (@code{loop.fs} > 0) takes both methods (@code{'eig'} on the
 % loop discretised exactly, @code{gfst_loop_eig}); a discrete controller
 % (@code{ctrl.Ts}) the @code{'time'} method only.
 %
-% @var{res} has @code{Vf}, @code{ff}, @code{method}, and per trial (in the
-% order run) @code{V}, @code{growth}, @code{freq}; for @code{'time'} also
-% @code{t}, @code{z1} and @code{spectrum} (fields @code{f}, @code{amp}: the
-% amplitude spectrum of the free response) at the fastest trial below flutter
-% (the paper's Figure 16).
+% @var{res} has @code{Vf}, @code{ff}, @code{method}, @code{divergence}, and per
+% trial (in the order run: the two ends, the divergence's, then the flutter's)
+% @code{V}, @code{growth}, @code{freq}, @code{real_growth} (the largest real
+% root, -Inf when there is none; @code{'time'}: NaN for an oscillating record);
+% for @code{'time'} also @code{t}, @code{z1} and @code{spectrum} (fields
+% @code{f}, @code{amp}: the amplitude spectrum of the free response) at the
+% fastest trial below flutter (the paper's Figure 16).
 % @seealso{gfst_loop, gfst_loop_eig, gfst_loop_diagram}
 % @end deftypefn
 
@@ -82,11 +106,18 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     end
   end
   d = [];
+  P = [];
   if time
     d = gfst_loop_diagram (loop, Vb(1));
     d = gfst_set_param (d, 'window', 'time', o.burst);
+  else
+    if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
+      error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts > 0) has no continuous-time eigenvalues; use fs, or the ''time'' method', fn);
+    end
+    P = gfst_loop_parts (loop, o.pade);   % A(V) from parts that do not depend on V
   end
   res = struct ('Vf', NaN, 'ff', NaN, 'method', o.method, 'V', [], 'growth', [], 'freq', [], ...
+                'real_growth', [], 'divergence', struct ('V', NaN, 'root', NaN), ...
                 't', [], 'z1', [], 'spectrum', struct ('f', [], 'amp', []));
   best = -Inf;
   % one progress line (octave/private/gfst_progress.m when it is there)
@@ -95,21 +126,89 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     say.h = gfst_progress ('start', sprintf ('gfst_loop_flutter (%s), trials', o.method), ...
                            o.maxiter + 2, true);
   end
-  [res, gl, best] = trial (res, loop, d, Vb(1), o, best, say);
-  [res, gh, best] = trial (res, loop, d, Vb(2), o, best, say);
-  if ~(gl < 0 && gh > 0)
+  ctx = struct ('loop', loop, 'd', d, 'P', P, 'o', o, 'say', say, 'time', time, 'iaero', [], ...
+                'rtctrl', eye (numel (loop.sys.m)));
+  if time
+    ctx.iaero = find (strcmp ({d.blocks.name}, 'aero'));
+    if strcmp (loop.mode, 'ctrl')
+      ctx.rtctrl = loop.ctrl;
+    end
+  end
+  [res, best] = trial (res, ctx, Vb(1), best);
+  [res, best] = trial (res, ctx, Vb(2), best);
+  lo = 1;
+  hi = 2;
+  % divergence: the largest real root crosses zero (Vlo not diverging, Vhi diverging)
+  note = '';
+  if res.real_growth(2) > 0
+    res.divergence.root = res.real_growth(2);
+    if ~(res.real_growth(1) > 0)
+      [res, best, ja, jb] = refine (res, ctx, best, 1, 2, 'divergence');
+      ra = res.real_growth(ja);
+      rb = res.real_growth(jb);
+      if isfinite (ra) && isfinite (rb) && rb > ra
+        w = -ra / (rb - ra);
+      else
+        w = 0.5;
+      end
+      res.divergence.V = res.V(ja) + w * (res.V(jb) - res.V(ja));
+      note = sprintf ('; divergence at %g m/s', res.divergence.V);
+      if time   % the records above divergence show the divergence: flutter below it
+        hi = ja;
+      end
+    else
+      note = sprintf ('; the loop diverges at both ends (largest real root %g and %g 1/s)', ...
+                      res.real_growth(1), res.real_growth(2));
+      if time
+        hi = 0;
+      end
+    end
+  end
+  if hi == 0 || ~(res.growth(lo) < 0 && res.growth(hi) > 0)
     if ~isempty (say.h)
       gfst_progress ('done', say.h);
     end
+    gh = NaN;
+    Vtop = Vb(2);
+    if hi > 0
+      gh = res.growth(hi);
+      Vtop = res.V(hi);
+    end
     warning ('gfst:noSignChange', ...
-             '%s: the growth rate does not change from negative to positive in [%g %g] m/s (%g and %g 1/s): no flutter found', ...
-             fn, Vb(1), Vb(2), gl, gh);
+             '%s: the growth rate does not change from negative to positive in [%g %g] m/s (%g and %g 1/s): no flutter found%s', ...
+             fn, Vb(1), Vtop, res.growth(lo), gh, note);
     return;
   end
-  a = Vb(1);
-  b = Vb(2);
-  fa = res.freq(1);
-  fb = res.freq(2);
+  [res, best, ja, jb] = refine (res, ctx, best, lo, hi, 'flutter');
+  a = res.V(ja);
+  b = res.V(jb);
+  gl = res.growth(ja);
+  gh = res.growth(jb);
+  if b > a
+    w = -gl / (gh - gl);
+  else
+    w = 0;
+  end
+  res.Vf = a + w * (b - a);
+  res.ff = res.freq(ja) + w * (res.freq(jb) - res.freq(ja));
+  if ~isempty (say.h)
+    gfst_progress ('done', say.h);
+  end
+end
+
+% Bracket refinement from trials ja (value < 0) and jb (value > 0) until narrower than
+% tol: secant through the last two trials; regula falsi when it leaves the bracket,
+% bisection when the bracket did not halve in the last two steps or a value is not
+% finite.  The value is the flutter growth rate, or for 'divergence' the largest real
+% root; a 'time' trial whose record diverges counts as unstable for flutter.
+% Returns the trials of the last bracket (ja = jb when a trial hit zero exactly).
+function [res, best, ja, jb] = refine (res, ctx, best, ja, jb, what)
+  o = ctx.o;
+  div = strcmp (what, 'divergence');
+  a = res.V(ja);
+  b = res.V(jb);
+  gl = value (res, ja, div);
+  gh = value (res, jb, div);
   p1 = [a gl];   % the last two trials, for the secant
   p2 = [b gh];
   width = b - a;
@@ -117,8 +216,6 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
     if b - a <= o.tol
       break;
     end
-    % secant through the last two trials; regula falsi when it leaves the
-    % bracket, bisection when the bracket did not halve in the last two steps
     V = p2(1) - p2(2) * (p2(1) - p1(1)) / (p2(2) - p1(2));
     m = 1e-3 * (b - a);
     if ~(V > a + m && V < b - m)
@@ -130,70 +227,120 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
       end
       width = b - a;
     end
+    if ~(isfinite (gl) && isfinite (gh))
+      V = 0.5 * (a + b);
+    end
     V = min (max (V, a + m), b - m);
-    [res, g, best] = trial (res, loop, d, V, o, best, say);
+    [res, best] = trial (res, ctx, V, best);
+    j = numel (res.V);
+    g = value (res, j, div);
+    if div
+      up = g > 0;
+    else
+      up = g > 0 || (ctx.time && res.real_growth(j) > 0);
+    end
     p1 = p2;
     p2 = [V g];
     if g == 0
-      a = V;
-      b = V;
-      gl = 0;
-      fa = res.freq(end);
+      ja = j;
+      jb = j;
       break;
-    elseif g < 0
+    elseif ~up
       a = V;
       gl = g;
-      fa = res.freq(end);
+      ja = j;
     else
       b = V;
       gh = g;
-      fb = res.freq(end);
+      jb = j;
     end
-  end
-  if b > a
-    w = -gl / (gh - gl);
-  else
-    w = 0;
-  end
-  res.Vf = a + w * (b - a);
-  res.ff = fa + w * (fb - fa);
-  if ~isempty (say.h)
-    gfst_progress ('done', say.h);
   end
 end
 
-function [res, g, best] = trial (res, loop, d, V, o, best, say)
-  if isempty (d)
-    lam = gfst_loop_eig (loop, V, 'pade', o.pade);
-    osc = lam(abs (imag (lam)) > 1e-6 * abs (lam));
+function v = value (res, j, div)
+  if div
+    v = res.real_growth(j);
+  else
+    v = res.growth(j);
+  end
+end
+
+% One trial at V: the flutter growth rate g (oscillatory roots), its frequency f and
+% the divergence growth r (the largest real root; 'time': the growth rate of a
+% non-oscillating record, NaN when the record oscillates).
+function [res, best] = trial (res, ctx, V, best)
+  loop = ctx.loop;
+  o = ctx.o;
+  say = ctx.say;
+  if ~ctx.time
+    lam = gfst_loop_roots (ctx.P, V, 'gfst_loop_flutter');
+    isreal_root = abs (imag (lam)) <= 1e-6 * abs (lam);
+    osc = lam(~isreal_root);
     if isempty (osc)
       osc = lam;
     end
     [g, i] = max (real (osc));
     f = abs (imag (osc(i))) / (2 * pi);
+    r = max ([-Inf; real(lam(isreal_root))]);
   else
-    if loop.fs > 0   % the discretised force depends on V: a new diagram
-      d = gfst_set_param (gfst_loop_diagram (loop, V), 'window', 'time', o.burst);
+    % the diagram of gfst_loop_diagram at V: only the aero block's parameters depend
+    % on V (gfst_simulate validates the diagram it runs)
+    d = ctx.d;
+    k = ctx.iaero;
+    if loop.fs > 0   % the discretised force path (and controller) at V
+      sd = gfst_rt_discretise (loop.rfa, V, loop.b, loop.rho, ctx.rtctrl, loop.fs, 'delay', true);
+      d.blocks(k).params.A = sd.A;
+      d.blocks(k).params.B = sd.B;
+      d.blocks(k).params.C = sd.C;
+      d.blocks(k).params.D = sd.D;
     else
-      d = gfst_set_param (d, 'aero', 'V', V);
+      d.blocks(k).params.V = V;
     end
-    r = gfst_simulate (d, loop.tf, loop.dt, 'algebraic', 'solve');
-    [g, f, spec] = gfst_loop_growth (r.t, r.z1, o.burst);
-    if g < 0 && V > best
-      best = V;
-      res.t = r.t;
-      res.z1 = r.z1;
-      res.spectrum = spec;
+    [t, z1] = run_loop (d, loop);
+    r = gfst_loop_real_growth (t, z1, o.burst);
+    if r > 0   % the divergence dominates the record: no oscillation to measure
+      g = NaN;
+      f = NaN;
+    else
+      [g, f, spec] = gfst_loop_growth (t, z1, o.burst);
+      if g < 0 && V > best
+        best = V;
+        res.t = t;
+        res.z1 = z1;
+        res.spectrum = spec;
+      end
     end
   end
   res.V(end + 1, 1) = V;
   res.growth(end + 1, 1) = g;
   res.freq(end + 1, 1) = f;
+  res.real_growth(end + 1, 1) = r;
   if ~isempty (say.h)
     gfst_progress ('update', say.h, numel (res.V));
   elseif say.on
     fprintf ('gfst_loop_flutter (%s): V = %.4f m/s, growth %+.5g 1/s, %.3f Hz\n', o.method, V, g, f);
   end
+end
+
+% The loop's run; a record that overflows (a fast growth: the engine stops where a state
+% becomes NaN or Inf) is run again to 0.45 of that time, where |z| is at most about
+% sqrt (realmax), so the growth rate can be measured from it.
+function [t, z1] = run_loop (d, loop)
+  try
+    r = gfst_simulate (d, loop.tf, loop.dt, 'algebraic', 'solve');
+  catch err
+    tk = regexp (err.message, 'became NaN or Inf at t = ([-+0-9.eE]+)', 'tokens', 'once');
+    if ~strcmp (err.identifier, 'gfst:notFinite') || isempty (tk)
+      rethrow (err);
+    end
+    n = floor (0.45 * str2double (tk{1}) / loop.dt);
+    if n < 8
+      rethrow (err);
+    end
+    r = gfst_simulate (d, n * loop.dt, loop.dt, 'algebraic', 'solve');
+  end
+  t = r.t;
+  z1 = r.z1;
 end
 
 %!shared sys, rfa, loop, re
@@ -308,9 +455,59 @@ end
 %! assert (~isempty (strfind (out, 'gfst_loop_flutter (eig)')));
 %! assert (r.Vf, re.Vf, 1e-6 * re.Vf);
 
+%!test
+%! % divergence: a third mode, uncoupled, with a destabilising aerodynamic stiffness
+%! % a3 diverges where Kq(3,3) - qinf a3 = 0 (closed form V_D = 80 m/s here), below the
+%! % flutter of modes 1-2; z1 (point 4) sees all modes.  'eig' reports both; 'time'
+%! % finds the divergence (its record overflows at 300 m/s: run again short) and no
+%! % flutter below it (the records above it show the divergence)
+%! mdl = gfst_modal_from_modes ([20 30 40], [0.02 0.02 0.02], [eye(3); 0.6 0.4 0.2]);
+%! s3 = gfst_sscs (mdl, gfst_shaker ([0.15 0.24 0.2], [6340 8440 7000], [2.1 3.0 2.5], [1 1 1]), [1 2 3]);
+%! VD = 80;
+%! a3 = 2 * s3.Kq(3,3) / (1.225 * VD^2);
+%! z = zeros (3, 1);
+%! r3 = struct ('A0', [z, blkdiag(1.6 * [0 1; -1 0] - 0.2 * eye (2), a3)], 'A1', [z, -0.1 * eye(3)], ...
+%!              'A2', [z, -0.002 * eye(3)], 'D', [0.05; -0.03; 0], 'E', [0 0.02 0.04 0], 'R', -0.3);
+%! l3 = gfst_loop (s3, [4 1 2 3], r3, 'ideal', 'b', 0.5, 'noise', 1);
+%! e3 = gfst_loop_flutter (l3, [60 300], 'method', 'eig');
+%! assert (e3.divergence.V, VD, 1e-7 * VD);
+%! lam = gfst_loop_eig (l3, 300);
+%! assert (e3.divergence.root, max (real (lam(imag (lam) == 0))), 1e-9 * abs (lam(1)));
+%! assert (e3.divergence.root > 500);
+%! % no control: the shaker's spring k_3 adds to the static stiffness of mode 3
+%! eo = gfst_loop_flutter (gfst_loop (s3, [4 1 2 3], r3, 'open', 'b', 0.5), [60 300], 'method', 'eig');
+%! assert (eo.divergence.V, VD * sqrt ((s3.Kq(3,3) + s3.k(3)) / s3.Kq(3,3)), 1e-7 * VD);
+%! % the flutter of modes 1-2 beside it, as without the third mode's stiffness
+%! r0 = r3;
+%! r0.A0(3, 4) = -a3;
+%! e0 = gfst_loop_flutter (gfst_loop (s3, [4 1 2 3], r0, 'ideal', 'b', 0.5), [60 300], 'method', 'eig');
+%! assert (isnan (e0.divergence.V));
+%! assert (e3.Vf, e0.Vf, 1e-6 * e0.Vf);
+%! assert (e3.ff, e0.ff, 1e-6 * e0.ff);
+%! % rounding-level noise on the inputs (the real-root test has a tolerance)
+%! rand ('seed', 1);
+%! for k = 1:3
+%!   rp = r3;
+%!   rp.A0 = r3.A0 .* (1 + 1e-15 * (rand (size (r3.A0)) - 0.5));
+%!   rp.A2 = r3.A2 .* (1 + 1e-15 * (rand (size (r3.A2)) - 0.5));
+%!   ep = gfst_loop_flutter (gfst_loop (s3, [4 1 2 3], rp, 'ideal', 'b', 0.5), [60 300], 'method', 'eig');
+%!   assert (ep.divergence.V, e3.divergence.V, 1e-9 * VD);
+%! end
+%! lastwarn ('');
+%! evalc ('t3 = gfst_loop_flutter (l3, [60 300], ''method'', ''time'');');
+%! [msg, id] = lastwarn ();
+%! assert (id, 'gfst:noSignChange');
+%! assert (~isempty (strfind (msg, 'no flutter found; divergence at 80.0')));
+%! assert (abs (t3.divergence.V / VD - 1) < 1e-3);
+%! assert (t3.divergence.root, e3.divergence.root, 0.01 * e3.divergence.root);
+%! assert (isnan (t3.Vf));
+%! assert (all (t3.real_growth(t3.V > t3.divergence.V) > 0));
+%! assert (all (isnan (t3.growth(t3.V > t3.divergence.V))));
+%! assert (all (t3.growth(t3.V < t3.divergence.V) < 0));
 %!warning <does not change from negative to positive> gfst_loop_flutter (loop, [60 80], 'method', 'eig');
 %!error <V must be positive> gfst_loop_flutter (loop, [-10 100])
 %!error <V must be strictly increasing> gfst_loop_flutter (loop, [100 90])
 %!error <method must be 'time' or 'eig'> gfst_loop_flutter (loop, [90 110], 'method', 'pk')
 %!error <burst \(1.5 s\) must be less than half> gfst_loop_flutter (loop, [90 110], 'burst', 1.5)
 %!error <unknown option 'speed'> gfst_loop_flutter (loop, [90 110], 'speed', 1)
+%!error <discrete controller> gfst_loop_flutter (gfst_loop (sys, [1 2], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), [90 110], 'method', 'eig')

@@ -76,7 +76,8 @@ function [calls, F] = gfst_badinput_calls ()
   };
   nan_ok = struct ('gfst_flutter_pk', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
                    'gfst_flutter_ss', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
-                   'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff'}});
+                   'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.root', ...
+                                          'out{1}.real_growth', 'out{1}.growth', 'out{1}.freq'}});
   calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3), 'nan_ok', {{}});
   for i = 1:numel (calls)
     if isfield (nan_ok, calls(i).fn)
