@@ -86,10 +86,12 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
         end
       case {'burst', 'tol'}
         gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
-      case {'pade', 'maxiter'}
-        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'positive');
+      case 'pade'
+        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 20]);
+      case 'maxiter'
+        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 1000]);
       case 'progress'
-        gfst_check (fn, key, val, 'scalar');
+        gfst_check (fn, key, val, 'logical');
     end
   end
   time = strcmp (o.method, 'time');
@@ -511,3 +513,6 @@ end
 %!error <burst \(1.5 s\) must be less than half> gfst_loop_flutter (loop, [90 110], 'burst', 1.5)
 %!error <unknown option 'speed'> gfst_loop_flutter (loop, [90 110], 'speed', 1)
 %!error <discrete controller> gfst_loop_flutter (gfst_loop (sys, [1 2], rfa, struct ('A', 0.5 * eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2), 'Ts', 1e-3)), [90 110], 'method', 'eig')
+%!error <maxiter must hold integers> gfst_loop_flutter (loop, [90 110], 'maxiter', Inf)
+%!error <maxiter must lie in> gfst_loop_flutter (loop, [90 110], 'maxiter', 1e308)
+%!error <progress must be true or false> gfst_loop_flutter (loop, [90 110], 'progress', NaN)
