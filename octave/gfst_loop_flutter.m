@@ -193,6 +193,13 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
   end
   res.Vf = a + w * (b - a);
   res.ff = res.freq(ja) + w * (res.freq(jb) - res.freq(ja));
+  % a [N/N] Pade approximant of exp(-s tau) keeps its phase to a few per cent only
+  % while omega tau stays below about N: beyond, the 'eig' flutter is the Pade's
+  if ~time && loop.delay > 0 && 2 * pi * res.ff * loop.delay > o.pade
+    warning ('gfst:padeOrder', ...
+             '%s: the delay (%g s) is %.3g rad of phase at the flutter frequency %.4g Hz, more than the Pade order %d represents (about %d rad): raise ''pade'' or use the ''time'' method', ...
+             fn, loop.delay, 2 * pi * res.ff * loop.delay, res.ff, o.pade, o.pade);
+  end
   if ~isempty (say.h)
     gfst_progress ('done', say.h);
   end
@@ -516,3 +523,11 @@ end
 %!error <maxiter must hold integers> gfst_loop_flutter (loop, [90 110], 'maxiter', Inf)
 %!error <maxiter must lie in> gfst_loop_flutter (loop, [90 110], 'maxiter', 1e308)
 %!error <progress must be true or false> gfst_loop_flutter (loop, [90 110], 'progress', NaN)
+
+%!test
+%! % a delay beyond what the Pade order represents at the flutter frequency is told
+%! l8 = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'noise', 1, 'delay', 8e-3);
+%! warning ('error', 'gfst:padeOrder', 'local');
+%! fail ('gfst_loop_flutter (l8, [20 300], ''method'', ''eig'', ''pade'', 1)', 'more than the Pade order 1 represents');
+%! r4 = gfst_loop_flutter (l8, [20 300], 'method', 'eig', 'pade', 4);   % no warning (an error here)
+%! assert (2 * pi * r4.ff * 8e-3 > 1 && 2 * pi * r4.ff * 8e-3 < 4);
