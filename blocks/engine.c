@@ -2,7 +2,6 @@
  * algebraic loops) and the run loop (RK4, Dormand-Prince 5(4), multi-rate). */
 #include "engine_internal.h"
 
-#include <cblas.h>
 #include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
@@ -77,10 +76,6 @@ __attribute__((target_clones("avx2", "default")))
 void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
                  double *restrict y)
 {
-    if ((long)r * c > 4096) {
-        cblas_dgemv(CblasColMajor, CblasNoTrans, r, c, 1.0, A, lda, x, 1, add ? 1.0 : 0.0, y, 1);
-        return;
-    }
     if (!add)
         for (int i = 0; i < r; i++)
             y[i] = 0.0;
@@ -727,7 +722,7 @@ void gfst_sim_opts_default(gfst_sim_opts *o)
     o->hmin = 0.0;
     o->t0 = 0.0;
     o->maxsteps = 1000000;
-    o->fuse = 1;
+    o->fuse = GFST_FUSE_AUTO;
 }
 
 /* Outputs of every block in execution order; discrete blocks only at hits. */
@@ -941,6 +936,9 @@ gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gf
         gfst_sim_opts_default(&d->opts);
     if (d->opts.solver != GFST_SOLVER_RK4 && d->opts.solver != GFST_SOLVER_DP45)
         return gfst_fail(err, GFST_EARG, "solver", "unknown solver %d", d->opts.solver);
+    if (d->opts.fuse != GFST_FUSE_OFF && d->opts.fuse != GFST_FUSE_ON && d->opts.fuse != GFST_FUSE_AUTO)
+        return gfst_fail(err, GFST_EARG, "fuse", "fuse must be GFST_FUSE_OFF, _ON or _AUTO (it is %d)",
+                         d->opts.fuse);
     if (d->opts.solver == GFST_SOLVER_DP45 &&
         (!(d->opts.rtol > 0.0) || !(d->opts.atol > 0.0) || !isfinite(d->opts.rtol + d->opts.atol)))
         return gfst_fail(err, GFST_EARG, "rtol", "rtol and atol must be positive");
@@ -954,6 +952,8 @@ gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gf
         return rc;
     memset(&d->stats, 0, sizeof d->stats);
     d->stats.fused = d->fused;
+    d->stats.cost_blocks = d->fuse_cost[0];
+    d->stats.cost_fused = d->fuse_cost[1];
     d->k = 0;
     d->h = 0.0;
     major_step(d);

@@ -65,7 +65,10 @@ struct gfst_diagram {
     int fuse_nsrc, fuse_nw;
     int *fuse_src;            /* the source blocks, in execution order */
     int *fuse_w;              /* signals w that the lti blocks read from sources */
-    double *fuse_M;           /* [A B] (nx x (nx + nw)), then z = [x; w] */
+    double *fuse_M;           /* dense [A B] (nx x (nx + nw)), then z = [x; w]; or only z */
+    int *fuse_rowptr, *fuse_col;   /* sparse [A B] in compressed rows (NULL: dense) */
+    double *fuse_val;
+    long fuse_cost[2];        /* the cost model's stage: block by block, fused */
 };
 
 /* The built-in types (blocks/lib_*.c), listed in blocks/registry.c. */
@@ -77,9 +80,8 @@ extern const gfst_block_type gfst_type_constant, gfst_type_step, gfst_type_sine,
     gfst_type_rfa_aero;
 
 /* y = A x (+ y when add), A r x c column-major (leading dimension lda): loops
- * over four columns at a time (AVX2 clone where the CPU has it) below 4096
- * entries, where a BLAS call costs more than the products (measured in
- * bench/bench_loop.m), dgemv above. */
+ * over four columns at a time (AVX2 clone where the CPU has it), at every size:
+ * it runs inside simulation steps, where a (threaded) BLAS call must not. */
 void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
                  double *restrict y);
 

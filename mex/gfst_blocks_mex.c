@@ -153,7 +153,7 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     if ((v = gfst_mex_field_opt(prhs[4], "hmin")))
         o.hmin = gfst_mex_scalar(fn, v, "hmin");
     if ((v = gfst_mex_field_opt(prhs[4], "fuse")))
-        o.fuse = gfst_mex_scalar(fn, v, "fuse") != 0.0;
+        o.fuse = (int)gfst_mex_scalar(fn, v, "fuse");   /* GFST_FUSE_OFF, _ON, _AUTO */
     if ((v = gfst_mex_field_opt(prhs[4], "maxsteps")))
     {
         double m = gfst_mex_scalar(fn, v, "maxsteps");
@@ -205,12 +205,14 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     if (nlhs > 1) {
         gfst_sim_stats s;
         gfst_diagram_stats(d, &s);
-        const char *sf[] = {"steps", "rejected", "rhs_evals", "fused"};
-        mxArray *st = mxCreateStructMatrix(1, 1, 4, sf);
+        const char *sf[] = {"steps", "rejected", "rhs_evals", "fused", "cost_blocks", "cost_fused"};
+        mxArray *st = mxCreateStructMatrix(1, 1, 6, sf);
         mxSetField(st, 0, "steps", mxCreateDoubleScalar((double)s.steps));
         mxSetField(st, 0, "rejected", mxCreateDoubleScalar((double)s.rejected));
         mxSetField(st, 0, "rhs_evals", mxCreateDoubleScalar((double)s.rhs_evals));
         mxSetField(st, 0, "fused", mxCreateLogicalScalar(s.fused != 0));
+        mxSetField(st, 0, "cost_blocks", mxCreateDoubleScalar((double)s.cost_blocks));
+        mxSetField(st, 0, "cost_fused", mxCreateDoubleScalar((double)s.cost_fused));
         plhs[1] = st;
     }
     mxFree(names);

@@ -16,17 +16,25 @@
 % A state, discrete state or block output that becomes NaN or Inf stops the run
 % with @code{gfst:notFinite} naming the block.
 %
-% @code{'fuse'} [true]: when every block is a source (no states, inputs only
-% from sources: constants, steps, noise and what is computed from them), a
+% @code{'fuse'} [@code{'auto'}]: when every block is a source (no states, inputs
+% only from sources: constants, steps, noise and what is computed from them), a
 % logger, or linear time-invariant and continuous (gains, sums, muxes, state
 % spaces, transfer functions, the SSCS and aerodynamic blocks), the linear
-% part is closed once at the start into one state space x' = A x + B w (w:
-% the source signals it reads; algebraic loops solved) and the solver's
-% stages evaluate only the sources and that product.  Outputs and loggers
-% are still computed block by block at every step.  The result is the same
-% to rounding (about 1e-15 relative); a GFST loop runs about 1.6 times faster.
-% Other diagrams (delays, products of states, discrete blocks) are stepped
-% block by block whatever this option says; @code{'fuse', false} forces it.
+% part can be closed once at the start into one state space x' = A x + B w (w:
+% the source signals it reads; algebraic loops solved), and the solver's
+% stages then evaluate only the sources and that product (stored sparse when
+% most of it is zero).  Outputs and loggers are still computed block by block
+% at every step.  The result is the same to rounding (about 1e-15 relative).
+% @code{'auto'} fuses when a cost model says it pays: the multiply-adds of one
+% stage, fused (the nonzeros of [A B], or a third of its entries when dense)
+% against block by block (each block's nonzeros of [A B; C D] the same way,
+% its algebraic loops, 16 per call); @var{stats}.cost_blocks and
+% @var{stats}.cost_fused give the two, @var{stats}.fused the decision.  A
+% closed loop that couples every state (a GFST loop) fuses and runs about 1.7
+% times faster; many small sparse blocks (118 states in 21 blocks) cost about
+% the same either way.  @code{true} fuses whenever the diagram allows it,
+% @code{false} never.  Other diagrams (delays, products of states, discrete
+% blocks) are stepped block by block whatever this option says.
 %
 % An algebraic loop is a cycle through direct-feedthrough ports.  By default
 % it is an error (@code{gfst:algebraicLoop}) naming the ports of the loop.
@@ -55,7 +63,7 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
   gfst_mem_check (fn, sprintf ('the time grid (%g steps)', tfinal / dt), 16 * (tfinal / dt + 1));
   % defaults of the C engine (gfst_sim_opts_default) where empty
   o = gfst_opts (fn, struct ('solver', 'rk4', 'rtol', [], 'atol', [], 'hmin', [], 'maxsteps', [], ...
-                             'algebraic', 'error', 'fuse', true), varargin);
+                             'algebraic', 'error', 'fuse', 'auto'), varargin);
   gfst_check (fn, 'solver', o.solver, 'string');
   if ~any (strcmpi (o.solver, {'rk4', 'dp45'}))
     error ('gfst:badValue', '%s: solver must be ''rk4'' or ''dp45'' (got ''%s'')', fn, o.solver);
@@ -68,10 +76,13 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
     end
   end
   v = o.fuse;
-  if ~(isscalar (v) && (islogical (v) || isnumeric (v)) && any (v == [0 1]))
-    error ('gfst:badValue', '%s: fuse must be true or false', fn);
+  if ischar (v) && strcmpi (v, 'auto')
+    opts.fuse = 2;   % GFST_FUSE_AUTO
+  elseif isscalar (v) && (islogical (v) || isnumeric (v)) && any (v == [0 1])
+    opts.fuse = double (v);
+  else
+    error ('gfst:badValue', '%s: fuse must be true, false or ''auto''', fn);
   end
-  opts.fuse = double (v);
   if ~isempty (o.maxsteps)
     opts.maxsteps = gfst_check (fn, 'maxsteps', o.maxsteps, 'real', 'scalar', 'finite', 'positive', 'integer');
   end
@@ -138,15 +149,73 @@ end
 %! d = gfst_connect (d, 's', 'p');
 %! d = gfst_connect (d, 'p', 'c');
 %! d = gfst_connect (d, 'p', 'y');
-%! [r1, s1] = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve');
+%! [r1, s1] = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve', 'fuse', true);
 %! [r0, s0] = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve', 'fuse', false);
 %! assert (max (abs (r1.y(:) - r0.y(:))) / max (abs (r0.y(:))) < 1e-12);
 %! assert (max (abs (r0.y(:))) > 1e-3);     % the noise did drive it
 %! assert (s1.rhs_evals, s0.rhs_evals);
 %! assert (s1.fused && ~s0.fused);
-%! [r2] = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve', 'solver', 'dp45', 'rtol', 1e-9);
+%! [r2] = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve', 'solver', 'dp45', 'rtol', 1e-9, 'fuse', true);
 %! [r3] = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve', 'solver', 'dp45', 'rtol', 1e-9, 'fuse', false);
 %! assert (max (abs (r2.y(:) - r3.y(:))) / max (abs (r3.y(:))) < 1e-9);
+
+%!test
+%! % the cost model of 'fuse', 'auto': a diagonal plant x' = A x + b u, y = c' x in
+%! % a rank-one feedback u = r - k y.  Block by block (per call 16, a product
+%! % min(nnz, r c / 3) rounded up): the plant's [A b; c' 0] (3 n nonzeros, or
+%! % (n+1)^2 / 3), the sum [1 1] and the gain k, one product each.  Fused: A - k b c'
+%! % is full, with b for the source r: n (n + 1) entries, a third of them dense.
+%! for n = [6 30]
+%!   d = gfst_diagram ();
+%!   d = gfst_block (d, 'r', 'constant', 'value', 1);
+%!   d = gfst_block (d, 's', 'sum', 'signs', '+-');
+%!   d = gfst_block (d, 'p', 'state_space', 'A', -diag (1:n), 'B', ones (n, 1), 'C', ones (1, n) / n);
+%!   d = gfst_block (d, 'g', 'gain', 'K', 0.5);
+%!   d = gfst_block (d, 'y', 'logger');
+%!   d = gfst_connect (d, 'r', 's.1');
+%!   d = gfst_connect (d, 'g', 's.2');
+%!   d = gfst_connect (d, 's', 'p');
+%!   d = gfst_connect (d, 'p', 'g');
+%!   d = gfst_connect (d, 'p', 'y');
+%!   [ra, sa] = gfst_simulate (d, 0.5, 1e-3);
+%!   [r0, s0] = gfst_simulate (d, 0.5, 1e-3, 'fuse', false);
+%!   [r1, s1] = gfst_simulate (d, 0.5, 1e-3, 'fuse', true);
+%!   cost = @(nnz, r, c) min (nnz, ceil (r * c / 3)) + 16;
+%!   assert (sa.cost_blocks, cost (3 * n, n + 1, n + 1) + cost (2, 1, 2) + cost (1, 1, 1));
+%!   assert (sa.cost_fused, cost (n * (n + 1), n, n + 1));
+%!   assert (sa.fused, sa.cost_fused < sa.cost_blocks);
+%!   assert (sa.fused, n == 6);   % n = 30: the full closed loop costs more than the blocks
+%!   assert (s1.cost_fused, sa.cost_fused);
+%!   assert (s1.fused && ~s0.fused);
+%!   assert (ra.y, r0.y, 1e-13);
+%!   assert (r1.y, r0.y, 1e-13);
+%!   % the step response of the closed loop, by its eigendecomposition
+%!   Acl = -diag (1:n) - 0.5 * ones (n) / n;
+%!   [V, L] = eig (Acl);
+%!   l = diag (L);
+%!   x = real (V * (((exp (l * r0.t.') - 1) ./ l) .* (V \ ones (n, 1))));
+%!   assert (r0.y, (ones (1, n) / n * x).', 1e-9);
+%! end
+
+%!test
+%! % ten unit lags 1/(s + 1) in series after a unit step (fused [A B] is bidiagonal,
+%! % kept in compressed rows): y = 1 - exp(-t) sum_{k<10} t^k / k! (Erlang)
+%! n = 10;
+%! d = gfst_block (gfst_diagram (), 'u', 'step');
+%! prev = 'u';
+%! for k = 1:n
+%!   d = gfst_block (d, sprintf ('lag%d', k), 'transfer_function', 'num', 1, 'den', [1 1]);
+%!   d = gfst_connect (d, prev, sprintf ('lag%d', k));
+%!   prev = sprintf ('lag%d', k);
+%! end
+%! d = gfst_connect (gfst_block (d, 'y', 'logger'), prev, 'y');
+%! [r1, s1] = gfst_simulate (d, 20, 1e-2);
+%! [r0, s0] = gfst_simulate (d, 20, 1e-2, 'fuse', false);
+%! assert (s1.fused && ~s0.fused);
+%! assert (s1.cost_fused, (2 * n - 1) + 1 + 16);
+%! t = r1.t;
+%! assert (r1.y, 1 - exp (-t) .* sum (t .^ (0:n-1) ./ factorial (0:n-1), 2), 1e-9);
+%! assert (r1.y, r0.y, 1e-14);
 
 %!test
 %! % a product of a state with a source is not linear: block by block, still right
@@ -163,7 +232,7 @@ end
 %! assert (r.y, exp (-2 * r.t), 1e-11);
 %! assert (~s.fused);
 
-%!error <fuse must be true or false> gfst_simulate (d, 1, 0.1, 'fuse', 2)
+%!error <fuse must be true, false or 'auto'> gfst_simulate (d, 1, 0.1, 'fuse', 2)
 %!error <'lim' has nonlinear feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', [0.5 0; 0 1]), 'lim', 'saturation'), 'g', 'lim'), 'lim', 'g'), 1, 0.1, 'algebraic', 'solve')
 %!error <gfst_simulate: algebraic must be 'error' or 'solve'> gfst_simulate (d, 1, 0.1, 'algebraic', 'yes')
 %!error <solver must be 'rk4' or 'dp45'> gfst_simulate (d, 1, 0.1, 'solver', 'euler')

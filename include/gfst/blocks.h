@@ -204,13 +204,19 @@ typedef struct gfst_sim_opts {
     double hmin;         /* DP45 smallest step (fails below it) */
     double t0;
     long maxsteps;       /* DP45 steps (accepted + rejected) per run; <= 0: 1e6 */
-    /* 1 (default): when every block is a source (no states, inputs only from
-     * sources), a logger, or linear time-invariant (lti), the solver's stages
-     * evaluate the sources and one closed-loop x' = A x + B w, assembled at start
-     * from the blocks' Jacobians (algebraic loops solved); outputs and logging at
-     * the major steps stay block by block.  The same solution to rounding. */
+    /* When every block is a source (no states, inputs only from sources), a
+     * logger, or linear time-invariant (lti), the solver's stages can evaluate
+     * the sources and one closed-loop x' = A x + B w, assembled at start from the
+     * blocks' Jacobians (algebraic loops solved); outputs and logging at the
+     * major steps stay block by block.  The same solution to rounding.
+     * GFST_FUSE_AUTO (default): fuse when the cost model says it pays (the
+     * products per stage of the fused [A B], stored sparse or dense, against
+     * those of the blocks and their algebraic loops; blocks/linearize.c);
+     * GFST_FUSE_ON: whenever the diagram allows it; GFST_FUSE_OFF: never. */
     int fuse;
 } gfst_sim_opts;
+
+enum { GFST_FUSE_OFF = 0, GFST_FUSE_ON = 1, GFST_FUSE_AUTO = 2 };
 
 void gfst_sim_opts_default(gfst_sim_opts *o);
 
@@ -231,6 +237,9 @@ double gfst_diagram_time(const gfst_diagram *d);
 typedef struct gfst_sim_stats {
     long steps, rejected, rhs_evals;
     int fused;   /* 1 when the run's stages were fused (gfst_sim_opts.fuse) */
+    /* the cost model's estimates of one stage, in multiply-adds (0 when the
+     * diagram cannot be fused or fuse is GFST_FUSE_OFF) */
+    long cost_blocks, cost_fused;
 } gfst_sim_stats;
 void gfst_diagram_stats(const gfst_diagram *d, gfst_sim_stats *s);
 
