@@ -21,7 +21,7 @@ function d = gfst_block (d, name, type, varargin)
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_block');
   end
-  d = gfst_validate_diagram (fn, 'd', d);
+  d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the new part is checked below
   gfst_check (fn, 'name', name, 'string', 'nonempty');
   gfst_check (fn, 'type', type, 'string', 'nonempty');
   if isempty (regexp (name, '^[A-Za-z][A-Za-z0-9_]{0,30}$', 'once'))
@@ -60,6 +60,31 @@ end
 %! assert (d.blocks(1).params.dims, [2 2]);
 %! assert (d.blocks(1).params.num, [0 1; 0 0; 1 0; 0 2]);
 
+%!test
+%! % gfst_block checks only what it adds (building is O(n)); a diagram edited by
+%! % hand is checked in full where it is run
+%! d = gfst_block (gfst_diagram (), 'k', 'gain', 'K', 2);
+%! d.blocks(1).name = 'k x';
+%! d = gfst_block (d, 'c', 'constant');
+%! assert ({d.blocks.name}, {'k x', 'c'});
+%! try
+%!   gfst_simulate (d, 1, 0.1);
+%!   error ('no error');
+%! catch err
+%!   assert (err.message, 'gfst_simulate: d.blocks(1).name must be an identifier of at most 31 characters');
+%! end
+%! d.blocks(1).name = 'c';
+%! try
+%!   gfst_linearize (d, {}, {});
+%!   error ('no error');
+%! catch err
+%!   assert (err.message, 'gfst_linearize: d.blocks(2).name: duplicate block name ''c''');
+%! end
+%!error <d.links\{2\} names no block \('q.1'\)>
+%! d = gfst_block (gfst_block (gfst_block (gfst_diagram (), 'c', 'constant'), 'k', 'gain', 'K', 2), 'y', 'logger');
+%! d = gfst_connect (gfst_connect (d, 'c', 'k'), 'k', 'y');
+%! d.links{2, 1} = 'q.1';
+%! gfst_simulate (d, 1, 0.1);
 %!error <unknown block type 'flux'> gfst_block (gfst_diagram (), 'x', 'flux')
 %!error <unknown parameter 'gain'> gfst_block (gfst_diagram (), 'k', 'gain', 'gain', 2)
 %!test

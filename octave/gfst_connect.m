@@ -15,7 +15,7 @@ function d = gfst_connect (d, from, to, varargin)
   if nargin ~= 3
     gfst_usage ('gfst_connect');
   end
-  d = gfst_validate_diagram (fn, 'd', d);
+  d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the new part is checked below
   gfst_check (fn, 'from', from, 'string', 'nonempty');
   gfst_check (fn, 'to', to, 'string', 'nonempty');
   names = {d.blocks.name};

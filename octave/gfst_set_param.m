@@ -12,7 +12,7 @@ function d = gfst_set_param (d, block, varargin)
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_set_param');
   end
-  d = gfst_validate_diagram (fn, 'd', d);
+  d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the new part is checked below
   gfst_check (fn, 'block', block, 'string', 'nonempty');
   k = find (strcmp ({d.blocks.name}, block));
   if isempty (k)

@@ -27,7 +27,7 @@ function x = gfst_check(fn, name, x, varargin)
           fail(fn, 'gfst:badType', '%s must be real numeric', name);
         end
       case 'finite'
-        if ~(isnumeric(x) || islogical(x)) || ~all(isfinite(x(:)))
+        if ~(isnumeric(x) || islogical(x)) || ~allfinite(x)
           fail(fn, 'gfst:notFinite', '%s must be finite (no NaN or Inf)', name);
         end
       case 'nonempty'
@@ -47,20 +47,19 @@ function x = gfst_check(fn, name, x, varargin)
           fail(fn, 'gfst:badSize', '%s must be a square matrix (it is %s)', name, dimstr(x));
         end
       case 'symmetric'
-        a = max(abs(x(:)));
-        if ~isempty(x) && max(max(abs(x - x.'))) > 1e-10 * a
+        if ~isempty(x) && asymmetry(x) > 1e-10 * maxabs(x)
           fail(fn, 'gfst:notSymmetric', '%s must be symmetric', name);
         end
       case 'integer'
-        if ~(isnumeric(x) || islogical(x)) || ~all(x(:) == round(x(:)))
+        if ~(isnumeric(x) || islogical(x)) || ~all(vals(x) == round(vals(x)))
           fail(fn, 'gfst:badValue', '%s must hold integers', name);
         end
       case 'positive'
-        if ~(isnumeric(x) || islogical(x)) || ~all(x(:) > 0)
+        if ~(isnumeric(x) || islogical(x)) || nnz(x) < numel(x) || ~all(vals(x) > 0)
           fail(fn, 'gfst:badValue', '%s must be positive', name);
         end
       case 'nonnegative'
-        if ~(isnumeric(x) || islogical(x)) || ~all(x(:) >= 0)
+        if ~(isnumeric(x) || islogical(x)) || ~all(vals(x) >= 0)
           fail(fn, 'gfst:badValue', '%s must not be negative', name);
         end
       case 'nonsparse'
@@ -92,11 +91,12 @@ function x = gfst_check(fn, name, x, varargin)
       case 'range'
         i = i + 1;
         r = varargin{i};
-        if ~all(x(:) >= r(1) & x(:) <= r(2))
+        v = vals(x);
+        if ~all(v >= r(1) & v <= r(2)) || (numel(v) < numel(x) && ~(0 >= r(1) && 0 <= r(2)))
           fail(fn, 'gfst:outOfRange', '%s must lie in [%g, %g]', name, r(1), r(2));
         end
       case 'open01'
-        if ~all(x(:) > 0 & x(:) < 1)
+        if nnz(x) < numel(x) || ~all(vals(x) > 0 & vals(x) < 1)
           fail(fn, 'gfst:outOfRange', '%s must lie strictly between 0 and 1', name);
         end
       case 'increasing'
@@ -110,6 +110,55 @@ function x = gfst_check(fn, name, x, varargin)
   end
 end
 
+% The entries to test: a sparse matrix's nonzeros (its zeros pass every test
+% 'finite', 'integer' and 'nonnegative' make; the callers handle them for the
+% others), a full one's entries (x(:) shares x's data).
+function v = vals(x)
+  if issparse(x)
+    v = nonzeros(x);
+  else
+    v = x(:);
+  end
+end
+
+% all(isfinite(x(:))) without an entry-sized temporary in the common case: a
+% finite sum means finite entries (NaN and Inf propagate); an overflowing sum of
+% finite entries falls back to the entrywise test.
+function ok = allfinite(x)
+  v = vals(x);
+  ok = isfinite(sum(v));
+  if ~ok
+    ok = all(isfinite(v));
+  end
+end
+
+% max |x| without a temporary for a full real x (NaN ignored, as max does).
+function a = maxabs(x)
+  if issparse(x) || ~isreal(x)
+    a = max(abs(vals(x)));
+  else
+    a = max(max(x(:)), -min(x(:)));
+  end
+end
+
+% max |x - x.'|: sparse directly; full by blocks of 64 columns against the
+% matching rows below the diagonal block (no n x n temporaries).
+function e = asymmetry(x)
+  [n, m] = size(x);
+  if n ~= m
+    e = inf;
+  elseif issparse(x)
+    e = full(max([0; abs(nonzeros(x - x.'))]));
+  else
+    e = 0;
+    for j = 1:64:n
+      J = j:min(j + 63, n);
+      R = j:n;
+      e = max(e, max(max(abs(x(R, J) - x(J, R).'))));
+    end
+  end
+end
+
 function fail(fn, id, fmt, varargin)
   error(id, ['%s: ' fmt], fn, varargin{:});
 end
@@ -118,3 +167,37 @@ function s = dimstr(x)
   s = sprintf('%d x ', size(x));
   s = s(1:end-3);
 end
+
+%!test
+%! % sparse inputs are tested on their nonzeros: the same verdicts as full
+%! A = sparse ([4 1 0; 1 3 0; 0 0 2]);
+%! gfst_check ('f', 'A', A, 'finite', 'symmetric', 'nonnegative', 'integer', 'range', [0 4]);
+%! gfst_check ('f', 'A', full (A), 'finite', 'symmetric', 'nonnegative', 'integer', 'range', [0 4]);
+%! gfst_check ('f', 'v', sparse ([0.5 0.25]), 'positive', 'open01');
+%! % a finite sum is the fast path; an overflowing one of finite entries is still finite
+%! gfst_check ('f', 'x', [1e308 1e308 -1e308], 'finite');
+%!error <A must be symmetric> gfst_check ('f', 'A', sparse ([1 2; 2.001 1]), 'symmetric')
+%!error <A must be finite> gfst_check ('f', 'A', sparse ([1 0; 0 NaN]), 'finite')
+%!error <A must be finite> gfst_check ('f', 'A', [1e308 1e308 Inf], 'finite')
+%!error <A must be positive> gfst_check ('f', 'A', speye (2), 'positive')
+%!error <A must lie in> gfst_check ('f', 'A', speye (2), 'range', [0.5 2])
+%!error <A must lie strictly between 0 and 1> gfst_check ('f', 'A', sparse ([0.5 0]), 'open01')
+%!error <A must not be negative> gfst_check ('f', 'A', sparse ([0 -1]), 'nonnegative')
+%!error <A must hold integers> gfst_check ('f', 'A', sparse ([0 1.5]), 'integer')
+%!test
+%! % full 'symmetric' in blocks of 64 columns: a perturbation anywhere is found
+%! n = 150;
+%! S = rand (n);  S = S + S.';
+%! gfst_check ('f', 'S', S, 'symmetric');
+%! for ij = [1 2; 3 140; 64 65; 70 150; 149 150].'
+%!   T = S;
+%!   T(ij(1), ij(2)) = T(ij(1), ij(2)) * (1 + 1e-8);
+%!   try
+%!     gfst_check ('f', 'T', T, 'symmetric');
+%!     error ('missed (%d, %d)', ij);
+%!   catch err
+%!     assert (err.identifier, 'gfst:notSymmetric');
+%!   end
+%!   T(ij(1), ij(2)) = S(ij(1), ij(2)) * (1 + 1e-13);   % below the tolerance 1e-10 max |T|
+%!   gfst_check ('f', 'T', T, 'symmetric');
+%! end

@@ -1,7 +1,16 @@
 function gfst_finite_out (fn, name, x)
 % gfst_finite_out (fn, name, x): raise gfst:notFinite when a result computed from
 % finite inputs overflowed to Inf or NaN (inputs of extreme scale), naming it.
-  if ~all (isfinite (x(:)))
+  if issparse (x)
+    x = nonzeros (x);   % its zeros are finite; isfinite (x) would be full
+  end
+  if ~isfinite (sum (x(:))) && ~all (isfinite (x(:)))   % a finite sum: finite entries
     error ('gfst:notFinite', '%s: %s is not finite (NaN or Inf): the inputs are of too large a scale', fn, name);
   end
 end
+
+%!test
+%! gfst_finite_out ('f', 'K', sparse ([1 0; 0 2]));
+%! gfst_finite_out ('f', 'K', [1e308 1e308]);   % the sum overflows, the entries do not
+%!error <K is not finite> gfst_finite_out ('f', 'K', sparse ([1 0; 0 Inf]))
+%!error <K is not finite> gfst_finite_out ('f', 'K', [1 NaN])

@@ -1,10 +1,17 @@
-function d = gfst_validate_diagram (fn, argname, d)
+function d = gfst_validate_diagram (fn, argname, d, depth)
 % d = gfst_validate_diagram (fn, argname, d): raise a gfst: error naming the field
 % unless D is a block diagram as gfst_diagram, gfst_block and gfst_connect build it:
 % blocks with unique identifier names (no NUL or other characters the engine would cut),
 % string types and parameters the block type accepts (checked again, so a parameter
 % edited by hand is caught here); links an n x 2 cell of strings naming blocks.
-% Returns D with its parameters normalised as gfst_block stores them.
+% Returns D with its parameters normalised as gfst_block stores them.  The full
+% pass is O(n) in blocks and links (the name tests on whole cell arrays).
+%
+% d = gfst_validate_diagram (fn, argname, d, 'shallow'): only the shape (a struct
+% with blocks name/type/params and an n x 2 cell of links), in constant time: for
+% gfst_block, gfst_connect and gfst_set_param, which check what they add or change
+% (so building a diagram of n blocks is O(n)); the full pass runs where a diagram
+% is run (gfst_simulate, gfst_linearize).
   if ~(isstruct (d) && isscalar (d) && isfield (d, 'blocks') && isfield (d, 'links'))
     error ('gfst:badType', '%s: %s must be a diagram from gfst_diagram', fn, argname);
   end
@@ -12,41 +19,56 @@ function d = gfst_validate_diagram (fn, argname, d)
   if ~isstruct (B) || ~all (isfield (B, {'name', 'type', 'params'}))
     error ('gfst:badValue', '%s: %s.blocks must be a struct array with fields name, type, params', fn, argname);
   end
-  names = cell (1, numel (B));
+  L = d.links;
+  if ~iscell (L) || ~(isempty (L) || (ndims (L) == 2 && columns (L) == 2))
+    error ('gfst:badValue', '%s: %s.links must be an n x 2 cell of strings', fn, argname);
+  end
+  if isempty (L)
+    d.links = cell (0, 2);
+  end
+  if nargin > 3 && strcmp (depth, 'shallow')
+    return;
+  end
+  names = {B.name};
+  isname = cellfun ('isclass', names, 'char') & cellfun ('size', names, 1) == 1;
+  isname(isname) = ~cellfun ('isempty', regexp (names(isname), '^[A-Za-z][A-Za-z0-9_]{0,30}$', 'once'));
+  if ~all (isname)
+    k = find (~isname, 1);
+    error ('gfst:badValue', '%s: %s.blocks(%d).name must be an identifier of at most 31 characters', ...
+           fn, argname, k);
+  end
+  [~, first] = unique (names, 'first');
+  if numel (first) < numel (names)
+    dup = setdiff (1:numel (names), first);
+    k = dup(1);
+    error ('gfst:badValue', '%s: %s.blocks(%d).name: duplicate block name ''%s''', fn, argname, k, names{k});
+  end
   for k = 1:numel (B)
     b = sprintf ('%s.blocks(%d)', argname, k);
-    nm = B(k).name;
-    if ~(ischar (nm) && isrow (nm)) || isempty (regexp (nm, '^[A-Za-z][A-Za-z0-9_]{0,30}$', 'once'))
-      error ('gfst:badValue', '%s: %s.name must be an identifier of at most 31 characters', fn, b);
-    end
-    if any (strcmp (names(1:k-1), nm))
-      error ('gfst:badValue', '%s: %s.name: duplicate block name ''%s''', fn, b, nm);
-    end
-    names{k} = nm;
     if ~(ischar (B(k).type) && isrow (B(k).type))
       error ('gfst:badType', '%s: %s.type must be a string', fn, b);
     end
     if ~(isstruct (B(k).params) && isscalar (B(k).params))
       error ('gfst:badType', '%s: %s.params must be a struct', fn, b);
     end
-    p = gfst_block_params (fn, nm, B(k).type, B(k).params);
-    gfst_blocks_mex ('check', B(k).type, p, fn, nm);
+    p = gfst_block_params (fn, names{k}, B(k).type, B(k).params);
+    gfst_blocks_mex ('check', B(k).type, p, fn, names{k});
     d.blocks(k).params = p;
   end
-  L = d.links;
-  if ~iscell (L) || ~(isempty (L) || (ndims (L) == 2 && columns (L) == 2))
-    error ('gfst:badValue', '%s: %s.links must be an n x 2 cell of strings', fn, argname);
-  end
-  for i = 1:numel (L)
-    e = L{i};
-    if ~(ischar (e) && isrow (e)) || any (e == 0)
-      error ('gfst:badValue', '%s: %s.links{%d} must be a string', fn, argname, i);
-    end
-    if ~any (strcmp (names, strtok (e, '.')))
-      error ('gfst:notFound', '%s: %s.links{%d} names no block (''%s'')', fn, argname, i, e);
-    end
-  end
   if isempty (L)
-    d.links = cell (0, 2);
+    return;
+  end
+  L = L(:);
+  isstr = cellfun ('isclass', L, 'char') & cellfun ('size', L, 1) == 1;
+  isstr(isstr) = cellfun ('isempty', strfind (L(isstr), char (0)));
+  if ~all (isstr)
+    i = find (~isstr, 1);
+    error ('gfst:badValue', '%s: %s.links{%d} must be a string', fn, argname, i);
+  end
+  blk = regexprep (L, '\..*$', '');   % the block before the first '.'
+  known = ismember (blk, names);
+  if ~all (known)
+    i = find (~known, 1);
+    error ('gfst:notFound', '%s: %s.links{%d} names no block (''%s'')', fn, argname, i, L{i});
   end
 end
