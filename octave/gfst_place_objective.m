@@ -41,7 +41,7 @@ function [J, Qc] = gfst_place_objective (prob, imeas, iexc, varargin)
   if nargin ~= 3
     gfst_usage ('gfst_place_objective');
   end
-  prob = gfst_validate_place (fn, 'prob', prob);
+  prob = gfst_validate_place (fn, 'prob', prob, 'objective');   % the fields the objective reads
   gfst_check (fn, 'imeas', imeas, 'real', 'finite', 'nonempty', 'integer');
   gfst_check (fn, 'iexc', iexc, 'real', 'finite', 'nonempty', 'integer');
   if isvector (imeas) && isvector (iexc)
@@ -120,5 +120,5 @@ end
 %!error <imeas holds candidate 2 twice> gfst_place_objective (prob, [1 2 2 4], 1:3)
 %!error <iexc must hold at least 3 points> gfst_place_objective (prob, 1:4, [1 2])
 %!error <as many rows> gfst_place_objective (prob, [1:4; 2:5], [1 2 3])
-%!error <prob.factor.Gz must be> gfst_place_objective (setfield (prob, 'factor', setfield (prob.factor, 'Gz', 1)), 1:3, 1:3)
+%!error <prob.factor.Gz must have 39 x 39 \(it is 1 x 1\)> gfst_place_objective (setfield (prob, 'factor', setfield (prob.factor, 'Gz', 1)), 1:3, 1:3)
 %!error <prob.w_s must not be negative> gfst_place_objective (setfield (prob, 'w_s', -1), 1:3, 1:3)

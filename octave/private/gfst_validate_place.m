@@ -1,12 +1,21 @@
-function prob = gfst_validate_place (fn, argname, prob)
+function prob = gfst_validate_place (fn, argname, prob, scope)
 % prob = gfst_validate_place (fn, argname, prob): raise a gfst: error naming the field
 % unless PROB is a placement problem made by gfst_place_problem: candidates and their mode
 % shapes, spline, objective, w_s, and the factored data of its objective, of consistent
 % sizes, real and finite.
+% prob = gfst_validate_place (fn, argname, prob, 'objective'): only what
+% gfst_place_objective reads and its MEX gateway does not check itself (that checks
+% type, size and finiteness of cand, phi_cand, w_s and the factor matrices, naming
+% them): the fields, the strings, the ranges.  The full check rebuilds the
+% aerodynamic mesh and was 89 % of a one-subset call.
   a = @(f) [argname '.' f];
   need = {'cand', 'phi_cand', 'modes', 'spline', 'objective', 'w_s', 'factor', 'gaf', 'aero', 'outline'};
   if ~isstruct (prob) || ~isscalar (prob) || ~all (isfield (prob, need))
     error ('gfst:badType', '%s: %s must be a placement problem made by gfst_place_problem', fn, argname);
+  end
+  if nargin > 3 && strcmp (scope, 'objective')
+    objective_fields (fn, a, prob);
+    return;
   end
   prob.cand = gfst_check (fn, a ('cand'), prob.cand, 'real', 'finite', 'nonempty', 'size', [NaN 2]);
   if max (abs (prob.cand(:))) > 1e100
@@ -49,5 +58,39 @@ function prob = gfst_validate_place (fn, argname, prob)
     nk = numel (g.k);
     gfst_check (fn, a ('gaf.Qc'), g.Qc, 'numeric', 'finite', 'numel', m * m * nk);
     gfst_check (fn, a ('gaf.Qhh'), g.Qhh, 'numeric', 'finite', 'numel', nm * nm * nk);
+  end
+end
+
+% The objective's own checks, one cheap test each (gfst_check only for the message);
+% the gateway (mex/gfst_mex_place.h) checks the arrays.
+function objective_fields (fn, a, prob)
+  c = prob.cand;
+  if ~(isa (c, 'double') && isreal (c)) || max (abs (c(:))) > 1e100
+    c = gfst_check (fn, a ('cand'), c, 'real', 'finite', 'nonempty', 'size', [NaN 2]);
+    if max (abs (c(:))) > 1e100
+      error ('gfst:outOfRange', '%s: %s must stay below 1e100 in magnitude', fn, a ('cand'));
+    end
+  end
+  if ~ischar (prob.spline) || ~any (strcmp (prob.spline, {'ips', 'beam'}))
+    error ('gfst:badValue', '%s: %s must be ''ips'' or ''beam''', fn, a ('spline'));
+  end
+  if ~ischar (prob.objective) || ~any (strcmp (prob.objective, {'modes', 'gaf'}))
+    error ('gfst:badValue', '%s: %s must be ''modes'' or ''gaf''', fn, a ('objective'));
+  end
+  w = prob.w_s;
+  if ~(isa (w, 'double') && isreal (w) && isscalar (w) && w >= 0 && isfinite (w))
+    gfst_check (fn, a ('w_s'), w, 'real', 'finite', 'scalar', 'nonnegative');
+  end
+  if strcmp (prob.objective, 'modes')
+    if ~isstruct (prob.factor) || ~all (isfield (prob.factor, {'Gz', 'Gx', 'Ge', 'Rz', 'Rx', 'Re', 'nz', 'nx', 'ne'}))
+      error ('gfst:badType', '%s: %s must hold the data of gfst_place_problem', fn, a ('factor'));
+    end
+  else
+    g = prob.gaf;
+    if ~isstruct (g) || ~all (isfield (g, {'k', 'Qc', 'Qhh'}))
+      error ('gfst:badType', '%s: %s must hold the data of gfst_place_problem', fn, a ('gaf'));
+    end
+    gfst_check (fn, a ('gaf.Qc'), g.Qc, 'numeric', 'finite');
+    gfst_check (fn, a ('gaf.Qhh'), g.Qhh, 'numeric', 'finite');
   end
 end
