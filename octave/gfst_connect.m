@@ -15,18 +15,22 @@ function d = gfst_connect (d, from, to, varargin)
   if nargin ~= 3
     gfst_usage ('gfst_connect');
   end
-  d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the new part is checked below
+  d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the link and its blocks: below
   gfst_check (fn, 'from', from, 'string', 'nonempty');
   gfst_check (fn, 'to', to, 'string', 'nonempty');
   names = {d.blocks.name};
   ends = {from, to};
   args = {'from', 'to'};
+  ib = zeros (1, 2);
   for i = 1:2
     blk = strtok (ends{i}, '.');
-    if ~any (strcmp (names, blk))
+    k = find (strcmp (names, blk), 1);
+    if isempty (k)
       error ('gfst:notFound', '%s: %s names no block ''%s'' (in ''%s'')', fn, args{i}, blk, ends{i});
     end
+    ib(i) = k;
   end
+  d = gfst_validate_diagram (fn, 'd', d, 'blocks', unique (ib));   % the blocks it joins
   d.links(end + 1, :) = {from, to};
 end
 

@@ -12,12 +12,16 @@ function d = gfst_set_param (d, block, varargin)
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
     gfst_usage ('gfst_set_param');
   end
-  d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the new part is checked below
+  d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the edited block: below
   gfst_check (fn, 'block', block, 'string', 'nonempty');
   k = find (strcmp ({d.blocks.name}, block));
   if isempty (k)
     error ('gfst:notFound', '%s: no block named ''%s''', fn, block);
   end
+  if ~isscalar (k)
+    error ('gfst:badValue', '%s: d.blocks(%d).name: duplicate block name ''%s''', fn, k(2), block);
+  end
+  d = gfst_validate_diagram (fn, 'd', d, 'blocks', k);   % the block it edits
   params = d.blocks(k).params;
   for i = 1:2:numel (varargin)
     if ~(ischar (varargin{i}) && isrow (varargin{i}) && isvarname (varargin{i}))

@@ -1,4 +1,4 @@
-function d = gfst_validate_diagram (fn, argname, d, depth)
+function d = gfst_validate_diagram (fn, argname, d, depth, idx)
 % d = gfst_validate_diagram (fn, argname, d): raise a gfst: error naming the field
 % unless D is a block diagram as gfst_diagram, gfst_block and gfst_connect build it:
 % blocks with unique identifier names (no NUL or other characters the engine would cut),
@@ -12,6 +12,8 @@ function d = gfst_validate_diagram (fn, argname, d, depth)
 % gfst_block, gfst_connect and gfst_set_param, which check what they add or change
 % (so building a diagram of n blocks is O(n)); the full pass runs where a diagram
 % is run (gfst_simulate, gfst_linearize).
+% d = gfst_validate_diagram (fn, argname, d, 'blocks', idx): the shape and blocks idx
+% in full (the blocks a link joins, the block whose parameters change).
   if ~(isstruct (d) && isscalar (d) && isfield (d, 'blocks') && isfield (d, 'links'))
     error ('gfst:badType', '%s: %s must be a diagram from gfst_diagram', fn, argname);
   end
@@ -29,6 +31,10 @@ function d = gfst_validate_diagram (fn, argname, d, depth)
   if nargin > 3 && strcmp (depth, 'shallow')
     return;
   end
+  if nargin > 4 && strcmp (depth, 'blocks')
+    d = check_blocks (fn, argname, d, idx(:).');
+    return;
+  end
   names = {B.name};
   isname = cellfun ('isclass', names, 'char') & cellfun ('size', names, 1) == 1;
   isname(isname) = ~cellfun ('isempty', regexp (names(isname), '^[A-Za-z][A-Za-z0-9_]{0,30}$', 'once'));
@@ -43,18 +49,7 @@ function d = gfst_validate_diagram (fn, argname, d, depth)
     k = dup(1);
     error ('gfst:badValue', '%s: %s.blocks(%d).name: duplicate block name ''%s''', fn, argname, k, names{k});
   end
-  for k = 1:numel (B)
-    b = sprintf ('%s.blocks(%d)', argname, k);
-    if ~(ischar (B(k).type) && isrow (B(k).type))
-      error ('gfst:badType', '%s: %s.type must be a string', fn, b);
-    end
-    if ~(isstruct (B(k).params) && isscalar (B(k).params))
-      error ('gfst:badType', '%s: %s.params must be a struct', fn, b);
-    end
-    p = gfst_block_params (fn, names{k}, B(k).type, B(k).params);
-    gfst_blocks_mex ('check', B(k).type, p, fn, names{k});
-    d.blocks(k).params = p;
-  end
+  d = check_blocks (fn, argname, d, 1:numel (B), names);
   if isempty (L)
     return;
   end
@@ -70,5 +65,27 @@ function d = gfst_validate_diagram (fn, argname, d, depth)
   if ~all (known)
     i = find (~known, 1);
     error ('gfst:notFound', '%s: %s.links{%d} names no block (''%s'')', fn, argname, i, L{i});
+  end
+end
+
+% Blocks idx: type a string, params a struct the type accepts (normalised); their
+% names too when not already checked for all blocks (names given).
+function d = check_blocks (fn, argname, d, idx, names)
+  B = d.blocks;
+  for k = idx
+    b = sprintf ('%s.blocks(%d)', argname, k);
+    nm = B(k).name;
+    if nargin < 5 && (~(ischar (nm) && isrow (nm)) || isempty (regexp (nm, '^[A-Za-z][A-Za-z0-9_]{0,30}$', 'once')))
+      error ('gfst:badValue', '%s: %s.name must be an identifier of at most 31 characters', fn, b);
+    end
+    if ~(ischar (B(k).type) && isrow (B(k).type))
+      error ('gfst:badType', '%s: %s.type must be a string', fn, b);
+    end
+    if ~(isstruct (B(k).params) && isscalar (B(k).params))
+      error ('gfst:badType', '%s: %s.params must be a struct', fn, b);
+    end
+    p = gfst_block_params (fn, nm, B(k).type, B(k).params);
+    gfst_blocks_mex ('check', B(k).type, p, fn, nm);
+    d.blocks(k).params = p;
   end
 end
