@@ -102,7 +102,7 @@ function bench_ctrl ()
            nthr, 1e3 * tc(3, :));
   fprintf ('  plain Octave VF, %d BLAS thr.   warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  rms %.2e  (max pole diff %.1e)\n', ...
            nblas, 1e3 * to, rms (Ho), pdiff (po));
-  fprintf ('  ratio plain Octave / gfst_tf_fit: warm wall %.1f x, cpu %.1f x, first call after idle %.1f x  target >= 20 x\n', ...
+  fprintf ('  ratio plain Octave / gfst_tf_fit: warm wall %.1f x, cpu %.1f x, first call after idle %.1f x  (gate >= 2 x)\n', ...
            to(1) / tc(1, 1), to(2) / tc(1, 2), to(3) / tc(1, 3));
   fprintf ('  ratio plain Octave / gfst_tf_fit ''sigma'', ''qr'': warm wall %.1f x (1 thread), %.1f x (%d threads)\n', ...
            to(1) / tc(2, 1), to(1) / tc(3, 1), nthr);
@@ -112,6 +112,8 @@ function bench_ctrl ()
     fprintf ('  invfreqs, 9 SISO entries       cpu %7.2f ms   ratio to gfst_tf_fit (cpu) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
              1e3 * t_i, t_i / tc(1, 2), e_i, nunst);
   end
+  % issue 22 retired the 20 x target (the plain VF is itself fast); a modest floor
+  bench_row ('bench_ctrl: plain Octave VF / gfst_tf_fit, warm wall (x)', to(1) / tc(1, 1), 2, '>=');
 end
 
 function [out, tw, tu] = timed (fn, arg)

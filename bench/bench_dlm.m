@@ -6,8 +6,8 @@ function bench_dlm ()
 % plain Octave evaluation of the same kernel (gfst_dlm_kernel).
   mach = 0.5; b = 0.5;
   if ~isempty (getenv ('GFST_BENCH_DLM_ONE_CORE'))
-    single_k_table (mach, b);          % the child: one core for everything
-    return;
+    dlm_rows (single_k_table (mach, b));   % the child: one core for everything (its rows
+    return;                                % reach run_benchmarks through GFST_BENCH_ROWS)
   end
   fprintf ('DLM: trapezoidal wing, 10 boxes per strip, Mach %.1f, quartic kernel, Desmarais\n', mach);
   here = fileparts (mfilename ('fullpath'));
@@ -19,7 +19,7 @@ function bench_dlm ()
     fprintf ('%s', out);
   else
     fprintf ('(could not start a one-core child Octave; in-process, zgetrf may use several BLAS threads)\n');
-    single_k_table (mach, b);
+    dlm_rows (single_k_table (mach, b));
   end
 
   % several reduced frequencies: geometry shared, then both cores
@@ -51,9 +51,17 @@ function bench_dlm ()
   err = max (abs ([c1 - o1; c2 - o2])) / max (abs ([o1; o2]));
   fprintf ('\n  kernel, %d points: gfst_dlm_kernel ''c'' (Octave input checks + MEX) %.1f ns/eval, plain Octave %.1f ns/eval: x%.1f (max rel. difference %.1e)\n', ...
            n, 1e9 * tc / n, 1e9 * to / n, to / tc, err);
+  bench_row ('bench_dlm: kernel plain Octave / gfst_dlm_kernel (x)', to / tc, 20, '>=');   % 70 here
 end
 
-function single_k_table (mach, b)
+% targets 0.4 s and 1.6 s on an idle core; 0.18 s and 1.4 s measured on this shared
+% machine: the gate allows 1.5x for the load
+function dlm_rows (tot)
+  bench_row ('bench_dlm: 1000 boxes AIC + LU, one core (s)', tot(1), 0.6, '<=');
+  bench_row ('bench_dlm: 2000 boxes AIC + LU, one core (s)', tot(2), 2.4, '<=');
+end
+
+function tot = single_k_table (mach, b)
   fprintf ('one core (AIC build 1 thread, OPENBLAS_NUM_THREADS=%s), best of 3:\n', getenv ('OPENBLAS_NUM_THREADS'));
   fprintf ('  boxes   build (s)   LU zgetrf (s)   total (s)   target (s)   margin   kernel evals   ns/eval   plain Octave ns/eval\n');
   targets = [0.4 1.6];
@@ -80,6 +88,7 @@ function single_k_table (mach, b)
     ns = 1e9 * (best(1) - t0) / nev;
     fprintf ('  %5d   %9.3f   %13.3f   %9.3f   %10.1f   x%5.1f   %12.2e   %7.1f   %7.0f (x%.0f)\n', nb(i), best(1), ...
              best(2), sum (best), targets(i), targets(i) / sum (best), nev, ns, to, to / ns);
+    tot(i) = sum (best);
   end
 end
 

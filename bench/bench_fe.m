@@ -30,13 +30,40 @@ function bench_fe ()
   fprintf ('assembly  plain Octave element loop: %8.4f s\n', to);
   fprintf ('assembly  speed-up: %.1f x   (max relative difference K %.1e, M %.1e)\n', to / tc, dK, dM);
 
-  t0 = tic;
-  mdl = gfst_modal (M, K, nmodes);
-  tm = toc (t0);
+  tm = inf;
+  for r = 1:2
+    t0 = tic;
+    mdl = gfst_modal (M, K, nmodes);
+    tm = min (tm, toc (t0));
+  end
   fprintf ('modes     gfst_modal (eigs, shift-invert): %8.4f s   f1 = %.3f Hz, f20 = %.2f Hz\n', ...
            tm, mdl.freq_hz(1), mdl.freq_hz(end));
   fprintf ('total     gfst %.3f s vs plain Octave assembly + same modes %.3f s: ratio %.2f x\n', ...
            tc + tm, to + tm, (to + tm) / (tc + tm));
+  % the checks of the two calls on the largest plate the examples use (DEVELOPING.md:
+  % at most 10 %), timed apart: gfst_fe_matrices validates fe and checks M, K finite;
+  % gfst_modal checks M and K (real, square, finite, symmetric)
+  t_vfe = time_checks (@() fe_checks (fe, M, K), 5);
+  t_vm = time_checks (@() modal_checks (M, K), 5);
+  fprintf ('checks    gfst_fe_matrices %.4f s (%.1f %%), gfst_modal %.4f s (%.1f %%)\n', ...
+           t_vfe, 100 * t_vfe / tc, t_vm, 100 * t_vm / tm);
+  bench_row ('bench_fe: assembly / plain Octave element loop (x)', to / tc, 20, '>=');
+  bench_row ('bench_fe: checks in gfst_fe_matrices, 60 x 30 plate (%)', 100 * t_vfe / tc, 10, '<=');
+  bench_row ('bench_fe: checks in gfst_modal, 60 x 30 plate (%)', 100 * t_vm / tm, 10, '<=');
+end
+
+function fe_checks (fe, M, K)   % those of gfst_fe_matrices
+  gfst_validate_fe ('gfst_fe_matrices', 'fe', fe);
+  gfst_finite_out ('gfst_fe_matrices', 'M', M);
+  gfst_finite_out ('gfst_fe_matrices', 'K', K);
+end
+
+function modal_checks (M, K)   % those of gfst_modal on M and K
+  fn = 'gfst_modal';
+  gfst_check (fn, 'M', M, 'real', 'square', 'nonempty');
+  gfst_check (fn, 'K', K, 'real', 'size', size (M));
+  gfst_check (fn, 'M', M, 'finite', 'symmetric');
+  gfst_check (fn, 'K', K, 'finite', 'symmetric');
 end
 
 function [M, K] = plain_octave_matrices (fe, t, E, nu, rho)

@@ -1,5 +1,6 @@
 function bench_flutter ()
-% p-k flutter sweep: 20 modes, 200 velocities, 20 tabulated reduced frequencies:
+% p-k flutter sweep: 20 modes, 60 velocities, 20 tabulated reduced frequencies (200
+% before the gate: the plain Octave loop took 80 s of make bench's 5 minutes):
 % gfst_flutter_pk by root tracking (default 'track': Newton on det F, one complex LU
 % per iteration) and by the k iteration ('eig': LAPACK dgeev per iteration) against
 % the k iteration in plain Octave (tests/octave/pk_plain.m, eig per iteration), all
@@ -9,7 +10,7 @@ function bench_flutter ()
   here = fileparts (mfilename ('fullpath'));
   addpath (fullfile (here, '..', 'octave'));
   addpath (fullfile (here, '..', 'tests', 'octave'));
-  n = 20; nk = 20; nv = 200; rho = 1.225; b = 0.5;
+  n = 20; nk = 20; nv = 60; rho = 1.225; b = 0.5;
   [Mh, Ch, Kh, k, Q, rfa] = synth_aero (n, nk, b);
   V = linspace (2, 300, nv);
 
@@ -41,6 +42,9 @@ function bench_flutter ()
            fl.Vf, fe.Vf, Vfo, abs (fl.Vf - Vfo) / Vfo, abs (fe.Vf - Vfo) / Vfo, fl.ff);
   fprintf ('state-space sweep (gfst_flutter_ss, %d states) %8.3f s; flutter V = %.3f, f = %.3f Hz\n', ...
            2*n + size (rfa.R, 1), ts, fs.Vf, fs.ff);
+  % measured on 60 speeds, loaded machine: 90 x and 6.1 x (408 x and 15.6 x on 200)
+  bench_row ('bench_flutter: plain Octave p-k / gfst_flutter_pk track (x)', to / tt, 30, '>=');
+  bench_row ('bench_flutter: plain Octave p-k / gfst_flutter_pk eig (x)', to / te, 3, '>=');
 
   % minimum-state fit: 10 x 10 matrices, 30 k, 6 lag roots, 30 alternating passes
   [~, ~, ~, k2, Q2] = synth_aero (10, 30, b);
@@ -59,5 +63,6 @@ function bench_flutter ()
   fprintf ('  gfst_rfa (C, dgels)     %8.3f s\n', tc);
   fprintf ('  plain Octave backslash  %8.3f s\n', to);
   fprintf ('  ratio Octave / C        %8.1f\n', to / tc);
+  bench_row ('bench_flutter: minimum-state RFA plain Octave / gfst_rfa (x)', to / tc, 4, '>=');   % 12 here
   fprintf ('  max fit difference %.2e (fit error %.2e)\n', max (abs (Qf(:) - Qg(:))) / max (abs (Q2(:))), f.err.total);
 end

@@ -6,8 +6,12 @@ function bench_loop ()
 % in Table 4: 4 modes, 3 shakers with amplifier corners, 6 measurement points,
 % 6 aerodynamic lag states, an 8-state controller (33 states; target: ratio
 % >= 100); then a larger one: 8 modes, 8 lags, a 12-state controller.
-  loop = run_case (4, 6, 8);
-  run_case (8, 8, 12);
+  [loop, ratio1, val1] = run_case (4, 6, 8);
+  ratio2 = run_case (8, 8, 12);
+  bench_row ('bench_loop: GFST loop, 4 modes / plain Octave RK4 (x)', ratio1, 100, '>=');
+  bench_row ('bench_loop: GFST loop, 8 modes / plain Octave RK4 (x)', ratio2, 50, '>=');   % 113 here
+  % DEVELOPING.md: checks at most 10 % of a call on the largest inputs the examples use
+  bench_row ('bench_loop: diagram checks in gfst_simulate, 4-mode loop (%)', 100 * val1, 10, '<=');
   % one flutter search of the first case by each method (Table 4 runs one per row and method)
   for m = {'eig', 'time'}
     t0 = tic;
@@ -17,7 +21,7 @@ function bench_loop ()
   end
 end
 
-function loop = run_case (nm, ns, nc)
+function [loop, ratio, val_share] = run_case (nm, ns, nc)
   tf = 2;  dt = 1e-4;
   t_oct = 0.2;   % the Octave loop runs this long, then is scaled to tf
   [loop, V] = bench_case (dt, tf, nm, ns, nc);
@@ -59,6 +63,13 @@ function loop = run_case (nm, ns, nc)
   fprintf ('gfst_simulate fused its stages: %d (x'' = A x + B w, assembled at the start)\n', st.fused);
   fprintf ('for comparison, the same fused algorithm in Octave (closed loop assembled once, then\n');
   fprintf ('RK4 on it): %.2f s for %g s: ratio %.0f (difference %.1e)\n', tfz, tf, tfz / tc, errf);
+  fprintf ('fuse ''auto'': cost model (multiply-adds per stage) block by block %d, fused %d\n', ...
+           st.cost_blocks, st.cost_fused);
+  ratio = to / tc;
+  tv = time_checks (@() gfst_validate_diagram ('gfst_simulate', 'd', d), 5);
+  val_share = tv / tc;
+  fprintf ('gfst_simulate''s full check of the diagram (%d blocks): %.2f ms, %.1f %% of the call\n', ...
+           numel (d.blocks), 1e3 * tv, 100 * val_share);
 end
 
 function [loop, V] = bench_case (dt, tf, nm, ns, nc)

@@ -60,6 +60,13 @@ function bench_place ()
   fprintf ('full plate GA, 3 + 6 points among %d candidates (population 60, 150 generations)\n', nc);
   fprintf ('  set-up + GA %8.3f s (target < 10 s): J = %.4f, %d evaluations\n', t_ga, sel.J, ...
            info.evaluations);
+  % 28 x here on a loaded machine (target 20 on an idle one); 1.2 x before issue 23's fixes
+  bench_row ('bench_place: objective C / plain Octave (x)', to / tc, 15, '>=');
+  bench_row ('bench_place: plate set-up + GA (s)', t_ga, 10, '<=');
+  % one-subset call on the paper plate: 5.9 ms before issue 23 (its checks rebuilt the mesh)
+  t1 = best_time (@() gfst_place_objective (prob, Im(1, :), Ie(1, :)), 20);
+  fprintf ('  one-subset gfst_place_objective call %.3f ms\n', 1e3 * t1);
+  bench_row ('bench_place: one-subset gfst_place_objective call (ms)', 1e3 * t1, 1.5, '<=');
 
   % (3) Octave's ga package, same budget
   if isempty (ver ('ga'))

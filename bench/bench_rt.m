@@ -43,4 +43,5 @@ function bench_rt ()
   t_c = str2double (tok{1}) * 1e-6;
   fprintf ('C gfst_rt_step: median %.3f us, 99.9%% %.3f us (1e6 steps)\n', 1e6 * t_c, str2double (tok{2}));
   fprintf ('ratio plain Octave / C step: %.0f\n', t_oct / t_c);
+  bench_row ('bench_rt: plain Octave step / C gfst_rt_step median (x)', t_oct / t_c, 20, '>=');   % 69 here
 end
