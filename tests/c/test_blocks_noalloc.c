@@ -5,6 +5,7 @@
 #include "testutil.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -230,6 +231,80 @@ static void test_rt_step_allocates_nothing(void **state)
     }
 }
 
+/* GFST_FUSE_AUTO on six unit lags in series after a step: the fused [A B] is
+ * bidiagonal (12 nonzeros + 16 per call against 6 blocks of 2 + 16), so the cost
+ * model fuses and keeps it in compressed rows; the steps allocate nothing and the
+ * records equal the blocks' to rounding.  A fuse value outside the enum is refused. */
+static void test_fuse_auto_sparse(void **state)
+{
+    (void)state;
+    gfst_diagram *d = gfst_diagram_new();
+    OK(gfst_diagram_add_block(d, "u", "step", NULL));
+    double num = 1.0, den[2] = {1.0, 1.0};
+    char prev[8] = "u";
+    for (int i = 1; i <= 6; i++) {
+        char nm[8];
+        snprintf(nm, sizeof nm, "lag%d", i);
+        OK(gfst_diagram_add_block(d, nm, "transfer_function", NULL));
+        setv(d, nm, "num", 1, 1, &num);
+        setv(d, nm, "den", 1, 2, den);
+        OK(gfst_diagram_connect(d, prev, nm, NULL));
+        snprintf(prev, sizeof prev, "%s", nm);
+    }
+    OK(gfst_diagram_add_block(d, "log", "logger", NULL));
+    OK(gfst_diagram_connect(d, prev, "log", NULL));
+    double *rec[2] = {NULL, NULL};
+    long nrec = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        gfst_sim_opts o;
+        gfst_sim_opts_default(&o);
+        assert_int_equal(o.fuse, GFST_FUSE_AUTO);
+        if (pass == 1)
+            o.fuse = GFST_FUSE_OFF;
+        OK(gfst_diagram_start(d, 1e-2, 200, &o, NULL));
+        gfst_sim_stats st;
+        gfst_diagram_stats(d, &st);
+        assert_int_equal(st.fused, pass == 0);
+        if (pass == 0) {
+            assert_int_equal(st.cost_fused, 11 + 1 + 16);        /* A bidiagonal, B one entry */
+            assert_int_equal(st.cost_blocks, 6 * (2 + 16));      /* [a b; c d]: min(3, ceil(4/3)) */
+        }
+        n_alloc = 0;
+        counting = 1;
+        int rc = GFST_OK;
+        for (int k = 0; k < 200 && rc == GFST_OK; k++)
+            rc = gfst_diagram_step(d, NULL);
+        counting = 0;
+        OK(rc);
+        assert_int_equal(n_alloc, 0);
+        int w, dec;
+        const double *y;
+        OK(gfst_diagram_log(d, "log", &nrec, &w, &dec, &y, NULL));
+        rec[pass] = malloc((size_t)nrec * sizeof *y);
+        assert_non_null(rec[pass]);
+        memcpy(rec[pass], y, (size_t)nrec * sizeof *y);
+    }
+    /* y(2) = 1 - exp(-2) sum_{k<6} 2^k / k! (Erlang), to RK4's accuracy at h = 0.01 */
+    double sum = 0.0, term = 1.0;
+    for (int k = 0; k < 6; k++) {
+        sum += term;
+        term *= 2.0 / (k + 1);
+    }
+    assert_true(fabs(rec[0][nrec - 1] - (1.0 - exp(-2.0) * sum)) < 1e-9);
+    for (long k = 0; k < nrec; k++)
+        assert_true(fabs(rec[0][k] - rec[1][k]) <= 1e-14);
+    free(rec[0]);
+    free(rec[1]);
+    gfst_sim_opts o;
+    gfst_sim_opts_default(&o);
+    o.fuse = 7;
+    gfst_err e;
+    gfst_err_clear(&e);
+    assert_int_equal(gfst_diagram_start(d, 1e-2, 10, &o, &e), GFST_EARG);
+    assert_string_equal(e.arg, "fuse");
+    gfst_diagram_free(d);
+}
+
 /* A solved algebraic loop (sum -> state space with D -> gain -> sum) steps
  * without allocating: the LU of I - D is made at start. */
 static void test_solved_loop_allocates_nothing(void **state)
@@ -307,6 +382,7 @@ int main(void)
         cmocka_unit_test(test_every_type_is_stepped),
         cmocka_unit_test(test_step_allocates_nothing),
         cmocka_unit_test(test_rt_step_allocates_nothing),
+        cmocka_unit_test(test_fuse_auto_sparse),
         cmocka_unit_test(test_solved_loop_allocates_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
