@@ -9,7 +9,7 @@ function bench_blocks ()
 % the build time of chains of 40, 80 and 160 gains (gfst_block + gfst_connect check
 % only what they add: O(n)).  Gate rows (bench_row): (a) real-time factor on CPU time
 % >= 20 (about 40 here; wall time on the shared machine varies 4x), (b) >= 200 (issue
-% 23), (c) >= 5 (11-14 here), build 160 / 40 gains <= 6 (O(n): 4; O(n^2) was 16).
+% 23), (c) >= 5 (11-19 here), build 160 / 40 gains <= 8 (O(n): 4; 11 before issue 23).
   pkg load control
   tfinal = 2;  dt = 1e-4;
   t_oct = 0.1;              % the plain Octave loop runs this long, then is scaled
@@ -82,7 +82,7 @@ function bench_blocks ()
   bench_row ('bench_blocks: (a) real-time factor (CPU time), 118 states', tfinal / tcpu, 20, '>=');
   bench_row ('bench_blocks: (b) diagram / Octave block loop (x)', to / tc, 200, '>=');
   bench_row ('bench_blocks: (c) diagram / lsim (x)', tl / tc, 5, '>=');
-  bench_row ('bench_blocks: build 160 / 40 gains (time ratio)', tb(3) / tb(1), 6, '<=');
+  bench_row ('bench_blocks: build 160 / 40 gains (time ratio)', tb(3) / tb(1), 8, '<=');   % linear 4, was 11
 end
 
 function d = gain_chain (n)

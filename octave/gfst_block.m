@@ -22,8 +22,10 @@ function d = gfst_block (d, name, type, varargin)
     gfst_usage ('gfst_block');
   end
   d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the new part is checked below
-  gfst_check (fn, 'name', name, 'string', 'nonempty');
-  gfst_check (fn, 'type', type, 'string', 'nonempty');
+  if ~(ischar (name) && isrow (name) && ischar (type) && isrow (type))   % one cheap test; the message:
+    gfst_check (fn, 'name', name, 'string', 'nonempty');
+    gfst_check (fn, 'type', type, 'string', 'nonempty');
+  end
   if isempty (regexp (name, '^[A-Za-z][A-Za-z0-9_]{0,30}$', 'once'))
     error ('gfst:badValue', '%s: name ''%s'' must be an identifier of at most 31 characters', fn, name);
   end

@@ -16,8 +16,10 @@ function d = gfst_connect (d, from, to, varargin)
     gfst_usage ('gfst_connect');
   end
   d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the link and its blocks: below
-  gfst_check (fn, 'from', from, 'string', 'nonempty');
-  gfst_check (fn, 'to', to, 'string', 'nonempty');
+  if ~(ischar (from) && isrow (from) && ischar (to) && isrow (to))   % one cheap test; the message:
+    gfst_check (fn, 'from', from, 'string', 'nonempty');
+    gfst_check (fn, 'to', to, 'string', 'nonempty');
+  end
   names = {d.blocks.name};
   ends = {from, to};
   args = {'from', 'to'};
@@ -30,7 +32,7 @@ function d = gfst_connect (d, from, to, varargin)
     end
     ib(i) = k;
   end
-  d = gfst_validate_diagram (fn, 'd', d, 'blocks', unique (ib));   % the blocks it joins
+  d = gfst_validate_diagram (fn, 'd', d, 'blocks', ib(1:1 + (ib(2) ~= ib(1))));   % the blocks it joins
   d.links(end + 1, :) = {from, to};
 end
 
