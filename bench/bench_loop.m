@@ -7,7 +7,7 @@ function bench_loop ()
 % 6 aerodynamic lag states, an 8-state controller (33 states; target: ratio
 % >= 100); then a larger one: 8 modes, 8 lags, a 12-state controller.
   [loop, ratio1, val1] = run_case (4, 6, 8);
-  ratio2 = run_case (8, 8, 12);
+  [~, ratio2] = run_case (8, 8, 12);
   bench_row ('bench_loop: GFST loop, 4 modes / plain Octave RK4 (x)', ratio1, 100, '>=');
   bench_row ('bench_loop: GFST loop, 8 modes / plain Octave RK4 (x)', ratio2, 50, '>=');   % 113 here
   % DEVELOPING.md: checks at most 10 % of a call on the largest inputs the examples use

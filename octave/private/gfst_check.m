@@ -125,10 +125,13 @@ end
 % finite sum means finite entries (NaN and Inf propagate); an overflowing sum of
 % finite entries falls back to the entrywise test.
 function ok = allfinite(x)
-  v = vals(x);
-  ok = isfinite(sum(v));
+  if issparse(x)
+    ok = isfinite(full(sum(sum(x))));   % column sums: no copy of the nonzeros
+  else
+    ok = isfinite(sum(x(:)));
+  end
   if ~ok
-    ok = all(isfinite(v));
+    ok = all(isfinite(vals(x)));
   end
 end
 
