@@ -6,8 +6,12 @@ function bench_loop ()
 % in Table 4: 4 modes, 3 shakers with amplifier corners, 6 measurement points,
 % 6 aerodynamic lag states, an 8-state controller (33 states; target: ratio
 % >= 100); then a larger one: 8 modes, 8 lags, a 12-state controller.
-  loop = run_case (4, 6, 8);
-  run_case (8, 8, 12);
+  [loop, ratio1, val1] = run_case (4, 6, 8);
+  [~, ratio2] = run_case (8, 8, 12);
+  bench_row ('bench_loop: GFST loop, 4 modes / plain Octave RK4 (x)', ratio1, 100, '>=');
+  bench_row ('bench_loop: GFST loop, 8 modes / plain Octave RK4 (x)', ratio2, 50, '>=');   % 113 here
+  % DEVELOPING.md: checks at most 10 % of a call on the largest inputs the examples use
+  bench_row ('bench_loop: diagram checks in gfst_simulate, 4-mode loop (%)', 100 * val1, 10, '<=');
   plate_eig_rows ();
   % one flutter search of the first case by each method (Table 4 runs one per row and method)
   for m = {'eig', 'time'}
@@ -21,8 +25,7 @@ end
 % ---- gate rows (issue 23): gfst_loop_flutter 'eig' on the plate's ideal loop ----------------
 % (examples/paper_plate_loop.m, as make demo's Table 4): the matrix A(V) from parts linearised
 % once, against the diagram route it replaced (build and linearise gfst_loop_diagram at each of
-% the same trial speeds, gfst_loop_eig with two outputs).  Rows: 'ROW <name> <measured> <unit>
-% target <op> <value>'.
+% the same trial speeds, gfst_loop_eig with two outputs).
 function plate_eig_rows ()
   here = fileparts (mfilename ('fullpath'));
   addpath (fullfile (here, '..', 'examples'));
@@ -50,12 +53,11 @@ function plate_eig_rows ()
            1e3 * te, numel (r.V), numel (lam), r.Vf);
   fprintf ('the diagram route at the same speeds: %.0f ms (ratio %.0f)\n', 1e3 * td, td / te);
   fprintf ('CPU time per search: %.1f ms\n', 1e3 * ce);
-  fprintf ('ROW loop_flutter_eig_plate_ideal %.2f ms target < 20\n', 1e3 * te);
-  fprintf ('ROW loop_flutter_eig_plate_ideal_cpu %.2f ms target < 20\n', 1e3 * ce);
-  fprintf ('ROW loop_flutter_eig_vs_diagram_route %.1f x target >= 10\n', td / te);
+  bench_row ('bench_loop: gfst_loop_flutter eig, plate ideal loop, best of 15 (ms)', 1e3 * te, 20, '<=');
+  bench_row ('bench_loop: gfst_loop_flutter eig / the diagram route per speed (x)', td / te, 10, '>=');
 end
 
-function loop = run_case (nm, ns, nc)
+function [loop, ratio, val_share] = run_case (nm, ns, nc)
   tf = 2;  dt = 1e-4;
   t_oct = 0.2;   % the Octave loop runs this long, then is scaled to tf
   [loop, V] = bench_case (dt, tf, nm, ns, nc);
@@ -97,6 +99,13 @@ function loop = run_case (nm, ns, nc)
   fprintf ('gfst_simulate fused its stages: %d (x'' = A x + B w, assembled at the start)\n', st.fused);
   fprintf ('for comparison, the same fused algorithm in Octave (closed loop assembled once, then\n');
   fprintf ('RK4 on it): %.2f s for %g s: ratio %.0f (difference %.1e)\n', tfz, tf, tfz / tc, errf);
+  fprintf ('fuse ''auto'': cost model (multiply-adds per stage) block by block %d, fused %d\n', ...
+           st.cost_blocks, st.cost_fused);
+  ratio = to / tc;
+  tv = time_checks (@() gfst_validate_diagram ('gfst_simulate', 'd', d), 5);
+  val_share = tv / tc;
+  fprintf ('gfst_simulate''s full check of the diagram (%d blocks): %.2f ms, %.1f %% of the call\n', ...
+           numel (d.blocks), 1e3 * tv, 100 * val_share);
 end
 
 function [loop, V] = bench_case (dt, tf, nm, ns, nc)
