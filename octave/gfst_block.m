@@ -22,7 +22,7 @@ function d = gfst_block (d, name, type, varargin)
     gfst_usage ('gfst_block');
   end
   d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the new part is checked below
-  if ~(ischar (name) && isrow (name) && ischar (type) && isrow (type))   % one cheap test; the message:
+  if ~(ischar (name) && isrow (name) && ischar (type) && isrow (type) && all (type))   % one cheap test; the message:
     gfst_check (fn, 'name', name, 'string', 'nonempty');
     gfst_check (fn, 'type', type, 'string', 'nonempty');
   end

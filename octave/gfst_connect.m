@@ -16,7 +16,7 @@ function d = gfst_connect (d, from, to, varargin)
     gfst_usage ('gfst_connect');
   end
   d = gfst_validate_diagram (fn, 'd', d, 'shallow');   % the link and its blocks: below
-  if ~(ischar (from) && isrow (from) && ischar (to) && isrow (to))   % one cheap test; the message:
+  if ~(ischar (from) && isrow (from) && ischar (to) && isrow (to) && all (from) && all (to))   % one cheap test; the message:
     gfst_check (fn, 'from', from, 'string', 'nonempty');
     gfst_check (fn, 'to', to, 'string', 'nonempty');
   end
@@ -44,4 +44,5 @@ end
 
 %!error <to names no block 'q'> gfst_connect (gfst_block (gfst_diagram (), 'c', 'constant'), 'c', 'q.1')
 %!error <from must be a string> gfst_connect (gfst_diagram (), 3, 'a')
+%!error <from must not contain a NUL> gfst_connect (gfst_block (gfst_diagram (), 'c', 'constant'), ['c.y' char(0) 'z'], 'c.u')
 %!error <d must be a diagram> gfst_connect (1, 'a', 'b')
