@@ -112,6 +112,14 @@
 % V-g and V-f diagrams of a flutter solution from 'gfst_flutter_pk' or 'gfst_flutter_ss': damping 'g = 2 real(s)/abs(s)' (top) and frequency in Hz (bottom) against velocity, one line per mode, with the flutter point marked when there is one (circle), and the divergence speed (square) when it lies i...
 % @end table
 %
+% @strong{Flutter from the ground test's data (FRFs, identified modes)}
+% @table @code
+% @item gfst_flutter_frf
+% Flutter from a measured structural FRF matrix and the condensed aerodynamics, by the multivariable Nyquist criterion (ground flutter boundary prediction, no modal model).
+% @item gfst_plot_nyquist
+% Nyquist plot of the characteristic loci of 'gfst_flutter_frf' and its flutter margin.
+% @end table
+%
 % @strong{Point placement (sec. 4.2)}
 % @table @code
 % @item gfst_place_problem

@@ -29,6 +29,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_fe_spring',             1,  '{F.feb, [1 5], ''w'', 1000}'
     'gfst_flutter_pk',            1,  '{F.Mh, zeros(2), F.Kh, F.k, F.Q, F.V, 1, 1}'
     'gfst_flutter_ss',            1,  '{F.Mh, zeros(2), F.Kh, F.rfa, F.V, 1, 1}'
+    'gfst_flutter_frf',           1,  '{F.f_frf, F.H_frf, F.aero_frf, linspace(1.5, 3, 7), 1}'
     'gfst_force_frf',             1,  '{F.sys, [0 0.5 1.7 3.2 10]}'
     'gfst_frf_estimate',          2,  '{F.u_est, F.y_est, 100, ''nfft'', 64}'
     'gfst_frf_stepped_sine',      2,  '{F.u_st, F.y_st, 200, F.st}'
@@ -38,6 +39,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_modal',                 1,  '{diag([2 1 1]), [300 -100 0; -100 200 -100; 0 -100 100], 3, 0.02}'
     'gfst_modal_from_modes',      1,  '{[10 25], 0.02, [1 0.5; 0.3 -1; 0.1 0.2], [2 3]}'
     'gfst_plot_vg',               1,  '{F.fl}'
+    'gfst_plot_nyquist',          1,  '{F.frf}'
     'gfst_rfa',                   1,  '{F.k, F.Q, ''roger'', [-0.2; -0.9]}'
     'gfst_rfa_eval',              1,  '{F.rfa, [0 0.3 2]}'
     'gfst_rfa_ss',                1,  '{F.rfa, 80, 0.5, 1500}'
@@ -77,7 +79,8 @@ function [calls, F] = gfst_badinput_calls ()
   nan_ok = struct ('gfst_flutter_pk', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
                    'gfst_flutter_ss', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
                    'gfst_shaker', {{'out{1}.f_hz', 'out{1}.zeta'}}, ...
-                   'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff'}});
+                   'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff'}}, ...
+                   'gfst_flutter_frf', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.refine.residual'}});
   calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3), 'nan_ok', {{}});
   for i = 1:numel (calls)
     if isfield (nan_ok, calls(i).fn)
@@ -143,6 +146,15 @@ function F = fixtures ()
   F.V = linspace (0.5, 3, 11);
   F.rfa = gfst_rfa (F.k, F.Q, 'ms', 2);
   F.fl = gfst_flutter_pk (F.Mh, zeros (2), F.Kh, F.k, F.Q, F.V, 1, 1);
+  % its FRF (1 % stiffness-proportional damping) for the FRF route
+  F.f_frf = (0.004:0.004:0.3)';
+  F.H_frf = zeros (2, 2, numel (F.f_frf));
+  for j = 1:numel (F.f_frf)
+    w = 2*pi * F.f_frf(j);
+    F.H_frf(:,:,j) = inv (-w^2 * F.Mh + 0.01i*w * F.Kh + F.Kh);
+  end
+  F.aero_frf = struct ('Q', F.Q, 'k', F.k, 'b', 1);
+  F.frf = gfst_flutter_frf (F.f_frf, F.H_frf, F.aero_frf, linspace (1.5, 3, 7), 1);
   F.ss = struct ('A', -3, 'B', 2, 'C', 1, 'D', 0);
   n = 512;
   u = sin ((1:n)' * [0.3 0.71]) + cos ((1:n)' * [1.1 0.37]);
