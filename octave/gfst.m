@@ -118,6 +118,8 @@
 % Flutter from a measured structural FRF matrix and the condensed aerodynamics, by the multivariable Nyquist criterion (ground flutter boundary prediction, no modal model).
 % @item gfst_plot_nyquist
 % Nyquist plot of the characteristic loci of 'gfst_flutter_frf' and its flutter margin.
+% @item gfst_modal_from_test
+% Modal model from modes identified in a ground test at the measurement and excitation points, for p-k flutter with the condensed aerodynamic forces.
 % @end table
 %
 % @strong{Point placement (sec. 4.2)}

@@ -38,6 +38,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_linearize',             1,  '{F.dloop}'
     'gfst_modal',                 1,  '{diag([2 1 1]), [300 -100 0; -100 200 -100; 0 -100 100], 3, 0.02}'
     'gfst_modal_from_modes',      1,  '{[10 25], 0.02, [1 0.5; 0.3 -1; 0.1 0.2], [2 3]}'
+    'gfst_modal_from_test',       2,  '{[10 25], 0.02, [], ''residues'', cat(3, [1 0.5; 0.3 -1], [0.2 0.4; 0.1 0.2]), ''aero'', F.aero_frf}'
     'gfst_plot_vg',               1,  '{F.fl}'
     'gfst_plot_nyquist',          1,  '{F.frf}'
     'gfst_rfa',                   1,  '{F.k, F.Q, ''roger'', [-0.2; -0.9]}'
