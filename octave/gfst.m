@@ -120,6 +120,8 @@
 % Nyquist plot of the characteristic loci of 'gfst_flutter_frf' and its flutter margin.
 % @item gfst_modal_from_test
 % Modal model from modes identified in a ground test at the measurement and excitation points, for p-k flutter with the condensed aerodynamic forces.
+% @item gfst_flutter_frf_mc
+% Monte Carlo of the FRF flutter route ('gfst_flutter_frf') over the errors of a ground test: FRF noise, point positions and identified-mode errors.
 % @end table
 %
 % @strong{Point placement (sec. 4.2)}

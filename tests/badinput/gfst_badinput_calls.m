@@ -30,6 +30,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_flutter_pk',            1,  '{F.Mh, zeros(2), F.Kh, F.k, F.Q, F.V, 1, 1}'
     'gfst_flutter_ss',            1,  '{F.Mh, zeros(2), F.Kh, F.rfa, F.V, 1, 1}'
     'gfst_flutter_frf',           1,  '{F.f_frf, F.H_frf, F.aero_frf, linspace(1.5, 3, 7), 1}'
+    'gfst_flutter_frf_mc',        1,  '{F.f_frf, F.modes_frf, F.aero_frf, linspace(1.8, 2.6, 5), 1, 2, ''noise'', 0.01, ''parallel'', false}'
     'gfst_force_frf',             1,  '{F.sys, [0 0.5 1.7 3.2 10]}'
     'gfst_frf_estimate',          2,  '{F.u_est, F.y_est, 100, ''nfft'', 64}'
     'gfst_frf_stepped_sine',      2,  '{F.u_st, F.y_st, 200, F.st}'
@@ -81,7 +82,12 @@ function [calls, F] = gfst_badinput_calls ()
                    'gfst_flutter_ss', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
                    'gfst_shaker', {{'out{1}.f_hz', 'out{1}.zeta'}}, ...
                    'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff'}}, ...
-                   'gfst_flutter_frf', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.refine.residual'}});
+                   'gfst_flutter_frf', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.refine.residual'}}, ...
+                   'gfst_flutter_frf_mc', {{'out{1}.ref.Vf', 'out{1}.ref.ff', 'out{1}.Vf', 'out{1}.ff', ...
+                                            'out{1}.err_V', 'out{1}.err_f', ...
+                                            'out{1}.stats.err_V.mean', 'out{1}.stats.err_V.std', 'out{1}.stats.err_V.p05', 'out{1}.stats.err_V.p50', ...
+                                            'out{1}.stats.err_V.p95', 'out{1}.stats.err_V.maxabs', 'out{1}.stats.err_f.mean', 'out{1}.stats.err_f.std', ...
+                                            'out{1}.stats.err_f.p05', 'out{1}.stats.err_f.p50', 'out{1}.stats.err_f.p95', 'out{1}.stats.err_f.maxabs'}});
   calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3), 'nan_ok', {{}});
   for i = 1:numel (calls)
     if isfield (nan_ok, calls(i).fn)
@@ -156,6 +162,11 @@ function F = fixtures ()
   end
   F.aero_frf = struct ('Q', F.Q, 'k', F.k, 'b', 1);
   F.frf = gfst_flutter_frf (F.f_frf, F.H_frf, F.aero_frf, linspace (1.5, 3, 7), 1);
+  [Ph, L] = eig (F.Kh, F.Mh);
+  Ph = Ph ./ sqrt (diag (Ph' * F.Mh * Ph))';
+  F.modes_frf = struct ('freq_hz', sqrt (diag (L)) / (2*pi), 'zeta', 0.005, ...
+                        'shape', @(xy) interp1 ([1; 2], Ph, xy(:,1), 'linear', 'extrap'), ...
+                        'xy_meas', [1 0; 2 0], 'xy_exc', [1 0; 2 0]);
   F.ss = struct ('A', -3, 'B', 2, 'C', 1, 'D', 0);
   n = 512;
   u = sin ((1:n)' * [0.3 0.71]) + cos ((1:n)' * [1.1 0.37]);
