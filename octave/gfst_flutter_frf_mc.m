@@ -130,7 +130,7 @@ function [mc, h] = gfst_flutter_frf_mc (f, modes, aero, V, rho, n, varargin)
   if nargout > 1
     h = figure ('visible', 'off');
     fs = 7;
-    names = {'err_V', 'flutter speed'; 'err_f', 'flutter frequency'};
+    names = {'err_V', 'flutter speed error'; 'err_f', 'flutter frequency error'};
     for j = 1:2
       subplot (2, 1, j);
       e = 100 * mc.(names{j,1});
@@ -139,7 +139,7 @@ function [mc, h] = gfst_flutter_frf_mc (f, modes, aero, V, rho, n, varargin)
         hist (e, max (5, min (30, round (sqrt (numel (e))))));
       end
       s = mc.stats.(names{j,1});
-      title (sprintf ('%s error, %d samples: mean %.3g %%, std %.3g %%, 5-95 %% [%.3g, %.3g] %%', ...
+      title (sprintf ('%s (%d samples): mean %.3g %%, std %.3g %%, 5-95 %% [%.3g, %.3g] %%', ...
                       names{j,2}, numel (e), 100 * [s.mean, s.std, s.p05, s.p95]), 'fontsize', fs);
       xlabel ('error (%)', 'fontsize', fs);
       ylabel ('samples', 'fontsize', fs);

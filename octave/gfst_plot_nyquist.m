@@ -66,7 +66,7 @@ function h = gfst_plot_nyquist (res, varargin)
     clf (h);
   end
   fs = 7;
-  subplot (2, 1, 1);
+  subplot (3, 1, [1 2]);
   hold on;
   names = {};
   lines = [];
@@ -89,14 +89,14 @@ function h = gfst_plot_nyquist (res, varargin)
   xlabel ('Re \lambda', 'fontsize', fs);
   ylabel ('Im \lambda', 'fontsize', fs);
   title ('characteristic loci of q_\infty Q_{em} H; critical point 1', 'fontsize', fs);
-  subplot (2, 1, 2);
+  subplot (3, 1, 3);
   plot (res.V, res.margin, 'b-', 'linewidth', 1.5);
   hold on;
   if ~isnan (res.Vf)
     plot (res.Vf, 0, 'ko', 'markersize', 8);
-    ttl = sprintf ('flutter margin; flutter at V = %.4g, f = %.4g Hz', res.Vf, res.ff);
+    ttl = sprintf ('margin; flutter at V = %.4g, f = %.4g Hz', res.Vf, res.ff);
   else
-    ttl = 'flutter margin; no flutter in the range';
+    ttl = 'margin; no flutter in the range';
   end
   hold off;
   grid on;
