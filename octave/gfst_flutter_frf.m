@@ -37,13 +37,16 @@
 % Frequency refinement: H is interpolated in f by a not-a-knot cubic spline per element,
 % and Q_em in k by one (as @code{gfst_flutter_pk} does) or, with the option @code{'rfa'},
 % evaluated from the rational approximation (@code{gfst_rfa_eval}, as the GFST loop uses
-% it); @code{res.interp} says which.  At each speed, d is evaluated on the measured
+% it); @code{res.interp} says which.  Where k = w b / V exceeds max(aero.k) (high f, low V)
+% the splines extrapolate: tabulate k up to 2 pi f(end) b / V(1).  At each speed, d is evaluated on the measured
 % frequencies and, where its phase changes by more than @code{'max_phase'} between two
 % of them, at midpoints, halving up to @code{'max_level'} times.  The flutter speed is
 % bracketed by the lowest speed interval where the count turns from 0 to positive; then
 % Newton's method (finite-difference Jacobian) solves @code{d(w, V) = 0} for w and V
 % (two real equations), from the point of least margin, to a relative step of
-% @code{'tol'}; where it fails, bisection on the count.  The flutter frequency must lie
+% @code{'tol'}; where it fails (or with @code{'refine', 'bisection'}), bisection on the
+% count to @code{'tol'}, the frequency then that of the least margin (to the resolution
+% of the refined frequencies).  The flutter frequency must lie
 % inside the band (otherwise a gfst:outOfRange error).
 %
 % Options: @code{'rfa'} an RFA struct of the same condensed forces ([]: splines in k);
@@ -75,7 +78,7 @@ function res = gfst_flutter_frf (f, H, aero, V, rho, varargin)
   if nargin < 5
     gfst_usage (fn);
   end
-  o = gfst_opts (fn, struct ('rfa', [], 'tol', 1e-12, 'max_phase', pi/6, 'max_level', 12, ...
+  o = gfst_opts (fn, struct ('rfa', [], 'refine', 'newton', 'tol', 1e-12, 'max_phase', pi/6, 'max_level', 12, ...
                              'xy_meas', [], 'xy_exc', [], 'point_tol', 1e-3), varargin);
   f = gfst_check (fn, 'f', f, 'real', 'finite', 'vector', 'positive', 'increasing');
   f = f(:);
@@ -106,6 +109,9 @@ function res = gfst_flutter_frf (f, H, aero, V, rho, varargin)
   V = gfst_check (fn, 'V', V, 'real', 'finite', 'vector', 'nonempty', 'positive', 'increasing');
   V = V(:).';
   rho = gfst_check (fn, 'rho', rho, 'real', 'finite', 'scalar', 'positive');
+  if ~(ischar (o.refine) && any (strcmp (o.refine, {'newton', 'bisection'})))
+    error ('gfst:badValue', '%s: refine must be ''newton'' or ''bisection''', fn);
+  end
   o.tol = gfst_check (fn, 'tol', o.tol, 'real', 'finite', 'scalar', 'positive');
   o.max_phase = gfst_check (fn, 'max_phase', o.max_phase, 'real', 'finite', 'scalar', 'positive');
   if o.max_phase >= pi
@@ -171,7 +177,10 @@ function res = gfst_flutter_frf (f, H, aero, V, rho, varargin)
   Vb = V(i+1);
   t = res.margin(i) / (res.margin(i) + res.margin(i+1));
   x0 = [2*pi * (res.margin_f(i) + t * (res.margin_f(i+1) - res.margin_f(i))); Va + t * (Vb - Va)];
-  [x, ok, it, r] = newton (ev, x0, [Va Vb], 2*pi * [f(1) f(end)], o.tol);
+  ok = false;
+  if strcmp (o.refine, 'newton')
+    [x, ok, it, r] = newton (ev, x0, [Va Vb], 2*pi * [f(1) f(end)], o.tol);
+  end
   if ok
     res.refine = struct ('method', 'newton', 'iterations', it, 'residual', r);
   else
@@ -351,6 +360,14 @@ end
 %! end
 
 %!test
+%! % bisection on the count finds the same speed
+%! r0 = gfst_flutter_frf (f, H, aero, 1.5:0.1:3, rho);
+%! r = gfst_flutter_frf (f, H, aero, 1.5:0.1:3, rho, 'refine', 'bisection');
+%! assert (r.refine.method, 'bisection');
+%! assert (r.Vf, r0.Vf, 1e-9 * r0.Vf);
+%! assert (r.ff, r0.ff, 1e-3);
+
+%!test
 %! % the RFA route: Q_em(ik) from a rational approximation of the same forces
 %! rfa = gfst_rfa (k, Q, 'roger', [-0.2 -0.8]);
 %! r = gfst_flutter_frf (f, H, aero, 1.5:0.1:3, rho, 'rfa', rfa);
@@ -366,4 +383,5 @@ end
 %!error <f must cover the flutter band> gfst_flutter_frf (f(1:95), H(:,:,1:95), aero, 1.5:0.1:3, rho)
 %!error <H from the wrong points> gfst_flutter_frf (f, H, setfield (aero, 'xy_meas', [0 0; 1 0]), 1:3, 1, 'xy_meas', [0 0; 0.9 0])
 %!error <rfa must be n_exc x n_meas> gfst_flutter_frf (f, H, aero, 1:3, 1, 'rfa', gfst_rfa (k, Q(1,:,:), 'roger', -0.2))
+%!error <refine must be> gfst_flutter_frf (f, H, aero, 1:3, 1, 'refine', 'x')
 %!error <max_phase must be less than pi> gfst_flutter_frf (f, H, aero, 1:3, 1, 'max_phase', 4)
