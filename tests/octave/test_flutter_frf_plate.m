@@ -16,7 +16,7 @@ end
 %! [~, cond] = gfst_condensed_aero (L.aero, L.P.mach, L.k, L.P.b, L.fe.nodes(nm, 1:2), ...
 %!                                  L.fe.nodes(ne, 1:2), 'sym', L.P.sym);
 %! f = (1:0.1:60)';                      % the band of the paper's stepped sine
-%! V = 300:20:800;
+%! V = 400:25:700;
 %! Pm = L.mdl.Phi(L.meas, :);
 %! Pe = L.mdl.Phi(L.exc, :);
 %! Hs = zeros (numel (L.meas), numel (L.exc), numel (f));
