@@ -37,19 +37,21 @@
 % Frequency refinement: H is interpolated in f by a not-a-knot cubic spline per element,
 % and Q_em in k by one (as @code{gfst_flutter_pk} does) or, with the option @code{'rfa'},
 % evaluated from the rational approximation (@code{gfst_rfa_eval}, as the GFST loop uses
-% it); @code{res.interp} says which.  Where k = w b / V exceeds max(aero.k) (high f, low V)
-% the splines extrapolate: tabulate k up to 2 pi f(end) b / V(1).  At each speed, d is evaluated on the measured
-% frequencies and, where its phase changes by more than @code{'max_phase'} between two
-% of them, at midpoints, halving up to @code{'max_level'} times.  The flutter speed is
+% it); @code{res.interp} says which.  Where k = w b / V exceeds max(aero.k) (high f,
+% low V) the splines extrapolate: tabulate k up to 2 pi f(end) b / V(1).  At each speed,
+% d is evaluated on the measured frequencies and, where its phase changes by more than
+% @code{'max_phase'} between two of them, at midpoints, halving up to @code{'max_level'}
+% times.  The flutter speed is
 % bracketed by the lowest speed interval where the count turns from 0 to positive; then
 % Newton's method (finite-difference Jacobian) solves @code{d(w, V) = 0} for w and V
 % (two real equations), from the point of least margin, to a relative step of
 % @code{'tol'}; where it fails (or with @code{'refine', 'bisection'}), bisection on the
 % count to @code{'tol'}, the frequency then that of the least margin (to the resolution
-% of the refined frequencies).  The flutter frequency must lie
-% inside the band (otherwise a gfst:outOfRange error).
+% of the refined frequencies).  The flutter frequency must lie inside the band
+% (otherwise a gfst:outOfRange error).
 %
 % Options: @code{'rfa'} an RFA struct of the same condensed forces ([]: splines in k);
+% @code{'refine'} ['newton'] or 'bisection';
 % @code{'tol'} [1e-12]; @code{'max_phase'} [pi/6]; @code{'max_level'} [12];
 % @code{'xy_meas'}, @code{'xy_exc'}: the points (n x 2) where H was measured, checked
 % against fields @code{xy_meas}, @code{xy_exc} of @var{aero} when it has them (to
@@ -58,11 +60,11 @@
 % Fields of @var{res}: @code{V} (row), @code{f} (column, the band), @code{qinf};
 % @code{Vf}, @code{ff} (Hz; NaN if no flutter in the range; also when the count is
 % positive already at V(1)); @code{count} (unstable root pairs at each V),
-% @code{winding}, @code{closure}; @code{margin} (smallest distance of the loci to 1 at each V, over the
-% refined frequencies) and @code{margin_f} (where, Hz); @code{loci} (n_exc x nf x nV,
-% eigenvalues of L on the measured frequencies, in the order of @code{eig};
-% @code{gfst_plot_nyquist} orders them into curves); @code{interp} ('spline' or 'rfa'); @code{refine} (struct:
-% @code{method} 'newton' or 'bisection', @code{iterations}, @code{residual} |d| at the
+% @code{winding}, @code{closure}; @code{margin} (smallest distance of the loci to 1 at
+% each V, over the refined frequencies) and @code{margin_f} (where, Hz); @code{loci}
+% (n_exc x nf x nV, eigenvalues of L on the measured frequencies, in the order of
+% @code{eig}; @code{gfst_plot_nyquist} orders them into curves); @code{interp}
+% ('spline' or 'rfa'); @code{refine} (struct: @code{method} 'newton' or 'bisection', @code{iterations}, @code{residual} |d| at the
 % flutter point); @code{assumptions} (a sentence).
 %
 % Example (condensed forces @var{cond} of @code{gfst_condensed_aero}, measured @var{H} at @var{f}):
