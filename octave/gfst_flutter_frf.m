@@ -64,8 +64,8 @@
 % each V, over the refined frequencies) and @code{margin_f} (where, Hz); @code{loci}
 % (n_exc x nf x nV, eigenvalues of L on the measured frequencies, in the order of
 % @code{eig}; @code{gfst_plot_nyquist} orders them into curves); @code{interp}
-% ('spline' or 'rfa'); @code{refine} (struct: @code{method} 'newton' or 'bisection', @code{iterations}, @code{residual} |d| at the
-% flutter point); @code{assumptions} (a sentence).
+% ('spline' or 'rfa'); @code{refine} (struct: @code{method} 'newton' or 'bisection',
+% @code{iterations}, @code{residual} |d| at the flutter point); @code{assumptions} (a sentence).
 %
 % Example (condensed forces @var{cond} of @code{gfst_condensed_aero}, measured @var{H} at @var{f}):
 % @example
