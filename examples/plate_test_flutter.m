@@ -13,8 +13,9 @@
 % Measured (3 min, most of it the virtual test and the Monte Carlo): the exact FRF gives
 % the ideal loop's 562.62 m/s, 50.253 Hz to 1e-11; the stepped sine +0.11 % in V and
 % -0.05 % in f; the identified modes (2) +0.08 %, -0.03 %; theory -0.46 % (the
-% condensation's error); Monte Carlo over 40 samples: V error std 0.78 %, 5-95 %
-% [-1.0, 1.3] %.
+% condensation's error); Monte Carlo over 40 samples of 1 mm point errors and 1 %
+% noise: V error mean 0.11 %, std 0.78 %, 5-95 % [-1.0, 1.3] %; over 20 samples of
+% 0.5 % frequency and 10 % damping errors: std 0.82 %, at most 1.65 %.
 addpath ('../octave');
 
 % ---- assumed values (all in one place) --------------------------------------------
@@ -117,8 +118,8 @@ close (h);
 s = mc.stats;
 fprintf (['Monte Carlo (%d samples, %g mm points, %g %% noise, %.0f s; reference: the error-free H,', ...
           ' %.2f m/s): flutter speed error mean %.3f %%, std %.3f %%, 5-95 %% [%.3f, %.3f] %%;', ...
-          ' frequency std %.3f %%; %d without flutter\n'], nmc, 1e3 * mc_pos, 100 * mc_noise, t_mc, mc.ref.Vf, ... 100 * [s.err_V.mean, s.err_V.std, s.err_V.p05, s.err_V.p95], ...
-         100 * s.err_f.std, mc.failed);
+          ' frequency std %.3f %%; %d without flutter\n'], nmc, 1e3 * mc_pos, 100 * mc_noise, t_mc, mc.ref.Vf, ...
+         100 * [s.err_V.mean, s.err_V.std, s.err_V.p05, s.err_V.p95], 100 * s.err_f.std, mc.failed);
 % and over identified-mode errors alone (the modal H of perturbed modes)
 mcm = gfst_flutter_frf_mc (f, modes, cond, Vmc, rho, nmc_modes, 'freq_std', mc_freq, 'zeta_std', mc_zeta, ...
                            'rfa', L.rfa, 'seed', 2);
