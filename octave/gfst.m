@@ -112,6 +112,18 @@
 % V-g and V-f diagrams of a flutter solution from 'gfst_flutter_pk' or 'gfst_flutter_ss': damping 'g = 2 real(s)/abs(s)' (top) and frequency in Hz (bottom) against velocity, one line per mode, with the flutter point marked when there is one (circle), and the divergence speed (square) when it lies i...
 % @end table
 %
+% @strong{Flutter from the ground test's data (FRFs, identified modes)}
+% @table @code
+% @item gfst_flutter_frf
+% Flutter from a measured structural FRF matrix and the condensed aerodynamics, by the multivariable Nyquist criterion (ground flutter boundary prediction, no modal model).
+% @item gfst_plot_nyquist
+% Nyquist plot of the characteristic loci of 'gfst_flutter_frf' and its flutter margin.
+% @item gfst_modal_from_test
+% Modal model from modes identified in a ground test at the measurement and excitation points, for p-k flutter with the condensed aerodynamic forces.
+% @item gfst_flutter_frf_mc
+% Monte Carlo of the FRF flutter route ('gfst_flutter_frf') over the errors of a ground test: FRF noise, point positions and identified-mode errors.
+% @end table
+%
 % @strong{Point placement (sec. 4.2)}
 % @table @code
 % @item gfst_place_problem
