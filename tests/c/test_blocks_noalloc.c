@@ -241,9 +241,9 @@ static void test_fuse_auto_sparse(void **state)
     gfst_diagram *d = gfst_diagram_new();
     OK(gfst_diagram_add_block(d, "u", "step", NULL));
     double num = 1.0, den[2] = {1.0, 1.0};
-    char prev[8] = "u";
+    char prev[16] = "u";
     for (int i = 1; i <= 6; i++) {
-        char nm[8];
+        char nm[16];
         snprintf(nm, sizeof nm, "lag%d", i);
         OK(gfst_diagram_add_block(d, nm, "transfer_function", NULL));
         setv(d, nm, "num", 1, 1, &num);
