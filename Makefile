@@ -25,6 +25,8 @@ MEX_HDR  := mex/gfst_mex.h
 TEST_SRC := $(sort $(wildcard tests/c/test_*.c))
 TEST_BIN := $(patsubst tests/c/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 TEST_UTIL := $(wildcard tests/c/testutil.c)
+# the public headers compiled and called from C++ (run with the C tests)
+CXX_TEST := $(BUILD)/tests/test_cxx_headers
 
 EXC_SRC  := $(sort $(wildcard examples/c/*.c))
 EXC_BIN  := $(patsubst examples/c/%.c,$(BUILD)/examples/%,$(EXC_SRC))
@@ -51,7 +53,7 @@ all: lib mex tests examples-c $(BENCH_BIN)
 
 lib: $(LIB) $(SOLIB)
 mex: $(MEX_OUT)
-tests: $(TEST_BIN)
+tests: $(TEST_BIN) $(CXX_TEST)
 examples-c: $(EXC_BIN)
 
 $(BUILD)/obj/%.o: %.c $(HDR)
@@ -82,6 +84,10 @@ $(BUILD)/tests/%: tests/c/%.c $(TEST_UTIL) $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -Itests/c -o $@ $< $(TEST_UTIL) $(LIB) -lcmocka $(LDLIBS_GFST)
 
+$(CXX_TEST): tests/cxx/test_cxx_headers.cpp $(LIB) $(HDR)
+	@mkdir -p $(dir $@)
+	$(CXX) -std=c++11 -pedantic -Wall -Wextra -Werror $(OPT) -Iinclude -o $@ $< $(LIB) $(LDLIBS_GFST)
+
 # C benchmark programs (bench/*.c), run from their bench/bench_*.m by make bench
 $(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
@@ -111,8 +117,8 @@ check-c: tests
 check-octave: lib mex
 	sh scripts/check.sh octave
 
-# make install into a temporary prefix, then build and run examples/c/closed_loop.c
-# through pkg-config, against the shared and (alone in another prefix) the static library.
+# make install into a temporary prefix, then build and run both examples/c programs
+# through pkg-config: gfst.pc with an rpath (libgfst.so), gfst-static.pc (libgfst.a).
 check-install: lib
 	sh scripts/check.sh install
 
@@ -147,7 +153,8 @@ bench: need-deps
 	$(MAKE) all
 	cd bench && $(OCTAVE) --no-gui --norc --no-history run_benchmarks.m
 
-# install libgfst (shared with soname, static), its headers and gfst.pc; DESTDIR for staging
+# install libgfst (shared with soname, static), its headers, gfst.pc (libgfst.so) and
+# gfst-static.pc (libgfst.a); DESTDIR for staging
 install: lib
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR)/gfst $(DESTDIR)$(PCDIR)
 	install -m 644 $(LIB) $(DESTDIR)$(LIBDIR)/libgfst.a
@@ -155,18 +162,20 @@ install: lib
 	ln -sf libgfst.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libgfst.so.$(SOMAJOR)
 	ln -sf libgfst.so.$(SOMAJOR) $(DESTDIR)$(LIBDIR)/libgfst.so
 	install -m 644 include/gfst/*.h $(DESTDIR)$(INCLUDEDIR)/gfst/
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
-	  -e 's|@VERSION@|$(VERSION)|' scripts/gfst.pc.in > $(DESTDIR)$(PCDIR)/gfst.pc
+	for pc in gfst gfst-static; do \
+	  sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
+	    -e 's|@VERSION@|$(VERSION)|' scripts/$$pc.pc.in > $(DESTDIR)$(PCDIR)/$$pc.pc; done
 	@if [ -z "$(DESTDIR)" ] && [ "$$(id -u)" -eq 0 ] && [ "$(PREFIX)" = /usr/local ]; then ldconfig; fi
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libgfst.a $(DESTDIR)$(LIBDIR)/libgfst.so $(DESTDIR)$(LIBDIR)/libgfst.so.$(SOMAJOR) \
-	  $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION) $(DESTDIR)$(PCDIR)/gfst.pc
+	  $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION) $(DESTDIR)$(PCDIR)/gfst.pc $(DESTDIR)$(PCDIR)/gfst-static.pc
 	rm -f $(addprefix $(DESTDIR)$(INCLUDEDIR)/gfst/,$(notdir $(wildcard include/gfst/*.h)))
 	-rmdir $(DESTDIR)$(INCLUDEDIR)/gfst 2>/dev/null
 
 # the Octave package gfst-VERSION.tar.gz: inst/ the functions, src/ libgfst and the MEX
-# gateways with scripts/pkg-src.mk as src/Makefile (pkg install builds them)
+# gateways with scripts/pkg-src.mk as src/Makefile (pkg install builds them), doc/examples
+# the examples with their private helpers (pkg install copies doc/ into the package)
 PKGDIR := $(BUILD)/dist/gfst-$(VERSION)
 dist:
 	rm -rf $(BUILD)/dist
@@ -175,6 +184,10 @@ dist:
 	cp octave/*.m $(PKGDIR)/inst/
 	cp octave/private/*.m $(PKGDIR)/inst/private/
 	mkdir -p $(PKGDIR)/inst/testdata && cp -r tests/data/uff $(PKGDIR)/inst/testdata/
+	mkdir -p $(PKGDIR)/doc/examples/private $(PKGDIR)/doc/examples/c
+	cp examples/*.m $(PKGDIR)/doc/examples/
+	cp examples/private/*.m $(PKGDIR)/doc/examples/private/
+	cp examples/c/*.c $(PKGDIR)/doc/examples/c/
 	cp src/*.c src/*.h $(PKGDIR)/src/lib/
 	cp blocks/*.c blocks/*.h $(PKGDIR)/src/blocks/
 	cp include/gfst/*.h $(PKGDIR)/src/include/gfst/

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 /* ---------------------------------------------------------------- helpers */
 
@@ -40,6 +41,7 @@ const gfst_param *gfst_block_param(const gfst_block *b, const char *name)
 gfst_status gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *cols,
                                  const double **val, gfst_err *err)
 {
+    GFST_NONNULL(err, b, name, rows, cols, val);
     const gfst_param *p = gfst_block_param(b, name);
     *rows = 0;
     *cols = 0;
@@ -57,6 +59,7 @@ gfst_status gfst_block_param_num(const gfst_block *b, const char *name, int *row
 gfst_status gfst_block_param_scalar(const gfst_block *b, const char *name, double def, double *v,
                                     gfst_err *err)
 {
+    GFST_NONNULL(err, b, name, v);
     int r, c;
     const double *x;
     int rc = gfst_block_param_num(b, name, &r, &c, &x, err);
@@ -125,6 +128,7 @@ static void free_ports(gfst_block *b)
 
 gfst_status gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err)
 {
+    GFST_NONNULL(err, b);
     free_ports(b);
     if (nin < 0 || nout < 0)
         return gfst_block_fail(b, err, GFST_EARG, "", "negative port count");
@@ -311,6 +315,7 @@ static gfst_status param_slot(gfst_diagram *d, const char *block, const char *pa
 gfst_status gfst_diagram_set_param(gfst_diagram *d, const char *block, const char *param, int rows,
                                    int cols, const double *val, gfst_err *err)
 {
+    GFST_NONNULL(err, d, block);
     if (rows < 0 || cols < 0 || (rows * cols > 0 && !val))
         return gfst_fail(err, GFST_EARG, param ? param : "", "bad parameter size");
     for (long i = 0; i < (long)rows * cols; i++)
@@ -339,6 +344,7 @@ gfst_status gfst_diagram_set_param(gfst_diagram *d, const char *block, const cha
 gfst_status gfst_diagram_set_param_str(gfst_diagram *d, const char *block, const char *param,
                                        const char *str, gfst_err *err)
 {
+    GFST_NONNULL(err, d, block, param);
     gfst_param *p;
     int rc = param_slot(d, block, param, &p, err);
     if (rc)
@@ -1003,6 +1009,7 @@ gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err)
 gfst_status gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, const gfst_sim_opts *opts,
                                   gfst_err *err)
 {
+    GFST_NONNULL(err, d);
     double t0 = opts ? opts->t0 : 0.0;
     if (!isfinite(tfinal) || !(tfinal >= t0))
         return gfst_fail(err, GFST_EARG, "tfinal", "tfinal must be finite and not before t0");
@@ -1043,6 +1050,7 @@ const gfst_block *gfst_diagram_block(const gfst_diagram *d, int i)
 gfst_status gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w, const double **val,
                                 gfst_err *err)
 {
+    GFST_NONNULL(err, port, w, val);
     if (!d || !d->sig)
         return gfst_fail(err, GFST_ESTATE, "d", "the diagram has not been started");
     int bi, pi;
@@ -1057,6 +1065,7 @@ gfst_status gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w,
 gfst_status gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n, int *w,
                              int *decimation, const double **data, gfst_err *err)
 {
+    GFST_NONNULL(err, n, w, decimation, data);
     int i = d ? find_block(d, logger ? logger : "") : -1;
     if (i < 0)
         return gfst_fail(err, GFST_ENOTFOUND, "logger", "no block named '%.40s'", logger ? logger : "");

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 /* x' (or x[k+1]) = A x + B u, y = C x + D u, stored as M = [A B; C D] so one
  * gather of z = [x; u] serves both products.  Sparse M (companion forms,
@@ -99,6 +100,7 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
                               const double *B, const double *C, const double *D,
                               const double *x0, int discrete, gfst_err *err)
 {
+    GFST_NONNULL(err, b);
     if (nx < 0 || nu < 0 || ny < 0)
         return gfst_block_fail(b, err, GFST_ESIZE, "", "negative state-space dimension");
     if (b->data) {
@@ -208,6 +210,7 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
 
 gfst_status gfst_block_ss_init(gfst_block *b, gfst_err *err)
 {
+    GFST_NONNULL(err, b);
     (void)err;
     ss_core *s = b->data;
     double *x = s->discrete ? b->xd : b->x;
@@ -312,6 +315,7 @@ void gfst_block_ss_update(gfst_block *b, double t)
 gfst_status gfst_block_ss_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
                                    gfst_err *err)
 {
+    GFST_NONNULL(err, b);
     ss_core *s = b->data;
     if (s->discrete)
         return gfst_block_fail(b, err, GFST_EUNSUP, "",
@@ -425,6 +429,7 @@ static int strip(int n, const double *p, const double **out)
 gfst_status gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
                             double *A, double *B, double *C, double *D, gfst_err *err)
 {
+    GFST_NONNULL(err, num, den, order, D);
     const double *a, *bn;
     int na = strip(nden, den, &a), nb = strip(nnum, num, &bn);
     if (na == 0)

@@ -241,7 +241,12 @@ gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *
                                    const char *const *outputs, gfst_lin *lin, gfst_err *err)
 {
     if (!d || !lin)
-        return gfst_fail(err, GFST_EARG, "d", "no diagram");
+        return gfst_fail(err, GFST_EARG, !d ? "d" : "lin", "gfst_diagram_linearize: %s must not be NULL",
+                         !d ? "d" : "lin");
+    if ((nin > 0 && !inputs) || (nout > 0 && !outputs))
+        return gfst_fail(err, GFST_EARG, nin > 0 && !inputs ? "inputs" : "outputs",
+                         "gfst_diagram_linearize: %s must not be NULL when its count is positive",
+                         nin > 0 && !inputs ? "inputs" : "outputs");
     memset(lin, 0, sizeof *lin);
     double dt = d->dt > 0.0 ? d->dt : 1.0;
     int rc = gfst_diagram_compile(d, dt, 0, 1, err);

@@ -4,7 +4,7 @@
 % f_er / u_c (Figures 8 and 9) to ../out/.  Run from examples/: octave-cli --no-history beam_two_shakers.m
 
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
-addpath (fullfile (fileparts (mfilename ('fullpath')), '..', 'octave'));
+example_path ();   % ../octave, or the installed package
 outdir = fullfile (fileparts (fileparts (mfilename ('fullpath'))), 'out');
 
 % ---- assumed values (the paper gives no positions; these are ours) ---------------

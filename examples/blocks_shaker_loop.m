@@ -3,7 +3,7 @@
 % structure are logged.  Checks the time-domain engine against the force FRF
 % (steady sine amplitude and phase vs gfst_force_frf), reads the coupled poles
 % from gfst_linearize, and plots a chirp response to ../out/blocks_shaker_chirp.png.
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 
 % ---- assumed values (one place)
 freq_hz = [6.1 14.3 25.7];            % structural modes

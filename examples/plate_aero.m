@@ -3,7 +3,7 @@
 % forces Q(k), and the condensed force matrix Qem(k) from measured displacements to
 % shaker forces.  Run from examples/:  octave-cli --no-history plate_aero.m
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 
 % ---- Assumed values: all in paper_plate.m (the paper's mesh, Mach number and point
 % positions are not given) ---------------------------------------------------------------

@@ -31,7 +31,7 @@ order2 = 2;
 orders = 2:8;               % fits of several orders, all below the plant's 19 states
 % -----------------------------------------------------------------------------------
 
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 warning ('off', 'Octave:gnuplot-graphics');
 set (0, 'defaultaxesfontsize', 8, 'defaulttextfontsize', 8);
 outdir = '../out';

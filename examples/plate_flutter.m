@@ -4,7 +4,7 @@
 % space (Eq. 32-33) over V, with V-g and V-f diagrams.
 % Run from examples/:  octave-cli --no-history plate_flutter.m
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 
 % ---- Assumed values: the plate, mesh, Mach number and air density are in paper_plate.m
 % (the paper gives neither air density nor Mach number); these are this example's own.

@@ -13,7 +13,7 @@
 % paper_plate.m.  'none': no flutter from 150 to 900 m/s.  Writes ../out/plate_placement.png.
 % Run from examples/:  octave-cli plate_placement.m
 warning ('off', 'Octave:gnuplot-graphics');
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 
 P = paper_plate ();
 % ---- this example's own settings ------------------------------------------------------

@@ -3,7 +3,7 @@
 % and the force FRFs G11, G22, G33, G32 from amplifier voltage to measured force.
 % Run from examples/:  octave-cli --no-history plate_three_shakers.m
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 
 % ---- Assumed values: all in paper_plate.m (the paper's Figure 10/11 and Table 3 are
 % not available) ---------------------------------------------------------------------

@@ -16,7 +16,7 @@ snr_db = [30 40];           % sensor noise below the oscillation's power
 n_transient = 4;            % samples of release transient (hand contact)
 % -----------------------------------------------------------------------------------
 
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 warning ('off', 'Octave:gnuplot-graphics');
 t = (0:1/fs:T)';
 

@@ -7,7 +7,7 @@
 % Run from examples/: octave-cli --no-history teaching_sdof.m  (plots to ../out/)
 
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
-addpath (fullfile (fileparts (mfilename ('fullpath')), '..', 'octave'));
+example_path ();   % ../octave, or the installed package
 outdir = fullfile (fileparts (fileparts (mfilename ('fullpath'))), 'out');
 
 % ---- values ------------------------------------------------------------------------

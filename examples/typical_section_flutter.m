@@ -4,7 +4,7 @@
 % state) and the flutter of their state spaces.  Run from examples/:
 %   octave-cli --no-history typical_section_flutter.m
 % Results are non-dimensional: b = 1, w_theta = 1, rho = 1, so V = U / (b w_theta).
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 
 % ---- assumed values (all in one place) --------------------------------------------
 a     = -1/5;     % elastic axis, semi-chords behind mid-chord

@@ -40,7 +40,7 @@ plate.duration = [1 3]; plate.amplitude = [0.1 0.3];   % s, V (paper)
 plate.settle = 0.5;                                % fraction of each step skipped (assumed)
 % -----------------------------------------------------------------------------------
 
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 warning ('off', 'Octave:gnuplot-graphics');
 set (0, 'defaultaxesfontsize', 8, 'defaulttextfontsize', 8);
 outdir = '../out';

@@ -1,7 +1,7 @@
 #!/bin/sh
 # The Octave package: pkg install TARBALL into a temporary prefix (with its own package
 # list), then in a fresh octave-cli pkg load gfst, check help gfst and the version, and
-# run pkg test gfst (every test block of the installed functions, with control loaded).
+# run examples/quick_start.m from the installed doc/examples and pkg test gfst (every test block of the installed functions, with control loaded).
 # First checks INDEX and octave/gfst.m against octave/gfst_*.m, and the error ids.
 set -e
 tarball=$1
@@ -27,6 +27,13 @@ printf ('gfst %s loaded from %s\n', d{1}.version, fileparts (which ('gfst_sscs')
 assert (strcmp (gfst (), d{1}.version));
 assert (~isempty (strfind (evalc ('help gfst'), 'gfst_flutter_pk')));
 assert (~isempty (strfind (which ('gfst_sscs'), [filesep 'pkgs' filesep])));
+% the examples ship in doc/examples with their private helpers; the quick start runs there
+l = pkg ('list', 'gfst');
+ex = fullfile (l{1}.dir, 'doc', 'examples');
+assert (exist (fullfile (ex, 'private', 'example_path.m'), 'file') == 2);
+assert (exist (fullfile (ex, 'c', 'gfst_rt_loop.c'), 'file') == 2);
+run (fullfile (ex, 'quick_start.m'));
+assert (abs (rc.Vf / ri.Vf - 1) < 0.01);
 pkg test gfst
 EOS
 $OCTAVE --no-gui --norc --no-history --eval "$setup source ('smoke.m')" > smoke.log 2>&1 || {

@@ -14,6 +14,7 @@
 
 #include "blas_threads_internal.h"
 #include "gfst/la.h"
+#include "nonnull_internal.h"
 
 #define IDX(i, j, ld) ((size_t)(i) + (size_t)(ld) * (size_t)(j))
 
@@ -1211,6 +1212,7 @@ gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double
                         const gfst_tf_opts *opts, double complex *poles, double complex *res,
                         double *D, gfst_tf_stats *stats, gfst_err *err)
 {
+    GFST_NONNULL(err, f_hz, H, poles, res, D);
     gfst_tf_opts o = opts ? *opts : gfst_tf_opts_default();
     int rc = check_fit_args(no, ni, nf, f_hz, H, W, order, &o, err);
     if (rc)
@@ -1302,6 +1304,10 @@ gfst_status gfst_tf_eval(int no, int ni, int order, const double complex *poles,
                          const double complex *res, const double *D, int nf, const double *f_hz,
                          double complex *H, gfst_err *err)
 {
+    GFST_NONNULL_IF(order > 0, err, poles, res);
+    GFST_NONNULL_IF(no > 0 && ni > 0, err, D);
+    GFST_NONNULL_IF(nf > 0, err, f_hz);
+    GFST_NONNULL_IF(nf > 0 && no > 0 && ni > 0, err, H);
     if (no < 1 || ni < 1 || order < 0 || nf < 0)
         return gfst_fail(err, GFST_ESIZE, "fit", "the fit must have outputs, inputs and order >= 0");
     double complex *s = malloc(((size_t)nf + 1) * sizeof *s);
@@ -1321,6 +1327,8 @@ gfst_status gfst_tf_ss(int no, int ni, int order, const double complex *poles,
                        const double complex *res, const double *D, double *A, double *B, double *C,
                        double *Dm, gfst_err *err)
 {
+    GFST_NONNULL_IF(order > 0, err, poles, res, A, B, C);
+    GFST_NONNULL_IF(no > 0 && ni > 0, err, D);
     if (no < 1 || ni < 1 || order < 0)
         return gfst_fail(err, GFST_ESIZE, "fit", "the fit must have outputs, inputs and order >= 0");
     int N = order, nx = N * ni, Ne = no * ni, rc;
@@ -1363,6 +1371,8 @@ gfst_status gfst_ss_inverse(int nx, int n, const double *A, const double *B, con
                             const double *D, double *Ai, double *Bi, double *Ci, double *Di,
                             gfst_err *err)
 {
+    GFST_NONNULL_IF(nx > 0, err, A, B, C, Ai, Bi, Ci);
+    GFST_NONNULL_IF(n > 0, err, D, Di);
     if (nx < 0 || n < 1)
         return gfst_fail(err, GFST_ESIZE, "D", "the state space must have a square D");
     int rc;

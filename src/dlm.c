@@ -10,6 +10,7 @@
 #include <string.h>
 #ifdef _OPENMP
 #include <omp.h>
+#include "nonnull_internal.h"
 #endif
 
 /* The hot loops below run over the sending points of a row with `omp simd`: sqrt only
@@ -254,6 +255,7 @@ gfst_status gfst_dlm_kernel(double mach, double kr, int approx, size_t n, const 
                             const double *y0, const double *z0, double gr, double gs,
                             double complex *P1, double complex *P2, gfst_err *err)
 {
+    GFST_NONNULL(err, x0, y0, z0, P1, P2);
     if (!(mach >= 0.0 && mach < 1.0))
         return gfst_fail(err, GFST_EARG, "mach", "mach must lie in [0, 1), got %g", mach);
     if (!(kr >= 0.0) || !isfinite(kr))
@@ -550,6 +552,7 @@ DLM_CLONES __attribute__((noinline)) static void row_quad(int ns, int ni, const 
 gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const double *k, double b,
                          const gfst_dlm_opts *opts, double complex *D, gfst_err *err)
 {
+    GFST_NONNULL(err, k, D);
     gfst_dlm_opts o;
     if (opts)
         o = *opts;
@@ -777,6 +780,7 @@ gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const dou
 
 gfst_status gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst_err *err)
 {
+    GFST_NONNULL(err, D, ipiv);
     size_t nn = (size_t)nbox * nbox;
     for (int j = 0; j < nk; j++) {
         lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, nbox, nbox, D + nn * j, nbox,
@@ -791,6 +795,7 @@ gfst_status gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst
 
 gfst_status gfst_dlm_invert(int nbox, int nk, double complex *D, double complex *A, gfst_err *err)
 {
+    GFST_NONNULL(err, D, A);
     size_t nn = (size_t)nbox * nbox;
     lapack_int *ipiv = malloc((size_t)nbox * sizeof *ipiv);
     if (!ipiv)
@@ -815,6 +820,7 @@ gfst_status gfst_dlm_forces(const gfst_aero_mesh *m, double mach, int nk, const 
                             const gfst_dlm_opts *opts, int ncol, const double *Gz, const double *Gx,
                             int nrow, const double *H, double complex *Q, gfst_err *err)
 {
+    GFST_NONNULL(err, k, Gz, Gx, H, Q);
     if (!m || m->nbox < 1)
         return gfst_fail(err, GFST_ESIZE, "aero", "the mesh has no boxes");
     if (ncol < 1 || nrow < 1)

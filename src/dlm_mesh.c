@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 void gfst_dlm_mesh_free(gfst_aero_mesh *m)
 {
@@ -52,6 +53,7 @@ static void panel_point(const gfst_caero *pa, double xi, double eta, double out[
 
 gfst_status gfst_dlm_mesh_build(int npanel, const gfst_caero *pan, gfst_aero_mesh *m, gfst_err *err)
 {
+    GFST_NONNULL(err, m);
     memset(m, 0, sizeof *m);
     if (npanel < 1 || !pan)
         return gfst_fail(err, GFST_ESIZE, "panels", "at least one panel is needed");

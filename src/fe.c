@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 int gfst_fe_ndof_node(int kind)
 {
@@ -44,6 +45,7 @@ static gfst_status check_mesh(int kind, int nnode, const double *nodes, int nele
 gfst_status gfst_fe_assemble(int kind, int nnode, const double *nodes, int nelem, const int *elems,
                              const void *prop, int *ri, int *ci, double *Kv, double *Mv, gfst_err *err)
 {
+    GFST_NONNULL(err, nodes, elems, prop, ri, ci, Kv);
     int rc = check_mesh(kind, nnode, nodes, nelem, elems, err);
     if (rc)
         return rc;
@@ -105,6 +107,7 @@ gfst_status gfst_fe_interp_matrix(int kind, int nnode, const double *nodes, int 
                                   int npts, const double *pts, double tol, const char *arg,
                                   int *ri, int *ci, double *V, int *elem_of, gfst_err *err)
 {
+    GFST_NONNULL(err, nodes, elems, pts, ri, ci, V);
     int rc = check_mesh(kind, nnode, nodes, nelem, elems, err);
     if (rc)
         return rc;

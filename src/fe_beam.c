@@ -6,6 +6,7 @@
 #include <cblas.h>
 #include <math.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 gfst_status gfst_fe_beam_prop_check(const gfst_fe_beam_prop *p, int kind, gfst_err *err)
 {
@@ -51,6 +52,7 @@ gfst_status gfst_fe_beam2(double L, double EI, double rhoA, double *ke, double *
 
 gfst_status gfst_fe_frame_axes(const double p0[3], const double p1[3], double T[9], gfst_err *err)
 {
+    GFST_NONNULL(err, p0, p1);
     double e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
     double L = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
     if (!(L > 0.0) || !isfinite(L))
@@ -98,6 +100,7 @@ static void add_bending(double *A, const double k2[16], const int idx[4], const 
 gfst_status gfst_fe_frame(const double p0[3], const double p1[3], const gfst_fe_beam_prop *p,
                           double *ke, double *me, gfst_err *err)
 {
+    GFST_NONNULL(err, p0, p1, p);
     int rc = gfst_fe_beam_prop_check(p, GFST_FE_FRAME, err);
     double T[9];
     if (rc || (rc = gfst_fe_frame_axes(p0, p1, T, err)))

@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 /* Natural coordinates of the corners, counter-clockwise. */
 static const double XI_N[4] = {-1.0, 1.0, 1.0, -1.0};
@@ -65,6 +66,7 @@ gfst_status gfst_fe_plate_prop_check(const gfst_fe_plate_prop *p, gfst_err *err)
 gfst_status gfst_fe_mitc4(const double xy[8], const gfst_fe_plate_prop *p, double *ke, double *me,
                           gfst_err *err)
 {
+    GFST_NONNULL(err, xy, p);
     int rc = gfst_fe_plate_prop_check(p, err);
     if (rc)
         return rc;
@@ -137,6 +139,7 @@ gfst_status gfst_fe_mitc4(const double xy[8], const gfst_fe_plate_prop *p, doubl
 
 gfst_status gfst_fe_check_quad(const double corners[8], const char *arg, gfst_err *err)
 {
+    GFST_NONNULL(err, corners);
     for (int i = 0; i < 8; i++)
         if (!isfinite(corners[i]))
             return gfst_fail(err, GFST_ENONFINITE, arg, "%s must be finite", arg);
@@ -165,6 +168,7 @@ gfst_status gfst_fe_check_quad(const double corners[8], const char *arg, gfst_er
 gfst_status gfst_fe_mesh_quad(const double corners[8], int nx, int ny, double *nodes, int *elems,
                               gfst_err *err)
 {
+    GFST_NONNULL(err, corners, nodes, elems);
     int rc = gfst_fe_check_quad(corners, "corners", err);
     if (rc)
         return rc;

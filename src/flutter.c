@@ -10,6 +10,7 @@
 
 #include "gfst/la.h"
 #include "gfst/rfa.h"
+#include "nonnull_internal.h"
 
 /* ---- not-a-knot cubic splines over k ---------------------------------------------- */
 
@@ -26,6 +27,7 @@ void gfst_ktable_free(gfst_ktable *t)
 gfst_status gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
                              const double complex *Q, gfst_err *err)
 {
+    GFST_NONNULL(err, t, Q);
     memset(t, 0, sizeof *t);
     if (nel < 1 || nk < 2)
         return gfst_fail(err, GFST_ESIZE, "k", "at least two reduced frequencies are needed");
@@ -636,6 +638,7 @@ gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const doubl
                             int nv, const double *V, double rho, double b,
                             double complex *s, gfst_flutter_res *res, gfst_err *err)
 {
+    GFST_NONNULL(err, M, C, K, k, Q, V, s, res);
     pkctx c;
     double complex *s0 = n > 0 ? malloc((size_t)n * sizeof *s0) : NULL;
     double complex *pred = n > 0 ? malloc((size_t)n * sizeof *pred) : NULL;
@@ -762,6 +765,7 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
                                   gfst_progress_fn progress, void *progress_ctx,
                                   gfst_flutter_res *res, gfst_err *err)
 {
+    GFST_NONNULL(err, M, C, K, k, Q, V, s, followed, res);
     pkctx c;
     double complex *s0 = n > 0 ? malloc((size_t)n * sizeof *s0) : NULL;
     double complex *pred = n > 0 ? malloc((size_t)n * sizeof *pred) : NULL;
@@ -958,6 +962,8 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
                             int nv, const double *V, double rho, double b,
                             double complex *s, gfst_flutter_res *res, gfst_err *err)
 {
+    GFST_NONNULL(err, M, C, K, A0, A1, A2, V, s, res);
+    GFST_NONNULL_IF(ns > 0, err, D, E, Rd);
     int rc = check_common(n, M, C, K, nv, V, rho, b, err);
     if (rc != GFST_OK)
         return rc;

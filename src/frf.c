@@ -157,6 +157,7 @@ static fftw_plan transform_plan(plan_cache *pc, int nfft, double *in, fftw_compl
 #define KERN_ATTR __attribute__((target("avx512f")))
 #define KERN(name) name##_avx512
 #include "frf_kernels.h"
+#include "nonnull_internal.h"
 #undef KERN_ATTR
 #undef KERN
 #endif
@@ -343,6 +344,7 @@ gfst_status gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const
                                    const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
                                    double complex *Gyy, gfst_err *err)
 {
+    GFST_NONNULL(err, u, y, o, Guu, Gyu);
     welch_acc w;
     int rc = welch_accumulate(n, ni, no, u, y, fs, o, Gyy != NULL, &w, err);
     if (rc)
@@ -381,6 +383,7 @@ static void frf_fused(const welch_acc *w, double complex *H1, double *coh_ord, d
 gfst_status gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, double fs,
                            const gfst_welch_opts *o, const gfst_frf_out *out, gfst_err *err)
 {
+    GFST_NONNULL(err, u, y, o);
     if (!out)
         return gfst_fail(err, GFST_EARG, "out", "the outputs must be given");
     if (out->H2 && ni != no)
@@ -429,6 +432,7 @@ gfst_status gfst_frf_from_spectra(int nf, int ni, int no, const double complex *
                                   double complex *H1, double complex *H2, double *coh_ord,
                                   double *coh_mult, gfst_err *err)
 {
+    GFST_NONNULL(err, Guu, Gyu, H1);
     if (nf < 1 || ni < 1 || no < 1)
         return gfst_fail(err, GFST_ESIZE, "H", "empty spectra");
     if (H2 && ni != no)

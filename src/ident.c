@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "gfst/la.h"
+#include "nonnull_internal.h"
 
 enum { NPAR = 5, PENCIL_MAX = 600, MIN_SAMPLES = 16, LM_MAXIT = 200, GUARD_MAX = 32 };
 
@@ -414,6 +415,7 @@ gfst_status gfst_ident_free_decay(int n, const double *t, const double *y, int s
 gfst_status gfst_ident_shaker_from_decay(double f1, double f2, double zeta1, double dm, double *m,
                                          double *k, double *c, gfst_err *err)
 {
+    GFST_NONNULL(err, m, k, c);
     if (!(f1 > 0.0) || !isfinite(f1))
         return gfst_fail(err, GFST_EARG, "f1", "f1 must be positive and finite");
     if (!(f2 > 0.0) || !(f2 < f1))

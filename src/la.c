@@ -6,9 +6,12 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 gfst_status gfst_la_check_finite(size_t n, const double *x, const char *arg, gfst_err *err)
 {
+    if (n > 0)   /* an empty array may be NULL */
+        GFST_NONNULL(err, x);
     for (size_t i = 0; i < n; i++)
         if (!isfinite(x[i]))
             return gfst_fail(err, GFST_ENONFINITE, arg,
@@ -18,6 +21,7 @@ gfst_status gfst_la_check_finite(size_t n, const double *x, const char *arg, gfs
 
 gfst_status gfst_la_check_symmetric(int n, const double *A, double rtol, const char *arg, gfst_err *err)
 {
+    GFST_NONNULL_IF(n > 0, err, A);
     double amax = 0.0;
     for (size_t i = 0; i < (size_t)n * (size_t)n; i++)
         amax = fmax(amax, fabs(A[i]));
@@ -33,6 +37,7 @@ gfst_status gfst_la_check_symmetric(int n, const double *A, double rtol, const c
 gfst_status gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev,
                                 double *w2, double *Phi, gfst_err *err)
 {
+    GFST_NONNULL(err, K, M, w2, Phi);
     if (n < 1 || nev < 1 || nev > n)
         return gfst_fail(err, GFST_EARG, "nmodes",
                          "nmodes must be between 1 and the number of DOFs (%d)", n);
@@ -83,6 +88,11 @@ gfst_status gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const do
                                const double *C, const double *D, double rcond_min,
                                gfst_pr *pr, gfst_err *err)
 {
+    GFST_NONNULL(err, pr);
+    GFST_NONNULL_IF(nx > 0, err, A);
+    GFST_NONNULL_IF(nx > 0 && nu > 0, err, B);
+    GFST_NONNULL_IF(nx > 0 && ny > 0, err, C);
+    GFST_NONNULL_IF(nu > 0 && ny > 0, err, D);
     memset(pr, 0, sizeof *pr);
     if (nx < 0 || nu < 1 || ny < 1)
         return gfst_fail(err, GFST_ESIZE, "A", "state space needs nx >= 0, nu >= 1, ny >= 1");
@@ -198,6 +208,8 @@ static inline double complex recip(double complex z)
 gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
                             double complex *H, gfst_err *err)
 {
+    GFST_NONNULL(err, pr);
+    GFST_NONNULL_IF(nf > 0, err, s, H);
     enum { CHUNK = 256 };
     int nx = pr->nx, m = pr->ny * pr->nu;
     double complex *R = malloc(((size_t)nx * CHUNK + 1) * sizeof *R);
@@ -225,6 +237,12 @@ gfst_status gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, 
                                        const double *C, const double *D, int nf,
                                        const double complex *s, double complex *H, gfst_err *err)
 {
+    GFST_NONNULL_IF(nx > 0, err, A);
+    GFST_NONNULL_IF(nx > 0 && nu > 0, err, B);
+    GFST_NONNULL_IF(nx > 0 && ny > 0, err, C);
+    GFST_NONNULL_IF(nu > 0 && ny > 0, err, D);
+    GFST_NONNULL_IF(nf > 0, err, s);
+    GFST_NONNULL_IF(nf > 0 && nu > 0 && ny > 0, err, H);
     size_t nxs = (size_t)nx;
     double complex *Z = malloc((nxs * nxs + 1) * sizeof *Z);
     double complex *X = malloc((nxs * nu + 1) * sizeof *X);
@@ -271,6 +289,12 @@ gfst_status gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const d
                                 const double *C, const double *D, int nf,
                                 const double complex *s, double complex *H, gfst_err *err)
 {
+    GFST_NONNULL_IF(nx > 0, err, A);
+    GFST_NONNULL_IF(nx > 0 && nu > 0, err, B);
+    GFST_NONNULL_IF(nx > 0 && ny > 0, err, C);
+    GFST_NONNULL_IF(nu > 0 && ny > 0, err, D);
+    GFST_NONNULL_IF(nf > 0, err, s);
+    GFST_NONNULL_IF(nf > 0 && nu > 0 && ny > 0, err, H);
     gfst_pr pr;
     /* Below ~1e-8 the residues lose more digits than a direct solve would. */
     int rc = gfst_la_pr_from_ss(nx, nu, ny, A, B, C, D, 1e-8, &pr, NULL);

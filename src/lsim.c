@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "gfst/la.h"
+#include "nonnull_internal.h"
 
 gfst_status gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const double *B0, const double *B1,
                                const double *C, const double *D, int n, const double *u, const double *x0,
@@ -70,6 +71,8 @@ gfst_status gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const d
 gfst_status gfst_lsim_zoh(int nx, int nu, const double *A, const double *B, double T, double *Ad, double *Bd,
                           gfst_err *err)
 {
+    GFST_NONNULL_IF(nx > 0, err, A, Ad);
+    GFST_NONNULL_IF(nx > 0 && nu > 0, err, B, Bd);
     if (nx < 1 || nu < 0)
         return gfst_fail(err, GFST_ESIZE, "A", "A must be a non-empty square matrix and nu >= 0");
     if (!(T > 0.0) || !isfinite(T))

@@ -6,10 +6,12 @@
 #include <string.h>
 
 #include "gfst/la.h"
+#include "nonnull_internal.h"
 
 gfst_status gfst_modal_fe(int n, const double *M, const double *K, int nmodes,
                           double *omega, double *Phi, gfst_err *err)
 {
+    GFST_NONNULL(err, M, K, omega, Phi);
     if (n < 1)
         return gfst_fail(err, GFST_ESIZE, "M", "M must not be empty");
     if (nmodes < 1 || nmodes > n)
@@ -43,6 +45,7 @@ gfst_status gfst_modal_fe(int n, const double *M, const double *K, int nmodes,
 gfst_status gfst_modal_matrices(int nmodes, const double *omega, int nzeta, const double *zeta,
                                 const double *mq, double *Mq, double *Cq, double *Kq, gfst_err *err)
 {
+    GFST_NONNULL(err, omega, zeta, Mq, Cq, Kq);
     if (nmodes < 1)
         return gfst_fail(err, GFST_ESIZE, "freq_hz", "at least one mode is needed");
     if (nzeta != 1 && nzeta != nmodes)

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 int gfst_place_npoly(int spline)
 {
@@ -35,6 +36,7 @@ static gfst_status check_cand(int spline, int ncand, const double *xy, gfst_spli
 gfst_status gfst_place_basis(int spline, int ncand, const double *xy, int na, const double *xy_aero,
                              double *Bz, double *Bx, gfst_err *err)
 {
+    GFST_NONNULL(err, xy, Bz);
     gfst_spline_frame f;
     int rc = check_cand(spline, ncand, xy, &f, err);
     if (rc)
@@ -71,6 +73,7 @@ gfst_status gfst_place_factor(int spline, int ncand, const double *xy, int ncp, 
                               double *Ge, double *Rz, double *Rx, double *Re, double *nz, double *nx,
                               double *ne, gfst_err *err)
 {
+    GFST_NONNULL(err, xy, Gz, Gx, Ge, Rz, Rx, Re, nz, nx, ne);
     gfst_spline_frame f;
     int rc = check_cand(spline, ncand, xy, &f, err);
     if (rc)
@@ -317,6 +320,7 @@ static gfst_status check_set(const gfst_place_data *d, int n, const int *idx, co
 gfst_status gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, const int *imeas,
                                  int nexc, const int *iexc, double *J, gfst_err *err)
 {
+    GFST_NONNULL(err, d);
     int rc;
     if ((rc = check_data(d, err)))
         return rc;
@@ -346,6 +350,7 @@ gfst_status gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, 
 gfst_status gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
                                  const int *iexc, double complex *Q, gfst_err *err)
 {
+    GFST_NONNULL(err, d, imeas, iexc, Q);
     int rc;
     if ((rc = check_data(d, err)) || (rc = check_set(d, nmeas, imeas, "imeas", err)) ||
         (rc = check_set(d, nexc, iexc, "iexc", err)))
@@ -770,6 +775,7 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
                           int *meas, int *exc, double *J, double *history, int *ngen, long *nevals,
                           gfst_err *err)
 {
+    GFST_NONNULL(err, d, o, meas, exc, J);
     int rc, np;
     if ((rc = check_data(d, err)) || (rc = check_opts(o, err)))
         return rc;

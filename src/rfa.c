@@ -16,6 +16,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 typedef struct fitctx {
     int nr, nc, nk, L;        /* matrix size, number of k, number of lag roots */
@@ -271,6 +272,8 @@ gfst_status gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double
                           const double *A2, const double *D, const double *E, const double *Rd,
                           int nk, const double *k, double complex *Qfit, gfst_err *err)
 {
+    GFST_NONNULL(err, A0, A1, A2, k, Qfit);
+    GFST_NONNULL_IF(ns > 0, err, D, E, Rd);
     if (nr < 1 || nc < 1 || ns < 0 || nk < 0)
         return gfst_fail(err, GFST_ESIZE, "rfa", "the fitted matrices have invalid sizes");
     for (int q = 0; q < nk; q++)
@@ -401,6 +404,7 @@ static gfst_status check_inputs(int nr, int nc, int nk, const double *k, const d
 
 gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err)
 {
+    GFST_NONNULL(err, k);
     for (int q = 0; q < nk; q++) {
         if (!isfinite(k[q]) || k[q] < 0.0)
             return gfst_fail(err, GFST_EARG, "k", "reduced frequencies must be finite and >= 0 "
@@ -468,6 +472,8 @@ gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double c
                          double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
                          double *rcond_out, int *iters_out, gfst_err *err)
 {
+    GFST_NONNULL(err, k, Q, A0, A1, A2);
+    GFST_NONNULL_IF(nlag > 0, err, r, D, E, Rd);
     gfst_rfa_opts o0 = {0};
     const gfst_rfa_opts *o = opts ? opts : &o0;
     int rc = check_inputs(nr, nc, nk, k, Q, nlag, r, o, err);

@@ -9,6 +9,7 @@
 #include "gfst/la.h"
 #include "gfst/lsim.h"
 #include "gfst/rfa.h"
+#include "nonnull_internal.h"
 
 struct gfst_rt {
     int nx, nu, ny, nm;
@@ -105,6 +106,7 @@ static gfst_status build(gfst_rt *rt, const gfst_rt_aero *a, const gfst_rt_ctrl 
 gfst_status gfst_rt_create(const gfst_rt_aero *aero, const gfst_rt_ctrl *ctrl, double fs, int delay,
                            gfst_rt **out, gfst_err *err)
 {
+    GFST_NONNULL(err, ctrl);
     if (!out)
         return gfst_fail(err, GFST_EARG, "rt", "the output pointer is NULL");
     *out = NULL;

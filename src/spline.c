@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 static gfst_status check_points(int n, const double *x, const double *y, const char *arg, gfst_err *err)
 {
@@ -268,11 +269,13 @@ done:
 gfst_status gfst_spline_ips(int ns, const double *xs, const double *ys, int na, const double *xa,
                             const double *ya, double *Gz, double *Gx, gfst_err *err)
 {
+    GFST_NONNULL(err, xs, ys, xa, ya, Gz);
     return spline(GFST_SPLINE_IPS, ns, xs, ys, na, xa, ya, Gz, Gx, err);
 }
 
 gfst_status gfst_spline_beam(int ns, const double *xs, const double *ys, int na, const double *xa,
                              const double *ya, double *Gz, double *Gx, gfst_err *err)
 {
+    GFST_NONNULL(err, xs, ys, xa, ya, Gz);
     return spline(GFST_SPLINE_BEAM, ns, xs, ys, na, xa, ya, Gz, Gx, err);
 }

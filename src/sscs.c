@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "gfst/la.h"
+#include "nonnull_internal.h"
 
 #define IDX(i, j, ld) ((size_t)(i) + (size_t)(ld) * (size_t)(j))
 
@@ -84,6 +85,7 @@ static void coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, doubl
 gfst_status gfst_sscs_coupled_matrices(const gfst_sscs *sys, double *Mc, double *Cc, double *Kc,
                                        gfst_err *err)
 {
+    GFST_NONNULL(err, sys, Mc, Cc, Kc);
     int rc = gfst_sscs_check(sys, err);
     if (rc)
         return rc;
@@ -209,6 +211,7 @@ static gfst_status force_ss(const gfst_sscs *sys, int nrows, const double *Phi_r
 gfst_status gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double *Phi_rows,
                                   double *A, double *B, double *C, double *D, gfst_err *err)
 {
+    GFST_NONNULL(err, A, B, C, D);
     int rc = gfst_sscs_check(sys, err);
     if (rc)
         return rc;
@@ -286,6 +289,7 @@ static gfst_status check_freqs(int nf, const double *f_hz, gfst_err *err)
 gfst_status gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *G,
                                 gfst_err *err)
 {
+    GFST_NONNULL(err, sys, f_hz, G);
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
         return rc;
@@ -325,6 +329,7 @@ done:
 gfst_status gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
                                        double complex *G, gfst_err *err)
 {
+    GFST_NONNULL(err, sys, f_hz, G);
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
         return rc;
@@ -375,6 +380,7 @@ done:
 gfst_status gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz, double complex *Gi,
                                   gfst_err *err)
 {
+    GFST_NONNULL(err, sys, f_hz, Gi);
     int rc;
     if ((rc = gfst_sscs_check(sys, err)) || (rc = check_freqs(nf, f_hz, err)))
         return rc;
@@ -435,6 +441,7 @@ int gfst_sscs_inverse_nstates(const gfst_sscs *sys, double fc_hz)
 gfst_status gfst_sscs_inverse_state_space(const gfst_sscs *sys, double fc_hz, double *A, double *B,
                                           double *C, double *D, gfst_err *err)
 {
+    GFST_NONNULL(err, sys, A, B, C, D);
     int rc = gfst_sscs_check(sys, err);
     if (rc)
         return rc;
@@ -520,6 +527,7 @@ static int cmp_double(const void *a, const void *b)
 gfst_status gfst_sscs_coupled_modes(const gfst_sscs *sys, double *f_hz, double *zeta, double *Phi_g,
                                     gfst_err *err)
 {
+    GFST_NONNULL(err, sys, f_hz, zeta, Phi_g);
     int rc = gfst_sscs_check(sys, err);
     if (rc)
         return rc;

@@ -1,4 +1,5 @@
 #include "gfst/status.h"
+#include "nonnull_internal.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -80,4 +81,25 @@ void gfst_err_clear(gfst_err *e)
     e->code = GFST_OK;
     e->arg[0] = '\0';
     e->msg[0] = '\0';
+}
+
+gfst_status gfst_nonnull_check(gfst_err *err, const char *fn, const char *names, const void *const *p, int n)
+{
+    for (int i = 0; i < n; i++) {
+        if (p[i])
+            continue;
+        /* the i-th name of "A, B, C" */
+        const char *s = names;
+        for (int j = 0; j < i && s; j++) {
+            s = strchr(s, ',');
+            s = s ? s + 1 : NULL;
+        }
+        while (s && *s == ' ')
+            s++;
+        int len = s ? (int)strcspn(s, ", ") : 0;
+        char arg[48];
+        snprintf(arg, sizeof arg, "%.*s", len, s ? s : "");
+        return gfst_fail(err, GFST_EARG, arg, "%s: %s must not be NULL (a pointer to its data is needed)", fn, arg);
+    }
+    return GFST_OK;
 }

@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nonnull_internal.h"
 
 typedef struct obuf {
     char *s;
@@ -533,6 +534,7 @@ gfst_status gfst_uff_format(const gfst_uff_file *f, unsigned flags, char **buf, 
 
 gfst_status gfst_uff_write(const char *path, const gfst_uff_file *f, unsigned flags, gfst_err *err)
 {
+    GFST_NONNULL(err, f);
     if (!path)
         return gfst_fail(err, GFST_EARG, "path", "path must not be NULL");
     char *buf;

@@ -15,9 +15,9 @@
  * of the sensor-1 response of the loop at 0.9 and 1.1 times that speed, with and without
  * the one-sample compute delay, next to the least-damped root of the section alone.
  *
- * Build: make (-> build/examples/gfst_rt_loop); run: build/examples/gfst_rt_loop */
-#include <cblas.h>
-#include <lapacke.h>
+ * Build: make (-> build/examples/gfst_rt_loop); run: build/examples/gfst_rt_loop; or, after
+ * make install, cc gfst_rt_loop.c $(pkg-config --cflags --libs gfst).  Only gfst's API is
+ * used (the few small products here are plain loops). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -80,22 +80,48 @@ static void section_rfa(double *A0, double *A1, double *A2, double *D, double *E
         }
 }
 
-/* X = inv(P) for a 2 x 2 P by LAPACK. */
+/* X = inv(P) for a 2 x 2 P (column-major), by its adjugate; 1 if P is singular. */
 static int inverse2(const double *P, double *X)
 {
-    lapack_int ipiv[2];
-    memcpy(X, P, 4 * sizeof *X);
-    if (LAPACKE_dgetrf(LAPACK_COL_MAJOR, 2, 2, X, 2, ipiv) != 0)
+    double det = P[0] * P[3] - P[1] * P[2];
+    if (!(fabs(det) > 1e-12 * (fabs(P[0] * P[3]) + fabs(P[1] * P[2]))))
         return 1;
-    return LAPACKE_dgetri(LAPACK_COL_MAJOR, 2, X, 2, ipiv) != 0;
+    X[0] = P[3] / det;
+    X[1] = -P[1] / det;
+    X[2] = -P[2] / det;
+    X[3] = P[0] / det;
+    return 0;
+}
+
+/* C = op(A) B, op(A) m x k (A' when ta), B k x n, all column-major. */
+static void matmul(int ta, int m, int n, int k, const double *A, const double *B, double *C)
+{
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < m; i++) {
+            double sum = 0.0;
+            for (int l = 0; l < k; l++)
+                sum += (ta ? A[l + k * i] : A[i + m * l]) * B[l + k * j];
+            C[i + m * j] = sum;
+        }
+}
+
+/* y = A x (+ y when acc), A m x n column-major. */
+static void matvec(int m, int n, const double *A, const double *x, int acc, double *y)
+{
+    for (int i = 0; i < m; i++) {
+        double sum = acc ? y[i] : 0.0;
+        for (int j = 0; j < n; j++)
+            sum += A[i + m * j] * x[j];
+        y[i] = sum;
+    }
 }
 
 /* Y = Pei' A Pmi for 2 x 2 matrices. */
 static void condense(const double *Pei, const double *A, const double *Pmi, double *Y)
 {
     double T[4];
-    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, 2, 2, 2, 1.0, Pei, 2, A, 2, 0.0, T, 2);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, 2, 2, 2, 1.0, T, 2, Pmi, 2, 0.0, Y, 2);
+    matmul(1, 2, 2, 2, Pei, A, T);
+    matmul(0, 2, 2, 2, T, Pmi, Y);
 }
 
 /* Growth rate (1/s) of y from the rms of two windows. */
@@ -145,8 +171,8 @@ int main(void)
     condense(Pei, A0, Pmi, B0);
     condense(Pei, A1, Pmi, B1);
     condense(Pei, A2, Pmi, B2);
-    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, 2, NSL, 2, 1.0, Pei, 2, D, 2, 0.0, De, 2);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, NSL, 2, 2, 1.0, E, NSL, Pmi, 2, 0.0, Ee, NSL);
+    matmul(1, 2, NSL, 2, Pei, D, De);
+    matmul(0, NSL, 2, 2, E, Pmi, Ee);
 
     /* SSCS: u_c -> [f_er; z_m], state [q; qdot] */
     gfst_sscs sys = {NQ, 2, Mq, Cq, Kq, Pe, sh_m, sh_c, sh_k, sh_gain, sh_fa};
@@ -196,16 +222,16 @@ int main(void)
             for (long k = 0; k < nstep; k++) {
                 /* samples: z = Phi_m q, zdot = Phi_m qdot, zddot = Phi_m qdd at t_k^- (force held from k-1) */
                 double z[2], zd[2], zdd[2];
-                cblas_dgemv(CblasColMajor, CblasNoTrans, nx, nx, 1.0, Ap, nx, xp, 1, 0.0, dx, 1);
-                cblas_dgemv(CblasColMajor, CblasNoTrans, nx, 2, 1.0, Bp, nx, uc, 1, 1.0, dx, 1);
-                cblas_dgemv(CblasColMajor, CblasNoTrans, 2, NQ, 1.0, Pm, 2, xp, 1, 0.0, z, 1);
-                cblas_dgemv(CblasColMajor, CblasNoTrans, 2, NQ, 1.0, Pm, 2, xp + NQ, 1, 0.0, zd, 1);
-                cblas_dgemv(CblasColMajor, CblasNoTrans, 2, NQ, 1.0, Pm, 2, dx + NQ, 1, 0.0, zdd, 1);
+                matvec(nx, nx, Ap, xp, 0, dx);
+                matvec(nx, 2, Bp, uc, 1, dx);
+                matvec(2, NQ, Pm, xp, 0, z);
+                matvec(2, NQ, Pm, xp + NQ, 0, zd);
+                matvec(2, NQ, Pm, dx + NQ, 0, zdd);
                 z1[k] = z[0];
                 gfst_rt_step(rt, z, zd, zdd, uc);
                 /* the plant over [t_k, t_k+1) with u_c held */
-                cblas_dgemv(CblasColMajor, CblasNoTrans, nx, nx, 1.0, Ad, nx, xp, 1, 0.0, xn, 1);
-                cblas_dgemv(CblasColMajor, CblasNoTrans, nx, 2, 1.0, Bd, nx, uc, 1, 1.0, xn, 1);
+                matvec(nx, nx, Ad, xp, 0, xn);
+                matvec(nx, 2, Bd, uc, 1, xn);
                 memcpy(xp, xn, sizeof(double) * (size_t)nx);
             }
             printf("%10.2f %8s %24.4f %24.4f\n", V, delay ? "1 sample" : "none", growth(z1, nstep, 1.0 / fs), sig);

@@ -5,7 +5,6 @@
 #ifndef GFST_CTRL_H
 #define GFST_CTRL_H
 
-#include <complex.h>
 
 #include "gfst/status.h"
 
@@ -60,23 +59,23 @@ typedef struct gfst_tf_stats {
  * OpenMP threads.  With OpenBLAS, the call sets OpenBLAS's own thread count
  * to 1 and restores the caller's on return (a process-wide setting: do not call BLAS from
  * other threads meanwhile). */
-gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const double complex *H,
-                        const double *W, int order, const double complex *poles0,
-                        const gfst_tf_opts *opts, double complex *poles, double complex *res,
+gfst_status gfst_tf_fit(int no, int ni, int nf, const double *f_hz, const gfst_complex *H,
+                        const double *W, int order, const gfst_complex *poles0,
+                        const gfst_tf_opts *opts, gfst_complex *poles, gfst_complex *res,
                         double *D, gfst_tf_stats *stats, gfst_err *err);
 
 /* H(:,:,j) = D + sum_k res(:,:,k) / (2 pi i f_hz[j] - poles[k]); H is no x ni x nf. */
-gfst_status gfst_tf_eval(int no, int ni, int order, const double complex *poles,
-                         const double complex *res, const double *D, int nf, const double *f_hz,
-                         double complex *H, gfst_err *err);
+gfst_status gfst_tf_eval(int no, int ni, int order, const gfst_complex *poles,
+                         const gfst_complex *res, const double *D, int nf, const double *f_hz,
+                         gfst_complex *H, gfst_err *err);
 
 /* Real state space of the pole-residue form, one block of the order poles per input
  * (nx = order * ni): a real pole is a 1 x 1 block, a pair sigma +- i omega the block
  * [sigma omega; -omega sigma] with B = [2; 0] and C = [Re R, Im R].
  * A nx x nx, B nx x ni, C no x nx, Dm no x ni (a copy of D; NULL: not wanted).  Needs
  * the pairing of gfst_tf_fit. */
-gfst_status gfst_tf_ss(int no, int ni, int order, const double complex *poles,
-                       const double complex *res, const double *D, double *A, double *B, double *C,
+gfst_status gfst_tf_ss(int no, int ni, int order, const gfst_complex *poles,
+                       const gfst_complex *res, const double *D, double *A, double *B, double *C,
                        double *Dm, gfst_err *err);
 
 /* Inverse system of a square biproper state space (y = G u  ->  u = G^-1 y):

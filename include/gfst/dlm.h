@@ -20,7 +20,6 @@
 #ifndef GFST_DLM_H
 #define GFST_DLM_H
 
-#include <complex.h>
 #include <stddef.h>
 
 #include "gfst/status.h"
@@ -76,13 +75,13 @@ void gfst_dlm_opts_default(gfst_dlm_opts *o);
 /* AIC D (nbox x nbox x nk, column-major): w/V = D dCp, for Mach 0 <= mach < 1 and the
  * reduced frequencies k[nk] >= 0 (semichord b > 0).  Geometry work is shared over k. */
 gfst_status gfst_dlm_aic(const gfst_aero_mesh *mesh, double mach, int nk, const double *k, double b,
-                         const gfst_dlm_opts *opts, double complex *D, gfst_err *err);
+                         const gfst_dlm_opts *opts, gfst_complex *D, gfst_err *err);
 
 /* A = D^-1 per k (dCp = A w/V), by LU (zgesv).  D is overwritten with its LU factors. */
-gfst_status gfst_dlm_invert(int nbox, int nk, double complex *D, double complex *A, gfst_err *err);
+gfst_status gfst_dlm_invert(int nbox, int nk, gfst_complex *D, gfst_complex *A, gfst_err *err);
 
 /* LU factorisation of each D(:,:,j) in place (zgetrf); ipiv is nbox x nk. */
-gfst_status gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst_err *err);
+gfst_status gfst_dlm_factor(int nbox, int nk, gfst_complex *D, int *ipiv, gfst_err *err);
 
 /* Aerodynamic forces projected on displacement shapes, per k (generalised forces, Eq. 31):
  *   Q(:,:,j) = H' diag(area) D_j^-1 (Gx + i k_j/b Gz)
@@ -94,7 +93,7 @@ gfst_status gfst_dlm_factor(int nbox, int nk, double complex *D, int *ipiv, gfst
  * paper's Eq. (31); with modes, the generalised aerodynamic forces. */
 gfst_status gfst_dlm_forces(const gfst_aero_mesh *mesh, double mach, int nk, const double *k, double b,
                             const gfst_dlm_opts *opts, int ncol, const double *Gz, const double *Gx,
-                            int nrow, const double *H, double complex *Q, gfst_err *err);
+                            int nrow, const double *H, gfst_complex *Q, gfst_err *err);
 
 /* The oscillatory increments of the kernel numerators of Rodden et al. (1998),
  * P1 = (K1 e^{-i kr x0} - K10) T1 and P2 = (K2 e^{-i kr x0} - K20) T2*, at n points
@@ -102,7 +101,7 @@ gfst_status gfst_dlm_forces(const gfst_aero_mesh *mesh, double mach, int nk, con
  * Exposed for tests and benchmarks. */
 gfst_status gfst_dlm_kernel(double mach, double kr, int approx, size_t n, const double *x0,
                             const double *y0, const double *z0, double gr, double gs,
-                            double complex *P1, double complex *P2, gfst_err *err);
+                            gfst_complex *P1, gfst_complex *P2, gfst_err *err);
 
 /* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
 #define gfst_aero_mesh_build gfst_dlm_mesh_build

@@ -6,7 +6,6 @@
 #ifndef GFST_FLUTTER_H
 #define GFST_FLUTTER_H
 
-#include <complex.h>
 
 #include "gfst/status.h"
 
@@ -25,7 +24,7 @@ typedef struct gfst_ktable {
 } gfst_ktable;
 
 gfst_status gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
-                             const double complex *Q, gfst_err *err);
+                             const gfst_complex *Q, gfst_err *err);
 /* re, im: nel values at k (no allocation). */
 void gfst_ktable_eval(const gfst_ktable *t, double k, double *re, double *im);
 /* The same and the derivatives d/dk (dre, dim: nel values each). */
@@ -47,9 +46,9 @@ typedef struct gfst_flutter_res {
  * s: n x nv roots (caller-allocated), modes tracked from the in-vacuo roots by a linear
  * predictor in V and the nearest root. */
 gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const double *K,
-                            int nk, const double *k, const double complex *Q,
+                            int nk, const double *k, const gfst_complex *Q,
                             int nv, const double *V, double rho, double b,
-                            double complex *s, gfst_flutter_res *res, gfst_err *err);
+                            gfst_complex *s, gfst_flutter_res *res, gfst_err *err);
 
 /* p-k method by root tracking: the same roots as gfst_flutter_pk (the fixed points of its
  * k iteration), started at V[0] by it, then followed over V by a predictor (quadratic
@@ -66,9 +65,9 @@ gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const doubl
  * number (may exceed maxsteps; nsteps may be NULL).  progress (may be NULL) is called
  * with progress_ctx after each grid speed: done = 1..nv of total = nv. */
 gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
-                                  int nk, const double *k, const double complex *Q,
+                                  int nk, const double *k, const gfst_complex *Q,
                                   int nv, const double *V, double rho, double b,
-                                  double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
+                                  gfst_complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
                                   gfst_progress_fn progress, void *progress_ctx,
                                   gfst_flutter_res *res, gfst_err *err);
 
@@ -80,7 +79,7 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
                             int ns, const double *A0, const double *A1, const double *A2,
                             const double *D, const double *E, const double *Rd,
                             int nv, const double *V, double rho, double b,
-                            double complex *s, gfst_flutter_res *res, gfst_err *err);
+                            gfst_complex *s, gfst_flutter_res *res, gfst_err *err);
 
 #ifdef __cplusplus
 }

@@ -4,7 +4,6 @@
 #ifndef GFST_FRF_H
 #define GFST_FRF_H
 
-#include <complex.h>
 
 #include "gfst/status.h"
 
@@ -33,29 +32,29 @@ int gfst_frf_welch_nseg(int n, const gfst_welch_opts *o);
  * u is n x ni, y is n x no.  Density scaling: 2 / (fs sum(w^2)) except at DC and
  * Nyquist, so that the integral of Guu over frequency is the mean square. */
 gfst_status gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
-                                   const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
-                                   double complex *Gyy, gfst_err *err);
+                                   const gfst_welch_opts *o, gfst_complex *Guu, gfst_complex *Gyu,
+                                   gfst_complex *Gyy, gfst_err *err);
 
 /* FRF estimators from the spectra, per bin:
  *   H1 = Gyu Guu^-1 (no x ni x nf), H2 = Gyy Gyu^-H (needs no == ni; may be NULL),
  *   coh_ord(i,j) = |Gyu_ij|^2 / (Gyy_ii Guu_jj) (no x ni x nf; may be NULL),
  *   coh_mult(i) = (H1 Gyu^H)_ii / Gyy_ii (no x nf; may be NULL).
  * Bins where Guu (or Gyu for H2) is singular give NaN, not an error. */
-gfst_status gfst_frf_from_spectra(int nf, int ni, int no, const double complex *Guu,
-                                  const double complex *Gyu, const double complex *Gyy,
-                                  double complex *H1, double complex *H2, double *coh_ord,
+gfst_status gfst_frf_from_spectra(int nf, int ni, int no, const gfst_complex *Guu,
+                                  const gfst_complex *Gyu, const gfst_complex *Gyy,
+                                  gfst_complex *H1, gfst_complex *H2, double *coh_ord,
                                   double *coh_mult, gfst_err *err);
 
 /* Outputs of gfst_frf_welch; any pointer may be NULL (that output is not computed).
  * Layouts as in gfst_frf_welch_spectra and gfst_frf_from_spectra. */
 typedef struct gfst_frf_out {
-    double complex *H1;     /* no x ni x nf */
-    double complex *H2;     /* no x ni x nf, needs no == ni */
+    gfst_complex *H1;     /* no x ni x nf */
+    gfst_complex *H2;     /* no x ni x nf, needs no == ni */
     double *coh_ord;        /* no x ni x nf */
     double *coh_mult;       /* no x nf */
-    double complex *Guu;    /* ni x ni x nf */
-    double complex *Gyu;    /* no x ni x nf */
-    double complex *Gyy;    /* no x no x nf */
+    gfst_complex *Guu;    /* ni x ni x nf */
+    gfst_complex *Gyu;    /* no x ni x nf */
+    gfst_complex *Gyy;    /* no x no x nf */
 } gfst_frf_out;
 
 /* gfst_frf_welch_spectra followed by gfst_frf_from_spectra, fused: the spectra are kept

@@ -3,7 +3,6 @@
 #ifndef GFST_LA_H
 #define GFST_LA_H
 
-#include <complex.h>
 #include <stddef.h>
 
 #include "gfst/status.h"
@@ -35,8 +34,8 @@ gfst_status gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev
  * Evaluating at nf frequencies costs one (ny nu x nx) by (nx x nf) product. */
 typedef struct gfst_pr {
     int nx, ny, nu;
-    double complex *lambda;   /* nx poles */
-    double complex *res;      /* (ny*nu) x nx residues, row i + ny*j of H */
+    gfst_complex *lambda;   /* nx poles */
+    gfst_complex *res;      /* (ny*nu) x nx residues, row i + ny*j of H */
     double *D;                /* ny x nu */
     double rcond;             /* reciprocal condition of the eigenvector matrix */
 } gfst_pr;
@@ -49,8 +48,8 @@ gfst_status gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const do
                                gfst_pr *pr, gfst_err *err);
 
 /* H(:,:,j) = H(s_j), H is ny x nu x nf complex. */
-gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
-                            double complex *H, gfst_err *err);
+gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const gfst_complex *s,
+                            gfst_complex *H, gfst_err *err);
 
 void gfst_la_pr_free(gfst_pr *pr);
 
@@ -58,13 +57,13 @@ void gfst_la_pr_free(gfst_pr *pr);
  * exact for any A (no eigen-decomposition). */
 gfst_status gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
                                        const double *C, const double *D, int nf,
-                                       const double complex *s, double complex *H, gfst_err *err);
+                                       const gfst_complex *s, gfst_complex *H, gfst_err *err);
 
 /* Frequency response with the fast pole-residue method where it is well
  * conditioned and the direct solve otherwise. */
 gfst_status gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
                                 const double *C, const double *D, int nf,
-                                const double complex *s, double complex *H, gfst_err *err);
+                                const gfst_complex *s, gfst_complex *H, gfst_err *err);
 
 /* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
 #define gfst_check_finite gfst_la_check_finite

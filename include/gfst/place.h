@@ -21,7 +21,6 @@
 #ifndef GFST_PLACE_H
 #define GFST_PLACE_H
 
-#include <complex.h>
 #include <stdint.h>
 
 #include "gfst/status.h"
@@ -50,8 +49,8 @@ typedef struct gfst_place_data {
     const double *nz, *nx, *ne; /* nmodes: ||phi_i||^2 there */
     /* GFST_PLACE_GAF: */
     int nk;
-    const double complex *Qc;   /* m x m x nk: B_lp' diag(area) A_j (B_x + i k_j/b B_z) */
-    const double complex *Qhh;  /* nmodes x nmodes x nk: the modal GAF (the reference) */
+    const gfst_complex *Qc;   /* m x m x nk: B_lp' diag(area) A_j (B_x + i k_j/b B_z) */
+    const gfst_complex *Qhh;  /* nmodes x nmodes x nk: the modal GAF (the reference) */
 } gfst_place_data;
 
 /* Rows of the spline of all candidates at na aero points (na x m each): values Bz and
@@ -81,7 +80,7 @@ gfst_status gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, 
  * (Q: nmodes x nmodes x nk), the quantity its objective compares with Qhh.  An undetermined
  * spline is GFST_ESINGULAR. */
 gfst_status gfst_place_condensed(const gfst_place_data *d, int nmeas, const int *imeas, int nexc,
-                                 const int *iexc, double complex *Q, gfst_err *err);
+                                 const int *iexc, gfst_complex *Q, gfst_err *err);
 
 /* Genetic algorithm over index subsets. */
 typedef struct gfst_place_ga_opts {

@@ -6,7 +6,6 @@
 #ifndef GFST_RFA_H
 #define GFST_RFA_H
 
-#include <complex.h>
 
 #include "gfst/status.h"
 
@@ -20,7 +19,7 @@ typedef struct gfst_rfa_opts {
     int method;                /* GFST_RFA_ROGER or GFST_RFA_MS */
     const double *Q0;          /* nr x nc: fit exact at k = 0 (A0 = Q0) when not NULL */
     double kc;                 /* > 0: fit exact at k = kc ... */
-    const double complex *Qc;  /* ... to this nr x nc value (used when not NULL) */
+    const gfst_complex *Qc;  /* ... to this nr x nc value (used when not NULL) */
     const double *W;           /* nr x nc x nk weights >= 0, or NULL for all ones */
     int maxiter;               /* minimum-state iterations (<= 0: 200) */
     double tol;                /* relative change of the weighted error to stop (<= 0: 1e-10) */
@@ -39,7 +38,7 @@ int gfst_rfa_nstates(int method, int nr, int nlag);
  * rcond: smallest reciprocal condition number (columns equilibrated) of the linear
  * least-squares problems solved (0 if one was rank-deficient: the lag set is ill-chosen).
  * iters: minimum-state iterations done (0 for Roger).  Either may be NULL. */
-gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
+gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const gfst_complex *Q,
                          int nlag, const double *r, const gfst_rfa_opts *opts,
                          double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
                          double *rcond, int *iters, gfst_err *err);
@@ -47,7 +46,7 @@ gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double c
 /* Qfit(:,:,j) = Q(i k_j) of a fitted form (ns lag states, R diagonal Rd). */
 gfst_status gfst_rfa_eval(int nr, int nc, int ns, const double *A0, const double *A1,
                           const double *A2, const double *D, const double *E, const double *Rd,
-                          int nk, const double *k, double complex *Qfit, gfst_err *err);
+                          int nk, const double *k, gfst_complex *Qfit, gfst_err *err);
 
 /* State space of the fitted form at velocity V (paper Eq. 33), force f = qinf Q(s b/V) z:
  *   x' = A x + B u,  f = C x + Dm u,  u = [z; z'; z''] (3 nc inputs), ns lag states,

@@ -6,7 +6,6 @@
 #ifndef GFST_SSCS_H
 #define GFST_SSCS_H
 
-#include <complex.h>
 
 #include "gfst/status.h"
 
@@ -53,16 +52,16 @@ gfst_status gfst_sscs_state_space(const gfst_sscs *sys, int nrows, const double 
 
 /* Forward force FRF, Eq. (19): G(:,:,j) = f_er / u_c at f_hz[j]; G is n x n x nf. */
 gfst_status gfst_sscs_force_frf(const gfst_sscs *sys, int nf, const double *f_hz,
-                                double complex *G, gfst_err *err);
+                                gfst_complex *G, gfst_err *err);
 
 /* The same by a dense solve of (Mc s^2 + Cc s + Kc) per frequency (reference path). */
 gfst_status gfst_sscs_force_frf_direct(const gfst_sscs *sys, int nf, const double *f_hz,
-                                       double complex *G, gfst_err *err);
+                                       gfst_complex *G, gfst_err *err);
 
 /* Inverse force FRF, Eq. (23)-(25): Gi(:,:,j) = u_c / f_e; G Gi = I.  Undefined at f = 0
  * for shakers with fa > 0 (the amplifier blocks DC): such a point gives GFST_EARG. */
 gfst_status gfst_sscs_inverse_frf(const gfst_sscs *sys, int nf, const double *f_hz,
-                                  double complex *Gi, gfst_err *err);
+                                  gfst_complex *Gi, gfst_err *err);
 
 /* Model-based inverse controller u_c = Gi(s) f_e of Eq. (23)-(25) as a state space,
  * states x = [q; qdot; x_h]: the structure alone (Mq, Cq, Kq), so its poles are the

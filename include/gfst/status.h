@@ -2,6 +2,17 @@
 #ifndef GFST_STATUS_H
 #define GFST_STATUS_H
 
+/* The complex type of the API: double complex in C; in C++, std::complex<double>, which
+ * has the same layout (an array of two doubles, real then imaginary: C11 6.2.5p13,
+ * C++11 [complex.numbers]p4), so the headers compile and link from C++. */
+#ifdef __cplusplus
+#include <complex>
+typedef std::complex<double> gfst_complex;
+#else
+#include <complex.h>
+typedef double _Complex gfst_complex;
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -1,0 +1,4 @@
+function varargout = gfst_dlm_forces_mex (varargin)
+% Stub: runs only when gfst_dlm_forces_mex.mex is not built (a .mex file takes precedence).
+  gfst_mex_missing ('gfst_dlm_forces_mex');
+end

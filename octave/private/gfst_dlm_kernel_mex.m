@@ -1,0 +1,4 @@
+function varargout = gfst_dlm_kernel_mex (varargin)
+% Stub: runs only when gfst_dlm_kernel_mex.mex is not built (a .mex file takes precedence).
+  gfst_mex_missing ('gfst_dlm_kernel_mex');
+end

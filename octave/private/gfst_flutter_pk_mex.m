@@ -1,0 +1,4 @@
+function varargout = gfst_flutter_pk_mex (varargin)
+% Stub: runs only when gfst_flutter_pk_mex.mex is not built (a .mex file takes precedence).
+  gfst_mex_missing ('gfst_flutter_pk_mex');
+end
