@@ -19,7 +19,7 @@
 function d = gfst_block (d, name, type, varargin)
   fn = 'gfst_block';
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
-    gfst_usage ('gfst_block');
+    gfst_usage ('gfst_block', varargin);
   end
   d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'name', name, 'string', 'nonempty');

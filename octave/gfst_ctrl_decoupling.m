@@ -49,7 +49,7 @@
 function ctrl = gfst_ctrl_decoupling (fit, varargin)
   fn = 'gfst_ctrl_decoupling';
   if nargin < 1 || mod (numel (varargin), 2) ~= 0
-    gfst_usage (fn);
+    gfst_usage (fn, varargin);
   end
   fit = gfst_validate_fit (fn, 'fit', fit);
   o = gfst_opts (fn, struct ('form', 'direct'), varargin);

@@ -26,7 +26,7 @@
 function ctrl = gfst_ctrl_inverse_fit (f, Gi, band, order, varargin)
   fn = 'gfst_ctrl_inverse_fit';
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
-    gfst_usage (fn);
+    gfst_usage (fn, varargin);
   end
   for i = 1:2:numel (varargin)
     if ischar (varargin{i}) && strcmpi (varargin{i}, 'stable') && ~isequal (logical (varargin{i+1}), true)

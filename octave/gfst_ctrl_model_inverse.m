@@ -39,7 +39,7 @@
 function ctrl = gfst_ctrl_model_inverse (sys, varargin)
   fn = 'gfst_ctrl_model_inverse';
   if nargin < 1 || mod (numel (varargin), 2) ~= 0
-    gfst_usage (fn);
+    gfst_usage (fn, varargin);
   end
   sys = gfst_validate_sys (fn, 'sys', sys);
   o = gfst_opts (fn, struct ('corner', []), varargin);

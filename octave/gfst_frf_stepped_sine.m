@@ -132,4 +132,4 @@ end
 %!error <steps has no field 'settle'> gfst_frf_stepped_sine (ones (100, 1), ones (100, 1), 10, struct ('f_hz', 1, 't_start', 0, 'duration', 5))
 %!error <after the records> gfst_frf_stepped_sine (ones (10, 1), ones (10, 1), 10, struct ('f_hz', 1, 't_start', 0, 'duration', 5, 'settle', 1))
 %!error <less than one period> gfst_frf_stepped_sine (ones (100, 1), ones (100, 1), 10, struct ('f_hz', 0.1, 't_start', 0, 'duration', 5, 'settle', 1))
-%!error <y must be 100 x any> gfst_frf_stepped_sine (ones (100, 1), ones (90, 1), 10, struct ('f_hz', 1, 't_start', 0, 'duration', 5, 'settle', 1))
+%!error <y must be 100 x n \(100 rows> gfst_frf_stepped_sine (ones (100, 1), ones (90, 1), 10, struct ('f_hz', 1, 't_start', 0, 'duration', 5, 'settle', 1))

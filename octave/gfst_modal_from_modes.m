@@ -48,7 +48,7 @@ end
 %! assert (b.Kq, a.Kq, 1e-10);
 %! assert (b.Cq, a.Cq, 1e-12);
 
-%!error <Phi must be any x 2> gfst_modal_from_modes ([1 2], 0, ones (3, 3))
+%!error <Phi must be n x 2 \(2 columns> gfst_modal_from_modes ([1 2], 0, ones (3, 3))
 %!error <mq must be positive> gfst_modal_from_modes ([1 2], 0, ones (3, 2), [1 0])
 %!error <zeta must be a scalar or have one entry per mode> gfst_modal_from_modes ([1 2], [0 0 0], ones (3, 2))
 %!error <freq_hz must not be negative> gfst_modal_from_modes (-1, 0, 1)

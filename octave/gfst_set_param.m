@@ -10,7 +10,7 @@
 function d = gfst_set_param (d, block, varargin)
   fn = 'gfst_set_param';
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
-    gfst_usage ('gfst_set_param');
+    gfst_usage ('gfst_set_param', varargin);
   end
   d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'block', block, 'string', 'nonempty');

@@ -52,7 +52,7 @@
 function id = gfst_shaker_identify (t, y_free, y_mass, dm, varargin)
   fn = 'gfst_shaker_identify';
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
-    gfst_usage ('gfst_shaker_identify');
+    gfst_usage ('gfst_shaker_identify', varargin);
   end
   o = gfst_opts (fn, struct ('skip', -1), varargin);   % -1: chosen from the record
   skip = o.skip;

@@ -47,7 +47,7 @@
 function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
   fn = 'gfst_simulate';
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
-    gfst_usage ('gfst_simulate');
+    gfst_usage ('gfst_simulate', varargin);
   end
   d = gfst_validate_diagram (fn, 'd', d);
   gfst_check (fn, 'tfinal', tfinal, 'real', 'scalar', 'finite', 'nonnegative');

@@ -35,14 +35,27 @@ function [xs, xa] = spline_args (fn, xy_struct, xy_aero)
   gfst_check (fn, 'xy_struct', xy_struct, 'real', 'finite', 'nonsparse');
   gfst_check (fn, 'xy_aero', xy_aero, 'real', 'finite', 'nonsparse');
   if size (xy_struct, 2) < 2 || ndims (xy_struct) > 2
-    error ('gfst:badSize', '%s: xy_struct must have at least 2 columns (x, y)', fn);
+    error ('gfst:badSize', '%s: xy_struct must be n x 2, one row (x, y) per structural point (it is %s)', ...
+           fn, sizestr (xy_struct));
+  end
+  if size (xy_struct, 1) < 3 && size (xy_struct, 2) > 3
+    % 2 x n: points given as columns
+    error ('gfst:badSize', ['%s: xy_struct must be n x 2, one row (x, y) per structural point ' ...
+           '(it is %s: transpose it)'], fn, sizestr (xy_struct));
   end
   if size (xy_aero, 2) < 2 || ndims (xy_aero) > 2
-    error ('gfst:badSize', '%s: xy_aero must have at least 2 columns (x, y)', fn);
+    error ('gfst:badSize', '%s: xy_aero must be n x 2, one row (x, y) per aerodynamic point (it is %s)', ...
+           fn, sizestr (xy_aero));
   end
   xs = full (double (xy_struct(:, 1:2)));
   xa = full (double (xy_aero(:, 1:2)));
 end
+
+function s = sizestr (x)
+  s = sprintf ('%d x %d', size (x, 1), size (x, 2));
+end
+
+%!error <xy_struct must be n x 2, one row \(x, y\) per structural point \(it is 2 x 5: transpose it\)> gfst_spline_ips ([0 1 0 1 0.5; 0 0 1 1 0.4], [0.5 0.5])
 
 %!test
 %! % rigid-body motion (a plane) is reproduced exactly, with its slope
@@ -85,5 +98,5 @@ end
 %!error <collinear> gfst_spline_ips ([0 0; 1 1; 2 2], [0 1])
 %!error <coincide> gfst_spline_ips ([0 0; 1 0; 0 1; 1 0], [0 1])
 %!error <at least 3> gfst_spline_ips ([0 0; 1 0], [0 1])
-%!error <xy_aero must have at least 2 columns> gfst_spline_ips ([0 0; 1 0; 0 1], [1; 2])
+%!error <xy_aero must be n x 2> gfst_spline_ips ([0 0; 1 0; 0 1], [1; 2])
 %!error <xy_struct must be finite> gfst_spline_ips ([0 0; 1 NaN; 0 1], [0 0])

@@ -35,7 +35,7 @@
 function [y, xend] = gfst_ss_simulate (sys, u, fs, varargin)
   fn = 'gfst_ss_simulate';
   if nargin < 3 || mod (numel (varargin), 2) ~= 0
-    gfst_usage ('gfst_ss_simulate');
+    gfst_usage ('gfst_ss_simulate', varargin);
   end
   [A, B, C, D] = gfst_ss_arg (fn, 'sys', sys, 'continuous');
   nx = size (A, 1);
@@ -123,7 +123,7 @@ end
 %! end
 %!error <sys must be a continuous-time> gfst_ss_simulate (struct ('A', 0.5, 'B', 1, 'C', 1, 'D', 0, 'Ts', 0.1), ones (5, 1), 1)
 %!error <hold must be> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), 1, 'hold', 'cubic')
-%!error <u must be any x 2> gfst_ss_simulate (struct ('A', -1, 'B', [1 1], 'C', 1, 'D', [0 0]), ones (5, 1), 1)
+%!error <u must be n x 2 \(2 columns> gfst_ss_simulate (struct ('A', -1, 'B', [1 1], 'C', 1, 'D', [0 0]), ones (5, 1), 1)
 %!error <sys has no field 'D'> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1), ones (5, 1), 1)
 %!error <fs must be positive> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), -1)
 %!error <x0 must have 1 elements> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), 1, 'x0', [1 2])

@@ -75,7 +75,7 @@
 
 function fit = gfst_tf_fit (f, H, band, order, varargin)
   if nargin < 4 || mod (numel (varargin), 2) ~= 0
-    gfst_usage ('gfst_tf_fit');
+    gfst_usage ('gfst_tf_fit', varargin);
   end
   fit = gfst_tf_fit_impl ('gfst_tf_fit', 'H', f, H, band, order, varargin);
 end

@@ -80,9 +80,7 @@ function x = gfst_check(fn, name, x, varargin)
         want = varargin{i};
         sz = size(x);
         if numel(sz) ~= numel(want) || any(~isnan(want) & sz ~= want)
-          w = sprintf('%d x ', want);
-          w = strrep(w(1:end-3), 'NaN', 'any');
-          fail(fn, 'gfst:badSize', '%s must be %s (it is %s)', name, w, dimstr(x));
+          fail(fn, 'gfst:badSize', '%s must be %s (it is %s)', name, sizestr(want), dimstr(x));
         end
       case 'numel'
         i = i + 1;
@@ -114,7 +112,41 @@ function fail(fn, id, fmt, varargin)
   error(id, ['%s: ' fmt], fn, varargin{:});
 end
 
+function s = sizestr(want)
+% [NaN 2] -> 'n x 2 (one row each, 2 columns)'; free sizes are n, m, p
+  free = 'nmp';
+  c = cell(1, numel(want));
+  k = 0;
+  for j = 1:numel(want)
+    if isnan(want(j))
+      k = k + 1;
+      c{j} = free(min(k, 3));
+    else
+      c{j} = sprintf('%d', want(j));
+    end
+  end
+  s = strjoin(c, ' x ');
+  if numel(want) == 2 && k == 1
+    if isnan(want(1)) && want(2) == 1
+      s = [s ' (a column)'];
+    elseif isnan(want(2)) && want(1) == 1
+      s = [s ' (a row)'];
+    elseif isnan(want(1))
+      s = sprintf('%s (%d columns, any number of rows)', s, want(2));
+    else
+      s = sprintf('%s (%d rows, any number of columns)', s, want(1));
+    end
+  end
+end
+
 function s = dimstr(x)
   s = sprintf('%d x ', size(x));
   s = s(1:end-3);
 end
+
+%!error <f: u must be n x 1 \(a column\) \(it is 1 x 3\)> gfst_check ('f', 'u', [1 2 3], 'size', [NaN 1])
+%!error <f: xy must be n x 2 \(2 columns, any number of rows\) \(it is 2 x 5\)> gfst_check ('f', 'xy', ones (2, 5), 'size', [NaN 2])
+%!error <f: y must be 4 x n \(4 rows> gfst_check ('f', 'y', ones (3, 5), 'size', [4 NaN])
+%!error <f: A must be 2 x 2 \(it is 3 x 3\)> gfst_check ('f', 'A', eye (3), 'size', [2 2])
+%!test
+%! assert (gfst_check ('f', 'xy', int8 ([1 2; 3 4]), 'size', [NaN 2]), [1 2; 3 4]);

@@ -11,7 +11,12 @@ function o = gfst_opts (fn, o, args)
     end
   end
   if mod (numel (args), 2) ~= 0
-    error ('gfst:badArgCount', '%s: options must be a struct or name-value pairs', fn);
+    last = args{end};
+    if ischar (last) && isrow (last) && (isfield (o, last) || any (strcmpi (last, fieldnames (o))))
+      error ('gfst:badArgCount', '%s: option ''%s'' needs a value (options are name-value pairs)', fn, last);
+    end
+    error ('gfst:badArgCount', '%s: options must be a struct or name-value pairs (%d values given)', ...
+           fn, numel (args));
   end
   known = [];
   for i = 1:2:numel (args)
@@ -33,3 +38,13 @@ function o = gfst_opts (fn, o, args)
     o.(known{j}) = args{i+1};
   end
 end
+
+%!test
+%! o = gfst_opts ('f', struct ('tol', 1, 'n', 2), {'TOL', 3});
+%! assert ([o.tol o.n], [3 2]);
+%! o = gfst_opts ('f', struct ('tol', 1, 'n', 2), {struct('n', 5)});
+%! assert ([o.tol o.n], [1 5]);
+%!error <f: option 'tol' needs a value> gfst_opts ('f', struct ('tol', 1), {'tol'})
+%!error <f: option 'tol' needs a value> gfst_opts ('f', struct ('tol', 1, 'n', 2), {'n', 3, 'tol'})
+%!error <f: options must be a struct or name-value pairs \(1 values> gfst_opts ('f', struct ('tol', 1), {3})
+%!error <f: unknown option 'x'> gfst_opts ('f', struct ('tol', 1), {'x', 3})

@@ -43,7 +43,7 @@ end
 %! m2 = mdl; m2.Phi = sparse (m2.Phi);
 %! assert (gfst_sscs (m2, sh, [3 1]).Kc, sys.Kc, 1e-12);
 
-%!error <sys.Phi must be any x 3> gfst_force_frf (setfield (sys, 'Phi', ones (3, 2)), 1)
+%!error <sys.Phi must be n x 3> gfst_force_frf (setfield (sys, 'Phi', ones (3, 2)), 1)
 %!error <sys has no field 'Mq'> gfst_force_frf (rmfield (sys, 'Mq'), 1)
 %!error <sys.Mq must be positive definite> gfst_coupled_modes (setfield (sys, 'Mq', -eye (3)))
 %!error <sys.m must have 2 elements> gfst_inverse_frf (setfield (sys, 'm', 1), 1)
@@ -53,7 +53,7 @@ end
 %!error <fe.fixed must be a logical vector with one entry per DOF \(27\)> gfst_fe_matrices (setfield (fe, 'fixed', fe.fixed(1:9)))
 %!error <fe.nodes must be finite> gfst_fe_dof (setfield (fe, 'nodes', NaN), [0 0], 'ry')
 %!error <fe.elems must lie in> gfst_fe_matrices (setfield (fe, 'elems', fe.elems + 20))
-%!error <fe.masses must be any x 7> gfst_fe_matrices (setfield (fe, 'masses', ones (1, 3)))
+%!error <fe.masses must be n x 7> gfst_fe_matrices (setfield (fe, 'masses', ones (1, 3)))
 %!error <fe.kind must be 'plate'> gfst_fe_matrices (setfield (fe, 'kind', 'frame'))
 %!error <aero.panels must have a field 'p1'> gfst_dlm (setfield (aero, 'panels', struct ('c1', 1)), 0.5, 0, 1)
 %!error <aero.load_points does not match aero.panels> gfst_condensed_aero (setfield (aero, 'load_points', zeros (4, 3)), 0.2, 0.1, 0.5, [0 0; 1 0; 0 1], [0.5 0.5])
