@@ -143,7 +143,7 @@
 % @strong{Block diagrams}
 % @table @code
 % @item gfst_diagram
-% An empty block diagram; or the built-in block types as an n x 2 cell {name, help} (the table below).
+% An empty block diagram; or the built-in block types as an n x 2 cell @{name, help@} (the table below).
 % @item gfst_block
 % Add a block NAME of type TYPE with parameters to diagram D.
 % @item gfst_connect

@@ -22,6 +22,7 @@ function G = gfst_force_frf (sys, f_hz, varargin)
   end
   sys = gfst_validate_sys (fn, 'sys', sys);
   f_hz = gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
+  gfst_warn_units (fn, 'hz', 'f_hz', f_hz);
   gfst_mem_check (fn, sprintf ('G (%d x %d x %d frequencies)', sys.n, sys.n, numel (f_hz)), ...
                   32 * sys.n^2 * numel (f_hz));
   G = gfst_sscs_mex ('frf', sys, f_hz(:));

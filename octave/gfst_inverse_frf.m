@@ -20,6 +20,7 @@ function Gi = gfst_inverse_frf (sys, f_hz, varargin)
   end
   sys = gfst_validate_sys (fn, 'sys', sys);
   f_hz = gfst_check (fn, 'f_hz', f_hz, 'real', 'finite', 'vector', 'nonnegative');
+  gfst_warn_units (fn, 'hz', 'f_hz', f_hz);
   gfst_mem_check (fn, sprintf ('Gi (%d x %d x %d frequencies)', sys.n, sys.n, numel (f_hz)), ...
                   32 * sys.n^2 * numel (f_hz));
   Gi = gfst_sscs_mex ('inverse', sys, f_hz(:));

@@ -2,11 +2,14 @@
 % @deftypefn {} {@var{mdl} =} gfst_modal (@var{M}, @var{K}, @var{nmodes}, @var{zeta})
 % Modal model of a structure from its finite-element mass and stiffness matrices.
 % 
-% @var{M} (n x n) must be symmetric positive definite, @var{K} (n x n) symmetric
-% positive semi-definite (rigid-body modes are allowed).  Dense matrices are solved
+% @var{M} (n x n, kg) must be symmetric positive definite, @var{K} (n x n, N/m)
+% symmetric positive semi-definite (rigid-body modes are allowed); mass first.  When
+% every mode found is below 0.05 Hz (as with K and M swapped) a
+% @code{gfst:massStiffnessSwapped} warning says so.  Dense matrices are solved
 % in C with LAPACK (dsygvx); sparse ones larger than 400 DOFs go through
 % @code{eigs} with a small negative shift.  @var{zeta} is the modal damping ratio,
-% a scalar or one value per mode (default 0).
+% a fraction of critical (0.01 = 1 %), a scalar or one value per mode (default 0);
+% zeta >= 0.5 gives a @code{gfst:zetaPercent} warning (1 % given as 1?).
 % 
 % The struct @var{mdl} has fields:
 % @table @code
@@ -48,6 +51,7 @@ function mdl = gfst_modal (M, K, nmodes, zeta, varargin)
   if ~(isscalar (zeta) || numel (zeta) == nmodes)
     error ('gfst:badSize', '%s: zeta must be a scalar or have nmodes (%d) entries', fn, nmodes);
   end
+  gfst_warn_units (fn, 'zeta', 'zeta', zeta);
 
   if (issparse (M) || issparse (K)) && n > 400 && nmodes < n - 1
     [omega, Phi] = sparse_modes (M, K, nmodes, fn);
@@ -60,6 +64,11 @@ function mdl = gfst_modal (M, K, nmodes, zeta, varargin)
   sgn(sgn == 0) = 1;
   Phi = Phi .* sgn;
 
+  if any (omega > 0) && all (omega / (2*pi) < 0.05)
+    warning ('gfst:massStiffnessSwapped', ['%s: every mode is below 0.05 Hz (highest %.3g Hz): ' ...
+             'are M and K swapped? gfst_modal takes (M, K, ...), M in kg and K in N/m'], ...
+             fn, max (omega) / (2*pi));
+  end
   mdl = gfst_modal_struct (omega / (2*pi), omega, zeta, Phi, ones (nmodes, 1));
 end
 
@@ -140,3 +149,10 @@ end
 %!error <zeta must be a scalar or have> gfst_modal (eye (3), eye (3), 2, [0.1 0.1 0.1])
 %!error <zeta must not be negative> gfst_modal (eye (2), eye (2), 1, -0.1)
 %!error id=gfst:badType gfst_modal ({1}, eye (2), 1)
+%!warning <are M and K swapped> gfst_modal (diag ([4e5 9e5]), diag ([2 3]), 2)
+%!warning <zeta = 1 is a fraction of critical damping> gfst_modal (diag ([2 3]), diag ([4e5 9e5]), 2, 1)
+%!test
+%! lastwarn ('');
+%! mdl = gfst_modal (diag ([2 3]), diag ([4e5 9e5]), 2, 0.02);
+%! assert (mdl.freq_hz, sqrt ([2e5; 3e5]) / (2*pi), 1e-9);
+%! assert (lastwarn (), '');

@@ -3,8 +3,9 @@
 % @deftypefnx {} {@var{mdl} =} gfst_modal_from_modes (@var{freq_hz}, @var{zeta}, @var{Phi}, @var{mq})
 % Modal model from identified (test) modes.
 %
-% @var{freq_hz} natural frequencies (one per mode), @var{zeta} damping ratios (scalar or
-% one per mode), @var{Phi} the mode shapes at the measured DOFs (one row per DOF, one
+% @var{freq_hz} natural frequencies in Hz (one per mode; 2 pi times round values
+% give a @code{gfst:radPerSecond} warning), @var{zeta} damping ratios as fractions of
+% critical (0.01 = 1 %; scalar or one per mode; >= 0.5 warns @code{gfst:zetaPercent}), @var{Phi} the mode shapes at the measured DOFs (one row per DOF, one
 % column per mode) and @var{mq} the generalised masses (default 1: Phi mass-normalised).
 % Returns the same struct as @code{gfst_modal}: @code{freq_hz}, @code{omega}, @code{zeta},
 % @code{Phi}, and @code{Mq = diag(mq)}, @code{Cq = diag(2 zeta omega mq)},
@@ -26,6 +27,8 @@ function mdl = gfst_modal_from_modes (freq_hz, zeta, Phi, mq, varargin)
   if ~(isscalar (zeta) || numel (zeta) == nm)
     error ('gfst:badSize', '%s: zeta must be a scalar or have one entry per mode (%d)', fn, nm);
   end
+  gfst_warn_units (fn, 'hz', 'freq_hz', freq_hz);
+  gfst_warn_units (fn, 'zeta', 'zeta', zeta);
   gfst_check (fn, 'Phi', Phi, 'real', 'finite', 'size', [NaN nm]);
   gfst_check (fn, 'mq', mq, 'real', 'finite', 'vector', 'positive', 'numel', nm);
   mdl = gfst_modal_struct (freq_hz, 2*pi * freq_hz(:), zeta, Phi, mq);
@@ -52,3 +55,5 @@ end
 %!error <mq must be positive> gfst_modal_from_modes ([1 2], 0, ones (3, 2), [1 0])
 %!error <zeta must be a scalar or have one entry per mode> gfst_modal_from_modes ([1 2], [0 0 0], ones (3, 2))
 %!error <freq_hz must not be negative> gfst_modal_from_modes (-1, 0, 1)
+%!warning <freq_hz looks like rad/s> gfst_modal_from_modes (2*pi*[12 30], 0.01, eye (2))
+%!warning <zeta = 2 is a fraction> gfst_modal_from_modes ([12 30], [0.01 2], eye (2))

@@ -215,3 +215,5 @@ end
 %!error <threads must hold integers> gfst_tf_fit (f, H, [1 60], 4, 'threads', 1.5)
 %!error <sigma must be 'normal' or 'qr'> gfst_tf_fit (f, H, [1 60], 4, 'sigma', 'lu')
 %!error <sigma must be a string> gfst_tf_fit (f, H, [1 60], 4, 'sigma', 1)
+%!warning <f looks like rad/s> gfst_tf_fit (2*pi*(1:0.5:20), 1 ./ (1 + 1i*(1:0.5:20)), [2*pi 2*pi*19], 2);
+%!error <gfst_tf_fit: option 'iterations' needs a value> gfst_tf_fit (1:10, ones (1, 10), [2 8], 2, 'iterations')

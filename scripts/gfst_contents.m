@@ -85,6 +85,7 @@ function txt = overview (cats, names, ver)
     for f = names{c}
       s = get_first_help_sentence (f{1}, 300);
       s = regexprep (strtrim (s), '\s+', ' ');
+      s = regexprep (s, '([@{}])', '@$1');   % plain text into Texinfo
       L{end+1} = sprintf ('%% @item %s', f{1});
       L{end+1} = sprintf ('%% %s', s);
     end

@@ -11,6 +11,19 @@ function [A, B, C, D, info] = gfst_ss_arg (fn, argname, s, want)
   info = struct ('Ts', 0, 'inputs', {{}}, 'outputs', {{}});
   if isa (s, 'lti')
     [A, B, C, D] = ssdata (s);
+    if isa (s, 'tf') && numel (B) > 0 && (size (B, 2) > 1 || size (C, 1) > 1)
+      % control realises each entry of a MIMO tf on its own: poles shared by the entries
+      % are repeated, and the high-order polynomials of tf(ss) lose the poles' accuracy
+      [~, den] = tfdata (s);
+      order = max (cellfun (@numel, den(:))) - 1;
+      if size (A, 1) > order
+        warning ('gfst:tfRealisation', ['%s: %s is a %d x %d tf object, which ss realises with ' ...
+                 '%d states (its entries have at most %d poles each), some of them spurious; ' ...
+                 'pass the state space itself (an ss object or the struct, e.g. the controller ' ...
+                 'rather than tf (gfst_to_ss (ctrl)))'], fn, argname, size (C, 1), size (B, 2), ...
+                 size (A, 1), order);
+      end
+    end
     info.Ts = get (s, 'Ts');
     if info.Ts < 0
       info.Ts = 0;   % control marks an unspecified sample time by -1
@@ -129,3 +142,29 @@ end
 %!error <f: s has no field 'D'> gfst_ss_arg ('f', 's', struct ('A', 1, 'B', 1, 'C', 1))
 %!error <f: s.C must be 1 x 2> gfst_ss_arg ('f', 's', struct ('A', eye (2), 'B', [1; 1], 'C', 1, 'D', 0))
 %!error <f: s.A must be finite> gfst_ss_arg ('f', 's', struct ('A', NaN, 'B', 1, 'C', 1, 'D', 0))
+%!test
+%! if ctl
+%!   % a 3 x 3 system of 15 states as tf: ss realises it with far more states (135 on
+%!   % Octave 7.3, control 3.x): a warning
+%!   randn ('state', 1);
+%!   p = -20 * (1:5);
+%!   G = ss (diag ([p, 1.3*p, 0.7*p]), randn (15, 3), randn (3, 15), eye (3));
+%!   warning ('error', 'gfst:tfRealisation', 'local');
+%!   try
+%!     gfst_ss_arg ('f', 'ctrl', tf (G));
+%!     error ('no warning');
+%!   catch err
+%!     assert (err.identifier, 'gfst:tfRealisation');
+%!     assert (~isempty (strfind (err.message, 'ctrl is a 3 x 3 tf object')));
+%!   end
+%!   warning ('off', 'gfst:tfRealisation', 'local');
+%!   [A, B, C, D] = gfst_ss_arg ('f', 'ctrl', tf (G));
+%!   % the same frequency response all the same
+%!   w = 2.3;
+%!   H = C * ((1i*w*eye (size (A)) - A) \ B) + D;
+%!   assert (H, G.c * ((1i*w*eye (15) - G.a) \ G.b) + eye (3), 1e-6 * norm (H));
+%!   % an ss object: no warning
+%!   lastwarn ('');
+%!   gfst_ss_arg ('f', 'ctrl', G);
+%!   assert (lastwarn (), '');
+%! end

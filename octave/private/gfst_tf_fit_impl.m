@@ -8,6 +8,7 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
     gfst_check (fn, 'f', f, 'real', 'finite', 'vector', 'nonempty', 'nonnegative', 'increasing');
   end
   f = f(:);
+  gfst_warn_units (fn, 'hz', 'f', f);
   nf = numel (f);
   if ~isnumeric (H)
     error ('gfst:badType', '%s: %s must be numeric', fn, hname);
