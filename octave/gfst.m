@@ -103,7 +103,7 @@
 % @item gfst_rfa_eval
 % Evaluate a rational approximation from 'gfst_rfa' at reduced frequencies K: 'Qfit(:,:,j) = A0 + A1 p + A2 p^2 + D (I p - R)^-1 E p' with 'p = i k(j)'.
 % @item gfst_rfa_ss
-% State space of a rational aerodynamic approximation at velocity V (paper Eq. 33): the force 'f = qinf Q(p) z' with 'p = s b / V'.
+% State space of a rational aerodynamic approximation at velocity V (m/s) (paper Eq. 33): the force 'f = qinf Q(p) z' with 'p = s b / V'.
 % @item gfst_flutter_pk
 % Flutter by the p-k method on aerodynamic matrices tabulated over reduced frequency.
 % @item gfst_flutter_ss
@@ -176,6 +176,8 @@
 % A state-space object of the control package from a gfst state space.
 % @item gfst_save_plot
 % Write figure H to the PNG file FILE, creating its folder.
+% @item gfst_options
+% Session-wide defaults of gfst's options.
 % @end table
 % @seealso{gfst_sscs, gfst_dlm, gfst_diagram}
 % @end deftypefn

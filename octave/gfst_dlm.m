@@ -44,7 +44,8 @@
 % 'dcp' (default): A as above; 'aic': the AIC D itself, @code{w / V = D * dCp};
 % 'lu': D's LU factors from LAPACK zgetrf (for timing; pivots are not returned)
 % @item 'progress'
-% true: print one updating line on the progress over k (false, default)
+% true: print one updating line on the progress over k, with the time left
+% (default: @code{gfst_options ('progress')})
 % @end table
 % @var{info} has the C wall-clock times @code{t_aic} (matrix build) and @code{t_solve}
 % (inversion or factorisation) in seconds, and the fields of an aerodynamic result:
@@ -126,7 +127,9 @@ end
 %! out = evalc ('[D1, info] = gfst_dlm (aero, 0.4, k, 0.5, ''output'', ''aic'', ''progress'', true);');
 %! assert (D1, D0, 1e-13 * max (abs (D0(:))));
 %! assert (info.t_aic > 0);
-%! assert (strsplit (out, char (13))(2:4), {'gfst_dlm: 0/3 (  0%)', 'gfst_dlm: 1/3 ( 33%)', 'gfst_dlm: 2/3 ( 67%)'});
+%! lines = strtrim (strsplit (out, char (13)));
+%! assert (lines{2}, 'gfst_dlm: k 0/3 (0%)');
+%! assert (~isempty (regexp (lines{3}, '^gfst_dlm: k 1/3 \(33%\), about [0-9.]+ s left$', 'once')));
 %!error <mach must be below 1> gfst_dlm (aero, 1, 0, 1)
 %!error <k must not be negative> gfst_dlm (aero, 0, -1, 1)
 %!error <b must be positive> gfst_dlm (aero, 0, 0, 0)

@@ -38,8 +38,8 @@
 % iterated until k converges, each mode taking the root nearest a linear prediction
 % in V (on a coarse V grid roots can switch between modes).
 % @item progress
-% true: print one updating progress line over the speeds (@code{'track'} only;
-% default false)
+% true: print one updating progress line over the speeds, with the time left
+% (@code{'track'} only; default: @code{gfst_options ('progress')})
 % @end table
 % The heavy loop runs in C (LAPACK zgetrf or dgeev).
 %
@@ -102,7 +102,7 @@ function fl = gfst_flutter_pk (varargin)
     [Mhh, Chh, Khh, k, Qhh, V, rho, b] = varargin{1:8};
     args = varargin(9:end);
   end
-  o = gfst_opts (fn, struct ('method', 'track', 'progress', false), args);
+  o = gfst_opts (fn, struct ('method', 'track', 'progress', []), args);
   if ~ischar (o.method) || ~any (strcmpi (o.method, {'track', 'eig'}))
     error ('gfst:badValue', '%s: method must be ''track'' or ''eig''', fn);
   end
@@ -119,8 +119,11 @@ function fl = gfst_flutter_pk (varargin)
     error ('gfst:badSize', '%s: Qhh must be %d x %d x numel(k) (%d), it is %s', fn, n, n, nk, ...
            mat2str (size (Qhh)));
   end
+  if isempty (o.progress)
+    o.progress = gfst_options ('progress');   % the session default
+  end
   gfst_check (fn, 'progress', o.progress, 'scalar');
-  h = gfst_progress ('start', 'p-k flutter, speeds', numel (V), track && o.progress);
+  h = gfst_progress ('start', fn, numel (V), track && o.progress, 'speeds');
   cb = [];
   if h.on
     cb = @(i) gfst_progress ('update', h, i);
@@ -325,10 +328,10 @@ end
 %!test
 %! % 'progress': one line rewritten per speed, ending with the total time
 %! out = evalc ('fl = gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b, ''progress'', true);');
-%! lines = strsplit (out, char (13));
-%! assert (lines{2}, 'p-k flutter, speeds: 0/5 (  0%)');
-%! assert (lines{4}, 'p-k flutter, speeds: 2/5 ( 40%)');
-%! assert (~isempty (regexp (lines{end}, '^p-k flutter, speeds: 5/5 \(100%\), done in [0-9.]+ s\n$', 'once')));
+%! lines = strtrim (strsplit (out, char (13)));
+%! assert (lines{2}, 'gfst_flutter_pk: speeds 0/5 (0%)');
+%! assert (~isempty (regexp (lines{4}, '^gfst_flutter_pk: speeds 2/5 \(40%\), about [0-9.]+ s left$', 'once')));
+%! assert (~isempty (regexp (lines{end}, '^gfst_flutter_pk: speeds 5/5 \(100%\), done in [0-9.]+ s$', 'once')));
 %! assert (fl.s, gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b).s);
 %! assert (evalc ('gfst_flutter_pk (Mh, zeros (2), Kh, k, Q, V(1:5), rho, b);'), '');
 

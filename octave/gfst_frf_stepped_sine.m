@@ -1,6 +1,7 @@
 % -*- texinfo -*-
 % @deftypefn {} {[@var{H}, @var{f}] =} gfst_frf_stepped_sine (@var{u}, @var{y}, @var{fs}, @var{steps})
 % @deftypefnx {} {[@var{H}, @var{f}, @var{U}, @var{Y}] =} gfst_frf_stepped_sine (@dots{})
+% @deftypefnx {} {@dots{} =} gfst_frf_stepped_sine (@dots{}, 'progress', @var{on})
 % FRF from a stepped-sine test: per step, skip the settling, correlate with the step's frequency.
 %
 % @var{steps} is the schedule of @code{gfst_signal_stepped_sine} (fields @code{f_hz},
@@ -15,15 +16,18 @@
 % one shaker driven per run as in the paper): per step the amplitudes of the runs are stacked,
 % @code{H = Y / U} (least squares with more runs than inputs).
 % @var{H} is no x ni x nsteps, @var{f} = @code{steps.f_hz}; @var{U} (ni x nruns x nsteps)
-% and @var{Y} (no x nruns x nsteps) are the amplitudes.
+% and @var{Y} (no x nruns x nsteps) are the amplitudes.  @var{fs} is the sample rate in
+% Hz.  Option @code{'progress'}: a progress line over the steps (default:
+% @code{gfst_options ('progress')}).
 % @seealso{gfst_signal_stepped_sine, gfst_frf_estimate}
 % @end deftypefn
 
 function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps, varargin)
   fn = 'gfst_frf_stepped_sine';
-  if nargin ~= 4
-    gfst_usage ('gfst_frf_stepped_sine');
+  if nargin < 4 || mod (numel (varargin), 2) ~= 0
+    gfst_usage ('gfst_frf_stepped_sine', varargin);
   end
+  o = gfst_opts (fn, struct ('progress', []), varargin);
   if ~iscell (u)
     u = {u};
   end
@@ -80,7 +84,12 @@ function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps, varargin)
   Ua = zeros (ni, nr, ns);
   Ya = zeros (no, nr, ns);
   H = complex (zeros (no, ni, ns));
+  h = gfst_progress ('start', fn, ns, o.progress, 'steps');
+  every = max (1, round (ns / 50));   % about 50 updates
   for k = 1:ns
+    if mod (k, every) == 0
+      gfst_progress ('update', h, k - 1);
+    end
     i0 = round ((steps.t_start(k) + steps.settle(k)) * fs) + 1;
     i1 = round ((steps.t_start(k) + steps.duration(k)) * fs);
     if i1 > n
@@ -106,6 +115,7 @@ function [H, f, Ua, Ya] = gfst_frf_stepped_sine (u, y, fs, steps, varargin)
     end
     H(:, :, k) = Ya(:, :, k) / Ua(:, :, k);
   end
+  gfst_progress ('done', h);
 end
 
 %!test
@@ -133,3 +143,21 @@ end
 %!error <after the records> gfst_frf_stepped_sine (ones (10, 1), ones (10, 1), 10, struct ('f_hz', 1, 't_start', 0, 'duration', 5, 'settle', 1))
 %!error <less than one period> gfst_frf_stepped_sine (ones (100, 1), ones (100, 1), 10, struct ('f_hz', 0.1, 't_start', 0, 'duration', 5, 'settle', 1))
 %!error <y must be 100 x n \(100 rows> gfst_frf_stepped_sine (ones (100, 1), ones (90, 1), 10, struct ('f_hz', 1, 't_start', 0, 'duration', 5, 'settle', 1))
+%!test
+%! % 'progress': the same FRF, a line per group of steps ending with the total time
+%! fs = 1000;
+%! st = struct ('f_hz', [10 20 30], 't_start', [0 1 2], 'duration', [1 1 1], 'settle', [0.2 0.2 0.2]);
+%! t = (0:3*fs-1)' / fs;
+%! u = zeros (size (t));
+%! for k = 1:3
+%!   idx = t >= st.t_start(k) & t < st.t_start(k) + 1;
+%!   u(idx) = cos (2*pi*st.f_hz(k)*t(idx));
+%! end
+%! y = 2 * u;
+%! H0 = gfst_frf_stepped_sine (u, y, fs, st);
+%! out = evalc ('H1 = gfst_frf_stepped_sine (u, y, fs, st, ''progress'', true);');
+%! assert (H1, H0);
+%! assert (squeeze (H0), [2; 2; 2], 1e-12);
+%! assert (~isempty (regexp (out, 'gfst_frf_stepped_sine: steps 3/3 \(100%\), done in', 'once')));
+%! assert (evalc ('gfst_frf_stepped_sine (u, y, fs, st, ''progress'', false);'), '');
+%!error <option 'progress' needs a value> gfst_frf_stepped_sine (1, 1, 10, struct (), 'progress')

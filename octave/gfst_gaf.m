@@ -110,10 +110,10 @@ end
 %! Q0 = gfst_gaf (aero, 0.3, k, 0.5, xy, [ones(5,1) -xy(:,1)]);
 %! out = evalc ('Q1 = gfst_gaf (aero, 0.3, k, 0.5, xy, [ones(5,1) -xy(:,1)], ''progress'', true);');
 %! assert (Q1, Q0, 1e-12 * max (abs (Q0(:))));
-%! lines = strsplit (out, char (13));
+%! lines = strtrim (strsplit (out, char (13)));
 %! assert (numel (lines), 13);   % before the first \r, start, 10 groups, done
-%! assert (lines{2}, 'gfst_gaf: 0/13 (  0%)');
-%! assert (~isempty (regexp (lines{end}, '^gfst_gaf: 13/13 \(100%\), done in [0-9.]+ s\n$', 'once')));
+%! assert (lines{2}, 'gfst_gaf: k 0/13 (0%)');
+%! assert (~isempty (regexp (lines{end}, '^gfst_gaf: k 13/13 \(100%\), done in [0-9.]+ s$', 'once')));
 %!error <progress must be true or false> gfst_gaf (aero, 0, 0, 1, xy, ones (5, 1), 'progress', 'yes')
 %!error <spline must be> gfst_gaf (aero, 0, 0, 1, xy, ones (5, 1), 'spline', 'x')
 

@@ -40,7 +40,8 @@
 % struct with fields @code{meas} and/or @code{exc}: candidates always chosen (counted in
 % @var{nmeas}, @var{nexc})
 % @item 'progress'
-% true: print one updating line over the generations (default false)
+% true: print one updating line over the generations, with the time left (default:
+% @code{gfst_options ('progress')})
 % @end table
 %
 % @var{sel} has @code{meas}, @code{exc} (sorted indices), @code{xy_meas}, @code{xy_exc}
@@ -73,7 +74,7 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
     error ('gfst:badValue', '%s: nexc (%d) must not exceed the number of candidates (%d)', fn, nexc, nc);
   end
   o = gfst_opts (fn, struct ('population', 50, 'generations', 100, 'tournament', 3, 'elite', 2, ...
-                             'crossover', 0.9, 'mutation', [], 'stall', 0, 'local_search', 10, 'seed', 1, 'progress', false, ...
+                             'crossover', 0.9, 'mutation', [], 'stall', 0, 'local_search', 10, 'seed', 1, 'progress', [], ...
                              'min_distance', 0, 'exclude', [], 'fixed', struct ()), varargin);
   gfst_check (fn, 'population', o.population, 'real', 'scalar', 'integer', 'range', [4 1e5]);
   gfst_check (fn, 'generations', o.generations, 'real', 'scalar', 'integer', 'range', [0 1e6]);
@@ -101,8 +102,11 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
               'elite', o.elite, 'stall', o.stall, 'local', o.local_search, 'crossover', o.crossover, 'mutation', o.mutation, ...
               'seed', o.seed, 'dmin_meas', dmin(1), 'dmin_exc', dmin(2), 'allow_meas', double (allow_m), ...
               'allow_exc', double (allow_e), 'fixed_meas', fix_m, 'fixed_exc', fix_e);
+  if isempty (o.progress)
+    o.progress = gfst_options ('progress');   % the session default
+  end
   gfst_check (fn, 'progress', o.progress, 'scalar');
-  h = gfst_progress ('start', 'genetic algorithm, generations', o.generations, o.progress);
+  h = gfst_progress ('start', fn, o.generations, o.progress, 'generations');
   cb = [];
   if o.progress
     cb = @(g) gfst_progress ('update', h, g);
@@ -198,7 +202,7 @@ end
 %! % 'progress': one line rewritten per generation, the same result, quiet by default
 %! out = evalc ('[s1, i1] = gfst_place_points (prob16, 3, 3, ''generations'', 4, ''progress'', true);');
 %! lines = strsplit (out, char (13));
-%! assert (~isempty (strfind (lines{2}, 'genetic algorithm, generations: 0/4')));
+%! assert (~isempty (strfind (lines{2}, 'gfst_place_points: generations 0/4')));
 %! assert (~isempty (regexp (lines{end}, '4/4 \(100%\), done in [0-9.]+ s', 'once')));
 %! [s2, i2] = gfst_place_points (prob16, 3, 3, 'generations', 4);
 %! assert ([s1.meas s1.exc s1.J], [s2.meas s2.exc s2.J]);

@@ -45,6 +45,9 @@
 % nr x nc (per element) or nr x nc x nk non-negative weights of the least squares.
 % @item 'optimise'
 % true to optimise the lag roots (default false).
+% @item 'progress'
+% with @code{'optimise'}: a progress line over the simplex iterations (at most the
+% count shown; default: @code{gfst_options ('progress')}).
 % @item 'maxiter', 'tol'
 % minimum-state iteration limit (200) and relative error decrease to stop (1e-10).
 % @end table
@@ -152,7 +155,12 @@ function rfa = gfst_rfa (k, Q, method, lags, varargin)
     x0 = min (max (log (-roots(:)), bnd(1)), bnd(2));
     o = optimset ('TolX', 1e-3, 'TolFun', 1e-6 * obj (x0), 'MaxFunEvals', 60 * numel (roots) + 60, ...
                   'MaxIter', 60 * numel (roots) + 60, 'Display', 'off');
+    h = gfst_progress ('start', fn, o.MaxIter, opt.progress, 'iterations (at most)');
+    if h.on
+      o = optimset (o, 'OutputFcn', @(x, ov, state) progress_out (h, ov, state));
+    end
     x = fminsearch (obj, x0, o);
+    gfst_progress ('done', h);
     roots = -sort (exp (min (max (x(:), bnd(1)), bnd(2))), 'descend');
   end
   rfa = fit_once (k, Q, imethod, roots, Q0, kc, Qc, W, opt, nr, nc);
@@ -213,7 +221,7 @@ function opt = parse_options (fn, args, nr, nc, nk)
     end
   end
   opt = gfst_opts (fn, struct ('exact_k0', false, 'exact_at', [], 'weights', [], 'optimise', false, ...
-                               'maxiter', 200, 'tol', 1e-10), args);
+                               'maxiter', 200, 'tol', 1e-10, 'progress', []), args);
   gfst_check (fn, 'exact_k0', opt.exact_k0, 'scalar');
   opt.exact_k0 = logical (opt.exact_k0);
   if ~isempty (opt.exact_at)
@@ -230,6 +238,13 @@ function opt = parse_options (fn, args, nr, nc, nk)
   opt.optimise = logical (opt.optimise);
   gfst_check (fn, 'maxiter', opt.maxiter, 'real', 'scalar', 'integer', 'positive');
   gfst_check (fn, 'tol', opt.tol, 'real', 'scalar', 'positive');
+end
+
+function stop = progress_out (h, ov, state)
+  stop = false;
+  if strcmp (state, 'iter')
+    gfst_progress ('update', h, ov.iteration);
+  end
 end
 
 %!shared k, Qex, A0, A1, A2, D, E, r
@@ -312,6 +327,10 @@ end
 %! g = gfst_rfa (k, Qex, 'ms', 2, 'optimise', true);
 %! assert (g.err.total < f.err.total);
 %! assert (g.err.total < 1e-3);
+%! % 'progress': the same roots, one line over the simplex iterations
+%! out = evalc ('gp = gfst_rfa (k, Qex, ''ms'', 2, ''optimise'', true, ''progress'', true);');
+%! assert (gp.lags, g.lags);
+%! assert (~isempty (regexp (out, 'gfst_rfa: iterations \(at most\) [0-9]+/[0-9]+ \(100%\), done in', 'once')));
 
 %!test
 %! % nearly coincident roots: warning, and the fit is still reported

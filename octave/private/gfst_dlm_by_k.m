@@ -19,7 +19,7 @@ function [A, t] = gfst_dlm_by_k (label, call, k, progress)
   edges = round (linspace (0, nk, ng + 1));
   parts = cell (1, ng);
   t = 0;
-  h = gfst_progress ('start', label, nk, true);
+  h = gfst_progress ('start', label, nk, true, 'k');
   for g = 1:ng
     idx = edges(g)+1:edges(g+1);
     if nargout > 1

@@ -2,7 +2,7 @@ function opt = gfst_dlm_options (fn, args)
 % opt = gfst_dlm_options (fn, args): parse the name/value options of gfst_dlm and of the
 % functions built on it ('spline' too) into the codes of the C library.
   opt = struct ('sym', 0, 'scheme', 0, 'approx', 0, 'threads', 0, 'output', 0, 'spline', 'ips', ...
-                'progress', false);
+                'progress', []);
   if mod (numel (args), 2) ~= 0
     error ('gfst:badArgCount', '%s: options must come in name, value pairs', fn);
   end
@@ -26,7 +26,7 @@ function opt = gfst_dlm_options (fn, args)
         if ~(isscalar (val) && (islogical (val) || isnumeric (val)))
           error ('gfst:badType', '%s: progress must be true or false', fn);
         end
-        opt.progress = logical (val);
+        opt.progress = logical (val(1));
       case 'spline'
         if ~ischar (val) || ~any (strcmpi (val, {'ips', 'beam'}))
           error ('gfst:badValue', '%s: spline must be ''ips'' or ''beam''', fn);
@@ -35,6 +35,9 @@ function opt = gfst_dlm_options (fn, args)
       otherwise
         error ('gfst:badValue', '%s: unknown option ''%s''', fn, name);
     end
+  end
+  if isempty (opt.progress)
+    opt.progress = gfst_options ('progress');   % the session default
   end
 end
 

@@ -42,6 +42,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_rfa_eval',              1,  '{F.rfa, [0 0.3 2]}'
     'gfst_rfa_ss',                1,  '{F.rfa, 80, 0.5, 1500}'
     'gfst_save_plot',             0,  '{F.fig, [tempname() ''.png''], [320 240]}'
+    'gfst_options',               1,  '{''progress''}'
     'gfst_set_param',             1,  '{F.dk, ''k'', ''K'', 5}'
     'gfst_shaker',                1,  '{[0.153 0.238], [6340.5 8439.8], [2.056 3.048], [26.3 21.6]}'
     'gfst_shaker_identify',       1,  '{F.t_id, F.y1_id, F.y2_id, 0.1}'
