@@ -66,24 +66,40 @@ G12 = gfst_force_frf (gfst_sscs (mdl, sh, exc), f);
 h8 = figure ('visible', 'off');
 subplot (2, 1, 1);
 semilogy (f, abs (squeeze (G1)), f, abs (squeeze (G2)));
-grid on; ylabel ('|f_{er}/u_c| [N/V]');
+grid on; ylabel ('|f_{er}/u_c| (N/V)'); xlabel ('frequency (Hz)');
 legend ('shaker 1 alone', 'shaker 2 alone', 'location', 'southeast');
 title ('Single-shaker force FRFs (cf. paper Fig. 8)');
 subplot (2, 1, 2);
 plot (f, phase_deg (G1), f, phase_deg (G2));
-grid on; xlabel ('frequency [Hz]'); ylabel ('phase [deg]');
+grid on; xlabel ('frequency (Hz)'); ylabel ('phase (deg)');
+title ('phase, unwrapped');
 gfst_save_plot (h8, fullfile (outdir, 'beam_fig8_single_shaker_frf.png'));
 
 h9 = figure ('visible', 'off');
-lbl = {'G_{11}', 'G_{12}', 'G_{21}', 'G_{22}'};
+% magnitude (rows 1 and 3) and phase (rows 2 and 4) of each entry; all magnitude panels
+% on one y range, all phase panels on another, so that the entries compare at a glance
+mag = abs (G12(:));
+ph = zeros (2, 2, numel (f));
 for k = 1:4
   [i, j] = ind2sub ([2 2], k);
-  subplot (2, 2, (i-1)*2 + j);
-  semilogy (f, abs (squeeze (G12(i, j, :))));
-  grid on; title (lbl{(i-1)*2 + j});
-  if i == 2, xlabel ('frequency [Hz]'); end
-  if j == 1, ylabel ('|f_{er}/u_c| [N/V]'); end
+  ph(i, j, :) = phase_deg (G12(i, j, :));
 end
-gfst_save_plot (h9, fullfile (outdir, 'beam_fig9_double_shaker_frf.png'));
+ylm = 10 .^ [floor(log10 (min (mag))), ceil(log10 (max (mag)))];
+ylp = [floor((min (ph(:)) - 10) / 90) * 90, ceil((max (ph(:)) + 10) / 90) * 90];
+for k = 1:4
+  [i, j] = ind2sub ([2 2], k);
+  subplot (4, 2, (2*i - 2) * 2 + j);
+  semilogy (f, abs (squeeze (G12(i, j, :))));
+  grid on; ylim (ylm);
+  title (sprintf ('|G_{%d%d}| = |f_{er%d}/u_{c%d}|', i, j, i, j));
+  if j == 1, ylabel ('(N/V)'); end
+  subplot (4, 2, (2*i - 1) * 2 + j);
+  plot (f, squeeze (ph(i, j, :)));
+  grid on; ylim (ylp);
+  title (sprintf ('phase of G_{%d%d}', i, j));
+  if j == 1, ylabel ('(deg)'); end
+  if i == 2, xlabel ('frequency (Hz)'); end
+end
+gfst_save_plot (h9, fullfile (outdir, 'beam_fig9_double_shaker_frf.png'), [900 900]);
 close all;
 fprintf ('\nPlots written to %s\n', outdir);

@@ -159,40 +159,10 @@ fprintf ('  all    %8.2g%% %8.2g%% %8.2g%%     %8.2g%% %8.2g%% %8.2g%%\n', ...
 fprintf ('  entries with right-half-plane poles: gfst SISO %d and %d, invfreqs %d and %d of 9\n\n', ...
          nunst(1, 1), nunst(2, 1), nunst(1, 2), nunst(2, 2));
 
-% ---- Figure 17: G21 measured and the two fits ----------------------------------------
+% ---- Figures 17 and 18 (examples/private/plot_fig17.m, plot_fig18.m) ----------------
 g = squeeze (H(2, 1, :));
 g1 = gfst_tf_eval (fit1, fe_hz); g1 = squeeze (g1(2, 1, :));
 g2 = gfst_tf_eval (fit2, fe_hz); g2 = squeeze (g2(2, 1, :));
-h17 = figure ('visible', 'off');
-subplot (2, 1, 1);
-semilogy (f, abs (g), 'k-', 'linewidth', 2, fe_hz, abs (g1), 'b--', fe_hz, abs (g2), 'r-.');
-hold on; plot_band_lines (band1, 'b'); plot_band_lines (band2, 'r');
-grid on; ylabel ('|G_{21}| (N/V)');
-title ('Figure 17: G_{21} = f_{er2} / u_{c1} (the paper''s G_{c12} of Eq. 30)');
-legend ('measured (virtual stepped sine)', sprintf ('fitted result 1 (%d-%d Hz, order %d)', band1, order1), ...
-        sprintf ('fitted result 2 (%d-%d Hz, order %d)', band2, order2), 'location', 'southeast');
-subplot (2, 1, 2);
-plot (f, 180 / pi * angle (g), 'k-', 'linewidth', 2, fe_hz, 180 / pi * angle (g1), 'b--', ...
-      fe_hz, 180 / pi * angle (g2), 'r-.');
-grid on; ylabel ('phase (deg)'); xlabel ('frequency (Hz)');
-gfst_save_plot (h17, fullfile (outdir, 'plate_fig17_fits.png'), [900 700]);
-close (h17);
-
-% ---- Figure 18: f_er/f_e of channel 2, both controllers ------------------------------
-h18 = figure ('visible', 'off');
-e1 = squeeze (E{1}(2, 2, :)); e2 = squeeze (E{2}(2, 2, :));
-subplot (2, 1, 1);
-plot (fe_hz, abs (e1), 'b-', fe_hz, abs (e2), 'r-');
-hold on; plot_band_lines (band1, 'b'); plot_band_lines (band2, 'r');
-plot ([1 60], [1 1], 'k:');
-grid on; ylabel ('|f_{er2} / f_{e2}|'); ylim ([0 2.5]);
-title ('Figure 18: control effect of channel 2 on the model');
-legend (sprintf ('controller 1 (%d-%d Hz)', band1), sprintf ('controller 2 (%d-%d Hz)', band2), ...
-        'location', 'northeast');
-subplot (2, 1, 2);
-plot (fe_hz, 180 / pi * angle (e1), 'b-', fe_hz, 180 / pi * angle (e2), 'r-');
-hold on; plot_band_lines (band1, 'b'); plot_band_lines (band2, 'r');
-grid on; ylabel ('phase (deg)'); xlabel ('frequency (Hz)');
-gfst_save_plot (h18, fullfile (outdir, 'plate_fig18_control_effect.png'), [900 700]);
-close (h18);
+close (plot_fig17 (f, g, fe_hz, g1, g2, band1, band2, order1, order2, fullfile (outdir, 'plate_fig17_fits.png')));
+close (plot_fig18 (fe_hz, E{1}, E{2}, band1, band2, 2, fullfile (outdir, 'plate_fig18_control_effect.png')));
 fprintf ('Plots in out/: plate_fig17_fits.png, plate_fig18_control_effect.png (%.0f s)\n', toc (t_start));

@@ -92,7 +92,7 @@ fprintf (' as in the paper, not a prediction for compressible flow)\n');
 h = gfst_plot_vg (pk);
 gfst_save_plot (h, '../out/plate_flutter_vg_pk.png');
 close (h);
-h = gfst_plot_vg (fss);
+h = gfst_plot_vg (fss, 'method', sprintf ('state space, MS %d lags', nlag));
 gfst_save_plot (h, '../out/plate_flutter_vg_ms.png');
 close (h);
 fprintf ('V-g / V-f plots: ../out/plate_flutter_vg_pk.png, ../out/plate_flutter_vg_ms.png\n');

@@ -55,7 +55,7 @@ fprintf ('divergence U_D/(b w_theta): %.4f (analytic sqrt(mu r^2 / (2 (a + 1/2))
 h = gfst_plot_vg (pk, 'vunit', 'b \omega_\theta');
 gfst_save_plot (h, '../out/typical_section_vg_pk.png');
 close (h);
-h = gfst_plot_vg (fl_ms, 'vunit', 'b \omega_\theta');
+h = gfst_plot_vg (fl_ms, 'vunit', 'b \omega_\theta', 'method', 'state space, MS 4 lags');
 gfst_save_plot (h, '../out/typical_section_vg_ms4.png');
 close (h);
 fprintf ('V-g / V-f plots: ../out/typical_section_vg_pk.png, ../out/typical_section_vg_ms4.png\n');

@@ -2,6 +2,7 @@
 % @deftypefn {} {@var{h} =} gfst_plot_vg (@var{fl})
 % @deftypefnx {} {@var{h} =} gfst_plot_vg (@var{fl}, @var{h})
 % @deftypefnx {} {@var{h} =} gfst_plot_vg (@dots{}, 'vunit', @var{unit})
+% @deftypefnx {} {@var{h} =} gfst_plot_vg (@dots{}, 'method', @var{name})
 % V-g and V-f diagrams of a flutter solution from @code{gfst_flutter_pk} or
 % @code{gfst_flutter_ss}: damping @code{g = 2 real(s)/abs(s)} (top) and frequency
 % in Hz (bottom) against velocity, one line per mode, with the flutter point
@@ -9,7 +10,11 @@
 % lies in the range.  Plots into figure @var{h} (default: a new invisible
 % figure) and returns its handle; save it with @code{gfst_save_plot}.  The velocity axis
 % is labelled in @var{unit} (default @code{'m/s'}, the SI units of the flutter functions);
-% the damping g is dimensionless.
+% the damping g is dimensionless.  The titles name the method: @var{name} (e.g.
+% @code{'state space, MS 6 lags'}), by default @code{'p-k'} for a result of
+% @code{gfst_flutter_pk} and @code{'state space'} for one of @code{gfst_flutter_ss}.
+% The flutter and divergence markers are in the legend; the damping axis spans every
+% mode's curve (none is clipped).
 % @seealso{gfst_flutter_pk, gfst_flutter_ss, gfst_save_plot}
 % @end deftypefn
 
@@ -23,8 +28,16 @@ function h = gfst_plot_vg (fl, varargin)
     h = varargin{1};
     varargin(1) = [];
   end
-  o = gfst_opts (fn, struct ('vunit', 'm/s'), varargin);
+  o = gfst_opts (fn, struct ('vunit', 'm/s', 'method', ''), varargin);
   gfst_check (fn, 'vunit', o.vunit, 'string');
+  if isempty (o.method)
+    if isfield (fl, 'method')
+      o.method = 'p-k';
+    else
+      o.method = 'state space';
+    end
+  end
+  gfst_check (fn, 'method', o.method, 'string');
   gfst_check (fn, 'fl', fl, 'struct');
   need = {'V', 'damping', 'freq_hz', 'Vf', 'ff'};
   for i = 1:numel (need)
@@ -60,29 +73,34 @@ function h = gfst_plot_vg (fl, varargin)
   styles = {'-', '--', ':', '-.'};
   ax1 = subplot (2, 1, 1);
   hold on;
+  hl = zeros (1, nm);
   for j = 1:nm   % past the colour order, modes change line style
-    plot (fl.V, fl.damping(j,:), styles{mod (floor ((j-1) / 7), 4) + 1}, 'linewidth', 1.5, ...
-          'color', colour (j));
+    hl(j) = plot (fl.V, fl.damping(j,:), styles{mod (floor ((j-1) / 7), 4) + 1}, 'linewidth', 1.5, ...
+                  'color', colour (j));
   end
   plot ([fl.V(1), fl.V(end)], [0 0], 'k:');
   if ~isnan (fl.Vf)
-    plot (fl.Vf, 0, 'ko', 'markersize', 8);
-    ttl = sprintf ('V-g: flutter at V = %.4g %s, f = %.4g Hz', fl.Vf, o.vunit, fl.ff);
+    hl(end+1) = plot (fl.Vf, 0, 'ko', 'markersize', 8, 'linewidth', 1.5);
+    names{end+1} = sprintf ('flutter, %.4g %s', fl.Vf, o.vunit);
+    ttl = sprintf ('%s V-g: flutter at V = %.4g %s, f = %.4g Hz', o.method, fl.Vf, o.vunit, fl.ff);
   else
-    ttl = 'V-g: no flutter in the range';
+    ttl = sprintf ('%s V-g: no flutter in the range', o.method);
   end
   if isfield (fl, 'divergence') && isstruct (fl.divergence) && isfield (fl.divergence, 'V') ...
      && fl.divergence.V >= fl.V(1) && fl.divergence.V <= fl.V(end)
-    plot (fl.divergence.V, 0, 'ks', 'markersize', 8);
-    ttl = sprintf ('%s; divergence at V = %.4g %s', ttl, fl.divergence.V, o.vunit);
+    hl(end+1) = plot (fl.divergence.V, 0, 'ks', 'markersize', 8, 'linewidth', 1.5);
+    names{end+1} = sprintf ('divergence, %.4g %s', fl.divergence.V, o.vunit);
+    ttl = sprintf ('%s; divergence at %.4g %s', ttl, fl.divergence.V, o.vunit);
   end
   hold off;
   grid on;
+  xlim ([fl.V(1), fl.V(end)]);
+  ylim (span (fl.damping));
   set (ax1, 'fontsize', fs);
   title (ttl, 'fontsize', fs);
   ylabel ('damping g = 2 Re(s)/|s| (-)', 'fontsize', fs);
   xlabel (sprintf ('velocity V (%s)', o.vunit), 'fontsize', fs);
-  legend (names, 'location', 'southwest');
+  legend (hl, names, 'location', 'southwest');
   ax2 = subplot (2, 1, 2);
   hold on;
   for j = 1:nm
@@ -95,9 +113,24 @@ function h = gfst_plot_vg (fl, varargin)
   end
   hold off;
   grid on;
+  xlim ([fl.V(1), fl.V(end)]);
+  ylim (span ([fl.freq_hz(:); 0]));
   xlabel (sprintf ('velocity V (%s)', o.vunit), 'fontsize', fs);
-  ylabel ('frequency (Hz)', 'fontsize', fs);
-  title ('V-f', 'fontsize', fs);
+  ylabel ('frequency f (Hz)', 'fontsize', fs);
+  title (sprintf ('%s V-f', o.method), 'fontsize', fs);
+end
+
+function yl = span (y)
+  % the finite range of y with a 5 % margin, so that no curve touches the frame
+  y = y(isfinite (y));
+  if isempty (y)
+    yl = [-1 1];
+    return;
+  end
+  lo = min (y(:));
+  hi = max (y(:));
+  d = max (hi - lo, 1e-3 * max (abs ([lo hi 1])));
+  yl = [lo - 0.05 * d, hi + 0.05 * d];
 end
 
 function c = colour (j)
@@ -126,6 +159,28 @@ end
 %! gfst_save_plot (h, f, [400 300]);
 %! assert (exist (f, 'file') == 2);
 %! delete (f);
+%! close (h);
+%!test
+%! % the method in both titles; flutter and divergence markers in the legend; no mode
+%! % clipped: the damping axis holds every curve
+%! fl = struct ('V', 1:5, 'damping', [-0.1 -0.05 0 0.05 0.1; -2 -3 -4 -5 -6], ...
+%!              'freq_hz', [1 1.1 1.2 1.3 1.4; 3 2.9 2.8 2.7 2.6], 'Vf', 3, 'ff', 1.2, ...
+%!              'divergence', struct ('V', 4.5));
+%! h = gfst_plot_vg (fl, 'method', 'state space, MS 4 lags');
+%! ax = findobj (h, 'type', 'axes', '-not', 'tag', 'legend');
+%! t = cellfun (@(a) get (get (a, 'title'), 'string'), num2cell (ax), 'UniformOutput', false);
+%! assert (all (strncmp (t, 'state space, MS 4 lags V-', 24)));
+%! yl = get (ax(end), 'ylim');
+%! assert (yl(1) < -6 && yl(2) > 0.1);
+%! lg = findobj (h, 'type', 'axes', 'tag', 'legend');
+%! s = get (lg(end), 'string');
+%! assert (any (strncmp (s, 'flutter', 7)) && any (strncmp (s, 'divergence', 10)));
+%! close (h);
+%! % a p-k result (it has a method field) is titled p-k
+%! fl.method = 'pk';
+%! h = gfst_plot_vg (fl);
+%! ax = findobj (h, 'type', 'axes', '-not', 'tag', 'legend');
+%! assert (strncmp (get (get (ax(end), 'title'), 'string'), 'p-k V-g', 7));
 %! close (h);
 
 %!error <unknown option 'unit'> gfst_plot_vg (struct ('V', 1), 'unit', 'kt')
