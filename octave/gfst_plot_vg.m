@@ -31,9 +31,8 @@ function h = gfst_plot_vg (fl, varargin)
   o = gfst_opts (fn, struct ('vunit', 'm/s', 'method', ''), varargin);
   gfst_check (fn, 'vunit', o.vunit, 'string');
   if isempty (o.method)
-    if isfield (fl, 'method')
-      o.method = 'p-k';
-    else
+    o.method = 'p-k';
+    if isfield (fl, 'method') && strcmp (fl.method, 'ss')   % gfst_flutter_ss
       o.method = 'state space';
     end
   end
@@ -176,11 +175,16 @@ end
 %! s = get (lg(end), 'string');
 %! assert (any (strncmp (s, 'flutter', 7)) && any (strncmp (s, 'divergence', 10)));
 %! close (h);
-%! % a p-k result (it has a method field) is titled p-k
+%! % results of gfst_flutter_pk and gfst_flutter_ss (fl.method 'pk', 'ss') by default
 %! fl.method = 'pk';
 %! h = gfst_plot_vg (fl);
 %! ax = findobj (h, 'type', 'axes', '-not', 'tag', 'legend');
 %! assert (strncmp (get (get (ax(end), 'title'), 'string'), 'p-k V-g', 7));
+%! close (h);
+%! fl.method = 'ss';
+%! h = gfst_plot_vg (fl);
+%! ax = findobj (h, 'type', 'axes', '-not', 'tag', 'legend');
+%! assert (strncmp (get (get (ax(end), 'title'), 'string'), 'state space V-g', 15));
 %! close (h);
 
 %!error <unknown option 'unit'> gfst_plot_vg (struct ('V', 1), 'unit', 'kt')
