@@ -146,6 +146,9 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
   else
     gfst_check (fn, 'k', o.k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
     gfst_check (fn, 'mach', o.mach, 'real', 'finite', 'scalar', 'nonnegative');
+    if o.mach >= 1
+      error ('gfst:badValue', '%s: mach must be below 1 (the DLM is subsonic), got %g', fn, o.mach);
+    end
     if isempty (o.b)
       o.b = 0.5 * sum (aero.area) / span_of (aero);
     end
@@ -215,6 +218,7 @@ end
 %!error <cand point 2 .* is not on the structure> gfst_place_problem (fe, mdl, aero, [0.5 0.2; 0.1 0.45; 0.8 0.3])
 %!error <mdl.Phi must be finite> gfst_place_problem (fe, setfield (mdl, 'Phi', NaN (size (mdl.Phi))), aero)
 %!error <mdl.Phi must have one row per free DOF> gfst_place_problem (fe, setfield (mdl, 'Phi', ones (5, 1)), aero)
+%!error <gfst_place_problem: mach must be below 1> gfst_place_problem (fe, mdl, aero, 'objective', 'gaf', 'mach', 1.2)
 %!error <modes must lie in> gfst_place_problem (fe, mdl, aero, [], 'modes', 4)
 %!error <spline must be> gfst_place_problem (fe, mdl, aero, [], 'spline', 'cubic')
 %!error <objective must be> gfst_place_problem (fe, mdl, aero, [], 'objective', 'flutter')

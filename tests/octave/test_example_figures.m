@@ -1,7 +1,8 @@
 function test_example_figures ()
 % The examples' figures render headless (gnuplot) and are not blank: the fast examples
-% run whole; the plotting of the slow ones (plate_controllers' Figures 17-18,
-% plate_flutter's V-g plots) runs on small inputs from a copy of examples/private.
+% (under 10 s) run whole; the plotting of the slower ones (plate_controllers' Figures
+% 17-18; the V-g plots of plate_flutter and typical_section_flutter) runs on small inputs
+% from a copy of examples/private.
 end
 
 %!test
@@ -10,8 +11,7 @@ end
 %! runs = {'teaching_sdof', {'teaching_sdof.png'}; ...
 %!         'shaker_identification', {'shaker_identification.png'}; ...
 %!         'blocks_shaker_loop', {'blocks_shaker_chirp.png'}; ...
-%!         'beam_two_shakers', {'beam_fig8_single_shaker_frf.png', 'beam_fig9_double_shaker_frf.png'}; ...
-%!         'typical_section_flutter', {'typical_section_vg_pk.png', 'typical_section_vg_ms4.png'}};
+%!         'beam_two_shakers', {'beam_fig8_single_shaker_frf.png', 'beam_fig9_double_shaker_frf.png'}};
 %! here = pwd ();
 %! for i = 1:size (runs, 1)
 %!   for j = 1:numel (runs{i, 2})
