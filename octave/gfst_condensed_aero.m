@@ -38,6 +38,8 @@ function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, va
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
+  gfst_check_points (fn, 'xy_meas', xy_meas);
+  gfst_check_points (fn, 'xy_exc', xy_exc);
   gfst_mem_check (fn, sprintf ('the AIC (%d boxes squared, %d k)', aero.nbox, numel (k)), 32 * aero.nbox^2);
   if strcmp (opt.spline, 'beam')
     [Gm, Gmx] = gfst_spline_beam (xy_meas, aero.control_points);
@@ -88,3 +90,4 @@ end
 
 %!error <aero must be a mesh> gfst_condensed_aero (1, 0, 0, 1, xm, xe)
 %!error <spline must be> gfst_condensed_aero (aero, 0, 0, 1, xm, xe, 'spline', 'q')
+%!error <gfst_condensed_aero: xy_meas must be n x 2, one row \(x, y\) per point \(it is 2 x 5: transpose it\)> gfst_condensed_aero (gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0 1 0], 'c4', 1, 'nspan', 2, 'nchord', 2)), 0, 0.1, 0.5, [0 1 0 1 0.5; 0 0 1 1 0.5], [0 0; 1 0; 0 1])
