@@ -1,7 +1,8 @@
 #!/bin/sh
 # The Octave package: pkg install TARBALL into a temporary prefix (with its own package
-# list), then in a fresh octave-cli pkg load gfst, check help gfst and the version, and
-# run examples/quick_start.m from the installed doc/examples and pkg test gfst (every test block of the installed functions, with control loaded).
+# list), then in a fresh octave-cli pkg load gfst, check help gfst and the version, run
+# examples/quick_start.m from the installed doc/examples, and pkg test gfst (every test
+# block of the installed functions, with control loaded).
 # First checks INDEX and octave/gfst.m against octave/gfst_*.m, and the error ids.
 set -e
 tarball=$1
