@@ -4,7 +4,7 @@
 % space (Eq. 32-33) over V, with V-g and V-f diagrams.
 % Run from examples/:  octave-cli --no-history plate_flutter.m
 warning ('off', 'Octave:gnuplot-graphics');  % headless octave-cli plots through gnuplot
-addpath ('../octave');
+example_path ();   % ../octave, or the installed package
 
 % ---- Assumed values: the plate, mesh, Mach number and air density are in paper_plate.m
 % (the paper gives neither air density nor Mach number); these are this example's own.
@@ -92,7 +92,7 @@ fprintf (' as in the paper, not a prediction for compressible flow)\n');
 h = gfst_plot_vg (pk);
 gfst_save_plot (h, '../out/plate_flutter_vg_pk.png');
 close (h);
-h = gfst_plot_vg (fss);
+h = gfst_plot_vg (fss, 'method', sprintf ('state space, MS %d lags', nlag));
 gfst_save_plot (h, '../out/plate_flutter_vg_ms.png');
 close (h);
 fprintf ('V-g / V-f plots: ../out/plate_flutter_vg_pk.png, ../out/plate_flutter_vg_ms.png\n');

@@ -46,6 +46,7 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
+  gfst_check_points (fn, 'xy_struct', xy_struct);
   gfst_mem_check (fn, sprintf ('the AIC (%d boxes squared, %d k)', aero.nbox, numel (k)), 32 * aero.nbox^2);
   if strcmp (opt.spline, 'beam')
     [Gzc, Gxc] = gfst_spline_beam (xy_struct, aero.control_points);
@@ -110,10 +111,10 @@ end
 %! Q0 = gfst_gaf (aero, 0.3, k, 0.5, xy, [ones(5,1) -xy(:,1)]);
 %! out = evalc ('Q1 = gfst_gaf (aero, 0.3, k, 0.5, xy, [ones(5,1) -xy(:,1)], ''progress'', true);');
 %! assert (Q1, Q0, 1e-12 * max (abs (Q0(:))));
-%! lines = strsplit (out, char (13));
+%! lines = strtrim (strsplit (out, char (13)));
 %! assert (numel (lines), 13);   % before the first \r, start, 10 groups, done
-%! assert (lines{2}, 'gfst_gaf: 0/13 (  0%)');
-%! assert (~isempty (regexp (lines{end}, '^gfst_gaf: 13/13 \(100%\), done in [0-9.]+ s\n$', 'once')));
+%! assert (lines{2}, 'gfst_gaf: k 0/13 (0%)');
+%! assert (~isempty (regexp (lines{end}, '^gfst_gaf: k 13/13 \(100%\), done in [0-9.]+ s$', 'once')));
 %!error <progress must be true or false> gfst_gaf (aero, 0, 0, 1, xy, ones (5, 1), 'progress', 'yes')
 %!error <spline must be> gfst_gaf (aero, 0, 0, 1, xy, ones (5, 1), 'spline', 'x')
 

@@ -11,10 +11,12 @@ function o = gfst_opts (fn, o, args)
     end
   end
   if mod (numel (args), 2) ~= 0
-    if ischar (args{end}) && isrow (args{end})
-      error ('gfst:badArgCount', '%s: option ''%s'' has no value (options are name-value pairs)', fn, args{end});
+    last = args{end};
+    if ischar (last) && isrow (last) && (isfield (o, last) || any (strcmpi (last, fieldnames (o))))
+      error ('gfst:badArgCount', '%s: option ''%s'' needs a value (options are name-value pairs)', fn, last);
     end
-    error ('gfst:badArgCount', '%s: options must be a struct or name-value pairs', fn);
+    error ('gfst:badArgCount', '%s: options must be a struct or name-value pairs (%d values given)', ...
+           fn, numel (args));
   end
   known = [];
   for i = 1:2:numel (args)
@@ -55,8 +57,17 @@ end
 %! assert (o, struct ('a', 2, 'Bb', 'y'));
 %! o = gfst_opts ('f', struct ('a', 1), {struct('a', 3)});
 %! assert (o.a, 3);
-%!error <f: option 'b' has no value> gfst_opts ('f', struct ('a', 1, 'b', 2), {'a', 2, 'b'})
 %!error <f: unknown option 'c'> gfst_opts ('f', struct ('a', 1), {'c', 2})
 %!error <f: option names must be strings> gfst_opts ('f', struct ('a', 1), {['a'; 'a'], 2})
 %!error <f: option names must be strings> gfst_opts ('f', struct ('a', 1), {['a' char(0)], 2})
 %!error <f: option 'a' must be a string> gfst_opts ('f', struct ('a', 'x'), {'a', ['fa'; 'fa']})
+
+%!test
+%! o = gfst_opts ('f', struct ('tol', 1, 'n', 2), {'TOL', 3});
+%! assert ([o.tol o.n], [3 2]);
+%! o = gfst_opts ('f', struct ('tol', 1, 'n', 2), {struct('n', 5)});
+%! assert ([o.tol o.n], [1 5]);
+%!error <f: option 'tol' needs a value> gfst_opts ('f', struct ('tol', 1), {'tol'})
+%!error <f: option 'tol' needs a value> gfst_opts ('f', struct ('tol', 1, 'n', 2), {'n', 3, 'tol'})
+%!error <f: options must be a struct or name-value pairs \(1 values> gfst_opts ('f', struct ('tol', 1), {3})
+%!error <f: unknown option 'x'> gfst_opts ('f', struct ('tol', 1), {'x', 3})
