@@ -21,6 +21,8 @@ function h = gfst_progress (what, varargin)
       end
       if isempty (on)
         on = gfst_options ('progress');
+      else
+        gfst_check (varargin{1}, 'progress', on, 'logical');   % the caller's option
       end
       unit = 'steps';
       if numel (varargin) >= 4
@@ -101,3 +103,4 @@ end
 %! end_unwind_protect
 %!error <gfst_progress: unknown action> gfst_progress ('stop', 1)
 %!error <start needs a label> gfst_progress ('start', 'x')
+%!error <f: progress must be true or false> gfst_progress ('start', 'f', 3, NaN)
