@@ -173,7 +173,7 @@ end
 
 %!error <give either shapes or> gfst_modal_from_test (1, 0.01, 1, 'residues', 1)
 %!error <residues must be n_meas x n_exc x numel> gfst_modal_from_test ([1 2], 0.01, [], 'residues', ones (2, 2, 3))
-%!error <shapes must be any x 2> gfst_modal_from_test ([1 2], 0.01, ones (3, 3))
+%!error <shapes must be n x 2> gfst_modal_from_test ([1 2], 0.01, ones (3, 3))
 %!error <meas must lie in \[1, 3\]> gfst_modal_from_test ([1 2], 0.01, ones (3, 2), 'meas', 4)
 %!error <aero.Q must be n_exc x n_meas> [~, g] = gfst_modal_from_test ([1 2], 0.01, ones (3, 2), 'aero', struct ('Q', ones (2, 2, 2), 'k', [0 1], 'b', 1))
 %!error <needs the condensed forces> [~, g] = gfst_modal_from_test ([1 2], 0.01, ones (3, 2))

@@ -4,15 +4,17 @@
 % @deftypefnx {} {@var{sh} =} gfst_shaker (@dots{}, 'fa', @var{fa_hz})
 % Electrodynamic shakers as single-DOF moving bodies (paper Eq. 1-3).
 %
-% @var{m} moving mass [kg] (positive), @var{k} suspension stiffness [N/m] (positive)
-% and @var{c} damping [N s/m] are vectors with one entry per shaker (or scalars).  @var{gain} is the
+% @var{m} moving mass [kg], @var{k} suspension stiffness [N/m] and @var{c} damping
+% [N s/m] (all non-negative) are vectors with one entry per shaker (or scalars).  @var{gain} is the
 % amplifier gain K_alpha K_beta in N/V (default 1; see @code{gfst_db2gain}).
 % @var{fa_hz} is the amplifier's low-frequency corner of Eq. 2: the Lorentz force is
 % @code{F_c = gain * s/(s + 2*pi*fa) * u_c}; 0 (the default) is a pure gain.
 %
 % @var{sh} is a 1 x n struct array with fields @code{m}, @code{k}, @code{c},
 % @code{gain}, @code{fa}, @code{f_hz} (the free shaker's natural frequency) and
-% @code{zeta}.  Concatenate shakers with @code{[sh1, sh2]}.
+% @code{zeta}.  Concatenate shakers with @code{[sh1, sh2]}.  A body without a resonance
+% is allowed: @var{m} = 0 is an ideal (massless) exciter, with @code{f_hz = Inf}; @var{k} = 0 a
+% free moving body, with @code{f_hz = 0}; its @code{zeta} is NaN (undefined).
 %
 % Example (the paper's Table 1, beam gains):
 % @example
@@ -69,9 +71,12 @@ end
 %! both = [sh, gfst_shaker(0.2, 2000, 2, 3)];
 %! assert ([both.gain], [1 3]);
 
-%!error <m must be positive> gfst_shaker (-1, 1, 1)
-%!error <m must be positive> gfst_shaker (0, 1, 1)
-%!error <k must be positive> gfst_shaker (1, 0, 1)
+%!error <m must not be negative> gfst_shaker (-1, 1, 1)
+%!test
+%! % an ideal exciter and a free body: defined by convention, no NaN frequency
+%! sh = gfst_shaker ([0 0.2], [0 0], [0 1]);
+%! assert ([sh.f_hz], [Inf 0]);
+%! assert (isnan ([sh.zeta]), [true true]);
 %!error <option names must be strings> gfst_shaker ([0.153 0.238], [6340.5 8439.8], [2.056 3.048], [3 5], ['fa'; 'fa'], [0 2])
 %!error <gain must be positive> gfst_shaker (1, 1, 1, 0)
 %!error <k must be a scalar or have one entry> gfst_shaker ([1 1 1], [1 1], 1)

@@ -78,4 +78,4 @@ end
 %!error <mdl.Mq must be symmetric> gfst_sscs (setfield (mdl, 'Mq', [1 2 0; 0 1 0; 0 0 1]), sh, [1 2])
 %!error <Mq must be positive definite> gfst_sscs (setfield (mdl, 'Mq', -eye (3)), sh, [1 2])
 %!error <mdl.Kq must be finite> gfst_sscs (setfield (mdl, 'Kq', NaN (3)), sh, [1 2])
-%!error <sh\(1\).m must be positive> gfst_sscs (mdl, setfield (sh, {1}, 'm', -1), [1 2])
+%!error <sh\(1\).m must not be negative> gfst_sscs (mdl, setfield (sh, {1}, 'm', -1), [1 2])

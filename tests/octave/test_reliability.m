@@ -47,7 +47,7 @@ end
 %!error <sys has no field 'Mq'> gfst_force_frf (rmfield (sys, 'Mq'), 1)
 %!error <sys.Mq must be positive definite> gfst_coupled_modes (setfield (sys, 'Mq', -eye (3)))
 %!error <sys.m must have 2 elements> gfst_inverse_frf (setfield (sys, 'm', 1), 1)
-%!error <sys.k must be positive> gfst_sscs_ss (setfield (sys, 'k', [-1 1]))
+%!error <sys.k must not be negative> gfst_sscs_ss (setfield (sys, 'k', [-1 1]))
 %!error <mdl.Cq must be finite> gfst_sscs (setfield (mdl, 'Cq', NaN (3)), sh, [3 1])
 %!error <sh\(2\).gain must be positive> gfst_sscs (mdl, setfield (sh, {2}, 'gain', 0), [3 1])
 %!error <fe.fixed must be a logical vector with one entry per DOF \(27\)> gfst_fe_matrices (setfield (fe, 'fixed', fe.fixed(1:9)))
