@@ -16,16 +16,62 @@
 % (n_exc x n_meas x numel (k)), where A (normalwash/V -> dCp, @code{gfst_dlm}) and the
 % normalwash w/V = dz/dx + 1i k/b z follow the conventions of @code{gfst_dlm}; f_e is
 % positive along the normal, like z_m.  G_e' carries the box forces to the excitation
-% points with the same virtual work.  The options of @code{gfst_dlm} (also 'progress') are passed on;
-% @code{'spline'} chooses 'ips' (default) or 'beam' for both point sets.
+% points with the same virtual work.  The options of @code{gfst_dlm} (also 'progress') are passed on.
 % @var{res} is the aerodynamic result struct (fields @code{Q} = @var{Qem}, @code{k}
 % (column), @code{b}, @code{mach}), which @code{gfst_rfa (res, ...)} takes without b.
+%
+% The interpolation (@code{'interp'}, or the older name @code{'spline'} for the first two):
+% @table @code
+% @item 'ips'
+% (default) the infinite-plate spline (@code{gfst_spline_ips}) through the points, the
+% paper's choice.  Through the points alone it does not know the clamp: through 3 shakers
+% it is a plane, and it extrapolates across the clamped root, so the condensed forces do
+% not converge as points are added (on the paper's plate the ideal condensed flutter
+% scatters by tens of percent).  Options:
+% @table @code
+% @item 'zero_points', xy0
+% known zero-displacement points (n0 x 2), e.g. along the clamped edge: the spline passes
+% through them with value zero, and their columns (sensor side) and rows (shaker side, the
+% forces the clamp takes) drop out.  Use it whenever the structure has a clamp.
+% @item 'zero_slope', true
+% also zero slope normal to the line of xy0: the spline runs through the mirror images of
+% all points about that line, carrying the same values (for a beam with one zero point, the
+% line normal to the beam).
+% @end table
+% @item 'beam'
+% the beam spline (@code{gfst_spline_beam}) for points on one line; the same options.
+% @item 'modal'
+% modal expansion (SEREP-like, the "generalised force equivalence"):
+% @code{G_m = Phi_cp pinv (Phi_m)}, @code{G_m' = Phi_cp' pinv (Phi_m)},
+% @code{G_e = Phi_lp pinv (Phi_e)}, with Phi the FE modes at the boxes' control points,
+% their streamwise slope, the load points and the points (@code{gfst_fe_interp}).  Options
+% @code{'fe', fe} (a plate of @code{gfst_fe_plate}, clamped as tested) and @code{'mdl', mdl}
+% (@code{gfst_modal} of it) are required; @code{'modes', m} (sensor side, default all
+% modes of mdl) and @code{'modes_exc', me} (shaker side, modes of mdl, default the first
+% min (n_exc, numel (m)) of m).  With at least as many well-placed points as modes on each
+% side, @code{Phi_e' * Qem * Phi_m} is the modal GAF of those modes (@code{gfst_gaf} with
+% @code{'fe'}) to rounding, so the ideal condensed system flutters where the modal one
+% does.  Fewer points than modes warn @code{gfst:underdetermined}, mode shapes that the
+% points do not tell apart (singular value ratio below 1e-8) @code{gfst:illConditioned}:
+% the expansion is then a least-squares fit.  Modes outside the set are not represented
+% (spill-over): check the condensed system against a model with more modes.
+% @end table
+% Which to choose: @code{'modal'} when an FE model is trusted (the usual case after a
+% ground vibration test has updated it): it is exact for the kept modes with as few points
+% as modes, and it degrades with the model's error (added masses, a flexible clamp) and with
+% the modes left out.  A spline with @code{'zero_points'} on the clamp when no FE model is
+% trusted: it needs no model, but many points (it converges slowly with the grid; see
+% examples/plate_condensation.m).  Plain @code{'ips'} only to reproduce the paper.
 %
 % Example:
 % @example
 % Qem = gfst_condensed_aero (aero, 0, [0.1 0.3], 0.375, xy_meas, xy_exc);
+% Qem = gfst_condensed_aero (aero, 0, [0.1 0.3], 0.375, xy_meas, xy_exc, ...
+%                            'zero_points', [0 0; 0.5 0; 1 0], 'zero_slope', true);
+% Qem = gfst_condensed_aero (aero, 0, [0.1 0.3], 0.375, xy_meas, xy_exc, ...
+%                            'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', 1:4);
 % @end example
-% @seealso{gfst_gaf, gfst_dlm, gfst_spline_ips}
+% @seealso{gfst_gaf, gfst_dlm, gfst_spline_ips, gfst_fe_interp, gfst_place_problem}
 % @end deftypefn
 
 function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, varargin)
@@ -34,18 +80,26 @@ function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, va
     gfst_usage ('gfst_condensed_aero');
   end
   aero = gfst_validate_aero (fn, 'aero', aero);
-  opt = gfst_dlm_options (fn, varargin);
+  [io, rest] = interp_options (fn, varargin);
+  opt = gfst_dlm_options (fn, rest);
+  if isempty (io.interp)
+    io.interp = opt.spline;
+  elseif any (strcmpi ('spline', rest(1:2:end)))
+    error ('gfst:badValue', '%s: give interp or spline, not both', fn);
+  end
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   gfst_mem_check (fn, sprintf ('the AIC (%d boxes squared, %d k)', aero.nbox, numel (k)), 32 * aero.nbox^2);
-  if strcmp (opt.spline, 'beam')
-    [Gm, Gmx] = gfst_spline_beam (xy_meas, aero.control_points);
-    Ge = gfst_spline_beam (xy_exc, aero.load_points);
-  else
-    [Gm, Gmx] = gfst_spline_ips (xy_meas, aero.control_points);
-    Ge = gfst_spline_ips (xy_exc, aero.load_points);
+  if strcmp (io.interp, 'modal')   % the splines check their points themselves
+    for a = {'xy_meas', xy_meas; 'xy_exc', xy_exc}'
+      gfst_check (fn, a{1}, a{2}, 'real', 'finite', 'nonempty', 'nonsparse');
+      if ndims (a{2}) > 2 || size (a{2}, 2) < 2
+        error ('gfst:badSize', '%s: %s must have 2 columns (x, y), one row per point', fn, a{1});
+      end
+    end
   end
+  [Gm, Gmx, Ge] = gfst_cond_interp (fn, io, xy_meas, xy_exc, aero.control_points(:, 1:2), aero.load_points(:, 1:2));
   % Qem(:,:,j) = G_e' S D_j^-1 (G_m' + i k/b G_m), in C with an LU solve per k
   Qem = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
                       mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, Gm, Gmx, Ge), ...
@@ -54,6 +108,27 @@ function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, va
   if nargout > 1
     res = gfst_aero_result ('make', Qem, k, b, mach);
   end
+end
+
+function [io, rest] = interp_options (fn, args)
+% the interpolation's options out of the name-value pairs; the rest go to gfst_dlm
+  io = struct ('interp', '', 'zero_points', [], 'zero_slope', false, 'fe', [], 'mdl', [], ...
+               'modes', [], 'modes_exc', []);
+  names = fieldnames (io);
+  if mod (numel (args), 2) ~= 0
+    error ('gfst:badArgCount', '%s: options must come in name, value pairs', fn);
+  end
+  keep = true (size (args));
+  for i = 1:2:numel (args)
+    if ischar (args{i})
+      j = find (strcmpi (args{i}, names), 1);
+      if ~isempty (j)
+        io.(names{j}) = args{i+1};
+        keep(i:i+1) = false;
+      end
+    end
+  end
+  rest = args(keep);
 end
 
 %!shared aero, xm, xe
@@ -88,3 +163,108 @@ end
 
 %!error <aero must be a mesh> gfst_condensed_aero (1, 0, 0, 1, xm, xe)
 %!error <spline must be> gfst_condensed_aero (aero, 0, 0, 1, xm, xe, 'spline', 'q')
+
+%!shared fe, mdl, aero2, xm2, xe2, kk, Phi_at
+%! fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 8, 4), 'edge', 1);
+%! [M, K] = gfst_fe_matrices (fe);
+%! mdl = gfst_modal (M, K, 4, 0.01);
+%! aero2 = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 6, 'nchord', 4));
+%! xm2 = [0.3 0.2; 0.9 0.15; 0.6 0.3; 0.95 0.45; 0.65 0.45];
+%! xe2 = [0.5 0.15; 0.9 0.3; 0.7 0.45; 0.6 0.25];
+%! kk = [0 0.05 0.2 0.5 1 2];
+%! Phi_at = @(xy, m) gfst_fe_interp (fe, mdl.Phi(:, m), xy)(1:3:end, :);
+
+%!test
+%! % modal expansion with points >= modes: Phi_e' Qem Phi_m is the modal GAF, and the
+%! % ideal condensed system flutters where the modal one does
+%! Qem = gfst_condensed_aero (aero2, 0, kk, 0.375, xm2, xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'sym', 'symmetric');
+%! Q = gfst_gaf (aero2, 0, kk, 0.375, [], mdl.Phi, 'fe', fe, 'sym', 'symmetric');
+%! pe = Phi_at (xe2, 1:4); pm = Phi_at (xm2, 1:4);
+%! Qc = zeros (size (Q));
+%! for j = 1:numel (kk)
+%!   Qc(:, :, j) = pe' * Qem(:, :, j) * pm;
+%! end
+%! assert (norm (Qc(:) - Q(:)) / norm (Q(:)) < 1e-10);
+%! V = 50:10:800;
+%! pk1 = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, kk, Q, V, 1.225, 0.375);
+%! pk2 = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, kk, Qc, V, 1.225, 0.375);
+%! assert (isfinite (pk1.Vf));
+%! assert (abs (pk2.Vf / pk1.Vf - 1) < 1e-6);
+%! assert (abs (pk2.ff / pk1.ff - 1) < 1e-6);
+%! % a mode subset on each side: exact for those modes (the block of the modal GAF)
+%! Qs = gfst_condensed_aero (aero2, 0, kk(3), 0.375, xm2(1:3, :), xe2(1:2, :), 'interp', 'modal', ...
+%!                           'fe', fe, 'mdl', mdl, 'modes', [1 2 4], 'modes_exc', [2 3], 'sym', 'symmetric');
+%! Qb = Phi_at (xe2(1:2, :), [2 3])' * Qs * Phi_at (xm2(1:3, :), [1 2 4]);
+%! assert (Qb, Q([2 3], [1 2 4], 3), 1e-10 * norm (Q(:, :, 3)));
+
+%!test
+%! % the shaker side defaults to the first n_exc modes: with 2 shakers and 4 modes no warning
+%! lastwarn ('');
+%! Qem = gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2, xe2(1:2, :), 'interp', 'modal', 'fe', fe, 'mdl', mdl);
+%! assert (size (Qem), [2 5]);
+%! assert (lastwarn (), '');
+
+%!warning <underdetermined|3 measurement points for 4 modes> ...
+%! gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2(1:3, :), xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl);
+%!warning <excitation points for 4 modes> ...
+%! gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2, xe2(1:3, :), 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes_exc', 1:4);
+%!warning <modes \(modes\) at the measurement points are ill-conditioned> ...
+%! % a repeated point cannot tell the modes apart (rank 3 of 4)
+%! gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2([1:3 3], :), xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl);
+%!test
+%! % ... moved by 0.05 m it can, and the warning goes
+%! x = xm2([1:3 3], :) + [0 0; 0 0; 0 0; 0.05 0];
+%! lastwarn ('');
+%! gfst_condensed_aero (aero2, 0, 0.2, 0.375, x, xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl);
+%! [~, id] = lastwarn ();
+%! assert (id, '');
+
+%!test
+%! % today's calls stay bit for bit: 'interp', 'ips' and 'spline', 'ips' are the default
+%! Q0 = gfst_condensed_aero (aero2, 0, [0.1 0.4], 0.375, xm2, xe2);
+%! assert (gfst_condensed_aero (aero2, 0, [0.1 0.4], 0.375, xm2, xe2, 'interp', 'ips'), Q0);
+%! assert (gfst_condensed_aero (aero2, 0, [0.1 0.4], 0.375, xm2, xe2, 'spline', 'ips'), Q0);
+%! assert (gfst_condensed_aero (aero2, 0, [0.1 0.4], 0.375, xm2, xe2, 'zero_points', []), Q0);
+
+%!test
+%! % zero points: the splines vanish there; the zero slope makes them even about the edge,
+%! % so the normal slope is zero on it (checked at mirrored aero points)
+%! addpath (fullfile (fileparts (which ('gfst_condensed_aero')), 'private'));
+%! o = struct ('interp', 'ips', 'zero_points', [0 0; 0.5 0; 1 0], 'zero_slope', false, ...
+%!             'fe', [], 'mdl', [], 'modes', [], 'modes_exc', []);
+%! xa = [0.25 0; 0.4 0.01; 0.4 -0.01; 0.8 0.2; 0.8 -0.2];
+%! [Gz, Gx, Ge] = gfst_cond_interp ('t', o, xm2, xe2, xa, xa);
+%! assert (size (Gz), [5 5]);
+%! assert (size (Ge), [5 4]);
+%! [Gz0, Gx0] = gfst_spline_ips ([xm2; o.zero_points], xa);
+%! assert (Gz, Gz0(:, 1:5));
+%! assert (max (abs (Gz0(1, :))) > 1e-3);     % between the zero points the spline is not 0 ...
+%! assert (max (abs (Gz(4, :) - Gz(5, :))) > 1e-3);   % ... and not even about the edge
+%! o.zero_slope = true;
+%! [Gz, Gx, Ge] = gfst_cond_interp ('t', o, xm2, xe2, xa, xa);
+%! assert (Gz(2, :), Gz(3, :), 1e-12);
+%! assert (Gz(4, :), Gz(5, :), 1e-12);
+%! assert (Gx(4, :), Gx(5, :), 1e-12);          % d/dx of an even function of y is even
+%! assert (Ge(4, :), Ge(5, :), 1e-12);
+
+%!test
+%! % on a coarse plate the zero points cut the condensed GAF error (shaker side: 4 points,
+%! % which the plain spline extrapolates across the root)
+%! Q = gfst_gaf (aero2, 0, kk, 0.375, [], mdl.Phi, 'fe', fe, 'sym', 'symmetric');
+%! pe = Phi_at (xe2, 1:4); pm = Phi_at (xm2, 1:4);
+%! err = @(Qem) norm (cell2mat (arrayfun (@(j) pe' * Qem(:, :, j) * pm - Q(:, :, j), 1:numel (kk), 'UniformOutput', false)), 'fro') / norm (Q(:));
+%! e0 = err (gfst_condensed_aero (aero2, 0, kk, 0.375, xm2, xe2, 'sym', 'symmetric'));
+%! e1 = err (gfst_condensed_aero (aero2, 0, kk, 0.375, xm2, xe2, 'sym', 'symmetric', 'zero_points', [0 0; 0.5 0; 1 0]));
+%! assert (e1 < 0.7 * e0);
+
+%!error <interp must be> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'q')
+%!error <needs the options fe and mdl> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal')
+%!error <are for interp 'modal'> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'fe', fe)
+%!error <zero_slope needs zero_points> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'zero_slope', true)
+%!error <zero_points must lie on one line> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'zero_points', [0 0; 1 0; 0.5 0.1], 'zero_slope', true)
+%!error <zero_points must have 2 columns> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'zero_points', [0 0 0]')
+%!error <zero_points and zero_slope are for the splines> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'zero_points', [0 0; 1 0])
+%!error <modes must not repeat> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', [1 1])
+%!error <modes_exc> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes_exc', 5)
+%!error <interp or spline, not both> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'ips', 'spline', 'beam')
+%!error <xy_meas or the control points> gfst_condensed_aero (aero2, 0, 0, 1, [5 5], xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl)

@@ -15,7 +15,11 @@
 % amplitudes eta (positive in the direction of the mode shapes).  @var{Q} is
 % nmodes x nmodes x numel (k).  @var{A} comes from @code{gfst_dlm}; the options of
 % @code{gfst_dlm} ('sym', 'scheme', 'approx', 'threads', 'progress') are passed on, and
-% @code{'spline'} chooses 'ips' (default) or 'beam'.
+% @code{'spline'} chooses 'ips' (default) or 'beam'.  With @code{'fe', fe} (a plate of
+% @code{gfst_fe_plate}) @var{Phi_struct} has one row per DOF of @var{fe} (e.g.
+% @code{mdl.Phi} of @code{gfst_modal}), @var{xy_struct} is ignored (give @code{[]}) and the
+% modes at the boxes come from the element shape functions (@code{gfst_fe_interp}), with
+% no spline: the reference of @code{gfst_condensed_aero}'s modal interpolation.
 %
 % @var{res} is the aerodynamic result struct with fields @code{Q}, @code{k} (column),
 % @code{b} and @code{mach}: @code{gfst_flutter_pk (mdl, res, V, rho)} and
@@ -38,15 +42,42 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   end
   Phi_struct = gfst_numeric (fn, 'Phi_struct', Phi_struct);
   gfst_check (fn, 'Phi_struct', Phi_struct, 'real', 'finite', 'nonempty');
-  if size (Phi_struct, 1) ~= size (xy_struct, 1)
-    error ('gfst:badSize', '%s: Phi_struct must have one row per structural point (%d)', fn, size (xy_struct, 1));
+  fe = [];
+  j = find (cellfun (@(a) ischar (a) && strcmpi (a, 'fe'), varargin(1:2:end)), 1);
+  if ~isempty (j) && 2 * j <= numel (varargin)
+    fe = varargin{2*j};
+    varargin(2*j-1:2*j) = [];
   end
   opt = gfst_dlm_options (fn, varargin);
   aero = gfst_validate_aero (fn, 'aero', aero);
+  if ~isempty (fe)
+    fe = gfst_validate_fe (fn, 'fe', fe);
+    if fe.kind_code ~= 1
+      error ('gfst:unsupported', '%s: fe must be a plate model (gfst_fe_plate): the boxes need the streamwise slope', fn);
+    end
+    if size (Phi_struct, 1) ~= size (fe.dof, 1)
+      error ('gfst:badSize', '%s: Phi_struct must have one row per free DOF of fe (%d) with the option fe', fn, size (fe.dof, 1));
+    end
+  elseif size (Phi_struct, 1) ~= size (xy_struct, 1)
+    error ('gfst:badSize', '%s: Phi_struct must have one row per structural point (%d)', fn, size (xy_struct, 1));
+  end
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   gfst_mem_check (fn, sprintf ('the AIC (%d boxes squared, %d k)', aero.nbox, numel (k)), 32 * aero.nbox^2);
+  if ~isempty (fe)
+    % the FE shape functions at the boxes, no spline: Q = Phi_lp' S A (Phi_cp' + i k/b Phi_cp)
+    Wc = gfst_fe_interp (fe, Phi_struct, aero.control_points(:, 1:2));
+    Wl = gfst_fe_interp (fe, Phi_struct, aero.load_points(:, 1:2));
+    Q = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
+                      mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, ...
+                      Wc(1:3:end, :), Wc(2:3:end, :), Wl(1:3:end, :)), k, opt.progress);
+    gfst_finite_out (fn, 'Q', Q);
+    if nargout > 1
+      res = gfst_aero_result ('make', Q, k, b, mach);
+    end
+    return;
+  end
   if strcmp (opt.spline, 'beam')
     [Gzc, Gxc] = gfst_spline_beam (xy_struct, aero.control_points);
     Gzl = gfst_spline_beam (xy_struct, aero.load_points);
@@ -67,6 +98,27 @@ end
 %!shared aero, xy
 %! aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0 2 0], 'c4', 1, 'nspan', 8, 'nchord', 4));
 %! xy = [0 0; 1 0; 0 2; 1 2; 0.5 1];
+
+%!test
+%! % 'fe': the FE mode shapes at the boxes, Q = Phi_lp' S A (Phi_cp' + i k/b Phi_cp), checked
+%! % against gfst_dlm's matrices; the spline from the FE nodes comes close to it
+%! fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 8, 4), 'edge', 1);
+%! [M, K] = gfst_fe_matrices (fe);
+%! mdl = gfst_modal (M, K, 3, 0.01);
+%! ae = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 6, 'nchord', 4));
+%! k = [0 0.3];
+%! Q = gfst_gaf (ae, 0.2, k, 0.375, [], mdl.Phi, 'fe', fe);
+%! A = gfst_dlm (ae, 0.2, k, 0.375);
+%! Wc = gfst_fe_interp (fe, mdl.Phi, ae.control_points(:, 1:2));
+%! Wl = gfst_fe_interp (fe, mdl.Phi, ae.load_points(:, 1:2));
+%! for j = 1:2
+%!   Qd = Wl(1:3:end, :)' * diag (ae.area) * A(:, :, j) * (Wc(2:3:end, :) + 1i * k(j) / 0.375 * Wc(1:3:end, :));
+%!   assert (Q(:, :, j), Qd, 1e-10 * norm (Qd));
+%! end
+%! W = gfst_fe_interp (fe, mdl.Phi, fe.nodes);
+%! Qs = gfst_gaf (ae, 0.2, k, 0.375, fe.nodes, W(1:3:end, :));
+%! assert (norm (Qs(:) - Q(:)) < 0.1 * norm (Q(:)));
+%!error <one row per free DOF> gfst_gaf (aero, 0, 0, 1, [], ones (3, 1), 'fe', gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 7e10, 0.3, 2700, 2, 2), 'edge', 1))
 
 %!test
 %! % steady rigid modes: lift due to pitch equals the lift-curve slope times the area
