@@ -20,7 +20,7 @@ LIB      := $(BUILD)/libgfst.a
 MEX_SRC  := $(sort $(wildcard mex/gfst_*_mex.c))
 MEX_OUT  := $(patsubst mex/%.c,octave/private/%.mex,$(MEX_SRC))
 MEX_UTIL := mex/gfst_mex.c
-MEX_HDR  := mex/gfst_mex.h
+MEX_HDR  := $(wildcard mex/*.h)
 
 TEST_SRC := $(sort $(wildcard tests/c/test_*.c))
 TEST_BIN := $(patsubst tests/c/%.c,$(BUILD)/tests/%,$(TEST_SRC))

@@ -5,6 +5,7 @@
 #ifndef GFST_MEX_PLACE_H
 #define GFST_MEX_PLACE_H
 
+#include <math.h>
 #include <string.h>
 
 #include "gfst_mex.h"
@@ -19,6 +20,61 @@ static inline const double complex *gfst_mex_place_complex(const char *fn, const
     if (mxIsComplex(a))
         return (const double complex *)mxGetComplexDoubles(a);
     return gfst_mex_complex_copy(fn, a, name, mxGetM(a), GFST_ANY);
+}
+
+/* The objective of a problem with a function handle prob.eval, [J, err] = eval (meas, exc)
+ * (1-based rows; gfst_place_points wraps the problem's handle so that err is [] or the
+ * error struct it caught).  The error is kept and raised by gfst_mex_place_rethrow once the
+ * C call has returned (the C library is never unwound through). */
+typedef struct gfst_mex_place_user {
+    mxArray *fh, *err, *exc;
+} gfst_mex_place_user;
+
+static inline int gfst_mex_place_user_J(void *ctx, int nmeas, const int *meas, int nexc, const int *exc,
+                                        double *J)
+{
+    gfst_mex_place_user *u = ctx;
+    mxArray *in[3] = {u->fh, mxCreateDoubleMatrix(1, (mwSize)nmeas, mxREAL),
+                      mxCreateDoubleMatrix(1, (mwSize)nexc, mxREAL)};
+    double *a = mxGetDoubles(in[1]), *b = mxGetDoubles(in[2]);
+    for (int i = 0; i < nmeas; i++)
+        a[i] = meas[i] + 1;
+    for (int i = 0; i < nexc; i++)
+        b[i] = exc[i] + 1;
+    mxArray *out[2] = {NULL, NULL};
+    u->exc = mexCallMATLABWithTrap(2, out, 3, in, "feval");
+    mxDestroyArray(in[1]);
+    mxDestroyArray(in[2]);
+    if (u->exc)
+        return 1;
+    if (out[1] && mxIsStruct(out[1])) {
+        u->err = out[1];
+        if (out[0])
+            mxDestroyArray(out[0]);
+        return 1;
+    }
+    if (out[1])
+        mxDestroyArray(out[1]);
+    int bad = !out[0] || !mxIsDouble(out[0]) || mxIsComplex(out[0]) || mxGetNumberOfElements(out[0]) != 1;
+    *J = bad ? NAN : mxGetScalar(out[0]);
+    if (out[0])
+        mxDestroyArray(out[0]);
+    return bad;
+}
+
+/* After a C call on a user objective: raise the objective's error, if any. */
+static inline void gfst_mex_place_rethrow(const char *fn, gfst_mex_place_user *u)
+{
+    if (u->err) {
+        mxArray *e = u->err;
+        u->err = NULL;
+        mexCallMATLAB(0, NULL, 1, &e, "error");
+    }
+    if (u->exc) {
+        mxDestroyArray(u->exc);
+        u->exc = NULL;
+        gfst_mex_error(fn, "gfst:internal", "the objective function failed");
+    }
 }
 
 static inline void gfst_mex_place_data(const char *fn, const mxArray *prob, gfst_place_data *d)
@@ -38,6 +94,16 @@ static inline void gfst_mex_place_data(const char *fn, const mxArray *prob, gfst
     gfst_mex_string(fn, gfst_mex_field(fn, prob, "prob", "spline"), "prob.spline", buf, sizeof buf);
     d->spline = strcmp(buf, "beam") ? GFST_PLACE_IPS : GFST_PLACE_BEAM;
     size_t m = (size_t)gfst_place_npoly(d->spline) + nc;
+    const mxArray *ev = mxGetField(prob, 0, "eval");
+    if (ev && mxGetClassID(ev) == mxFUNCTION_CLASS) {
+        gfst_mex_place_user *u = mxMalloc(sizeof *u);
+        u->fh = (mxArray *)ev;
+        u->err = u->exc = NULL;
+        d->objective = GFST_PLACE_USER;
+        d->user = gfst_mex_place_user_J;
+        d->user_ctx = u;
+        return;
+    }
     gfst_mex_string(fn, gfst_mex_field(fn, prob, "prob", "objective"), "prob.objective", buf, sizeof buf);
     if (!strcmp(buf, "gaf")) {
         d->objective = GFST_PLACE_GAF;

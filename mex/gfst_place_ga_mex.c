@@ -96,7 +96,10 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     long nev = 0;
     gfst_err err;
     gfst_err_clear(&err);
-    if (gfst_place_ga(&d, nmeas, nexc, &g, meas, exc, &J, hist, &ngen, &nev, &err) != GFST_OK) {
+    int rc = gfst_place_ga(&d, nmeas, nexc, &g, meas, exc, &J, hist, &ngen, &nev, &err);
+    if (d.objective == GFST_PLACE_USER)
+        gfst_mex_place_rethrow(fn, d.user_ctx);
+    if (rc != GFST_OK) {
         mxDestroyArray(h);
         gfst_mex_raise(fn, &err);
     }

@@ -21,7 +21,10 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     plhs[0] = gfst_mex_new_real(ns, 1, &J);
     gfst_err err;
     gfst_err_clear(&err);
-    if (gfst_place_objective(&d, (int)ns, (int)nm, m, (int)ne, e, J, &err) != GFST_OK)
+    int rc = gfst_place_objective(&d, (int)ns, (int)nm, m, (int)ne, e, J, &err);
+    if (d.objective == GFST_PLACE_USER)
+        gfst_mex_place_rethrow(fn, d.user_ctx);
+    if (rc != GFST_OK)
         gfst_mex_raise(fn, &err);
     if (nlhs > 1) {
         if (ns != 1 || d.objective != GFST_PLACE_GAF)

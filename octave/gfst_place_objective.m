@@ -51,7 +51,26 @@ function [J, Qc] = gfst_place_objective (prob, imeas, iexc, varargin)
   if ndims (imeas) > 2 || ndims (iexc) > 2 || size (imeas, 1) ~= size (iexc, 1)
     error ('gfst:badSize', '%s: imeas and iexc must be vectors, or matrices with one subset per row (as many rows)', fn);
   end
-  if nargout > 1
+  if isfield (prob, 'eval')
+    % the objectives of gfst_place_eval (spill-over, modal, zero points)
+    J = zeros (size (imeas, 1), 1);
+    nc = size (prob.cand, 1);
+    for s = 1:size (imeas, 1)
+      for a = {'imeas', imeas(s, :); 'iexc', iexc(s, :)}'
+        if any (a{2} < 1 | a{2} > nc) || numel (unique (a{2})) ~= numel (a{2})
+          error ('gfst:badValue', '%s: %s must hold distinct candidate indices from 1 to %d', fn, a{1}, nc);
+        end
+      end
+      if nargout > 1
+        if size (imeas, 1) ~= 1 || ~strcmp (prob.objective, 'gaf')
+          error ('gfst:badValue', '%s: the condensed force (second output) needs one subset of a problem with the ''gaf'' objective', fn);
+        end
+        [J(s), Qc] = prob.eval (imeas(s, :), iexc(s, :));
+      else
+        J(s) = prob.eval (imeas(s, :), iexc(s, :));
+      end
+    end
+  elseif nargout > 1
     [J, Qc] = gfst_place_objective_mex (prob, double (imeas), double (iexc));
   else
     J = gfst_place_objective_mex (prob, double (imeas), double (iexc));

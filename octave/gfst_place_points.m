@@ -107,6 +107,10 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
   if o.progress
     cb = @(g) gfst_progress ('update', h, g);
   end
+  if isfield (prob, 'eval')
+    f = prob.eval;
+    prob.eval = @(im, ie) guarded (f, im, ie);
+  end
   try
     [m, e, J, hist, nev, ngen] = gfst_place_ga_mex (prob, nmeas, nexc, c, cb);
     gfst_progress ('done', h);
@@ -125,6 +129,17 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
   info.evaluations = nev;
   info.generations = ngen;
   info.options = o;
+end
+
+function [J, err] = guarded (f, im, ie)
+% the objective of an Octave-evaluated problem, its error handed to the C GA as a value
+  err = [];
+  try
+    J = f (im, ie);
+  catch e
+    J = NaN;
+    err = struct ('message', e.message, 'identifier', e.identifier);
+  end
 end
 
 function [am, ae] = allowed (fn, ex, nc)

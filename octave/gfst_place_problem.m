@@ -25,12 +25,40 @@
 % collinear candidates); the splines of @code{gfst_condensed_aero}
 % @item 'w_s'
 % weight of the slope term (default 1; may also be changed in @code{prob.w_s})
+% @item 'interp'
+% the interpolation of the condensation, as in @code{gfst_condensed_aero}: 'ips' (default),
+% 'beam' (both also as @code{'spline'}), or 'modal' (the modal expansion from the modes
+% @code{'modes'} of @var{mdl}; its shaker side takes the first n_exc of @code{'modes_exc'},
+% default @code{'modes'})
+% @item 'zero_points', 'zero_slope'
+% the splines' known zero points (the clamp) and zero slope there (@code{gfst_condensed_aero})
 % @item 'objective'
-% 'modes' (default: the mode-shape error) or 'gaf': the relative Frobenius error of the
-% condensed generalised force @code{Phi_e' * Qem * Phi_m} against the modal one
-% @code{Qhh} over the reduced frequencies @code{'k'} (default @code{[0 0.1 0.2 0.4 0.8]}),
-% with @code{'mach'} (0), @code{'b'} (default: half the mean chord of @var{aero}) and
-% @code{'sym'} (@code{gfst_dlm}'s image about y = 0, default 'none')
+% @table @asis
+% @item 'modes'
+% (default) the mode-shape error of the plain splines (the paper's objective);
+% @item 'gaf'
+% the relative Frobenius error of the condensed generalised force
+% @code{Phi_e' * Qem * Phi_m} against the modal one @code{Qhh} over the reduced
+% frequencies @code{'k'} (default @code{[0 0.1 0.2 0.4 0.8]}), with @code{'mach'} (0),
+% @code{'b'} (default: half the mean chord of @var{aero}) and @code{'sym'}
+% (@code{gfst_dlm}'s image about y = 0, default 'none'); for every interpolation, with
+% the zero points for the splines;
+% @item 'spillover'
+% the flexibility-weighted spill-over
+% @verbatim
+% J = sum over modes j of (omega_1/omega_j)^2 (e_m,j + w_s e_m',j + e_e,j)
+% @end verbatim
+% over the kept modes and the higher modes of @var{mdl} up to @code{'spill_hz'} (default:
+% all of mdl's modes), where e are the relative errors of mode j interpolated from the
+% points to the boxes (sensor side: displacement and slope at the control points; shaker
+% side: the load points) by the interpolation of the condensation; for the modal
+% interpolation a higher mode is seen at the points as a mix of the kept ones, which is
+% what the condensed forces then apply.  Build @var{mdl} with about twice the kept modes:
+% it ranks points by the flutter error of a structure with those modes, which the
+% 'modes' objective of the kept modes alone does not.
+% @end table
+% The 'gaf' objective of the modal interpolation or with zero points, and 'spillover',
+% are evaluated in Octave (@code{prob.eval}), the others in C.
 % @end table
 %
 % Fields of @var{prob}: @code{cand}, @code{phi_cand} (modes at the candidates),
@@ -38,7 +66,9 @@
 % @code{xy_cp}, @code{xy_lp}, @code{phi_cp}, @code{phi_cpx}, @code{phi_lp},
 % @code{aero}, @code{outline} (the plate's corners), and the factored data
 % @code{factor} ('modes') or @code{gaf} (k, b, mach, sym, the candidates' condensed
-% forces @code{Qc} and the modal @code{Qhh}).  Build a new problem rather than editing
+% forces @code{Qc} and the modal @code{Qhh}); problems evaluated in Octave carry
+% @code{eval} (J = eval (imeas, iexc)) and its data @code{eval_data} instead, and
+% 'spillover' the modes it covers, @code{spill_modes}.  Build a new problem rather than editing
 % these fields (only @code{w_s} may be changed).
 %
 % Example:
@@ -49,6 +79,9 @@
 % aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 8, 'nchord', 8));
 % prob = gfst_place_problem (fe, mdl, aero);
 % [sel, info] = gfst_place_points (prob, 6, 3);
+% mdl8 = gfst_modal (M, K, 8, 0.01);
+% probm = gfst_place_problem (fe, mdl8, aero, 'modes', 1:4, 'interp', 'modal', 'objective', 'spillover');
+% [sel, info] = gfst_place_points (probm, 6, 3);
 % @end example
 % @seealso{gfst_place_objective, gfst_place_points, gfst_place_plot, gfst_condensed_aero}
 % @end deftypefn
@@ -80,7 +113,8 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
   aero = gfst_validate_aero (fn, 'aero', aero);
   o = gfst_opts (fn, struct ('modes', 1:size (mdl.Phi, 2), 'spline', 'ips', 'w_s', 1, ...
                              'objective', 'modes', 'k', [0 0.1 0.2 0.4 0.8], 'b', [], ...
-                             'mach', 0, 'sym', 'none'), varargin);
+                             'mach', 0, 'sym', 'none', 'interp', '', 'zero_points', [], ...
+                             'zero_slope', false, 'modes_exc', [], 'spill_hz', Inf), varargin);
   nm_all = size (mdl.Phi, 2);
   gfst_check (fn, 'modes', o.modes, 'real', 'vector', 'nonempty', 'integer', 'range', [1 nm_all]);
   if numel (unique (o.modes)) ~= numel (o.modes)
@@ -89,10 +123,23 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
   if ~ischar (o.spline) || ~any (strcmpi (o.spline, {'ips', 'beam'}))
     error ('gfst:badValue', '%s: spline must be ''ips'' or ''beam''', fn);
   end
-  if ~ischar (o.objective) || ~any (strcmpi (o.objective, {'modes', 'gaf'}))
-    error ('gfst:badValue', '%s: objective must be ''modes'' or ''gaf''', fn);
+  if ~ischar (o.objective) || ~any (strcmpi (o.objective, {'modes', 'gaf', 'spillover'}))
+    error ('gfst:badValue', '%s: objective must be ''modes'', ''gaf'' or ''spillover''', fn);
   end
   gfst_check (fn, 'w_s', o.w_s, 'real', 'finite', 'scalar', 'nonnegative');
+  if isempty (o.interp)
+    o.interp = o.spline;
+  end
+  if ~ischar (o.interp) || ~any (strcmpi (o.interp, {'ips', 'beam', 'modal'}))
+    error ('gfst:badValue', '%s: interp must be ''ips'', ''beam'' or ''modal''', fn);
+  end
+  o.interp = lower (o.interp);
+  o.objective = lower (o.objective);
+  in_octave = strcmp (o.interp, 'modal') || strcmp (o.objective, 'spillover') || ~isempty (o.zero_points) ...
+              || ~isequal (o.zero_slope, false);
+  if in_octave && strcmp (o.objective, 'modes')
+    error ('gfst:badValue', '%s: objective ''modes'' is for the plain splines; use ''spillover'' (or ''gaf'') with interp ''modal'' or zero_points', fn);
+  end
 
   if isempty (cand)
     free = ~all (reshape (fe.fixed, fe.ndof_node, []), 1)';
@@ -119,8 +166,8 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
     gfst_check (fn, 'mdl.freq_hz', mdl.freq_hz, 'real', 'finite', 'numel', size (mdl.Phi, 2));
     prob.freq_hz = mdl.freq_hz(modes);
   end
-  prob.spline = lower (o.spline);
-  prob.objective = lower (o.objective);
+  prob.spline = o.interp;
+  prob.objective = o.objective;
   prob.w_s = o.w_s;
   prob.xy_cp = xy_cp;
   prob.xy_lp = xy_lp;
@@ -136,7 +183,9 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
   code = double (strcmp (prob.spline, 'beam'));
   prob.factor = [];
   prob.gaf = [];
-  if strcmp (prob.objective, 'modes')
+  if in_octave
+    prob = octave_objective (fn, prob, o, fe, mdl, aero);
+  elseif strcmp (prob.objective, 'modes')
     [f.Gz, f.Gx, f.Ge, f.Rz, f.Rx, f.Re, f.nz, f.nx, f.ne] = ...
         gfst_place_factor_mex (code, cand, xy_cp, xy_lp, phi_cp, phi_cpx, phi_lp);
     for g = fieldnames (f)'
@@ -162,6 +211,81 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
     g.Qhh = gfst_dlm_forces_mex (a{:}, phi_cp, phi_cpx, phi_lp);
     prob.gaf = g;
   end
+end
+
+function prob = octave_objective (fn, prob, o, fe, mdl, aero)
+% the objectives evaluated in Octave (gfst_place_eval): the data, and prob.eval
+  io = struct ('interp', o.interp, 'zero_points', o.zero_points, 'zero_slope', o.zero_slope, ...
+               'fe', [], 'mdl', [], 'modes', [], 'modes_exc', []);
+  if strcmp (o.interp, 'modal')
+    io.fe = fe;
+    io.mdl = mdl;
+    io.modes = prob.modes;
+    io.modes_exc = o.modes_exc;
+    if isempty (io.modes_exc)
+      io.modes_exc = prob.modes;     % the GA's count decides; the first n_exc are used below
+    end
+  elseif ~isempty (o.modes_exc)
+    error ('gfst:badValue', '%s: modes_exc is for interp ''modal''', fn);
+  end
+  io = gfst_cond_interp_check (fn, io, 1, []);
+  if strcmp (o.interp, 'modal') && ~all (ismember (io.modes_exc, prob.modes))
+    error ('gfst:badValue', '%s: modes_exc must be among modes', fn);
+  end
+  d.interp = o.interp;
+  d.objective = o.objective;
+  d.io = io;
+  d.cand = prob.cand;
+  d.w_s = o.w_s;
+  d.xy_cp = prob.xy_cp;
+  d.xy_lp = prob.xy_lp;
+  K = prob.modes;
+  all_modes = K;
+  if strcmp (o.objective, 'spillover')
+    if ~isfield (mdl, 'freq_hz')
+      error ('gfst:badValue', '%s: objective ''spillover'' needs mdl.freq_hz (gfst_modal)', fn);
+    end
+    gfst_check (fn, 'spill_hz', o.spill_hz, 'real', 'scalar', 'positive');
+    hi = setdiff (find (mdl.freq_hz(:)' <= o.spill_hz), K);
+    all_modes = [K, hi];
+  end
+  Phi = mdl.Phi(:, all_modes);
+  d.phi = on_plate (fn, fe, Phi, prob.cand, 'cand');
+  [d.phi_cp, d.phi_cpx] = on_plate (fn, fe, Phi, prob.xy_cp, 'aero.control_points');
+  d.phi_lp = on_plate (fn, fe, Phi, prob.xy_lp, 'aero.load_points');
+  d.K = 1:numel (K);
+  [~, d.Ke] = ismember (io.modes_exc, all_modes);
+  if strcmp (o.objective, 'spillover')
+    f = mdl.freq_hz(all_modes);
+    d.w = min (f) ./ f(:)';          % flexibility weights omega_1 / omega_j
+    prob.spill_modes = all_modes;
+  else
+    gfst_check (fn, 'k', o.k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
+    gfst_check (fn, 'mach', o.mach, 'real', 'finite', 'scalar', 'nonnegative');
+    if isempty (o.b)
+      o.b = 0.5 * sum (aero.area) / span_of (aero);
+    end
+    gfst_check (fn, 'b', o.b, 'real', 'finite', 'scalar', 'positive');
+    A = gfst_dlm (aero, o.mach, o.k, o.b, 'sym', o.sym);
+    d.T = A .* aero.area(:);          % diag (area) A_j: box forces / q from normalwash / V
+    d.k = o.k(:)';
+    d.b = o.b;
+    d.Qhh = zeros (numel (K), numel (K), numel (d.k));
+    for j = 1:numel (d.k)
+      d.Qhh(:, :, j) = d.phi_lp.' * d.T(:, :, j) * (d.phi_cpx + 1i * d.k(j) / d.b * d.phi_cp);
+    end
+    prob.gaf = struct ('k', d.k, 'b', d.b, 'mach', o.mach, 'sym', o.sym, 'Qc', [], 'Qhh', d.Qhh);
+  end
+  prob.eval_data = d;
+  prob.eval = @(im, ie) eval_subset (d, im, ie);
+end
+
+function [J, Qc] = eval_subset (d, im, ie)
+% the shaker side of the modal interpolation takes the first n_exc of its modes
+  if strcmp (d.interp, 'modal')
+    d.Ke = d.Ke(1:min (numel (ie), numel (d.Ke)));
+  end
+  [J, Qc] = gfst_place_eval (d, im, ie);
 end
 
 function [w, wx] = on_plate (fn, fe, Phi, xy, name)
@@ -223,3 +347,85 @@ end
 %!error <fe must be a plate model> gfst_place_problem (gfst_fe_beam ([0 0 0], [1 0 0], struct ('A', 1e-4, 'Iy', 1e-9), struct ('E', 7e10, 'rho', 2700), 4, 'planar'), mdl, aero)
 %!error <aero must be a mesh> gfst_place_problem (fe, mdl, struct ())
 %!error <aero.load_points point 3 .* is not on the structure> gfst_place_problem (fe, mdl, gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0 0.5 0], 'c4', 1, 'nspan', 2, 'nchord', 2)))
+
+%!shared fe, mdl, aero, cp, lp, Wc, Wl, Wn
+%! fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 8, 4), 'edge', 1);
+%! [M, K] = gfst_fe_matrices (fe);
+%! mdl = gfst_modal (M, K, 6, 0.01);
+%! aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 5, 'nchord', 3));
+%! cp = aero.control_points(:, 1:2); lp = aero.load_points(:, 1:2);
+%! Wc = gfst_fe_interp (fe, mdl.Phi, cp); Wl = gfst_fe_interp (fe, mdl.Phi, lp);
+%! Wn = @(xy) gfst_fe_interp (fe, mdl.Phi, xy)(1:3:end, :);
+
+%!test
+%! % modal interpolation, 'gaf': with points >= modes the condensed GAF is the modal one
+%! p = gfst_place_problem (fe, mdl, aero, 'modes', 1:4, 'interp', 'modal', 'objective', 'gaf', 'sym', 'symmetric');
+%! im = [5 9 14 20 26]; ie = [7 12 18 24];
+%! [J, Qc] = gfst_place_objective (p, im, ie);
+%! assert (J < 1e-10);
+%! Q = gfst_gaf (aero, 0, p.gaf.k, p.gaf.b, [], mdl.Phi(:, 1:4), 'fe', fe, 'sym', 'symmetric');
+%! assert (norm (Qc(:) - Q(:)) / norm (Q(:)) < 1e-10);
+%! % 3 shakers for 4 modes: the 4th row of the shaker side is lost, J > 0
+%! assert (gfst_place_objective (p, im, ie(1:3)) > 1e-3);
+
+%!test
+%! % splines with zero points, 'gaf': the GAF error of gfst_condensed_aero's forces
+%! z = [0 0; 0.5 0; 1 0];
+%! p = gfst_place_problem (fe, mdl, aero, 'modes', 1:3, 'objective', 'gaf', 'zero_points', z, 'k', [0 0.3]);
+%! im = [5 9 14 20 26]; ie = [7 12 18 24];
+%! Qem = gfst_condensed_aero (aero, 0, [0 0.3], p.gaf.b, p.cand(im, :), p.cand(ie, :), 'zero_points', z);
+%! Q = gfst_gaf (aero, 0, [0 0.3], p.gaf.b, [], mdl.Phi(:, 1:3), 'fe', fe);
+%! pe = Wn (p.cand(ie, :))(:, 1:3); pm = Wn (p.cand(im, :))(:, 1:3);
+%! D = [pe' * Qem(:, :, 1) * pm - Q(:, :, 1), pe' * Qem(:, :, 2) * pm - Q(:, :, 2)];
+%! Jd = norm (D, 'fro') / norm (Q(:));
+%! assert (gfst_place_objective (p, im, ie), Jd, 1e-8 * Jd);
+
+%!test
+%! % 'spillover', modal: zero over the kept modes alone (spill_hz = f_4) when points >= modes;
+%! % with the higher modes the weighted sum of their expansion errors, computed here directly
+%! im = [5 9 14 20 26]; ie = [7 12 18 24];
+%! p4 = gfst_place_problem (fe, mdl, aero, 'modes', 1:4, 'interp', 'modal', 'objective', 'spillover', 'spill_hz', mdl.freq_hz(4));
+%! assert (p4.spill_modes, 1:4);
+%! assert (gfst_place_objective (p4, im, ie) < 1e-20);
+%! p = gfst_place_problem (fe, mdl, aero, 'modes', 1:4, 'interp', 'modal', 'objective', 'spillover');
+%! assert (p.spill_modes, 1:6);
+%! w = Wc(1:3:end, :); wx = Wc(2:3:end, :); wl = Wl(1:3:end, :);
+%! ps = Wn (p.cand(im, :)); pe = Wn (p.cand(ie, :));
+%! rel = @(Z, P) sum ((Z - P) .^ 2) ./ sum (P .^ 2);
+%! Y = pinv (ps(:, 1:4)) * ps; Ye = pinv (pe(:, 1:4)) * pe;
+%! e = rel (w(:, 1:4) * Y, w) + rel (wx(:, 1:4) * Y, wx) + rel (wl(:, 1:4) * Ye, wl);
+%! Jd = sum ((mdl.freq_hz(1) ./ mdl.freq_hz(:)') .^ 2 .* e);
+%! assert (gfst_place_objective (p, im, ie), Jd, 1e-10 * Jd);
+%! assert (Jd > 1e-3);
+%! % the splines' spill-over: the same sum with the spline rows
+%! ps2 = gfst_place_problem (fe, mdl, aero, 'modes', 1:4, 'objective', 'spillover');
+%! [Gm, Gx] = gfst_spline_ips (p.cand(im, :), cp); Ge = gfst_spline_ips (p.cand(ie, :), lp);
+%! e = rel (Gm * ps, w) + rel (Gx * ps, wx) + rel (Ge * pe, wl);
+%! Jd = sum ((mdl.freq_hz(1) ./ mdl.freq_hz(:)') .^ 2 .* e);
+%! assert (gfst_place_objective (ps2, im, ie), Jd, 1e-10 * Jd);
+
+%!test
+%! % the GA on an Octave objective: a feasible, finite optimum no worse than its start
+%! p = gfst_place_problem (fe, mdl, aero, 'modes', 1:3, 'interp', 'modal', 'objective', 'spillover');
+%! [sel, info] = gfst_place_points (p, 4, 3, 'population', 12, 'generations', 6, 'seed', 3);
+%! assert (numel (sel.meas), 4);
+%! assert (numel (sel.exc), 3);
+%! assert (sel.J, gfst_place_objective (p, sel.meas, sel.exc), 1e-12);
+%! assert (sel.J <= info.history(1, 1));
+%! % an error in the objective reaches the caller as it is
+%! p.eval = @(a, b) error ('gfst:notFound', 'objective failed on purpose');
+%! try
+%!   gfst_place_points (p, 4, 3, 'population', 4, 'generations', 1);
+%!   assert (false);
+%! catch err
+%!   assert (err.identifier, 'gfst:notFound');
+%!   assert (err.message, 'objective failed on purpose');
+%! end
+
+%!error <objective 'modes' is for the plain splines> gfst_place_problem (fe, mdl, aero, 'interp', 'modal')
+%!error <interp must be> gfst_place_problem (fe, mdl, aero, 'interp', 'cubic')
+%!error <modes_exc must be among modes> gfst_place_problem (fe, mdl, aero, 'modes', 1:3, 'interp', 'modal', 'objective', 'spillover', 'modes_exc', 5)
+%!error <modes_exc is for interp 'modal'> gfst_place_problem (fe, mdl, aero, 'objective', 'spillover', 'modes_exc', 1)
+%!error <spill_hz must be> gfst_place_problem (fe, mdl, aero, 'objective', 'spillover', 'spill_hz', -1)
+%!error <needs mdl.freq_hz> gfst_place_problem (fe, rmfield (mdl, 'freq_hz'), aero, 'objective', 'spillover')
+%!error <zero_slope needs zero_points> gfst_place_problem (fe, mdl, aero, 'objective', 'gaf', 'zero_slope', true)

@@ -128,8 +128,11 @@ static gfst_status check_data(const gfst_place_data *d, gfst_err *err)
     } else if (d->objective == GFST_PLACE_GAF) {
         if (d->nk < 1 || !d->Qc || !d->Qhh)
             return gfst_fail(err, GFST_EARG, "data", "the GAF objective needs Qc, Qhh and nk >= 1");
+    } else if (d->objective == GFST_PLACE_USER) {
+        if (!d->user)
+            return gfst_fail(err, GFST_EARG, "user", "the user objective needs its function");
     } else {
-        return gfst_fail(err, GFST_EARG, "objective", "objective must be GFST_PLACE_MODES or GFST_PLACE_GAF");
+        return gfst_fail(err, GFST_EARG, "objective", "objective must be GFST_PLACE_MODES, GFST_PLACE_GAF or GFST_PLACE_USER");
     }
     return GFST_OK;
 }
@@ -144,6 +147,7 @@ typedef struct work {
     double *lwork;                    /* 4 mmax */
     int *gm, *ge;                     /* the subsets' columns in the factored data */
     double complex *T, *Qk;
+    int user_rc;                      /* the first non-zero return of d->user */
 } work;
 
 static void work_free(work *w)
@@ -284,6 +288,12 @@ static double gaf_error(work *w, int mm, int me)
 static double evaluate(work *w, int nmeas, const int *meas, int nexc, const int *exc)
 {
     const gfst_place_data *d = w->d;
+    if (d->objective == GFST_PLACE_USER) {
+        double J = INFINITY;
+        if (!w->user_rc)
+            w->user_rc = d->user(d->user_ctx, nmeas, meas, nexc, exc, &J);
+        return w->user_rc || isnan(J) ? INFINITY : J;
+    }
     if (solve_set(w, nmeas, meas, w->Ym, w->gm) || solve_set(w, nexc, exc, w->Ye, w->ge))
         return INFINITY;
     int mm = w->np + nmeas, me = w->np + nexc;
@@ -297,7 +307,7 @@ static double evaluate(work *w, int nmeas, const int *meas, int nexc, const int 
 
 static gfst_status check_set(const gfst_place_data *d, int n, const int *idx, const char *arg, gfst_err *err)
 {
-    int np = gfst_place_npoly(d->spline);
+    int np = d->objective == GFST_PLACE_USER ? 1 : gfst_place_npoly(d->spline);
     if (n < np)
         return gfst_fail(err, GFST_ESIZE, arg, "%s must hold at least %d points for the %s spline (it has %d)",
                          arg, np, d->spline == GFST_PLACE_BEAM ? "beam" : "plate", n);
@@ -338,6 +348,8 @@ gfst_status gfst_place_objective(const gfst_place_data *d, int nsub, int nmeas, 
         if (!(rc = check_set(d, nmeas, m, "imeas", err)) && !(rc = check_set(d, nexc, e, "iexc", err)))
             J[s] = evaluate(&w, nmeas, m, nexc, e);
     }
+    if (!rc && w.user_rc)
+        rc = gfst_fail(err, GFST_ESTATE, "user", "the objective function failed");
     work_free(&w);
     free(m);
     return rc;
@@ -773,7 +785,7 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
     int rc, np;
     if ((rc = check_data(d, err)) || (rc = check_opts(o, err)))
         return rc;
-    np = gfst_place_npoly(d->spline);
+    np = d->objective == GFST_PLACE_USER ? 1 : gfst_place_npoly(d->spline);
     if (nmeas < np || nexc < np)
         return gfst_fail(err, GFST_ESIZE, nmeas < np ? "nmeas" : "nexc",
                          "%s must be at least %d for the %s spline", nmeas < np ? "nmeas" : "nexc", np,
@@ -893,6 +905,10 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
     if (o->local > 0 && isfinite(s.best)) {
         memcpy(s.tmp, s.bestg, (size_t)ng * sizeof *s.tmp);
         polish(&s, s.tmp, s.best);   /* fitness() keeps the best ever in s.bestg */
+    }
+    if (s.w.user_rc) {
+        rc = gfst_fail(err, GFST_ESTATE, "user", "the objective function failed");
+        goto done;
     }
     if (!isfinite(s.best)) {
         rc = gfst_fail(err, GFST_ENOCONV, "cand",

@@ -31,7 +31,12 @@ extern "C" {
 #endif
 
 enum { GFST_PLACE_IPS = 0, GFST_PLACE_BEAM = 1 };      /* spline */
-enum { GFST_PLACE_MODES = 0, GFST_PLACE_GAF = 1 };     /* objective */
+enum { GFST_PLACE_MODES = 0, GFST_PLACE_GAF = 1, GFST_PLACE_USER = 2 };     /* objective */
+
+/* A caller's objective (GFST_PLACE_USER): *J of the subset (0-based indices); a non-zero
+ * return stops the evaluation (the objective functions then return GFST_ESTATE). */
+typedef int (*gfst_place_user_fn)(void *ctx, int nmeas, const int *meas, int nexc, const int *exc,
+                                  double *J);
 
 /* Number of polynomial columns of a spline (3 plate, 2 beam); m = npoly + ncand. */
 int gfst_place_npoly(int spline);
@@ -42,7 +47,7 @@ typedef struct gfst_place_data {
     int spline;                 /* GFST_PLACE_IPS or GFST_PLACE_BEAM */
     const double *xy;           /* ncand x 2: the candidate points (x, y) */
     const double *phi;          /* ncand x nmodes: the mode shapes at the candidates */
-    int objective;              /* GFST_PLACE_MODES or GFST_PLACE_GAF */
+    int objective;              /* GFST_PLACE_MODES, GFST_PLACE_GAF or GFST_PLACE_USER */
     /* GFST_PLACE_MODES, from gfst_place_factor: */
     double w_s;                 /* weight of the slope term (>= 0) */
     const double *Gz, *Gx, *Ge; /* m x m: B'B of the control points (values, slopes), load points */
@@ -52,6 +57,9 @@ typedef struct gfst_place_data {
     int nk;
     const double complex *Qc;   /* m x m x nk: B_lp' diag(area) A_j (B_x + i k_j/b B_z) */
     const double complex *Qhh;  /* nmodes x nmodes x nk: the modal GAF (the reference) */
+    /* GFST_PLACE_USER: the caller evaluates J (any set of at least 1 point; spline unused) */
+    gfst_place_user_fn user;
+    void *user_ctx;
 } gfst_place_data;
 
 /* Rows of the spline of all candidates at na aero points (na x m each): values Bz and

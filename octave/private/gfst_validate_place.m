@@ -23,13 +23,26 @@ function prob = gfst_validate_place (fn, argname, prob)
   gfst_check (fn, a ('phi_cand'), prob.phi_cand, 'real', 'finite', 'nonempty', 'size', [nc NaN]);
   nm = size (prob.phi_cand, 2);
   gfst_check (fn, a ('modes'), prob.modes, 'real', 'integer', 'positive', 'numel', nm);
-  if ~ischar (prob.spline) || ~any (strcmp (prob.spline, {'ips', 'beam'}))
-    error ('gfst:badValue', '%s: %s must be ''ips'' or ''beam''', fn, a ('spline'));
+  if ~ischar (prob.spline) || ~any (strcmp (prob.spline, {'ips', 'beam', 'modal'}))
+    error ('gfst:badValue', '%s: %s must be ''ips'', ''beam'' or ''modal''', fn, a ('spline'));
   end
-  if ~ischar (prob.objective) || ~any (strcmp (prob.objective, {'modes', 'gaf'}))
-    error ('gfst:badValue', '%s: %s must be ''modes'' or ''gaf''', fn, a ('objective'));
+  if ~ischar (prob.objective) || ~any (strcmp (prob.objective, {'modes', 'gaf', 'spillover'}))
+    error ('gfst:badValue', '%s: %s must be ''modes'', ''gaf'' or ''spillover''', fn, a ('objective'));
   end
   gfst_check (fn, a ('w_s'), prob.w_s, 'real', 'finite', 'scalar', 'nonnegative');
+  if isfield (prob, 'eval')
+    % evaluated in Octave (gfst_place_eval) from the data it carries
+    if ~isa (prob.eval, 'function_handle') || ~isfield (prob, 'eval_data') || ~isstruct (prob.eval_data)
+      error ('gfst:badType', '%s: %s must be the objective function of gfst_place_problem', fn, a ('eval'));
+    end
+    if size (prob.eval_data.phi, 1) ~= nc
+      error ('gfst:badSize', '%s: %s must have one row per candidate (%d)', fn, a ('eval_data.phi'), nc);
+    end
+    return;
+  end
+  if strcmp (prob.spline, 'modal') || strcmp (prob.objective, 'spillover')
+    error ('gfst:badType', '%s: %s must be a placement problem made by gfst_place_problem', fn, argname);
+  end
   m = nc + 3 - strcmp (prob.spline, 'beam');
   if strcmp (prob.objective, 'modes')
     f = prob.factor;

@@ -347,6 +347,70 @@ static void test_ga_constraints(void **state)
     teardown(&f);
 }
 
+/* A caller's objective: J = sum of squared distances of the chosen candidates from a target
+ * point, minimal for the candidates nearest to it; the call count is the GA's evaluations. */
+typedef struct user_ctx {
+    const double *xy;
+    long calls;
+    int fail_at;
+} user_ctx;
+
+static int user_J(void *ctx, int nmeas, const int *meas, int nexc, const int *exc, double *J)
+{
+    user_ctx *u = ctx;
+    if (++u->calls == u->fail_at)
+        return 1;
+    double s = 0.0;
+    for (int q = 0; q < nmeas + nexc; q++) {
+        int i = q < nmeas ? meas[q] : exc[q - nmeas];
+        double dx = u->xy[i] - 0.8, dy = u->xy[NC + i] - 0.1;
+        s += dx * dx + dy * dy;
+    }
+    *J = s;
+    return 0;
+}
+
+static void test_user_objective(void **state)
+{
+    (void)state;
+    fixture f;
+    setup(&f);
+    user_ctx u = {f.xy, 0, 0};
+    gfst_place_data d = f.d;
+    d.objective = GFST_PLACE_USER;
+    d.user = user_J;
+    d.user_ctx = &u;
+    /* the 2 candidates nearest to the target, by enumeration */
+    double best = INFINITY;
+    for (int a = 0; a < NC; a++)
+        for (int b = a + 1; b < NC; b++)
+            for (int c = 0; c < NC; c++) {
+                int m[2] = {a, b}, e[1] = {c};
+                double J;
+                assert_int_equal(gfst_place_objective(&d, 1, 2, m, 1, e, &J, NULL), GFST_OK);
+                best = fmin(best, J);
+            }
+    gfst_place_ga_opts o = gfst_place_ga_default_opts();
+    o.population = 12;
+    o.generations = 20;
+    int m[2], e[1], ngen;
+    long nev;
+    double J;
+    u.calls = 0;
+    assert_int_equal(gfst_place_ga(&d, 2, 1, &o, m, e, &J, NULL, &ngen, &nev, NULL), GFST_OK);
+    assert_close(J, best, 1e-14);
+    assert_int_equal(u.calls, nev);        /* one call per distinct subset */
+    /* sets of one point are allowed (no spline), a failing objective stops with GFST_ESTATE */
+    u.fail_at = (int)u.calls + 5;
+    gfst_err err;
+    gfst_err_clear(&err);
+    assert_int_equal(gfst_place_ga(&d, 1, 1, &o, m, e, &J, NULL, &ngen, &nev, &err), GFST_ESTATE);
+    assert_string_equal(err.arg, "user");
+    d.user = NULL;
+    assert_int_equal(gfst_place_objective(&d, 1, 2, m, 1, e, &J, NULL), GFST_EARG);
+    teardown(&f);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -396,6 +460,7 @@ int main(void)
         cmocka_unit_test(test_condensed),
         cmocka_unit_test(test_ga_enumeration),
         cmocka_unit_test(test_ga_constraints),
+        cmocka_unit_test(test_user_objective),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
