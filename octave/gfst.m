@@ -168,6 +168,8 @@
 % Flutter speed and frequency of the GFST loop LOOP ('gfst_loop') in the speed bracket [VLO VHI].
 % @item gfst_rt_discretise
 % The sampled force path of a ground flutter simulation test: the condensed aerodynamic force of RFA at speed V (paper Eq. 33, 'f_e = qinf Q(s b/V) z_m', 'qinf = rho V^2/2') in series with the force controller CTRL (f_e to u_c), discretised at FS samples per second by the matrix exponential with a...
+% @item gfst_model_error
+% Monte Carlo of the model error of a GFST: the condensed forces are built from a design model, the structure under test differs from it.
 % @end table
 %
 % @strong{Interoperation and plots}

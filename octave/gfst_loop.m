@@ -30,6 +30,14 @@
 % A discrete controller (field @code{Ts} > 0, without fs) must have a sample time
 % that @code{dt} divides; it runs with a one-sample compute delay.
 %
+% Model error: @code{'plant', sys_p} (a @code{gfst_sscs} system with as many shakers) is
+% the structure the loop simulates, while @var{sys}, @var{rfa} and @var{ctrl} stay the
+% design (the condensation and the controllers built from the design model);
+% @code{'plant_meas'} gives the sensors' DOFs in the plant (default @var{meas}, as many).
+% Then @code{loop.sys} and @code{loop.meas} are the plant's and @code{loop.design} holds
+% the design's @code{sys} and @code{meas}.  @code{gfst_model_error} runs the ideal case
+% of this over random plants.
+%
 % @var{loop} keeps these (fields @code{sys}, @code{meas}, @code{Phi_m},
 % @code{rfa}, @code{ctrl}, @code{mode}, and the options); the diagram at a speed
 % V is @code{gfst_loop_diagram}, flutter is @code{gfst_loop_flutter}, and the
@@ -69,7 +77,12 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
     loop.mode = 'ctrl';
   end
   o = gfst_opts (fn, struct ('b', 1, 'rho', 1.225, 'noise', 1, 'seed', 0, 'delay', 0, 'dt', 1e-4, ...
-                             'tf', 2, 'fs', 0, 'compute_delay', true), varargin);
+                             'tf', 2, 'fs', 0, 'compute_delay', true, 'plant', [], 'plant_meas', []), varargin);
+  if ~isempty (o.plant)
+    loop = with_plant (fn, loop, o.plant, o.plant_meas);
+  elseif ~isempty (o.plant_meas)
+    error ('gfst:badValue', '%s: plant_meas needs plant', fn);
+  end
   for key = {'b', 'rho', 'dt', 'tf'}
     gfst_check (fn, key{1}, o.(key{1}), 'real', 'scalar', 'finite', 'positive');
   end
@@ -113,6 +126,26 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
                '%s: the controller ctrl is unstable (a pole on or beyond the stability boundary); the loop uses it as it is', fn);
     end
   end
+end
+
+function loop = with_plant (fn, loop, plant, pm)
+% the structure simulated is the plant; the design's system is kept beside it
+  plant = gfst_validate_sys (fn, 'plant', plant);
+  nexc = numel (loop.sys.m);
+  if numel (plant.m) ~= nexc
+    error ('gfst:badSize', '%s: plant must have as many shakers as sys (%d)', fn, nexc);
+  end
+  if isempty (pm)
+    pm = loop.meas;
+  end
+  gfst_check (fn, 'plant_meas', pm, 'real', 'vector', 'integer', 'range', [1 size(plant.Phi, 1)]);
+  if numel (pm) ~= numel (loop.meas)
+    error ('gfst:badSize', '%s: plant_meas must hold as many sensors as meas (%d)', fn, numel (loop.meas));
+  end
+  loop.design = struct ('sys', loop.sys, 'meas', loop.meas);
+  loop.sys = plant;
+  loop.meas = pm(:)';
+  loop.Phi_m = full (plant.Phi(pm(:), :));
 end
 
 %!shared sys, rfa
@@ -165,3 +198,23 @@ end
 %!error <b must be positive> gfst_loop (sys, [1 2 3], rfa, 'open', 'b', 0)
 %!error <meas> gfst_loop (sys, [1 9], rfa, 'open')
 %!error <unknown option 'speed'> gfst_loop (sys, [1 2 3], rfa, 'open', 'speed', 3)
+
+%!test
+%! % a plant beside the design: the loop simulates the plant (the same as a loop built on
+%! % it), and the design is kept; the plant here: 10 % heavier modes, 3 modes, other DOFs
+%! mdl_p = gfst_modal_from_modes ([2.8 6.5 11], [0.01 0.01 0.01], [0.9 0.4 0.1; 0.5 -1 0.3; 0.2 0.9 1; 0.1 0.1 0.1]);
+%! sys_p = gfst_sscs (mdl_p, gfst_shaker ([0.1 0.2], [2000 3000], [1 2], [1 1]), [1 2]);
+%! c = struct ('A', -eye (2), 'B', eye (2), 'C', eye (2), 'D', zeros (2));
+%! for ctrl = {'ideal', c}
+%!   l1 = gfst_loop (sys, [1 2 3], rfa, ctrl{1}, 'plant', sys_p, 'plant_meas', [1 2 4]);
+%!   l2 = gfst_loop (sys_p, [1 2 4], rfa, ctrl{1});
+%!   assert (l1.design.sys, sys);
+%!   assert (l1.design.meas, [1 2 3]);
+%!   assert (l1.Phi_m, sys_p.Phi([1 2 4], :));
+%!   assert (gfst_loop_eig (l1, 20), gfst_loop_eig (l2, 20));
+%!   l3 = gfst_loop (sys, [1 2 3], rfa, ctrl{1});
+%!   assert (max (abs (gfst_loop_eig (l3, 20)(1:4) - gfst_loop_eig (l1, 20)(1:4))) > 0.1);
+%! end
+%!error <plant must have as many shakers> gfst_loop (sys, [1 2 3], rfa, 'ideal', 'plant', gfst_sscs (gfst_modal_from_modes (3, 0.01, [1; 1]), gfst_shaker (0.1, 2000, 1, 1), 1))
+%!error <plant_meas must hold as many sensors> gfst_loop (sys, [1 2 3], rfa, 'ideal', 'plant', sys, 'plant_meas', [1 2])
+%!error <plant_meas needs plant> gfst_loop (sys, [1 2 3], rfa, 'ideal', 'plant_meas', [1 2])

@@ -15,6 +15,7 @@ while read -r pkg probe; do
     h) echo "#include <$what>" | $CC -E -x c - > /dev/null 2>&1 || ok=0 ;;
     file) [ -e "$what" ] || ok=0 ;;
     octpkg) octpkgs="$octpkgs $pkg:$what" ;;
+    optional) ;;   # used when present (e.g. octave-parallel for gfst_model_error), not required
     *) ;;   # no probe given: not checked
   esac
   [ $ok -eq 1 ] || missing="$missing $pkg"

@@ -35,6 +35,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_gaf',                   1,  '{F.aero, 0.2, [0 0.3], 0.375, F.xs, F.Phi_s}'
     'gfst_inverse_frf',           1,  '{F.sys, [0.5 1.7 3.2]}'
     'gfst_linearize',             1,  '{F.dloop}'
+    'gfst_model_error',           1,  '{F.me_design, F.me_pert, 1, 1, ''parallel'', false}'
     'gfst_modal',                 1,  '{diag([2 1 1]), [300 -100 0; -100 200 -100; 0 -100 100], 3, 0.02}'
     'gfst_modal_from_modes',      1,  '{[10 25], 0.02, [1 0.5; 0.3 -1; 0.1 0.2], [2 3]}'
     'gfst_plot_vg',               1,  '{F.fl}'
@@ -77,7 +78,10 @@ function [calls, F] = gfst_badinput_calls ()
   nan_ok = struct ('gfst_flutter_pk', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
                    'gfst_flutter_ss', {{'out{1}.Vf', 'out{1}.ff', 'out{1}.divergence.V', 'out{1}.divergence.qinf'}}, ...
                    'gfst_shaker', {{'out{1}.f_hz', 'out{1}.zeta'}}, ...
-                   'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff'}});
+                   'gfst_loop_flutter', {{'out{1}.Vf', 'out{1}.ff'}}, ...
+                   'gfst_model_error', {{'out{1}.err', 'out{1}.Vf', 'out{1}.Vf_plant', 'out{1}.median', ...
+                                         'out{1}.p95', 'out{1}.nominal', 'out{1}.raw.err', 'out{1}.raw.Vf', ...
+                                         'out{1}.raw.Vf_plant'}});
   calls = struct ('fn', tab(:, 1), 'nout', tab(:, 2), 'args', tab(:, 3), 'nan_ok', {{}});
   for i = 1:numel (calls)
     if isfield (nan_ok, calls(i).fn)
@@ -134,6 +138,11 @@ function F = fixtures ()
   F.mdl_fe = gfst_modal (Mf, Kf, 3, 0.02);
   F.prob = gfst_place_problem (F.fe_p, F.mdl_fe, F.aero_p);
   F.sel = gfst_place_points (F.prob, 3, 3, 'generations', 3, 'population', 6);
+  xm_p = [0.3 0.5; 0.7 0.8; 0.9 0.3]; xe_p = [0.5 0.5; 0.8 0.9; 0.2 0.7];
+  F.me_pert = struct ('mass_exc', [0.01 0.002]);
+  F.me_design = struct ('fe', F.fe_p, 'xy_meas', xm_p, 'xy_exc', xe_p, 'k', [0 0.5], 'b', 0.5, ...
+                        'aero', F.aero_p, 'V', 10:10:200, 'rho', 1.225, 'nmodes', 3, ...
+                        'Qem', gfst_condensed_aero (F.aero_p, 0, [0 0.5], 0.5, xm_p, xe_p));
   F.feb = gfst_fe_beam ([0 0 0], [1 0 0], struct ('A', 1e-4, 'Iy', 1e-9), struct ('E', 70e9, 'rho', 2700), 4, 'planar');
   % typical section (Hodges and Pierce), Theodorsen forces
   a = -1/5; xt = 0.1; mu = 20; r2 = 6/25; sig = 2/5; m = mu * pi;
