@@ -110,3 +110,50 @@ fprintf ('(The objective and the GAF error fall with more points; the flutter er
 fprintf (' them closely: flutter is a sensitive coupling of modes, and a few percent of force\n');
 fprintf (' error in the wrong term move it.)\n');
 fprintf ('Plot: ../out/plate_placement.png\n');
+
+% ---- Side by side: each interpolation of the condensation (gfst_condensed_aero 'interp') --
+% The ideal condensed flutter error with the kept modes and with a structure of twice as
+% many modes (spill-over shows there), for each count; the placement objective of each
+% interpolation: the paper's mode-shape objective for the plain spline, the spill-over
+% objective (gfst_place_problem 'spillover', over the 8 modes) for the spline with zero
+% points on the root and for the modal expansion.
+n_meas_s = [3 4 5 6 8 10 12];
+t0 = tic;
+S = placement_study (P, fe, aero, cand, k, V, n_exc, n_meas_s, ga_opts, no_shaker);
+fprintf ('\nIdeal condensed flutter error, %%, kept modes / twice as many (modal-GAF %.1f / %.1f m/s); %.0f s\n', ...
+         S.Vf_modal, toc (t0));
+fprintf ('%5s %6s', 'n_exc', 'n_meas');
+fprintf (' %27s', S.names{:});
+fprintf ('\n');
+for a = 1:numel (n_exc)
+  for c = 1:numel (n_meas_s)
+    fprintf ('%5d %6d', n_exc(a), n_meas_s(c));
+    fprintf ('       %+8.2f / %+8.2f', 100 * squeeze (S.err(a, c, :, :))');
+    fprintf ('\n');
+  end
+end
+tol_s = 0.01;
+for i = 1:numel (S.names)
+  ok = all (abs (S.err(:, :, i, :)) <= tol_s, 4);
+  [A, C] = ndgrid (n_exc, n_meas_s);
+  tot = A + C;
+  tot(~ok) = Inf;
+  [best, ib] = min (tot(:));
+  if isfinite (best)
+    fprintf ('%s: within %g %% with both structures from %d shakers + %d sensors\n', S.names{i}, ...
+             100 * tol_s, A(ib), C(ib));
+  else
+    fprintf ('%s: no count in the table within %g %% with both structures\n', S.names{i}, 100 * tol_s);
+  end
+end
+h = figure ('visible', 'off');
+for i = 1:numel (S.names)
+  subplot (1, numel (S.names), i);
+  semilogy (n_meas_s, max (abs (squeeze (S.err(:, :, i, :))), [], 3)' * 100, 'o-');
+  xlabel ('sensors'); ylabel ('max |flutter error| (kept, 2x modes) [%]');
+  title (S.names{i}); grid on;
+  legend (arrayfun (@(n) sprintf ('%d shakers', n), n_exc, 'UniformOutput', false), 'location', 'northeast');
+end
+gfst_save_plot (h, '../out/plate_placement_interp.png', [1400 450]);
+close (h);
+fprintf ('Plot: ../out/plate_placement_interp.png\n');

@@ -121,7 +121,7 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
   res.time = toc (t0);
   h = [];
   if nargout > 1 || o.plot
-    h = figure ();
+    h = figure ('visible', 'off');
     e = 100 * res.err(isfinite (res.err));
     hist (e, max (5, min (30, round (sqrt (numel (e))))));
     xlabel ('flutter error of the condensed system V_F / V_{F,plant} - 1 [%]');

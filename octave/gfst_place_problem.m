@@ -51,9 +51,11 @@
 % over the kept modes and the higher modes of @var{mdl} up to @code{'spill_hz'} (default:
 % all of mdl's modes), where e are the relative errors of mode j interpolated from the
 % points to the boxes (sensor side: displacement and slope at the control points; shaker
-% side: the load points) by the interpolation of the condensation; for the modal
-% interpolation a higher mode is seen at the points as a mix of the kept ones, which is
-% what the condensed forces then apply.  Build @var{mdl} with about twice the kept modes:
+% side: the load points) by the interpolation of the condensation.  The modal expansion
+% cannot represent a mode it does not keep (sensor side @code{'modes'}, shaker side the
+% first n_exc of @code{'modes_exc'}): its target for such a mode is zero, and the error
+% is that mode aliased onto the kept ones (seen at the points as a mix of them, which the
+% condensed forces then apply).  Build @var{mdl} with about twice the kept modes:
 % it ranks points by the flutter error of a structure with those modes, which the
 % 'modes' objective of the kept modes alone does not.
 % @end table
@@ -391,16 +393,18 @@ end
 %! assert (p.spill_modes, 1:6);
 %! w = Wc(1:3:end, :); wx = Wc(2:3:end, :); wl = Wl(1:3:end, :);
 %! ps = Wn (p.cand(im, :)); pe = Wn (p.cand(ie, :));
-%! rel = @(Z, P) sum ((Z - P) .^ 2) ./ sum (P .^ 2);
+%! % (the modal expansion's target for modes 5-6, which it does not keep, is zero)
+%! rel = @(Z, T, P) sum ((Z - T) .^ 2) ./ sum (P .^ 2);
+%! kept = @(W) [W(:, 1:4), zeros(rows (W), 2)];
 %! Y = pinv (ps(:, 1:4)) * ps; Ye = pinv (pe(:, 1:4)) * pe;
-%! e = rel (w(:, 1:4) * Y, w) + rel (wx(:, 1:4) * Y, wx) + rel (wl(:, 1:4) * Ye, wl);
+%! e = rel (w(:, 1:4) * Y, kept (w), w) + rel (wx(:, 1:4) * Y, kept (wx), wx) + rel (wl(:, 1:4) * Ye, kept (wl), wl);
 %! Jd = sum ((mdl.freq_hz(1) ./ mdl.freq_hz(:)') .^ 2 .* e);
 %! assert (gfst_place_objective (p, im, ie), Jd, 1e-10 * Jd);
 %! assert (Jd > 1e-3);
 %! % the splines' spill-over: the same sum with the spline rows
 %! ps2 = gfst_place_problem (fe, mdl, aero, 'modes', 1:4, 'objective', 'spillover');
 %! [Gm, Gx] = gfst_spline_ips (p.cand(im, :), cp); Ge = gfst_spline_ips (p.cand(ie, :), lp);
-%! e = rel (Gm * ps, w) + rel (Gx * ps, wx) + rel (Ge * pe, wl);
+%! e = rel (Gm * ps, w, w) + rel (Gx * ps, wx, wx) + rel (Ge * pe, wl, wl);
 %! Jd = sum ((mdl.freq_hz(1) ./ mdl.freq_hz(:)') .^ 2 .* e);
 %! assert (gfst_place_objective (ps2, im, ie), Jd, 1e-10 * Jd);
 

@@ -31,9 +31,21 @@ function [J, Qc] = gfst_place_eval (d, im, ie)
     Ze = Ge * d.phi(ie, :);
   end
   if strcmp (d.objective, 'spillover')
-    % sum over modes of (omega_1/omega_j)^2 times the relative interpolation errors
-    rel = @(Z, P) sum ((Z - P).^2, 1) ./ sum (P.^2, 1);
-    e = rel (Zm, d.phi_cp) + d.w_s * rel (Zx, d.phi_cpx) + rel (Ze, d.phi_lp);
+    % sum over modes of (omega_1/omega_j)^2 times the relative interpolation errors; the
+    % modal expansion cannot represent a mode it does not keep, so its target there is
+    % zero (the truncated structure): what counts is the mode aliased onto the kept ones
+    Tm = d.phi_cp; Tx = d.phi_cpx; Te = d.phi_lp;
+    if strcmp (d.interp, 'modal')
+      out = true (1, size (d.phi, 2));
+      out(d.K) = false;
+      Tm(:, out) = 0;
+      Tx(:, out) = 0;
+      out = true (1, size (d.phi, 2));
+      out(d.Ke) = false;
+      Te(:, out) = 0;
+    end
+    rel = @(Z, T, P) sum ((Z - T).^2, 1) ./ sum (P.^2, 1);
+    e = rel (Zm, Tm, d.phi_cp) + d.w_s * rel (Zx, Tx, d.phi_cpx) + rel (Ze, Te, d.phi_lp);
     J = sum (d.w.^2 .* e);
   else
     K = d.K;
