@@ -11,7 +11,7 @@ function C = table4_modal_config (points, nmeas, interp)
 % shakers), ideal (ideal loop), opts, Vb.
   P = paper_plate (ifelse_str (strcmp (points, 'four'), 'four', 'ga'));
   k = [0, logspace(-2, log10 (3), 24)]';
-  V = 150:2:900;
+  V = 20:2:900;
   fe = gfst_fe_clamp (gfst_fe_plate (P.corners, P.thick, P.E, P.nu, P.rho, P.nx, P.ny), 'edge', 1);
   aero = gfst_aero_mesh (P.panel);
   m = P.modes_kept;
