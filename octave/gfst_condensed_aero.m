@@ -257,6 +257,22 @@ end
 %! e1 = err (gfst_condensed_aero (aero2, 0, kk, 0.375, xm2, xe2, 'sym', 'symmetric', 'zero_points', [0 0; 0.5 0; 1 0]));
 %! assert (e1 < 0.7 * e0);
 
+%!test
+%! % with zero points on the root the condensed GAF error falls as the grid is refined
+%! Q = gfst_gaf (aero2, 0, [0 0.1 0.3 0.6], 0.375, [], mdl.Phi, 'fe', fe, 'sym', 'symmetric');
+%! pg = @(nu, nv) [0.5 * kron((1:nv)' / nv, ones (nu, 1)) + kron(1 - 0.5 * (1:nv)' / nv, ones (nu, 1)) ...
+%!                 .* repmat((1:nu)' / (nu + 1) * 0.9 + 0.05, nv, 1), 0.5 * kron((1:nv)' / nv, ones (nu, 1))];
+%! root = [linspace(0, 1, 9)', zeros(9, 1)];
+%! e = [];
+%! for g = [2 2 3 2; 3 2 4 3; 4 3 6 4]'
+%!   xe = pg (g(1), g(2)); xm = pg (g(3), g(4));
+%!   pe = Phi_at (xe, 1:4); pm = Phi_at (xm, 1:4);
+%!   Qem = gfst_condensed_aero (aero2, 0, [0 0.1 0.3 0.6], 0.375, xm, xe, 'zero_points', root, 'sym', 'symmetric');
+%!   D = cell2mat (arrayfun (@(j) pe' * Qem(:, :, j) * pm - Q(:, :, j), 1:4, 'UniformOutput', false));
+%!   e(end+1) = norm (D, 'fro') / norm (Q(:));
+%! end
+%! assert (e(2) < 0.9 * e(1) && e(3) < 0.9 * e(2));
+
 %!error <interp must be> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'q')
 %!error <needs the options fe and mdl> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal')
 %!error <are for interp 'modal'> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'fe', fe)

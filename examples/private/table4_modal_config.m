@@ -51,7 +51,7 @@ function C = table4_modal_config (points, nmeas, interp)
   end
   pkc = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, k, Qc, V, P.rho_air, P.b);
   kF = 2 * pi * pkc.ff * P.b / pkc.Vf;
-  if isfinite (kF)
+  if isfinite (kF) && kF <= max (k)
     rfa = gfst_rfa (cond, 'ms', 6, 'exact_k0', true, 'exact_at', kF);
   else
     rfa = gfst_rfa (cond, 'ms', 6, 'exact_k0', true);
