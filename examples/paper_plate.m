@@ -14,7 +14,11 @@ function P = paper_plate (points)
 %                           With 3 shakers no count of 3-12 sensors gives the ideal
 %                           condensed system's flutter within 2 % of the modal one: with
 %                           these points it flutters at 469 m/s, 145.2 Hz (mode 3),
-%                           against 560.6 m/s, 50.9 Hz (plate_placement.m).
+%                           against 560.6 m/s, 50.9 Hz (plate_placement.m); with 8
+%                           modes in the structure at 169 m/s near 290 Hz (spill-over).
+%                           The modal expansion (gfst_condensed_aero 'modal') with points
+%                           placed against spill-over does it with 3 x 4 points:
+%                           plate_table4_modal.m.
 %   paper_plate ('four')    4 shakers with 5 measurement points, the smallest counts whose
 %                           ideal condensed flutter is within 2 % of the modal one
 %                           (563.6 m/s, 50.8 Hz: +0.5 %); shaker 4 as shaker 3 (assumed).

@@ -11,6 +11,10 @@
 % (the structure under the condensed forces, p-k on Phi_e' Qem Phi_m) against the flutter
 % of the modal forces (p-k on the modal GAF).  Plate, mesh, wall image and the modes kept:
 % paper_plate.m.  'none': no flutter from 150 to 900 m/s.  Writes ../out/plate_placement.png.
+% A second part puts the interpolations of gfst_condensed_aero side by side (the paper's
+% spline, the spline with zero points on the root, the modal expansion, each placed by its
+% objective), with the kept modes and with a structure of twice as many, and says how many
+% points each needs (../out/plate_placement_interp.png; it takes some minutes).
 % Run from examples/:  octave-cli plate_placement.m
 warning ('off', 'Octave:gnuplot-graphics');
 addpath ('../octave');
