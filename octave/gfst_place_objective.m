@@ -22,7 +22,9 @@
 % @code{Phi_e' * Qem * Phi_m} (nmodes x nmodes x numel (prob.gaf.k)), to be used like
 % @code{Qhh} (e.g. in @code{gfst_flutter_pk}: the flutter of the ideal condensed system).
 % A subset whose spline is undetermined (collinear points for the plate spline) has
-% @code{J = Inf}.
+% @code{J = Inf}.  Problems of the modal interpolation, with zero points, or with the
+% objective 'spillover' (see @code{gfst_place_problem}) are evaluated in Octave by
+% @code{prob.eval}; their 'gaf' objective also gives @var{Qc}.
 %
 % @var{imeas} and @var{iexc} are index vectors (each without repeats; the two may share
 % candidates), or matrices with one subset per row (the same number of rows), for which
