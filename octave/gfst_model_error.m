@@ -82,7 +82,7 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
   t0 = tic;
   nominal = [];
   if o.nominal
-    nominal = run_sample (d, struct (), []);
+    nominal = run_sample (d, struct (), [seed; 0]);
   end
   if numel (o.samples) == 1 || isequal (o.parallel, false)
     r = cell (1, numel (o.samples));
@@ -138,6 +138,7 @@ function r = run_sample (d, pert, s)
   nm = size (d.xy_meas, 1);
   z = zeros (ne + nm + 2, 1);
   if ~isempty (s)
+    rand ('state', s);                  % eigs' start vector too: the same in any process
     randn ('state', s);
     z = randn (ne + nm + 2, 1);
   end
