@@ -84,19 +84,26 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
   if o.nominal
     nominal = run_sample (d, struct (), [seed; 0]);
   end
-  if numel (o.samples) == 1 || isequal (o.parallel, false)
+  if numel (o.samples) == 1 || isequal (o.parallel, false) || (~isempty (o.nproc) && o.nproc < 2)
     r = cell (1, numel (o.samples));
     for j = 1:numel (o.samples)
       r{j} = run_sample (d, pert, [seed; o.samples(j)]);
     end
     par = false;
   else
-    % parcellfun's workers are fresh Octave processes: the sample is a call of this
-    % public function (sample i seeds itself with [seed; i])
-    idx = o.samples;
-    one = @(j, s) gfst_model_error (d, pert, nsamples, seed, 'samples', idx(j), 'parallel', false, 'nominal', false);
-    [q, par] = gfst_mc_run (one, numel (idx), seed, struct ('parallel', o.parallel, 'nproc', o.nproc));
-    r = cellfun (@(x) x.raw, q, 'UniformOutput', false);
+    % parcellfun's workers are fresh Octave processes: a job is a call of this public
+    % function on a block of samples (sample i seeds itself with [seed; i], so the
+    % blocks do not change the numbers; few blocks keep the transfers of d few)
+    np = o.nproc;
+    if isempty (np)
+      np = nproc ();
+    end
+    nb = min (numel (o.samples), 2 * max (1, np));
+    edges = round (linspace (0, numel (o.samples), nb + 1));
+    blocks = arrayfun (@(b) o.samples(edges(b)+1:edges(b+1)), 1:nb, 'UniformOutput', false);
+    one = @(j, s) gfst_model_error (d, pert, nsamples, seed, 'samples', blocks{j}, 'parallel', false, 'nominal', false);
+    [q, par] = gfst_mc_run (one, nb, seed, struct ('parallel', o.parallel, 'nproc', o.nproc));
+    r = num2cell ([cellfun(@(x) x.raw, q, 'UniformOutput', false){:}]);
   end
   r = [r{:}];
   res.err = [r.err]';

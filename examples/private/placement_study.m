@@ -30,6 +30,8 @@ function S = placement_study (P, fe, aero, cand, k, V, n_exc, n_meas, ga_opts, n
            gfst_place_problem(fe, mdl, aero, cand, 'modes', m, 'objective', 'spillover', 'interp', 'modal')};
   cond = {{}, {'zero_points', root}, {'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', m}};
   S.err = nan (numel (n_exc), numel (n_meas), 3, 2);
+  w = warning ('off', 'gfst:underdetermined');   % fewer sensors than modes: a fit, as intended
+  cleanup = onCleanup (@() warning (w));
   S.sel = cell (numel (n_exc), numel (n_meas), 3);
   for a = 1:numel (n_exc)
     for c = 1:numel (n_meas)
