@@ -22,7 +22,9 @@
 % @code{Phi_e' * Qem * Phi_m} (nmodes x nmodes x numel (prob.gaf.k)), to be used like
 % @code{Qhh} (e.g. in @code{gfst_flutter_pk}: the flutter of the ideal condensed system).
 % A subset whose spline is undetermined (collinear points for the plate spline) has
-% @code{J = Inf}.
+% @code{J = Inf}.  Problems of the modal interpolation, with zero points, or with the
+% objective 'spillover' (see @code{gfst_place_problem}) are evaluated in Octave by
+% @code{prob.eval}; their 'gaf' objective also gives @var{Qc}.
 %
 % @var{imeas} and @var{iexc} are index vectors (each without repeats; the two may share
 % candidates), or matrices with one subset per row (the same number of rows), for which
@@ -51,7 +53,26 @@ function [J, Qc] = gfst_place_objective (prob, imeas, iexc, varargin)
   if ndims (imeas) > 2 || ndims (iexc) > 2 || size (imeas, 1) ~= size (iexc, 1)
     error ('gfst:badSize', '%s: imeas and iexc must be vectors, or matrices with one subset per row (as many rows)', fn);
   end
-  if nargout > 1
+  if isfield (prob, 'eval')
+    % the objectives of gfst_place_eval (spill-over, modal, zero points)
+    J = zeros (size (imeas, 1), 1);
+    nc = size (prob.cand, 1);
+    for s = 1:size (imeas, 1)
+      for a = {'imeas', imeas(s, :); 'iexc', iexc(s, :)}'
+        if any (a{2} < 1 | a{2} > nc) || numel (unique (a{2})) ~= numel (a{2})
+          error ('gfst:badValue', '%s: %s must hold distinct candidate indices from 1 to %d', fn, a{1}, nc);
+        end
+      end
+      if nargout > 1
+        if size (imeas, 1) ~= 1 || ~strcmp (prob.objective, 'gaf')
+          error ('gfst:badValue', '%s: the condensed force (second output) needs one subset of a problem with the ''gaf'' objective', fn);
+        end
+        [J(s), Qc] = prob.eval (imeas(s, :), iexc(s, :));
+      else
+        J(s) = prob.eval (imeas(s, :), iexc(s, :));
+      end
+    end
+  elseif nargout > 1
     [J, Qc] = gfst_place_objective_mex (prob, double (imeas), double (iexc));
   else
     J = gfst_place_objective_mex (prob, double (imeas), double (iexc));
