@@ -64,7 +64,9 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   gfst_check (fn, 'mach', mach, 'real', 'finite', 'scalar', 'nonnegative');
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
-  gfst_check_points (fn, 'xy_struct', xy_struct);
+  if isempty (fe)   % with fe the points are the FE model's own
+    gfst_check_points (fn, 'xy_struct', xy_struct);
+  end
   gfst_mem_check (fn, sprintf ('the AIC (%d boxes squared, %d k)', aero.nbox, numel (k)), 32 * aero.nbox^2);
   if ~isempty (fe)
     % the FE shape functions at the boxes, no spline: Q = Phi_lp' S A (Phi_cp' + i k/b Phi_cp)

@@ -40,13 +40,7 @@ function prob = gfst_validate_place (fn, argname, prob, scope)
   end
   gfst_check (fn, a ('w_s'), prob.w_s, 'real', 'finite', 'scalar', 'nonnegative');
   if isfield (prob, 'eval')
-    % evaluated in Octave (gfst_place_eval) from the data it carries
-    if ~isa (prob.eval, 'function_handle') || ~isfield (prob, 'eval_data') || ~isstruct (prob.eval_data)
-      error ('gfst:badType', '%s: %s must be the objective function of gfst_place_problem', fn, a ('eval'));
-    end
-    if size (prob.eval_data.phi, 1) ~= nc
-      error ('gfst:badSize', '%s: %s must have one row per candidate (%d)', fn, a ('eval_data.phi'), nc);
-    end
+    eval_fields (fn, a, prob, nc);
     return;
   end
   if strcmp (prob.spline, 'modal') || strcmp (prob.objective, 'spillover')
@@ -74,9 +68,28 @@ function prob = gfst_validate_place (fn, argname, prob, scope)
   end
 end
 
+% evaluated in Octave (gfst_place_eval) from the data it carries
+function eval_fields (fn, a, prob, nc)
+  if ~isa (prob.eval, 'function_handle') || ~isfield (prob, 'eval_data') || ~isstruct (prob.eval_data) || ...
+     ~isfield (prob.eval_data, 'phi')
+    error ('gfst:badType', '%s: %s must be the objective function of gfst_place_problem', fn, a ('eval'));
+  end
+  if size (prob.eval_data.phi, 1) ~= nc
+    error ('gfst:badSize', '%s: %s must have one row per candidate (%d)', fn, a ('eval_data.phi'), nc);
+  end
+end
+
 % The objective's own checks, one cheap test each (gfst_check only for the message);
 % the gateway (mex/gfst_mex_place.h) checks the arrays.
 function objective_fields (fn, a, prob)
+  if isfield (prob, 'eval')   % an objective evaluated in Octave: what it carries
+    if ~ischar (prob.spline) || ~any (strcmp (prob.spline, {'ips', 'beam', 'modal'})) || ...
+       ~ischar (prob.objective) || ~any (strcmp (prob.objective, {'modes', 'gaf', 'spillover'}))
+      error ('gfst:badValue', '%s: %s and %s must be those of gfst_place_problem', fn, a ('spline'), a ('objective'));
+    end
+    eval_fields (fn, a, prob, size (prob.cand, 1));
+    return;
+  end
   c = prob.cand;
   if ~(isa (c, 'double') && isreal (c)) || max (abs (c(:))) > 1e100
     c = gfst_check (fn, a ('cand'), c, 'real', 'finite', 'nonempty', 'size', [NaN 2]);
