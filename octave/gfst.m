@@ -166,6 +166,8 @@
 % Eigenvalues (1/s, largest real part first) of the closed GFST loop LOOP ('gfst_loop') at airspeed V.
 % @item gfst_loop_flutter
 % Flutter speed and frequency of the GFST loop LOOP ('gfst_loop') in the speed bracket [VLO VHI].
+% @item gfst_loop_delay
+% The delay of the sampled force path of GFST loop LOOP ('gfst_loop' with ''fs'' > 0), in seconds.
 % @item gfst_rt_discretise
 % The sampled force path of a ground flutter simulation test: the condensed aerodynamic force of RFA at speed V (paper Eq. 33, 'f_e = qinf Q(s b/V) z_m', 'qinf = rho V^2/2') in series with the force controller CTRL (f_e to u_c), discretised at FS samples per second by the matrix exponential with a...
 % @end table

@@ -61,6 +61,8 @@ function d = gfst_loop_diagram (loop, V, varargin)
       c = loop.ctrl;
     end
     sd = gfst_rt_discretise (r, V, loop.b, loop.rho, c, loop.fs, 'delay', true);
+    % sensors, estimators and delay compensation in front (octave/private)
+    sd = gfst_loop_sensed (loop, sd, struct ('rfa', r, 'V', V, 'b', loop.b, 'rho', loop.rho, 'ctrl', c));
     d = gfst_block (d, 'aero', 'discrete_state_space', 'A', sd.A, 'B', sd.B, 'C', sd.C, ...
                     'D', sd.D, 'sample_time', Ts);
     d = gfst_block (d, 'zmux', 'mux', 'inputs', 3);
@@ -93,8 +95,8 @@ function d = gfst_loop_diagram (loop, V, varargin)
   d = gfst_block (d, 'fe', 'logger');
   d = gfst_block (d, 'fer', 'logger');
   if Ts
-    links = {'plant.z_m', 'zmux.1'; 'plant.zdot_m', 'zmux.2'; 'plant.zddot_m', 'zmux.3'; ...
-             'zmux', 'aero'};
+    links = {'plant.z_m', 'zmux.1'; 'plant.zdot_m', 'zmux.2'; 'plant.zddot_m', 'zmux.3'};
+    [d, links] = gfst_loop_sensor_noise (loop, d, links);
   else
     links = {'plant.z_m', 'aero.z_m'; 'plant.zdot_m', 'aero.zdot_m'; 'plant.zddot_m', 'aero.zddot_m'};
   end

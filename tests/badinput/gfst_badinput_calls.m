@@ -68,6 +68,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_loop_eig',              1,  '{F.loop, 20}'
     'gfst_loop_flutter',          1,  '{F.loop, [1 30], ''method'', ''eig''}'
     'gfst_rt_discretise',         1,  '{F.rfa_c, 20, 1, 1.2, eye(2), 1000}'
+    'gfst_loop_delay',            1,  '{F.loop_s}'
     'gfst_place_problem',         1,  '{F.fe_p, F.mdl_fe, F.aero_p}'
     'gfst_place_objective',       1,  '{F.prob, [1 2 3], [4 5 6]}'
     'gfst_place_points',          1,  '{F.prob, 3, 3, ''generations'', 3, ''population'', 6}'
@@ -128,6 +129,7 @@ function F = fixtures ()
   F.rfa_c = struct ('A0', [1 0 0.5; 0 1 0], 'A1', 0.1 * ones (2, 3), 'A2', zeros (2, 3), ...
                     'D', [0.2; 0.1], 'E', [0 0.3 0.1], 'R', -0.5);
   F.loop = gfst_loop (F.sys, [1 2 3], F.rfa_c, 'ideal', 'tf', 0.2);
+  F.loop_s = gfst_loop (F.sys, [1 2 3], F.rfa_c, 'ideal', 'tf', 0.2, 'fs', 1000, 'dt', 1e-3);
   F.aero_p = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0 1 0], 'c4', 1, 'nspan', 2, 'nchord', 2));
   [Mf, Kf] = gfst_fe_matrices (gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 70e9, 0.3, 2700, 4, 4), 'edge', 1));
   F.fe_p = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 1; 0 1], 0.01, 70e9, 0.3, 2700, 4, 4), 'edge', 1);
