@@ -29,6 +29,9 @@ TEST_UTIL := $(wildcard tests/c/testutil.c)
 EXC_SRC  := $(sort $(wildcard examples/c/*.c))
 EXC_BIN  := $(patsubst examples/c/%.c,$(BUILD)/examples/%,$(EXC_SRC))
 
+# the real-time runner (apps/gfst-rt-run.c), installed into $(BINDIR)
+RUNNER   := $(BUILD)/gfst-rt-run
+
 BENCH_SRC := $(sort $(wildcard bench/*.c))
 BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 
@@ -41,13 +44,14 @@ SOLIB    := $(BUILD)/libgfst.so.$(VERSION)
 
 PREFIX     ?= /usr/local
 LIBDIR     ?= $(PREFIX)/lib
+BINDIR     ?= $(PREFIX)/bin
 INCLUDEDIR ?= $(PREFIX)/include
 PCDIR      ?= $(LIBDIR)/pkgconfig
 
 .PHONY: all lib mex tests deps need-deps check check-c check-octave check-asan check-install \
         check-pkg check-asan-mex check-badinput demo bench clean dist contents install uninstall examples-c fuzz
 
-all: lib mex tests examples-c $(BENCH_BIN)
+all: lib mex tests examples-c $(BENCH_BIN) $(RUNNER)
 
 lib: $(LIB) $(SOLIB)
 mex: $(MEX_OUT)
@@ -84,6 +88,10 @@ $(BUILD)/tests/%: tests/c/%.c $(TEST_UTIL) $(LIB) $(HDR)
 
 # C benchmark programs (bench/*.c), run from their bench/bench_*.m by make bench
 $(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
+
+$(RUNNER): apps/gfst-rt-run.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
 
@@ -148,8 +156,9 @@ bench: need-deps
 	cd bench && $(OCTAVE) --no-gui --norc --no-history run_benchmarks.m
 
 # install libgfst (shared with soname, static), its headers and gfst.pc; DESTDIR for staging
-install: lib
-	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR)/gfst $(DESTDIR)$(PCDIR)
+install: lib $(RUNNER)
+	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR)/gfst $(DESTDIR)$(PCDIR) $(DESTDIR)$(BINDIR)
+	install -m 755 $(RUNNER) $(DESTDIR)$(BINDIR)/gfst-rt-run
 	install -m 644 $(LIB) $(DESTDIR)$(LIBDIR)/libgfst.a
 	install -m 755 $(SOLIB) $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION)
 	ln -sf libgfst.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libgfst.so.$(SOMAJOR)
@@ -161,7 +170,7 @@ install: lib
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libgfst.a $(DESTDIR)$(LIBDIR)/libgfst.so $(DESTDIR)$(LIBDIR)/libgfst.so.$(SOMAJOR) \
-	  $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION) $(DESTDIR)$(PCDIR)/gfst.pc
+	  $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION) $(DESTDIR)$(PCDIR)/gfst.pc $(DESTDIR)$(BINDIR)/gfst-rt-run
 	rm -f $(addprefix $(DESTDIR)$(INCLUDEDIR)/gfst/,$(notdir $(wildcard include/gfst/*.h)))
 	-rmdir $(DESTDIR)$(INCLUDEDIR)/gfst 2>/dev/null
 

@@ -238,19 +238,8 @@ for d = delays
 end
 
 % ---- Sampled force path --------------------------------------------------------------------
-% the condensed force (and the controller) run at a sample rate fs with the output applied
-% one sample later (compute delay), the plant continuous (RK4 at 1e-4 s); 'time' method
-t_s = tic;
-fprintf ('\nForce path sampled at fs (zero-order hold, one-sample compute delay); time method:\n');
-fprintf ('%10s %35s %35s\n', 'fs (kHz)', 'ideal: V, f, vs continuous', 'controller 1: V, f, vs continuous');
-for fsamp = rates
-  li = gfst_loop (sys, meas, rfa, 'ideal', opts{:}, 'fs', fsamp);
-  l1 = gfst_loop (sys, meas, rfa, ctrl{1}.c1, opts{:}, 'fs', fsamp);
-  ri = gfst_loop_flutter (li, [50 Vb(2)], 'method', 'time');
-  r1 = gfst_loop_flutter (l1, [50 Vb(2)], 'method', 'time');
-  fprintf ('%10g %s %s\n', fsamp / 1e3, table4_vf (ri, r_ideal.t), table4_vf (r1, R{1, 1}.t));
-end
-t_sampled = toc (t_s);
+% each sensor kind, uncompensated and compensated, against the continuous ideal loop
+t_sampled = table4_sampled (sys, meas, rfa, opts, rates, r_ideal.e, Vb);
 
 % ---- Figures --------------------------------------------------------------------------------
 % Figure 16: z at measurement point 1 just below flutter (controller 1) and its spectrum

@@ -170,6 +170,8 @@
 % The delay of the sampled force path of GFST loop LOOP ('gfst_loop' with ''fs'' > 0), in seconds.
 % @item gfst_rt_discretise
 % The sampled force path of a ground flutter simulation test: the condensed aerodynamic force of RFA at speed V (paper Eq. 33, 'f_e = qinf Q(s b/V) z_m', 'qinf = rho V^2/2') in series with the force controller CTRL (f_e to u_c), discretised at FS samples per second by the matrix exponential with a...
+% @item gfst_rt_run
+% Run GFST loop LOOP ('gfst_loop') at speed V (m/s) with its force path sampled at FS (Hz) for T seconds in the real-time runner 'gfst-rt-run' (a C program; 'make' builds it into build/, 'make install' into PREFIX/bin), and read its log.
 % @end table
 %
 % @strong{Interoperation and plots}

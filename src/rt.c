@@ -164,6 +164,60 @@ void gfst_rt_step(gfst_rt *rt, const double *z, const double *zdot, const double
     memcpy(rt->w, rt->r + ny, (size_t)nx * sizeof *rt->w);
 }
 
+gfst_status gfst_rt_create_ss(int nx, int nu, int ny, const double *A, const double *B, const double *C,
+                              const double *D, gfst_rt **out, gfst_err *err)
+{
+    if (!out)
+        return gfst_fail(err, GFST_EARG, "rt", "the output pointer is NULL");
+    *out = NULL;
+    if (nx < 0 || nu < 1 || ny < 1)
+        return gfst_fail(err, GFST_ESIZE, "A", "the system must have nx >= 0 states, nu >= 1 inputs and ny >= 1 outputs");
+    if (!C || !D || !B || (nx > 0 && !A))
+        return gfst_fail(err, GFST_EARG, "A", "a system matrix is NULL");
+    int rc;
+    size_t n = (size_t)nx;
+    if ((rc = gfst_la_check_finite(n * n, A, "A", err)) || (rc = gfst_la_check_finite(n * nu, B, "B", err)) ||
+        (rc = gfst_la_check_finite((size_t)ny * n, C, "C", err)) ||
+        (rc = gfst_la_check_finite((size_t)ny * nu, D, "D", err)))
+        return rc;
+    gfst_rt *rt = calloc(1, sizeof *rt);
+    if (!rt)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the real-time step");
+    rt->nx = nx;
+    rt->nu = nu;
+    rt->ny = ny;
+    rt->nm = 0;
+    size_t ld = (size_t)ny + nx;
+    rt->M = malloc(ld * (n + nu) * sizeof *rt->M);
+    rt->w = calloc(n + nu, sizeof *rt->w);
+    rt->r = calloc(ld, sizeof *rt->r);
+    if (!rt->M || !rt->w || !rt->r) {
+        gfst_rt_free(rt);
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the real-time step");
+    }
+    /* M = [C D; A B] */
+    for (size_t j = 0; j < n + nu; j++)
+        for (size_t i = 0; i < ld; i++) {
+            double v;
+            if (i < (size_t)ny)
+                v = j < n ? C[i + ny * j] : D[i + ny * (j - n)];
+            else
+                v = j < n ? A[(i - ny) + n * j] : B[(i - ny) + n * (j - n)];
+            rt->M[i + ld * j] = v;
+        }
+    *out = rt;
+    return GFST_OK;
+}
+
+void gfst_rt_step_measured(gfst_rt *rt, const double *y, double *u_c)
+{
+    int nx = rt->nx, ny = rt->ny;
+    memcpy(rt->w + nx, y, (size_t)rt->nu * sizeof *y);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, ny + nx, nx + rt->nu, 1.0, rt->M, ny + nx, rt->w, 1, 0.0, rt->r, 1);
+    memcpy(u_c, rt->r, (size_t)ny * sizeof *u_c);
+    memcpy(rt->w, rt->r + ny, (size_t)nx * sizeof *rt->w);
+}
+
 void gfst_rt_reset(gfst_rt *rt)
 {
     memset(rt->w, 0, (size_t)rt->nx * sizeof *rt->w);

@@ -21,6 +21,7 @@
 #include "gfst/rfa.h"
 #include "gfst/flutter.h"
 #include "gfst/rt.h"
+#include "gfst/rt_backend.h"
 #include "gfst/ctrl.h"
 #include "gfst/place.h"
 

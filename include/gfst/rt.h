@@ -55,6 +55,20 @@ void gfst_rt_matrices(const gfst_rt *rt, double *Ad, double *Bd, double *Cd, dou
 
 void gfst_rt_free(gfst_rt *rt);
 
+/* The real-time step of a given discrete system, from the measured signals y alone:
+ *   x[k+1] = A x[k] + B y[k],   u_c[k] = C x[k] + D y[k],
+ * A nx x nx, B nx x nu, C ny x nx, D ny x nu (column-major, copied; nx may be 0).  It is
+ * the form of the sampled force path with its sensors, estimators and delay compensation
+ * that gfst_loop builds (octave/private/gfst_loop_sensed.m; gfst_rt_run writes it for the
+ * runner gfst-rt-run).  Step it with gfst_rt_step_measured; gfst_rt_dims and
+ * gfst_rt_matrices apply. */
+gfst_status gfst_rt_create_ss(int nx, int nu, int ny, const double *A, const double *B, const double *C,
+                              const double *D, gfst_rt **rt, gfst_err *err);
+
+/* One sample: the measured signals y (nu) in, u_c (ny) out.  No allocation.  For an
+ * object of gfst_rt_create the inputs are [z_m; zdot_m; zddot_m]. */
+void gfst_rt_step_measured(gfst_rt *rt, const double *y, double *u_c);
+
 #ifdef __cplusplus
 }
 #endif

@@ -69,6 +69,7 @@ function [calls, F] = gfst_badinput_calls ()
     'gfst_loop_flutter',          1,  '{F.loop, [1 30], ''method'', ''eig''}'
     'gfst_rt_discretise',         1,  '{F.rfa_c, 20, 1, 1.2, eye(2), 1000}'
     'gfst_loop_delay',            1,  '{F.loop_s}'
+    'gfst_rt_run',                1,  '{F.loop_s, 20, 1000, 0.01, ''realtime'', false}'
     'gfst_place_problem',         1,  '{F.fe_p, F.mdl_fe, F.aero_p}'
     'gfst_place_objective',       1,  '{F.prob, [1 2 3], [4 5 6]}'
     'gfst_place_points',          1,  '{F.prob, 3, 3, ''generations'', 3, ''population'', 6}'

@@ -1,0 +1,70 @@
+function t = table4_sampled (sys, meas, rfa, opts, rates, ref, Vb)
+% t = table4_sampled (sys, meas, rfa, opts, rates, ref, Vb): the sampled study of
+% gfst_table4.m: the ideal loop with its force path sampled at each rate of RATES
+% (one-sample compute delay, zero-order hold), for each sensor kind of gfst_loop,
+% uncompensated, compensated by its known delay and by the delay measured on a
+% virtual multisine test (gfst_loop_delay at 0.9 Vf of REF over 10-60 Hz); each row's
+% flutter and its difference from REF (the continuous ideal loop, eig).  Printed;
+% returns the time taken (s).
+%
+% Flutter of a sampled loop here: the zero of the largest real part of its roots
+% between 5 Hz and 0.45 fs (gfst_loop_eig: the loop discretised exactly).  Roots
+% outside that band are printed when unstable at the flutter speed: the
+% acceleration-sensed loops have a slow drift root (the high-pass of their
+% integration against the aerodynamic stiffness, gfst_loop), and a too-low fs can
+% put one near fs/2.
+  t0 = tic;
+  kinds = {'ideal', 'displacement', 'acceleration'};
+  fprintf ('\nForce path sampled at fs (zero-order hold, one-sample compute delay), ideal loop; eig:\n');
+  fprintf ('%8s %-13s %-10s %9s %17s %18s  %s\n', 'fs (kHz)', 'sensors', 'compensate', 'tau (ms)', ...
+           'V, f', 'vs continuous', 'roots outside 5 Hz - 0.45 fs');
+  w = warning ('off', 'gfst:noSignChange');
+  for fs = rates
+    for i = 1:numel (kinds)
+      l = gfst_loop (sys, meas, rfa, 'ideal', opts{:}, 'fs', fs, 'sensors', kinds{i});
+      tm = gfst_loop_delay (l, 0.9 * ref.Vf, [10 60]);
+      comps = {false, true, tm};
+      names = {'no', 'known', 'measured'};
+      for j = 1:3
+        lc = l;
+        lc.compensate = comps{j};
+        [r, other] = flutter (lc, Vb, [5 0.45 * fs]);
+        tau = 0;
+        if j == 2
+          tau = gfst_loop_delay (lc);
+        elseif j == 3
+          tau = tm;
+        end
+        note = '';
+        if other > 0
+          note = sprintf ('unstable: %+.3g 1/s', other);
+        end
+        fprintf ('%8g %-13s %-10s %9.4f %s  %s\n', fs / 1e3, kinds{i}, names{j}, 1e3 * tau, ...
+                 table4_vf (r, ref), note);
+      end
+    end
+  end
+  warning (w);
+  t = toc (t0);
+end
+
+function [r, other] = flutter (loop, Vb, band)
+  g = @(V) growth (loop, V, band);
+  r = struct ('Vf', NaN, 'ff', NaN, 'growth', [g(Vb(1)), g(Vb(2))]);
+  other = NaN;
+  if ~(r.growth(1) < 0 && r.growth(2) > 0)
+    return;
+  end
+  r.Vf = fzero (g, Vb, optimset ('TolX', 1e-3));
+  [~, r.ff, other] = growth (loop, r.Vf, band);
+end
+
+function [g, f, other] = growth (loop, V, band)
+  lam = gfst_loop_eig (loop, V);
+  fr = abs (imag (lam)) / (2 * pi);
+  in = fr > band(1) & fr < band(2);
+  [g, i] = max (real (lam(in)));
+  fin = fr(in);
+  f = fin(i);
+  other = max (real (lam(~in)));
+end
