@@ -19,7 +19,11 @@
 % controller in series at @var{V}, zero-order hold on [z_m; zdot_m; zddot_m] from
 % the block @code{zmux}, one-sample compute delay), its output is u_c, the noise
 % is added to it (for the ideal and open loops that is f_e) and @code{ctrl} is a
-% unit gain.
+% unit gain.  The loop's sensors, estimators and delay compensation
+% (@code{gfst_loop} options @code{'sensors'}, @code{'compensate'}, ...) are part of
+% @code{aero} (its input stays [z_m; zdot_m; zddot_m], the unmeasured columns zero);
+% sensor noise is the block @code{snoise} (white, held over 1/fs, on the measured
+% signals) summed by @code{zsum} before it.
 %
 % The loop is algebraic (the SSCS, the RFA and a biproper controller have
 % feedthrough), so simulate and linearise it with the loop solved:
@@ -180,6 +184,21 @@ end
 %! r0 = gfst_simulate (d0, 0.05, 1e-4, 'algebraic', 'solve');
 %! assert (r.z1(1:11), r0.z1(1:11), 1e-15);
 %! assert (abs (r.z1(12) - r0.z1(12)) > 1e-12 * abs (r0.z1(12)));
+
+%!test
+%! % sensor noise: white noise on the measured z only, before the force path; the
+%! % force path is the sampled one with the displacement estimators in front
+%! ls = gfst_loop (loop.sys, [1 2 3], loop.rfa, 'open', 'b', 0.2, 'fs', 1000, 'tf', 0.05, ...
+%!                 'sensors', 'displacement', 'sensor_noise', 1e-3);
+%! d = gfst_loop_diagram (ls, 3);
+%! nb = d.blocks(strcmp ({d.blocks.name}, 'snoise'));
+%! assert (nb.params.variance, [1e-6 * ones(1, 3), zeros(1, 6)]);
+%! assert (nb.params.sample_time, 1e-3);
+%! a = d.blocks(strcmp ({d.blocks.name}, 'aero')).params;
+%! assert (a.B(:, 4:9), zeros (size (a.B, 1), 6));   % zdot, zddot unused
+%! assert (a.D, zeros (2, 9));                        % the compute delay kept
+%! r = gfst_simulate (d, 0.05, 1e-4, 'algebraic', 'solve');
+%! assert (all (isfinite (r.z1)));
 
 %!error <gfst_loop_diagram: V must be positive> gfst_loop_diagram (loop, 0)
 %!error <loop must be a loop struct> gfst_loop_diagram (1, 2)

@@ -5,7 +5,8 @@ function t = table4_sampled (sys, meas, rfa, opts, rates, ref, Vb)
 % uncompensated, compensated by its known delay and by the delay measured on a
 % virtual multisine test (gfst_loop_delay at 0.9 Vf of REF over 10-60 Hz); each row's
 % flutter and its difference from REF (the continuous ideal loop, eig).  Printed;
-% returns the time taken (s).
+% returns the time taken (s).  With compensation the ideal sensors use z alone, as
+% the displacement sensors do (gfst_loop), so their rows are the displacement rows.
 %
 % Flutter of a sampled loop here: the zero of the largest real part of its roots
 % between 5 Hz and 0.45 fs (gfst_loop_eig: the loop discretised exactly).  Roots
@@ -19,30 +20,38 @@ function t = table4_sampled (sys, meas, rfa, opts, rates, ref, Vb)
   fprintf ('%8s %-13s %-10s %9s %17s %18s  %s\n', 'fs (kHz)', 'sensors', 'compensate', 'tau (ms)', ...
            'V, f', 'vs continuous', 'roots outside 5 Hz - 0.45 fs');
   w = warning ('off', 'gfst:noSignChange');
+  names = {'no', 'known', 'measured'};
   for fs = rates
-    for i = 1:numel (kinds)
+    rows = cell (3, 3);
+    for i = [2 1 3]   % displacement first: compensated, ideal sensors are the same system
       l = gfst_loop (sys, meas, rfa, 'ideal', opts{:}, 'fs', fs, 'sensors', kinds{i});
-      tm = gfst_loop_delay (l, 0.9 * ref.Vf, [10 60]);
+      if i > 1   % (ideal: the displacement sensors' measured delay, the same system)
+        tm = gfst_loop_delay (l, 0.9 * ref.Vf, [10 60]);
+      end
       comps = {false, true, tm};
-      names = {'no', 'known', 'measured'};
       for j = 1:3
         lc = l;
         lc.compensate = comps{j};
-        [r, other] = flutter (lc, Vb, [5 0.45 * fs]);
-        tau = 0;
-        if j == 2
-          tau = gfst_loop_delay (lc);
-        elseif j == 3
-          tau = tm;
+        if ~(i == 1 && j > 1)
+          [r, other] = flutter (lc, Vb, [5 0.45 * fs]);
+        else
+          r = rd{j};  other = od{j};   % the displacement rows
         end
+        if i == 2
+          rd{j} = r;  od{j} = other;
+        end
+        taus = [0, gfst_loop_delay(lc), tm];
+        tau = taus(j);
         note = '';
         if other > 0
           note = sprintf ('unstable: %+.3g 1/s', other);
         end
-        fprintf ('%8g %-13s %-10s %9.4f %s  %s\n', fs / 1e3, kinds{i}, names{j}, 1e3 * tau, ...
-                 table4_vf (r, ref), note);
+        rows{i, j} = sprintf ('%8g %-13s %-10s %9.4f %s  %s', fs / 1e3, kinds{i}, names{j}, 1e3 * tau, ...
+                              table4_vf (r, ref), note);
       end
     end
+    rows = rows';
+    fprintf ('%s\n', rows{:});
   end
   warning (w);
   t = toc (t0);
@@ -55,7 +64,7 @@ function [r, other] = flutter (loop, Vb, band)
   if ~(r.growth(1) < 0 && r.growth(2) > 0)
     return;
   end
-  r.Vf = fzero (g, Vb, optimset ('TolX', 1e-3));
+  r.Vf = fzero (g, Vb, optimset ('TolX', 1e-2));
   [~, r.ff, other] = growth (loop, r.Vf, band);
 end
 

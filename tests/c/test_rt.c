@@ -3,6 +3,7 @@
 
 #include <lapacke.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "gfst/gfst.h"
@@ -299,6 +300,68 @@ static void test_rt_bad(void **state)
     assert_int_equal(gfst_rt_create(NULL, &c, fsr, 0, &rt, &e), GFST_EARG);
 }
 
+/* gfst_rt_create_ss of a gfst_rt_create object's own matrices steps the same outputs
+ * from the same inputs (gfst_rt_step_measured on [z; zdot; zddot]) */
+static void test_rt_create_ss(void **state)
+{
+    (void)state;
+    gfst_rt_aero a = aero_of();
+    gfst_rt_ctrl c = ctrl_of();
+    gfst_rt *r1, *r2;
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, 1, &r1, NULL), GFST_OK);
+    int nx, nu, ny;
+    gfst_rt_dims(r1, &nx, &nu, &ny);
+    double *A = malloc(sizeof(double) * (size_t)(nx * nx + nx * nu + ny * nx + ny * nu));
+    double *B = A + nx * nx, *C = B + nx * nu, *D = C + ny * nx;
+    gfst_rt_matrices(r1, A, B, C, D);
+    assert_int_equal(gfst_rt_create_ss(nx, nu, ny, A, B, C, D, &r2, NULL), GFST_OK);
+    for (int k = 0; k < 50; k++) {
+        double u[3 * NM], y1[NE], y2[NE];
+        for (int j = 0; j < 3 * NM; j++)
+            u[j] = sin(0.3 * k + j);
+        gfst_rt_step(r1, u, u + NM, u + 2 * NM, y1);
+        gfst_rt_step_measured(r2, u, y2);
+        for (int i = 0; i < NE; i++)
+            assert_close(y2[i], y1[i], 1e-13 * (1.0 + fabs(y1[i])));
+    }
+    gfst_err e;
+    A[0] = NAN;
+    assert_int_equal(gfst_rt_create_ss(nx, nu, ny, A, B, C, D, &r2, &e), GFST_ENONFINITE);
+    assert_string_equal(e.arg, "A");
+    assert_int_equal(gfst_rt_create_ss(nx, 0, ny, A, B, C, D, &r2, &e), GFST_ESIZE);
+    free(A);
+    gfst_rt_free(r1);
+}
+
+/* the simulated plant backend: x[k+1] = a x + b u (u held from the last write),
+ * y = c x + d u; against the recursion in closed form */
+static void test_rt_backend_sim(void **state)
+{
+    (void)state;
+    const double a = 0.9, b = 0.5, c = 2.0, d = 0.25, x0 = 1.0;
+    gfst_rt_backend be;
+    assert_int_equal(gfst_rt_backend_sim(1, 1, 1, &a, &b, &c, &d, &x0, &be, NULL), GFST_OK);
+    double x = x0, uprev = 0.0;
+    for (int k = 0; k < 20; k++) {
+        double u = 0.1 * k, y;
+        if (k > 0)
+            x = a * x + b * uprev;
+        assert_int_equal(be.write_shakers(be.ctx, &u), 0);
+        assert_int_equal(be.read_sensors(be.ctx, &y), 0);
+        assert_close(y, c * x + d * u, 1e-14);
+        double xs;
+        gfst_rt_backend_sim_state(&be, &xs);
+        assert_close(xs, x, 1e-14);
+        uprev = u;
+    }
+    be.close(be.ctx);
+    gfst_err e;
+    assert_int_equal(gfst_rt_backend_sim(1, 1, 1, NULL, &b, &c, &d, &x0, &be, &e), GFST_EARG);
+    const double bad = INFINITY;
+    assert_int_equal(gfst_rt_backend_sim(1, 1, 1, &a, &b, &c, &d, &bad, &be, &e), GFST_ENONFINITE);
+    assert_string_equal(e.arg, "x0");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -308,6 +371,8 @@ int main(void)
         cmocka_unit_test(test_rt_delay),
         cmocka_unit_test(test_rt_static),
         cmocka_unit_test(test_rt_bad),
+        cmocka_unit_test(test_rt_create_ss),
+        cmocka_unit_test(test_rt_backend_sim),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
