@@ -51,8 +51,11 @@ function r = gfst_rt_run (loop, V, fs, T, varargin)
                              'plot', nargout == 0), varargin);
   gfst_check (fn, 'z0', o.z0, 'real', 'scalar', 'finite');
   gfst_check (fn, 'decimate', o.decimate, 'real', 'scalar', 'integer', 'positive');
-  if ~(isscalar (o.realtime) && (islogical (o.realtime) || isnumeric (o.realtime)))
+  if ~(isscalar (o.realtime) && (islogical (o.realtime) || isnumeric (o.realtime)) && any (o.realtime == [0 1]))
     error ('gfst:badValue', '%s: realtime must be true or false', fn);
+  end
+  if fs > 1e6 || T * fs > 1e8
+    error ('gfst:outOfRange', '%s: fs (%g Hz) must be at most 1 MHz and T fs at most 1e8 samples', fn, fs);
   end
   if strcmp (loop.mode, 'ctrl') && loop.ctrl.Ts > 0
     error ('gfst:unsupported', '%s: a discrete controller (ctrl.Ts) is not run; give a continuous one', fn);
@@ -90,6 +93,9 @@ function r = gfst_rt_run (loop, V, fs, T, varargin)
   r = read_log (logfile);
   if isempty (o.log)
     delete (logfile);
+  end
+  if ~all (isfinite (r.y(:))) || ~all (isfinite (r.u_c(:)))
+    error ('gfst:notFinite', '%s: the run overflowed (the loop diverged beyond double range)', fn);
   end
   r.F = F;
   r.P = P;

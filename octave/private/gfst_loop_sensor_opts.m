@@ -1,31 +1,47 @@
-function loop = gfst_loop_sensor_opts (fn, loop, o)
-% loop = gfst_loop_sensor_opts (fn, loop, o): check gfst_loop's sensor and
+function loop = gfst_loop_sensor_opts (fn, loop, o, pre)
+% loop = gfst_loop_sensor_opts (fn, loop, o, pre): check gfst_loop's sensor and
 % compensation options in O and store them in LOOP (fields sensors, sensor_noise,
-% sensor_bandwidth, sensor_order, sensor_highpass, compensate).
+% sensor_bandwidth, sensor_order, sensor_highpass, compensate); PRE ('' or 'loop.')
+% prefixes the names in the messages.  With O empty, LOOP's own fields are checked
+% (those missing take their defaults).
+  if nargin < 4
+    pre = '';
+  end
+  if isempty (o)
+    o = struct ('sensors', 'ideal', 'sensor_noise', 0, 'sensor_bandwidth', Inf, 'sensor_order', 2, ...
+                'sensor_highpass', 0.1, 'compensate', false);
+    for f = fieldnames (o)'
+      if isfield (loop, f{1})
+        o.(f{1}) = loop.(f{1});
+      end
+    end
+  end
   if ~(ischar (o.sensors) && any (strcmp (o.sensors, {'ideal', 'displacement', 'acceleration'})))
-    error ('gfst:badValue', '%s: sensors must be ''ideal'', ''displacement'' or ''acceleration''', fn);
+    error ('gfst:badValue', '%s: %ssensors must be ''ideal'', ''displacement'' or ''acceleration''', fn, pre);
   end
-  gfst_check (fn, 'sensor_noise', o.sensor_noise, 'real', 'scalar', 'finite', 'nonnegative');
-  gfst_check (fn, 'sensor_bandwidth', o.sensor_bandwidth, 'real', 'scalar', 'positive');
+  gfst_check (fn, [pre 'sensor_noise'], o.sensor_noise, 'real', 'scalar', 'finite', 'nonnegative');
+  gfst_check (fn, [pre 'sensor_bandwidth'], o.sensor_bandwidth, 'real', 'scalar', 'positive');
   if isnan (o.sensor_bandwidth)
-    error ('gfst:notFinite', '%s: sensor_bandwidth must be positive (Inf: no low-pass), not NaN', fn);
+    error ('gfst:notFinite', '%s: %ssensor_bandwidth must be positive (Inf: no low-pass), not NaN', fn, pre);
   end
-  gfst_check (fn, 'sensor_order', o.sensor_order, 'real', 'scalar', 'integer', 'range', [1 8]);
-  gfst_check (fn, 'sensor_highpass', o.sensor_highpass, 'real', 'scalar', 'finite', 'positive');
+  gfst_check (fn, [pre 'sensor_order'], o.sensor_order, 'real', 'scalar', 'integer', 'range', [1 8]);
+  gfst_check (fn, [pre 'sensor_highpass'], o.sensor_highpass, 'real', 'scalar', 'finite', 'positive');
   c = o.compensate;
-  if islogical (c) && isscalar (c)
+  if isempty (c)
+    error ('gfst:badValue', '%s: %scompensate must be true, false or a delay in seconds (>= 0)', fn, pre);
+  elseif islogical (c) && isscalar (c)
     % the loop's own delay
   elseif isnumeric (c) && isscalar (c) && isreal (c) && isfinite (c) && c >= 0
     c = double (c);
   else
-    error ('gfst:badValue', '%s: compensate must be true, false or a delay in seconds (>= 0)', fn);
+    error ('gfst:badValue', '%s: %scompensate must be true, false or a delay in seconds (>= 0)', fn, pre);
   end
   sampled_only = ~strcmp (o.sensors, 'ideal') || o.sensor_noise > 0 || ~isinf (o.sensor_bandwidth) || c ~= 0;
   if sampled_only && ~(loop.fs > 0)
-    error ('gfst:unsupported', '%s: sensors, sensor_noise, sensor_bandwidth and compensate need the sampled force path (fs > 0)', fn);
+    error ('gfst:unsupported', '%s: %ssensors, sensor_noise, sensor_bandwidth and compensate need the sampled force path (fs > 0)', fn, pre);
   end
   if ~isinf (o.sensor_bandwidth) && loop.fs > 0 && o.sensor_bandwidth >= loop.fs / 2
-    error ('gfst:badValue', '%s: sensor_bandwidth (%g Hz) must be below fs/2 (%g Hz)', fn, o.sensor_bandwidth, loop.fs / 2);
+    error ('gfst:badValue', '%s: %ssensor_bandwidth (%g Hz) must be below fs/2 (%g Hz)', fn, pre, o.sensor_bandwidth, loop.fs / 2);
   end
   loop.sensors = o.sensors;
   loop.sensor_noise = double (o.sensor_noise);

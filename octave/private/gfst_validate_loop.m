@@ -34,6 +34,10 @@ function loop = gfst_validate_loop(fn, argname, loop)
   if ~(isscalar(loop.compute_delay) && islogical(loop.compute_delay))
     error('gfst:badType', '%s: %s.compute_delay must be true or false', fn, argname);
   end
+  if any(isfield(loop, {'sensors', 'sensor_noise', 'sensor_bandwidth', 'sensor_order', 'sensor_highpass', ...
+                        'compensate'}))   % gfst_loop's sensor options (later loops)
+    loop = gfst_loop_sensor_opts(fn, loop, [], [argname '.']);
+  end
   if abs(loop.tf / loop.dt - round(loop.tf / loop.dt)) > 1e-6 * loop.tf / loop.dt
     error('gfst:badValue', '%s: %s.dt (%g) must divide %s.tf (%g)', fn, argname, loop.dt, argname, loop.tf);
   end
