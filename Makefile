@@ -179,7 +179,8 @@ uninstall:
 PKGDIR := $(BUILD)/dist/gfst-$(VERSION)
 dist:
 	rm -rf $(BUILD)/dist
-	mkdir -p $(PKGDIR)/inst/private $(PKGDIR)/src/lib $(PKGDIR)/src/blocks $(PKGDIR)/src/include/gfst $(PKGDIR)/src/mex
+	mkdir -p $(PKGDIR)/inst/private $(PKGDIR)/src/lib $(PKGDIR)/src/blocks $(PKGDIR)/src/include/gfst $(PKGDIR)/src/mex \
+	  $(PKGDIR)/src/apps
 	cp DESCRIPTION COPYING INDEX NEWS README.md $(PKGDIR)/
 	cp octave/*.m $(PKGDIR)/inst/
 	cp octave/private/*.m $(PKGDIR)/inst/private/
@@ -188,6 +189,7 @@ dist:
 	cp blocks/*.c blocks/*.h $(PKGDIR)/src/blocks/
 	cp include/gfst/*.h $(PKGDIR)/src/include/gfst/
 	cp mex/*.c mex/*.h $(PKGDIR)/src/mex/
+	cp apps/*.c $(PKGDIR)/src/apps/
 	cp scripts/pkg-src.mk $(PKGDIR)/src/Makefile
 	tar -C $(BUILD)/dist -czf gfst-$(VERSION).tar.gz gfst-$(VERSION)
 	@echo "wrote gfst-$(VERSION).tar.gz"

@@ -21,8 +21,8 @@
 % Options: @code{'realtime'} [true] (false: the steps as fast as possible, timing
 % ignored, the same signals), @code{'z0'} [1e-3 m], @code{'decimate'} [1] (log every
 % n-th sample), @code{'log'} (the log file [a temporary one, deleted]),
-% @code{'runner'} (the program [build/gfst-rt-run of this tree, else gfst-rt-run on
-% the PATH]), @code{'plot'} [nargout == 0] (a figure of the latency histogram).
+% @code{'runner'} (the program [build/gfst-rt-run of this tree, the package's own,
+% else gfst-rt-run on the PATH]), @code{'plot'} [nargout == 0] (a figure of the latency histogram).
 %
 % @var{r} has @code{fs}, @code{steps}, @code{realtime}, @code{sched_fifo} and
 % @code{mlockall} (@code{'ok'}, @code{'off'} or why it failed), @code{latency} and
@@ -69,9 +69,12 @@ function r = gfst_rt_run (loop, V, fs, T, varargin)
   end
   runner = o.runner;
   if isempty (runner)
-    runner = fullfile (here, '..', 'build', 'gfst-rt-run');
+    runner = fullfile (here, '..', 'build', 'gfst-rt-run');   % this source tree
     if ~exist (runner, 'file')
-      runner = 'gfst-rt-run';
+      runner = fullfile (here, 'private', 'gfst-rt-run');      % the Octave package
+    end
+    if ~exist (runner, 'file')
+      runner = 'gfst-rt-run';                                  % make install
     end
   end
   [F, P] = gfst_rt_run_system (loop, V, fs, o.z0);
