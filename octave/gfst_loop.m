@@ -57,7 +57,12 @@
 % own states (RFA lags, controller) take the first-order hold of their predicted
 % input (a held input reaches them half a sample late).  Prediction was chosen over
 % a phase lead fitted into the controller because it needs no band, works for the
-% ideal and open loops alike and becomes exact as fs grows.  Measured on the
+% ideal and open loops alike and becomes exact as fs grows.  The compensated
+% estimators' error at 50 Hz (against the signal tau later): zdot 0.3 % and zddot
+% 2.4 % at 2 kHz, 0.01 % and 0.15 % at 5 kHz (displacement); the acceleration
+% integration adds its high-pass lead (0.23 deg at 50 Hz, 1.1 deg at 10 Hz for
+% 0.1 Hz).  A sensor low-pass well below fs/2 makes the prediction longer and can
+% destabilise a mode near it (2 kHz with a 400 Hz low-pass: a 300 Hz root).  Measured on the
 % plate of gfst_table4: displacement sensors, compensated, flutter within 0.02 %
 % in speed and 0.06 % in frequency of the continuous ideal loop at 2 and 5 kHz
 % (uncompensated +4.6 % and +10 %).  The real-time step runs the same system
