@@ -31,6 +31,9 @@ CXX_TEST := $(BUILD)/tests/test_cxx_headers
 EXC_SRC  := $(sort $(wildcard examples/c/*.c))
 EXC_BIN  := $(patsubst examples/c/%.c,$(BUILD)/examples/%,$(EXC_SRC))
 
+# the real-time runner (apps/gfst-rt-run.c), installed into $(BINDIR)
+RUNNER   := $(BUILD)/gfst-rt-run
+
 BENCH_SRC := $(sort $(wildcard bench/*.c))
 BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 
@@ -43,6 +46,7 @@ SOLIB    := $(BUILD)/libgfst.so.$(VERSION)
 
 PREFIX     ?= /usr/local
 LIBDIR     ?= $(PREFIX)/lib
+BINDIR     ?= $(PREFIX)/bin
 INCLUDEDIR ?= $(PREFIX)/include
 PCDIR      ?= $(LIBDIR)/pkgconfig
 
@@ -50,7 +54,7 @@ PCDIR      ?= $(LIBDIR)/pkgconfig
         check-pkg check-asan-mex check-badinput demo bench clean dist contents install uninstall examples-c fuzz \
         fuzz-uff fuzz-blocks
 
-all: lib mex tests examples-c $(BENCH_BIN)
+all: lib mex tests examples-c $(BENCH_BIN) $(RUNNER)
 
 lib: $(LIB) $(SOLIB)
 mex: $(MEX_OUT)
@@ -96,6 +100,10 @@ $(CXX_TEST): tests/cxx/test_cxx_headers.cpp $(LIB) $(HDR)
 
 # C benchmark programs (bench/*.c), run from their bench/bench_*.m by make bench
 $(BUILD)/bench/%: bench/%.c $(LIB) $(HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
+
+$(RUNNER): apps/gfst-rt-run.c $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -o $@ $< $(LIB) $(LDLIBS_GFST)
 
@@ -161,8 +169,9 @@ bench: need-deps
 
 # install libgfst (shared with soname, static), its headers, gfst.pc (libgfst.so) and
 # gfst-static.pc (libgfst.a); DESTDIR for staging
-install: lib
-	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR)/gfst $(DESTDIR)$(PCDIR)
+install: lib $(RUNNER)
+	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR)/gfst $(DESTDIR)$(PCDIR) $(DESTDIR)$(BINDIR)
+	install -m 755 $(RUNNER) $(DESTDIR)$(BINDIR)/gfst-rt-run
 	install -m 644 $(LIB) $(DESTDIR)$(LIBDIR)/libgfst.a
 	install -m 755 $(SOLIB) $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION)
 	ln -sf libgfst.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libgfst.so.$(SOMAJOR)
@@ -175,7 +184,8 @@ install: lib
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libgfst.a $(DESTDIR)$(LIBDIR)/libgfst.so $(DESTDIR)$(LIBDIR)/libgfst.so.$(SOMAJOR) \
-	  $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION) $(DESTDIR)$(PCDIR)/gfst.pc $(DESTDIR)$(PCDIR)/gfst-static.pc
+	  $(DESTDIR)$(LIBDIR)/libgfst.so.$(VERSION) $(DESTDIR)$(PCDIR)/gfst.pc $(DESTDIR)$(PCDIR)/gfst-static.pc \
+	  $(DESTDIR)$(BINDIR)/gfst-rt-run
 	rm -f $(addprefix $(DESTDIR)$(INCLUDEDIR)/gfst/,$(notdir $(wildcard include/gfst/*.h)))
 	-rmdir $(DESTDIR)$(INCLUDEDIR)/gfst 2>/dev/null
 
@@ -185,7 +195,8 @@ uninstall:
 PKGDIR := $(BUILD)/dist/gfst-$(VERSION)
 dist:
 	rm -rf $(BUILD)/dist
-	mkdir -p $(PKGDIR)/inst/private $(PKGDIR)/src/lib $(PKGDIR)/src/blocks $(PKGDIR)/src/include/gfst $(PKGDIR)/src/mex
+	mkdir -p $(PKGDIR)/inst/private $(PKGDIR)/src/lib $(PKGDIR)/src/blocks $(PKGDIR)/src/include/gfst $(PKGDIR)/src/mex \
+	  $(PKGDIR)/src/apps
 	cp DESCRIPTION COPYING INDEX NEWS README.md $(PKGDIR)/
 	cp octave/*.m $(PKGDIR)/inst/
 	cp octave/private/*.m $(PKGDIR)/inst/private/
@@ -198,6 +209,7 @@ dist:
 	cp blocks/*.c blocks/*.h $(PKGDIR)/src/blocks/
 	cp include/gfst/*.h $(PKGDIR)/src/include/gfst/
 	cp mex/*.c mex/*.h $(PKGDIR)/src/mex/
+	cp apps/*.c $(PKGDIR)/src/apps/
 	cp scripts/pkg-src.mk $(PKGDIR)/src/Makefile
 	tar -C $(BUILD)/dist -czf gfst-$(VERSION).tar.gz gfst-$(VERSION)
 	@echo "wrote gfst-$(VERSION).tar.gz"
