@@ -3,7 +3,8 @@ function counts = gfst_badinput_run (varargin)
 % cases of every function of gfst_badinput_calls in child octave-cli processes
 % (address space limited with ulimit -v, one case at a time under a timeout), prints
 % a table by class and returns the counts (functions x classes).
-% Options: 'jobs' (parallel children, 2), 'timeout' (s per case, 10), 'mem_mb' (the
+% Options: 'jobs' (parallel children, 2), 'timeout' (s per case, 10, multiplied by the load
+% average per core when it is above 1), 'mem_mb' (the
 % children's address space, 3000), 'stride' (run every stride-th case, 1 = all),
 % 'only' (cell of function names), 'out' (folder for the logs, build/badinput),
 % 'octave' (the child command, octave-cli), 'root' (the tree whose octave/ folder is
@@ -146,10 +147,11 @@ function [s, r, done] = poll (s, r, o, root, here, n)
     end
   end
   s.pos = s.pos + sum (cellfun (@numel, lines) + 1);
-  if ~done && ~exited && s.last > 0 && toc (s.since) > o.timeout
+  tlim = o.timeout * load_factor ();
+  if ~done && ~exited && s.last > 0 && toc (s.since) > tlim
     kill (-s.pid, 9);
     waitpid (s.pid);
-    r = mark (r, s.last, 5, sprintf ('no result in %g s', o.timeout));
+    r = mark (r, s.last, 5, sprintf ('no result in %g s (%g s, scaled by the load)', tlim, o.timeout));
     exited = true;
     status = 0;
   elseif exited && ~done
@@ -218,5 +220,19 @@ function r = stderr_lines (r, errfile)
     elseif i > 0 && ~isempty (t) && i <= numel (r.stderr)
       r.stderr{i} = strtrim ([r.stderr{i} ' ' t]);
     end
+  end
+end
+
+% A case's time limit grows with the machine's load (the 1-minute load average per core,
+% at least 1): on a shared machine a case that takes 2 s alone takes 2 load times as long.
+function f = load_factor ()
+  f = 1;
+  if ~exist ('/proc/loadavg', 'file')
+    return;
+  end
+  txt = fileread ('/proc/loadavg');
+  la = sscanf (txt, '%f', 1);
+  if ~isempty (la) && isfinite (la)
+    f = max (1, la / nproc ());
   end
 end
