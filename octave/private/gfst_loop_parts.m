@@ -76,5 +76,6 @@ function P = gfst_loop_parts(loop, N)
     if strcmp(loop.mode, 'ctrl')
       P.ctrl = loop.ctrl;
     end
+    P.loop = loop;   % its sensors and delay compensation (gfst_loop_sensed), as the diagram's
   end
 end

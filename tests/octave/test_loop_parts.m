@@ -49,3 +49,14 @@ end
 %!     assert (all (isnan (L(numel (l) + 1:end, j))));
 %!   end
 %! end
+
+%!test
+%! % sensors and delay compensation in the sampled loop: the parts route runs the same
+%! % estimators as the diagram (gfst_loop_sensed)
+%! for sens = {{'sensors', 'displacement', 'compensate', true}, ...
+%!             {'sensors', 'acceleration', 'sensor_bandwidth', 300, 'compensate', 2e-4}}
+%!   loop = gfst_loop (sys, [1 2 3], rfa, c, 'b', 0.5, 'fs', 2000, sens{1}{:});
+%!   L = gfst_loop_eig (loop, 60);
+%!   [l, lin] = gfst_loop_eig (loop, 60);
+%!   assert (L(1:numel (l)), l, 1e-10 * max (abs (l)));
+%! end
