@@ -154,9 +154,11 @@ h = figure ('visible', 'off');
 for i = 1:numel (S.names)
   subplot (1, numel (S.names), i);
   semilogy (n_meas_s, max (abs (squeeze (S.err(:, :, i, :))), [], 3)' * 100, 'o-');
-  xlabel ('sensors'); ylabel ('max |flutter error| (kept, 2x modes) [%]');
-  title (S.names{i}); grid on;
-  legend (arrayfun (@(n) sprintf ('%d shakers', n), n_exc, 'UniformOutput', false), 'location', 'northeast');
+  xlabel ('sensors'); ylabel ([S.names{i} ': max |V_F error| [%]']);
+  title (S.names{i}); grid on; set (gca, 'fontsize', 8);
+  if i == 1
+    legend (arrayfun (@(n) sprintf ('%d shakers', n), n_exc, 'UniformOutput', false), 'location', 'southwest');
+  end
 end
 gfst_save_plot (h, '../out/plate_placement_interp.png', [1400 450]);
 close (h);
