@@ -373,3 +373,16 @@ end
 %!error <Mhh must be positive definite> gfst_flutter_pk (zeros (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1)
 %!error <Mhh must be positive definite> gfst_flutter_pk (-eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1, 1)
 %!error <dynamic pressure> gfst_flutter_pk (eye (2), zeros (2), eye (2), [0 0.1], zeros (2,2,2), 1, 1e308, 1)
+
+%!test
+%! % a k table that starts above the roots' k (Q extrapolated below it): a mode past its
+%! % branch point stays on the k iteration instead of halving every later grid step down
+%! % to 1e-6 of it (704 steps and ~60 s before; 49 steps now)
+%! a = -1/5; xt = 0.1; mu = 20; r2 = 6/25; sig = 2/5; m = mu * pi;
+%! Mh = m * [1 xt; xt r2];  Kh = m * diag ([sig^2, r2]);
+%! k0 = [0, logspace(-2, log10 (2), 12)]';
+%! k = k0 + 0.5;
+%! fl = gfst_flutter_pk (Mh, zeros (2), Kh, k, gfst_theodorsen (k0, a), linspace (0.5, 3, 11), 1, 1);
+%! assert (numel (fl.steps) < 100);
+%! assert (~all (fl.followed));
+%! assert (all (isfinite (fl.s(:))));

@@ -918,7 +918,7 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
     double complex *Sh = n > 0 ? malloc((size_t)3 * n * sizeof *Sh) : NULL;
     double *dist = n > 0 ? malloc((size_t)n * sizeof *dist) : NULL;
     int *okm = n > 0 ? malloc((size_t)n * sizeof *okm) : NULL;
-    int *passive = n > 0 ? malloc((size_t)n * sizeof *passive) : NULL;   /* k iteration in this V interval */
+    int *passive = n > 0 ? calloc((size_t)n, sizeof *passive) : NULL;   /* on the k iteration since a branch point */
     int rc = pk_setup(&c, n, M, C, K, nk, k, Q, nv, V, rho, b, 1, s0, err);
     if (rc == GFST_OK && (!s0 || !pred || !snew || !Sh || !dist || !okm || !passive))
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
@@ -944,7 +944,7 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
     for (int iv = 1; iv < nv; iv++) {
         double hgrid = V[iv] - V[iv - 1], hmin = 1e-6 * hgrid, Vc = V[iv - 1];
         h = fmin(h, hgrid);
-        memset(passive, 0, (size_t)n * sizeof *passive);
+        /* a mode past a branch point stays on the k iteration (its Newton tracking failed there) */
         while (Vc < V[iv]) {
             double Vn = Vc + h > V[iv] - 1e-9 * hgrid ? V[iv] : Vc + h;
             const double complex *cur = Sh + (size_t)n * (nh - 1);
@@ -957,19 +957,24 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
                 break;
             fresh = 0;
             int all_ok = 1;
-            for (int m = 0; m < n && rc == GFST_OK; m++) {
-                pred[m] = pk_extrapolate(n, nh, Vh, Sh, m, Vn);
-                if (passive[m]) {   /* k iteration from the last root, checked the same way */
-                    rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
-                    okm[m] = cabs(snew[m] - cur[m]) < 0.5 * dist[m];
-                } else {
-                    okm[m] = pk_newton(&c, Vn, pred[m], &snew[m]) && cabs(snew[m] - pred[m]) < 0.25 * dist[m] &&
-                             cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+            /* the tracked modes first; the passive ones (k iteration, up to maxit
+             * eigenproblems each) only for a step the tracked ones accept */
+            for (int pass = 0; pass < 2 && rc == GFST_OK; pass++)
+                for (int m = 0; m < n && rc == GFST_OK; m++) {
+                    if (passive[m] != pass || (!all_ok && Vn - Vc > hmin))
+                        continue;   /* a step to be halved anyway */
+                    pred[m] = pk_extrapolate(n, nh, Vh, Sh, m, Vn);
+                    if (passive[m]) {   /* k iteration from the last root, checked the same way */
+                        int nf = c.nfail;
+                        rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
+                        /* a k iteration that does not converge says nothing of the step */
+                        okm[m] = c.nfail > nf || cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                    } else {
+                        okm[m] = pk_newton(&c, Vn, pred[m], &snew[m]) && cabs(snew[m] - pred[m]) < 0.25 * dist[m] &&
+                                 cabs(snew[m] - cur[m]) < 0.5 * dist[m];
+                    }
+                    all_ok = all_ok && okm[m];
                 }
-                all_ok = all_ok && okm[m];
-                if (!all_ok && Vn - Vc > hmin)
-                    break;   /* this step will be halved anyway */
-            }
             for (int m = 1; m < n && all_ok; m++)
                 for (int j = 0; j < m; j++)
                     if (cabs(snew[m] - snew[j]) <= 1e-8 * cabs(snew[m]))
@@ -982,7 +987,7 @@ gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const
             /* At the smallest step the modes that still fail (at a branch point: a pair
              * meeting on the real axis, or two roots coalescing) take the k iteration from
              * their last root (extrapolation is poor there) and the branch rule, and
-             * continue by the k iteration up to V[iv]. */
+             * continue by the k iteration to the last speed. */
             for (int m = 0; m < n && rc == GFST_OK; m++) {
                 if (okm[m])
                     continue;

@@ -64,7 +64,7 @@ gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const doubl
  * k = 0 matrix), so roots neither swap nor reach the real axis within a step.  At 1e-6 of
  * the grid step the modes that still fail are at a branch point (a double root: a complex
  * pair meeting on the real axis, or two roots coalescing; rarely Newton failing there):
- * they take the k iteration up to the next grid speed, and one rule picks the root they
+ * they take the k iteration from then on (to the last speed), and one rule picks the root they
  * continue on: of the roots about as near the last root, the least stable (largest
  * Re s), so past a pair meeting on the real axis the mode follows the real root that
  * shows divergence.  followed[] (n values): 1 = the mode never crossed a branch point.
