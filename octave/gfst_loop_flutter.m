@@ -87,9 +87,9 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
       case {'burst', 'tol'}
         gfst_check (fn, key, val, 'real', 'scalar', 'finite', 'positive');
       case 'pade'
-        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 20]);
+        o.pade = gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 20]);
       case 'maxiter'
-        gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 1000]);
+        o.maxiter = gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 1000]);
       case 'progress'
         gfst_check (fn, key, val, 'logical');
     end

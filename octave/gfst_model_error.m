@@ -246,6 +246,9 @@ function d = check_design (fn, d)
   gfst_check (fn, 'design.Qem', d.Qem, 'numeric', 'finite', 'size', [ne nm numel(d.k)]);
   gfst_check (fn, 'design.b', d.b, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'design.rho', d.rho, 'real', 'finite', 'scalar', 'positive');
+  if d.rho > 1e3   % a fluid denser than water: a unit mistake (kg/m^3, air 1.225)
+    error ('gfst:outOfRange', '%s: design.rho (%g kg/m^3) must not exceed 1000 kg/m^3 (air: 1.225)', fn, d.rho);
+  end
   gfst_check (fn, 'design.V', d.V, 'real', 'finite', 'vector', 'positive');
   gfst_check (fn, 'design.nmodes', d.nmodes, 'real', 'scalar', 'integer', 'positive');
   d.aero = gfst_validate_aero (fn, 'design.aero', d.aero);
@@ -331,3 +334,4 @@ end
 %!error <standard deviation> gfst_model_error (design, struct ('mass_exc', [1 -1]), 1, 1)
 %!error <samples must lie in> gfst_model_error (design, struct (), 2, 1, 'samples', 3)
 %!error <design.Qem must be> gfst_model_error (setfield (design, 'Qem', 1), struct (), 1, 1)
+%!error <design.rho \(1e\+09 kg/m\^3\) must not exceed> gfst_model_error (setfield (design, 'rho', 1e9), struct (), 1, 1)

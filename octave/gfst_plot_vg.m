@@ -30,13 +30,6 @@ function h = gfst_plot_vg (fl, varargin)
   end
   o = gfst_opts (fn, struct ('vunit', 'm/s', 'method', ''), varargin);
   gfst_check (fn, 'vunit', o.vunit, 'string');
-  if isempty (o.method)
-    o.method = 'p-k';
-    if isfield (fl, 'method') && strcmp (fl.method, 'ss')   % gfst_flutter_ss
-      o.method = 'state space';
-    end
-  end
-  gfst_check (fn, 'method', o.method, 'string');
   gfst_check (fn, 'fl', fl, 'struct');
   need = {'V', 'damping', 'freq_hz', 'Vf', 'ff'};
   for i = 1:numel (need)
@@ -47,7 +40,14 @@ function h = gfst_plot_vg (fl, varargin)
   if ~isscalar (fl)
     error ('gfst:badSize', '%s: fl must be one flutter result (from gfst_flutter_pk or gfst_flutter_ss)', fn);
   end
-  fl.V = gfst_check (fn, 'fl.V', fl.V, 'real', 'finite', 'vector', 'nonempty');
+  if isempty (o.method)
+    o.method = 'p-k';
+    if isfield (fl, 'method') && ischar (fl.method) && strcmp (fl.method, 'ss')   % gfst_flutter_ss
+      o.method = 'state space';
+    end
+  end
+  gfst_check (fn, 'method', o.method, 'string');
+  fl.V = gfst_check (fn, 'fl.V', fl.V, 'real', 'finite', 'vector', 'nonempty', 'positive', 'increasing');
   fl.damping = gfst_check (fn, 'fl.damping', fl.damping, 'real');
   fl.freq_hz = gfst_check (fn, 'fl.freq_hz', fl.freq_hz, 'real');
   fl.Vf = gfst_check (fn, 'fl.Vf', fl.Vf, 'real', 'scalar');
@@ -186,4 +186,7 @@ end
 %!error <fl has no field> gfst_plot_vg (struct ('V', 1))
 %!error <one column per velocity> gfst_plot_vg (struct ('V', 1:3, 'damping', ones (2, 2), 'freq_hz', ones (2, 2), 'Vf', NaN, 'ff', NaN))
 %!error <h must be the handle of an existing figure> gfst_plot_vg (gfst_flutter_pk (eye (2), zeros (2), diag ([1 4]), [0 1], zeros (2,2,2), [1 2], 1, 1), 99999)
+%!error <fl must be one flutter result> gfst_plot_vg (repmat (gfst_flutter_pk (eye (2), zeros (2), diag ([1 4]), [0 1], zeros (2,2,2), [1 2], 1, 1), 1, 2))
+%!error <fl.V must be positive> gfst_plot_vg (setfield (gfst_flutter_pk (eye (2), zeros (2), diag ([1 4]), [0 1], zeros (2,2,2), [1 2], 1, 1), 'V', [-1 -2]))
+%!error <fl.V must be strictly increasing> gfst_plot_vg (setfield (gfst_flutter_pk (eye (2), zeros (2), diag ([1 4]), [0 1], zeros (2,2,2), [1 2], 1, 1), 'V', [1 1]))
 
