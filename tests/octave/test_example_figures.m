@@ -21,7 +21,7 @@ end
 %!     end
 %!   end
 %!   unwind_protect
-%!     evalc (sprintf ('run (''%s'')', fullfile (root, 'examples', [runs{i, 1} '.m'])));
+%!     example_run (fullfile (root, 'examples', [runs{i, 1} '.m']));   % its own workspace
 %!   unwind_protect_cleanup
 %!     cd (here);
 %!     close all;
