@@ -324,6 +324,7 @@ static void test_rt_create_ss(void **state)
         for (int i = 0; i < NE; i++)
             assert_close(y2[i], y1[i], 1e-13 * (1.0 + fabs(y1[i])));
     }
+    gfst_rt_free(r2);
     gfst_err e;
     A[0] = NAN;
     assert_int_equal(gfst_rt_create_ss(nx, nu, ny, A, B, C, D, &r2, &e), GFST_ENONFINITE);
