@@ -59,12 +59,7 @@ function h = gfst_plot_nyquist (res, varargin)
     [~, i] = min (abs (res.V(:) - o.V(:).'), [], 1);
   end
   i = unique (i);
-  if isempty (h)
-    h = figure ('visible', 'off');
-  else
-    figure (h);
-    clf (h);
-  end
+  h = gfst_figure_arg (fn, 'h', h);   % an existing figure only, kept hidden
   fs = 7;
   subplot (3, 1, [1 2]);
   hold on;
