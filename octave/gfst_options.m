@@ -54,7 +54,9 @@ function on = default_progress ()
     return;
   end
   a = argv ();
-  batch = any (strcmp (a, '--eval')) || any (~cellfun (@isempty, regexp (a, '\.m$', 'once')));
+  % a script run as 'octave-cli name.m' leaves argv empty and names itself the program
+  batch = any (strcmp (a, '--eval')) || any (~cellfun (@isempty, regexp (a, '\.m$', 'once'))) || ...
+          ~isempty (regexp (program_name (), '\.m$', 'once'));
   on = isguirunning () || ~batch;
 end
 
