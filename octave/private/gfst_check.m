@@ -53,7 +53,8 @@ function x = gfst_check(fn, name, x, varargin)
           fail(fn, 'gfst:notSymmetric', '%s must be symmetric', name);
         end
       case 'integer'
-        if ~(isnumeric(x) || islogical(x)) || ~isreal(x) || ~all(isfinite(vals(x)) & vals(x) == round(vals(x)))
+        % v - round(v) is NaN for Inf and NaN: one pass tests whole and finite
+        if ~(isnumeric(x) || islogical(x)) || ~isreal(x) || ~all(vals(x) - round(vals(x)) == 0)
           fail(fn, 'gfst:badValue', '%s must hold integers', name);
         end
       case 'logical'

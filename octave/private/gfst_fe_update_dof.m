@@ -3,7 +3,6 @@ function fe = gfst_fe_update_dof (fe)
 % DOF in the order of the rows of gfst_fe_matrices.
   nd = fe.ndof_node;
   nn = size (fe.nodes, 1);
-  [dir, node] = ndgrid (1:nd, 1:nn);
-  all_dof = [node(:), dir(:)];
-  fe.dof = all_dof(~fe.fixed, :);
+  k = find (~fe.fixed(:)) - 1;   % DOF index (node - 1) nd + dir - 1
+  fe.dof = [floor(k / nd) + 1, mod(k, nd) + 1];
 end

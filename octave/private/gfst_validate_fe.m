@@ -28,16 +28,22 @@ function fe = gfst_validate_fe (fn, argname, fe)
     error ('gfst:badValue', '%s: %s must be %d for a %s model', fn, a ('ndof_node'), nds(code), kinds{code});
   end
   fe.ndof_node = nd;
+  % each check one cheap test on valid input; gfst_check only to word the error
   nodes = gfst_numeric (fn, a ('nodes'), fe.nodes);
-  gfst_check (fn, a ('nodes'), nodes, 'real', 'finite', 'size', [NaN ncol(code)]);
+  if ~(isreal (nodes) && ndims (nodes) == 2 && columns (nodes) == ncol(code) && allfinite (nodes))
+    gfst_check (fn, a ('nodes'), nodes, 'real', 'finite', 'size', [NaN ncol(code)]);
+  end
   nn = size (nodes, 1);
   if nn < 2
     error ('gfst:badSize', '%s: %s must hold at least 2 nodes', fn, a ('nodes'));
   end
   fe.nodes = nodes;
   el = gfst_numeric (fn, a ('elems'), fe.elems);
-  gfst_check (fn, a ('elems'), el, 'real', 'finite', 'nonempty', 'size', [NaN nper(code)], ...
-              'integer', 'range', [1 nn]);
+  if ~(isreal (el) && ndims (el) == 2 && columns (el) == nper(code) && ~isempty (el) && ...
+       all (el(:) - round (el(:)) == 0) && min (el(:)) >= 1 && max (el(:)) <= nn)
+    gfst_check (fn, a ('elems'), el, 'real', 'finite', 'nonempty', 'size', [NaN nper(code)], ...
+                'integer', 'range', [1 nn]);
+  end
   fe.elems = el;
   if code == 1 && isfield (fe, 'corners')
     fe.corners = mesh_sources (fn, a, fe);
@@ -62,17 +68,21 @@ function fe = gfst_validate_fe (fn, argname, fe)
   if isempty (ms)
     ms = zeros (0, 7);
   end
-  gfst_check (fn, a ('masses'), ms, 'real', 'finite', 'size', [NaN 7]);
-  gfst_check (fn, [a('masses') ' (mass and inertias, columns 4 to 7)'], ms(:, 4:7), 'nonnegative');
+  if ~(isempty (ms) && columns (ms) == 7)
+    gfst_check (fn, a ('masses'), ms, 'real', 'finite', 'size', [NaN 7]);
+    gfst_check (fn, [a('masses') ' (mass and inertias, columns 4 to 7)'], ms(:, 4:7), 'nonnegative');
+  end
   fe.masses = ms;
   sp = gfst_numeric (fn, a ('springs'), fe.springs);
   if isempty (sp)
     sp = zeros (0, 3);
   end
-  gfst_check (fn, a ('springs'), sp, 'real', 'finite', 'size', [NaN 3]);
-  gfst_check (fn, [a('springs') ' (node, column 1)'], sp(:, 1), 'integer', 'range', [1 nn]);
-  gfst_check (fn, [a('springs') ' (direction, column 2)'], sp(:, 2), 'integer', 'range', [1 nd]);
-  gfst_check (fn, [a('springs') ' (stiffness, column 3)'], sp(:, 3), 'nonnegative');
+  if ~(isempty (sp) && columns (sp) == 3)
+    gfst_check (fn, a ('springs'), sp, 'real', 'finite', 'size', [NaN 3]);
+    gfst_check (fn, [a('springs') ' (node, column 1)'], sp(:, 1), 'integer', 'range', [1 nn]);
+    gfst_check (fn, [a('springs') ' (direction, column 2)'], sp(:, 2), 'integer', 'range', [1 nd]);
+    gfst_check (fn, [a('springs') ' (stiffness, column 3)'], sp(:, 3), 'nonnegative');
+  end
   fe.springs = sp;
   fe = gfst_fe_update_dof (fe);
 end
@@ -96,7 +106,9 @@ function p = properties (fn, a, fe, code)
     f = {'t', 'E', 'nu', 'rho'};
     for i = 1:4
       v{i} = gfst_numeric (fn, a (f{i}), fe.(f{i}));
-      gfst_check (fn, a (f{i}), v{i}, 'real', 'finite', 'scalar');
+      if ~(isscalar (v{i}) && isreal (v{i}) && isfinite (v{i}))
+        gfst_check (fn, a (f{i}), v{i}, 'real', 'finite', 'scalar');
+      end
     end
     p = [v{:}];
   elseif code > 1 && all (isfield (fe, {'section', 'material'}))
@@ -136,3 +148,9 @@ function p = properties (fn, a, fe, code)
     end
   end
 end
+
+function ok = allfinite (x)   % a finite sum first: one pass on valid data
+  s = sum (x(:));
+  ok = isfinite (s) || all (isfinite (x(:)));
+end
+
