@@ -6,11 +6,12 @@ function params = gfst_block_params(fn, name, type, params)
     params = expand_sys(fn, name, type, params);
   end
   names = fieldnames(params);
+  bad = find(cellfun('isempty', regexp(names, '^[A-Za-z][A-Za-z0-9_]*$', 'once')), 1);   % one call for all
+  if ~isempty(bad)
+    error('gfst:badValue', '%s: parameter names of block ''%s'' must be identifiers (got ''%s'')', ...
+          fn, name, strrep(names{bad}, char(0), '\0'));
+  end
   for i = 1:numel(names)
-    if isempty(regexp(names{i}, '^[A-Za-z][A-Za-z0-9_]*$', 'once'))
-      error('gfst:badValue', '%s: parameter names of block ''%s'' must be identifiers (got ''%s'')', ...
-            fn, name, strrep(names{i}, char(0), '\0'));
-    end
     v = params.(names{i});
     if iscell(v) && any(strcmp(names{i}, {'num', 'den'}))
       continue;
