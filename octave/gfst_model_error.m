@@ -245,6 +245,9 @@ function d = check_design (fn, d)
   d.k = d.k(:)';
   gfst_check (fn, 'design.Qem', d.Qem, 'numeric', 'finite', 'size', [ne nm numel(d.k)]);
   gfst_check (fn, 'design.b', d.b, 'real', 'finite', 'scalar', 'positive');
+  if d.b > 1e3   % a semichord above 1 km: a unit mistake (m)
+    error ('gfst:outOfRange', '%s: design.b (%g m) must not exceed 1000 m', fn, d.b);
+  end
   gfst_check (fn, 'design.rho', d.rho, 'real', 'finite', 'scalar', 'positive');
   if d.rho > 1e3   % a fluid denser than water: a unit mistake (kg/m^3, air 1.225)
     error ('gfst:outOfRange', '%s: design.rho (%g kg/m^3) must not exceed 1000 kg/m^3 (air: 1.225)', fn, d.rho);
@@ -335,3 +338,4 @@ end
 %!error <samples must lie in> gfst_model_error (design, struct (), 2, 1, 'samples', 3)
 %!error <design.Qem must be> gfst_model_error (setfield (design, 'Qem', 1), struct (), 1, 1)
 %!error <design.rho \(1e\+09 kg/m\^3\) must not exceed> gfst_model_error (setfield (design, 'rho', 1e9), struct (), 1, 1)
+%!error <design.b \(1e\+09 m\) must not exceed> gfst_model_error (setfield (design, 'b', 1e9), struct (), 1, 1)
