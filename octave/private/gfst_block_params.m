@@ -6,13 +6,20 @@ function params = gfst_block_params(fn, name, type, params)
     params = expand_sys(fn, name, type, params);
   end
   names = fieldnames(params);
-  bad = find(cellfun('isempty', regexp(names, '^[A-Za-z][A-Za-z0-9_]*$', 'once')), 1);   % one call for all
+  % a NUL would cut a name at the C boundary (other bad names the engine itself refuses)
+  bad = [];
+  if any([names{:}] == 0)
+    bad = find(cellfun(@(s) any(s == 0), names), 1);
+  end
   if ~isempty(bad)
     error('gfst:badValue', '%s: parameter names of block ''%s'' must be identifiers (got ''%s'')', ...
           fn, name, strrep(names{bad}, char(0), '\0'));
   end
   for i = 1:numel(names)
     v = params.(names{i});
+    if ischar(v) || (isa(v, 'double') && isreal(v) && ~issparse(v))
+      continue;   % the engine's form already: no copy
+    end
     if iscell(v) && any(strcmp(names{i}, {'num', 'den'}))
       continue;
     end

@@ -72,17 +72,17 @@ end
 % names too when not already checked for all blocks (names given).
 function d = check_blocks (fn, argname, d, idx, names)
   B = d.blocks;
+  b = @(k) sprintf ('%s.blocks(%d)', argname, k);   % for the messages only
   for k = idx
-    b = sprintf ('%s.blocks(%d)', argname, k);
     nm = B(k).name;
     if nargin < 5 && (~(ischar (nm) && isrow (nm)) || isempty (regexp (nm, '^[A-Za-z][A-Za-z0-9_]{0,30}$', 'once')))
-      error ('gfst:badValue', '%s: %s.name must be an identifier of at most 31 characters', fn, b);
+      error ('gfst:badValue', '%s: %s.name must be an identifier of at most 31 characters', fn, b (k));
     end
     if ~(ischar (B(k).type) && isrow (B(k).type))
-      error ('gfst:badType', '%s: %s.type must be a string', fn, b);
+      error ('gfst:badType', '%s: %s.type must be a string', fn, b (k));
     end
     if ~(isstruct (B(k).params) && isscalar (B(k).params))
-      error ('gfst:badType', '%s: %s.params must be a struct', fn, b);
+      error ('gfst:badType', '%s: %s.params must be a struct', fn, b (k));
     end
     p = gfst_block_params (fn, nm, B(k).type, B(k).params);
     gfst_blocks_mex ('check', B(k).type, p, fn, nm);
