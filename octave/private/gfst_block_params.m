@@ -1,9 +1,12 @@
-function params = gfst_block_params(fn, name, type, params)
+function [params, changed] = gfst_block_params(fn, name, type, params)
 % Normalise parameter values for the C engine: logical/integer -> double,
 % MIMO transfer-function cells -> one padded row per channel plus dims; a state space
 % 'sys' (a struct with A, B, C, D or a control ss/tf object) -> A, B, C, D.
+% changed: false when params came in the engine's form already (returned as it was).
+  changed = false;
   if any(strcmp(type, {'state_space', 'discrete_state_space'})) && isfield(params, 'sys')
     params = expand_sys(fn, name, type, params);
+    changed = true;
   end
   names = fieldnames(params);
   % a NUL would cut a name at the C boundary (other bad names the engine itself refuses)
@@ -31,15 +34,20 @@ function params = gfst_block_params(fn, name, type, params)
             fn, names{i}, name);
     end
     params.(names{i}) = full(v);
+    changed = true;
   end
   istf = any(strcmp(type, {'transfer_function', 'discrete_transfer_function'}));
+  if ~istf
+    return;
+  end
+  changed = true;
   % a SISO polynomial may come as a column
   for f = {'num', 'den'}
-    if istf && isfield(params, f{1}) && isnumeric(params.(f{1})) && isvector(params.(f{1}))
+    if isfield(params, f{1}) && isnumeric(params.(f{1})) && isvector(params.(f{1}))
       params.(f{1}) = params.(f{1})(:).';
     end
   end
-  if istf && isfield(params, 'num') && (iscell(params.num) || (isfield(params, 'den') && iscell(params.den)))
+  if isfield(params, 'num') && (iscell(params.num) || (isfield(params, 'den') && iscell(params.den)))
     discrete = strcmp(type, 'discrete_transfer_function');
     num = params.num;
     if ~iscell(num)

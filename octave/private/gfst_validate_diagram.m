@@ -84,8 +84,10 @@ function d = check_blocks (fn, argname, d, idx, names)
     if ~(isstruct (B(k).params) && isscalar (B(k).params))
       error ('gfst:badType', '%s: %s.params must be a struct', fn, b (k));
     end
-    p = gfst_block_params (fn, nm, B(k).type, B(k).params);
+    [p, changed] = gfst_block_params (fn, nm, B(k).type, B(k).params);
     gfst_blocks_mex ('check', B(k).type, p, fn, nm);
-    d.blocks(k).params = p;
+    if changed   % the struct array copied only for a block whose parameters changed
+      d.blocks(k).params = p;
+    end
   end
 end
