@@ -97,13 +97,6 @@ function d = gain_chain (n)
   d = gfst_connect (gfst_block (d, 'y', 'logger'), prev, 'y');
 end
 
-function s = ifelse_str (c, a, b)
-  if c
-    s = a;
-  else
-    s = b;
-  end
-end
 
 function [d, P] = gfst_like_loop (dt)
   % structure: 10 modes, 3 shaker/sensor points (modal state space, 20 states)

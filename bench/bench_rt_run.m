@@ -24,7 +24,7 @@ function bench_rt_run (T)
             'misses %d of %d  [p99.9 latency target < 5 us: %s]\n'], size (r.F.A, 1), size (r.P.A, 1), T, ...
            r.latency.median, r.latency.p99, r.latency.p999, r.latency.max, r.jitter.median, ...
            r.jitter.p99, r.jitter.p999, r.jitter.max, r.misses, r.steps, ...
-           ifelse (r.latency.p999 < 5, 'met', 'NOT met'));
+           ifelse_str (r.latency.p999 < 5, 'met', 'NOT met'));
   % as fast as possible against plain Octave stepping the same systems
   n = 20000;
   F = r.F; P = r.P;
@@ -45,10 +45,3 @@ function bench_rt_run (T)
            rf.latency.median, t_run, n, 1e6 * t_oct, 1e6 * t_oct / rf.latency.median);
 end
 
-function s = ifelse (c, a, b)
-  if c
-    s = a;
-  else
-    s = b;
-  end
-end
