@@ -1,6 +1,12 @@
-function o = gfst_opts (fn, o, args)
+function o = gfst_opts (fn, o, args, aliases)
 % o = gfst_opts(fn, defaults, args): name-value pairs (or one struct) in ARGS
 % overriding the fields of the struct DEFAULTS; unknown names raise gfst:badValue.
+% o = gfst_opts(fn, defaults, args, aliases): ALIASES is an n x 2 cell of
+% {old_name, new_name}; an old name sets the new field with a gfst:deprecated warning
+% (old names stay accepted for one release).
+  if nargin < 4
+    aliases = cell (0, 2);
+  end
   if numel (args) == 1 && isstruct (args{1})
     s = args{1};
     names = fieldnames (s);
@@ -38,7 +44,13 @@ function o = gfst_opts (fn, o, args)
     end
     j = find (strcmpi (key, known), 1);
     if isempty (j)
-      error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
+      a = find (strcmpi (key, aliases(:, 1)), 1);
+      if isempty (a)
+        error ('gfst:badValue', '%s: unknown option ''%s''', fn, key);
+      end
+      warning ('gfst:deprecated', '%s: option ''%s'' is deprecated; use ''%s''', ...
+               fn, aliases{a, 1}, aliases{a, 2});
+      j = find (strcmp (aliases{a, 2}, known), 1);
     end
     o.(known{j}) = args{i+1};
   end
@@ -71,3 +83,17 @@ end
 %!error <f: option 'tol' needs a value> gfst_opts ('f', struct ('tol', 1, 'n', 2), {'n', 3, 'tol'})
 %!error <f: options must be a struct or name-value pairs \(1 values> gfst_opts ('f', struct ('tol', 1), {3})
 %!error <f: unknown option 'x'> gfst_opts ('f', struct ('tol', 1), {'x', 3})
+
+%!test
+%! % an old option name sets the new field and warns once per use
+%! al = {'iterations', 'maxiter'};
+%! lastwarn ('');
+%! o = gfst_opts ('f', struct ('maxiter', 10), {'iterations', 4}, al);
+%! [msg, id] = lastwarn ();
+%! assert (o.maxiter, 4);
+%! assert (id, 'gfst:deprecated');
+%! assert (~isempty (strfind (msg, 'use ''maxiter''')));
+%! o = gfst_opts ('f', struct ('maxiter', 10), {'Maxiter', 5}, al);
+%! assert (o.maxiter, 5);
+%!warning <deprecated; use 'maxiter'> gfst_opts ('f', struct ('maxiter', 1), {'iterations', 2}, {'iterations', 'maxiter'});
+%!error <f: unknown option 'iters'> gfst_opts ('f', struct ('maxiter', 1), {'iters', 2}, {'iterations', 'maxiter'})
