@@ -135,6 +135,68 @@ const mxArray *gfst_mex_field_opt(const mxArray *s, const char *field)
     return mxGetField(s, 0, field);
 }
 
+static const mxArray *opts_field(const char *fn, const mxArray *s, const char *field)
+{
+    if (!s || mxIsEmpty(s))
+        return NULL;
+    if (!mxIsStruct(s) || mxGetNumberOfElements(s) != 1)
+        gfst_mex_error(fn, "gfst:badType", "the options must be a 1 x 1 struct");
+    return mxGetField(s, 0, field);
+}
+
+void gfst_mex_opts_known(const char *fn, const mxArray *s, const char *const *names)
+{
+    if (!s || mxIsEmpty(s))
+        return;
+    (void)opts_field(fn, s, "");
+    int nf = mxGetNumberOfFields(s);
+    for (int i = 0; i < nf; i++) {
+        const char *f = mxGetFieldNameByNumber(s, i);
+        int found = 0;
+        for (const char *const *n = names; *n && !found; n++)
+            found = strcmp(*n, f) == 0;
+        if (!found)
+            gfst_mex_error(fn, "gfst:badValue", "unknown option '%s'", f);
+    }
+}
+
+double gfst_mex_opt_real(const char *fn, const mxArray *s, const char *field, double dflt)
+{
+    const mxArray *a = opts_field(fn, s, field);
+    if (!a)
+        return dflt;
+    if (!mxIsDouble(a) || mxIsComplex(a) || mxIsSparse(a) || mxGetNumberOfElements(a) != 1 ||
+        !isfinite(mxGetScalar(a)))
+        gfst_mex_error(fn, "gfst:badType", "option '%s' must be a real finite scalar", field);
+    return mxGetScalar(a);
+}
+
+long gfst_mex_opt_int(const char *fn, const mxArray *s, const char *field, long dflt, long lo,
+                      long hi)
+{
+    const mxArray *a = opts_field(fn, s, field);
+    if (!a)
+        return dflt;
+    double v = gfst_mex_opt_real(fn, s, field, 0.0);
+    if (v != floor(v) || v < (double)lo || v > (double)hi)
+        gfst_mex_error(fn, "gfst:badValue", "option '%s' must be an integer in [%ld, %ld]", field,
+                       lo, hi);
+    return (long)v;
+}
+
+int gfst_mex_opt_bool(const char *fn, const mxArray *s, const char *field, int dflt)
+{
+    const mxArray *a = opts_field(fn, s, field);
+    if (!a)
+        return dflt;
+    if (mxIsLogical(a) && mxGetNumberOfElements(a) == 1)
+        return mxIsLogicalScalarTrue(a) ? 1 : 0;
+    double v = gfst_mex_opt_real(fn, s, field, 0.0);
+    if (v != 0.0 && v != 1.0)
+        gfst_mex_error(fn, "gfst:badValue", "option '%s' must be true or false", field);
+    return v != 0.0;
+}
+
 int gfst_mex_string_get(const mxArray *a, char *buf, size_t n)
 {
     if (!a || !mxIsChar(a) || mxGetNumberOfDimensions(a) != 2 || (mxGetM(a) > 1) ||

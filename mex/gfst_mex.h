@@ -45,6 +45,19 @@ const mxArray *gfst_mex_field(const char *fn, const mxArray *s, const char *snam
 /* The field, or NULL if the struct has no such field. */
 const mxArray *gfst_mex_field_opt(const mxArray *s, const char *field);
 
+/* Options passed as a struct read by field name (the gateways' convention: never by
+ * position). s may be [] or a 1 x 1 struct; a missing field gives dflt.
+ *   gfst_mex_opts_known: raise gfst:badValue on a field not in the NULL-terminated names
+ *   gfst_mex_opt_real:   a real finite scalar
+ *   gfst_mex_opt_int:    an integer in [lo, hi]
+ *   gfst_mex_opt_bool:   a logical or real 0/1 scalar
+ * Each error names the function and the option. */
+void gfst_mex_opts_known(const char *fn, const mxArray *s, const char *const *names);
+double gfst_mex_opt_real(const char *fn, const mxArray *s, const char *field, double dflt);
+long gfst_mex_opt_int(const char *fn, const mxArray *s, const char *field, long dflt, long lo,
+                      long hi);
+int gfst_mex_opt_bool(const char *fn, const mxArray *s, const char *field, int dflt);
+
 /* A string argument (a row of characters, no NUL, fewer than n) into buf (size n),
  * raising gfst:badType / gfst:badValue naming it otherwise. */
 void gfst_mex_string(const char *fn, const mxArray *a, const char *name, char *buf, size_t n);
