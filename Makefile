@@ -7,7 +7,9 @@ MKOCTFILE ?= mkoctfile
 OCTAVE   ?= octave-cli
 BUILD    := build
 
-WARN     := -Wall -Wextra
+# WERROR=-Werror (as .ci/run builds) turns every warning into an error
+WERROR   ?=
+WARN     := -Wall -Wextra $(WERROR)
 CSTD     := -std=c11 -D_DEFAULT_SOURCE
 OPT      ?= -O2
 CFLAGS_GFST := $(CSTD) $(WARN) $(OPT) -fPIC -fopenmp -Iinclude -Iblocks -Isrc
