@@ -8,7 +8,9 @@
 % package: @code{xdot = A x + B u}, @code{y = C x + D u}.  @var{u} is
 % n x nu (one column per input) sampled at @var{fs} [Hz]; @var{y} (n x ny) are the outputs
 % at the same instants.  The discretisation is exact for the chosen input hold, by the
-% matrix exponential of an augmented matrix (Van Loan 1978):
+% matrix exponential of an augmented matrix (Van Loan 1978), computed in C (the
+% zero-order hold of @code{gfst_lsim_zoh}; the first-order hold as the zero-order hold of
+% the system augmented by the input and its slope):
 % @table @code
 % @item 'zoh'
 % zero-order hold (default): the input is a staircase, as a DAC writes it.  Seen from the
@@ -34,8 +36,8 @@
 
 function [y, xend] = gfst_ss_simulate (sys, u, fs, varargin)
   fn = 'gfst_ss_simulate';
-  if nargin < 3 || mod (numel (varargin), 2) ~= 0
-    gfst_usage ('gfst_ss_simulate', varargin);
+  if nargin < 3
+    gfst_usage ('gfst_ss_simulate');
   end
   [A, B, C, D] = gfst_ss_arg (fn, 'sys', sys, 'continuous');
   nx = size (A, 1);
@@ -61,19 +63,15 @@ function [y, xend] = gfst_ss_simulate (sys, u, fs, varargin)
   end
   T = 1 / fs;
   if strcmp (hold_type, 'zoh')
-    % expm([A B; 0 0] T) = [Ad B0; 0 I]
-    E = expm ([A, B; zeros(nu, nx + nu)] * T);
-    Ad = E(1:nx, 1:nx);
-    B0 = E(1:nx, nx+1:nx+nu);
+    [Ad, B0] = gfst_zoh (A, B, T);   % C's gfst_lsim_zoh
     B1 = [];
   else
-    % input u_k + (u_{k+1} - u_k) tau / T: expm([A B 0; 0 0 I/T; 0 0 0] T) = [Ad G1 G2; ...]
-    Z = zeros (nu);
-    M = [A, B, zeros(nx, nu); zeros(nu, nx), Z, eye(nu) / T; zeros(nu, nx), Z, Z];
-    E = expm (M * T);
-    Ad = E(1:nx, 1:nx);
-    G1 = E(1:nx, nx+1:nx+nu);
-    G2 = E(1:nx, nx+nu+1:end);
+    % input u_k + (u_{k+1} - u_k) tau / T: the zero-order hold of the system augmented by
+    % the input and its slope, exp ([A B 0; 0 0 I/T; 0 0 0] T) = [Ad G1 G2; ...]
+    [Ea, Ga] = gfst_zoh ([A, B; zeros(nu, nx + nu)], [zeros(nx, nu); eye(nu) / T], T);
+    Ad = Ea(1:nx, 1:nx);
+    G1 = Ea(1:nx, nx+1:nx+nu);
+    G2 = Ga(1:nx, :);
     B0 = G1 - G2;
     B1 = G2;
   end
@@ -121,9 +119,30 @@ end
 %!   y = gfst_ss_simulate (ss (-3, 1, 2, 0.5), ones (100, 1), fs);
 %!   assert (y, 2/3 * (1 - exp (-3 * t)) + 0.5, 1e-13);
 %! end
+%!test
+%! % both holds against the discretisation by Octave's expm, on a 3-state 2-input system
+%! A = [-1 2 0; -2 -1 0; 0.5 0 -4]; B = [1 0; 0 1; 1 1]; C = [1 0 1; 0 1 0]; D = [0 0.2; 0 0];
+%! fs = 40; T = 1 / fs; u = [sin(0.3 * (1:60)'), cos(0.17 * (1:60)')];
+%! E = expm ([A, B; zeros(2, 5)] * T);
+%! x = zeros (3, 1); yz = zeros (60, 2);
+%! for k = 1:60
+%!   yz(k,:) = (C * x + D * u(k,:)')';
+%!   x = E(1:3, 1:3) * x + E(1:3, 4:5) * u(k,:)';
+%! end
+%! assert (gfst_ss_simulate (struct ('A', A, 'B', B, 'C', C, 'D', D), u, fs), yz, 1e-12);
+%! M = expm ([A, B, zeros(3, 2); zeros(2, 5), eye(2) / T; zeros(2, 7)] * T);
+%! G1 = M(1:3, 4:5); G2 = M(1:3, 6:7);
+%! x = zeros (3, 1); yf = zeros (60, 2); uu = [u; u(end,:)];
+%! for k = 1:60
+%!   yf(k,:) = (C * x + D * u(k,:)')';
+%!   x = M(1:3, 1:3) * x + (G1 - G2) * uu(k,:)' + G2 * uu(k+1,:)';
+%! end
+%! assert (gfst_ss_simulate (struct ('A', A, 'B', B, 'C', C, 'D', D), u, fs, 'hold', 'foh'), yf, 1e-12);
+
 %!error <sys must be a continuous-time> gfst_ss_simulate (struct ('A', 0.5, 'B', 1, 'C', 1, 'D', 0, 'Ts', 0.1), ones (5, 1), 1)
 %!error <hold must be> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), 1, 'hold', 'cubic')
 %!error <u must be n x 2 \(2 columns> gfst_ss_simulate (struct ('A', -1, 'B', [1 1], 'C', 1, 'D', [0 0]), ones (5, 1), 1)
 %!error <sys has no field 'D'> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1), ones (5, 1), 1)
 %!error <fs must be positive> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), -1)
 %!error <x0 must have 1 elements> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), 1, 'x0', [1 2])
+%!error <option 'hold' needs a value> gfst_ss_simulate (struct ('A', -1, 'B', 1, 'C', 1, 'D', 0), ones (5, 1), 1, 'hold')
