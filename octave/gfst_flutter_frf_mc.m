@@ -27,7 +27,10 @@
 % so the numbers do not depend on the order or the process); @code{'rfa'} (passed to
 % @code{gfst_flutter_frf}); @code{'parallel'}: true, false or 'auto' [default: for
 % n >= 8 when Octave's parallel package loads; the same numbers either way; the shape
-% handle must then be an anonymous function of functions on the path).  With a second
+% handle must then be an anonymous function of functions on the path); @code{'progress'}:
+% a line @code{gfst_flutter_frf_mc: samples i/n (p%), about T s left} (true, false; default
+% @code{gfst_options ('progress')}), per sample serially, per chunk of samples in parallel.
+% With a second
 % output, @var{h} is a figure (invisible) of the error histograms.
 %
 % Fields of @var{mc}: @code{ref} (@code{Vf}, @code{ff} of the error-free H), @code{Vf},
@@ -45,7 +48,8 @@ function [mc, h] = gfst_flutter_frf_mc (f, modes, aero, V, rho, n, varargin)
     gfst_usage (fn);
   end
   o = gfst_opts (fn, struct ('noise', 0, 'coherence', [], 'averages', [], 'position_std', 0, ...
-                             'freq_std', 0, 'zeta_std', 0, 'seed', 0, 'rfa', [], 'parallel', 'auto'), varargin);
+                             'freq_std', 0, 'zeta_std', 0, 'seed', 0, 'rfa', [], 'parallel', 'auto', ...
+                             'progress', []), varargin);
   f = gfst_check (fn, 'f', f, 'real', 'finite', 'vector', 'positive', 'increasing');
   f = f(:).';
   n = gfst_check (fn, 'n', n, 'real', 'finite', 'scalar', 'integer', 'positive');
@@ -95,6 +99,9 @@ function [mc, h] = gfst_flutter_frf_mc (f, modes, aero, V, rho, n, varargin)
   if ~(ischar (par) && strcmp (par, 'auto')) && ~(isscalar (par) && (islogical (par) || isnumeric (par)) && any (par == [0 1]))
     error ('gfst:badValue', '%s: parallel must be true, false or ''auto''', fn);
   end
+  if ~isempty (o.progress)
+    gfst_check (fn, 'progress', o.progress, 'logical');
+  end
   P0m = shape_at (fn, modes.shape, xm, nr);
   P0e = shape_at (fn, modes.shape, xe, nr);
   fo = {};
@@ -115,7 +122,7 @@ function [mc, h] = gfst_flutter_frf_mc (f, modes, aero, V, rho, n, varargin)
   draw = @(i) struct ('dm', sd(1) * randn (nm, 2), 'de', sd(1) * randn (ne, 2), 'dw', sd(2) * randn (nr, 1), ...
                       'dz', sd(3) * randn (nr, 1), ...
                       'e', sd(4) / sqrt (2) * complex (randn (nm, ne, nf), randn (nm, ne, nf)));
-  out = gfst_mc_run (fun, n, o.seed, draw, par);
+  out = gfst_mc_run (fun, n, o.seed, draw, par, struct ('progress', o.progress, 'label', fn));
   r = NaN (n, 2);
   for i = 1:n
     if ~isempty (out{i})
@@ -226,8 +233,17 @@ end
 %! assert (m1.failed, 0);
 %! close (h);
 
+%!test
+%! % the progress line: on, it ends at "samples n/n (100%)"; off, nothing is printed
+%! out = evalc ('mc = gfst_flutter_frf_mc (f, modes, aero, V, 1, 2, ''parallel'', false, ''progress'', true);');
+%! assert (~isempty (strfind (out, 'gfst_flutter_frf_mc: samples 2/2 (100%), done in')));
+%! assert (~isempty (strfind (out, 'gfst_flutter_frf_mc: samples 1/2 (50%)')));
+%! out = evalc ('mc = gfst_flutter_frf_mc (f, modes, aero, V, 1, 2, ''parallel'', false, ''progress'', false);');
+%! assert (out, '');
+
 %!error <modes has no field 'shape'> gfst_flutter_frf_mc (f, rmfield (modes, 'shape'), aero, V, 1, 2)
 %!error <modes.shape\(xy\) must return> gfst_flutter_frf_mc (f, setfield (modes, 'shape', @(xy) ones (3, 2)), aero, V, 1, 2)
 %!error <coherence needs averages> gfst_flutter_frf_mc (f, modes, aero, V, 1, 2, 'coherence', 0.9)
 %!error <coherence \(gamma\^2\) must lie in> gfst_flutter_frf_mc (f, modes, aero, V, 1, 2, 'coherence', 1.5, 'averages', 3)
 %!error <parallel must be> gfst_flutter_frf_mc (f, modes, aero, V, 1, 2, 'parallel', 'x')
+%!error <gfst_flutter_frf_mc: progress must be true or false> gfst_flutter_frf_mc (f, modes, aero, V, 1, 2, 'progress', 'yes')

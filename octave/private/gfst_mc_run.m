@@ -1,8 +1,8 @@
 function [out, aux] = gfst_mc_run (fun, n, seed, varargin)
 % The Monte Carlo runner of gfst_model_error and gfst_flutter_frf_mc: the samples' results
 % in a cell (1 x n, in sample order), through Octave's parallel package (parcellfun) when
-% it is installed and more than one process would run, serially (cellfun) otherwise, with
-% the same numbers either way: every sample's random numbers come from its own seed.  The
+% it is installed and more than one process would run, serially otherwise, with the same
+% numbers either way: every sample's random numbers come from its own seed.  The
 % caller's rand and randn states are restored.  parcellfun's workers are fresh Octave
 % processes with the caller's path: fun must be a function on the path or an anonymous
 % function calling only such (no subfunctions or private functions).
@@ -10,11 +10,17 @@ function [out, aux] = gfst_mc_run (fun, n, seed, varargin)
 % [out, par] = gfst_mc_run (fun, n, seed, opts): out{i} = fun (i, [seed; i]), fun seeding
 %   its generators from the second argument; errors propagate.  opts (struct, fields
 %   optional): parallel 'auto' (default), true (an error without the package) or false;
-%   nproc (default nproc (), at most n).  par: whether parcellfun ran.
-% [out, draws] = gfst_mc_run (fun, n, seed, draw, use_parallel): draws{i} = draw (i) here,
-%   in order, with rand and randn seeded by seed + i, then out{i} = fun (draws{i}); a sample
-%   whose fun raises an error gives out{i} = [].  use_parallel: 'auto' (default: for
-%   n >= 8), true or false (falls back to cellfun without the package).
+%   nproc (default nproc (), at most n); and the progress fields below.  par: whether
+%   parcellfun ran.
+% [out, draws] = gfst_mc_run (fun, n, seed, draw, use_parallel, opts): draws{i} = draw (i)
+%   here, in order, with rand and randn seeded by seed + i, then out{i} = fun (draws{i}); a
+%   sample whose fun raises an error gives out{i} = [].  use_parallel: 'auto' (default:
+%   for n >= 8), true or false (falls back to serial without the package).
+% Progress (opts fields): progress (the caller's 'progress' option; [] or absent: the
+%   session default, gfst_options ('progress')), label (the public function's name),
+%   weights (1 x n: the samples each call of fun runs, default ones; the line counts
+%   samples).  Serially the line moves per sample; through parcellfun (its own output
+%   off) per finished chunk of about n / 20 calls (at least one per process).
   st = {rand('state'), randn('state')};
   if numel (varargin) >= 1 && is_function_handle (varargin{1})
     draw = varargin{1};
@@ -24,6 +30,10 @@ function [out, aux] = gfst_mc_run (fun, n, seed, varargin)
     end
     if ischar (par)
       par = n >= 8;
+    end
+    opts = struct ();
+    if numel (varargin) >= 3 && ~isempty (varargin{3})
+      opts = varargin{3};
     end
     aux = cell (1, n);
     for i = 1:n
@@ -35,7 +45,7 @@ function [out, aux] = gfst_mc_run (fun, n, seed, varargin)
     randn ('state', st{2});
     np = max (2, nproc () - 1);
     par = par && n > 1 && nproc () > 1 && have_parallel ();
-    out = run_cells (fun, {aux}, par, np, @(varargin) []);
+    out = run_cells (fun, {aux}, par, np, true, progress_of (opts, n));
     return;
   end
   opts = struct ();
@@ -61,26 +71,67 @@ function [out, aux] = gfst_mc_run (fun, n, seed, varargin)
   end
   idx = num2cell (1:n);
   seeds = cellfun (@(i) [seed; i], idx, 'UniformOutput', false);
-  out = run_cells (fun, {idx, seeds}, par, np, []);
+  out = run_cells (fun, {idx, seeds}, par, np, false, progress_of (opts, n));
   rand ('state', st{1});
   randn ('state', st{2});
   aux = par;
 end
 
-% fun over the cells of args (one result per element), by parcellfun or cellfun; onerr: an
-% ErrorHandler, or [] to let errors propagate
-function out = run_cells (fun, args, par, np, onerr)
-  eh = {};
-  if ~isempty (onerr)
-    eh = {'ErrorHandler', onerr};
+% the progress fields of opts, with their defaults
+function p = progress_of (opts, n)
+  p = struct ('on', [], 'label', 'gfst_mc_run', 'w', ones (1, n));
+  if isfield (opts, 'progress')
+    p.on = opts.progress;
   end
+  if isfield (opts, 'label') && ~isempty (opts.label)
+    p.label = opts.label;
+  end
+  if isfield (opts, 'weights') && ~isempty (opts.weights)
+    p.w = reshape (opts.weights, 1, []);
+  end
+end
+
+% fun over the cells of args (one result per element), by parcellfun or serially, with a
+% progress line; catch: a sample whose fun raises an error gives [] (else errors propagate)
+function out = run_cells (fun, args, par, np, catch_errors, p)
+  n = numel (args{1});
+  out = cell (1, n);
+  h = gfst_progress ('start', p.label, sum (p.w), p.on, 'samples');
+  done = 0;
   if par
+    eh = {};
+    if catch_errors
+      eh = {'ErrorHandler', @(varargin) []};
+    end
     pkg ('load', 'parallel');
-    out = parcellfun (np, fun, args{:}, 'UniformOutput', false, 'VerboseLevel', 0, eh{:});
+    chunk = n;   % one call when nobody watches: no chunk overhead (about 0.06 s each)
+    if h.on
+      chunk = max (np, ceil (n / 20));
+    end
+    for a = 1:chunk:n
+      k = a:min (n, a + chunk - 1);
+      sub = cellfun (@(c) c(k), args, 'UniformOutput', false);
+      out(k) = reshape (parcellfun (np, fun, sub{:}, 'UniformOutput', false, 'VerboseLevel', 0, eh{:}), 1, []);
+      done = done + sum (p.w(k));
+      gfst_progress ('update', h, done);
+    end
   else
-    out = cellfun (fun, args{:}, 'UniformOutput', false, eh{:});
+    for i = 1:n
+      a = cellfun (@(c) c{i}, args, 'UniformOutput', false);
+      if catch_errors
+        try
+          out{i} = fun (a{:});
+        catch
+          out{i} = [];
+        end
+      else
+        out{i} = fun (a{:});
+      end
+      done = done + p.w(i);
+      gfst_progress ('update', h, done);
+    end
   end
-  out = reshape (out, 1, []);
+  gfst_progress ('done', h);
 end
 
 function ok = have_parallel ()
@@ -126,3 +177,34 @@ end
 %! % a failing sample (index 3 out of bound) gives []
 %! c = gfst_mc_run (@(d) [10 20](d(1)), 3, 0, draw, false);
 %! assert (c, {10, 20, []});
+
+%!test
+%! % progress: on prints the line to "samples n/n (100%)" (serially and through parcellfun),
+%! % counting the weights; off prints nothing
+%! g = @(i, s) i;
+%! out = evalc ('r = gfst_mc_run (g, 4, 0, struct (''parallel'', false, ''progress'', true, ''label'', ''f''));');
+%! assert (r, {1, 2, 3, 4});
+%! lines = strtrim (strsplit (out, char (13)));
+%! assert (lines{2}, 'f: samples 0/4 (0%)');
+%! assert (~isempty (regexp (lines{4}, '^f: samples 2/4 \(50%\), about [0-9.]+ s left$', 'once')));
+%! assert (~isempty (regexp (out, 'f: samples 4/4 \(100%\), done in', 'once')));
+%! out = evalc ('r = gfst_mc_run (g, 3, 0, struct (''parallel'', false, ''progress'', false));');
+%! assert (out, '');
+%! out = evalc ('r = gfst_mc_run (g, 2, 0, struct (''parallel'', false, ''progress'', true, ''weights'', [3 5]));');
+%! assert (~isempty (strfind (out, 'gfst_mc_run: samples 3/8 (38%)')));
+%! assert (~isempty (strfind (out, 'samples 8/8 (100%), done in')));
+%! if ~isempty (pkg ('list', 'parallel'))
+%!   out = evalc ('r = gfst_mc_run (g, 5, 0, struct (''parallel'', true, ''nproc'', 2, ''progress'', true, ''label'', ''f''));');
+%!   assert (r, {1, 2, 3, 4, 5});
+%!   assert (~isempty (strfind (out, 'f: samples 2/5 (40%)')));
+%!   assert (~isempty (strfind (out, 'f: samples 5/5 (100%), done in')));
+%!   out = evalc ('r = gfst_mc_run (g, 5, 0, struct (''parallel'', true, ''nproc'', 2, ''progress'', false));');
+%!   assert (out, '');
+%! end
+%! % draw form, both paths; a failing sample still counts
+%! draw = @(i) i;
+%! for par = [false true]
+%!   out = evalc ('c = gfst_mc_run (@(d) [10 20](d), 3, 0, draw, par, struct (''progress'', true, ''label'', ''m''));');
+%!   assert (c, {10, 20, []});
+%!   assert (~isempty (strfind (out, 'm: samples 3/3 (100%), done in')));
+%! end

@@ -5,7 +5,8 @@ function h = gfst_progress (what, varargin)
 %                                   unit: what is counted ('speeds', 'k'; default 'steps');
 %                                   on: the caller's 'progress' option; [] or omitted:
 %                                   the session default, gfst_options ('progress')
-%   h = gfst_progress ('update', h, i)          i of n done (returns h; need not be kept)
+%   h = gfst_progress ('update', h, i)          i of n done (returns h; need not be kept;
+%                                   i > n raises n to i: an estimated n is never exceeded)
 %   gfst_progress ('done', h)                   ends the line with the total time
 % A caller does   h = gfst_progress ('start', 'gfst_dlm', nk, opt.progress, 'k');
 %                 for j = 1:nk, ..., gfst_progress ('update', h, j); end
@@ -37,6 +38,7 @@ function h = gfst_progress (what, varargin)
       h = varargin{1};
       if h.on
         i = varargin{2};
+        h.n = max (h.n, i);   % more work than the caller expected: never above 100 %
         tail = '';
         if i > 0 && i < h.n
           tail = sprintf (', about %s left', secs (toc (h.t0) * (h.n - i) / i));
@@ -101,6 +103,11 @@ end
 %! unwind_protect_cleanup
 %!   gfst_options ('progress', old);
 %! end_unwind_protect
+%!test
+%! % a count beyond the expected total raises the total (the line never reads over 100 %)
+%! out = evalc ('h = gfst_progress (''start'', ''x'', 2, true); h = gfst_progress (''update'', h, 3); gfst_progress (''done'', h);');
+%! assert (~isempty (strfind (out, 'x: steps 3/3 (100%)')));
+%! assert (isempty (strfind (out, '150%')));
 %!error <gfst_progress: unknown action> gfst_progress ('stop', 1)
 %!error <start needs a label> gfst_progress ('start', 'x')
 %!error <f: progress must be true or false> gfst_progress ('start', 'f', 3, NaN)
