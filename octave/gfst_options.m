@@ -7,8 +7,9 @@
 % @table @code
 % @item 'progress'
 % true or false: whether long work (DLM over many reduced frequencies, p-k
-% flutter, stepped-sine tests, RFA lag optimisation, point placement) prints a
-% progress line, @code{label: what i/n (p%), about T s left}, rewritten in place.
+% flutter, stepped-sine tests, RFA lag optimisation, point placement, loop flutter
+% searches, Monte Carlo studies) prints a progress line,
+% @code{label: what i/n (p%), about T s left}, rewritten in place.
 % A function's own @code{'progress'} option overrides it for one call.  Default: on
 % when Octave is interactive (the GUI, or a prompt), off in batch runs
 % (@code{octave-cli script.m}, @code{--eval}); the environment variable
@@ -20,7 +21,7 @@
 % session (until @code{clear all} or @code{clear functions}).
 %
 % Example: @code{gfst_options ('progress', false);} silences every progress line.
-% @seealso{gfst_dlm, gfst_flutter_pk}
+% @seealso{gfst_dlm, gfst_flutter_pk, gfst_flutter_frf_mc, gfst_model_error}
 % @end deftypefn
 
 function out = gfst_options (name, value)
