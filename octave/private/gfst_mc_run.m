@@ -104,7 +104,7 @@ function out = run_cells (fun, args, par, np, catch_errors, p)
       eh = {'ErrorHandler', @(varargin) []};
     end
     pkg ('load', 'parallel');
-    chunk = n;   % one call when nobody watches: no chunk overhead (about 0.06 s each)
+    chunk = n;   % one call when nobody watches: each call starts its processes anew
     if h.on
       chunk = max (np, ceil (n / 20));
     end
