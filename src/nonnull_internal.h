@@ -1,5 +1,5 @@
 /* Entry checks of the public API's required pointers: GFST_NONNULL(err, A, B, ...)
- * returns GFST_EARG naming the first NULL one ("gfst_tf_eval: H must not be NULL").
+ * returns GFST_EARG naming the first NULL one ("gfst_ctrl_tf_eval: H must not be NULL").
  * A pointer to an empty array may be NULL (the MEX gateways pass NULL for empty matrices):
  * GFST_NONNULL_IF(n > 0, err, ...) for those. */
 #ifndef GFST_NONNULL_INTERNAL_H

@@ -103,16 +103,6 @@ gfst_status gfst_dlm_kernel(double mach, double kr, int approx, size_t n, const 
                             const double *y0, const double *z0, double gr, double gs,
                             gfst_complex *P1, gfst_complex *P2, gfst_err *err);
 
-/* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
-#define gfst_aero_mesh_build gfst_dlm_mesh_build
-#define gfst_aero_mesh_free gfst_dlm_mesh_free
-static inline gfst_dlm_opts gfst_dlm_default_opts(void)
-{
-    gfst_dlm_opts o;
-    gfst_dlm_opts_default(&o);
-    return o;
-}
-
 #ifdef __cplusplus
 }
 #endif

@@ -17,7 +17,7 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
     H = reshape (H, 1, 1, nf);
   end
   if size (H, 3) ~= nf || ndims (H) > 3
-    error ('gfst:badSize', '%s: %s must be no x ni x %d (one page per frequency of f)', fn, hname, nf);
+    error ('gfst:badSize', '%s: %s must be ny x nu x %d (one page per frequency of f)', fn, hname, nf);
   end
   if ~all (isfinite (H(:)))
     gfst_check (fn, hname, H, 'finite');
@@ -33,8 +33,9 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   if ~is_count (order, 1)
     gfst_check (fn, 'order', order, 'real', 'scalar', 'integer', 'positive');
   end
-  o = gfst_opts (fn, struct ('proper', 'biproper', 'stable', true, 'iterations', 30, ...
-                             'tol', 1e-10, 'weights', 'uniform', 'poles', [], 'threads', 1, 'sigma', 'normal'), args);
+  o = gfst_opts (fn, struct ('proper', 'biproper', 'stable', true, 'maxiter', 30, ...
+                             'tol', 1e-10, 'weights', 'uniform', 'poles', [], 'threads', 0, ...
+                             'sigma', 'auto', 'progress', []), args, {'iterations', 'maxiter'});
   if ~(ischar (o.proper) && any (strcmpi (o.proper, {'biproper', 'strict'})))
     gfst_check (fn, 'proper', o.proper, 'string');
     error ('gfst:badValue', '%s: proper must be ''biproper'' or ''strict'' (got ''%s'')', fn, o.proper);
@@ -42,8 +43,8 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   if ~isscalar (o.stable)
     gfst_check (fn, 'stable', o.stable, 'scalar');
   end
-  if ~is_count (o.iterations, 0)
-    gfst_check (fn, 'iterations', o.iterations, 'real', 'scalar', 'integer', 'nonnegative');
+  if ~is_count (o.maxiter, 0)
+    gfst_check (fn, 'maxiter', o.maxiter, 'real', 'scalar', 'integer', 'nonnegative');
   end
   if ~(isa (o.tol, 'double') && isreal (o.tol) && isscalar (o.tol) && o.tol >= 0 && o.tol < Inf)
     gfst_check (fn, 'tol', o.tol, 'real', 'scalar', 'finite', 'nonnegative');
@@ -54,9 +55,9 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
   if o.threads > 64
     error ('gfst:badValue', '%s: threads must lie in [0, 64] (got %d)', fn, o.threads);
   end
-  if ~(ischar (o.sigma) && any (strcmpi (o.sigma, {'normal', 'qr'})))
+  if ~(ischar (o.sigma) && any (strcmpi (o.sigma, {'auto', 'normal', 'qr'})))
     gfst_check (fn, 'sigma', o.sigma, 'string');
-    error ('gfst:badValue', '%s: sigma must be ''normal'' or ''qr'' (got ''%s'')', fn, o.sigma);
+    error ('gfst:badValue', '%s: sigma must be ''auto'', ''normal'' or ''qr'' (got ''%s'')', fn, o.sigma);
   end
   sel = f >= band(1) & f <= band(2);
   K = nnz (sel);
@@ -73,15 +74,22 @@ function fit = gfst_tf_fit_impl (fn, hname, f, H, band, order, args)
     gfst_check (fn, 'poles', o.poles, 'finite', 'numel', order);
     p0 = double (o.poles(:));
   end
-  strict = strcmpi (o.proper, 'strict');
+  copt = struct ('strict', strcmpi (o.proper, 'strict'), 'stable', logical (o.stable(1)), ...
+                 'maxiter', o.maxiter, 'tol', o.tol, 'threads', o.threads, ...
+                 'sigma', lower (o.sigma), 'progress', []);
+  h = gfst_progress ('start', fn, o.maxiter, o.progress, 'iterations');
+  if h.on
+    copt.progress = @(i) gfst_progress ('update', h, i);
+  end
   [fit.poles, fit.residues, fit.D, st, fit.A, fit.B, fit.C] = gfst_ctrl_mex ('fit', fn, f(sel), ...
-      Hb, W, order, p0, [strict, logical(o.stable), o.iterations, o.tol, o.threads, ...
-      strcmpi(o.sigma, 'qr')]);
+      Hb, W, order, p0, copt);
+  gfst_progress ('done', h);
   fit.residues = reshape (fit.residues, no, ni, order);
   fit.rms = st(1);
   fit.max_err = st(2);
   fit.band = band(:)';
   fit.iterations = st(3);
+  fit.normal_steps = st(5);
   fit.converged = logical (st(4));
   fit.stable = all (real (fit.poles) < 0);
   fit.proper = lower (o.proper);

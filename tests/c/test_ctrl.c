@@ -67,9 +67,10 @@ static void test_fit_exact(void **state)
     make_system(d);
     double complex p[NP], R[4 * NP];
     double D[4];
-    gfst_tf_stats st;
-    gfst_tf_opts o = gfst_tf_opts_default();
-    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NP, NULL, &o, p, R, D, &st, NULL),
+    gfst_ctrl_tf_stats st;
+    gfst_ctrl_tf_opts o;
+    gfst_ctrl_tf_opts_default(&o);
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, NP, NULL, &o, p, R, D, &st, NULL),
                      GFST_OK);
     assert_true(pole_err(p, d->p, NP) < 1e-10);
     assert_true(st.rms < 1e-12 && st.converged);
@@ -80,7 +81,7 @@ static void test_fit_exact(void **state)
     for (int i = 0; i < 4 * NF; i++)
         W[i] = 1.0 + (i % 4) + 0.01 * (i / 4);
     double complex p2[NP];
-    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, W, NP, NULL, &o, p2, R, D, &st, NULL),
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, W, NP, NULL, &o, p2, R, D, &st, NULL),
                      GFST_OK);
     assert_true(pole_err(p2, d->p, NP) < 1e-10);
     free(W);
@@ -100,24 +101,25 @@ static void test_fit_best_iteration(void **state)
     make_system(d);
     double complex pj[NO4], pk[NO4], R[4 * NO4];
     double D[4], emin = INFINITY;
-    gfst_tf_stats st;
-    gfst_tf_opts o = gfst_tf_opts_default();
+    gfst_ctrl_tf_stats st;
+    gfst_ctrl_tf_opts o;
+    gfst_ctrl_tf_opts_default(&o);
     o.tol = 0.0;
     int changed = 0, worse = 0;
     for (int k = 1; k <= KMAX; k++) {
         o.max_iter = 1;
-        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, k > 1 ? pj : NULL, &o, pk, R,
+        assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, NO4, k > 1 ? pj : NULL, &o, pk, R,
                                      D, &st, NULL),
                          GFST_OK);
         memcpy(pj, pk, sizeof pj);
         o.max_iter = 0;
-        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, pj, &o, pk, R, D, &st, NULL),
+        assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, NO4, pj, &o, pk, R, D, &st, NULL),
                          GFST_OK);
         changed += k > 1 && st.rms < emin;
         worse += st.rms > emin * (1.0 + 1e-8);
         emin = fmin(emin, st.rms);
         o.max_iter = k;
-        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, NULL, &o, pk, R, D, &st, NULL),
+        assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, NO4, NULL, &o, pk, R, D, &st, NULL),
                          GFST_OK);
         assert_int_equal(st.iterations, k);
         assert_close(st.rms, emin, 1e-9 * emin);
@@ -139,16 +141,17 @@ static void test_fit_threads(void **state)
     make_system(d);
     for (int k = 0; k < NO * NI * NF; k++)
         d->H[k] *= 1.0 + 0.01 * sin(0.7 * k); /* a perturbation no 4-pole fit matches */
-    gfst_tf_opts o = gfst_tf_opts_default();
+    gfst_ctrl_tf_opts o;
+    gfst_ctrl_tf_opts_default(&o);
     o.max_iter = 12;
     o.tol = 0.0;
     double complex p[4][NO4], R[4][4 * NO4];
     double D[4][4];
-    gfst_tf_stats st[4];
+    gfst_ctrl_tf_stats st[4];
     const int nth[4] = {1, 2, 3, 0};
     for (int t = 0; t < 4; t++) {
         o.nthreads = nth[t];
-        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, NULL, &o, p[t], R[t], D[t],
+        assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, NO4, NULL, &o, p[t], R[t], D[t],
                                      &st[t], NULL),
                          GFST_OK);
         assert_int_equal(st[t].iterations, 12);
@@ -166,7 +169,7 @@ static void test_fit_threads(void **state)
         W[i] = 1.0 / cabs(d->H[i]);
     for (int t = 0; t < 4; t++) {
         o.nthreads = nth[t];
-        assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, W, NO4, NULL, &o, p[t], R[t], D[t],
+        assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, W, NO4, NULL, &o, p[t], R[t], D[t],
                                      &st[t], NULL),
                          GFST_OK);
         assert_int_equal(st[t].normal_steps, 0);
@@ -178,7 +181,7 @@ static void test_fit_threads(void **state)
     free(W);
     gfst_err err;
     o.nthreads = -1;
-    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NO4, NULL, &o, p[0], R[0], D[0],
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, NO4, NULL, &o, p[0], R[0], D[0],
                                  NULL, &err),
                      GFST_EARG);
     assert_string_equal(err.arg, "nthreads");
@@ -203,14 +206,15 @@ static void test_fit_sigma_routes(void **state)
     for (int c = 0; c < 3; c++) {
         double complex p[2][8], R[2][4 * 8];
         double D[2][4];
-        gfst_tf_stats st[2];
+        gfst_ctrl_tf_stats st[2];
         for (int r = 0; r < 2; r++) {
-            gfst_tf_opts o = gfst_tf_opts_default();
+            gfst_ctrl_tf_opts o;
+            gfst_ctrl_tf_opts_default(&o);
             o.max_iter = cs[c].iters;
             o.tol = 0.0;
             o.strict = cs[c].strict;
-            o.sigma_qr = r;
-            assert_int_equal(gfst_tf_fit(NO, NI, NF, cs[c].d->f, cs[c].d->H, NULL, cs[c].order,
+            o.sigma = r ? GFST_CTRL_SIGMA_QR : GFST_CTRL_SIGMA_AUTO;
+            assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, cs[c].d->f, cs[c].d->H, NULL, cs[c].order,
                                          NULL, &o, p[r], R[r], D[r], &st[r], NULL),
                              GFST_OK);
         }
@@ -254,11 +258,12 @@ static void test_fit_normal_branches(void **state)
                                        -2 - I * 2 * M_PI * 10 * (1 + 1e-9), -30.0};
         double complex pp[2][N6], R[N6];
         double D;
-        gfst_tf_stats st[2];
+        gfst_ctrl_tf_stats st[2];
         for (int q = 0; q < 2; q++) {
-            gfst_tf_opts o = gfst_tf_opts_default();
-            o.sigma_qr = q;
-            assert_int_equal(gfst_tf_fit(1, 1, NF, f, H, NULL, N6, c == 1 ? p0 : NULL, &o, pp[q], R,
+            gfst_ctrl_tf_opts o;
+            gfst_ctrl_tf_opts_default(&o);
+            o.sigma = q ? GFST_CTRL_SIGMA_QR : GFST_CTRL_SIGMA_NORMAL;
+            assert_int_equal(gfst_ctrl_tf_fit(1, 1, NF, f, H, NULL, N6, c == 1 ? p0 : NULL, &o, pp[q], R,
                                          &D, &st[q], NULL),
                              GFST_OK);
             assert_true(pole_err(pp[q], p, N6) < 1e-10);
@@ -277,13 +282,13 @@ static void test_state_space_and_inverse(void **state)
     enum { NX = NP * NI };
     double A[NX * NX], B[NX * NI], C[NO * NX], Dm[4];
     double Ai[NX * NX], Bi[NX * NI], Ci[NO * NX], Di[4];
-    assert_int_equal(gfst_tf_ss(NO, NI, NP, d->p, d->R, d->D, A, B, C, Dm, NULL), GFST_OK);
-    assert_int_equal(gfst_ss_inverse(NX, NI, A, B, C, Dm, Ai, Bi, Ci, Di, NULL), GFST_OK);
+    assert_int_equal(gfst_ctrl_tf_ss(NI, NO, NP, d->p, d->R, d->D, A, B, C, Dm, NULL), GFST_OK);
+    assert_int_equal(gfst_ctrl_ss_inverse(NX, NI, A, B, C, Dm, Ai, Bi, Ci, Di, NULL), GFST_OK);
     double fe[3] = {0.3, 7.1, 33.0};
     double complex G[4 * 3], Gs[4 * 3], Gi[4 * 3], s[3];
     for (int k = 0; k < 3; k++)
         s[k] = I * 2 * M_PI * fe[k];
-    assert_int_equal(gfst_tf_eval(NO, NI, NP, d->p, d->R, d->D, 3, fe, G, NULL), GFST_OK);
+    assert_int_equal(gfst_ctrl_tf_eval(NI, NO, NP, d->p, d->R, d->D, 3, fe, G, NULL), GFST_OK);
     assert_int_equal(gfst_la_ss_freqresp_direct(NX, NI, NO, A, B, C, Dm, 3, s, Gs, NULL), GFST_OK);
     assert_int_equal(gfst_la_ss_freqresp_direct(NX, NI, NO, Ai, Bi, Ci, Di, 3, s, Gi, NULL), GFST_OK);
     for (int k = 0; k < 3; k++) {
@@ -298,7 +303,7 @@ static void test_state_space_and_inverse(void **state)
     /* a singular D has no proper inverse */
     double Dz[4] = {1.0, 2.0, 2.0, 4.0};
     gfst_err err;
-    assert_int_equal(gfst_ss_inverse(NX, NI, A, B, C, Dz, Ai, Bi, Ci, Di, &err), GFST_ESINGULAR);
+    assert_int_equal(gfst_ctrl_ss_inverse(NX, NI, A, B, C, Dz, Ai, Bi, Ci, Di, &err), GFST_ESINGULAR);
     assert_string_equal(err.arg, "D");
     free(d);
 }
@@ -344,26 +349,170 @@ static void test_bad_input(void **state)
     double complex p[NP], R[4 * NP];
     double D[4];
     gfst_err err;
-    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, 0, NULL, NULL, p, R, D, NULL, &err),
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, 0, NULL, NULL, p, R, D, NULL, &err),
                      GFST_EARG);
     assert_string_equal(err.arg, "order");
-    assert_int_equal(gfst_tf_fit(NO, NI, 5, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, 5, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
                      GFST_EARG);
     assert_string_equal(err.arg, "order");
     d->H[17] = NAN;
-    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
                      GFST_ENONFINITE);
     assert_string_equal(err.arg, "H");
     make_system(d);
     d->f[3] = d->f[2];
-    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, NP, NULL, NULL, p, R, D, NULL, &err),
                      GFST_EARG);
     assert_string_equal(err.arg, "f");
     make_system(d);
     double complex bad[2] = {-1.0 + 2.0 * I, -1.0 + 2.0 * I};
-    assert_int_equal(gfst_tf_fit(NO, NI, NF, d->f, d->H, NULL, 2, bad, NULL, p, R, D, NULL, &err),
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, 2, bad, NULL, p, R, D, NULL, &err),
                      GFST_EARG);
     assert_string_equal(err.arg, "poles");
+    free(d);
+}
+
+/* A system with ny = 3 outputs and nu = 2 inputs (H is ny x nu x nf): an exact fit, its
+ * evaluation and its state space agree with the data, entry by entry, so that a caller
+ * that swaps nu and ny fails. */
+static void test_fit_nonsquare(void **state)
+{
+    (void)state;
+    enum { NY = 3, NU = 2, NE = NY * NU, N4 = 4, NX4 = N4 * NU };
+    const double complex p[N4] = {-3.0 + I * 2 * M_PI * 6, -3.0 - I * 2 * M_PI * 6, -20.0, -45.0};
+    double complex R[NE * N4];
+    double D[NE], f[NF];
+    double complex *H = malloc(sizeof(double complex) * NE * NF);
+    for (int e = 0; e < NE; e++) {
+        R[e] = (1.0 + e) + I * (2.0 - 0.5 * e);
+        R[e + NE] = conj(R[e]);
+        R[e + 2 * NE] = 3.0 - e;
+        R[e + 3 * NE] = 0.5 * e - 1.0;
+        D[e] = 0.1 * (e + 1);
+    }
+    for (int k = 0; k < NF; k++) {
+        f[k] = 0.5 + 29.5 * k / (NF - 1.0);
+        double complex s = I * 2 * M_PI * f[k];
+        for (int e = 0; e < NE; e++) {
+            H[e + NE * k] = D[e];
+            for (int n = 0; n < N4; n++)
+                H[e + NE * k] += R[e + NE * n] / (s - p[n]);
+        }
+    }
+    double complex pf[N4], Rf[NE * N4], Hf[NE * 2];
+    double Df[NE];
+    gfst_ctrl_tf_stats st;
+    assert_int_equal(gfst_ctrl_tf_fit(NU, NY, NF, f, H, NULL, N4, NULL, NULL, pf, Rf, Df, &st, NULL),
+                     GFST_OK);
+    assert_true(pole_err(pf, p, N4) < 1e-10);
+    assert_true(st.rms < 1e-12);
+    for (int e = 0; e < NE; e++)
+        assert_close(Df[e], D[e], 1e-10);
+    const double fe[2] = {4.0, 17.0};
+    assert_int_equal(gfst_ctrl_tf_eval(NU, NY, N4, pf, Rf, Df, 2, fe, Hf, NULL), GFST_OK);
+    double A[NX4 * NX4], B[NX4 * NU], C[NY * NX4], Dm[NE];
+    double complex s[2], Gs[NE * 2];
+    assert_int_equal(gfst_ctrl_tf_ss(NU, NY, N4, pf, Rf, Df, A, B, C, Dm, NULL), GFST_OK);
+    for (int k = 0; k < 2; k++)
+        s[k] = I * 2 * M_PI * fe[k];
+    assert_int_equal(gfst_la_ss_freqresp_direct(NX4, NU, NY, A, B, C, Dm, 2, s, Gs, NULL), GFST_OK);
+    for (int k = 0; k < 2; k++)
+        for (int e = 0; e < NE; e++) {
+            double complex h = D[e];
+            for (int n = 0; n < N4; n++)
+                h += R[e + NE * n] / (s[k] - p[n]);
+            assert_cclose(Hf[e + NE * k], h, 1e-10 * cabs(h));
+            assert_cclose(Gs[e + NE * k], h, 1e-10 * cabs(h));
+        }
+    free(H);
+}
+
+typedef struct progress_log {
+    int n, done[64], total[64];
+} progress_log;
+
+static void log_progress(void *ctx, int done, int total)
+{
+    progress_log *l = ctx;
+    if (l->n < 64) {
+        l->done[l->n] = done;
+        l->total[l->n] = total;
+    }
+    l->n++;
+}
+
+/* The progress callback: once per relocation, done = 1, 2, ... of max_iter, on either
+ * route; none without relocations. */
+static void test_fit_progress(void **state)
+{
+    (void)state;
+    sysdata *d = malloc(sizeof *d);
+    make_system(d);
+    for (int k = 0; k < NO * NI * NF; k++)
+        d->H[k] *= 1.0 + 0.01 * sin(0.7 * k);
+    double complex p[4], R[4 * 4];
+    double D[4];
+    gfst_ctrl_tf_stats st;
+    for (int r = 0; r < 3; r++) {
+        progress_log lg = {0};
+        gfst_ctrl_tf_opts o;
+        gfst_ctrl_tf_opts_default(&o);
+        o.max_iter = r == 2 ? 0 : 7;
+        o.tol = 0.0;
+        o.sigma = r == 1 ? GFST_CTRL_SIGMA_QR : GFST_CTRL_SIGMA_AUTO;
+        o.progress = log_progress;
+        o.progress_ctx = &lg;
+        assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, 4, NULL, &o, p, R, D, &st,
+                                          NULL),
+                         GFST_OK);
+        assert_int_equal(lg.n, o.max_iter);
+        assert_int_equal(st.iterations, o.max_iter);
+        for (int i = 0; i < lg.n; i++) {
+            assert_int_equal(lg.done[i], i + 1);
+            assert_int_equal(lg.total[i], 7);
+        }
+    }
+    free(d);
+}
+
+/* The route enum: GFST_CTRL_SIGMA_NORMAL solves every relocation of a well-posed fit by
+ * the normal equations and refuses per-entry weights; a value outside the enum is
+ * refused. */
+static void test_fit_sigma_enum(void **state)
+{
+    (void)state;
+    sysdata *d = malloc(sizeof *d);
+    make_system(d);
+    double complex p[NP], R[4 * NP];
+    double D[4];
+    gfst_ctrl_tf_stats st;
+    gfst_ctrl_tf_opts o;
+    gfst_ctrl_tf_opts_default(&o);
+    assert_int_equal(o.sigma, GFST_CTRL_SIGMA_AUTO);
+    assert_int_equal(o.nthreads, 0);
+    assert_null(o.progress);
+    o.sigma = GFST_CTRL_SIGMA_NORMAL;
+    o.max_iter = 5;
+    o.tol = 0.0;
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, 4, NULL, &o, p, R, D, &st, NULL),
+                     GFST_OK);
+    assert_int_equal(st.normal_steps, 5);
+    double *W = malloc(sizeof(double) * 4 * NF);
+    for (int i = 0; i < 4 * NF; i++)
+        W[i] = 1.0 + (i % 4);
+    gfst_err err;
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, W, 4, NULL, &o, p, R, D, &st, &err),
+                     GFST_EARG);
+    assert_string_equal(err.arg, "sigma");
+    o.sigma = GFST_CTRL_SIGMA_AUTO; /* per-entry weights: the QR route */
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, W, 4, NULL, &o, p, R, D, &st, NULL),
+                     GFST_OK);
+    assert_int_equal(st.normal_steps, 0);
+    o.sigma = (gfst_ctrl_sigma_route)7;
+    assert_int_equal(gfst_ctrl_tf_fit(NI, NO, NF, d->f, d->H, NULL, 4, NULL, &o, p, R, D, &st, &err),
+                     GFST_EARG);
+    assert_string_equal(err.arg, "sigma");
+    free(W);
     free(d);
 }
 
@@ -375,6 +524,9 @@ int main(void)
         cmocka_unit_test(test_fit_threads),
         cmocka_unit_test(test_fit_sigma_routes),
         cmocka_unit_test(test_fit_normal_branches),
+        cmocka_unit_test(test_fit_nonsquare),
+        cmocka_unit_test(test_fit_progress),
+        cmocka_unit_test(test_fit_sigma_enum),
         cmocka_unit_test(test_state_space_and_inverse),
         cmocka_unit_test(test_model_inverse),
         cmocka_unit_test(test_bad_input),

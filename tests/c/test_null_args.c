@@ -338,169 +338,169 @@ static gfst_status case_51(void)
 static gfst_status case_52(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, NULL, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_tf_stats *)(void *)dummy, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, NULL, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_ctrl_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_ctrl_tf_stats *)(void *)dummy, &e);
 }
 
 static gfst_status case_53(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_tf_stats *)(void *)dummy, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_ctrl_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_ctrl_tf_stats *)(void *)dummy, &e);
 }
 
 static gfst_status case_54(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, NULL, 1, (const double complex *)(void *)dummy, (const gfst_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_tf_stats *)(void *)dummy, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, NULL, 1, (const double complex *)(void *)dummy, (const gfst_ctrl_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_ctrl_tf_stats *)(void *)dummy, &e);
 }
 
 static gfst_status case_55(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, (const gfst_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_tf_stats *)(void *)dummy, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, (const gfst_ctrl_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_ctrl_tf_stats *)(void *)dummy, &e);
 }
 
 static gfst_status case_56(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, NULL, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_tf_stats *)(void *)dummy, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, NULL, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_ctrl_tf_stats *)(void *)dummy, &e);
 }
 
 static gfst_status case_57(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_tf_opts *)(void *)dummy, NULL, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_tf_stats *)(void *)dummy, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_ctrl_tf_opts *)(void *)dummy, NULL, (double complex *)(void *)dummy, (double *)(void *)dummy, (gfst_ctrl_tf_stats *)(void *)dummy, &e);
 }
 
 static gfst_status case_58(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, NULL, (double *)(void *)dummy, (gfst_tf_stats *)(void *)dummy, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_ctrl_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, NULL, (double *)(void *)dummy, (gfst_ctrl_tf_stats *)(void *)dummy, &e);
 }
 
 static gfst_status case_59(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, NULL, (gfst_tf_stats *)(void *)dummy, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_ctrl_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, NULL, (gfst_ctrl_tf_stats *)(void *)dummy, &e);
 }
 
 static gfst_status case_60(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, NULL, &e);
+    return gfst_ctrl_tf_fit(1, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double complex *)(void *)dummy, (const gfst_ctrl_tf_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_61(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_eval(1, 1, 1, NULL, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (double complex *)(void *)dummy, &e);
+    return gfst_ctrl_tf_eval(1, 1, 1, NULL, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_62(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_eval(1, 1, 1, (const double complex *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (double complex *)(void *)dummy, &e);
+    return gfst_ctrl_tf_eval(1, 1, 1, (const double complex *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_63(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_eval(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, (double complex *)(void *)dummy, &e);
+    return gfst_ctrl_tf_eval(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_64(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_eval(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, (double complex *)(void *)dummy, &e);
+    return gfst_ctrl_tf_eval(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_65(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_eval(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, NULL, &e);
+    return gfst_ctrl_tf_eval(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_66(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_ss(1, 1, 1, NULL, (const double complex *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_tf_ss(1, 1, 1, NULL, (const double complex *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_67(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, NULL, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, NULL, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_68(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_69(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_70(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_71(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, NULL, (double *)(void *)dummy, &e);
+    return gfst_ctrl_tf_ss(1, 1, 1, (const double complex *)(void *)dummy, (const double complex *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, NULL, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_72(void)
 {
     gfst_err_clear(&e);
-    return gfst_ss_inverse(1, 1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_ss_inverse(1, 1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_73(void)
 {
     gfst_err_clear(&e);
-    return gfst_ss_inverse(1, 1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_ss_inverse(1, 1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_74(void)
 {
     gfst_err_clear(&e);
-    return gfst_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_75(void)
 {
     gfst_err_clear(&e);
-    return gfst_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_76(void)
 {
     gfst_err_clear(&e);
-    return gfst_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_77(void)
 {
     gfst_err_clear(&e);
-    return gfst_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ctrl_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_78(void)
 {
     gfst_err_clear(&e);
-    return gfst_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, NULL, (double *)(void *)dummy, &e);
+    return gfst_ctrl_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, NULL, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_79(void)
 {
     gfst_err_clear(&e);
-    return gfst_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, NULL, &e);
+    return gfst_ctrl_ss_inverse(1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_80(void)
@@ -2224,34 +2224,34 @@ static const struct null_case cases[] = {
     {"gfst_diagram_linearize", "inputs", 'n', case_49},
     {"gfst_diagram_linearize", "outputs", 'a', case_50},
     {"gfst_diagram_linearize", "lin", 'e', case_51},
-    {"gfst_tf_fit", "f_hz", 'n', case_52},
-    {"gfst_tf_fit", "H", 'n', case_53},
-    {"gfst_tf_fit", "W", 'e', case_54},
-    {"gfst_tf_fit", "poles0", 'e', case_55},
-    {"gfst_tf_fit", "opts", 'e', case_56},
-    {"gfst_tf_fit", "poles", 'n', case_57},
-    {"gfst_tf_fit", "res", 'n', case_58},
-    {"gfst_tf_fit", "D", 'n', case_59},
-    {"gfst_tf_fit", "stats", 'e', case_60},
-    {"gfst_tf_eval", "poles", 'n', case_61},
-    {"gfst_tf_eval", "res", 'n', case_62},
-    {"gfst_tf_eval", "D", 'n', case_63},
-    {"gfst_tf_eval", "f_hz", 'n', case_64},
-    {"gfst_tf_eval", "H", 'n', case_65},
-    {"gfst_tf_ss", "poles", 'n', case_66},
-    {"gfst_tf_ss", "res", 'n', case_67},
-    {"gfst_tf_ss", "D", 'n', case_68},
-    {"gfst_tf_ss", "A", 'n', case_69},
-    {"gfst_tf_ss", "B", 'n', case_70},
-    {"gfst_tf_ss", "C", 'n', case_71},
-    {"gfst_ss_inverse", "A", 'n', case_72},
-    {"gfst_ss_inverse", "B", 'n', case_73},
-    {"gfst_ss_inverse", "C", 'n', case_74},
-    {"gfst_ss_inverse", "D", 'n', case_75},
-    {"gfst_ss_inverse", "Ai", 'n', case_76},
-    {"gfst_ss_inverse", "Bi", 'n', case_77},
-    {"gfst_ss_inverse", "Ci", 'n', case_78},
-    {"gfst_ss_inverse", "Di", 'n', case_79},
+    {"gfst_ctrl_tf_fit", "f_hz", 'n', case_52},
+    {"gfst_ctrl_tf_fit", "H", 'n', case_53},
+    {"gfst_ctrl_tf_fit", "W", 'e', case_54},
+    {"gfst_ctrl_tf_fit", "poles0", 'e', case_55},
+    {"gfst_ctrl_tf_fit", "opts", 'e', case_56},
+    {"gfst_ctrl_tf_fit", "poles", 'n', case_57},
+    {"gfst_ctrl_tf_fit", "res", 'n', case_58},
+    {"gfst_ctrl_tf_fit", "D", 'n', case_59},
+    {"gfst_ctrl_tf_fit", "stats", 'e', case_60},
+    {"gfst_ctrl_tf_eval", "poles", 'n', case_61},
+    {"gfst_ctrl_tf_eval", "res", 'n', case_62},
+    {"gfst_ctrl_tf_eval", "D", 'n', case_63},
+    {"gfst_ctrl_tf_eval", "f_hz", 'n', case_64},
+    {"gfst_ctrl_tf_eval", "H", 'n', case_65},
+    {"gfst_ctrl_tf_ss", "poles", 'n', case_66},
+    {"gfst_ctrl_tf_ss", "res", 'n', case_67},
+    {"gfst_ctrl_tf_ss", "D", 'n', case_68},
+    {"gfst_ctrl_tf_ss", "A", 'n', case_69},
+    {"gfst_ctrl_tf_ss", "B", 'n', case_70},
+    {"gfst_ctrl_tf_ss", "C", 'n', case_71},
+    {"gfst_ctrl_ss_inverse", "A", 'n', case_72},
+    {"gfst_ctrl_ss_inverse", "B", 'n', case_73},
+    {"gfst_ctrl_ss_inverse", "C", 'n', case_74},
+    {"gfst_ctrl_ss_inverse", "D", 'n', case_75},
+    {"gfst_ctrl_ss_inverse", "Ai", 'n', case_76},
+    {"gfst_ctrl_ss_inverse", "Bi", 'n', case_77},
+    {"gfst_ctrl_ss_inverse", "Ci", 'n', case_78},
+    {"gfst_ctrl_ss_inverse", "Di", 'n', case_79},
     {"gfst_dlm_mesh_build", "pan", 'a', case_80},
     {"gfst_dlm_mesh_build", "m", 'n', case_81},
     {"gfst_dlm_aic", "m", 'a', case_82},
