@@ -30,12 +30,12 @@ function bench_ctrl ()
   % whatever is timed next (measured: 2x on gfst_tf_fit right after gfst_force_frf).
   % Each variant then runs back to back: the first call after the pause ("first", cold
   % caches and clocks) and the best of the following ones ("warm"), both reported.
-  fitc = @(nt, sg) gfst_tf_fit (f, H, band, N, 'iterations', niter, 'tol', 0, 'poles', p0, ...
+  fitc = @(nt, sg) gfst_tf_fit (f, H, band, N, 'maxiter', niter, 'tol', 0, 'poles', p0, ...
                                 'threads', nt, 'sigma', sg);
-  % rows: the default (refined normal equations, 1 thread), the entries' QRs on 1
+  % rows: the default route ('auto': refined normal equations, 1 thread), the entries' QRs on 1
   % thread and on nthr threads; columns: warm wall, warm cpu, first wall
   tc = Inf (3, 3); to = Inf (1, 3);
-  routes = {'normal', 'qr', 'qr'};
+  routes = {'auto', 'qr', 'qr'};
   for r = 1:7
     for k = 1:3
       nt = 1 + (k == 3) * (nthr - 1);
@@ -102,7 +102,7 @@ function bench_ctrl ()
            nthr, 1e3 * tc(3, :));
   fprintf ('  plain Octave VF, %d BLAS thr.   warm %7.2f ms  cpu %7.2f ms  first %7.2f ms  rms %.2e  (max pole diff %.1e)\n', ...
            nblas, 1e3 * to, rms (Ho), pdiff (po));
-  fprintf ('  ratio plain Octave / gfst_tf_fit: warm wall %.1f x, cpu %.1f x, first call after idle %.1f x  (gate >= 2 x)\n', ...
+  fprintf ('  ratio plain Octave / gfst_tf_fit: warm wall %.1f x, cpu %.1f x, first call after idle %.1f x  (gate >= 10 x)\n', ...
            to(1) / tc(1, 1), to(2) / tc(1, 2), to(3) / tc(1, 3));
   fprintf ('  ratio plain Octave / gfst_tf_fit ''sigma'', ''qr'': warm wall %.1f x (1 thread), %.1f x (%d threads)\n', ...
            to(1) / tc(2, 1), to(1) / tc(3, 1), nthr);
@@ -112,8 +112,11 @@ function bench_ctrl ()
     fprintf ('  invfreqs, 9 SISO entries       cpu %7.2f ms   ratio to gfst_tf_fit (cpu) %.1f x   rms %.2e  (%d of 9 entries with RHP poles)\n', ...
              1e3 * t_i, t_i / tc(1, 2), e_i, nunst);
   end
-  % issue 22 retired the 20 x target (the plain VF is itself fast); a modest floor
-  bench_row ('bench_ctrl: plain Octave VF / gfst_tf_fit, warm wall (x)', to(1) / tc(1, 1), 2, '>=');
+  % Issue 22 retired the 20 x target (nobody waits for a 4-13 ms fit made once per
+  % controller design).  The gate keeps the default route's reason to exist: measured
+  % 30-60 x here (the 'qr' route 4-8 x), so 10 x holds on a loaded machine and fails if
+  % the default fell back to the QRs.
+  bench_row ('bench_ctrl: plain Octave VF / gfst_tf_fit (default route), warm wall (x)', to(1) / tc(1, 1), 10, '>=');
 end
 
 function [out, tw, tu] = timed (fn, arg)

@@ -8,8 +8,8 @@
 % @var{f} (Hz), e.g. @code{Gi(:,:,k) = inv (H(:,:,k))} of a stepped-sine or H1
 % estimate, or @code{gfst_inverse_frf} of a model.  It is fitted over @var{band} with
 % @var{order} common poles by @code{gfst_tf_fit} (same options: @code{'proper'},
-% @code{'iterations'}, @code{'tol'}, @code{'weights'}, @code{'poles'},
-% @code{'threads'}), unstable poles reflected every iteration; @code{'stable', false}
+% @code{'maxiter'}, @code{'tol'}, @code{'weights'}, @code{'poles'},
+% @code{'threads'}, @code{'sigma'}, @code{'progress'}), unstable poles reflected every iteration; @code{'stable', false}
 % is refused.  Unlike
 % @code{gfst_ctrl_decoupling}, whose poles are the fit's zeros, the controller's poles
 % are the fitted ones, so it is stable whatever the band; its error is in the
