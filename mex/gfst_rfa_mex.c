@@ -1,5 +1,6 @@
-/* [A0, A1, A2, D, E, Rd, rcond, iters] = gfst_rfa_mex(k, Q, method, roots, Q0, kc, Qc, W, maxiter, tol)
- * method 0 = Roger, 1 = minimum state; Q0, Qc, W may be empty (no constraint, unit weights).
+/* [A0, A1, A2, D, E, Rd, rcond, iters] = gfst_rfa_mex(k, Q, roots, opts)
+ * opts: a struct of any of the fields method (0 = Roger, 1 = minimum state), Q0, kc, Qc,
+ * weights (arrays may be empty: no constraint, unit weights), maxiter, tol.
  * Qfit = gfst_rfa_mex('eval', A0, A1, A2, D, E, Rd, k)             (gfst_rfa_eval)
  * [A, B, C, Dm] = gfst_rfa_mex('ss', A0, A1, A2, D, E, Rd, V, b, qinf)  (gfst_rfa_ss, Eq. 33)
  * Rd is the diagonal of rfa.R (ns x 1). */
@@ -64,6 +65,71 @@ static void rfa_ss(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_mex_outputs(nlhs, plhs, out, 4);
 }
 
+/* An array option of the fit: NULL when absent or empty. */
+static const mxArray *opt_array(const mxArray *o, const char *field)
+{
+    const mxArray *a = mxIsStruct(o) ? mxGetField(o, 0, field) : NULL;
+    return a && !mxIsEmpty(a) ? a : NULL;
+}
+
+static void rfa_fit(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    const char *fn = "gfst_rfa";
+    static const char *const names[] = {"method", "Q0", "kc", "Qc", "weights", "maxiter", "tol",
+                                        NULL};
+    gfst_mex_nargs(fn, nrhs, 4, 4, nlhs, 8);
+    const double *k = gfst_mex_real(fn, prhs[0], "k", GFST_ANY, 1);
+    size_t nk = mxGetM(prhs[0]);
+    const mwSize *dims = mxGetDimensions(prhs[1]);
+    size_t nd = mxGetNumberOfDimensions(prhs[1]);
+    size_t nr = dims[0], nc = dims[1], nq = nd > 2 ? dims[2] : 1;
+    if (nd > 3 || nq != nk || nr < 1 || nc < 1)
+        gfst_mex_error(fn, "gfst:badSize", "Q must be nr x nc x numel(k)");
+    double complex *Q = gfst_mex_complex_copy(fn, prhs[1], "Q", nr, nc * nk);
+    const double *r = gfst_mex_real(fn, prhs[2], "lags", GFST_ANY, 1);
+    int nlag = mxIsEmpty(prhs[2]) ? 0 : (int)mxGetM(prhs[2]);
+    const mxArray *os = prhs[3];
+    gfst_mex_opts_known(fn, os, names);
+    gfst_rfa_opts o;
+    gfst_rfa_opts_default(&o);
+    o.method = (int)gfst_mex_opt_int(fn, os, "method", o.method, GFST_RFA_ROGER, GFST_RFA_MS);
+    const mxArray *a;
+    if ((a = opt_array(os, "Q0")))
+        o.Q0 = gfst_mex_real(fn, a, "Q0", nr, nc);
+    o.kc = gfst_mex_opt_real(fn, os, "kc", o.kc);
+    if ((a = opt_array(os, "Qc")))
+        o.Qc = gfst_mex_complex_copy(fn, a, "Qc", nr, nc);
+    if ((a = opt_array(os, "weights")))
+        o.W = gfst_mex_real(fn, a, "weights", nr, nc * nk);
+    o.maxiter = (int)gfst_mex_opt_int(fn, os, "maxiter", o.maxiter, 0, 100000000);
+    o.tol = gfst_mex_opt_real(fn, os, "tol", o.tol);
+    if (nlag > 64)
+        gfst_mex_error(fn, "gfst:badValue", "at most 64 lag roots are supported");
+    int ns = gfst_rfa_nstates(o.method, (int)nr, nlag);
+    double *A0, *A1, *A2, *D, *E, *Rd, *rc, *itp;
+    mxArray *out[8];
+    out[0] = gfst_mex_new_real(nr, nc, &A0);
+    out[1] = gfst_mex_new_real(nr, nc, &A1);
+    out[2] = gfst_mex_new_real(nr, nc, &A2);
+    out[3] = gfst_mex_new_real(nr, (size_t)ns, &D);
+    out[4] = gfst_mex_new_real((size_t)ns, nc, &E);
+    out[5] = gfst_mex_new_real((size_t)ns, 1, &Rd);
+    out[6] = gfst_mex_new_real(1, 1, &rc);
+    out[7] = gfst_mex_new_real(1, 1, &itp);
+    int iters = 0;
+    gfst_err err;
+    gfst_err_clear(&err);
+    int st = gfst_rfa_fit((int)nr, (int)nc, (int)nk, k, Q, nlag, r, &o, A0, A1, A2, D, E, Rd,
+                          rc, &iters, &err);
+    mxFree(Q);
+    if (o.Qc)
+        mxFree((void *)o.Qc);
+    if (st != GFST_OK)
+        gfst_mex_raise(fn, &err);
+    *itp = iters;
+    gfst_mex_outputs(nlhs, plhs, out, 8);
+}
+
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_rfa";
@@ -80,60 +146,5 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
             gfst_mex_error(fn, "gfst:badValue", "unknown mode '%s'", mode);
         return;
     }
-    gfst_mex_nargs(fn, nrhs, 10, 10, nlhs, 8);
-    const double *k = gfst_mex_real(fn, prhs[0], "k", GFST_ANY, 1);
-    size_t nk = mxGetM(prhs[0]);
-    const mwSize *dims = mxGetDimensions(prhs[1]);
-    size_t nd = mxGetNumberOfDimensions(prhs[1]);
-    size_t nr = dims[0], nc = dims[1], nq = nd > 2 ? dims[2] : 1;
-    if (nd > 3 || nq != nk || nr < 1 || nc < 1)
-        gfst_mex_error(fn, "gfst:badSize", "Q must be nr x nc x numel(k)");
-    double complex *Q = gfst_mex_complex_copy(fn, prhs[1], "Q", nr, nc * nk);
-    int method = (int)gfst_mex_scalar(fn, prhs[2], "method");
-    const double *r = gfst_mex_real(fn, prhs[3], "lags", GFST_ANY, 1);
-    int nlag = (int)mxGetM(prhs[3]);
-    if (mxIsEmpty(prhs[3]))
-        nlag = 0;
-    gfst_rfa_opts o = {0};
-    o.method = method;
-    if (!mxIsEmpty(prhs[4]))
-        o.Q0 = gfst_mex_real(fn, prhs[4], "Q0", nr, nc);
-    o.kc = gfst_mex_scalar(fn, prhs[5], "kc");
-    if (!mxIsEmpty(prhs[6]))
-        o.Qc = gfst_mex_complex_copy(fn, prhs[6], "Qc", nr, nc);
-    if (!mxIsEmpty(prhs[7]))
-        o.W = gfst_mex_real(fn, prhs[7], "weights", nr, nc * nk);
-    o.maxiter = (int)gfst_mex_scalar(fn, prhs[8], "maxiter");
-    o.tol = gfst_mex_scalar(fn, prhs[9], "tol");
-    if (nlag > 64)
-        gfst_mex_error(fn, "gfst:badValue", "at most 64 lag roots are supported");
-    int ns = gfst_rfa_nstates(method, (int)nr, nlag);
-    double *A0, *A1, *A2, *D, *E, *Rd, *rc;
-    plhs[0] = gfst_mex_new_real(nr, nc, &A0);
-    mxArray *a1 = gfst_mex_new_real(nr, nc, &A1);
-    mxArray *a2 = gfst_mex_new_real(nr, nc, &A2);
-    mxArray *dd = gfst_mex_new_real(nr, (size_t)ns, &D);
-    mxArray *ee = gfst_mex_new_real((size_t)ns, nc, &E);
-    mxArray *rr = gfst_mex_new_real((size_t)ns, 1, &Rd);
-    mxArray *rcm = gfst_mex_new_real(1, 1, &rc);
-    double *itp;
-    mxArray *itm = gfst_mex_new_real(1, 1, &itp);
-    int iters = 0;
-    gfst_err err;
-    gfst_err_clear(&err);
-    int st = gfst_rfa_fit((int)nr, (int)nc, (int)nk, k, Q, nlag, r, &o, A0, A1, A2, D, E, Rd,
-                          rc, &iters, &err);
-    mxFree(Q);
-    if (o.Qc)
-        mxFree((void *)o.Qc);
-    if (st != GFST_OK)
-        gfst_mex_raise(fn, &err);
-    *itp = iters;
-    mxArray *outs[7] = {a1, a2, dd, ee, rr, rcm, itm};
-    for (int i = 0; i < 7; i++) {
-        if (nlhs > i + 1)
-            plhs[i + 1] = outs[i];
-        else
-            mxDestroyArray(outs[i]);
-    }
+    rfa_fit(nlhs, plhs, nrhs, prhs);
 }

@@ -50,6 +50,8 @@
 % count shown; default: @code{gfst_options ('progress')}).
 % @item 'maxiter', 'tol'
 % minimum-state iteration limit (200) and relative error decrease to stop (1e-10).
+% @code{'iterations'} is a deprecated alias of @code{'maxiter'}, @code{'optimize'} of
+% @code{'optimise'} (a @code{gfst:deprecated} warning).
 % @end table
 %
 % Fields of @var{rfa}: @code{A0, A1, A2} (nr x nc), @code{D} (nr x ns), @code{E}
@@ -57,7 +59,8 @@
 % @code{b} and @code{mach} (from @var{res}; NaN when fitted from @var{k}, @var{Q}),
 % @code{rcond} (smallest reciprocal condition number, columns equilibrated, of
 % the least-squares problems: a warning @code{gfst:illConditioned} is given below
-% 1e-8), @code{iters}, and @code{err}, a struct with
+% 1e-8), @code{iterations} (the minimum-state iterations done; @code{iters}, the same,
+% is deprecated), and @code{err}, a struct with
 % @code{element} (nr x nc weighted RMS error of each element relative to the RMS of
 % that element's data), @code{max_abs} (nr x nc largest absolute error over k) and
 % @code{total} (Frobenius norm of the weighted error over that of the weighted data).
@@ -191,8 +194,9 @@ function e = fit_error (k, Q, imethod, x, bnd, Q0, kc, Qc, W, opt, nr, nc)
 end
 
 function rfa = fit_once (k, Q, imethod, roots, Q0, kc, Qc, W, opt, nr, nc)
-  [A0, A1, A2, D, E, Rd, rc, it] = gfst_rfa_mex (k, Q, imethod, roots, Q0, kc, Qc, W, ...
-                                                 opt.maxiter, opt.tol);
+  copt = struct ('method', imethod, 'Q0', Q0, 'kc', kc, 'Qc', Qc, 'weights', W, ...
+                 'maxiter', opt.maxiter, 'tol', opt.tol);
+  [A0, A1, A2, D, E, Rd, rc, it] = gfst_rfa_mex (k, Q, roots, copt);
   methods = {'roger', 'ms'};
   rfa.method = methods{imethod + 1};
   rfa.A0 = A0;
@@ -204,7 +208,8 @@ function rfa = fit_once (k, Q, imethod, roots, Q0, kc, Qc, W, opt, nr, nc)
   rfa.lags = roots(:);
   rfa.k = k;
   rfa.rcond = rc;
-  rfa.iters = it;
+  rfa.iterations = it;
+  rfa.iters = it;   % deprecated: the same as rfa.iterations
   Qf = gfst_rfa_eval (rfa, k);
   if isempty (W)
     w = ones (size (Q));
@@ -225,14 +230,10 @@ function rfa = fit_once (k, Q, imethod, roots, Q0, kc, Qc, W, opt, nr, nc)
 end
 
 function opt = parse_options (fn, args, nr, nc, nk)
-  % 'optimize' is accepted for 'optimise'
-  for i = 1:2:numel (args) - 1
-    if ischar (args{i}) && strcmpi (args{i}, 'optimize')
-      args{i} = 'optimise';
-    end
-  end
+  % 'optimize' and 'iterations' are deprecated names of 'optimise' and 'maxiter'
   opt = gfst_opts (fn, struct ('exact_k0', false, 'exact_at', [], 'weights', [], 'optimise', false, ...
-                               'maxiter', 200, 'tol', 1e-10, 'progress', []), args);
+                               'maxiter', 200, 'tol', 1e-10, 'progress', []), args, ...
+                   {'optimize', 'optimise'; 'iterations', 'maxiter'});
   gfst_check (fn, 'exact_k0', opt.exact_k0, 'logical');
   opt.exact_k0 = logical (opt.exact_k0);
   if ~isempty (opt.exact_at)
@@ -286,6 +287,20 @@ end
 %! assert (f.A0, A0, 1e-8); assert (f.A2, A2, 1e-8);
 %! assert (f.D(:,2) * f.E(2,:), D(:,2) * E(2,:), 1e-8);
 %! assert (size (f.R), [2 2]);
+
+%!test
+%! % .iterations counts the minimum-state iterations ('maxiter' limits them); .iters is
+%! % its deprecated copy; 'iterations' is the deprecated name of 'maxiter'
+%! f = gfst_rfa (k, Qex, 'ms', [-0.5], 'maxiter', 1);
+%! assert (f.iterations, 1);
+%! assert (f.iters, f.iterations);
+%! g = gfst_rfa (k, Qex, 'roger', [-0.5]);
+%! assert (g.iterations, 0);
+%! lastwarn ('');
+%! evalc ('h = gfst_rfa (k, Qex, ''ms'', [-0.5], ''iterations'', 1);');
+%! [~, id] = lastwarn ();
+%! assert (id, 'gfst:deprecated');
+%! assert (h.D, f.D, 0);
 
 %!test
 %! % constraints: exact at k = 0 and at kc, even with roots that do not fit exactly

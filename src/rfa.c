@@ -16,7 +16,16 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "bump_internal.h"
 #include "nonnull_internal.h"
+
+/* minimum-state iterations by default, and the relative change of the weighted error
+ * that stops them */
+#define RFA_MAXITER 200
+#define RFA_TOL 1e-10
+/* a weighted squared error below this times the data's is an exact fit: no iteration */
+#define RFA_EXACT_SSE 1e-28
 
 typedef struct fitctx {
     int nr, nc, nk, L;        /* matrix size, number of k, number of lag roots */
@@ -30,11 +39,15 @@ typedef struct fitctx {
     double *g;                /* 2nk x L: [Re; Im] of i k / (i k - r_l) */
     double gc[2 * 64];        /* Re, Im of the lag terms at kc (row 1, 2 of Bl) */
     int crow[3];              /* constraint kinds: 0 = k0, 1 = Re at kc, 2 = Im at kc */
-    /* workspaces */
+    /* workspaces (rfa_layout) */
     double *H, *F, *big, *rhs, *bak, *bakr, *scale;
     double tau[3];
     lapack_int *jpvt;
     int mbig;                 /* rows allocated in big */
+    double *T;                /* Roger's lag coefficients, L x nr x nc */
+    double *Ak, *S, *U, *VT, *sup; /* the SVDs of the minimum-state start */
+    double *cl, *theta;       /* lag scales and the shared unknowns (L) */
+    gfst_bump mem;            /* the one allocation behind them */
 } fitctx;
 
 int gfst_rfa_nstates(int method, int nr, int nlag)
@@ -416,17 +429,28 @@ gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err)
     return GFST_OK;
 }
 
-static void ctx_free(fitctx *c)
+/* Every workspace array of a fit, in one pass of the bump allocator (measure, then place). */
+static void rfa_layout(fitctx *c, gfst_bump *b)
 {
-    free(c->g);
-    free(c->H);
-    free(c->F);
-    free(c->big);
-    free(c->rhs);
-    free(c->bak);
-    free(c->bakr);
-    free(c->scale);
-    free(c->jpvt);
+    size_t m2 = 2 * (size_t)c->nk, L1 = (size_t)(c->L > 0 ? c->L : 1), mb = (size_t)c->mbig;
+    size_t nr = (size_t)c->nr, nc = (size_t)c->nc, nmax = nr > nc ? nr : nc;
+    c->g = gfst_bump_take(b, m2 * L1, sizeof *c->g);
+    c->H = gfst_bump_take(b, m2 * 3, sizeof *c->H);
+    c->F = gfst_bump_take(b, m2 * (L1 + 1), sizeof *c->F);
+    c->big = gfst_bump_take(b, mb * L1, sizeof *c->big);
+    c->rhs = gfst_bump_take(b, mb, sizeof *c->rhs);
+    c->bak = gfst_bump_take(b, mb * L1, sizeof *c->bak);
+    c->bakr = gfst_bump_take(b, mb, sizeof *c->bakr);
+    c->scale = gfst_bump_take(b, L1, sizeof *c->scale);
+    c->jpvt = gfst_bump_take(b, L1, sizeof *c->jpvt);
+    c->T = gfst_bump_take(b, L1 * nr * nc, sizeof *c->T);
+    c->Ak = gfst_bump_take(b, nr * nc, sizeof *c->Ak);
+    c->S = gfst_bump_take(b, nmax, sizeof *c->S);
+    c->U = gfst_bump_take(b, nr * nmax, sizeof *c->U);
+    c->VT = gfst_bump_take(b, nmax * nc, sizeof *c->VT);
+    c->sup = gfst_bump_take(b, nmax, sizeof *c->sup);
+    c->cl = gfst_bump_take(b, L1, sizeof *c->cl);
+    c->theta = gfst_bump_take(b, L1, sizeof *c->theta);
 }
 
 /* Roger fit of every element: lag coefficients into T (L x nr x nc) and the quadratic part. */
@@ -467,6 +491,107 @@ static int solve_shared(fitctx *c, int by_row, int idx, int ns, const double *D,
     return solve_stacked(c, row, theta, rcond);
 }
 
+/* Roger's form from the lag coefficients T: D = [I I ... I], R = blkdiag(r_l I), E the
+ * coefficients. */
+static void roger_form(const fitctx *c, const double *r, int ns, double *D, double *E, double *Rd)
+{
+    int nr = c->nr, nc = c->nc, nlag = c->L;
+    memset(D, 0, (size_t)nr * ns * sizeof *D);
+    memset(E, 0, (size_t)ns * nc * sizeof *E);
+    for (int l = 0; l < nlag; l++)
+        for (int i = 0; i < nr; i++) {
+            int s = l * nr + i;
+            D[i + (size_t)nr * s] = 1.0;
+            Rd[s] = r[l];
+            for (int j = 0; j < nc; j++)
+                E[s + (size_t)ns * j] = c->T[l + (size_t)nlag * (i + (size_t)nr * j)];
+        }
+}
+
+/* The minimum-state start: rank-one approximations (SVD) of Roger's lag matrices. */
+static gfst_status ms_start(fitctx *c, const double *r, int ns, double *D, double *E, double *Rd,
+                            gfst_err *err)
+{
+    int nr = c->nr, nc = c->nc, nlag = c->L, mn = nr < nc ? nr : nc;
+    for (int l = 0; l < nlag; l++) {
+        Rd[l] = r[l];
+        for (int j = 0; j < nc; j++)
+            for (int i = 0; i < nr; i++)
+                c->Ak[i + (size_t)nr * j] = c->T[l + (size_t)nlag * (i + (size_t)nr * j)];
+        lapack_int info = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'S', nr, nc, c->Ak, nr, c->S,
+                                         c->U, nr, c->VT, mn, c->sup);
+        if (info != 0)
+            return gfst_fail(err, GFST_ELAPACK, "Q", "dgesvd failed (info %d)", (int)info);
+        double sq = sqrt(c->S[0]);
+        for (int i = 0; i < nr; i++)
+            D[i + (size_t)nr * l] = c->S[0] > 0.0 ? sq * c->U[i] : (i == l % nr ? 1.0 : 0.0);
+        for (int j = 0; j < nc; j++)
+            E[l + (size_t)ns * j] = c->S[0] > 0.0 ? sq * c->VT[(size_t)mn * j] : 0.0;
+    }
+    return GFST_OK;
+}
+
+/* Balances the scale shared by column l of D and row l of E. */
+static void ms_balance(const fitctx *c, int ns, double *D, double *E)
+{
+    int nr = c->nr, nc = c->nc;
+    for (int l = 0; l < c->L; l++) {
+        double dn = 0.0, en = 0.0;
+        for (int i = 0; i < nr; i++)
+            dn += D[i + (size_t)nr * l] * D[i + (size_t)nr * l];
+        for (int j = 0; j < nc; j++)
+            en += E[l + (size_t)ns * j] * E[l + (size_t)ns * j];
+        if (dn > 0.0 && en > 0.0) {
+            double f = pow(en / dn, 0.25);
+            for (int i = 0; i < nr; i++)
+                D[i + (size_t)nr * l] *= f;
+            for (int j = 0; j < nc; j++)
+                E[l + (size_t)ns * j] /= f;
+        }
+    }
+}
+
+/* One minimum-state iteration: the D step (row i of D shared by the elements (i, :)),
+ * the E step (column j of E shared by (:, j)) with the quadratic part, the balance.
+ * *rcond: the smallest reciprocal condition number of its solves. */
+static gfst_status ms_step(fitctx *c, int ns, double *A0, double *A1, double *A2, double *D,
+                           double *E, double *rcond, gfst_err *err)
+{
+    int nr = c->nr, nc = c->nc, nlag = c->L;
+    double rcs, *cl = c->cl, *theta = c->theta;
+    *rcond = 1.0;
+    for (int i = 0; i < nr; i++) {
+        if (solve_shared(c, 1, i, ns, D, E, cl, theta, &rcs) != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
+        *rcond = fmin(*rcond, rcs);
+        for (int l = 0; l < nlag; l++)
+            D[i + (size_t)nr * l] = theta[l];
+    }
+    for (int j = 0; j < nc; j++) {
+        if (solve_shared(c, 0, j, ns, D, E, cl, theta, &rcs) != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
+        *rcond = fmin(*rcond, rcs);
+        for (int l = 0; l < nlag; l++)
+            E[l + (size_t)ns * j] = theta[l];
+        for (int i = 0; i < nr; i++) {
+            double a[3];
+            for (int l = 0; l < nlag; l++)
+                cl[l] = D[i + (size_t)nr * l];
+            element_recover(c, i, j, cl, theta, a);
+            store_a(nr, i, j, a, A0, A1, A2);
+        }
+    }
+    ms_balance(c, ns, D, E);
+    return GFST_OK;
+}
+
+void gfst_rfa_opts_default(gfst_rfa_opts *o)
+{
+    if (o)
+        *o = (gfst_rfa_opts){.method = GFST_RFA_ROGER, .Q0 = NULL, .kc = 0.0, .Qc = NULL,
+                             .W = NULL, .maxiter = RFA_MAXITER, .tol = RFA_TOL};
+}
+
 gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double complex *Q,
                          int nlag, const double *r, const gfst_rfa_opts *opts,
                          double *A0, double *A1, double *A2, double *D, double *E, double *Rd,
@@ -474,13 +599,14 @@ gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double c
 {
     GFST_NONNULL(err, k, Q, A0, A1, A2);
     GFST_NONNULL_IF(nlag > 0, err, r, D, E, Rd);
-    gfst_rfa_opts o0 = {0};
+    gfst_rfa_opts o0;
+    gfst_rfa_opts_default(&o0);
     const gfst_rfa_opts *o = opts ? opts : &o0;
     int rc = check_inputs(nr, nc, nk, k, Q, nlag, r, o, err);
     if (rc != GFST_OK)
         return rc;
     fitctx c;
-    double rcond = 1.0, rcs;
+    double rcond = 1.0;
     int iters = 0;
     memset(&c, 0, sizeof c);
     c.nr = nr; c.nc = nc; c.nk = nk; c.L = nlag;
@@ -497,29 +623,11 @@ gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double c
         return gfst_fail(err, GFST_EARG, "lags", "%d lag roots need at least %d reduced frequencies "
                          "(the fit would be underdetermined)", nlag, (nlag + c.nt + k0row + 1) / 2);
     c.mbig = (per * nsolve > nlag ? per * nsolve : nlag) + 1;
-    size_t L1 = (size_t)(nlag > 0 ? nlag : 1);
-    c.g = malloc((size_t)m2 * L1 * sizeof *c.g);
-    c.H = malloc((size_t)m2 * 3 * sizeof *c.H);
-    c.F = malloc((size_t)m2 * (L1 + 1) * sizeof *c.F);
-    c.big = malloc((size_t)c.mbig * L1 * sizeof *c.big);
-    c.rhs = malloc((size_t)c.mbig * sizeof *c.rhs);
-    c.bak = malloc((size_t)c.mbig * L1 * sizeof *c.bak);
-    c.bakr = malloc((size_t)c.mbig * sizeof *c.bakr);
-    c.scale = malloc(L1 * sizeof *c.scale);
-    c.jpvt = malloc(L1 * sizeof *c.jpvt);
+    rfa_layout(&c, &c.mem);
+    if (gfst_bump_open(&c.mem) != 0)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the RFA fit");
+    rfa_layout(&c, &c.mem);
     int ns = gfst_rfa_nstates(o->method, nr, nlag);
-    double *T = malloc(L1 * nr * nc * sizeof *T);
-    double *Ak = malloc((size_t)nr * nc * sizeof *Ak);
-    double *S = malloc((size_t)nmax * sizeof *S);
-    double *U = malloc((size_t)nr * nmax * sizeof *U);
-    double *VT = malloc((size_t)nmax * nc * sizeof *VT);
-    double *sup = malloc((size_t)nmax * sizeof *sup);
-    double *cl = malloc(L1 * sizeof *cl), *theta = malloc(L1 * sizeof *theta);
-    if (!c.g || !c.H || !c.F || !c.big || !c.rhs || !c.bak || !c.bakr || !c.scale || !c.jpvt ||
-        !T || !Ak || !S || !U || !VT || !sup || !cl || !theta) {
-        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the RFA fit");
-        goto done;
-    }
     for (int l = 0; l < nlag; l++) {
         for (int q = 0; q < nk; q++) {
             double complex g = lag_term(k[q], r[l]);
@@ -530,39 +638,14 @@ gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double c
         c.gc[2 * l] = creal(gc);
         c.gc[2 * l + 1] = cimag(gc);
     }
-    if ((rc = fit_roger_all(&c, T, A0, A1, A2, &rcond, err)) != GFST_OK)
+    if ((rc = fit_roger_all(&c, c.T, A0, A1, A2, &rcond, err)) != GFST_OK)
         goto done;
     if (o->method == GFST_RFA_ROGER) {
-        memset(D, 0, (size_t)nr * ns * sizeof *D);
-        memset(E, 0, (size_t)ns * nc * sizeof *E);
-        for (int l = 0; l < nlag; l++)
-            for (int i = 0; i < nr; i++) {
-                int s = l * nr + i;
-                D[i + (size_t)nr * s] = 1.0;
-                Rd[s] = r[l];
-                for (int j = 0; j < nc; j++)
-                    E[s + (size_t)ns * j] = T[l + (size_t)nlag * (i + (size_t)nr * j)];
-            }
+        roger_form(&c, r, ns, D, E, Rd);
         goto done;
     }
-    /* Minimum state: start from rank-one approximations of Roger's lag matrices. */
-    for (int l = 0; l < nlag; l++) {
-        Rd[l] = r[l];
-        for (int j = 0; j < nc; j++)
-            for (int i = 0; i < nr; i++)
-                Ak[i + (size_t)nr * j] = T[l + (size_t)nlag * (i + (size_t)nr * j)];
-        int mn = nr < nc ? nr : nc;
-        lapack_int info = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'S', nr, nc, Ak, nr, S, U, nr, VT, mn, sup);
-        if (info != 0) {
-            rc = gfst_fail(err, GFST_ELAPACK, "Q", "dgesvd failed (info %d)", (int)info);
-            goto done;
-        }
-        double sq = sqrt(S[0]);
-        for (int i = 0; i < nr; i++)
-            D[i + (size_t)nr * l] = S[0] > 0.0 ? sq * U[i] : (i == l % nr ? 1.0 : 0.0);
-        for (int j = 0; j < nc; j++)
-            E[l + (size_t)ns * j] = S[0] > 0.0 ? sq * VT[(size_t)mn * j] : 0.0;
-    }
+    if ((rc = ms_start(&c, r, ns, D, E, Rd, err)) != GFST_OK)
+        goto done;
     double ynorm = 0.0;
     for (int q = 0; q < nk; q++)
         for (int j = 0; j < nc; j++)
@@ -571,55 +654,14 @@ gfst_status gfst_rfa_fit(int nr, int nc, int nk, const double *k, const double c
                 double w = weight(&c, i, j, q);
                 ynorm += w * w * (creal(y) * creal(y) + cimag(y) * cimag(y));
             }
-    int maxiter = o->maxiter > 0 ? o->maxiter : 200;
-    double tol = o->tol > 0.0 ? o->tol : 1e-10;
+    int maxiter = o->maxiter > 0 ? o->maxiter : RFA_MAXITER;
+    double tol = o->tol > 0.0 ? o->tol : RFA_TOL;
     double sse_prev = weighted_sse(&c, ns, A0, A1, A2, D, E, Rd);
     for (iters = 0; iters < maxiter && nlag > 0;) {
-        if (sse_prev <= 1e-28 * ynorm)
+        if (sse_prev <= RFA_EXACT_SSE * ynorm)
             break;
-        rcond = 1.0;
-        /* D step: row i of D shared by the elements (i, :). */
-        for (int i = 0; i < nr; i++) {
-            if (solve_shared(&c, 1, i, ns, D, E, cl, theta, &rcs) != GFST_OK) {
-                rc = gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
-                goto done;
-            }
-            rcond = fmin(rcond, rcs);
-            for (int l = 0; l < nlag; l++)
-                D[i + (size_t)nr * l] = theta[l];
-        }
-        /* E step: column j of E shared by the elements (:, j); then the quadratic part. */
-        for (int j = 0; j < nc; j++) {
-            if (solve_shared(&c, 0, j, ns, D, E, cl, theta, &rcs) != GFST_OK) {
-                rc = gfst_fail(err, GFST_ELAPACK, "Q", "a LAPACK least-squares solve failed");
-                goto done;
-            }
-            rcond = fmin(rcond, rcs);
-            for (int l = 0; l < nlag; l++)
-                E[l + (size_t)ns * j] = theta[l];
-            for (int i = 0; i < nr; i++) {
-                double a[3];
-                for (int l = 0; l < nlag; l++)
-                    cl[l] = D[i + (size_t)nr * l];
-                element_recover(&c, i, j, cl, theta, a);
-                store_a(nr, i, j, a, A0, A1, A2);
-            }
-        }
-        /* Balance the scale shared by column l of D and row l of E. */
-        for (int l = 0; l < nlag; l++) {
-            double dn = 0.0, en = 0.0;
-            for (int i = 0; i < nr; i++)
-                dn += D[i + (size_t)nr * l] * D[i + (size_t)nr * l];
-            for (int j = 0; j < nc; j++)
-                en += E[l + (size_t)ns * j] * E[l + (size_t)ns * j];
-            if (dn > 0.0 && en > 0.0) {
-                double f = pow(en / dn, 0.25);
-                for (int i = 0; i < nr; i++)
-                    D[i + (size_t)nr * l] *= f;
-                for (int j = 0; j < nc; j++)
-                    E[l + (size_t)ns * j] /= f;
-            }
-        }
+        if ((rc = ms_step(&c, ns, A0, A1, A2, D, E, &rcond, err)) != GFST_OK)
+            goto done;
         iters++;
         double sse = weighted_sse(&c, ns, A0, A1, A2, D, E, Rd);
         int stop = sse_prev - sse <= tol * sse_prev;
@@ -634,14 +676,6 @@ done:
         if (iters_out)
             *iters_out = iters;
     }
-    ctx_free(&c);
-    free(T);
-    free(Ak);
-    free(S);
-    free(U);
-    free(VT);
-    free(sup);
-    free(cl);
-    free(theta);
+    gfst_bump_close(&c.mem);
     return rc;
 }

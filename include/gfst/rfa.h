@@ -25,6 +25,10 @@ typedef struct gfst_rfa_opts {
     double tol;                /* relative change of the weighted error to stop (<= 0: 1e-10) */
 } gfst_rfa_opts;
 
+/* Fill o with the defaults: Roger's form, no constraints, unit weights, 200 iterations,
+ * tol 1e-10 (then set fields). */
+void gfst_rfa_opts_default(gfst_rfa_opts *o);
+
 /* GFST_OK if the nk reduced frequencies are finite, >= 0 and strictly increasing. */
 gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err);
 

@@ -44,7 +44,9 @@ static void test_roger_exact(void **state)
     double k[NK], A0[6], A1[6], A2[6], D[NR * NR * NL], E[NR * NL * NC], Rd[NR * NL], rc;
     double complex Q[NR * NC * NK], Qf[NR * NC * NK];
     table(k, Q);
-    gfst_rfa_opts o = {.method = GFST_RFA_ROGER};
+    gfst_rfa_opts o;
+    gfst_rfa_opts_default(&o);
+    o.method = GFST_RFA_ROGER;
     int it;
     assert_int_equal(gfst_rfa_fit(NR, NC, NK, k, Q, NL, Rt, &o, A0, A1, A2, D, E, Rd, &rc, &it, NULL), GFST_OK);
     int ns = gfst_rfa_nstates(GFST_RFA_ROGER, NR, NL);
@@ -66,7 +68,9 @@ static void test_ms_exact_and_constrained(void **state)
     double k[NK], A0[6], A1[6], A2[6], D[NR * NL], E[NL * NC], Rd[NL], rc;
     double complex Q[NR * NC * NK], Qf[NR * NC * NK];
     table(k, Q);
-    gfst_rfa_opts o = {.method = GFST_RFA_MS};
+    gfst_rfa_opts o;
+    gfst_rfa_opts_default(&o);
+    o.method = GFST_RFA_MS;
     assert_int_equal(gfst_rfa_fit(NR, NC, NK, k, Q, NL, Rt, &o, A0, A1, A2, D, E, Rd, &rc, NULL, NULL), GFST_OK);
     assert_int_equal(gfst_rfa_eval(NR, NC, NL, A0, A1, A2, D, E, Rd, NK, k, Qf, NULL), GFST_OK);
     assert_true(gfst_test_cmaxdiff(NR * NC * NK, Q, Qf) < 1e-9);
@@ -94,7 +98,9 @@ static void test_rfa_bad(void **state)
     double k[NK], A[6], D[6], E[6], Rd[6], rc;
     double complex Q[NR * NC * NK];
     table(k, Q);
-    gfst_rfa_opts o = {.method = GFST_RFA_MS};
+    gfst_rfa_opts o;
+    gfst_rfa_opts_default(&o);
+    o.method = GFST_RFA_MS;
     gfst_err e;
     double rbad[2] = {-0.2, 0.0};
     assert_int_equal(gfst_rfa_fit(NR, NC, NK, k, Q, 2, rbad, &o, A, A, A, D, E, Rd, &rc, NULL, &e), GFST_EARG);
