@@ -10,6 +10,7 @@
 #include <string.h>
 #ifdef _OPENMP
 #include <omp.h>
+#include "bump_internal.h"
 #include "nonnull_internal.h"
 #endif
 
@@ -314,43 +315,57 @@ typedef struct dlm_row {
 } dlm_row;
 
 typedef struct dlm_setup {
-    int nrow, maxns, maxnp, ni;
+    int nrow, maxns, maxnp, ni, nk;
+    size_t nboxref, nstore, nphase; /* sizes of boxes, store and phase */
     dlm_row *rows;
     int *boxes;
     double *store;
+    double *phase; /* the rows' per-call arrays (dlm_row.phase .. midz) */
+    double *kr;    /* nk: k / b */
+    gfst_bump mem; /* the one allocation behind them */
 } dlm_setup;
 
 static void setup_free(dlm_setup *s)
 {
-    free(s->rows);
-    free(s->boxes);
-    free(s->store);
+    gfst_bump_close(&s->mem);
 }
 
-static gfst_status setup_rows(const gfst_aero_mesh *m, int sym, int ni, dlm_setup *s, gfst_err *err)
+/* The setup's arrays, in one pass of the bump allocator (measure, then place). */
+static void setup_layout(dlm_setup *s, gfst_bump *b)
+{
+    s->rows = gfst_bump_take(b, (size_t)s->nrow, sizeof *s->rows);
+    s->boxes = gfst_bump_take(b, s->nboxref, sizeof *s->boxes);
+    s->store = gfst_bump_take(b, s->nstore, sizeof *s->store);
+    s->phase = gfst_bump_take(b, s->nphase, sizeof *s->phase);
+    s->kr = gfst_bump_take(b, (size_t)s->nk, sizeof *s->kr);
+}
+
+/* The rows of boxes (and their images) of the mesh, their geometry, and room for the
+ * per-call arrays of nk reduced frequencies (setup_phase). */
+static gfst_status setup_rows(const gfst_aero_mesh *m, int sym, int ni, int nk, dlm_setup *s,
+                              gfst_err *err)
 {
     memset(s, 0, sizeof *s);
     int nimg = sym ? 2 : 1, nrow = 0;
-    size_t nstore = 0, nboxref = 0;
     for (int p = 0; p < m->npanel; p++) {
         int ns = m->panel_nspan[p];
+        size_t rows = (size_t)m->panel_nchord[p] * nimg, np = ns + 1 + (size_t)ni * ns;
         nrow += m->panel_nchord[p] * nimg;
-        size_t per = (size_t)3 * (ns + 1 + (size_t)ni * ns) + 3 * (size_t)ns + 2 * (size_t)ns;
-        nstore += per * m->panel_nchord[p] * nimg;
-        nboxref += (size_t)ns * m->panel_nchord[p] * nimg;
+        s->nstore += (3 * np + 3 * (size_t)ns + 2 * (size_t)ns) * rows;
+        s->nboxref += (size_t)ns * rows;
+        s->nphase += ((2 * (size_t)nk + 3) * np + (ns + 1) + 5 * (size_t)ns) * rows;
         if (ns > s->maxns)
             s->maxns = ns;
     }
     s->nrow = nrow;
     s->ni = ni;
+    s->nk = nk;
     s->maxnp = s->maxns + 1 + ni * s->maxns;
-    s->rows = calloc(nrow, sizeof *s->rows);
-    s->boxes = malloc(nboxref * sizeof *s->boxes);
-    s->store = malloc(nstore * sizeof *s->store);
-    if (!s->rows || !s->boxes || !s->store) {
-        setup_free(s);
+    setup_layout(s, &s->mem);
+    if (gfst_bump_open(&s->mem) != 0)
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-    }
+    setup_layout(s, &s->mem);
+    memset(s->rows, 0, (size_t)nrow * sizeof *s->rows);
     const int n = m->nbox;
     int r = 0;
     double *st = s->store;
@@ -549,15 +564,10 @@ DLM_CLONES __attribute__((noinline)) static void row_quad(int ns, int ni, const 
     }
 }
 
-gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const double *k, double b,
-                         const gfst_dlm_opts *opts, double complex *D, gfst_err *err)
+/* The arguments of gfst_dlm_aic. */
+static gfst_status check_aic_args(const gfst_aero_mesh *m, double mach, int nk, const double *k,
+                                  double b, const gfst_dlm_opts *o, gfst_err *err)
 {
-    GFST_NONNULL(err, k, D);
-    gfst_dlm_opts o;
-    if (opts)
-        o = *opts;
-    else
-        gfst_dlm_opts_default(&o);
     if (!m || m->nbox < 1)
         return gfst_fail(err, GFST_ESIZE, "aero", "the mesh has no boxes");
     if (!(mach >= 0.0 && mach < 1.0))
@@ -569,50 +579,38 @@ gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const dou
     for (int j = 0; j < nk; j++)
         if (!(k[j] >= 0.0) || !isfinite(k[j]))
             return gfst_fail(err, GFST_EARG, "k", "k must be finite and >= 0 (k(%d) = %g)", j + 1, k[j]);
-    if (o.sym != 0 && o.sym != 1 && o.sym != -1)
+    if (o->sym != 0 && o->sym != 1 && o->sym != -1)
         return gfst_fail(err, GFST_EARG, "sym", "sym must be 0, 1 or -1");
-    if (o.scheme != GFST_DLM_QUARTIC && o.scheme != GFST_DLM_PARABOLIC)
-        return gfst_fail(err, GFST_EARG, "scheme", "unknown kernel scheme %d", o.scheme);
-    if (o.approx != GFST_DLM_DESMARAIS && o.approx != GFST_DLM_LASCHKA)
-        return gfst_fail(err, GFST_EARG, "approx", "unknown kernel-integral approximation %d", o.approx);
+    if (o->scheme != GFST_DLM_QUARTIC && o->scheme != GFST_DLM_PARABOLIC)
+        return gfst_fail(err, GFST_EARG, "scheme", "unknown kernel scheme %d", o->scheme);
+    if (o->approx != GFST_DLM_DESMARAIS && o->approx != GFST_DLM_LASCHKA)
+        return gfst_fail(err, GFST_EARG, "approx", "unknown kernel-integral approximation %d", o->approx);
     const int n = m->nbox;
-    if (o.sym != 0)
+    if (o->sym != 0)
         for (int i = 0; i < n; i++)
             if (m->ctrl[i + (size_t)n] < -1e-12 || m->edge_a[i + (size_t)n] < -1e-9 ||
                 m->edge_b[i + (size_t)n] < -1e-9)
                 return gfst_fail(err, GFST_EARG, "sym",
                                  "with symmetry all boxes must lie at y >= 0 (box %d does not)", i + 1);
-    const int ni = (o.scheme == GFST_DLM_QUARTIC) ? 3 : 1;
-    dlm_setup su;
-    int rc = setup_rows(m, o.sym, ni, &su, err);
-    if (rc)
-        return rc;
-    dlm_kconst kc;
-    dlm_kconst_init(&kc, mach, o.approx);
-    const double beta = sqrt(1.0 - mach * mach);
-    double *kr = malloc((size_t)nk * sizeof *kr);
-    if (!kr) {
-        setup_free(&su);
-        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-    }
+    return GFST_OK;
+}
+
+/* The rows' per-call arrays for the reduced frequencies k (kr = k / b): the sending
+ * points' phases cos, sin(kr x), the points as structure of arrays, the stretched edges,
+ * the line-integral factors.  Returns whether any k > 0. */
+static int setup_phase(dlm_setup *su, const double *k, double b, double beta)
+{
+    const int nk = su->nk;
     int any_k = 0;
     for (int j = 0; j < nk; j++) {
-        kr[j] = k[j] / b;
+        su->kr[j] = k[j] / b;
         any_k |= (k[j] > 0.0);
     }
-    size_t nphase = 0;
-    for (int r = 0; r < su.nrow; r++)
-        nphase += (size_t)(2 * nk + 3) * su.rows[r].np + (su.rows[r].ns + 1) + 5 * (size_t)su.rows[r].ns;
-    double *phase = malloc(nphase * sizeof *phase);
-    if (!phase) {
-        free(kr);
-        setup_free(&su);
-        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-    }
-    for (size_t r = 0, off = 0; r < (size_t)su.nrow; r++) {
-        dlm_row *row = &su.rows[r];
+    const double *kr = su->kr;
+    for (size_t r = 0, off = 0; r < (size_t)su->nrow; r++) {
+        dlm_row *row = &su->rows[r];
         const int np = row->np;
-        row->phase = phase + off;
+        row->phase = su->phase + off;
         row->px = row->phase + (size_t)2 * nk * np;
         row->py = row->px + np;
         row->pz = row->py + np;
@@ -644,8 +642,162 @@ gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const dou
         }
         off += (size_t)(2 * nk + 3) * np + (row->ns + 1) + 5 * (size_t)row->ns;
     }
+    return any_k;
+}
+
+/* What every receiver shares: the mesh, its rows, the kernel constants, the output. */
+typedef struct aic_ctx {
+    const gfst_aero_mesh *m;
+    const dlm_setup *su;
+    const dlm_kconst *kc;
+    int n, nk, ni, any_k;
+    double beta;
+    double complex *D;
+} aic_ctx;
+
+/* One thread's work arrays; leading dimensions ld, lds rounded up to whole cache lines. */
+typedef struct aic_ws {
+    int ld, lds;
+    double *buf;  /* 4 x ld x nk: the kernel increments at a row's sending points */
+    double *legw; /* 2 maxns + 1: row_steady's legs, then w0 */
+    double *gp;   /* DLM_BLOCK x (G_NF + DLM_MAXTERM): row_geom's */
+    double *rph;  /* 2 nk: the receiver's phases */
+    double *mom;  /* 16 x lds: row_moments, then V */
+    gfst_bump mem;
+} aic_ws;
+
+static void aic_ws_layout(aic_ws *w, const aic_ctx *c, gfst_bump *b)
+{
+    const dlm_setup *su = c->su;
+    w->ld = (su->maxnp + 7) & ~7;
+    w->lds = (su->maxns + 1 + 7) & ~7;
+    w->buf = gfst_bump_take(b, (size_t)w->ld * c->nk * 4, sizeof *w->buf);
+    w->legw = gfst_bump_take(b, (size_t)(2 * su->maxns + 1), sizeof *w->legw);
+    w->gp = gfst_bump_take(b, (size_t)DLM_BLOCK * (G_NF + DLM_MAXTERM), sizeof *w->gp);
+    w->rph = gfst_bump_take(b, (size_t)2 * c->nk, sizeof *w->rph);
+    w->mom = gfst_bump_take(b, (size_t)16 * w->lds, sizeof *w->mom);
+}
+
+/* The kernel increments of receiver P (dihedral cos, sin cgr, sgr) at every sending point
+ * of a row, for all k, into w->buf: geometry once per block of points, then every k. */
+static void row_kernels(const aic_ctx *c, const dlm_row *row, const double P[3], double cgr,
+                        double sgr, aic_ws *w)
+{
+    const int np = row->np, nk = c->nk, ld = w->ld;
+    const double *kr = c->su->kr;
+    /* e^{-i kr x0} = e^{-i kr x_r} e^{+i kr x_q}: the sender part is tabulated */
+    for (int j = 0; j < nk; j++) {
+        w->rph[2 * j] = cos(kr[j] * P[0]);
+        w->rph[2 * j + 1] = -sin(kr[j] * P[0]);
+    }
+    double *G = w->gp, *W = w->gp + (size_t)G_NF * DLM_BLOCK;
+    const double T1 = cgr * row->cg + sgr * row->sg;
+    /* blocks of points whose work arrays stay in L1 */
+    for (int q0 = 0; q0 < np; q0 += DLM_BLOCK) {
+        const int nb = np - q0 < DLM_BLOCK ? np - q0 : DLM_BLOCK;
+        double phmax = row_geom(c->kc, P, cgr, sgr, row->cg, row->sg, nb, row->px + q0,
+                                row->py + q0, row->pz + q0, DLM_BLOCK, G, W);
+        for (int j = 0; j < nk; j++) {
+            double *O = w->buf + (size_t)4 * ld * j + q0;
+            const double *sc = row->phase + (size_t)2 * j * np + q0, *ss = sc + np;
+            if (kr[j] == 0.0) {
+                for (int part = 0; part < 4; part++)
+                    memset(O + (size_t)part * ld, 0, (size_t)nb * sizeof *O);
+                continue;
+            }
+            row_eval(c->kc, kr[j], T1, w->rph[2 * j], w->rph[2 * j + 1], sc, ss, nb, DLM_BLOCK,
+                     G, W, ld, O);
+            if (kr[j] * phmax >= 1e5)
+                row_eval_far(c->kc, kr[j], T1, w->rph[2 * j], w->rph[2 * j + 1], sc, ss, nb,
+                             DLM_BLOCK, G, W, ld, O);
+        }
+    }
+}
+
+/* Closed-form line moments for the boxes of a row near the receiver (flagged by
+ * row_moments).  Returns -1, or the box whose side-edge line the receiver lies on. */
+static int row_near_moments(const dlm_row *row, int lds, double *mom)
+{
+    for (int s = 0; s < row->ns; s++) {
+        if (mom[11 * lds + s] == 0.0)
+            continue;
+        double Im[5], Jm[5];
+        const int planar = mom[10 * lds + s] != 0.0;
+        if (dlm_moments(mom[12 * lds + s], mom[13 * lds + s], planar, Im, Jm))
+            return row->box[s];
+        for (int q = 0; q < 5; q++) {
+            mom[q * lds + s] = Im[q];
+            mom[(5 + q) * lds + s] = planar ? 0.0 : Jm[q];
+        }
+    }
+    return -1;
+}
+
+/* Row i of every D(:, :, j): receiver i (control point, normal) against every row of
+ * sending boxes.  Returns -1, or the box whose side-edge line the receiver lies on. */
+static int aic_receiver(const aic_ctx *c, int i, aic_ws *w)
+{
+    const gfst_aero_mesh *m = c->m;
+    const dlm_setup *su = c->su;
+    const int n = c->n, nk = c->nk, ld = w->ld, lds = w->lds;
     const size_t nn = (size_t)n * n;
-    memset(D, 0, nn * nk * sizeof *D);
+    double complex *D = c->D;
+    const double P[3] = {m->ctrl[i], m->ctrl[i + (size_t)n], m->ctrl[i + (size_t)2 * n]};
+    const double Ps[3] = {P[0] / c->beta, P[1], P[2]};
+    const double nr[3] = {m->normal[i], m->normal[i + (size_t)n], m->normal[i + (size_t)2 * n]};
+    const double cgr = cos(m->dihedral[i]), sgr = sin(m->dihedral[i]);
+    for (int r = 0; r < su->nrow; r++) {
+        const dlm_row *row = &su->rows[r];
+        const int ns = row->ns;
+        const double fac = row->factor;
+        /* steady: horseshoes, the legs shared by neighbouring strips */
+        double *w0s = w->legw + su->maxns + 1;
+        row_steady(Ps, nr, ns, row->xs, row->py, row->pz, row->chord, w->legw, w0s);
+        if (!c->any_k) {
+            for (int s = 0; s < ns; s++) {
+                double complex *Dcol = &D[(size_t)n * row->box[s] + i];
+                for (int j = 0; j < nk; j++)
+                    Dcol[nn * j] += fac * w0s[s];
+            }
+            continue;
+        }
+        row_kernels(c, row, P, cgr, sgr, w);
+        row_moments(P[1], P[2], row->cg, row->sg, ns, row->midy, row->midz, row->ie, lds, w->mom);
+        int bad = row_near_moments(row, lds, w->mom);
+        if (bad >= 0)
+            return bad;
+        double *V = w->mom + (size_t)14 * lds;
+        for (int j = 0; j < nk; j++) {
+            row_quad(ns, c->ni, w->buf + (size_t)4 * ld * j, ld, w->mom, lds, row->cI, row->cJ, V);
+            for (int s = 0; s < ns; s++)
+                D[nn * j + (size_t)n * row->box[s] + i] += fac * CMPLX(w0s[s] + V[s], V[lds + s]);
+        }
+    }
+    return -1;
+}
+
+gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const double *k, double b,
+                         const gfst_dlm_opts *opts, double complex *D, gfst_err *err)
+{
+    GFST_NONNULL(err, k, D);
+    gfst_dlm_opts o;
+    if (opts)
+        o = *opts;
+    else
+        gfst_dlm_opts_default(&o);
+    int rc = check_aic_args(m, mach, nk, k, b, &o, err);
+    if (rc)
+        return rc;
+    const int n = m->nbox, ni = (o.scheme == GFST_DLM_QUARTIC) ? 3 : 1;
+    dlm_setup su;
+    if ((rc = setup_rows(m, o.sym, ni, nk, &su, err)))
+        return rc;
+    dlm_kconst kc;
+    dlm_kconst_init(&kc, mach, o.approx);
+    const double beta = sqrt(1.0 - mach * mach);
+    aic_ctx c = {.m = m, .su = &su, .kc = &kc, .n = n, .nk = nk, .ni = ni, .beta = beta, .D = D};
+    c.any_k = setup_phase(&su, k, b, beta);
+    memset(D, 0, (size_t)n * n * nk * sizeof *D);
     int bad = 0, bad_i = 0, bad_j = 0, nomem = 0;
     int nth = o.nthreads > 0 ? o.nthreads : 0;
 #ifdef _OPENMP
@@ -656,15 +808,13 @@ gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const dou
 #endif
 #pragma omp parallel num_threads(nth) if (nth > 1)
     {
-        /* per-thread work arrays; leading dimension ld rounded up to whole cache lines */
-        const int ld = (su.maxnp + 7) & ~7;
-        double *buf = malloc((size_t)ld * nk * 4 * sizeof *buf);
-        double *legw = malloc((size_t)(2 * su.maxns + 1) * sizeof *legw);   /* legs, then w0 */
-        double *gp = malloc((size_t)DLM_BLOCK * (G_NF + DLM_MAXTERM) * sizeof *gp);
-        double *rph = malloc((size_t)2 * nk * sizeof *rph);
-        const int lds = (su.maxns + 1 + 7) & ~7;
-        double *mom = malloc((size_t)16 * lds * sizeof *mom);      /* row_moments, then V */
-        if (!buf || !legw || !gp || !rph || !mom) {
+        aic_ws w;
+        memset(&w, 0, sizeof w);
+        aic_ws_layout(&w, &c, &w.mem);
+        int ok = gfst_bump_open(&w.mem) == 0;
+        if (ok)
+            aic_ws_layout(&w, &c, &w.mem);
+        else {
 #pragma omp atomic write
             nomem = 1;
         }
@@ -675,99 +825,20 @@ gfst_status gfst_dlm_aic(const gfst_aero_mesh *m, double mach, int nk, const dou
             int stop;
 #pragma omp atomic read
             stop = bad;
-            if (!buf || !legw || !gp || !rph || !mom || stop)
+            if (!ok || stop)
                 continue;
-            const double P[3] = {m->ctrl[i], m->ctrl[i + (size_t)n], m->ctrl[i + (size_t)2 * n]};
-            const double Ps[3] = {P[0] / beta, P[1], P[2]};
-            const double nr[3] = {m->normal[i], m->normal[i + (size_t)n], m->normal[i + (size_t)2 * n]};
-            const double cgr = cos(m->dihedral[i]), sgr = sin(m->dihedral[i]);
-            for (int r = 0; r < su.nrow; r++) {
-                const dlm_row *row = &su.rows[r];
-                const int ns = row->ns, np = row->np;
-                /* steady: horseshoes, the legs shared by neighbouring strips */
-                double *w0s = legw + su.maxns + 1;
-                row_steady(Ps, nr, ns, row->xs, row->py, row->pz, row->chord, legw, w0s);
-                /* kernel increments at every sending point of the row, all k */
-                if (any_k) {
-                    /* e^{-i kr x0} = e^{-i kr x_r} e^{+i kr x_q}: the sender part is tabulated */
-                    for (int j = 0; j < nk; j++) {
-                        rph[2 * j] = cos(kr[j] * P[0]);
-                        rph[2 * j + 1] = -sin(kr[j] * P[0]);
-                    }
-                    /* geometry of all points once, then every k: vectorised over the points */
-                    double *G = gp, *W = gp + (size_t)G_NF * DLM_BLOCK;
-                    const double T1 = cgr * row->cg + sgr * row->sg;
-                    /* blocks of points whose work arrays stay in L1; geometry once for all k */
-                    for (int q0 = 0; q0 < np; q0 += DLM_BLOCK) {
-                        const int nb = np - q0 < DLM_BLOCK ? np - q0 : DLM_BLOCK;
-                        double phmax = row_geom(&kc, P, cgr, sgr, row->cg, row->sg, nb, row->px + q0,
-                                                row->py + q0, row->pz + q0, DLM_BLOCK, G, W);
-                        for (int j = 0; j < nk; j++) {
-                            double *O = buf + (size_t)4 * ld * j + q0;
-                            const double *sc = row->phase + (size_t)2 * j * np + q0, *ss = sc + np;
-                            if (kr[j] == 0.0) {
-                                for (int part = 0; part < 4; part++)
-                                    memset(O + (size_t)part * ld, 0, (size_t)nb * sizeof *O);
-                                continue;
-                            }
-                            row_eval(&kc, kr[j], T1, rph[2 * j], rph[2 * j + 1], sc, ss, nb, DLM_BLOCK,
-                                     G, W, ld, O);
-                            if (kr[j] * phmax >= 1e5)
-                                row_eval_far(&kc, kr[j], T1, rph[2 * j], rph[2 * j + 1], sc, ss, nb,
-                                             DLM_BLOCK, G, W, ld, O);
-                        }
-                    }
-                }
-                const double fac = row->factor;
-                if (!any_k) {
-                    for (int s = 0; s < ns; s++) {
-                        double complex *Dcol = &D[(size_t)n * row->box[s] + i];
-                        for (int j = 0; j < nk; j++)
-                            Dcol[nn * j] += fac * w0s[s];
-                    }
-                    continue;
-                }
-                row_moments(P[1], P[2], row->cg, row->sg, ns, row->midy, row->midz, row->ie, lds, mom);
-                /* boxes near the receiver: closed-form moments */
-                int fail = 0;
-                for (int s = 0; s < ns && !fail; s++) {
-                    if (mom[11 * lds + s] == 0.0)
-                        continue;
-                    double Im[5], Jm[5];
-                    const int planar = mom[10 * lds + s] != 0.0;
-                    if (dlm_moments(mom[12 * lds + s], mom[13 * lds + s], planar, Im, Jm)) {
+            int j = aic_receiver(&c, i, &w);
+            if (j >= 0) {
 #pragma omp critical
-                        {
-                            bad = 1;
-                            bad_i = i;
-                            bad_j = row->box[s];
-                        }
-                        fail = 1;
-                        break;
-                    }
-                    for (int q = 0; q < 5; q++) {
-                        mom[q * lds + s] = Im[q];
-                        mom[(5 + q) * lds + s] = planar ? 0.0 : Jm[q];
-                    }
-                }
-                if (fail)
-                    break;
-                double *V = mom + (size_t)14 * lds;
-                for (int j = 0; j < nk; j++) {
-                    row_quad(ns, ni, buf + (size_t)4 * ld * j, ld, mom, lds, row->cI, row->cJ, V);
-                    for (int s = 0; s < ns; s++)
-                        D[nn * j + (size_t)n * row->box[s] + i] += fac * CMPLX(w0s[s] + V[s], V[lds + s]);
+                {
+                    bad = 1;
+                    bad_i = i;
+                    bad_j = j;
                 }
             }
         }
-        free(buf);
-        free(legw);
-        free(gp);
-        free(rph);
-        free(mom);
+        gfst_bump_close(&w.mem);
     }
-    free(kr);
-    free(phase);
     setup_free(&su);
     if (nomem)
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the AIC work space");
@@ -827,14 +898,15 @@ gfst_status gfst_dlm_forces(const gfst_aero_mesh *m, double mach, int nk, const 
         return gfst_fail(err, GFST_ESIZE, "Gz", "at least one shape is needed on each side");
     const int n = m->nbox;
     const size_t nn = (size_t)n * n;
-    double complex *D = malloc(nn * (size_t)nk * sizeof *D);
-    double complex *W = malloc((size_t)n * ncol * sizeof *W);
-    lapack_int *ipiv = malloc((size_t)n * sizeof *ipiv);
-    if (!D || !W || !ipiv) {
-        free(D);
-        free(W);
-        free(ipiv);
-        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for %d boxes", n);
+    double complex *D = NULL, *W = NULL;
+    lapack_int *ipiv = NULL;
+    gfst_bump mem = {0};
+    for (int pass = 0; pass < 2; pass++) { /* measure, then place */
+        D = gfst_bump_take(&mem, nn * (size_t)nk, sizeof *D);
+        W = gfst_bump_take(&mem, (size_t)n * ncol, sizeof *W);
+        ipiv = gfst_bump_take(&mem, (size_t)n, sizeof *ipiv);
+        if (pass == 0 && gfst_bump_open(&mem) != 0)
+            return gfst_fail(err, GFST_ENOMEM, "", "out of memory for %d boxes", n);
     }
     int rc = gfst_dlm_aic(m, mach, nk, k, b, opts, D, err);
     for (int j = 0; j < nk && rc == GFST_OK; j++) {
@@ -862,8 +934,6 @@ gfst_status gfst_dlm_forces(const gfst_aero_mesh *m, double mach, int nk, const 
                 Qj[r + (size_t)nrow * c] = acc;
             }
     }
-    free(D);
-    free(W);
-    free(ipiv);
+    gfst_bump_close(&mem);
     return rc;
 }
