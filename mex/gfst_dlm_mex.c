@@ -1,6 +1,7 @@
-/* [X, times] = gfst_dlm_mex(pd, sdiv, cdiv, mach, k, b, sym, scheme, approx, nthreads, what)
- * what 0: A = D^-1 (dCp = A w/V); 1: the AIC D (w/V = D dCp); 2: D then its LU
- * factorisation in place, returned as D's LU factors (for benchmarks).
+/* [X, times] = gfst_dlm_mex(pd, sdiv, cdiv, mach, k, b, opts)
+ * opts: the DLM options of gfst_mex_dlm.h and output: 0 (default): A = D^-1
+ * (dCp = A w/V); 1: the AIC D (w/V = D dCp); 2: D then its LU factorisation in place,
+ * returned as D's LU factors (for benchmarks).
  * times = [AIC build, factorisation or inversion] wall-clock seconds. */
 #include <string.h>
 #include <omp.h>
@@ -10,22 +11,17 @@
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_dlm";
-    gfst_mex_nargs(fn, nrhs, 11, 11, nlhs, 2);
+    gfst_mex_nargs(fn, nrhs, 7, 7, nlhs, 2);
     double mach = gfst_mex_scalar(fn, prhs[3], "mach");
     const double *k = gfst_mex_real(fn, prhs[4], "k", GFST_ANY, GFST_ANY);
     size_t nk = mxGetNumberOfElements(prhs[4]);
     double b = gfst_mex_scalar(fn, prhs[5], "b");
+    static const char *const names[] = {"sym", "scheme", "approx", "threads", "output", NULL};
     gfst_dlm_opts o;
-    gfst_dlm_opts_default(&o);
-    o.sym = (int)gfst_mex_scalar(fn, prhs[6], "sym");
-    o.scheme = (int)gfst_mex_scalar(fn, prhs[7], "scheme");
-    o.approx = (int)gfst_mex_scalar(fn, prhs[8], "approx");
-    o.nthreads = (int)gfst_mex_scalar(fn, prhs[9], "nthreads");
-    int what = (int)gfst_mex_scalar(fn, prhs[10], "what");
+    gfst_mex_dlm_opts(fn, prhs[6], names, &o);
+    int what = (int)gfst_mex_opt_int(fn, prhs[6], "output", 0, 0, 2);
     if (nk < 1 || !k)
         gfst_mex_error(fn, "gfst:badSize", "k must not be empty");
-    if (o.nthreads < 0 || o.nthreads > 64)
-        gfst_mex_error(fn, "gfst:badValue", "nthreads must lie in [0, 64]");
     gfst_aero_mesh m;
     gfst_mex_mesh(fn, prhs[0], prhs[1], prhs[2], &m);
     size_t n = (size_t)m.nbox;

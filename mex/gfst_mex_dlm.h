@@ -1,6 +1,7 @@
-/* Panel arguments shared by the DLM gateways: pd is npanel x 10,
+/* Arguments shared by the DLM gateways.  Panels: pd is npanel x 10,
  * [p1(1:3) c1 p4(1:3) c4 nspan nchord]; sdiv, cdiv are cell arrays (one entry per panel,
- * empty for uniform divisions). */
+ * empty for uniform divisions).  Options: a struct of any of the fields sym (-1, 0, 1),
+ * scheme, approx (the C codes), threads (0: all cores), read by field name. */
 #ifndef GFST_MEX_DLM_H
 #define GFST_MEX_DLM_H
 
@@ -56,6 +57,21 @@ static inline void gfst_mex_mesh(const char *fn, const mxArray *pd_a, const mxAr
         gfst_mex_raise(fn, &err);
     }
     mxFree(pa);
+}
+
+/* The DLM options of struct s (fields sym, scheme, approx, threads) over the defaults;
+ * names: every field the gateway accepts (NULL-terminated). */
+static inline void gfst_mex_dlm_opts(const char *fn, const mxArray *s, const char *const *names,
+                                     gfst_dlm_opts *o)
+{
+    gfst_dlm_opts_default(o);
+    gfst_mex_opts_known(fn, s, names);
+    o->sym = (int)gfst_mex_opt_int(fn, s, "sym", o->sym, -1, 1);
+    o->scheme = (int)gfst_mex_opt_int(fn, s, "scheme", o->scheme, GFST_DLM_QUARTIC,
+                                      GFST_DLM_PARABOLIC);
+    o->approx = (int)gfst_mex_opt_int(fn, s, "approx", o->approx, GFST_DLM_DESMARAIS,
+                                      GFST_DLM_LASCHKA);
+    o->nthreads = (int)gfst_mex_opt_int(fn, s, "threads", o->nthreads, 0, 64);
 }
 
 #endif

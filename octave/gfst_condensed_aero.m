@@ -81,7 +81,7 @@ function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, va
   end
   aero = gfst_validate_aero (fn, 'aero', aero);
   [io, rest] = interp_options (fn, varargin);
-  opt = gfst_dlm_options (fn, rest);
+  [opt, c] = gfst_dlm_opts_check (fn, gfst_opts (fn, gfst_dlm_opts_check ('defaults', 'spline'), rest));
   if isempty (io.interp)
     io.interp = opt.spline;
   elseif any (strcmpi ('spline', rest(1:2:end)))
@@ -104,8 +104,7 @@ function [Qem, res] = gfst_condensed_aero (aero, mach, k, b, xy_meas, xy_exc, va
   [Gm, Gmx, Ge] = gfst_cond_interp (fn, io, xy_meas, xy_exc, aero.control_points(:, 1:2), aero.load_points(:, 1:2));
   % Qem(:,:,j) = G_e' S D_j^-1 (G_m' + i k/b G_m), in C with an LU solve per k
   Qem = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
-                      mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, Gm, Gmx, Ge), ...
-                      k, opt.progress);
+                      mach, kk, b, c, Gm, Gmx, Ge), k, opt.progress);
   gfst_finite_out (fn, 'Qem', Qem);
   if nargout > 1
     res = gfst_aero_result ('make', Qem, k, b, mach);

@@ -39,7 +39,8 @@
 % @item 'approx'
 % 'desmarais' (default) or 'laschka' (11 terms, 1963)
 % @item 'threads'
-% OpenMP threads for the matrix build (0, default: all)
+% the number of OpenMP threads; 0 (default): as many as the machine has.
+% Here they share out the matrix build; the result does not depend on their number.
 % @item 'output'
 % 'dcp' (default): A as above; 'aic': the AIC D itself, @code{w / V = D * dCp};
 % 'lu': D's LU factors from LAPACK zgetrf (for timing; pivots are not returned)
@@ -74,10 +75,9 @@ function [A, info] = gfst_dlm (aero, mach, k, b, varargin)
   gfst_check (fn, 'k', k, 'real', 'finite', 'vector', 'nonempty', 'nonnegative');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   gfst_mem_check (fn, sprintf ('the AIC inverses (%d boxes squared x %d k)', aero.nbox, numel (k)), 16 * aero.nbox^2 * (numel (k) + 2));
-  opt = gfst_dlm_options (fn, varargin);
+  [opt, c] = gfst_dlm_opts_check (fn, gfst_opts (fn, gfst_dlm_opts_check ('defaults', 'output'), varargin));
   [A, t] = gfst_dlm_by_k (fn, @(kk) gfst_dlm_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
-                         mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, opt.output), ...
-                         k, opt.progress);
+                         mach, kk, b, c), k, opt.progress);
   info = struct ('t_aic', t(1), 't_solve', t(2));
   info = gfst_aero_result ('make', A, k, b, mach, info);
 end

@@ -48,7 +48,7 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
     fe = varargin{2*j};
     varargin(2*j-1:2*j) = [];
   end
-  opt = gfst_dlm_options (fn, varargin);
+  [opt, c] = gfst_dlm_opts_check (fn, gfst_opts (fn, gfst_dlm_opts_check ('defaults', 'spline'), varargin));
   aero = gfst_validate_aero (fn, 'aero', aero);
   if ~isempty (fe)
     fe = gfst_validate_fe (fn, 'fe', fe);
@@ -73,8 +73,7 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
     Wc = gfst_fe_interp (fe, Phi_struct, aero.control_points(:, 1:2));
     Wl = gfst_fe_interp (fe, Phi_struct, aero.load_points(:, 1:2));
     Q = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
-                      mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, ...
-                      Wc(1:3:end, :), Wc(2:3:end, :), Wl(1:3:end, :)), k, opt.progress);
+                      mach, kk, b, c, Wc(1:3:end, :), Wc(2:3:end, :), Wl(1:3:end, :)), k, opt.progress);
     gfst_finite_out (fn, 'Q', Q);
     if nargout > 1
       res = gfst_aero_result ('make', Q, k, b, mach);
@@ -90,8 +89,7 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
   end
   % Q(:,:,j) = (Gzl Phi)' S D_j^-1 (Gxc + i k/b Gzc) Phi, in C with an LU solve per k
   Q = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
-                    mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, ...
-                    Gzc * Phi_struct, Gxc * Phi_struct, Gzl * Phi_struct), k, opt.progress);
+                    mach, kk, b, c, Gzc * Phi_struct, Gxc * Phi_struct, Gzl * Phi_struct), k, opt.progress);
   gfst_finite_out (fn, 'Q', Q);
   if nargout > 1
     res = gfst_aero_result ('make', Q, k, b, mach);

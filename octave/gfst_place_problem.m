@@ -204,10 +204,10 @@ function prob = gfst_place_problem (fe, mdl, aero, cand, varargin)
       o.b = 0.5 * sum (aero.area) / span_of (aero);
     end
     gfst_check (fn, 'b', o.b, 'real', 'finite', 'scalar', 'positive');
-    d = gfst_dlm_options (fn, {'sym', o.sym});
+    [~, d] = gfst_dlm_opts_check (fn, gfst_opts (fn, gfst_dlm_opts_check ('defaults'), {'sym', o.sym}));
     [Bz, Bx] = gfst_place_basis_mex (code, cand, xy_cp);
     Bl = gfst_place_basis_mex (code, cand, xy_lp);
-    a = {aero.panel_data, aero.span_div, aero.chord_div, o.mach, o.k(:)', o.b, d.sym, 0, 0, 0};
+    a = {aero.panel_data, aero.span_div, aero.chord_div, o.mach, o.k(:)', o.b, d};
     g.k = o.k(:)';
     g.b = o.b;
     g.mach = o.mach;
