@@ -1,8 +1,8 @@
 function s = gfst_validate_fit (fn, argname, s)
 % s = gfst_validate_fit (fn, argname, s): raise a gfst: error naming ARGNAME.field of
 % function FN unless S is a transfer-function fit as gfst_tf_fit returns it: fields
-% poles (order x 1), residues (no x ni x order) and D (no x ni), finite; its summary
-% fields (band, rms, max_err, iterations, order, stable, converged, proper), when
+% poles (order x 1), residues (ny x nu x order) and D (ny x nu), finite; its summary
+% fields (band, rms, max_err, iterations, normal_steps, order, stable, converged, proper), when
 % present, finite.  Returns S with D full and its state space A, B, C recomputed from
 % the poles and residues (never trusted stale).
   if ~(isstruct (s) && isscalar (s))
@@ -18,18 +18,18 @@ function s = gfst_validate_fit (fn, argname, s)
   end
   s.D = full (double (s.D));
   if ~isreal (s.D) || ndims (s.D) > 2 || isempty (s.D)
-    error ('gfst:badValue', '%s: %s.D must be a real no x ni matrix', fn, argname);
+    error ('gfst:badValue', '%s: %s.D must be a real ny x nu matrix', fn, argname);
   end
   n = numel (s.poles);
   if ~isvector (s.poles) && n > 0
     error ('gfst:badValue', '%s: %s.poles must be a vector', fn, argname);
   end
-  [no, ni] = size (s.D);
-  if numel (s.residues) ~= no * ni * n || size (s.residues, 1) ~= no || size (s.residues, 2) ~= ni
+  [ny, nu] = size (s.D);
+  if numel (s.residues) ~= ny * nu * n || size (s.residues, 1) ~= ny || size (s.residues, 2) ~= nu
     error ('gfst:badValue', '%s: %s.residues must be %d x %d x %d (outputs x inputs x poles)', ...
-           fn, argname, no, ni, n);
+           fn, argname, ny, nu, n);
   end
-  for f = {'band', 'rms', 'max_err', 'iterations', 'order', 'stable', 'converged'}
+  for f = {'band', 'rms', 'max_err', 'iterations', 'normal_steps', 'order', 'stable', 'converged'}
     if isfield (s, f{1}) && ~((isnumeric (s.(f{1})) || islogical (s.(f{1}))) && ...
                               ~isempty (s.(f{1})) && all (isfinite (double (s.(f{1})(:)))))
       error ('gfst:badValue', '%s: %s.%s must be numeric and finite (make the fit with gfst_tf_fit)', ...
