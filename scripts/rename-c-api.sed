@@ -17,3 +17,12 @@ s/\bgfst_aero_mesh_free\b/gfst_dlm_mesh_free/g
 s/\bgfst_dlm_default_opts\b/gfst_dlm_opts_default/g
 s/\bgfst_welch_nseg\b/gfst_frf_welch_nseg/g
 s/\bgfst_welch_spectra\b/gfst_frf_welch_spectra/g
+# issue 22 (ctrl.h): the fit's counts also changed order, (no, ni, ...) -> (nu, ny, ...):
+# swap the first two arguments of gfst_ctrl_tf_fit, _tf_eval and _tf_ss by hand
+s/\bgfst_tf_fit\b/gfst_ctrl_tf_fit/g
+s/\bgfst_tf_eval\b/gfst_ctrl_tf_eval/g
+s/\bgfst_tf_ss\b/gfst_ctrl_tf_ss/g
+s/\bgfst_tf_opts_default\b/gfst_ctrl_tf_opts_default/g
+s/\bgfst_tf_opts\b/gfst_ctrl_tf_opts/g
+s/\bgfst_tf_stats\b/gfst_ctrl_tf_stats/g
+s/\bgfst_ss_inverse\b/gfst_ctrl_ss_inverse/g

@@ -22,6 +22,12 @@
 /* GFST_CTRL_SIGMA_AUTO gives up the normal route after this many failures in a row */
 #define VF_NORMAL_TRIES 2
 
+/* starting poles -w/VF_START_Q +- i w (Gustavsen and Semlyen 1999: damping 1 %) */
+#define VF_START_Q 100.0
+
+/* gfst_ctrl_ss_inverse refuses a feedthrough D with a reciprocal condition below this */
+#define SS_INVERSE_RCOND 1e-12
+
 /* the per-entry QRs of r22_common: blocks of this many columns (measured fastest for
  * these narrow blocks, ahead of the recursive dgeqrt3) */
 #define VF_QR_BLOCK 4
@@ -178,8 +184,8 @@ static void start_poles(int N, double wmin, double wmax, double complex *p)
         p[n++] = -0.5 * (wmin + wmax);
     for (int i = 0; i < np; i++) {
         double w = wmin + (wmax - wmin) * (i + 0.5) / np;
-        p[n++] = -w / 100.0 + I * w;
-        p[n++] = -w / 100.0 - I * w;
+        p[n++] = -w / VF_START_Q + I * w;
+        p[n++] = -w / VF_START_Q - I * w;
     }
 }
 
@@ -920,7 +926,7 @@ gfst_status gfst_ctrl_ss_inverse(int nx, int n, const double *A, const double *B
     lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, Di, n, ipiv);
     if (info == 0 && anorm > 0.0)
         LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', n, Di, n, anorm, &rcond);
-    if (info != 0 || !(rcond >= 1e-12)) {
+    if (info != 0 || !(rcond >= SS_INVERSE_RCOND)) {
         free(ipiv);
         return gfst_fail(err, GFST_ESINGULAR, "D",
                          "the feedthrough D is singular (rcond %.3g): the system has no proper "
