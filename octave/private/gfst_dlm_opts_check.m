@@ -62,3 +62,33 @@ function [name, code] = pick (fn, what, val, names, codes)
   name = names{j};
   code = codes(j);
 end
+
+%!test
+%! % names and codes give the same C options; the defaults are the C library's
+%! d = gfst_dlm_opts_check ('defaults', 'output', 'spline');
+%! [o, c] = gfst_dlm_opts_check ('f', d);
+%! assert (c, struct ('sym', 0, 'scheme', 0, 'approx', 0, 'threads', 0, 'output', 0));
+%! assert ({o.sym, o.spline, o.output}, {'none', 'ips', 'dcp'});
+%! d.sym = 'Antisymmetric'; d.scheme = 1; d.approx = 'laschka'; d.output = 'lu'; d.threads = 2;
+%! [o, c] = gfst_dlm_opts_check ('f', d);
+%! assert ([c.sym c.scheme c.approx c.output c.threads], [-1 1 1 2 2]);
+%! assert ({o.sym, o.scheme, o.approx}, {'antisymmetric', 'parabolic', 'laschka'});
+%! d.progress = true;
+%! o = gfst_dlm_opts_check ('f', d);
+%! assert (o.progress, true);
+
+%!test
+%! % the DLM gateways read the options struct by field name and refuse unknown fields
+%! p = [0 0 0 1 0 1 0 1 2 2];
+%! A0 = gfst_dlm_mex (p, {}, {}, 0, 0.5, 1, struct ());
+%! A1 = gfst_dlm_mex (p, {}, {}, 0, 0.5, 1, struct ('sym', 0, 'threads', 1, 'output', 0));
+%! assert (A1, A0, 0);
+%! D = gfst_dlm_mex (p, {}, {}, 0, 0.5, 1, struct ('output', 1));
+%! assert (inv (D), A0, 1e-12 * norm (A0, 1));
+%! fail ('gfst_dlm_mex (p, {}, {}, 0, 0.5, 1, struct (''symm'', 1))', 'unknown option ''symm''');
+%! fail ('gfst_dlm_forces_mex (p, {}, {}, 0, 0.5, 1, struct (''output'', 1), ones (4, 1), zeros (4, 1), ones (4, 1))', 'unknown option ''output''');
+
+%!error <sym must be one of: none, symmetric, antisymmetric> gfst_dlm_opts_check ('f', setfield (gfst_dlm_opts_check ('defaults'), 'sym', 'left'))
+%!error <scheme must be one of> gfst_dlm_opts_check ('f', setfield (gfst_dlm_opts_check ('defaults'), 'scheme', 2))
+%!error <spline must be> gfst_dlm_opts_check ('f', setfield (gfst_dlm_opts_check ('defaults', 'spline'), 'spline', 'x'))
+%!error <threads must> gfst_dlm_opts_check ('f', setfield (gfst_dlm_opts_check ('defaults'), 'threads', -1))

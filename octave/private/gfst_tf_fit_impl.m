@@ -129,3 +129,18 @@ function W = weights (fn, w, Hb, sel, szH)
   W = double (W);
 end
 
+
+%!test
+%! % the gateway reads the fit's options struct by field name: an empty struct is the C
+%! % defaults, fields in any order, an unknown field refused
+%! f = linspace (1, 20, 60)';
+%! H = reshape (1 ./ (2i*pi*f - (-2 + 2i*pi*8)) + 1 ./ (2i*pi*f - (-2 - 2i*pi*8)) + 0.5, 1, 1, []);
+%! [p0, r0, d0, s0] = gfst_ctrl_mex ('fit', 'f', f, H, [], 2, [], struct ());
+%! [p1, r1, d1, s1] = gfst_ctrl_mex ('fit', 'f', f, H, [], 2, [], ...
+%!                                   struct ('tol', 1e-10, 'sigma', 'auto', 'maxiter', 30, 'threads', 0));
+%! assert (isequal (p0, p1) && isequal (r0, r1) && isequal (d0, d1));
+%! assert (sort (p0), sort ([-2 + 2i*pi*8; -2 - 2i*pi*8]), 1e-8);
+%! [~, ~, ~, s2] = gfst_ctrl_mex ('fit', 'f', f, H, [], 2, [], struct ('maxiter', 2, 'tol', 0, 'sigma', 'qr'));
+%! assert (s2(3:5), [2 0 0]);
+%! fail ('gfst_ctrl_mex (''fit'', ''f'', f, H, [], 2, [], struct (''iterations'', 2))', 'unknown option ''iterations''');
+%! fail ('gfst_ctrl_mex (''fit'', ''f'', f, H, [], 2, [], struct (''sigma'', ''lu''))', 'sigma must be');
