@@ -297,6 +297,10 @@ void gfst_mex_progress(void *ctx, int done, int total)
 {
     (void)total;
     mxArray *in[2] = {(mxArray *)ctx, mxCreateDoubleScalar(done)};
-    mexCallMATLAB(0, NULL, 2, in, "feval");
+    /* trapped: an error in the progress display must not jump out of the C call, which
+     * would leak its workspace; the display is cosmetic, so the error is dropped */
+    mxArray *err = mexCallMATLABWithTrap(0, NULL, 2, in, "feval");
+    if (err)
+        mxDestroyArray(err);
     mxDestroyArray(in[1]);
 }

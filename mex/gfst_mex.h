@@ -84,7 +84,8 @@ void *gfst_mex_alloc(const char *fn, size_t bytes);
  * the rest. */
 void gfst_mex_outputs(int nlhs, mxArray *plhs[], mxArray **out, int n);
 
-/* A gfst_progress_fn for the C library: feval(ctx, done), ctx a function handle. */
+/* A gfst_progress_fn for the C library: feval(ctx, done), ctx a function handle; an error
+ * in it is trapped and dropped (it must not jump out of the C call). */
 void gfst_mex_progress(void *ctx, int done, int total);
 
 #endif
