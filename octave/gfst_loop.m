@@ -44,10 +44,12 @@
 % the polynomial through the last three samples at their centre: a pure delay of
 % one sample, magnitude errors sin(wT)/(wT) and (sin(wT/2)/(wT/2))^2, T = 1/fs) or
 % @code{'acceleration'} (zddot measured; z and zdot by drift-free integration,
-% Y/(s + wh)^2 and s Y/(s + wh)^2 by the zero-order hold: half a sample late and
-% a phase lead of 2 atan(wh/w), e.g. 0.46 deg at 50 Hz for the default corner;
-% each static aerodynamic stiffness ratio lambda in (0, 1) then gives a slow
-% real root near wh sqrt(lambda)/(1 - sqrt(lambda)), a drift of the loop);
+% H(s) Y/s^2 with the phase-corrected high-pass H = s^2 (s + 3 wh)/(s + wh)^3:
+% in the band a magnitude error 3 (wh/w)^2 and a phase error 8 (wh/w)^3 rad,
+% 1.2e-5 and 4e-6 deg at 50 Hz for the default corner, where the plain
+% s^2/(s + wh)^2 leads by 2 atan(wh/w), 0.23 deg, worth -0.57 % in flutter speed
+% on the plate of gfst_table4; uncompensated, by the zero-order hold: the smooth
+% part of zddot half a sample late);
 % @code{'sensor_noise'} the standard deviation of white noise on each measured
 % signal, held over a sample [0]; @code{'sensor_bandwidth'} the corner of the
 % sensors' Butterworth low-pass, Hz [Inf: none], of order @code{'sensor_order'}
@@ -59,22 +61,38 @@
 % @code{'delay'} and the sensor low-pass), or a delay in seconds (e.g. one measured
 % by @code{gfst_loop_delay (loop, V, band)}).  The measured signals are predicted
 % by that delay: the estimators evaluate the polynomial through the last five
-% samples of z (ideal and displacement sensors) or the last four of the integrated
-% z and zdot (acceleration) at t + tau (Horiuchi's polynomial extrapolation; exact
-% for polynomials of that order, error O((wT)^4) for a sine), and the force path's
-% own states (RFA lags, controller) take the first-order hold of their predicted
-% input (a held input reaches them half a sample late).  Prediction was chosen over
-% a phase lead fitted into the controller because it needs no band, works for the
-% ideal and open loops alike and becomes exact as fs grows.  The compensated
-% estimators' error at 50 Hz (against the signal tau later): zdot 0.3 % and zddot
-% 2.4 % at 2 kHz, 0.01 % and 0.15 % at 5 kHz (displacement); the acceleration
-% integration adds its high-pass lead (0.23 deg at 50 Hz, 1.1 deg at 10 Hz for
-% 0.1 Hz).  A sensor low-pass well below fs/2 makes the prediction longer and can
-% destabilise a mode near it (2 kHz with a 400 Hz low-pass: a 300 Hz root).  Measured on the
-% plate of gfst_table4: displacement sensors, compensated, flutter within 0.02 %
-% in speed and 0.06 % in frequency of the continuous ideal loop at 2 and 5 kHz
-% (uncompensated +4.6 % and +10 %).  The real-time step runs the same system
-% (@code{gfst_rt_run}).
+% samples of z at t + tau (Horiuchi's polynomial extrapolation; exact for
+% polynomials of order 4, error O((wT)^5) for a sine), and the force path's own
+% states (RFA lags, controller) take the first-order hold of their predicted input
+% (a held input reaches them half a sample late).  Prediction was chosen over a
+% phase lead fitted into the controller because it needs no band, works for the
+% ideal and open loops alike and becomes exact as fs grows.  Estimators' error at
+% 50 Hz against the signal tau later: zdot 0.3 % and zddot 2.4 % at 2 kHz, 0.01 %
+% and 0.15 % at 5 kHz.
+% Compensated acceleration sensors: a sampled zddot holds the structure's smooth
+% response plus the steps of the held voltages, F u_c, and no rule integrating the
+% samples alone is exact for both (the zero-order hold with a prediction T/2
+% longer left a mode-dependent lag of 0.3-0.9 T: +2.5 % in flutter speed at
+% 5 kHz); so the estimator subtracts F u_c (u_c its own output), integrates the
+% rest by the first-order hold and F u_c by the zero-order hold, both exact, and
+% predicts the integrated z as a displacement measurement.
+% @code{'sensor_feedthrough'}: F, the step of zddot at the sensors per unit
+% voltage step (sensors x shakers: the accelerance's direct term, as the
+% high-frequency mass line of a ground-test FRF gives it), true [default] (the
+% loop's own: Phi_m Mq^-1 Phi_e' for the ideal loop, the SSCS's with shakers, the
+% design's with @code{'plant'}), false (none) or a matrix.
+% Valid range of the compensation: the structure's highest mode below fs/10
+% (there the prediction's error on z is under 20 %; at fs/5.4 it is 410 % and the
+% loop goes unstable in that mode at any speed): beyond it @code{gfst_loop} warns
+% @code{gfst:compensationRange}.  A sensor low-pass well below fs/2 makes the
+% prediction longer and can destabilise a mode near it (2 kHz with a 400 Hz
+% low-pass: a 300 Hz root).  Measured on the plate of gfst_table4 (highest mode
+% 187 Hz), compensated, against the continuous ideal loop in flutter speed and
+% frequency: displacement sensors +0.015 / +0.054 % at 2 kHz, -0.010 / +0.020 % at
+% 5 kHz (uncompensated +4.6 and +10.1 %); acceleration sensors +0.14 / +0.09 % at
+% 2 kHz, +0.010 / +0.025 % at 5 kHz (uncompensated +5.2 and +10.5 %); at 1 kHz
+% (beyond the range) unstable.  The real-time step runs the same system
+% (@code{gfst_rt_run}; designed in C by @code{gfst_rt_create}, include/gfst/rt.h).
 %
 % @var{loop} keeps these (fields @code{sys}, @code{meas}, @code{Phi_m},
 % @code{rfa}, @code{ctrl}, @code{mode}, and the options); the diagram at a speed
@@ -117,7 +135,8 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
   o = gfst_opts (fn, struct ('b', 1, 'rho', 1.225, 'noise', 1, 'seed', 0, 'delay', 0, 'dt', 1e-4, ...
                              'tf', 2, 'fs', 0, 'compute_delay', true, 'sensors', 'ideal', ...
                              'sensor_noise', 0, 'sensor_bandwidth', Inf, 'sensor_order', 2, ...
-                             'sensor_highpass', 0.1, 'compensate', false, 'plant', [], 'plant_meas', []), varargin);
+                             'sensor_highpass', 0.1, 'compensate', false, 'sensor_feedthrough', true, ...
+                             'plant', [], 'plant_meas', []), varargin);
   if ~isempty (o.plant)
     loop = with_plant (fn, loop, o.plant, o.plant_meas);
   elseif ~isempty (o.plant_meas)
@@ -140,6 +159,16 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
   loop.compute_delay = logical (v);
   loop = gfst_loop_sensor_opts (fn, loop, o);
   loop = gfst_validate_loop (fn, 'loop', loop);
+  if loop.fs > 0 && loop.compensate ~= 0
+    % the prediction's valid range: the highest mode below fs/10 (there its error on z
+    % is < 20 %; at fs/5.4 it is 410 % and the loop goes unstable in that mode)
+    fmax = sqrt (max (real (eig (loop.sys.Kq, loop.sys.Mq)))) / (2 * pi);
+    if fmax > loop.fs / 10
+      warning ('gfst:compensationRange', ...
+               '%s: compensate: the structure''s highest mode (%.4g Hz) is above fs/10 (%.4g Hz): the prediction over the loop delay amplifies it and can destabilise the loop; raise fs to at least %.4g Hz', ...
+               fn, fmax, loop.fs / 10, 10 * fmax);
+    end
+  end
   if loop.fs > 0
     r = 1 / (loop.fs * loop.dt);
     if abs (r - round (r)) > 1e-9 * r || round (r) < 1

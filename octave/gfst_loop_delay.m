@@ -55,6 +55,7 @@ function [tau, info] = gfst_loop_delay (loop, V, band)
   % hold: gfst_loop_sensed) but predicting by nothing: the delay measured is the
   % rig's, the one the prediction must remove
   loop.compensate = realmin;
+  loop.sensor_feedthrough(:) = 0;   % the drive's zddot has no held-voltage steps
   n = numel (loop.sys.m);
   c = eye (n);
   if strcmp (loop.mode, 'ctrl')

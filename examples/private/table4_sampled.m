@@ -11,15 +11,17 @@ function t = table4_sampled (sys, meas, rfa, opts, rates, ref, Vb)
 % Flutter of a sampled loop here: the zero of the largest real part of its roots
 % between 5 Hz and 0.45 fs (gfst_loop_eig: the loop discretised exactly).  Roots
 % outside that band are printed when unstable at the flutter speed: the
-% acceleration-sensed loops have a slow drift root (the high-pass of their
-% integration against the aerodynamic stiffness, gfst_loop), and a too-low fs can
-% put one near fs/2.
+% uncompensated acceleration-sensed loops have unstable slow real roots.  A row
+% unstable at both ends of the bracket prints its largest root at the lower end.
+% Compensation beyond its valid range (the highest mode above fs/10, gfst_loop's
+% warning gfst:compensationRange) is marked so.
   t0 = tic;
   kinds = {'ideal', 'displacement', 'acceleration'};
   fprintf ('\nForce path sampled at fs (zero-order hold, one-sample compute delay), ideal loop; eig:\n');
   fprintf ('%8s %-13s %-10s %9s %17s %18s  %s\n', 'fs (kHz)', 'sensors', 'compensate', 'tau (ms)', ...
            'V, f', 'vs continuous', 'roots outside 5 Hz - 0.45 fs');
   w = warning ('off', 'gfst:noSignChange');
+  fmax = sqrt (max (real (eig (sys.Kq, sys.Mq)))) / (2 * pi);   % the highest mode
   names = {'no', 'known', 'measured'};
   for fs = rates
     rows = cell (3, 3);
@@ -46,6 +48,13 @@ function t = table4_sampled (sys, meas, rfa, opts, rates, ref, Vb)
         if other > 0
           note = sprintf ('unstable: %+.3g 1/s', other);
         end
+        if isnan (r.Vf) && all (r.growth > 0)
+          [~, ~, ~, gw] = growth (lc, Vb(1), [5 0.45 * fs]);
+          note = sprintf ('at %g m/s: %+.3g 1/s at %.0f Hz', Vb(1), gw(1), gw(2));
+        end
+        if j > 1 && fmax > fs / 10
+          note = [note, sprintf(' (beyond the valid range: mode %.0f Hz > fs/10)', fmax)];
+        end
         rows{i, j} = sprintf ('%8g %-13s %-10s %9.4f %s  %s', fs / 1e3, kinds{i}, names{j}, 1e3 * tau, ...
                               table4_vf (r, ref), note);
       end
@@ -68,12 +77,15 @@ function [r, other] = flutter (loop, Vb, band)
   [~, r.ff, other] = growth (loop, r.Vf, band);
 end
 
-function [g, f, other] = growth (loop, V, band)
+function [g, f, other, top] = growth (loop, V, band)
   lam = gfst_loop_eig (loop, V);
+  lam = lam(~isnan (lam));
   fr = abs (imag (lam)) / (2 * pi);
   in = fr > band(1) & fr < band(2);
   [g, i] = max (real (lam(in)));
   fin = fr(in);
   f = fin(i);
   other = max (real (lam(~in)));
+  [~, j] = max (real (lam));
+  top = [real(lam(j)), fr(j)];   % the largest root: growth, frequency
 end

@@ -5,6 +5,8 @@ function sd = gfst_loop_sensed (loop, sd, fp)
 % system of the same input; SD itself for ideal sensors without compensation.
 % FP (fields rfa, V, b, rho, ctrl) is the continuous force path SD was made from.
 %
+% The sensing's feedthrough inputs w = F u_c (F = loop.sensor_feedthrough, u_c the
+% path's held output, sd.C x with the compute delay) close inside the path.
 % Compensated, the path's own states (RFA lags, controller) are also given the
 % first-order hold of their predicted input: x[k+1] = Phi x + G0 u + G1 udot with
 % G0 = int_0^T e^(A(T-s)) B ds (the ZOH matrix of SD), G1 = int_0^T e^(A(T-s)) B s ds
@@ -26,11 +28,18 @@ function sd = gfst_loop_sensed (loop, sd, fp)
     shift = [zeros(2 * nm, nm), eye(2 * nm); zeros(nm, 3 * nm)];   % u -> udot, zddot' = 0
     B(1:n0, :) = B(1:n0, :) + G1 * shift;
   end
-  ns = size (S.A, 1);
-  sd.A = [S.A, zeros(ns, nf); B * S.C, sd.A];
-  sd.B = [S.B; B * S.D];
-  sd.C = [sd.D * S.C, sd.C];
-  sd.D = sd.D * S.D;
+  nz = size (S.C, 1);
+  F = zeros (nz / 3, ne);
+  if isfield (loop, 'sensor_feedthrough')
+    F = loop.sensor_feedthrough;
+  end
+  Bz = S.B(:, 1:nz);  Dz = S.D(:, 1:nz);
+  Bw = S.B(:, nz+1:end) * F * sd.C;   % w[k] = F u_c[k] = F sd.C x[k] (sd.D = 0)
+  Dw = S.D(:, nz+1:end) * F * sd.C;
+  sd.A = [S.A, Bw; B * S.C, sd.A + B * Dw];
+  sd.B = [Bz; B * Dz];
+  sd.C = [sd.D * S.C, sd.C + sd.D * Dw];
+  sd.D = sd.D * Dz;
 end
 
 function y = needs_sensing (loop)

@@ -1,7 +1,8 @@
 function loop = gfst_loop_sensor_opts (fn, loop, o, pre)
 % loop = gfst_loop_sensor_opts (fn, loop, o, pre): check gfst_loop's sensor and
 % compensation options in O and store them in LOOP (fields sensors, sensor_noise,
-% sensor_bandwidth, sensor_order, sensor_highpass, compensate); PRE ('' or 'loop.')
+% sensor_bandwidth, sensor_order, sensor_highpass, compensate, sensor_feedthrough:
+% true becomes the loop's own, gfst_loop_feedthrough); PRE ('' or 'loop.')
 % prefixes the names in the messages.  With O empty, LOOP's own fields are checked
 % (those missing take their defaults).
   if nargin < 4
@@ -9,7 +10,7 @@ function loop = gfst_loop_sensor_opts (fn, loop, o, pre)
   end
   if isempty (o)
     o = struct ('sensors', 'ideal', 'sensor_noise', 0, 'sensor_bandwidth', Inf, 'sensor_order', 2, ...
-                'sensor_highpass', 0.1, 'compensate', false);
+                'sensor_highpass', 0.1, 'compensate', false, 'sensor_feedthrough', true);
     for f = fieldnames (o)'
       if isfield (loop, f{1})
         o.(f{1}) = loop.(f{1});
@@ -43,6 +44,19 @@ function loop = gfst_loop_sensor_opts (fn, loop, o, pre)
   if ~isinf (o.sensor_bandwidth) && loop.fs > 0 && o.sensor_bandwidth >= loop.fs / 2
     error ('gfst:badValue', '%s: %ssensor_bandwidth (%g Hz) must be below fs/2 (%g Hz)', fn, pre, o.sensor_bandwidth, loop.fs / 2);
   end
+  F = o.sensor_feedthrough;
+  nm = size (loop.Phi_m, 1);
+  ne = numel (loop.sys.m);
+  if (islogical (F) || isnumeric (F)) && isscalar (F) && any (F == [0 1]) && ~(isnumeric (F) && nm * ne == 1)
+    if F
+      F = gfst_loop_feedthrough (loop);
+    else
+      F = zeros (nm, ne);
+    end
+  elseif ~(isnumeric (F) && isreal (F) && isequal (size (F), [nm ne]) && all (isfinite (F(:))))
+    error ('gfst:badValue', '%s: %ssensor_feedthrough must be true, false or a real %d x %d matrix (sensors x shakers)', fn, pre, nm, ne);
+  end
+  loop.sensor_feedthrough = double (F);
   loop.sensors = o.sensors;
   loop.sensor_noise = double (o.sensor_noise);
   loop.sensor_bandwidth = double (o.sensor_bandwidth);
