@@ -80,7 +80,10 @@ int main(void)
     for (int delay = 0; delay < 2; delay++) {
         gfst_rt *rt;
         gfst_err e;
-        if (gfst_rt_create(&aero, &ctrl, fs, delay, &rt, &e) != GFST_OK) {
+        gfst_rt_opts o;
+        gfst_rt_opts_default(&o);
+        o.compute_delay = delay;
+        if (gfst_rt_create(&aero, &ctrl, fs, &o, &rt, &e) != GFST_OK) {
             fprintf(stderr, "gfst_rt_create: %s\n", e.msg);
             return 1;
         }

@@ -50,7 +50,7 @@ function sd = gfst_rt_discretise (rfa, V, b, rho, ctrl, fs, varargin)
   end
   [sd.A, sd.B, sd.C, sd.D] = gfst_rt_mex (rfa.A0, rfa.A1, rfa.A2, rfa.D, rfa.E, diag (rfa.R), ...
                                           V, b, rho, full (ctrl.A), full (ctrl.B), full (ctrl.C), ...
-                                          full (ctrl.D), fs, double (o.delay));
+                                          full (ctrl.D), fs, struct ('compute_delay', logical (o.delay)));
   sd.Ts = 1 / fs;
   sd.delay = logical (o.delay);
   sd.inputs = aero.inputs;

@@ -212,7 +212,10 @@ int main(void)
         for (int delay = 0; delay < 2; delay++) {
             gfst_rt_aero aero = {2, 2, NSL, B0, B1, B2, De, Ee, Rd, V, b, rho};
             gfst_rt *rt;
-            if (gfst_rt_create(&aero, &ctrl, fs, delay, &rt, &e)) {
+            gfst_rt_opts o;
+            gfst_rt_opts_default(&o);
+            o.compute_delay = delay;
+            if (gfst_rt_create(&aero, &ctrl, fs, &o, &rt, &e)) {
                 fprintf(stderr, "gfst_rt_create: %s\n", e.msg);
                 return 1;
             }

@@ -5,8 +5,9 @@
  *   x[k+1] = Ad x[k] + Bd u[k],   u_c[k] = Cd x[k] + Dd u[k].
  * With a one-sample compute delay (as on a rig, where u_c computed from the samples at k
  * is applied at k+1) the output is held one sample: u_c[k] = Cd x[k-1] + Dd u[k-1],
- * u_c[0] = 0, realised by ne more states.  gfst_rt_step allocates nothing, takes no lock
- * and prints nothing. */
+ * u_c[0] = 0, realised by ne more states.  In front of it, when asked (gfst_rt_opts), the
+ * sensors' estimators and the delay compensation, designed here as gfst_loop designs
+ * them.  gfst_rt_step allocates nothing, takes no lock and prints nothing. */
 #ifndef GFST_RT_H
 #define GFST_RT_H
 
@@ -36,12 +37,51 @@ typedef struct gfst_rt_ctrl {
     const double *Ac, *Bc, *Cc, *Dc;
 } gfst_rt_ctrl;
 
-/* Discretise at fs samples per second; delay = 1 for the one-sample compute delay, else 0.
- * *rt receives the new object (free with gfst_rt_free); all states start at zero. */
-gfst_status gfst_rt_create(const gfst_rt_aero *aero, const gfst_rt_ctrl *ctrl, double fs, int delay,
+/* The sensors in front of the force path (gfst_loop's 'sensors'). */
+typedef enum gfst_rt_sensors {
+    GFST_RT_SENSORS_IDEAL = 0,     /* z, zdot, zddot measured */
+    GFST_RT_SENSORS_DISPLACEMENT,  /* z measured; zdot, zddot by centred differences */
+    GFST_RT_SENSORS_ACCELERATION   /* zddot measured; z, zdot by drift-free integration */
+} gfst_rt_sensors;
+
+/* Options of gfst_rt_create; gfst_rt_opts_default sets the defaults in [].  The
+ * estimators are those of gfst_loop (octave/gfst_loop.m documents them and their
+ * errors in the flutter band; octave/private/gfst_loop_sensing.m is the same design):
+ * the same options give the same system to rounding. */
+typedef struct gfst_rt_opts {
+    int compute_delay;          /* 1 [1]: u_c[k] from the samples at k - 1 (the held output);
+                                   0: none (then sensing, low-pass and compensation are refused) */
+    gfst_rt_sensors sensors;    /* [GFST_RT_SENSORS_IDEAL] */
+    double sensor_bandwidth;    /* the sensors' Butterworth low-pass corner, Hz [INFINITY: none],
+                                   below fs/2, by the bilinear transform */
+    int sensor_order;           /* its order, 1..8 [2] */
+    double sensor_highpass;     /* the corner of the integration of accelerations, Hz [0.1] */
+    int compensate;             /* 1: predict the measured signals by the delay tau [0] */
+    double tau;                 /* the delay compensated, s [NAN: the loop's own known delay,
+                                   1/fs + 1/(2 fs) + transport_delay + the low-pass's group delay] */
+    double transport_delay;     /* a transport delay in the force path, s, part of the known
+                                   delay (the step does not add it) [0] */
+    const double *feedthrough;  /* F, nm x ne column-major: the step of zddot at the sensors per
+                                   unit step of u_c, subtracted by compensated acceleration
+                                   sensors [NULL: none] */
+    int measured_inputs;        /* 1: the object's inputs are the measured signals only (z, zdot,
+                                   zddot for ideal sensors, z for displacement, zddot for
+                                   acceleration, nm each); 0: [z; zdot; zddot] (3 nm) [0] */
+} gfst_rt_opts;
+
+void gfst_rt_opts_default(gfst_rt_opts *o);
+
+/* Discretise at fs samples per second with the options o (NULL: the defaults).  *rt
+ * receives the new object (free with gfst_rt_free); all states start at zero. */
+gfst_status gfst_rt_create(const gfst_rt_aero *aero, const gfst_rt_ctrl *ctrl, double fs, const gfst_rt_opts *o,
                            gfst_rt **rt, gfst_err *err);
 
-/* One sample: z, zdot, zddot (nm each) in, u_c (ne) out.  No allocation. */
+/* The loop's own known delay for these options (s): 1/fs + 1/(2 fs) + o->transport_delay +
+ * the group delay at 0 Hz of the sensor low-pass. */
+double gfst_rt_known_delay(double fs, const gfst_rt_opts *o);
+
+/* One sample: z, zdot, zddot (nm each) in, u_c (ne) out (an object of measured_inputs 0).
+ * No allocation. */
 void gfst_rt_step(gfst_rt *rt, const double *z, const double *zdot, const double *zddot, double *u_c);
 
 /* All states back to zero. */

@@ -59,3 +59,37 @@ function [A, B] = series_ct (fp, ne)
   A = [a.A, zeros(na, nc); c.B * a.C, c.A];
   B = [a.B; c.B * a.D];
 end
+
+%!test
+%! % the C design (gfst_rt_create with the sensing options, by gfst_rt_mex) is this one:
+%! % every sensor kind, uncompensated and compensated (known and given delay), with a
+%! % low-pass, a controller and a feedthrough; nu = 2 shakers, nm = 3 sensors
+%! mdl = gfst_modal_from_modes ([3 7], [0.02 0.01], [1 0.4; 0.5 -1; 0.2 0.9]);
+%! sys = gfst_sscs (mdl, gfst_shaker ([0.1 0.2], [2000 3000], [1 2], [2 3]), [1 2]);
+%! rfa = struct ('A0', [-0.2 0.1 0; 0.05 -0.1 0.2], 'A1', [-0.1 0 0; 0 -0.05 0], ...
+%!               'A2', -0.01 * [1 0 0; 0 1 0], 'D', [0.1; -0.2], 'E', [0.3 0 0.1], 'R', -0.5);
+%! ctrl = struct ('A', [-30 20; -20 -30], 'B', [1 0; 0.5 1], 'C', [10 0; 3 8], 'D', [0.01 0; 0 0.02]);
+%! kinds = {'ideal', 'displacement', 'acceleration'};
+%! V = 4; fs = 2000; b = 0.2; rho = 1.225;
+%! for i = 1:3
+%!   for comp = {false, true, 6e-4}
+%!     for fb = [Inf 300]
+%!       l = gfst_loop (sys, [1 2 3], rfa, ctrl, 'b', b, 'fs', fs, 'dt', 5e-4, 'tf', 0.5, ...
+%!                      'sensors', kinds{i}, 'compensate', comp{1}, 'sensor_bandwidth', fb, ...
+%!                      'sensor_highpass', 0.5);
+%!       sd = gfst_rt_discretise (rfa, V, b, rho, ctrl, fs, 'delay', true);
+%!       so = gfst_loop_sensed (l, sd, struct ('rfa', rfa, 'V', V, 'b', b, 'rho', rho, 'ctrl', ctrl));
+%!       o = struct ('sensors', i - 1, 'sensor_bandwidth', fb, 'sensor_highpass', 0.5, ...
+%!                   'compensate', comp{1} ~= 0, 'feedthrough', l.sensor_feedthrough);
+%!       if ~islogical (comp{1})
+%!         o.tau = comp{1};
+%!       end
+%!       [A, B, C, D] = gfst_rt_mex (rfa.A0, rfa.A1, rfa.A2, rfa.D, rfa.E, diag (rfa.R), V, b, rho, ...
+%!                                   ctrl.A, ctrl.B, ctrl.C, ctrl.D, fs, o);
+%!       sc = norm ([so.A, so.B; so.C, so.D], 1);
+%!       assert (size (A), size (so.A));
+%!       assert ([A, B; C, D], [so.A, so.B; so.C, so.D], 1e-12 * sc);
+%!     end
+%!   end
+%! end
+%! assert (norm (l.sensor_feedthrough) > 0);

@@ -212,7 +212,10 @@ static void test_rt_step_allocates_nothing(void **state)
         gfst_rt *rt;
         n_alloc = 0;
         counting = 1;
-        OK(gfst_rt_create(&a, &c, 5000.0, delay, &rt, NULL));
+        gfst_rt_opts o;
+        gfst_rt_opts_default(&o);
+        o.compute_delay = delay;
+        OK(gfst_rt_create(&a, &c, 5000.0, &o, &rt, NULL));
         counting = 0;
 #ifdef COUNTING
         assert_true(n_alloc > 0);

@@ -1856,19 +1856,19 @@ static gfst_status case_304(void)
 static gfst_status case_305(void)
 {
     gfst_err_clear(&e);
-    return gfst_rt_create(NULL, (const gfst_rt_ctrl *)(void *)dummy, 1, 1, (gfst_rt **)(void *)dummy, &e);
+    return gfst_rt_create(NULL, (const gfst_rt_ctrl *)(void *)dummy, 1, NULL, (gfst_rt **)(void *)dummy, &e);
 }
 
 static gfst_status case_306(void)
 {
     gfst_err_clear(&e);
-    return gfst_rt_create((const gfst_rt_aero *)(void *)dummy, NULL, 1, 1, (gfst_rt **)(void *)dummy, &e);
+    return gfst_rt_create((const gfst_rt_aero *)(void *)dummy, NULL, 1, NULL, (gfst_rt **)(void *)dummy, &e);
 }
 
 static gfst_status case_307(void)
 {
     gfst_err_clear(&e);
-    return gfst_rt_create((const gfst_rt_aero *)(void *)dummy, (const gfst_rt_ctrl *)(void *)dummy, 1, 1, NULL, &e);
+    return gfst_rt_create((const gfst_rt_aero *)(void *)dummy, (const gfst_rt_ctrl *)(void *)dummy, 1, NULL, NULL, &e);
 }
 
 static gfst_status case_308(void)

@@ -73,6 +73,15 @@ static const double Ccr[NE * NC] = {10, 0, 0, 8, 4, -6};
 static const double Dcr[NE * NE] = {0.02, 0.001, -0.003, 0.015};
 static const double Vr = 60.0, br = 0.4, rhor = 1.2, fsr = 2000.0;
 
+/* the options with the compute delay d (0, 1; 2 is refused) */
+static const gfst_rt_opts *dl(int d)
+{
+    static gfst_rt_opts o[3];
+    gfst_rt_opts_default(&o[d]);
+    o[d].compute_delay = d;
+    return &o[d];
+}
+
 static gfst_rt_aero aero_of(void)
 {
     gfst_rt_aero a = {NE, NM, NS, A0r, A1r, A2r, Dr, Er, Rr, Vr, br, rhor};
@@ -159,7 +168,7 @@ static void test_rt_exact_zoh(void **state)
     gfst_rt_aero a = aero_of();
     gfst_rt_ctrl c = ctrl_of();
     gfst_rt *rt;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, NULL), GFST_OK);
     int nx, nu, ny;
     gfst_rt_dims(rt, &nx, &nu, &ny);
     assert_int_equal(nx, NX);
@@ -212,8 +221,8 @@ static void test_rt_delay(void **state)
     gfst_rt_aero a = aero_of();
     gfst_rt_ctrl c = ctrl_of();
     gfst_rt *r0, *r1;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &r0, NULL), GFST_OK);
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 1, &r1, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &r0, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(1), &r1, NULL), GFST_OK);
     int nx1;
     gfst_rt_dims(r1, &nx1, NULL, NULL);
     assert_int_equal(nx1, NX + NE);
@@ -253,7 +262,7 @@ static void test_rt_static(void **state)
     double Dc[NE * NE] = {2.0, 0.0, 0.0, 0.5};
     gfst_rt_ctrl c = {0, NULL, NULL, NULL, Dc};
     gfst_rt *rt;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, NULL), GFST_OK);
     double z[NM] = {1e-3, -2e-3, 5e-4}, zd[NM] = {0.1, 0.0, -0.2}, zdd[NM] = {3.0, 1.0, 0.0}, uc[NE];
     gfst_rt_step(rt, z, zd, zdd, uc);
     double q = 0.5 * rhor * Vr * Vr, bv = br / Vr;
@@ -274,30 +283,49 @@ static void test_rt_bad(void **state)
     gfst_rt *rt = (gfst_rt *)&a;
     gfst_err e;
     a.V = 0.0;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, &e), GFST_EARG);
     assert_string_equal(e.arg, "V");
     assert_null(rt);
     a = aero_of();
-    assert_int_equal(gfst_rt_create(&a, &c, -1.0, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(&a, &c, -1.0, dl(0), &rt, &e), GFST_EARG);
     assert_string_equal(e.arg, "fs");
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 2, &rt, &e), GFST_EARG);
-    assert_string_equal(e.arg, "delay");
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(2), &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "compute_delay");
+    gfst_rt_opts o;
+    gfst_rt_opts_default(&o);
+    o.sensor_bandwidth = fsr / 2.0;   /* at fs/2: refused */
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, &o, &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "sensor_bandwidth");
+    gfst_rt_opts_default(&o);
+    o.sensors = GFST_RT_SENSORS_DISPLACEMENT;
+    o.compute_delay = 0;   /* sensing needs the compute delay */
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, &o, &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "compute_delay");
+    gfst_rt_opts_default(&o);
+    o.compensate = 1;
+    o.tau = -1e-3;
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, &o, &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "tau");
+    gfst_rt_opts_default(&o);
+    o.sensor_order = 9;
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, &o, &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "sensor_order");
     const double Rbad[NS] = {-0.2, 0.1};
     a.Rd = Rbad;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, &e), GFST_EARG);
     assert_string_equal(e.arg, "rfa.R");
     a = aero_of();
     double Acn[NC * NC];
     memcpy(Acn, Acr, sizeof Acn);
     Acn[4] = NAN;
     c.Ac = Acn;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, &e), GFST_ENONFINITE);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, &e), GFST_ENONFINITE);
     assert_string_equal(e.arg, "ctrl.A");
     c = ctrl_of();
     c.Dc = NULL;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, &e), GFST_EARG);
     assert_string_equal(e.arg, "ctrl");
-    assert_int_equal(gfst_rt_create(NULL, &c, fsr, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(NULL, &c, fsr, dl(0), &rt, &e), GFST_EARG);
 }
 
 /* gfst_rt_create_ss of a gfst_rt_create object's own matrices steps the same outputs
@@ -308,7 +336,7 @@ static void test_rt_create_ss(void **state)
     gfst_rt_aero a = aero_of();
     gfst_rt_ctrl c = ctrl_of();
     gfst_rt *r1, *r2;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 1, &r1, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(1), &r1, NULL), GFST_OK);
     int nx, nu, ny;
     gfst_rt_dims(r1, &nx, &nu, &ny);
     double *A = malloc(sizeof(double) * (size_t)(nx * nx + nx * nu + ny * nx + ny * nu));
