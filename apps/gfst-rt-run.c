@@ -11,6 +11,14 @@
  *   steps <n>
  *   matrix <name> <rows> <cols>  followed by the values, column-major
  * with the matrices F.A F.B F.C F.D (force path) and P.A P.B P.C P.D P.x0 (plant).
+ * Instead of F.*, the file may give the force path's design, which the runner then
+ * makes itself with gfst_rt_create (rt.h; the same estimators as gfst_loop designs):
+ *   scalar <name> <value>  for V, b, rho, sensors (0 ideal, 1 displacement,
+ *                          2 acceleration), sensor_bandwidth (inf: none), sensor_order,
+ *                          sensor_highpass, compensate (0, 1), tau (nan: the known delay)
+ *   matrix rfa.A0 rfa.A1 rfa.A2 rfa.D rfa.E rfa.R (the lag roots), ctrl.A ctrl.B ctrl.C
+ *          ctrl.D and, optionally, feedthrough (sensors x shakers)
+ * and the path's inputs are then the measured signals (gfst_rt_opts.measured_inputs).
  *
  * Each sample k waits for its absolute deadline t0 + k/fs (clock_nanosleep,
  * CLOCK_MONOTONIC, TIMER_ABSTIME), writes u_c[k], reads y[k] and computes u_c[k+1]
@@ -35,15 +43,19 @@
 
 #include "gfst/gfst.h"
 
-enum { NMAT = 9, NHIST = 100 };
-static const char *const names[NMAT] = {"F.A", "F.B", "F.C", "F.D", "P.A", "P.B", "P.C", "P.D", "P.x0"};
+enum { NMAT = 20, NPLANT = 9, NSCAL = 9, NHIST = 100 };
+static const char *const names[NMAT] = {"F.A",    "F.B",    "F.C",    "F.D",    "P.A",    "P.B",   "P.C",
+                                        "P.D",    "P.x0",   "rfa.A0", "rfa.A1", "rfa.A2", "rfa.D", "rfa.E",
+                                        "rfa.R",  "ctrl.A", "ctrl.B", "ctrl.C", "ctrl.D", "feedthrough"};
+static const char *const scal_names[NSCAL] = {"V",          "b",      "rho",        "sensors", "sensor_bandwidth",
+                                              "sensor_order", "sensor_highpass", "compensate", "tau"};
 
 typedef struct mat {
     int r, c;
     double *v;
 } mat;
 
-static int read_loop(const char *path, double *fs, long *steps, mat *m)
+static int read_loop(const char *path, double *fs, long *steps, mat *m, double *sc, int *has)
 {
     FILE *f = fopen(path, "r");
     if (!f) {
@@ -62,6 +74,23 @@ static int read_loop(const char *path, double *fs, long *steps, mat *m)
             rc = fscanf(f, "%lf", fs) != 1;
         else if (!strcmp(key, "steps"))
             rc = fscanf(f, "%ld", steps) != 1;
+        else if (!strcmp(key, "scalar")) {
+            char name[64];
+            int i;
+            if (fscanf(f, "%63s", name) != 1) {
+                rc = 1;
+                break;
+            }
+            for (i = 0; i < NSCAL && strcmp(name, scal_names[i]); i++)
+                ;
+            if (i == NSCAL) {
+                fprintf(stderr, "gfst-rt-run: unknown scalar %s\n", name);
+                rc = 1;
+                break;
+            }
+            rc = fscanf(f, "%lf", &sc[i]) != 1;
+            has[i] = 1;
+        }
         else if (!strcmp(key, "matrix")) {
             char name[64];
             int r, c, i;
@@ -90,7 +119,8 @@ static int read_loop(const char *path, double *fs, long *steps, mat *m)
         }
     }
     fclose(f);
-    for (int i = 0; !rc && i < NMAT; i++)
+    int design = !m[0].v && m[9].v;   /* the force path to be designed here */
+    for (int i = design ? 4 : 0; !rc && i < (design ? 19 : NPLANT); i++)
         if (!m[i].v) {
             fprintf(stderr, "gfst-rt-run: matrix %s missing\n", names[i]);
             rc = 1;
@@ -121,6 +151,64 @@ static void stats(double *v, long n, double *q)
     q[3] = v[n - 1];
 }
 
+/* The force path designed here (gfst_rt_create) into F.A, F.B, F.C, F.D (m[0..3]). */
+static int design_path(mat *m, const double *sc, const int *has)
+{
+    for (int i = 0; i < 3; i++)
+        if (!has[i]) {
+            fprintf(stderr, "gfst-rt-run: scalar %s missing for the design\n", scal_names[i]);
+            return 1;
+        }
+    gfst_rt_aero a = {m[9].r, m[9].c, m[14].r * m[14].c, m[9].v, m[10].v, m[11].v, m[12].v, m[13].v, m[14].v,
+                      sc[0], sc[1], sc[2]};
+    gfst_rt_ctrl c = {m[15].r, m[15].v, m[16].v, m[17].v, m[18].v};
+    if (m[10].r != a.ne || m[10].c != a.nm || m[11].r != a.ne || m[11].c != a.nm || m[12].r != a.ne ||
+        m[12].c != a.ns || m[13].r != a.ns || m[13].c != a.nm || m[15].c != c.nc || m[16].r != c.nc ||
+        m[16].c != a.ne || m[17].r != a.ne || m[17].c != c.nc || m[18].r != a.ne || m[18].c != a.ne ||
+        (m[19].v && (m[19].r != a.nm || m[19].c != a.ne))) {
+        fprintf(stderr, "gfst-rt-run: the design's matrices have inconsistent sizes\n");
+        return 1;
+    }
+    gfst_rt_opts o;
+    gfst_rt_opts_default(&o);
+    o.measured_inputs = 1;
+    if (has[3])
+        o.sensors = (gfst_rt_sensors)(int)sc[3];
+    if (has[4])
+        o.sensor_bandwidth = sc[4];
+    if (has[5])
+        o.sensor_order = (int)sc[5];
+    if (has[6])
+        o.sensor_highpass = sc[6];
+    if (has[7])
+        o.compensate = (int)sc[7];
+    if (has[8])
+        o.tau = sc[8];
+    o.feedthrough = m[19].v;
+    gfst_err e;
+    gfst_err_clear(&e);
+    gfst_rt *rt;
+    if (gfst_rt_create(&a, &c, sc[9], &o, &rt, &e)) {
+        fprintf(stderr, "gfst-rt-run: the design: %s\n", e.msg);
+        return 1;
+    }
+    int nx, nu, ny;
+    gfst_rt_dims(rt, &nx, &nu, &ny);
+    int rr[4] = {nx, nx, ny, ny}, cc[4] = {nx, nu, nx, nu};
+    for (int i = 0; i < 4; i++) {
+        m[i].r = rr[i];
+        m[i].c = cc[i];
+        m[i].v = calloc((size_t)rr[i] * cc[i] + 1, sizeof *m[i].v);
+        if (!m[i].v) {
+            gfst_rt_free(rt);
+            return 1;
+        }
+    }
+    gfst_rt_matrices(rt, m[0].v, m[1].v, m[2].v, m[3].v);
+    gfst_rt_free(rt);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     int realtime = 1;
@@ -149,8 +237,13 @@ int main(int argc, char **argv)
     double fs = 0.0;
     long steps = 0;
     mat m[NMAT];
+    double sc[NSCAL + 1] = {0};
+    int has[NSCAL] = {0};
     memset(m, 0, sizeof m);
-    if (read_loop(in, &fs, &steps, m))
+    if (read_loop(in, &fs, &steps, m, sc, has))
+        return 1;
+    sc[NSCAL] = fs;   /* the design's sample rate */
+    if (!m[0].v && design_path(m, sc, has))
         return 1;
     if (steps_opt > 0)
         steps = steps_opt;

@@ -272,6 +272,23 @@ end
 %!error <compensate must be> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'compensate', -1)
 %!error <sensor_bandwidth \(600 Hz\) must be below fs/2> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'sensor_bandwidth', 600)
 %!error <sensor_order must lie in> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'sensor_order', 0)
+%!warning <highest mode \(7 Hz\) is above fs/10> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 50, 'compensate', true);
+%!test
+%! % just inside the valid range (7 Hz < fs/10 = 8 Hz): no warning
+%! lastwarn ('');
+%! gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 80, 'dt', 1 / 80, 'tf', 1, 'compensate', true);
+%! assert (lastwarn (), '');
+%!test
+%! % the feedthrough: the SSCS's (with shakers), the structure's alone for the ideal loop,
+%! % its step response of zddot to a voltage step by the state space
+%! lo = gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'sensors', 'acceleration');
+%! li = gfst_loop (sys, [1 2 3], rfa, 'ideal', 'fs', 1000, 'sensors', 'acceleration');
+%! assert (li.sensor_feedthrough, sys.Phi([1 2 3], :) * (sys.Mq \ sys.Phi_e'), 1e-12);
+%! assert (size (lo.sensor_feedthrough), [3 2]);
+%! assert (norm (lo.sensor_feedthrough - li.sensor_feedthrough) > 1e-3 * norm (li.sensor_feedthrough));
+%! l0 = gfst_loop (sys, [1 2 3], rfa, 'ideal', 'fs', 1000, 'sensor_feedthrough', false);
+%! assert (l0.sensor_feedthrough, zeros (3, 2));
+%!error <sensor_feedthrough must be true, false or a real 3 x 2 matrix> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'sensor_feedthrough', ones (2, 3))
 %!error <sensor_noise must not be negative> gfst_loop (sys, [1 2 3], rfa, 'open', 'fs', 1000, 'sensor_noise', -1)
 
 %!function lam = gfst_eig1 (loop, V)

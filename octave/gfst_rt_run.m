@@ -22,7 +22,11 @@
 % ignored, the same signals), @code{'z0'} [1e-3 m], @code{'decimate'} [1] (log every
 % n-th sample), @code{'log'} (the log file [a temporary one, deleted]),
 % @code{'runner'} (the program [build/gfst-rt-run of this tree, the package's own,
-% else gfst-rt-run on the PATH]), @code{'plot'} [nargout == 0] (a figure of the latency histogram).
+% else gfst-rt-run on the PATH]), @code{'plot'} [nargout == 0] (a figure of the latency histogram),
+% @code{'design'}: @code{'c'} [the default: the runner designs the force path itself
+% from the RFA, the controller and the sensor options, by @code{gfst_rt_create}] or
+% @code{'octave'} (it runs the matrices of @code{gfst_loop}'s design); the two are the
+% same system to rounding (tested to 1e-12).
 %
 % @var{r} has @code{fs}, @code{steps}, @code{realtime}, @code{sched_fifo} and
 % @code{mlockall} (@code{'ok'}, @code{'off'} or why it failed), @code{latency} and
@@ -48,7 +52,10 @@ function r = gfst_rt_run (loop, V, fs, T, varargin)
   gfst_check (fn, 'T', T, 'real', 'scalar', 'finite', 'positive');
   here = fileparts (mfilename ('fullpath'));
   o = gfst_opts (fn, struct ('realtime', true, 'z0', 1e-3, 'decimate', 1, 'log', '', 'runner', '', ...
-                             'plot', nargout == 0), varargin);
+                             'plot', nargout == 0, 'design', 'c'), varargin);
+  if ~(ischar (o.design) && any (strcmp (o.design, {'c', 'octave'})))
+    error ('gfst:badValue', '%s: design must be ''c'' or ''octave''', fn);
+  end
   gfst_check (fn, 'z0', o.z0, 'real', 'scalar', 'finite');
   gfst_check (fn, 'decimate', o.decimate, 'real', 'scalar', 'integer', 'positive');
   if ~(isscalar (o.realtime) && (islogical (o.realtime) || isnumeric (o.realtime)) && any (o.realtime == [0 1]))
@@ -83,7 +90,11 @@ function r = gfst_rt_run (loop, V, fs, T, varargin)
   if isempty (logfile)
     logfile = [tempname() '.log'];
   end
-  write_loop (loopfile, fs, steps, F, P);
+  dsg = [];
+  if strcmp (o.design, 'c')
+    [dsg, F] = c_design (loop, V, fs);
+  end
+  write_loop (loopfile, fs, steps, F, P, dsg);
   args = sprintf ('--log "%s" --decimate %d', logfile, o.decimate);
   if ~o.realtime
     args = [args ' --no-realtime'];
@@ -113,14 +124,57 @@ function r = gfst_rt_run (loop, V, fs, T, varargin)
   end
 end
 
-function write_loop (file, fs, steps, F, P)
+% the design the runner makes itself (gfst_rt_create) and, by the same C code
+% (gfst_rt_mex), the path it runs
+function [dsg, F] = c_design (loop, V, fs)
+  if ~isfield (loop, 'sensor_feedthrough')   % a loop struct of before the sensors
+    loop = gfst_loop_sensor_opts ('gfst_rt_run', loop, []);
+  end
+  n = numel (loop.sys.m);
+  c = struct ('A', zeros (0), 'B', zeros (0, n), 'C', zeros (n, 0), 'D', eye (n));
+  if strcmp (loop.mode, 'ctrl')
+    c = loop.ctrl;
+  end
+  r = loop.rfa;
+  kinds = {'ideal', 'displacement', 'acceleration'};
+  sc = struct ('V', V, 'b', loop.b, 'rho', loop.rho, 'sensors', find (strcmp (loop.sensors, kinds)) - 1, ...
+               'sensor_bandwidth', loop.sensor_bandwidth, 'sensor_order', loop.sensor_order, ...
+               'sensor_highpass', loop.sensor_highpass, 'compensate', double (loop.compensate ~= 0), ...
+               'tau', NaN);
+  if ~islogical (loop.compensate)
+    sc.tau = loop.compensate;
+  end
+  mt = {'rfa.A0', r.A0; 'rfa.A1', r.A1; 'rfa.A2', r.A2; 'rfa.D', r.D; 'rfa.E', r.E; ...
+        'rfa.R', diag(r.R); 'ctrl.A', full(c.A); 'ctrl.B', full(c.B); 'ctrl.C', full(c.C); ...
+        'ctrl.D', full(c.D); 'feedthrough', loop.sensor_feedthrough};
+  dsg = struct ('scalars', sc, 'matrices', {mt});
+  o = rmfield (sc, {'V', 'b', 'rho'});
+  if isnan (o.tau)
+    o = rmfield (o, 'tau');
+  end
+  o.feedthrough = loop.sensor_feedthrough;
+  o.measured_inputs = true;
+  [F.A, F.B, F.C, F.D] = gfst_rt_mex (r.A0, r.A1, r.A2, r.D, r.E, diag (r.R), V, loop.b, loop.rho, ...
+                                      full (c.A), full (c.B), full (c.C), full (c.D), fs, o);
+end
+
+function write_loop (file, fs, steps, F, P, dsg)
   f = fopen (file, 'w');
   if f < 0
     error ('gfst:io', 'gfst_rt_run: cannot write %s', file);
   end
   fprintf (f, 'gfst-rt-run 1\nfs %.17g\nsteps %d\n', fs, steps);
   put = @(name, M) fprintf (f, 'matrix %s %d %d\n%s\n', name, rows (M), columns (M), sprintf ('%.17g ', M(:)));
-  put ('F.A', F.A); put ('F.B', F.B); put ('F.C', F.C); put ('F.D', F.D);
+  if isempty (dsg)
+    put ('F.A', F.A); put ('F.B', F.B); put ('F.C', F.C); put ('F.D', F.D);
+  else   % the runner designs the path (gfst_rt_create)
+    for k = fieldnames (dsg.scalars)'
+      fprintf (f, 'scalar %s %.17g\n', k{1}, dsg.scalars.(k{1}));
+    end
+    for k = 1:rows (dsg.matrices)
+      put (dsg.matrices{k, 1}, dsg.matrices{k, 2});
+    end
+  end
   put ('P.A', P.A); put ('P.B', P.B); put ('P.C', P.C); put ('P.D', P.D); put ('P.x0', P.x0);
   fprintf (f, 'end\n');
   fclose (f);
@@ -183,23 +237,32 @@ end
 
 %!test
 %! % the runner's signals (timing ignored) against the loop discretised exactly by
-%! % gfst_loop_eig (its closed-loop matrix over one sample, iterated)
+%! % gfst_loop_eig (its closed-loop matrix over one sample, iterated): displacement
+%! % and acceleration sensors, compensated, the path designed in C by the runner or
+%! % in Octave
 %! V = 95;
-%! r = gfst_rt_run (loop, V, 2000, 0.2, 'realtime', false);
-%! [~, lin] = gfst_loop_eig (loop, V);
-%! np = size (r.P.A, 1);
-%! X = [r.P.x0; zeros(size (lin.A, 1) - np, 1)];
-%! d = gfst_loop_diagram (loop, V);
-%! f = d.blocks(strcmp ({d.blocks.name}, 'aero')).params;
-%! y = zeros (size (r.y));
-%! for k = 1:rows (r.y)
-%!   uc = f.C * X(np+1:end);
-%!   y(k, :) = (r.P.C * X(1:np) + r.P.D * uc)';
-%!   X = lin.A * X;
+%! la = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'fs', 2000, 'dt', 5e-4, ...
+%!                 'sensors', 'acceleration', 'compensate', true, 'sensor_highpass', 1);
+%! for l = {loop, la}
+%!   for dsg = {'c', 'octave'}
+%!     r = gfst_rt_run (l{1}, V, 2000, 0.2, 'realtime', false, 'design', dsg{1});
+%!     [~, lin] = gfst_loop_eig (l{1}, V);
+%!     np = size (r.P.A, 1);
+%!     X = [r.P.x0; zeros(size (lin.A, 1) - np, 1)];
+%!     d = gfst_loop_diagram (l{1}, V);
+%!     f = d.blocks(strcmp ({d.blocks.name}, 'aero')).params;
+%!     y = zeros (size (r.y));
+%!     for k = 1:rows (r.y)
+%!       uc = f.C * X(np+1:end);
+%!       y(k, :) = (r.P.C * X(1:np) + r.P.D * uc)';
+%!       X = lin.A * X;
+%!     end
+%!     assert (r.y, y, 1e-9 * max (abs (y(:))));
+%!     assert (r.steps, 400);
+%!     assert (r.realtime, false);
+%!   end
 %! end
-%! assert (r.y, y, 1e-9 * max (abs (y(:))));
-%! assert (r.steps, 400);
-%! assert (r.realtime, false);
+%! assert (columns (r.y), 2);   % acceleration sensors: zddot at the 2 points
 
 %!test
 %! % growth below and above flutter: the least-damped root of gfst_loop_eig
@@ -219,5 +282,6 @@ end
 %! end
 
 %!error <V must be positive> gfst_rt_run (loop, 0, 2000, 1)
+%!error <design must be> gfst_rt_run (loop, 90, 2000, 1, 'design', 'matlab')
 %!error <T \(0.0001 s\) must hold> gfst_rt_run (loop, 90, 2000, 1e-4)
 %!error <loop.delay> gfst_rt_run (gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'delay', 1e-3), 90, 1000, 1)
