@@ -391,6 +391,61 @@ static void test_rt_backend_sim(void **state)
     assert_string_equal(e.arg, "x0");
 }
 
+/* The C design of the estimators, closed forms: displacement sensors compensated by a
+ * given delay tau = T predict a quartic z(t) exactly, so with f_e = qinf z (A0 = I) or
+ * qinf (b/V) zdot (A1 = I) and the compute delay, u_c[k] = qinf z(t_k) or
+ * qinf (b/V) zdot(t_k); uncompensated (centred differences, a delay of T) a quadratic
+ * z gives u_c[k] = qinf (b/V) zdot(t_k - 2 T).  Inputs: the measured z alone. */
+static double zq(double t, int m)
+{
+    const double p[5] = {0.3, -2.0, 1.5, 4.0, -3.0};   /* sum p_j (t/0.01)^j */
+    double v = 0.0;
+    for (int j = m; j < 5; j++) {
+        double f = 1.0;
+        for (int q = j - m + 1; q <= j; q++)
+            f *= q;
+        v += p[j] * f * pow(t / 0.01, j - m) / pow(0.01, m);
+    }
+    return v;
+}
+
+static double zquad(double t, int m)
+{
+    return m == 0 ? 0.2 - 3.0 * t + 40.0 * t * t : m == 1 ? -3.0 + 80.0 * t : 80.0;
+}
+
+static void test_rt_sensing_closed_form(void **state)
+{
+    (void)state;
+    const double I1 = 1.0, Z1 = 0.0, V = 50.0, b = 0.4, rho = 1.2, fs = 1000.0, T = 1.0 / fs;
+    double qinf = 0.5 * rho * V * V;
+    for (int which = 0; which < 3; which++) {
+        gfst_rt_aero a = {1, 1, 0, which == 0 ? &I1 : &Z1, which > 0 ? &I1 : &Z1, &Z1, NULL, NULL, NULL, V, b, rho};
+        gfst_rt_ctrl c = {0, NULL, NULL, NULL, &I1};
+        gfst_rt_opts o;
+        gfst_rt_opts_default(&o);
+        o.sensors = GFST_RT_SENSORS_DISPLACEMENT;
+        o.measured_inputs = 1;
+        o.compensate = which < 2;
+        o.tau = T;
+        gfst_rt *rt;
+        assert_int_equal(gfst_rt_create(&a, &c, fs, &o, &rt, NULL), GFST_OK);
+        int nx, nu, ny;
+        gfst_rt_dims(rt, &nx, &nu, &ny);
+        assert_int_equal(nu, 1);
+        assert_int_equal(nx, which < 2 ? 4 + 1 : 2 + 1);   /* FIR states, the held output */
+        for (int k = 0; k < 30; k++) {
+            double t = k * T, z = which < 2 ? zq(t, 0) : zquad(t, 0), uc;
+            gfst_rt_step_measured(rt, &z, &uc);
+            double ref = which == 0 ? qinf * zq(t, 0) : which == 1 ? qinf * (b / V) * zq(t, 1)
+                                                                   : qinf * (b / V) * zquad(t - 2 * T, 1);
+            if (k >= 6)
+                assert_close(uc, ref, 1e-9 * fabs(qinf * zq(0.03, which)));
+        }
+        gfst_rt_free(rt);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -402,6 +457,7 @@ int main(void)
         cmocka_unit_test(test_rt_bad),
         cmocka_unit_test(test_rt_create_ss),
         cmocka_unit_test(test_rt_backend_sim),
+        cmocka_unit_test(test_rt_sensing_closed_form),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
