@@ -6,7 +6,9 @@ function bench_rt_run (T)
 % SCHED_FIFO with mlockall when permitted; on a shared machine the jitter is the
 % machine's).  Then the same steps as fast as possible, against the plain Octave
 % recursion of the same two systems (force path + simulated plant) per step.
-% One labelled row: "rt_run 10 kHz plate: ..." (timing is not a pass/fail here).
+% The gated row: the step's p99.9 latency under real-time scheduling, at most 5 us
+% (issue 21's target; the jitter and the misses are the machine's and only printed).
+% The force path is designed by the runner itself (gfst_rt_run 'design' 'c').
   if nargin < 1
     T = 10;
   end
@@ -21,10 +23,9 @@ function bench_rt_run (T)
   fprintf ('SCHED_FIFO: %s; mlockall: %s\n', r.sched_fifo, r.mlockall);
   fprintf (['rt_run 10 kHz plate (%d states force path, %d plant, %d s): latency median %.3f us, ', ...
             'p99 %.3f, p99.9 %.3f, max %.1f; jitter median %.2f us, p99 %.2f, p99.9 %.2f, max %.1f; ', ...
-            'misses %d of %d  [p99.9 latency target < 5 us: %s]\n'], size (r.F.A, 1), size (r.P.A, 1), T, ...
+            'misses %d of %d\n'], size (r.F.A, 1), size (r.P.A, 1), T, ...
            r.latency.median, r.latency.p99, r.latency.p999, r.latency.max, r.jitter.median, ...
-           r.jitter.p99, r.jitter.p999, r.jitter.max, r.misses, r.steps, ...
-           ifelse_str (r.latency.p999 < 5, 'met', 'NOT met'));
+           r.jitter.p99, r.jitter.p999, r.jitter.max, r.misses, r.steps);
   % as fast as possible against plain Octave stepping the same systems
   n = 20000;
   F = r.F; P = r.P;
@@ -43,5 +44,7 @@ function bench_rt_run (T)
   t_oct = toc / n;
   fprintf ('as fast as possible: runner step median %.3f us (whole call %.2f s for %d steps); plain Octave %.2f us per step; ratio %.0f\n', ...
            rf.latency.median, t_run, n, 1e6 * t_oct, 1e6 * t_oct / rf.latency.median);
+  bench_row (sprintf ('bench_rt_run: gfst-rt-run 10 kHz plate, step p99.9 latency, %g s (us)', T), ...
+             r.latency.p999, 5, '<=');
 end
 
