@@ -81,10 +81,12 @@
 % high-frequency mass line of a ground-test FRF gives it), true [default] (the
 % loop's own: Phi_m Mq^-1 Phi_e' for the ideal loop, the SSCS's with shakers, the
 % design's with @code{'plant'}), false (none) or a matrix.
-% Valid range of the compensation: the structure's highest mode below fs/10
-% (there the prediction's error on z is under 20 %; at fs/5.4 it is 410 % and the
-% loop goes unstable in that mode at any speed): beyond it @code{gfst_loop} warns
-% @code{gfst:compensationRange}.  A sensor low-pass well below fs/2 makes the
+% Valid range of the compensation: the structure's highest mode below fs/10,
+% where the prediction's error on z reaches 24 % (17 % for the plate's 187 Hz mode
+% at 2 kHz, which stays stable; at 1 kHz, fs/5.4, it is 410 % and the loop goes
+% unstable in that mode at any speed; uncompensated, the 1.5 ms delay itself makes
+% that mode flutter at 60 % of the flutter speed): beyond it @code{gfst_loop} warns
+% @code{gfst:compensationRange}.  (For tau = 1.5/fs the quartic's gain at fs/2 is 68.)  A sensor low-pass well below fs/2 makes the
 % prediction longer and can destabilise a mode near it (2 kHz with a 400 Hz
 % low-pass: a 300 Hz root).  Measured on the plate of gfst_table4 (highest mode
 % 187 Hz), compensated, against the continuous ideal loop in flutter speed and
@@ -161,7 +163,7 @@ function loop = gfst_loop (sys, meas, rfa, ctrl, varargin)
   loop = gfst_validate_loop (fn, 'loop', loop);
   if loop.fs > 0 && loop.compensate ~= 0
     % the prediction's valid range: the highest mode below fs/10 (there its error on z
-    % is < 20 %; at fs/5.4 it is 410 % and the loop goes unstable in that mode)
+    % is 24 %; at fs/5.4 it is 410 % and the loop goes unstable in that mode)
     fmax = sqrt (max (real (eig (loop.sys.Kq, loop.sys.Mq)))) / (2 * pi);
     if fmax > loop.fs / 10
       warning ('gfst:compensationRange', ...
