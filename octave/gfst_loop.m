@@ -86,9 +86,9 @@
 % at 2 kHz, which stays stable; at 1 kHz, fs/5.4, it is 410 % and the loop goes
 % unstable in that mode at any speed; uncompensated, the 1.5 ms delay itself makes
 % that mode flutter at 60 % of the flutter speed): beyond it @code{gfst_loop} warns
-% @code{gfst:compensationRange}.  (For tau = 1.5/fs the quartic's gain at fs/2 is 68.)  A sensor low-pass well below fs/2 makes the
-% prediction longer and can destabilise a mode near it (2 kHz with a 400 Hz
-% low-pass: a 300 Hz root).  Measured on the plate of gfst_table4 (highest mode
+% @code{gfst:compensationRange}.  (For tau = 1.5/fs the quartic's gain at fs/2
+% is 68.)  A sensor low-pass well below fs/2 makes the prediction longer and can
+% destabilise a mode near it (2 kHz with a 400 Hz low-pass: a 300 Hz root).  Measured on the plate of gfst_table4 (highest mode
 % 187 Hz), compensated, against the continuous ideal loop in flutter speed and
 % frequency: displacement sensors +0.015 / +0.054 % at 2 kHz, -0.010 / +0.020 % at
 % 5 kHz (uncompensated +4.6 and +10.1 %); acceleration sensors +0.14 / +0.09 % at
