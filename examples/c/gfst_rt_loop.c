@@ -13,7 +13,9 @@
  *   sampled just before the new u_c is applied.
  * It prints the flutter speed of the section alone (gfst_flutter_ss) and the growth rate
  * of the sensor-1 response of the loop at 0.9 and 1.1 times that speed, with and without
- * the one-sample compute delay, next to the least-damped root of the section alone.
+ * the one-sample compute delay, and with displacement sensors whose estimators and delay
+ * compensation gfst_rt_create designs (gfst_rt_opts), next to the least-damped root of
+ * the section alone.
  *
  * Build: make (-> build/examples/gfst_rt_loop); run: build/examples/gfst_rt_loop; or, after
  * make install, cc gfst_rt_loop.c $(pkg-config --cflags --libs gfst).  Only gfst's API is
@@ -200,7 +202,7 @@ int main(void)
 
     printf("  loop: shakers %g kg, SSCS discretised by ZOH at %g Hz, controller 1/gain with a %g Hz low-pass\n",
            sh_m[0], fs, f_lp);
-    printf("%10s %8s %24s %24s\n", "V (m/s)", "delay", "loop growth z1 (1/s)", "section Re(s) max (1/s)");
+    printf("%10s %24s %24s  %s\n", "V (m/s)", "loop growth z1 (1/s)", "section Re(s) max (1/s)", "compute delay");
     const double fac[2] = {0.9, 1.1};
     for (int iv = 0; iv < 2; iv++) {
         double V = fac[iv] * fr.Vf, sig = -INFINITY;
@@ -209,12 +211,16 @@ int main(void)
         if (gfst_flutter_ss(NQ, Mq, Cq, Kq, NSL, A0, A1, A2, D, E, Rd, 1, &V, rho, b, sv, &r1, &e) == GFST_OK)
             for (int i = 0; i < NQ; i++)
                 sig = fmax(sig, creal(sv[i]));
-        for (int delay = 0; delay < 2; delay++) {
+        for (int variant = 0; variant < 3; variant++) {
             gfst_rt_aero aero = {2, 2, NSL, B0, B1, B2, De, Ee, Rd, V, b, rho};
             gfst_rt *rt;
             gfst_rt_opts o;
             gfst_rt_opts_default(&o);
-            o.compute_delay = delay;
+            o.compute_delay = variant > 0;
+            if (variant == 2) {   /* z measured alone; zdot, zddot estimated; predicted by tau */
+                o.sensors = GFST_RT_SENSORS_DISPLACEMENT;
+                o.compensate = 1;
+            }
             if (gfst_rt_create(&aero, &ctrl, fs, &o, &rt, &e)) {
                 fprintf(stderr, "gfst_rt_create: %s\n", e.msg);
                 return 1;
@@ -222,6 +228,12 @@ int main(void)
             memset(xp, 0, sizeof(double) * (size_t)nx);
             xp[1] = 0.01;   /* 0.01 rad initial pitch */
             double uc[2] = {0.0, 0.0};
+            if (variant == 2) {   /* the estimators' memory filled with the initial z (at rest) */
+                double z[2], zero[2] = {0.0, 0.0};
+                matvec(2, NQ, Pm, xp, 0, z);
+                for (int k = 0; k < 8; k++)
+                    gfst_rt_step(rt, z, zero, zero, uc);
+            }
             for (long k = 0; k < nstep; k++) {
                 /* samples: z = Phi_m q, zdot = Phi_m qdot, zddot = Phi_m qdd at t_k^- (force held from k-1) */
                 double z[2], zd[2], zdd[2];
@@ -237,7 +249,8 @@ int main(void)
                 matvec(nx, 2, Bd, uc, 1, xn);
                 memcpy(xp, xn, sizeof(double) * (size_t)nx);
             }
-            printf("%10.2f %8s %24.4f %24.4f\n", V, delay ? "1 sample" : "none", growth(z1, nstep, 1.0 / fs), sig);
+            const char *label[3] = {"none", "1 sample", "1 sample, displacement sensors, compensated"};
+            printf("%10.2f %24.4f %24.4f  %s\n", V, growth(z1, nstep, 1.0 / fs), sig, label[variant]);
             gfst_rt_free(rt);
         }
     }
