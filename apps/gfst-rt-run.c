@@ -19,6 +19,9 @@
  *   matrix rfa.A0 rfa.A1 rfa.A2 rfa.D rfa.E rfa.R (the lag roots), ctrl.A ctrl.B ctrl.C
  *          ctrl.D and, optionally, feedthrough (sensors x shakers)
  * and the path's inputs are then the measured signals (gfst_rt_opts.measured_inputs).
+ * Either way, "scalar sensor_noise <sd>" and "scalar seed <n>" add white Gaussian noise
+ * of that standard deviation to every measured signal at each read (the simulated
+ * backend's gfst_rt_backend_sim_noise).
  *
  * Each sample k waits for its absolute deadline t0 + k/fs (clock_nanosleep,
  * CLOCK_MONOTONIC, TIMER_ABSTIME), writes u_c[k], reads y[k] and computes u_c[k+1]
@@ -43,12 +46,13 @@
 
 #include "gfst/gfst.h"
 
-enum { NMAT = 20, NPLANT = 9, NSCAL = 9, NHIST = 100 };
+enum { NMAT = 20, NPLANT = 9, NSCAL = 11, NHIST = 100 };
 static const char *const names[NMAT] = {"F.A",    "F.B",    "F.C",    "F.D",    "P.A",    "P.B",   "P.C",
                                         "P.D",    "P.x0",   "rfa.A0", "rfa.A1", "rfa.A2", "rfa.D", "rfa.E",
                                         "rfa.R",  "ctrl.A", "ctrl.B", "ctrl.C", "ctrl.D", "feedthrough"};
 static const char *const scal_names[NSCAL] = {"V",          "b",      "rho",        "sensors", "sensor_bandwidth",
-                                              "sensor_order", "sensor_highpass", "compensate", "tau"};
+                                              "sensor_order", "sensor_highpass", "compensate", "tau",
+                                              "sensor_noise", "seed"};
 
 typedef struct mat {
     int r, c;
@@ -188,7 +192,7 @@ static int design_path(mat *m, const double *sc, const int *has)
     gfst_err e;
     gfst_err_clear(&e);
     gfst_rt *rt;
-    if (gfst_rt_create(&a, &c, sc[9], &o, &rt, &e)) {
+    if (gfst_rt_create(&a, &c, sc[NSCAL], &o, &rt, &e)) {
         fprintf(stderr, "gfst-rt-run: the design: %s\n", e.msg);
         return 1;
     }
@@ -277,6 +281,19 @@ int main(int argc, char **argv)
         gfst_rt_backend_sim(np, nu, ny, PA->v, PB->v, PC->v, PD->v, x0->v, &be, &e)) {
         fprintf(stderr, "gfst-rt-run: %s\n", e.msg);
         return 1;
+    }
+    if (has[9] && sc[9] > 0.0) {   /* sensor noise */
+        double *sig = malloc((size_t)ny * sizeof *sig);
+        if (!sig)
+            return 1;
+        for (int i = 0; i < ny; i++)
+            sig[i] = sc[9];
+        int rn = gfst_rt_backend_sim_noise(&be, sig, (uint64_t)(has[10] ? sc[10] : 0.0), &e);
+        free(sig);
+        if (rn) {
+            fprintf(stderr, "gfst-rt-run: %s\n", e.msg);
+            return 1;
+        }
     }
     long rows = (steps + decim - 1) / decim;
     int cols = 2 + ny + nu + 2;

@@ -15,7 +15,10 @@
 % in-box backend: the SSCS and structure of @var{loop} (the diagram's plant,
 % linearised) over one sample with the voltages held, exactly.  The backend
 % interface (two callbacks, read the sensors and write the shaker voltages) is
-% include/gfst/rt_backend.h.  The sensor noise is not simulated; the run starts from
+% include/gfst/rt_backend.h.  The loop's sensor noise (@code{loop.sensor_noise}) is
+% added by the backend to every measured signal at each sample (white, Gaussian, seed
+% @code{loop.seed} + 1: the statistics of @code{gfst_loop}'s, another sequence); the
+% noise on the condensed force (@code{loop.noise}) is not simulated.  The run starts from
 % rest but for a displacement of @code{'z0'} at every measurement point.
 %
 % Options: @code{'realtime'} [true] (false: the steps as fast as possible, timing
@@ -94,7 +97,11 @@ function r = gfst_rt_run (loop, V, fs, T, varargin)
   if strcmp (o.design, 'c')
     [dsg, F] = c_design (loop, V, fs);
   end
-  write_loop (loopfile, fs, steps, F, P, dsg);
+  noise = [];
+  if isfield (loop, 'sensor_noise') && loop.sensor_noise > 0
+    noise = [loop.sensor_noise, loop.seed + 1];
+  end
+  write_loop (loopfile, fs, steps, F, P, dsg, noise);
   args = sprintf ('--log "%s" --decimate %d', logfile, o.decimate);
   if ~o.realtime
     args = [args ' --no-realtime'];
@@ -158,7 +165,7 @@ function [dsg, F] = c_design (loop, V, fs)
                                       full (c.A), full (c.B), full (c.C), full (c.D), fs, o);
 end
 
-function write_loop (file, fs, steps, F, P, dsg)
+function write_loop (file, fs, steps, F, P, dsg, noise)
   f = fopen (file, 'w');
   if f < 0
     error ('gfst:io', 'gfst_rt_run: cannot write %s', file);
@@ -176,6 +183,9 @@ function write_loop (file, fs, steps, F, P, dsg)
     end
   end
   put ('P.A', P.A); put ('P.B', P.B); put ('P.C', P.C); put ('P.D', P.D); put ('P.x0', P.x0);
+  if ~isempty (noise)
+    fprintf (f, 'scalar sensor_noise %.17g\nscalar seed %d\n', noise(1), noise(2));
+  end
   fprintf (f, 'end\n');
   fclose (f);
 end
@@ -280,6 +290,21 @@ end
 %!   assert (sign (p(1)), sign (V - re.Vf));
 %!   assert (abs (p(1) - g) < 0.02 * abs (g) + 0.02);
 %! end
+
+%!test
+%! % sensor noise: the backend adds it to every measured signal (the same seed, the
+%! % same run; the difference from the noise-free run is the noise through the loop,
+%! % its first sample the noise alone, at the level asked)
+%! ln = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'fs', 2000, 'dt', 5e-4, ...
+%!                 'sensors', 'displacement', 'compensate', true, 'sensor_noise', 1e-6);
+%! r0 = gfst_rt_run (loop, 95, 2000, 0.5, 'realtime', false);
+%! r1 = gfst_rt_run (ln, 95, 2000, 0.5, 'realtime', false);
+%! r2 = gfst_rt_run (ln, 95, 2000, 0.5, 'realtime', false);
+%! assert (r1.y, r2.y);
+%! e0 = r1.y(1, :) - r0.y(1, :);
+%! assert (all (abs (e0) > 0) && all (abs (e0) < 5e-6));
+%! d = r1.y - r0.y;
+%! assert (std (d(:)) > 3e-7);
 
 %!error <V must be positive> gfst_rt_run (loop, 0, 2000, 1)
 %!error <design must be> gfst_rt_run (loop, 90, 2000, 1, 'design', 'matlab')

@@ -2,14 +2,18 @@
 #include "gfst/rt_backend.h"
 
 #include <cblas.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "gfst/la.h"
+#include "rng_internal.h"
 
 typedef struct sim {
     int nx, nu, ny, started;
     double *A, *B, *C, *D, *x, *xn, *u;
+    double *sigma;   /* sensor noise standard deviations (ny), NULL: none */
+    uint64_t rng[4];
 } sim;
 
 static void sim_close(void *ctx)
@@ -24,7 +28,14 @@ static void sim_close(void *ctx)
     free(s->x);
     free(s->xn);
     free(s->u);
+    free(s->sigma);
     free(s);
+}
+
+/* a uniform in (0, 1) */
+static double uniform(uint64_t r[4])
+{
+    return ((double)(gfst_rng_next(r) >> 11) + 0.5) * 0x1.0p-53;
 }
 
 static int sim_write(void *ctx, const double *u_c)
@@ -46,6 +57,9 @@ static int sim_read(void *ctx, double *y)
     cblas_dgemv(CblasColMajor, CblasNoTrans, s->ny, s->nu, 1.0, s->D, s->ny, s->u, 1, 0.0, y, 1);
     if (s->nx > 0)
         cblas_dgemv(CblasColMajor, CblasNoTrans, s->ny, s->nx, 1.0, s->C, s->ny, s->x, 1, 1.0, y, 1);
+    if (s->sigma)   /* Box-Muller: one normal per signal */
+        for (int i = 0; i < s->ny; i++)
+            y[i] += s->sigma[i] * sqrt(-2.0 * log(uniform(s->rng))) * cos(2.0 * M_PI * uniform(s->rng));
     return 0;
 }
 
@@ -106,4 +120,21 @@ void gfst_rt_backend_sim_state(const gfst_rt_backend *be, double *x)
 {
     const sim *s = be->ctx;
     memcpy(x, s->x, (size_t)s->nx * sizeof *x);
+}
+
+gfst_status gfst_rt_backend_sim_noise(gfst_rt_backend *be, const double *sigma, uint64_t seed, gfst_err *err)
+{
+    if (!be || !be->ctx || be->read_sensors != sim_read)
+        return gfst_fail(err, GFST_EARG, "be", "be must be a simulated backend of gfst_rt_backend_sim");
+    if (!sigma)
+        return gfst_fail(err, GFST_EARG, "sigma", "sigma is NULL");
+    sim *s = be->ctx;
+    for (int i = 0; i < s->ny; i++)
+        if (!(sigma[i] >= 0.0) || !isfinite(sigma[i]))
+            return gfst_fail(err, GFST_EARG, "sigma", "sigma must be >= 0 and finite");
+    if (!s->sigma && !(s->sigma = malloc((size_t)s->ny * sizeof *s->sigma)))
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the sensor noise");
+    memcpy(s->sigma, sigma, (size_t)s->ny * sizeof *sigma);
+    gfst_rng_seed(s->rng, seed);
+    return GFST_OK;
 }

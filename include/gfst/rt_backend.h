@@ -14,6 +14,8 @@
 #ifndef GFST_RT_BACKEND_H
 #define GFST_RT_BACKEND_H
 
+#include <stdint.h>
+
 #include "gfst/status.h"
 
 #ifdef __cplusplus
@@ -34,6 +36,11 @@ typedef struct gfst_rt_backend {
  * advances the state over the sample with the voltages held since the last one. */
 gfst_status gfst_rt_backend_sim(int nx, int nu, int ny, const double *A, const double *B, const double *C,
                                 const double *D, const double *x0, gfst_rt_backend *be, gfst_err *err);
+
+/* Sensor noise on the simulated plant: each read adds white Gaussian noise of standard
+ * deviation sigma[i] (ny, >= 0) to y[i], from the library's stream seeded by seed
+ * (xoshiro256**, the same sequence for the same seed). */
+gfst_status gfst_rt_backend_sim_noise(gfst_rt_backend *be, const double *sigma, uint64_t seed, gfst_err *err);
 
 /* The simulated plant's state now (nx). */
 void gfst_rt_backend_sim_state(const gfst_rt_backend *be, double *x);

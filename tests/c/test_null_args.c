@@ -1871,6 +1871,18 @@ static gfst_status case_307(void)
     return gfst_rt_create((const gfst_rt_aero *)(void *)dummy, (const gfst_rt_ctrl *)(void *)dummy, 1, NULL, NULL, &e);
 }
 
+static gfst_status case_rt_noise_be(void)
+{
+    gfst_err_clear(&e);
+    return gfst_rt_backend_sim_noise(NULL, (const double *)(void *)dummy, 1, &e);
+}
+
+static gfst_status case_rt_noise_sigma(void)
+{
+    gfst_err_clear(&e);
+    return gfst_rt_backend_sim_noise((gfst_rt_backend *)(void *)dummy, NULL, 1, &e);
+}
+
 static gfst_status case_308(void)
 {
     gfst_err_clear(&e);
@@ -2480,6 +2492,8 @@ static const struct null_case cases[] = {
     {"gfst_rt_create", "aero", 'e', case_305},
     {"gfst_rt_create", "ctrl", 'n', case_306},
     {"gfst_rt_create", "out", 'e', case_307},
+    {"gfst_rt_backend_sim_noise", "be", 'n', case_rt_noise_be},
+    {"gfst_rt_backend_sim_noise", "sigma", 'e', case_rt_noise_sigma},
     {"gfst_spline_ips", "xs", 'n', case_308},
     {"gfst_spline_ips", "ys", 'n', case_309},
     {"gfst_spline_ips", "xa", 'n', case_310},

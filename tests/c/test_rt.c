@@ -446,6 +446,40 @@ static void test_rt_sensing_closed_form(void **state)
     }
 }
 
+/* Sensor noise on the simulated plant: a plant of y = 0 reads the noise alone; its mean
+ * and standard deviation over 40000 reads within 4 standard errors; the same seed gives
+ * the same sequence, sigma 0 none. */
+static void test_rt_backend_noise(void **state)
+{
+    (void)state;
+    const double a = 0.5, b = 1.0, d[2] = {0.0, 0.0}, sig[2] = {0.3, 0.0}, u = 1.0;
+    gfst_rt_backend be, be2;
+    assert_int_equal(gfst_rt_backend_sim(1, 1, 2, &a, &b, d, d, NULL, &be, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_backend_sim(1, 1, 2, &a, &b, d, d, NULL, &be2, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_backend_sim_noise(&be, sig, 7, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_backend_sim_noise(&be2, sig, 7, NULL), GFST_OK);
+    enum { N = 40000 };
+    double s1 = 0.0, s2 = 0.0, y[2], y2[2];
+    for (int k = 0; k < N; k++) {
+        be.write_shakers(be.ctx, &u);
+        be.read_sensors(be.ctx, y);
+        be2.write_shakers(be2.ctx, &u);
+        be2.read_sensors(be2.ctx, y2);
+        assert_true(y[0] == y2[0] && y[1] == 0.0);
+        s1 += y[0];
+        s2 += y[0] * y[0];
+    }
+    double mean = s1 / N, sd = sqrt(s2 / N - mean * mean);
+    assert_true(fabs(mean) < 4.0 * 0.3 / sqrt((double)N));
+    assert_true(fabs(sd / 0.3 - 1.0) < 4.0 / sqrt(2.0 * N));
+    gfst_err e;
+    const double bad[2] = {-1.0, 0.0};
+    assert_int_equal(gfst_rt_backend_sim_noise(&be, bad, 7, &e), GFST_EARG);
+    assert_string_equal(e.arg, "sigma");
+    be.close(be.ctx);
+    be2.close(be2.ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -458,6 +492,7 @@ int main(void)
         cmocka_unit_test(test_rt_create_ss),
         cmocka_unit_test(test_rt_backend_sim),
         cmocka_unit_test(test_rt_sensing_closed_form),
+        cmocka_unit_test(test_rt_backend_noise),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
