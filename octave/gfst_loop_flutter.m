@@ -298,6 +298,8 @@ function [res, best] = trial (res, ctx, V, best)
     k = ctx.iaero;
     if loop.fs > 0   % the discretised force path (and controller) at V
       sd = gfst_rt_discretise (loop.rfa, V, loop.b, loop.rho, ctx.rtctrl, loop.fs, 'delay', true);
+      sd = gfst_loop_sensed (loop, sd, struct ('rfa', loop.rfa, 'V', V, 'b', loop.b, 'rho', loop.rho, ...
+                                               'ctrl', ctx.rtctrl));   % as gfst_loop_diagram
       d.blocks(k).params.A = sd.A;
       d.blocks(k).params.B = sd.B;
       d.blocks(k).params.C = sd.C;
@@ -450,6 +452,19 @@ end
 %! ef = gfst_loop_flutter (lf, [90 110], 'method', 'eig');
 %! assert (abs (ef.Vf / re.Vf - 1) < 3e-3);
 %! assert (abs (ef.Vf / re.Vf - 1) < abs (es.Vf / re.Vf - 1) / 10);
+
+%!test
+%! % sensors and compensation in the time method too (the diagram's force path with its
+%! % estimators): acceleration sensors, compensated, at 2 kHz: 'time' against 'eig',
+%! % both back on the continuous loop (0.03 % here; uncompensated 18 % below it)
+%! la = gfst_loop (sys, [1 2], rfa, 'ideal', 'b', 0.5, 'fs', 2000, 'dt', 5e-4, ...
+%!                 'sensors', 'acceleration', 'compensate', true, 'sensor_highpass', 0.2);
+%! ea = gfst_loop_flutter (la, [90 110], 'method', 'eig');
+%! ra = gfst_loop_flutter (la, [96 106], 'method', 'time');
+%! assert (abs (ra.Vf / ea.Vf - 1) < 2e-3);
+%! assert (abs (ra.ff / ea.ff - 1) < 5e-3);
+%! assert (abs (ea.Vf / re.Vf - 1) < 1e-3);
+%! assert (abs (ea.ff / re.ff - 1) < 1e-3);
 
 %!test
 %! % a bracket without a sign change: a warning, NaN, and the two trials
