@@ -56,7 +56,9 @@ typedef struct gfst_rt_opts {
                                    below fs/2, by the bilinear transform */
     int sensor_order;           /* its order, 1..8 [2] */
     double sensor_highpass;     /* the corner of the integration of accelerations, Hz [0.1] */
-    int compensate;             /* 1: predict the measured signals by the delay tau [0] */
+    int compensate;             /* 1: predict the measured signals by the delay tau [0]; valid
+                                   while the structure's highest mode is below fs/10 (beyond,
+                                   the prediction can destabilise that mode: gfst_loop warns) */
     double tau;                 /* the delay compensated, s [NAN: the loop's own known delay,
                                    1/fs + 1/(2 fs) + transport_delay + the low-pass's group delay] */
     double transport_delay;     /* a transport delay in the force path, s, part of the known
