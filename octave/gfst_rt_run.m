@@ -155,11 +155,7 @@ function [dsg, F] = c_design (loop, V, fs)
         'rfa.R', diag(r.R); 'ctrl.A', full(c.A); 'ctrl.B', full(c.B); 'ctrl.C', full(c.C); ...
         'ctrl.D', full(c.D); 'feedthrough', loop.sensor_feedthrough};
   dsg = struct ('scalars', sc, 'matrices', {mt});
-  o = rmfield (sc, {'V', 'b', 'rho'});
-  if isnan (o.tau)
-    o = rmfield (o, 'tau');
-  end
-  o.feedthrough = loop.sensor_feedthrough;
+  o = gfst_loop_rt_opts (loop);
   o.measured_inputs = true;
   [F.A, F.B, F.C, F.D] = gfst_rt_mex (r.A0, r.A1, r.A2, r.D, r.E, diag (r.R), V, loop.b, loop.rho, ...
                                       full (c.A), full (c.B), full (c.C), full (c.D), fs, o);
