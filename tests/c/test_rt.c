@@ -73,6 +73,15 @@ static const double Ccr[NE * NC] = {10, 0, 0, 8, 4, -6};
 static const double Dcr[NE * NE] = {0.02, 0.001, -0.003, 0.015};
 static const double Vr = 60.0, br = 0.4, rhor = 1.2, fsr = 2000.0;
 
+/* the options with the compute delay d (0, 1; 2 is refused) */
+static const gfst_rt_opts *dl(int d)
+{
+    static gfst_rt_opts o[3];
+    gfst_rt_opts_default(&o[d]);
+    o[d].compute_delay = d;
+    return &o[d];
+}
+
 static gfst_rt_aero aero_of(void)
 {
     gfst_rt_aero a = {NE, NM, NS, A0r, A1r, A2r, Dr, Er, Rr, Vr, br, rhor};
@@ -159,7 +168,7 @@ static void test_rt_exact_zoh(void **state)
     gfst_rt_aero a = aero_of();
     gfst_rt_ctrl c = ctrl_of();
     gfst_rt *rt;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, NULL), GFST_OK);
     int nx, nu, ny;
     gfst_rt_dims(rt, &nx, &nu, &ny);
     assert_int_equal(nx, NX);
@@ -212,8 +221,8 @@ static void test_rt_delay(void **state)
     gfst_rt_aero a = aero_of();
     gfst_rt_ctrl c = ctrl_of();
     gfst_rt *r0, *r1;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &r0, NULL), GFST_OK);
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 1, &r1, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &r0, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(1), &r1, NULL), GFST_OK);
     int nx1;
     gfst_rt_dims(r1, &nx1, NULL, NULL);
     assert_int_equal(nx1, NX + NE);
@@ -253,7 +262,7 @@ static void test_rt_static(void **state)
     double Dc[NE * NE] = {2.0, 0.0, 0.0, 0.5};
     gfst_rt_ctrl c = {0, NULL, NULL, NULL, Dc};
     gfst_rt *rt;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, NULL), GFST_OK);
     double z[NM] = {1e-3, -2e-3, 5e-4}, zd[NM] = {0.1, 0.0, -0.2}, zdd[NM] = {3.0, 1.0, 0.0}, uc[NE];
     gfst_rt_step(rt, z, zd, zdd, uc);
     double q = 0.5 * rhor * Vr * Vr, bv = br / Vr;
@@ -274,30 +283,49 @@ static void test_rt_bad(void **state)
     gfst_rt *rt = (gfst_rt *)&a;
     gfst_err e;
     a.V = 0.0;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, &e), GFST_EARG);
     assert_string_equal(e.arg, "V");
     assert_null(rt);
     a = aero_of();
-    assert_int_equal(gfst_rt_create(&a, &c, -1.0, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(&a, &c, -1.0, dl(0), &rt, &e), GFST_EARG);
     assert_string_equal(e.arg, "fs");
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 2, &rt, &e), GFST_EARG);
-    assert_string_equal(e.arg, "delay");
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(2), &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "compute_delay");
+    gfst_rt_opts o;
+    gfst_rt_opts_default(&o);
+    o.sensor_bandwidth = fsr / 2.0;   /* at fs/2: refused */
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, &o, &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "sensor_bandwidth");
+    gfst_rt_opts_default(&o);
+    o.sensors = GFST_RT_SENSORS_DISPLACEMENT;
+    o.compute_delay = 0;   /* sensing needs the compute delay */
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, &o, &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "compute_delay");
+    gfst_rt_opts_default(&o);
+    o.compensate = 1;
+    o.tau = -1e-3;
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, &o, &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "tau");
+    gfst_rt_opts_default(&o);
+    o.sensor_order = 9;
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, &o, &rt, &e), GFST_EARG);
+    assert_string_equal(e.arg, "sensor_order");
     const double Rbad[NS] = {-0.2, 0.1};
     a.Rd = Rbad;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, &e), GFST_EARG);
     assert_string_equal(e.arg, "rfa.R");
     a = aero_of();
     double Acn[NC * NC];
     memcpy(Acn, Acr, sizeof Acn);
     Acn[4] = NAN;
     c.Ac = Acn;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, &e), GFST_ENONFINITE);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, &e), GFST_ENONFINITE);
     assert_string_equal(e.arg, "ctrl.A");
     c = ctrl_of();
     c.Dc = NULL;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(0), &rt, &e), GFST_EARG);
     assert_string_equal(e.arg, "ctrl");
-    assert_int_equal(gfst_rt_create(NULL, &c, fsr, 0, &rt, &e), GFST_EARG);
+    assert_int_equal(gfst_rt_create(NULL, &c, fsr, dl(0), &rt, &e), GFST_EARG);
 }
 
 /* gfst_rt_create_ss of a gfst_rt_create object's own matrices steps the same outputs
@@ -308,7 +336,7 @@ static void test_rt_create_ss(void **state)
     gfst_rt_aero a = aero_of();
     gfst_rt_ctrl c = ctrl_of();
     gfst_rt *r1, *r2;
-    assert_int_equal(gfst_rt_create(&a, &c, fsr, 1, &r1, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_create(&a, &c, fsr, dl(1), &r1, NULL), GFST_OK);
     int nx, nu, ny;
     gfst_rt_dims(r1, &nx, &nu, &ny);
     double *A = malloc(sizeof(double) * (size_t)(nx * nx + nx * nu + ny * nx + ny * nu));
@@ -363,6 +391,95 @@ static void test_rt_backend_sim(void **state)
     assert_string_equal(e.arg, "x0");
 }
 
+/* The C design of the estimators, closed forms: displacement sensors compensated by a
+ * given delay tau = T predict a quartic z(t) exactly, so with f_e = qinf z (A0 = I) or
+ * qinf (b/V) zdot (A1 = I) and the compute delay, u_c[k] = qinf z(t_k) or
+ * qinf (b/V) zdot(t_k); uncompensated (centred differences, a delay of T) a quadratic
+ * z gives u_c[k] = qinf (b/V) zdot(t_k - 2 T).  Inputs: the measured z alone. */
+static double zq(double t, int m)
+{
+    const double p[5] = {0.3, -2.0, 1.5, 4.0, -3.0};   /* sum p_j (t/0.01)^j */
+    double v = 0.0;
+    for (int j = m; j < 5; j++) {
+        double f = 1.0;
+        for (int q = j - m + 1; q <= j; q++)
+            f *= q;
+        v += p[j] * f * pow(t / 0.01, j - m) / pow(0.01, m);
+    }
+    return v;
+}
+
+static double zquad(double t, int m)
+{
+    return m == 0 ? 0.2 - 3.0 * t + 40.0 * t * t : m == 1 ? -3.0 + 80.0 * t : 80.0;
+}
+
+static void test_rt_sensing_closed_form(void **state)
+{
+    (void)state;
+    const double I1 = 1.0, Z1 = 0.0, V = 50.0, b = 0.4, rho = 1.2, fs = 1000.0, T = 1.0 / fs;
+    double qinf = 0.5 * rho * V * V;
+    for (int which = 0; which < 3; which++) {
+        gfst_rt_aero a = {1, 1, 0, which == 0 ? &I1 : &Z1, which > 0 ? &I1 : &Z1, &Z1, NULL, NULL, NULL, V, b, rho};
+        gfst_rt_ctrl c = {0, NULL, NULL, NULL, &I1};
+        gfst_rt_opts o;
+        gfst_rt_opts_default(&o);
+        o.sensors = GFST_RT_SENSORS_DISPLACEMENT;
+        o.measured_inputs = 1;
+        o.compensate = which < 2;
+        o.tau = T;
+        gfst_rt *rt;
+        assert_int_equal(gfst_rt_create(&a, &c, fs, &o, &rt, NULL), GFST_OK);
+        int nx, nu, ny;
+        gfst_rt_dims(rt, &nx, &nu, &ny);
+        assert_int_equal(nu, 1);
+        assert_int_equal(nx, which < 2 ? 4 + 1 : 2 + 1);   /* FIR states, the held output */
+        for (int k = 0; k < 30; k++) {
+            double t = k * T, z = which < 2 ? zq(t, 0) : zquad(t, 0), uc;
+            gfst_rt_step_measured(rt, &z, &uc);
+            double ref = which == 0 ? qinf * zq(t, 0) : which == 1 ? qinf * (b / V) * zq(t, 1)
+                                                                   : qinf * (b / V) * zquad(t - 2 * T, 1);
+            if (k >= 6)
+                assert_close(uc, ref, 1e-9 * fabs(qinf * zq(0.03, which)));
+        }
+        gfst_rt_free(rt);
+    }
+}
+
+/* Sensor noise on the simulated plant: a plant of y = 0 reads the noise alone; its mean
+ * and standard deviation over 40000 reads within 4 standard errors; the same seed gives
+ * the same sequence, sigma 0 none. */
+static void test_rt_backend_noise(void **state)
+{
+    (void)state;
+    const double a = 0.5, b = 1.0, d[2] = {0.0, 0.0}, sig[2] = {0.3, 0.0}, u = 1.0;
+    gfst_rt_backend be, be2;
+    assert_int_equal(gfst_rt_backend_sim(1, 1, 2, &a, &b, d, d, NULL, &be, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_backend_sim(1, 1, 2, &a, &b, d, d, NULL, &be2, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_backend_sim_noise(&be, sig, 7, NULL), GFST_OK);
+    assert_int_equal(gfst_rt_backend_sim_noise(&be2, sig, 7, NULL), GFST_OK);
+    enum { N = 40000 };
+    double s1 = 0.0, s2 = 0.0, y[2], y2[2];
+    for (int k = 0; k < N; k++) {
+        be.write_shakers(be.ctx, &u);
+        be.read_sensors(be.ctx, y);
+        be2.write_shakers(be2.ctx, &u);
+        be2.read_sensors(be2.ctx, y2);
+        assert_true(y[0] == y2[0] && y[1] == 0.0);
+        s1 += y[0];
+        s2 += y[0] * y[0];
+    }
+    double mean = s1 / N, sd = sqrt(s2 / N - mean * mean);
+    assert_true(fabs(mean) < 4.0 * 0.3 / sqrt((double)N));
+    assert_true(fabs(sd / 0.3 - 1.0) < 4.0 / sqrt(2.0 * N));
+    gfst_err e;
+    const double bad[2] = {-1.0, 0.0};
+    assert_int_equal(gfst_rt_backend_sim_noise(&be, bad, 7, &e), GFST_EARG);
+    assert_string_equal(e.arg, "sigma");
+    be.close(be.ctx);
+    be2.close(be2.ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -374,6 +491,8 @@ int main(void)
         cmocka_unit_test(test_rt_bad),
         cmocka_unit_test(test_rt_create_ss),
         cmocka_unit_test(test_rt_backend_sim),
+        cmocka_unit_test(test_rt_sensing_closed_form),
+        cmocka_unit_test(test_rt_backend_noise),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
