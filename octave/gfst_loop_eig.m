@@ -92,9 +92,7 @@ function [lambda, lin] = sampled_eig (loop, d, N)
     Dz = Dz * Dd;
   end
   np = size (Ap, 1);
-  E = expm ([Ap, Bp; zeros(n, np + n)] * Ts);
-  Phi = E(1:np, 1:np);
-  Gam = E(1:np, np+1:end);
+  [Phi, Gam] = gfst_zoh (Ap, Bp, Ts);
   f = d.blocks(strcmp ({d.blocks.name}, 'aero')).params;
   % u_c = C xf + D (Cz xp + Dz u_c) at a sample
   G = inv (eye (n) - f.D * Dz);

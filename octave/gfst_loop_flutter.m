@@ -126,7 +126,7 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
   say = struct ('on', logical (o.progress), 'h', []);
   if say.on && exist (fullfile (fileparts (mfilename ('fullpath')), 'private', 'gfst_progress.m'), 'file')
     say.h = gfst_progress ('start', sprintf ('gfst_loop_flutter (%s), trials', o.method), ...
-                           o.maxiter + 2, true);
+                           2 + gfst_bracket_steps (Vb(2) - Vb(1), o.tol, o.maxiter), true);
   end
   ctx = struct ('loop', loop, 'd', d, 'P', P, 'o', o, 'say', say, 'time', time, 'iaero', [], ...
                 'rtctrl', eye (numel (loop.sys.m)));

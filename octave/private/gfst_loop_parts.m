@@ -68,10 +68,7 @@ function P = gfst_loop_parts(loop, N)
   if loop.fs > 0
     % the plant over one sample with u_c held (zero-order hold): [Phi, Gam] by the
     % matrix exponential of [Ap, Bp; 0, 0] Ts; the force path at V is gfst_rt_discretise's
-    npd = size(P.Ap, 1);
-    Ex = expm([P.Ap, P.Bp; zeros(n, npd + n)] * (1 / loop.fs));
-    P.Phi = Ex(1:npd, 1:npd);
-    P.Gam = Ex(1:npd, npd + 1:end);
+    [P.Phi, P.Gam] = gfst_zoh (P.Ap, P.Bp, 1 / loop.fs);
     P.ctrl = struct('A', zeros(0, 0), 'B', zeros(0, n), 'C', zeros(n, 0), 'D', eye(n));
     if strcmp(loop.mode, 'ctrl')
       P.ctrl = loop.ctrl;

@@ -22,8 +22,8 @@ function sd = gfst_loop_sensed (loop, sd, fp)
   if loop.compensate ~= 0 && n0 > 0
     [A, Bc] = series_ct (fp, ne);
     nu = size (Bc, 2);
-    E = expm ([A, Bc, zeros(n0, nu); zeros(nu, n0 + nu), eye(nu); zeros(nu, n0 + 2 * nu)] * sd.Ts);
-    G1 = E(1:n0, n0+nu+1:end);
+    [~, G1] = gfst_zoh ([A, Bc; zeros(nu, n0 + nu)], [zeros(n0, nu); eye(nu)], sd.Ts);
+    G1 = G1(1:n0, :);
     nm = nu / 3;
     shift = [zeros(2 * nm, nm), eye(2 * nm); zeros(nm, 3 * nm)];   % u -> udot, zddot' = 0
     B(1:n0, :) = B(1:n0, :) + G1 * shift;

@@ -154,9 +154,7 @@ end
 % (the smooth part of zddot T/2 late); out [z; zdot; zddot], zddot the sample itself
 function s = integrator (wh, T)
   [Ah, b, Ci] = hp_integrator (wh);
-  E = expm ([Ah, b; zeros(1, 4)] * T);
-  s.A = E(1:3, 1:3);
-  s.B = E(1:3, 4);
+  [s.A, s.B] = gfst_zoh (Ah, b, T);
   s.C = [Ci; 0 0 0];
   s.D = [0; 0; 1];
 end
@@ -167,8 +165,9 @@ end
 % g[k-1], w[k-1])
 function s = integrator_split (wh, T)
   [Ah, b, Ci] = hp_integrator (wh);
-  E = expm ([Ah, b, zeros(3, 1); zeros(1, 4), 1; zeros(1, 5)] * T);
-  Phi = E(1:3, 1:3);  G0 = E(1:3, 4);  G1 = E(1:3, 5);
+  % the first-order hold as the zero-order hold of the system extended by g's slope
+  [Pe, Ge] = gfst_zoh ([Ah, b; zeros(1, 4)], [0; 0; 0; 1], T);
+  Phi = Pe(1:3, 1:3);  G0 = Pe(1:3, 4);  G1 = Ge(1:3);
   M = [Phi, G0 - G1 / T, G0];       % x(t_k) = M [x; g[k-1]; w[k-1]] + (G1/T) g[k]
   Bg = (G1 / T) * [1, -1];          % g[k] = [1 -1] [y; w]
   s.A = [M; zeros(2, 5)];

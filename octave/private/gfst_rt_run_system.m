@@ -33,8 +33,7 @@ function [F, P] = gfst_rt_run_system (loop, V, fs, z0)
   dp.blocks(2) = d.blocks(strcmp ({d.blocks.name}, 'plant'));
   dp = gfst_connect (dp, 'u', 'plant.u_c');
   lp = gfst_linearize (dp, {'u.y'}, {'plant.z_m', 'plant.zdot_m', 'plant.zddot_m'});
-  np = size (lp.A, 1);
-  E = expm ([lp.A, lp.B; zeros(n, np + n)] / fs);
+  [Ad, Bd] = gfst_zoh (lp.A, lp.B, 1 / fs);
   x0 = pinv ([lp.C(1:nm, :); lp.C(nm+1:2*nm, :)]) * [z0 * ones(nm, 1); zeros(nm, 1)];
-  P = struct ('A', E(1:np, 1:np), 'B', E(1:np, np+1:end), 'C', lp.C(sel, :), 'D', lp.D(sel, :), 'x0', x0);
+  P = struct ('A', Ad, 'B', Bd, 'C', lp.C(sel, :), 'D', lp.D(sel, :), 'x0', x0);
 end
