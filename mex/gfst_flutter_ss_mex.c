@@ -1,12 +1,13 @@
-/* [sre, sim, Vf, ff, mode] = gfst_flutter_ss_mex(M, C, K, A0, A1, A2, D, E, Rd, V, rho, b):
- * structural roots of the RFA aeroelastic state space over V. */
+/* [sre, sim, Vf, ff, mode] = gfst_flutter_ss_mex(M, C, K, A0, A1, A2, D, E, Rd, V, rho, b, opts):
+ * structural roots of the RFA aeroelastic state space over V.  opts (struct or [], may be
+ * left out): progress (a function handle called as cb(i) after each speed i, or []). */
 #include "gfst_mex.h"
 #include "gfst/flutter.h"
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_flutter_ss";
-    gfst_mex_nargs(fn, nrhs, 12, 12, nlhs, 5);
+    gfst_mex_nargs(fn, nrhs, 12, 13, nlhs, 5);
     size_t n = mxGetM(prhs[0]);
     const double *M = gfst_mex_real(fn, prhs[0], "Mhh", n, n);
     const double *C = gfst_mex_real(fn, prhs[1], "Chh", n, n);
@@ -24,6 +25,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     size_t nv = mxGetM(prhs[9]);
     double rho = gfst_mex_scalar(fn, prhs[10], "rho");
     double b = gfst_mex_scalar(fn, prhs[11], "b");
+    static const char *const known[] = {"progress", NULL};
+    const mxArray *opts = nrhs > 12 ? prhs[12] : NULL;
+    gfst_mex_opts_known(fn, opts, known);
+    const mxArray *cb = gfst_mex_opt_handle(fn, opts, "progress");
+    gfst_flutter_ss_opts o;
+    gfst_flutter_ss_opts_default(&o);
+    o.progress = cb ? gfst_mex_progress : NULL;
+    o.progress_ctx = (void *)cb;
     if (n < 1 || nv < 1)
         gfst_mex_error(fn, "gfst:badSize", "Mhh and V must not be empty");
     double dummy = 0.0;
@@ -36,7 +45,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_err err;
     gfst_err_clear(&err);
     int st = gfst_flutter_ss((int)n, M, C, K, (int)ns, A0, A1, A2, D ? D : &dummy, E ? E : &dummy,
-                             Rd ? Rd : &dummy, (int)nv, V, rho, b, s, &res, &err);
+                             Rd ? Rd : &dummy, (int)nv, V, rho, b, &o, s, &res, &err);
     if (st != GFST_OK) {
         mxDestroyArray(sa);
         mxDestroyArray(sb);

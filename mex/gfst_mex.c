@@ -300,3 +300,13 @@ void gfst_mex_progress(void *ctx, int done, int total)
     mexCallMATLAB(0, NULL, 2, in, "feval");
     mxDestroyArray(in[1]);
 }
+
+const mxArray *gfst_mex_opt_handle(const char *fn, const mxArray *s, const char *field)
+{
+    const mxArray *a = opts_field(fn, s, field);
+    if (!a || mxIsEmpty(a))
+        return NULL;
+    if (!mxIsClass(a, "function_handle"))
+        gfst_mex_error(fn, "gfst:badType", "option '%s' must be a function handle or []", field);
+    return a;
+}

@@ -87,4 +87,8 @@ void gfst_mex_outputs(int nlhs, mxArray *plhs[], mxArray **out, int n);
 /* A gfst_progress_fn for the C library: feval(ctx, done), ctx a function handle. */
 void gfst_mex_progress(void *ctx, int done, int total);
 
+/* An option holding a function handle (for gfst_mex_progress), NULL when missing or [];
+ * raises gfst:badType naming the option otherwise. */
+const mxArray *gfst_mex_opt_handle(const char *fn, const mxArray *s, const char *field);
+
 #endif

@@ -138,12 +138,11 @@ function fl = gfst_flutter_pk (varargin)
     cb = @(i) gfst_progress ('update', h, i);
   end
   [sr, si, Vf, ff, mode, nfail, followed, steps] = gfst_flutter_pk_mex (full (Mhh), full (Chh), ...
-      full (Khh), k, complex (Qhh), V(:), rho, b, double (track), cb);
+      full (Khh), k, complex (Qhh), V(:), rho, b, struct ('track', track, 'progress', cb));
   gfst_progress ('done', h);
   s = complex (sr, si);
   Q0 = real (reshape (interp1 (k, reshape (permute (Qhh, [3 1 2]), nk, []), 0, 'spline', 'extrap'), n, n));
-  fl = result (s, V, Vf, ff, mode, Khh, Q0, rho);
-  fl.method = 'pk';
+  fl = gfst_flutter_result ('pk', s, V, Vf, ff, mode, Khh, Q0, rho);
   fl.nfail = nfail;
   fl.solver = lower (o.method);
   fl.steps = steps;
@@ -159,21 +158,6 @@ function [n, V] = check_common (fn, Mhh, Chh, Khh, V, rho, b)
   gfst_check (fn, 'rho', rho, 'real', 'finite', 'scalar', 'positive');
   gfst_check (fn, 'b', b, 'real', 'finite', 'scalar', 'positive');
   V = V(:).';
-end
-
-function fl = result (s, V, Vf, ff, mode, Khh, Q0, rho)
-  fl.V = V;
-  fl.s = s;
-  fl.freq_hz = imag (s) / (2*pi);
-  a = abs (s);
-  a(a == 0) = 1;
-  fl.damping = 2 * real (s) ./ a;
-  fl.zeta = -real (s) ./ a;
-  fl.Vf = Vf;
-  fl.ff = ff;
-  fl.flutter_mode = mode;
-  fl.divergence = gfst_divergence (Khh, Q0, rho);
-  fl.damping_convention = 'g = 2*real(s)/abs(s) = -2*zeta (positive: unstable)';
 end
 
 %!shared Mh, Kh, Q, k, b, rho, V, a, mu, r2, sig, xt

@@ -1,6 +1,7 @@
 % -*- texinfo -*-
 % @deftypefn  {} {@var{fl} =} gfst_flutter_ss (@var{Mhh}, @var{Chh}, @var{Khh}, @var{rfa}, @var{V}, @var{rho}, @var{b})
 % @deftypefnx {} {@var{fl} =} gfst_flutter_ss (@var{mdl}, @var{rfa}, @var{V}, @var{rho})
+% @deftypefnx {} {@var{fl} =} gfst_flutter_ss (@dots{}, @var{name}, @var{value}, @dots{})
 % Flutter from the eigenvalues of the aeroelastic state space built on a rational
 % approximation @var{rfa} of the generalised aerodynamic forces (paper Eq. 32-33).
 %
@@ -18,6 +19,13 @@
 % @code{Cq} if present) and b from @code{rfa.b}, set when @var{rfa} was fitted to an
 % aerodynamic result (@code{gfst_rfa (res, ...)}).
 %
+% Options (name-value pairs):
+% @table @code
+% @item progress
+% true: print one updating progress line over the speeds, with the time left
+% (default: @code{gfst_options ('progress')})
+% @end table
+%
 % @var{fl} has the fields of @code{gfst_flutter_pk} (@code{V, s, freq_hz, damping,
 % zeta, Vf, ff, flutter_mode, divergence}), with the same damping convention
 % @code{g = 2 real(s) / abs(s)}; the divergence uses @code{Q(0) = A0}.
@@ -27,18 +35,31 @@
 % @seealso{gfst_flutter_pk, gfst_rfa, gfst_rfa_ss, gfst_plot_vg}
 % @end deftypefn
 
-function fl = gfst_flutter_ss (Mhh, Chh, Khh, rfa, V, rho, b, varargin)
+function fl = gfst_flutter_ss (varargin)
   fn = 'gfst_flutter_ss';
-  if nargin == 4 && isstruct (Mhh)   % gfst_flutter_ss (mdl, rfa, V, rho)
-    [V, rho, rfa] = deal (Khh, rfa, Chh);
-    [Mhh, Chh, Khh] = gfst_mdl_mck (fn, Mhh);
+  if nargin >= 1 && isstruct (varargin{1})   % gfst_flutter_ss (mdl, rfa, V, rho, ...)
+    if nargin < 4
+      gfst_usage (fn);
+    end
+    [Mhh, Chh, Khh] = gfst_mdl_mck (fn, varargin{1});
+    [rfa, V, rho] = varargin{2:4};
     if ~isstruct (rfa) || ~isfield (rfa, 'b') || ~(rfa.b > 0)
       error ('gfst:badValue', '%s: rfa.b must be set (fit with gfst_rfa (res, ...)) or give b', fn);
     end
     b = rfa.b;
-  elseif nargin ~= 7
-    gfst_usage ('gfst_flutter_ss');
+    args = varargin(5:end);
+  else
+    if nargin < 7
+      gfst_usage (fn);
+    end
+    [Mhh, Chh, Khh, rfa, V, rho, b] = varargin{1:7};
+    args = varargin(8:end);
   end
+  o = gfst_opts (fn, struct ('progress', []), args);
+  if isempty (o.progress)
+    o.progress = gfst_options ('progress');   % the session default
+  end
+  gfst_check (fn, 'progress', o.progress, 'logical');
   gfst_check (fn, 'Mhh', Mhh, 'real', 'finite', 'square', 'nonempty');
   n = size (Mhh, 1);
   gfst_check (fn, 'Chh', Chh, 'real', 'finite', 'size', [n n]);
@@ -55,22 +76,15 @@ function fl = gfst_flutter_ss (Mhh, Chh, Khh, rfa, V, rho, b, varargin)
     error ('gfst:badValue', '%s: the lag roots (diagonal of rfa.R) must be strictly negative', fn);
   end
   V = V(:).';
+  h = gfst_progress ('start', fn, numel (V), o.progress, 'speeds');
+  cb = [];
+  if h.on
+    cb = @(i) gfst_progress ('update', h, i);
+  end
   [sr, si, Vf, ff, mode] = gfst_flutter_ss_mex (full (Mhh), full (Chh), full (Khh), rfa.A0, rfa.A1, ...
-                                                rfa.A2, rfa.D, rfa.E, r, V(:), rho, b);
-  s = complex (sr, si);
-  fl.V = V;
-  fl.s = s;
-  fl.freq_hz = imag (s) / (2*pi);
-  a = abs (s);
-  a(a == 0) = 1;
-  fl.damping = 2 * real (s) ./ a;
-  fl.zeta = -real (s) ./ a;
-  fl.Vf = Vf;
-  fl.ff = ff;
-  fl.flutter_mode = mode;
-  fl.divergence = gfst_divergence (Khh, rfa.A0, rho);
-  fl.damping_convention = 'g = 2*real(s)/abs(s) = -2*zeta (positive: unstable)';
-  fl.method = 'ss';
+                                                rfa.A2, rfa.D, rfa.E, r, V(:), rho, b, struct ('progress', cb));
+  gfst_progress ('done', h);
+  fl = gfst_flutter_result ('ss', complex (sr, si), V, Vf, ff, mode, Khh, rfa.A0, rho);
 end
 
 %!shared Mh, Kh, k, Q, rfa, b, rho, V
@@ -128,9 +142,25 @@ end
 %! assert (f1.s, f2.s, 0);
 %! assert (f1.Vf, f2.Vf, 0);
 
+%!test
+%! % 'progress': one line rewritten per speed, ending with the total time; same roots
+%! out = evalc ('fl = gfst_flutter_ss (Mh, zeros (2), Kh, rfa, V(1:4), rho, b, ''progress'', true);');
+%! lines = strtrim (strsplit (out, char (13)));
+%! assert (lines{2}, 'gfst_flutter_ss: speeds 0/4 (0%)');
+%! assert (~isempty (regexp (lines{4}, '^gfst_flutter_ss: speeds 2/4 \(50%\), about [0-9.]+ s left$', 'once')));
+%! assert (~isempty (regexp (lines{end}, '^gfst_flutter_ss: speeds 4/4 \(100%\), done in [0-9.]+ s$', 'once')));
+%! assert (numel (lines), 7);
+%! assert (fl.s, gfst_flutter_ss (Mh, zeros (2), Kh, rfa, V(1:4), rho, b).s, 0);
+%! assert (evalc ('gfst_flutter_ss (Mh, zeros (2), Kh, rfa, V(1:4), rho, b, ''progress'', false);'), '');
+%! f = rfa; f.b = b;
+%! out = evalc ('gfst_flutter_ss (struct (''Mq'', Mh, ''Kq'', Kh), f, V(1:3), rho, ''progress'', true);');
+%! assert (~isempty (strfind (out, 'gfst_flutter_ss: speeds 3/3 (100%), done in')));
+
 %!error <rfa.b must be set> gfst_flutter_ss (struct ('Mq', 1, 'Kq', 1), struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), 1, 1)
 %!error <mdl must be a modal model> gfst_flutter_ss (struct ('M', 1), struct ('A0', 1, 'b', 1), 1, 1)
 %!error <rfa must be 2 x 2> gfst_flutter_ss (eye (2), zeros (2), eye (2), struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), 1, 1, 1)
 %!error <strictly negative> gfst_flutter_ss (1, 0, 1, struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', 0.2), 1, 1, 1)
 %!error <rho must be positive> gfst_flutter_ss (1, 0, 1, struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), 1, -1, 1)
+%!error <progress must be true or false> gfst_flutter_ss (1, 0, 1, struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), 1, 1, 1, 'progress', 2)
+%!error <unknown option 'progres'> gfst_flutter_ss (1, 0, 1, struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), 1, 1, 1, 'progres', true)
 %!error <V must be positive> gfst_flutter_ss (1, 0, 1, struct ('A0', 1, 'A1', 1, 'A2', 1, 'D', 1, 'E', 1, 'R', -1), [-1 2], 1, 1)

@@ -10,11 +10,26 @@
 
 #include "gfst/la.h"
 #include "gfst/rfa.h"
+#include "bump_internal.h"
 #include "nonnull_internal.h"
 
 /* ---- not-a-knot cubic splines over k ---------------------------------------------- */
 
-void gfst_ktable_free(gfst_ktable *t)
+gfst_status gfst_flutter_check_kgrid(int nk, const double *k, gfst_err *err)
+{
+    GFST_NONNULL(err, k);
+    for (int q = 0; q < nk; q++) {
+        if (!isfinite(k[q]) || k[q] < 0.0)
+            return gfst_fail(err, GFST_EARG, "k", "reduced frequencies must be finite and >= 0 "
+                             "(k(%d) = %g)", q + 1, k[q]);
+        if (q > 0 && !(k[q] > k[q - 1]))
+            return gfst_fail(err, GFST_EARG, "k", "k must be strictly increasing (k(%d) <= k(%d))",
+                             q + 1, q);
+    }
+    return GFST_OK;
+}
+
+void gfst_flutter_ktable_free(gfst_flutter_ktable *t)
 {
     if (!t)
         return;
@@ -24,14 +39,14 @@ void gfst_ktable_free(gfst_ktable *t)
     memset(t, 0, sizeof *t);
 }
 
-gfst_status gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
+gfst_status gfst_flutter_ktable_init(gfst_flutter_ktable *t, int nel, int nk, const double *k,
                              const double complex *Q, gfst_err *err)
 {
     GFST_NONNULL(err, t, Q);
     memset(t, 0, sizeof *t);
     if (nel < 1 || nk < 2)
         return gfst_fail(err, GFST_ESIZE, "k", "at least two reduced frequencies are needed");
-    int rc = gfst_check_kgrid(nk, k, err);
+    int rc = gfst_flutter_check_kgrid(nk, k, err);
     if (rc != GFST_OK)
         return rc;
     int ns = 2 * nel;
@@ -114,12 +129,12 @@ done:
     free(ab);
     free(ipiv);
     if (rc != GFST_OK)
-        gfst_ktable_free(t);
+        gfst_flutter_ktable_free(t);
     return rc;
 }
 
 /* The table interval [k[lo], k[lo+1]] holding x (the end ones beyond the table). */
-static int ktable_interval(const gfst_ktable *t, double x)
+static int ktable_interval(const gfst_flutter_ktable *t, double x)
 {
     int lo = 0, hi = t->nk - 1;
     while (hi - lo > 1) {
@@ -132,7 +147,7 @@ static int ktable_interval(const gfst_ktable *t, double x)
     return lo;
 }
 
-void gfst_ktable_eval(const gfst_ktable *t, double x, double *re, double *im)
+void gfst_flutter_ktable_eval(const gfst_flutter_ktable *t, double x, double *re, double *im)
 {
     int ns = 2 * t->nel, lo = ktable_interval(t, x), hi = lo + 1;
     double h = t->k[hi] - t->k[lo], a = (t->k[hi] - x) / h, bb = (x - t->k[lo]) / h;
@@ -146,7 +161,7 @@ void gfst_ktable_eval(const gfst_ktable *t, double x, double *re, double *im)
     }
 }
 
-void gfst_ktable_eval_d(const gfst_ktable *t, double x, double *re, double *im, double *dre, double *dim)
+void gfst_flutter_ktable_eval_d(const gfst_flutter_ktable *t, double x, double *re, double *im, double *dre, double *dim)
 {
     int ns = 2 * t->nel, lo = ktable_interval(t, x), hi = lo + 1;
     double h = t->k[hi] - t->k[lo], a = (t->k[hi] - x) / h, bb = (x - t->k[lo]) / h;
@@ -166,8 +181,8 @@ void gfst_ktable_eval_d(const gfst_ktable *t, double x, double *re, double *im, 
 
 /* ---- shared pieces ---------------------------------------------------------------- */
 
-/* Damping measure g = 2 Re(s) / |s|. */
-static double damping_of(double complex s)
+/* Damping measure g = 2 Re(s) / |s| (flutter.h). */
+double gfst_flutter_damping(double complex s)
 {
     double a = cabs(s);
     return a > 0.0 ? 2.0 * creal(s) / a : 0.0;
@@ -216,6 +231,25 @@ static int eigws_run(eigws *w)
 /* Distances within this relative tolerance are a tie (e.g. a prediction on the axis
  * between the pair leaving a coalescence, s = +-sigma + i w). */
 #define TIE_TOL 1e-9
+
+/* Two roots within SAME_ROOT_TOL of a's size are one root (held by one mode only). */
+#define SAME_ROOT_TOL 1e-7
+
+static int same_root(double complex a, double complex b, double rel)
+{
+    return cabs(a - b) <= rel * fmax(cabs(a), 1e-300);
+}
+
+/* The one rule that settles two modes' claim on a root, in every assignment of roots to
+ * modes here: the mode predicted nearer keeps it; distances equal within TIE_TOL are a
+ * tie (exact arithmetic cannot decide them), won by the lower mode.  1 when mode a, at
+ * distance da from the root, keeps it against mode b at db. */
+static int roots_claim(double da, int a, double db, int b)
+{
+    if (fabs(da - db) <= TIE_TOL * fmax(da, db))
+        return a < b;
+    return da < db;
+}
 
 /* The eigenvalue with Im >= 0 nearest to s, of a tie the less stable (larger Re);
  * excluded[] marks taken ones (may be NULL). */
@@ -336,7 +370,7 @@ static void find_flutter(void *ctx, solve_fn solve, int n, int nv, const double 
     for (int m = 0; m < n; m++) {
         for (int iv = 1; iv < nv; iv++) {
             double complex sa = s[m + (size_t)n * (iv - 1)], sb = s[m + (size_t)n * iv];
-            double ga = damping_of(sa), gb = damping_of(sb);
+            double ga = gfst_flutter_damping(sa), gb = gfst_flutter_damping(sb);
             if (!(ga <= gtol && gb > gtol && cimag(sb) > 1e-9 * cabs(sb)))
                 continue;
             if (!isnan(res->Vf) && V[iv - 1] >= res->Vf)
@@ -350,7 +384,7 @@ static void find_flutter(void *ctx, solve_fn solve, int n, int nv, const double 
                 double complex sc, pred = slo + (c - lo) / (hi - lo) * (shi - slo);
                 if (solve(ctx, c, pred, &sc) != GFST_OK)
                     break;
-                fc = damping_of(sc);
+                fc = gfst_flutter_damping(sc);
                 if (fabs(fc) <= gtol) {   /* in the band: bisect on [c, hi] */
                     lo = c; slo = sc;
                     neutral = 1;
@@ -371,7 +405,7 @@ static void find_flutter(void *ctx, solve_fn solve, int n, int nv, const double 
                 double complex pred = slo + (cm - lo) / (hi - lo) * (shi - slo), sm;
                 if (solve(ctx, cm, pred, &sm) != GFST_OK)
                     break;
-                if (damping_of(sm) > gtol) {
+                if (gfst_flutter_damping(sm) > gtol) {
                     hi = cm; shi = sm;
                 } else {
                     lo = cm; slo = sm;
@@ -459,7 +493,7 @@ typedef struct pkctx {
     int n;
     double rho, b, kfloor;
     double *MiK, *MiC;        /* M^-1 K, M^-1 C */
-    gfst_ktable tab;          /* splines of M^-1 Q */
+    gfst_flutter_ktable tab;          /* splines of M^-1 Q */
     double *qr, *qi, *qi2;    /* n x n values at k */
     eigws w;
     int *excl;                /* 2n flags for nearest_root */
@@ -488,7 +522,7 @@ static void pk_free(pkctx *c)
     free(c->zwork);
     free(c->zpiv);
     eigws_free(&c->w);
-    gfst_ktable_free(&c->tab);
+    gfst_flutter_ktable_free(&c->tab);
 }
 
 /* Checks, M^-1 K, M^-1 C, the splines of M^-1 Q(k) and the in-vacuo roots s0 (n). */
@@ -502,7 +536,7 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
         return rc;
     if (nk < 2)
         return gfst_fail(err, GFST_ESIZE, "k", "at least two reduced frequencies are needed");
-    if ((rc = gfst_check_kgrid(nk, k, err)) != GFST_OK)
+    if ((rc = gfst_flutter_check_kgrid(nk, k, err)) != GFST_OK)
         return rc;
     if (!(k[nk - 1] <= 1e100))
         return gfst_fail(err, GFST_ENONFINITE, "k", "k must not exceed 1e100 (the spline would overflow)");
@@ -581,7 +615,7 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
         for (size_t i = 0; i < nn; i++)
             MiQ[i + nn * q] = rhs[i] + I * rhs[nn + i];
     }
-    if ((rc = gfst_ktable_init(&c->tab, (int)nn, nk, k, MiQ, err)) != GFST_OK)
+    if ((rc = gfst_flutter_ktable_init(&c->tab, (int)nn, nk, k, MiQ, err)) != GFST_OK)
         goto done;
     if (vacuum_roots(n, c->MiK, c->MiC, s0) != GFST_OK)
         rc = gfst_fail(err, GFST_ELAPACK, "Khh", "the in-vacuo eigenvalue problem failed");
@@ -598,9 +632,9 @@ static void pk_matrix(pkctx *c, double V, double k)
 {
     int n = c->n, N = 2 * n;
     double qinf = 0.5 * c->rho * V * V, keff = fmax(k, c->kfloor);
-    gfst_ktable_eval(&c->tab, k, c->qr, c->qi);
+    gfst_flutter_ktable_eval(&c->tab, k, c->qr, c->qi);
     if (keff != k)
-        gfst_ktable_eval(&c->tab, keff, c->qi2, c->qi);
+        gfst_flutter_ktable_eval(&c->tab, keff, c->qi2, c->qi);
     double fd = qinf * c->b / (V * keff);
     double *A = c->w.A;
     memset(A, 0, (size_t)N * N * sizeof *A);
@@ -685,7 +719,7 @@ static int pk_branch_root(pkctx *c, double V, double complex cur, double complex
             continue;
         int held = 0;
         for (int j = 0; j < nt && !held; j++)
-            held = cabs(z - taken[j]) <= 1e-7 * fmax(cabs(z), 1e-300);
+            held = same_root(z, taken[j], SAME_ROOT_TOL);
         if (!held && (!found || creal(z) > creal(best))) {
             best = z;
             found = 1;
@@ -736,10 +770,10 @@ static gfst_status pk_eig_step(pkctx *c, int iv, const double *V, double complex
     /* Two modes on one root: the one predicted farther from it looks again. */
     for (int m = 1; m < n; m++)
         for (int j = 0; j < m; j++) {
-            if (cabs(sv[m] - sv[j]) > 1e-7 * fmax(cabs(sv[m]), 1e-300))
+            if (!same_root(sv[m], sv[j], SAME_ROOT_TOL))
                 continue;
-            double dm = cabs(pred[m] - sv[m]), dj = cabs(pred[j] - sv[j]);   /* a tie: m (> j) */
-            int redo = dm >= dj || fabs(dm - dj) <= TIE_TOL * fmax(dm, dj) ? m : j;
+            double dm = cabs(pred[m] - sv[m]), dj = cabs(pred[j] - sv[j]);
+            int redo = roots_claim(dj, j, dm, m) ? m : j;
             double complex taken = sv[redo == m ? j : m];
             if (pk_iterate(c, V[iv], pred[redo], &taken, &sv[redo]) != GFST_OK)
                 return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", V[iv]);
@@ -793,9 +827,9 @@ static int pk_newton(pkctx *c, double V, double complex s0, double complex *s_ou
             s = conj(s);   /* F(conj s) = conj F(s): follow the root with Im s >= 0 */
         double k = cimag(s) * bv;
         int low = k < c->kfloor;
-        gfst_ktable_eval_d(&c->tab, k, c->qr, c->qi, c->dqr, c->dqi);
+        gfst_flutter_ktable_eval_d(&c->tab, k, c->qr, c->qi, c->dqr, c->dqi);
         if (low)   /* QI/k frozen at the floor, as in pk_matrix */
-            gfst_ktable_eval(&c->tab, c->kfloor, c->qi2, c->qi);
+            gfst_flutter_ktable_eval(&c->tab, c->kfloor, c->qi2, c->qi);
         double beta = qinf * bv / (low ? c->kfloor : k);
         for (size_t e = 0; e < nn; e++) {
             double d = c->MiC[e] - beta * c->qi[e];
@@ -903,153 +937,209 @@ static int pk_neighbour_dist(pkctx *c, double V, const double complex *cur, doub
     return GFST_OK;
 }
 
+void gfst_flutter_pk_track_opts_default(gfst_flutter_pk_track_opts *o)
+{
+    if (o)
+        memset(o, 0, sizeof *o);
+}
+
+/* State of the tracking over the speeds (one gfst_bump block). */
+typedef struct pktrack {
+    int n;
+    double complex *s0;      /* n in-vacuo roots */
+    double complex *pred;    /* n predicted roots */
+    double complex *snew;    /* n roots at the speed tried */
+    double complex *Sh;      /* n x 3: the roots at the last nh speeds taken, Vh */
+    double *dist;            /* n: each root's distance to its nearest neighbour */
+    int *okm;                /* n: the root of mode m is accepted */
+    int *passive;            /* n: on the k iteration since a branch point */
+    double Vh[3];
+    int nh;
+} pktrack;
+
+static void pktrack_layout(pktrack *t, gfst_bump *b)
+{
+    size_t n = (size_t)t->n;
+    t->s0 = gfst_bump_take(b, n, sizeof *t->s0);
+    t->pred = gfst_bump_take(b, n, sizeof *t->pred);
+    t->snew = gfst_bump_take(b, n, sizeof *t->snew);
+    t->Sh = gfst_bump_take(b, 3 * n, sizeof *t->Sh);
+    t->dist = gfst_bump_take(b, n, sizeof *t->dist);
+    t->okm = gfst_bump_take(b, n, sizeof *t->okm);
+    t->passive = gfst_bump_take(b, n, sizeof *t->passive);
+}
+
+/* Roots of every mode at Vn from the last ones (cur, at Vc): okm[m] when the root lies
+ * nearer its prediction than a quarter, and nearer its last value than half, of its
+ * distance to the nearest other root (pk_neighbour_dist), so that roots cannot pass each
+ * other, nor reach the real axis, within a step.  The tracked modes first; the passive
+ * ones (k iteration, up to maxit eigenproblems each) only for a step the tracked ones
+ * accept (a step longer than hmin that fails is halved anyway). */
+static int pk_track_try(pkctx *c, pktrack *t, double Vc, double Vn, double hmin, const double complex *cur,
+                        int *all_ok)
+{
+    int n = c->n, rc = GFST_OK, ok = 1;
+    for (int pass = 0; pass < 2 && rc == GFST_OK; pass++)
+        for (int m = 0; m < n && rc == GFST_OK; m++) {
+            if (t->passive[m] != pass || (!ok && Vn - Vc > hmin))
+                continue;
+            t->pred[m] = pk_extrapolate(n, t->nh, t->Vh, t->Sh, m, Vn);
+            if (t->passive[m]) {   /* k iteration from the last root, checked the same way */
+                int nf = c->nfail;
+                rc = pk_iterate(c, Vn, cur[m], NULL, &t->snew[m]);
+                /* a k iteration that does not converge says nothing of the step */
+                t->okm[m] = c->nfail > nf || cabs(t->snew[m] - cur[m]) < 0.5 * t->dist[m];
+            } else {
+                t->okm[m] = pk_newton(c, Vn, t->pred[m], &t->snew[m]) &&
+                            cabs(t->snew[m] - t->pred[m]) < 0.25 * t->dist[m] &&
+                            cabs(t->snew[m] - cur[m]) < 0.5 * t->dist[m];
+            }
+            ok = ok && t->okm[m];
+        }
+    for (int m = 1; m < n && ok; m++)   /* two modes on one root */
+        for (int j = 0; j < m; j++)
+            if (cabs(t->snew[m] - t->snew[j]) <= 1e-8 * cabs(t->snew[m]))
+                ok = t->okm[m] = 0;
+    *all_ok = ok;
+    return rc;
+}
+
+/* At the smallest step the modes that still fail (at a branch point: a pair meeting on the
+ * real axis, or two roots coalescing) take the k iteration from their last root cur[m]
+ * (extrapolation is poor there) and the branch rule, and continue by the k iteration to
+ * the last speed.  A root is held by the modes before m and the accepted ones. */
+static int pk_track_branch(pkctx *c, pktrack *t, double Vn, const double complex *cur, int *followed)
+{
+    int n = c->n, rc = GFST_OK;
+    for (int m = 0; m < n && rc == GFST_OK; m++) {
+        if (t->okm[m])
+            continue;
+        t->passive[m] = 1;
+        followed[m] = 0;
+        rc = pk_iterate(c, Vn, cur[m], NULL, &t->snew[m]);
+        int nt = 0;
+        for (int j = 0; j < n; j++)
+            if (j != m && (j < m || t->okm[j]))
+                c->taken[nt++] = t->snew[j];
+        if (rc == GFST_OK)
+            rc = pk_branch_root(c, Vn, cur[m], t->snew[m], c->taken, nt, &t->snew[m]);
+        for (int j = 0; j < n && rc == GFST_OK; j++)   /* not on a root another mode holds */
+            if (j != m && (j < m || t->okm[j]) && same_root(t->snew[m], t->snew[j], SAME_ROOT_TOL))
+                rc = pk_iterate(c, Vn, cur[m], &t->snew[j], &t->snew[m]);
+        for (int i = 0; i < t->nh; i++)   /* a fresh history: the predictor starts over */
+            t->Sh[m + (size_t)n * i] = t->snew[m];
+    }
+    return rc;
+}
+
+/* Append the roots snew at Vn to the history (the last three speeds). */
+static void pk_track_push(pktrack *t, double Vn)
+{
+    int n = t->n;
+    if (t->nh == 3) {
+        t->Vh[0] = t->Vh[1];
+        t->Vh[1] = t->Vh[2];
+        memmove(t->Sh, t->Sh + n, (size_t)2 * n * sizeof *t->Sh);
+        t->nh = 2;
+    }
+    t->Vh[t->nh] = Vn;
+    memcpy(t->Sh + (size_t)n * t->nh, t->snew, (size_t)n * sizeof *t->Sh);
+    t->nh++;
+}
+
+/* Track from V[iv - 1] to V[iv] by steps h (halved while a step fails, doubled after one
+ * that passes); *fresh: the last roots changed, their neighbour distances are due.  The
+ * speeds taken are counted in *ns and recorded in o->steps. */
+static gfst_status pk_track_interval(pkctx *c, pktrack *t, const double *V, int iv, double *h, int *fresh,
+                                     const gfst_flutter_pk_track_opts *o, int *ns, int *followed, gfst_err *err)
+{
+    int n = c->n, rc = GFST_OK;
+    double hgrid = V[iv] - V[iv - 1], hmin = 1e-6 * hgrid, Vc = V[iv - 1];
+    *h = fmin(*h, hgrid);
+    while (Vc < V[iv]) {
+        double Vn = Vc + *h > V[iv] - 1e-9 * hgrid ? V[iv] : Vc + *h;
+        const double complex *cur = t->Sh + (size_t)n * (t->nh - 1);
+        int nfail0 = c->nfail;   /* nfail counts grid speeds only */
+        if (*fresh && pk_neighbour_dist(c, Vc, cur, t->dist) != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vc);
+        *fresh = 0;
+        int all_ok;
+        rc = pk_track_try(c, t, Vc, Vn, hmin, cur, &all_ok);
+        if (rc == GFST_OK && !all_ok && Vn - Vc > hmin) {
+            c->nfail = nfail0;
+            *h = 0.5 * (Vn - Vc);
+            continue;
+        }
+        if (rc == GFST_OK)
+            rc = pk_track_branch(c, t, Vn, cur, followed);
+        if (rc != GFST_OK)
+            return gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vn);
+        if (Vn < V[iv])
+            c->nfail = nfail0;
+        if (all_ok && Vn - Vc >= 0.5 * *h)   /* (Vc + h) - Vc may round below h */
+            *h *= 2.0;
+        pk_track_push(t, Vn);
+        if (*ns < o->maxsteps)
+            o->steps[*ns] = Vn;
+        (*ns)++;
+        Vc = Vn;
+        *fresh = 1;
+    }
+    return GFST_OK;
+}
+
 gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
                                   int nk, const double *k, const double complex *Q,
                                   int nv, const double *V, double rho, double b,
-                                  double complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
-                                  gfst_progress_fn progress, void *progress_ctx,
+                                  const gfst_flutter_pk_track_opts *o, double complex *s, int *followed,
                                   gfst_flutter_res *res, gfst_err *err)
 {
     GFST_NONNULL(err, M, C, K, k, Q, V, s, followed, res);
+    gfst_flutter_pk_track_opts dflt;
+    gfst_flutter_pk_track_opts_default(&dflt);
+    if (!o)
+        o = &dflt;
+    if (o->maxsteps < 0 || (o->maxsteps > 0 && !o->steps))
+        return gfst_fail(err, GFST_EARG, "steps", "steps must hold maxsteps >= 0 values");
     pkctx c;
-    double complex *s0 = n > 0 ? malloc((size_t)n * sizeof *s0) : NULL;
-    double complex *pred = n > 0 ? malloc((size_t)n * sizeof *pred) : NULL;
-    double complex *snew = n > 0 ? malloc((size_t)n * sizeof *snew) : NULL;
-    double complex *Sh = n > 0 ? malloc((size_t)3 * n * sizeof *Sh) : NULL;
-    double *dist = n > 0 ? malloc((size_t)n * sizeof *dist) : NULL;
-    int *okm = n > 0 ? malloc((size_t)n * sizeof *okm) : NULL;
-    int *passive = n > 0 ? calloc((size_t)n, sizeof *passive) : NULL;   /* on the k iteration since a branch point */
-    int rc = pk_setup(&c, n, M, C, K, nk, k, Q, nv, V, rho, b, 1, s0, err);
-    if (rc == GFST_OK && (!s0 || !pred || !snew || !Sh || !dist || !okm || !passive))
-        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
-    if (rc == GFST_OK && maxsteps > 0 && !steps)
-        rc = gfst_fail(err, GFST_EARG, "steps", "steps must hold maxsteps values");
-    if (rc != GFST_OK)
+    memset(&c, 0, sizeof c);
+    pktrack t = {.n = n > 0 ? n : 0};
+    gfst_bump bump = {0};
+    pktrack_layout(&t, &bump);
+    int rc = gfst_bump_open(&bump) == 0 ? GFST_OK
+                                        : gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
+    pktrack_layout(&t, &bump);
+    if (rc != GFST_OK || (rc = pk_setup(&c, n, M, C, K, nk, k, Q, nv, V, rho, b, 1, t.s0, err)) != GFST_OK)
         goto done;
+    memset(t.passive, 0, (size_t)n * sizeof *t.passive);
     /* the lowest speed from the eigenproblem, as the 'eig' method */
-    if ((rc = pk_eig_step(&c, 0, V, s, pred, s0, err)) != GFST_OK)
+    if ((rc = pk_eig_step(&c, 0, V, s, t.pred, t.s0, err)) != GFST_OK)
         goto done;
-    double Vh[3] = {V[0], 0.0, 0.0};
-    int nh = 1, ns = 0;
-    memcpy(Sh, s, (size_t)n * sizeof *Sh);
+    t.Vh[0] = V[0];
+    t.nh = 1;
+    memcpy(t.Sh, s, (size_t)n * sizeof *t.Sh);
     for (int m = 0; m < n; m++)
         followed[m] = 1;
-    if (maxsteps > 0)
-        steps[0] = V[0];
+    int ns = 0;
+    if (o->maxsteps > 0)
+        o->steps[0] = V[0];
     ns = 1;
-    if (progress)
-        progress(progress_ctx, 1, nv);
+    if (o->progress)
+        o->progress(o->progress_ctx, 1, nv);
     double h = nv > 1 ? V[1] - V[0] : 0.0;
-    int fresh = 1;   /* the last roots changed: their neighbour distances are due */
+    int fresh = 1;
     for (int iv = 1; iv < nv; iv++) {
-        double hgrid = V[iv] - V[iv - 1], hmin = 1e-6 * hgrid, Vc = V[iv - 1];
-        h = fmin(h, hgrid);
-        /* a mode past a branch point stays on the k iteration (its Newton tracking failed there) */
-        while (Vc < V[iv]) {
-            double Vn = Vc + h > V[iv] - 1e-9 * hgrid ? V[iv] : Vc + h;
-            const double complex *cur = Sh + (size_t)n * (nh - 1);
-            int nfail0 = c.nfail;   /* nfail counts grid speeds only */
-            /* a step is accepted when every root lies nearer its prediction than a quarter,
-             * and nearer its last value than half, of its distance to the nearest other
-             * root (pk_neighbour_dist): roots cannot pass each other, nor reach the real
-             * axis, within a step */
-            if (fresh && (rc = pk_neighbour_dist(&c, Vc, cur, dist)) != GFST_OK)
-                break;
-            fresh = 0;
-            int all_ok = 1;
-            /* the tracked modes first; the passive ones (k iteration, up to maxit
-             * eigenproblems each) only for a step the tracked ones accept */
-            for (int pass = 0; pass < 2 && rc == GFST_OK; pass++)
-                for (int m = 0; m < n && rc == GFST_OK; m++) {
-                    if (passive[m] != pass || (!all_ok && Vn - Vc > hmin))
-                        continue;   /* a step to be halved anyway */
-                    pred[m] = pk_extrapolate(n, nh, Vh, Sh, m, Vn);
-                    if (passive[m]) {   /* k iteration from the last root, checked the same way */
-                        int nf = c.nfail;
-                        rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
-                        /* a k iteration that does not converge says nothing of the step */
-                        okm[m] = c.nfail > nf || cabs(snew[m] - cur[m]) < 0.5 * dist[m];
-                    } else {
-                        okm[m] = pk_newton(&c, Vn, pred[m], &snew[m]) && cabs(snew[m] - pred[m]) < 0.25 * dist[m] &&
-                                 cabs(snew[m] - cur[m]) < 0.5 * dist[m];
-                    }
-                    all_ok = all_ok && okm[m];
-                }
-            for (int m = 1; m < n && all_ok; m++)
-                for (int j = 0; j < m; j++)
-                    if (cabs(snew[m] - snew[j]) <= 1e-8 * cabs(snew[m]))
-                        all_ok = okm[m] = 0;
-            if (rc == GFST_OK && !all_ok && Vn - Vc > hmin) {
-                c.nfail = nfail0;
-                h = 0.5 * (Vn - Vc);
-                continue;
-            }
-            /* At the smallest step the modes that still fail (at a branch point: a pair
-             * meeting on the real axis, or two roots coalescing) take the k iteration from
-             * their last root (extrapolation is poor there) and the branch rule, and
-             * continue by the k iteration to the last speed. */
-            for (int m = 0; m < n && rc == GFST_OK; m++) {
-                if (okm[m])
-                    continue;
-                passive[m] = 1;
-                followed[m] = 0;
-                rc = pk_iterate(&c, Vn, cur[m], NULL, &snew[m]);
-                int nt = 0;
-                for (int j = 0; j < n; j++)
-                    if (j != m && (j < m || okm[j]))
-                        c.taken[nt++] = snew[j];
-                if (rc == GFST_OK)
-                    rc = pk_branch_root(&c, Vn, cur[m], snew[m], c.taken, nt, &snew[m]);
-                for (int j = 0; j < n && rc == GFST_OK; j++)   /* not on a root another mode holds */
-                    if (j != m && (j < m || okm[j]) &&
-                        cabs(snew[m] - snew[j]) <= 1e-7 * fmax(cabs(snew[m]), 1e-300))
-                        rc = pk_iterate(&c, Vn, cur[m], &snew[j], &snew[m]);
-                for (int i = 0; i < nh; i++)   /* a fresh history: the predictor starts over */
-                    Sh[m + (size_t)n * i] = snew[m];
-            }
-            if (rc != GFST_OK) {
-                rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vn);
-                goto done;
-            }
-            if (Vn < V[iv])
-                c.nfail = nfail0;
-            if (all_ok && Vn - Vc >= 0.5 * h)   /* (Vc + h) - Vc may round below h */
-                h *= 2.0;
-            if (nh == 3) {
-                Vh[0] = Vh[1];
-                Vh[1] = Vh[2];
-                memmove(Sh, Sh + n, (size_t)2 * n * sizeof *Sh);
-                nh = 2;
-            }
-            Vh[nh] = Vn;
-            memcpy(Sh + (size_t)n * nh, snew, (size_t)n * sizeof *Sh);
-            nh++;
-            if (ns < maxsteps)
-                steps[ns] = Vn;
-            ns++;
-            Vc = Vn;
-            fresh = 1;
-        }
-        if (rc != GFST_OK) {
-            rc = gfst_fail(err, GFST_ELAPACK, "Qhh", "dgeev failed at V = %g", Vc);
+        if ((rc = pk_track_interval(&c, &t, V, iv, &h, &fresh, o, &ns, followed, err)) != GFST_OK)
             goto done;
-        }
-        memcpy(s + (size_t)n * iv, Sh + (size_t)n * (nh - 1), (size_t)n * sizeof *s);
-        if (progress)
-            progress(progress_ctx, iv + 1, nv);
+        memcpy(s + (size_t)n * iv, t.Sh + (size_t)n * (t.nh - 1), (size_t)n * sizeof *s);
+        if (o->progress)
+            o->progress(o->progress_ctx, iv + 1, nv);
     }
-    if (nsteps)
-        *nsteps = ns;
     find_flutter(&c, pk_track_solve, n, nv, V, s, res);
     res->nfail = c.nfail;
+    res->nsteps = ns;
 done:
-    free(s0);
-    free(pred);
-    free(snew);
-    free(Sh);
-    free(dist);
-    free(okm);
-    free(passive);
+    gfst_bump_close(&bump);
     pk_free(&c);
     return rc;
 }
@@ -1064,6 +1154,9 @@ typedef struct ssctx {
     double *Aa, *Ba, *Ca, *Da;   /* aerodynamic state space of gfst_rfa_ss at V */
     lapack_int *ipiv;
     eigws w;
+    double complex *s0, *pred;   /* n in-vacuo roots, n predicted roots */
+    double *MiKC;                /* [M^-1 K, M^-1 C] */
+    int *taken, *done_m;         /* 2n + ns roots, n modes assigned */
 } ssctx;
 
 /* M qdd + C qd + K q = f,  f = Ca xa + Da [q; qd; qdd],  xa' = Aa xa + Ba [q; qd; qdd]
@@ -1121,78 +1214,135 @@ static int ss_solve(void *vctx, double V, double complex s_pred, double complex 
     return GFST_OK;
 }
 
+void gfst_flutter_ss_opts_default(gfst_flutter_ss_opts *o)
+{
+    if (o)
+        memset(o, 0, sizeof *o);
+}
+
+/* Sizes and scales of the RFA terms (the rest is checked by gfst_rfa_ss). */
+static gfst_status ss_check(int n, int ns, const double *A0, const double *A1, const double *A2, const double *D,
+                            const double *E, const double *Rd, gfst_err *err)
+{
+    if (ns < 0)
+        return gfst_fail(err, GFST_ESIZE, "rfa", "the number of lag states must be >= 0");
+    size_t nn = (size_t)n * n;
+    const char *nm[6] = {"rfa.A0", "rfa.A1", "rfa.A2", "rfa.D", "rfa.E", "rfa.R"};
+    const double *mat[6] = {A0, A1, A2, D, E, Rd};
+    size_t len[6] = {nn, nn, nn, (size_t)n * ns, (size_t)n * ns, (size_t)ns};
+    for (int m = 0; m < 6; m++)
+        for (size_t i = 0; i < len[m]; i++)
+            if (fabs(mat[m][i]) > 1e100)
+                return gfst_fail(err, GFST_ENONFINITE, nm[m], "%s has an entry above 1e100 in magnitude "
+                                 "(it would overflow): scale the units", nm[m]);
+    return GFST_OK;
+}
+
+/* The arrays of ssctx and of the sweep (one gfst_bump block). */
+static void ss_layout(ssctx *c, gfst_bump *b)
+{
+    size_t n = (size_t)c->n, ns1 = c->ns > 0 ? (size_t)c->ns : 1, N = 2 * n + (size_t)c->ns;
+    size_t nn = n * n, nb = n * N;
+    c->Mb = gfst_bump_take(b, nn, sizeof *c->Mb);
+    c->lu = gfst_bump_take(b, nn, sizeof *c->lu);
+    c->B = gfst_bump_take(b, nb, sizeof *c->B);
+    c->X = gfst_bump_take(b, nb, sizeof *c->X);
+    c->ipiv = gfst_bump_take(b, n, sizeof *c->ipiv);
+    c->Aa = gfst_bump_take(b, ns1 * ns1, sizeof *c->Aa);
+    c->Ba = gfst_bump_take(b, ns1 * 3 * n, sizeof *c->Ba);
+    c->Ca = gfst_bump_take(b, n * ns1, sizeof *c->Ca);
+    c->Da = gfst_bump_take(b, 3 * nn, sizeof *c->Da);
+    c->s0 = gfst_bump_take(b, n, sizeof *c->s0);
+    c->pred = gfst_bump_take(b, n, sizeof *c->pred);
+    c->MiKC = gfst_bump_take(b, 2 * nn, sizeof *c->MiKC);
+    c->taken = gfst_bump_take(b, N, sizeof *c->taken);
+    c->done_m = gfst_bump_take(b, n, sizeof *c->done_m);
+}
+
+/* The RFA's own checks (finite, lag roots < 0) and the in-vacuo roots c->s0. */
+static gfst_status ss_setup(ssctx *c, const double *V, gfst_err *err)
+{
+    int n = c->n;
+    size_t nn = (size_t)n * n;
+    gfst_status rc = gfst_rfa_ss(n, n, c->ns, c->A0, c->A1, c->A2, c->D, c->E, c->Rd, V[0], c->b,
+                                 0.5 * c->rho * V[0] * V[0], c->Aa, c->Ba, c->Ca, c->Da, err);
+    if (rc != GFST_OK)
+        return rc;
+    memcpy(c->B, c->K, nn * sizeof *c->B);
+    memcpy(c->B + nn, c->C, nn * sizeof *c->B);
+    if (solve_m(n, c->M, 2 * n, c->B, c->MiKC, c->lu, c->ipiv) != GFST_OK)
+        return gfst_fail(err, GFST_ESINGULAR, "Mhh", "Mhh must be non-singular");
+    if (!within_scale(2 * nn, c->MiKC))
+        return gfst_fail(err, GFST_ENONFINITE, "Mhh", "Mhh^-1 Khh or Mhh^-1 Chh has an entry above 1e100 "
+                         "(Mhh is tiny against Khh, Chh): scale the units");
+    if (vacuum_roots(n, c->MiKC, c->MiKC + nn, c->s0) != GFST_OK)
+        return gfst_fail(err, GFST_ELAPACK, "Khh", "the in-vacuo eigenvalue problem failed");
+    return GFST_OK;
+}
+
+/* Greedy assignment of the eigenvalues of c->w to the modes' predictions c->pred: the
+ * closest (mode, root) pair first, each root used once (the rule of roots_claim). */
+static void ss_assign(ssctx *c, double complex *sv)
+{
+    int n = c->n;
+    memset(c->taken, 0, (size_t)c->w.N * sizeof *c->taken);
+    memset(c->done_m, 0, (size_t)n * sizeof *c->done_m);
+    for (int a = 0; a < n; a++) {
+        int bm = -1, br = -1;
+        double bd = INFINITY;
+        for (int m = 0; m < n; m++) {
+            if (c->done_m[m])
+                continue;
+            int r = nearest_root(&c->w, c->pred[m], c->taken);
+            if (r < 0)
+                continue;
+            double d = cabs(c->w.wr[r] + I * c->w.wi[r] - c->pred[m]);
+            if (bm < 0 || !roots_claim(bd, bm, d, m)) {
+                bd = d; bm = m; br = r;
+            }
+        }
+        if (bm < 0) {   /* fewer roots than modes (cannot happen with Im >= 0 halves) */
+            for (int m = 0; m < n; m++)
+                if (!c->done_m[m])
+                    sv[m] = c->pred[m];
+            return;
+        }
+        c->taken[br] = 1;
+        c->done_m[bm] = 1;
+        sv[bm] = c->w.wr[br] + I * c->w.wi[br];
+    }
+}
+
 gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
                             int ns, const double *A0, const double *A1, const double *A2,
                             const double *D, const double *E, const double *Rd,
                             int nv, const double *V, double rho, double b,
-                            double complex *s, gfst_flutter_res *res, gfst_err *err)
+                            const gfst_flutter_ss_opts *o, double complex *s, gfst_flutter_res *res,
+                            gfst_err *err)
 {
     GFST_NONNULL(err, M, C, K, A0, A1, A2, V, s, res);
     GFST_NONNULL_IF(ns > 0, err, D, E, Rd);
+    gfst_flutter_ss_opts dflt;
+    gfst_flutter_ss_opts_default(&dflt);
+    if (!o)
+        o = &dflt;
     int rc = check_common(n, M, C, K, nv, V, rho, b, err);
-    if (rc != GFST_OK)
+    if (rc != GFST_OK || (rc = ss_check(n, ns, A0, A1, A2, D, E, Rd, err)) != GFST_OK)
         return rc;
-    size_t nn = (size_t)n * n;
-    if (ns < 0)
-        return gfst_fail(err, GFST_ESIZE, "rfa", "the number of lag states must be >= 0");
-    {
-        const char *nm[6] = {"rfa.A0", "rfa.A1", "rfa.A2", "rfa.D", "rfa.E", "rfa.R"};
-        const double *mat[6] = {A0, A1, A2, D, E, Rd};
-        size_t len[6] = {nn, nn, nn, (size_t)n * ns, (size_t)n * ns, (size_t)ns};
-        for (int m = 0; m < 6; m++)
-            for (size_t i = 0; i < len[m]; i++)
-                if (fabs(mat[m][i]) > 1e100)
-                    return gfst_fail(err, GFST_ENONFINITE, nm[m], "%s has an entry above 1e100 in magnitude "
-                                     "(it would overflow): scale the units", nm[m]);
-    }
-    ssctx c;
-    memset(&c, 0, sizeof c);
-    c.n = n; c.ns = ns; c.rho = rho; c.b = b;
-    c.M = M; c.C = C; c.K = K; c.A0 = A0; c.A1 = A1; c.A2 = A2; c.D = D; c.E = E; c.Rd = Rd;
-    int N = 2 * n + ns;
-    size_t nb = (size_t)n * (2 * n + ns);
-    c.Mb = malloc(nn * sizeof *c.Mb);
-    c.lu = malloc(nn * sizeof *c.lu);
-    c.B = malloc(nb * sizeof *c.B);
-    c.X = malloc(nb * sizeof *c.X);
-    c.ipiv = malloc((size_t)n * sizeof *c.ipiv);
-    size_t ns1 = ns > 0 ? (size_t)ns : 1;
-    c.Aa = malloc(ns1 * ns1 * sizeof *c.Aa);
-    c.Ba = malloc(ns1 * 3 * n * sizeof *c.Ba);
-    c.Ca = malloc((size_t)n * ns1 * sizeof *c.Ca);
-    c.Da = malloc(3 * nn * sizeof *c.Da);
-    double complex *s0 = malloc((size_t)n * sizeof *s0), *pred = malloc((size_t)n * sizeof *pred);
-    double *MiKC = malloc(2 * nn * sizeof *MiKC), *KC = malloc(2 * nn * sizeof *KC);
-    int *taken = malloc((size_t)N * sizeof *taken), *done_m = malloc((size_t)n * sizeof *done_m);
-    int wrc = eigws_init(&c.w, N);
-    if (!c.Mb || !c.lu || !c.B || !c.X || !c.ipiv || !c.Aa || !c.Ba || !c.Ca || !c.Da || !s0 || !pred || !MiKC ||
-        !KC || !taken || !done_m || wrc) {
+    ssctx c = {.n = n, .ns = ns, .rho = rho, .b = b, .M = M, .C = C, .K = K,
+               .A0 = A0, .A1 = A1, .A2 = A2, .D = D, .E = E, .Rd = Rd};
+    gfst_bump bump = {0};
+    ss_layout(&c, &bump);
+    if (gfst_bump_open(&bump) != 0 || eigws_init(&c.w, 2 * n + ns) != GFST_OK) {
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the state-space flutter solution");
         goto done;
     }
-    /* the checks of the RFA (finite, lag roots < 0) */
-    if ((rc = gfst_rfa_ss(n, n, ns, A0, A1, A2, D, E, Rd, V[0], b, 0.5 * rho * V[0] * V[0], c.Aa, c.Ba, c.Ca,
-                          c.Da, err)) != GFST_OK)
+    ss_layout(&c, &bump);
+    if ((rc = ss_setup(&c, V, err)) != GFST_OK)
         goto done;
-    memcpy(KC, K, nn * sizeof *KC);
-    memcpy(KC + nn, C, nn * sizeof *KC);
-    if (solve_m(n, M, 2 * n, KC, MiKC, c.lu, c.ipiv) != GFST_OK) {
-        rc = gfst_fail(err, GFST_ESINGULAR, "Mhh", "Mhh must be non-singular");
-        goto done;
-    }
-    if (!within_scale(2 * nn, MiKC)) {
-        rc = gfst_fail(err, GFST_ENONFINITE, "Mhh", "Mhh^-1 Khh or Mhh^-1 Chh has an entry above 1e100 "
-                       "(Mhh is tiny against Khh, Chh): scale the units");
-        goto done;
-    }
-    if (vacuum_roots(n, MiKC, MiKC + nn, s0) != GFST_OK) {
-        rc = gfst_fail(err, GFST_ELAPACK, "Khh", "the in-vacuo eigenvalue problem failed");
-        goto done;
-    }
     for (int iv = 0; iv < nv; iv++) {
-        for (int m = 0; m < n; m++) {
-            pred[m] = grid_predict(n, iv, V, s, s0, m);
-        }
+        for (int m = 0; m < n; m++)
+            c.pred[m] = grid_predict(n, iv, V, s, c.s0, m);
         rc = ss_matrix(&c, V[iv]);
         if (rc != GFST_OK) {
             rc = rc == GFST_ESINGULAR
@@ -1203,55 +1353,15 @@ gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const doubl
                      : gfst_fail(err, rc, "rfa", "dgeev failed at V = %g", V[iv]);
             goto done;
         }
-        /* Greedy assignment: the closest (mode, root) pair first, each root used once
-         * (of distances equal to TIE_TOL, the lower mode first). */
-        memset(taken, 0, (size_t)N * sizeof *taken);
-        memset(done_m, 0, (size_t)n * sizeof *done_m);
-        for (int a = 0; a < n; a++) {
-            int bm = -1, br = -1;
-            double bd = INFINITY;
-            for (int m = 0; m < n; m++) {
-                if (done_m[m])
-                    continue;
-                int r = nearest_root(&c.w, pred[m], taken);
-                if (r < 0)
-                    continue;
-                double d = cabs(c.w.wr[r] + I * c.w.wi[r] - pred[m]);
-                if (bm < 0 || d < bd - TIE_TOL * bd) {
-                    bd = d; bm = m; br = r;
-                }
-            }
-            if (bm < 0) {   /* fewer roots than modes (cannot happen with Im >= 0 halves) */
-                for (int m = 0; m < n; m++)
-                    if (!done_m[m]) {
-                        s[m + (size_t)n * iv] = pred[m];
-                        done_m[m] = 1;
-                    }
-                break;
-            }
-            taken[br] = 1;
-            done_m[bm] = 1;
-            s[bm + (size_t)n * iv] = c.w.wr[br] + I * c.w.wi[br];
-        }
+        ss_assign(&c, s + (size_t)n * iv);
+        if (o->progress)
+            o->progress(o->progress_ctx, iv + 1, nv);
     }
     find_flutter(&c, ss_solve, n, nv, V, s, res);
     res->nfail = 0;
+    res->nsteps = nv;
 done:
-    free(c.Mb);
-    free(c.lu);
-    free(c.B);
-    free(c.X);
-    free(c.ipiv);
-    free(c.Aa);
-    free(c.Ba);
-    free(c.Ca);
-    free(c.Da);
-    free(s0);
-    free(pred);
-    free(MiKC);
-    free(KC);
-    free(taken);
-    free(done_m);
+    gfst_bump_close(&bump);
     eigws_free(&c.w);
     return rc;
 }

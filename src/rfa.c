@@ -10,6 +10,7 @@
  * elements are stacked into one dgels problem for theta. */
 #include "gfst/rfa.h"
 
+#include "gfst/flutter.h"
 #include "gfst/la.h"
 
 #include <lapacke.h>
@@ -375,7 +376,7 @@ static gfst_status check_inputs(int nr, int nc, int nk, const double *k, const d
     if (o->method != GFST_RFA_ROGER && o->method != GFST_RFA_MS)
         return gfst_fail(err, GFST_EARG, "method", "method must be Roger or minimum-state");
     int rc;
-    if ((rc = gfst_check_kgrid(nk, k, err)) != GFST_OK)
+    if ((rc = gfst_flutter_check_kgrid(nk, k, err)) != GFST_OK)
         return rc;
     size_t nq = (size_t)nr * nc * nk;
     for (size_t i = 0; i < nq; i++)
@@ -399,20 +400,6 @@ static gfst_status check_inputs(int nr, int nc, int nk, const double *k, const d
         for (size_t i = 0; i < (size_t)nr * nc; i++)
             if (!isfinite(creal(o->Qc[i])) || !isfinite(cimag(o->Qc[i])))
                 return gfst_fail(err, GFST_ENONFINITE, "Qc", "Qc has a NaN or Inf value");
-    return GFST_OK;
-}
-
-gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err)
-{
-    GFST_NONNULL(err, k);
-    for (int q = 0; q < nk; q++) {
-        if (!isfinite(k[q]) || k[q] < 0.0)
-            return gfst_fail(err, GFST_EARG, "k", "reduced frequencies must be finite and >= 0 "
-                             "(k(%d) = %g)", q + 1, k[q]);
-        if (q > 0 && !(k[q] > k[q - 1]))
-            return gfst_fail(err, GFST_EARG, "k", "k must be strictly increasing (k(%d) <= k(%d))",
-                             q + 1, q);
-    }
     return GFST_OK;
 }
 

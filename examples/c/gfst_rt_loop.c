@@ -153,7 +153,7 @@ int main(void)
     for (int i = 0; i < NV; i++)
         Vg[i] = 5.0 + 0.5 * i;
     gfst_flutter_res fr;
-    gfst_status rc = gfst_flutter_ss(NQ, Mq, Cq, Kq, NSL, A0, A1, A2, D, E, Rd, NV, Vg, rho, b, s, &fr, &e);
+    gfst_status rc = gfst_flutter_ss(NQ, Mq, Cq, Kq, NSL, A0, A1, A2, D, E, Rd, NV, Vg, rho, b, NULL, s, &fr, &e);
     if (rc || !isfinite(fr.Vf)) {
         fprintf(stderr, "flutter of the section: %s\n", rc ? e.msg : "none found below 205 m/s");
         return 1;
@@ -206,7 +206,7 @@ int main(void)
         double V = fac[iv] * fr.Vf, sig = -INFINITY;
         double complex sv[NQ];
         gfst_flutter_res r1;
-        if (gfst_flutter_ss(NQ, Mq, Cq, Kq, NSL, A0, A1, A2, D, E, Rd, 1, &V, rho, b, sv, &r1, &e) == GFST_OK)
+        if (gfst_flutter_ss(NQ, Mq, Cq, Kq, NSL, A0, A1, A2, D, E, Rd, 1, &V, rho, b, NULL, sv, &r1, &e) == GFST_OK)
             for (int i = 0; i < NQ; i++)
                 sig = fmax(sig, creal(sv[i]));
         for (int delay = 0; delay < 2; delay++) {

@@ -16,20 +16,27 @@ extern "C" {
 /* Not-a-knot cubic splines (one per real and imaginary part of each of nel elements)
  * of a complex matrix tabulated at nk strictly increasing k; beyond the table the end
  * cubics are extended.  nk = 2: linear, nk = 3: the parabola. */
-typedef struct gfst_ktable {
+typedef struct gfst_flutter_ktable {
     int nel, nk;
     double *k;     /* nk */
     double *y;     /* 2 nel x nk: real parts, then imaginary parts, per k */
     double *m2;    /* second derivatives, same layout */
-} gfst_ktable;
+} gfst_flutter_ktable;
 
-gfst_status gfst_ktable_init(gfst_ktable *t, int nel, int nk, const double *k,
+gfst_status gfst_flutter_ktable_init(gfst_flutter_ktable *t, int nel, int nk, const double *k,
                              const gfst_complex *Q, gfst_err *err);
 /* re, im: nel values at k (no allocation). */
-void gfst_ktable_eval(const gfst_ktable *t, double k, double *re, double *im);
+void gfst_flutter_ktable_eval(const gfst_flutter_ktable *t, double k, double *re, double *im);
 /* The same and the derivatives d/dk (dre, dim: nel values each). */
-void gfst_ktable_eval_d(const gfst_ktable *t, double k, double *re, double *im, double *dre, double *dim);
-void gfst_ktable_free(gfst_ktable *t);
+void gfst_flutter_ktable_eval_d(const gfst_flutter_ktable *t, double k, double *re, double *im, double *dre, double *dim);
+void gfst_flutter_ktable_free(gfst_flutter_ktable *t);
+
+/* GFST_OK if the nk reduced frequencies are finite, >= 0 and strictly increasing. */
+gfst_status gfst_flutter_check_kgrid(int nk, const double *k, gfst_err *err);
+
+/* Damping measure of a root s (rad/s): g = 2 Re(s) / |s| (= -2 zeta; positive when
+ * unstable), 0 at s = 0.  The one definition, used by every flutter result. */
+double gfst_flutter_damping(gfst_complex s);
 
 /* Results of a flutter sweep. */
 typedef struct gfst_flutter_res {
@@ -39,6 +46,7 @@ typedef struct gfst_flutter_res {
                        undamped before a coalescence); NaN if none */
     int mode;       /* its mode index (1-based), 0 if none */
     int nfail;      /* p-k points whose k iteration did not converge */
+    int nsteps;     /* gfst_flutter_pk_track: speeds taken (the grid plus halvings); others nv */
 } gfst_flutter_res;
 
 /* p-k method (k-dependent aerodynamic stiffness and damping, Q = QR + i QI):
@@ -69,25 +77,42 @@ gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const doubl
  * Re s), so past a pair meeting on the real axis the mode follows the real root that
  * shows divergence.  followed[] (n values): 1 = the mode never crossed a branch point.
  * A root with |Im s| <= 1e-9 |s| is taken as real (put on the axis).
- * steps: the first maxsteps speeds taken (may be NULL if maxsteps = 0); *nsteps: their
- * number (may exceed maxsteps; nsteps may be NULL).  progress (may be NULL) is called
- * with progress_ctx after each grid speed: done = 1..nv of total = nv. */
+ * o may be NULL (the defaults).  res->nsteps: the number of speeds taken. */
+typedef struct gfst_flutter_pk_track_opts {
+    int maxsteps;               /* speeds to record in steps (0: none) */
+    double *steps;              /* maxsteps values (caller-allocated): the first speeds taken */
+    gfst_progress_fn progress;  /* called after each grid speed, done = 1..nv of total = nv, */
+    void *progress_ctx;         /* or NULL */
+} gfst_flutter_pk_track_opts;
+
+/* Defaults: no step record, no progress callback. */
+void gfst_flutter_pk_track_opts_default(gfst_flutter_pk_track_opts *o);
+
 gfst_status gfst_flutter_pk_track(int n, const double *M, const double *C, const double *K,
                                   int nk, const double *k, const gfst_complex *Q,
                                   int nv, const double *V, double rho, double b,
-                                  gfst_complex *s, int *followed, int maxsteps, double *steps, int *nsteps,
-                                  gfst_progress_fn progress, void *progress_ctx,
+                                  const gfst_flutter_pk_track_opts *o, gfst_complex *s, int *followed,
                                   gfst_flutter_res *res, gfst_err *err);
 
 /* Eigenvalues of the aeroelastic state space over V, x = [q; qd; lag states]:
  *   (M - qinf (b/V)^2 A2) qdd + (C - qinf (b/V) A1) qd + (K - qinf A0) q = qinf D xa,
  *   xa' = (V/b) R xa + E qd,   R = diag(Rd)  (ns lag states, A0..A2 n x n, D n x ns, E ns x n).
- * s: n x nv structural roots, tracked by a greedy nearest assignment to predicted roots. */
+ * s: n x nv structural roots, tracked by a greedy nearest assignment to predicted roots.
+ * o may be NULL (the defaults). */
+typedef struct gfst_flutter_ss_opts {
+    gfst_progress_fn progress;  /* called after each speed, done = 1..nv of total = nv, */
+    void *progress_ctx;         /* or NULL */
+} gfst_flutter_ss_opts;
+
+/* Defaults: no progress callback. */
+void gfst_flutter_ss_opts_default(gfst_flutter_ss_opts *o);
+
 gfst_status gfst_flutter_ss(int n, const double *M, const double *C, const double *K,
                             int ns, const double *A0, const double *A1, const double *A2,
                             const double *D, const double *E, const double *Rd,
                             int nv, const double *V, double rho, double b,
-                            gfst_complex *s, gfst_flutter_res *res, gfst_err *err);
+                            const gfst_flutter_ss_opts *o, gfst_complex *s, gfst_flutter_res *res,
+                            gfst_err *err);
 
 #ifdef __cplusplus
 }

@@ -63,10 +63,6 @@ typedef struct gfst_frf_out {
 gfst_status gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, double fs,
                            const gfst_welch_opts *o, const gfst_frf_out *out, gfst_err *err);
 
-/* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
-#define gfst_welch_nseg gfst_frf_welch_nseg
-#define gfst_welch_spectra gfst_frf_welch_spectra
-
 #ifdef __cplusplus
 }
 #endif

@@ -39,10 +39,6 @@ gfst_status gfst_ident_free_decay(int n, const double *t, const double *y, int s
 gfst_status gfst_ident_shaker_from_decay(double f1, double f2, double zeta1, double dm, double *m,
                                          double *k, double *c, gfst_err *err);
 
-/* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
-#define gfst_fit_free_decay gfst_ident_free_decay
-#define gfst_shaker_from_decay gfst_ident_shaker_from_decay
-
 #ifdef __cplusplus
 }
 #endif

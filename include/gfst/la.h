@@ -65,16 +65,6 @@ gfst_status gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const d
                                 const double *C, const double *D, int nf,
                                 const gfst_complex *s, gfst_complex *H, gfst_err *err);
 
-/* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
-#define gfst_check_finite gfst_la_check_finite
-#define gfst_check_symmetric gfst_la_check_symmetric
-#define gfst_sym_eig_gen gfst_la_sym_eig_gen
-#define gfst_pr_from_ss gfst_la_pr_from_ss
-#define gfst_pr_eval gfst_la_pr_eval
-#define gfst_pr_free gfst_la_pr_free
-#define gfst_ss_freqresp_direct gfst_la_ss_freqresp_direct
-#define gfst_ss_freqresp gfst_la_ss_freqresp
-
 #ifdef __cplusplus
 }
 #endif

@@ -24,9 +24,6 @@ gfst_status gfst_lsim_discrete(int nx, int nu, int ny, const double *Ad, const d
                                const double *C, const double *D, int n, const double *u, const double *x0,
                                double *y, double *xend, gfst_err *err);
 
-/* Deprecated names (before 0.1.0, when the prefixes did not match the header). */
-#define gfst_dlsim gfst_lsim_discrete
-
 #ifdef __cplusplus
 }
 #endif

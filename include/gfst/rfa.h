@@ -25,8 +25,7 @@ typedef struct gfst_rfa_opts {
     double tol;                /* relative change of the weighted error to stop (<= 0: 1e-10) */
 } gfst_rfa_opts;
 
-/* GFST_OK if the nk reduced frequencies are finite, >= 0 and strictly increasing. */
-gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err);
+/* The k grid is checked by gfst_flutter_check_kgrid (gfst/flutter.h). */
 
 /* Number of lag states of the fitted form: nlag (MS) or nr*nlag (Roger). */
 int gfst_rfa_nstates(int method, int nr, int nlag);

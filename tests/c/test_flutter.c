@@ -6,6 +6,15 @@
 
 #include "gfst/gfst.h"
 
+/* A progress callback: counts its calls (done = 1, 2, ... of total = 40). */
+static void count_calls(void *ctx, int done, int total)
+{
+    int *nc = ctx;
+    assert_int_equal(done, nc[0] + 1);
+    assert_int_equal(total, 40);
+    nc[0]++;
+}
+
 /* M = I, C = 0, K = diag(1, 4), Q = [0 1; -1 0] (k-independent circulatory stiffness):
  * eigenvalues of K - qinf Q are 5/2 +- sqrt(9/4 - qinf^2): coalescence flutter at
  * qinf = 3/2 with w^2 = 5/2. */
@@ -36,8 +45,15 @@ static void test_coalescence_pk_ss(void **state)
     double A0[4] = {0, -1, 1, 0}, Z[4] = {0}, dummy = 0;
     double complex s2[2 * NV];
     gfst_flutter_res r2;
-    assert_int_equal(gfst_flutter_ss(2, M, C, K, 0, A0, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, s2, &r2, &e),
+    gfst_flutter_ss_opts o;
+    gfst_flutter_ss_opts_default(&o);
+    int ncalls = 0;
+    o.progress = count_calls;
+    o.progress_ctx = &ncalls;
+    assert_int_equal(gfst_flutter_ss(2, M, C, K, 0, A0, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, &o, s2, &r2, &e),
                      GFST_OK);
+    assert_int_equal(ncalls, NV);
+    assert_int_equal(r2.nsteps, NV);
     assert_close(r2.Vf, Vexact, 1e-9);
     assert_close(r2.ff, fexact, 1e-5);
     assert_int_equal(r2.mode, r.mode);
@@ -62,6 +78,13 @@ static void test_sdof_damping(void **state)
     }
     assert_true(isnan(r.Vf));
     assert_int_equal(r.mode, 0);
+    /* g = 2 Re(s) / |s| = -2 zeta, zeta = c_eq / (2 sqrt(k m)) of the same equation */
+    for (int i = 0; i < NV; i++) {
+        double cd = 0.5 * rho * V[i] * b * c;
+        assert_close(gfst_flutter_damping(s[i]), -cd / sqrt(K[0] * M[0]), 1e-9);
+    }
+    assert_close(gfst_flutter_damping(0.0), 0.0, 0.0);
+    assert_close(gfst_flutter_damping(3.0), 2.0, 0.0);
 }
 
 static void test_flutter_bad(void **state)
@@ -80,7 +103,7 @@ static void test_flutter_bad(void **state)
     assert_int_equal(gfst_flutter_pk(1, M, C, K, 2, kb, Q, 2, V, 1.0, 1.0, s, &r, &e), GFST_EARG);
     assert_string_equal(e.arg, "k");
     double Z[1] = {0}, Rpos[1] = {0.3}, one[1] = {1};
-    assert_int_equal(gfst_flutter_ss(1, M, C, K, 1, Z, Z, Z, one, one, Rpos, 2, V, 1.0, 1.0, s, &r, &e), GFST_EARG);
+    assert_int_equal(gfst_flutter_ss(1, M, C, K, 1, Z, Z, Z, one, one, Rpos, 2, V, 1.0, 1.0, NULL, s, &r, &e), GFST_EARG);
     assert_string_equal(e.arg, "rfa.R");
     double M0[1] = {0};
     assert_int_equal(gfst_flutter_pk(1, M0, C, K, 2, k, Q, 2, V, 1.0, 1.0, s, &r, &e), GFST_ENOTPD);
@@ -106,13 +129,13 @@ static void test_ktable_derivative(void **state)
         Q[0 + 2 * q] = (1 + 2 * x - x * x + 0.5 * x * x * x) + I * (3 - x * x * x);
         Q[1 + 2 * q] = -x + I * (0.25 * x * x);
     }
-    gfst_ktable t;
-    assert_int_equal(gfst_ktable_init(&t, 2, N, k, Q, NULL), GFST_OK);
+    gfst_flutter_ktable t;
+    assert_int_equal(gfst_flutter_ktable_init(&t, 2, N, k, Q, NULL), GFST_OK);
     const double xs[] = {0.0, 0.05, 0.35, 1.0, 2.0, 2.5};
     for (size_t i = 0; i < sizeof xs / sizeof *xs; i++) {
         double x = xs[i], re[2], im[2], dre[2], dim[2], re2[2], im2[2];
-        gfst_ktable_eval_d(&t, x, re, im, dre, dim);
-        gfst_ktable_eval(&t, x, re2, im2);
+        gfst_flutter_ktable_eval_d(&t, x, re, im, dre, dim);
+        gfst_flutter_ktable_eval(&t, x, re2, im2);
         assert_close(re[0], re2[0], 1e-14);
         assert_close(im[1], im2[1], 1e-14);
         assert_close(dre[0], 2 - 2 * x + 1.5 * x * x, 1e-10);
@@ -120,17 +143,10 @@ static void test_ktable_derivative(void **state)
         assert_close(dre[1], -1.0, 1e-10);
         assert_close(dim[1], 0.5 * x, 1e-10);
     }
-    gfst_ktable_free(&t);
+    gfst_flutter_ktable_free(&t);
 }
 
 /* Progress callback: counts the calls and checks their order. */
-static void count_calls(void *ctx, int done, int total)
-{
-    int *nc = ctx;
-    assert_int_equal(done, nc[0] + 1);
-    assert_int_equal(total, 40);
-    nc[0]++;
-}
 
 /* Root tracking finds the roots of the k iteration (coalescence case) and the
  * closed-form roots of the damped single mode. */
@@ -148,9 +164,15 @@ static void test_track(void **state)
         V[i] = 0.1 + 0.05 * i;
     gfst_flutter_res r, re;
     gfst_err e;
-    int followed[2], ns = 0, ncalls = 0;
-    assert_int_equal(gfst_flutter_pk_track(2, M, C, K, NK, k, Q, NV, V, rho, b, s, followed, MAXS, steps, &ns,
-                                           count_calls, &ncalls, &r, &e), GFST_OK);
+    int followed[2], ncalls = 0;
+    gfst_flutter_pk_track_opts ot;
+    gfst_flutter_pk_track_opts_default(&ot);
+    ot.maxsteps = MAXS;
+    ot.steps = steps;
+    ot.progress = count_calls;
+    ot.progress_ctx = &ncalls;
+    assert_int_equal(gfst_flutter_pk_track(2, M, C, K, NK, k, Q, NV, V, rho, b, &ot, s, followed, &r, &e), GFST_OK);
+    int ns = r.nsteps;
     assert_int_equal(gfst_flutter_pk(2, M, C, K, NK, k, Q, NV, V, rho, b, se, &re, &e), GFST_OK);
     /* the same roots; past the exact double root at qinf = 3/2 (V > 1.58) the pair
      * belongs to either mode, so there as a set */
@@ -177,16 +199,17 @@ static void test_track(void **state)
     double complex Q1[6], s1[5];
     for (int q = 0; q < 6; q++)
         Q1[q] = -I * k1[q] * c;
-    assert_int_equal(gfst_flutter_pk_track(1, M1, C1, K1, 6, k1, Q1, 5, V1, 1.0, 0.4, s1, followed, 0, NULL, &ns,
-                                           NULL, NULL, &r, NULL), GFST_OK);
+    assert_int_equal(gfst_flutter_pk_track(1, M1, C1, K1, 6, k1, Q1, 5, V1, 1.0, 0.4, NULL, s1, followed, &r, NULL), GFST_OK);
     assert_int_equal(followed[0], 1);
     for (int i = 0; i < 5; i++) {
         double cd = 0.5 * V1[i] * 0.4 * c / M1[0], w2 = K1[0] / M1[0];
         double complex ex = -cd / 2 + I * sqrt(w2 - cd * cd / 4);
         assert_true(cabs(s1[i] - ex) <= 1e-10 * cabs(ex));
     }
-    assert_int_equal(gfst_flutter_pk_track(1, M1, C1, K1, 6, k1, Q1, 5, V1, 1.0, 0.4, s1, followed, 5, NULL, &ns,
-                                           NULL, NULL, &r, &e), GFST_EARG);
+    gfst_flutter_pk_track_opts obad;
+    gfst_flutter_pk_track_opts_default(&obad);
+    obad.maxsteps = 5;   /* and no steps array */
+    assert_int_equal(gfst_flutter_pk_track(1, M1, C1, K1, 6, k1, Q1, 5, V1, 1.0, 0.4, &obad, s1, followed, &r, &e), GFST_EARG);
     assert_string_equal(e.arg, "steps");
 }
 
@@ -256,13 +279,10 @@ static void test_perturbed(void **state)
     double complex st0[2 * NV], se0[2 * NV], ss0[2 * NV], s30[3 * NV3], s3e0[3 * NV3];
     gfst_flutter_res rt0, re0, rs0, r30, r3e0;
     int ft0[2], f30[3];
-    assert_int_equal(gfst_flutter_pk_track(2, M0, C, K0, NK, k, Q0, NV, V, rho, b, st0, ft0, 0, NULL, NULL, NULL,
-                                           NULL, &rt0, NULL), GFST_OK);
+    assert_int_equal(gfst_flutter_pk_track(2, M0, C, K0, NK, k, Q0, NV, V, rho, b, NULL, st0, ft0, &rt0, NULL), GFST_OK);
     assert_int_equal(gfst_flutter_pk(2, M0, C, K0, NK, k, Q0, NV, V, rho, b, se0, &re0, NULL), GFST_OK);
-    assert_int_equal(gfst_flutter_ss(2, M0, C, K0, 0, A00, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, ss0, &rs0,
-                                     NULL), GFST_OK);
-    assert_int_equal(gfst_flutter_pk_track(3, M30, C, K30, NK3, k3, Q30, NV3, V3, 1.2, 0.3, s30, f30, 0, NULL, NULL,
-                                           NULL, NULL, &r30, NULL), GFST_OK);
+    assert_int_equal(gfst_flutter_ss(2, M0, C, K0, 0, A00, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, NULL, ss0, &rs0, NULL), GFST_OK);
+    assert_int_equal(gfst_flutter_pk_track(3, M30, C, K30, NK3, k3, Q30, NV3, V3, 1.2, 0.3, NULL, s30, f30, &r30, NULL), GFST_OK);
     assert_int_equal(gfst_flutter_pk(3, M30, C, K30, NK3, k3, Q30, NV3, V3, 1.2, 0.3, s3e0, &r3e0, NULL), GFST_OK);
     /* the reference answers: Vf exact; past the branch points the less stable real root,
      * mode 2 diverged (its real root > 0 at the end), on both methods ('eig' on this coarse
@@ -285,16 +305,13 @@ static void test_perturbed(void **state)
         perturb(&g, 9, M3, NULL); perturb(&g, 9, K3, NULL); perturb(&g, 9 * NK3, NULL, Q3);
         gfst_flutter_res rt, re, rs, r3, r3e;
         int ft[2], f3[3];
-        assert_int_equal(gfst_flutter_pk_track(2, M, C, K, NK, k, Q, NV, V, rho, b, st, ft, 0, NULL, NULL, NULL,
-                                               NULL, &rt, NULL), GFST_OK);
+        assert_int_equal(gfst_flutter_pk_track(2, M, C, K, NK, k, Q, NV, V, rho, b, NULL, st, ft, &rt, NULL), GFST_OK);
         assert_same_sweep(2, NV, st, st0, ft, ft0, &rt, &rt0);
         assert_int_equal(gfst_flutter_pk(2, M, C, K, NK, k, Q, NV, V, rho, b, se, &re, NULL), GFST_OK);
         assert_same_sweep(2, NV, se, se0, NULL, NULL, &re, &re0);
-        assert_int_equal(gfst_flutter_ss(2, M, C, K, 0, A0, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, ss, &rs,
-                                         NULL), GFST_OK);
+        assert_int_equal(gfst_flutter_ss(2, M, C, K, 0, A0, Z, Z, &dummy, &dummy, &dummy, NV, V, rho, b, NULL, ss, &rs, NULL), GFST_OK);
         assert_same_sweep(2, NV, ss, ss0, NULL, NULL, &rs, &rs0);
-        assert_int_equal(gfst_flutter_pk_track(3, M3, C, K3, NK3, k3, Q3, NV3, V3, 1.2, 0.3, s3, f3, 0, NULL, NULL,
-                                               NULL, NULL, &r3, NULL), GFST_OK);
+        assert_int_equal(gfst_flutter_pk_track(3, M3, C, K3, NK3, k3, Q3, NV3, V3, 1.2, 0.3, NULL, s3, f3, &r3, NULL), GFST_OK);
         assert_same_sweep(3, NV3, s3, s30, f3, f30, &r3, &r30);
         assert_int_equal(gfst_flutter_pk(3, M3, C, K3, NK3, k3, Q3, NV3, V3, 1.2, 0.3, s3e, &r3e, NULL), GFST_OK);
         assert_same_sweep(3, NV3, s3e, s3e0, NULL, NULL, &r3e, &r3e0);
@@ -321,8 +338,7 @@ static void test_rigid_order(void **state)
         gfst_flutter_res r;
         for (int track = 0; track < 2; track++) {
             int fl[2];
-            assert_int_equal(track ? gfst_flutter_pk_track(2, M, C, K, 3, k, Q, 3, V, 1.0, 1.0, s, fl, 0, NULL, NULL,
-                                                           NULL, NULL, &r, NULL)
+            assert_int_equal(track ? gfst_flutter_pk_track(2, M, C, K, 3, k, Q, 3, V, 1.0, 1.0, NULL, s, fl, &r, NULL)
                                    : gfst_flutter_pk(2, M, C, K, 3, k, Q, 3, V, 1.0, 1.0, s, &r, NULL), GFST_OK);
             for (int i = 0; i < 3; i++) {
                 assert_true(cimag(s[2 * i]) > 1.0);   /* the elastic mode, w ~ sqrt(2) */

@@ -842,19 +842,19 @@ static gfst_status case_135(void)
 static gfst_status case_136(void)
 {
     gfst_err_clear(&e);
-    return gfst_ktable_init(NULL, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, &e);
+    return gfst_flutter_ktable_init(NULL, 1, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_137(void)
 {
     gfst_err_clear(&e);
-    return gfst_ktable_init((gfst_ktable *)(void *)dummy, 1, 1, NULL, (const double complex *)(void *)dummy, &e);
+    return gfst_flutter_ktable_init((gfst_flutter_ktable *)(void *)dummy, 1, 1, NULL, (const double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_138(void)
 {
     gfst_err_clear(&e);
-    return gfst_ktable_init((gfst_ktable *)(void *)dummy, 1, 1, (const double *)(void *)dummy, NULL, &e);
+    return gfst_flutter_ktable_init((gfst_flutter_ktable *)(void *)dummy, 1, 1, (const double *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_139(void)
@@ -908,145 +908,127 @@ static gfst_status case_146(void)
 static gfst_status case_147(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_pk_track(1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (int *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_148(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (int *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_149(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (int *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_150(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (int *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_151(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (int *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_152(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, NULL, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, NULL, 1, 1, NULL, (double complex *)(void *)dummy, (int *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_153(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, NULL, (int *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_154(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, NULL, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
-}
-
-static gfst_status case_155(void)
-{
-    gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, NULL, (int *)(void *)dummy, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
-}
-
-static gfst_status case_156(void)
-{
-    gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, NULL, NULL, (void *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
-}
-
-static gfst_status case_157(void)
-{
-    gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, NULL, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, NULL, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_158(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (int *)(void *)dummy, 1, (double *)(void *)dummy, (int *)(void *)dummy, NULL, (void *)(void *)dummy, NULL, &e);
+    return gfst_flutter_pk_track(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double complex *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (int *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_159(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_160(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_161(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_162(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_163(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_164(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_165(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_166(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_167(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_168(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, 1, 1, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, NULL, 1, 1, NULL, (double complex *)(void *)dummy, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_169(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (gfst_flutter_res *)(void *)dummy, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, NULL, (gfst_flutter_res *)(void *)dummy, &e);
 }
 
 static gfst_status case_170(void)
 {
     gfst_err_clear(&e);
-    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, (double complex *)(void *)dummy, NULL, &e);
+    return gfst_flutter_ss(1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, 1, 1, NULL, (double complex *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_171(void)
@@ -1670,7 +1652,7 @@ static gfst_status case_273(void)
 static gfst_status case_274(void)
 {
     gfst_err_clear(&e);
-    return gfst_check_kgrid(1, NULL, &e);
+    return gfst_flutter_check_kgrid(1, NULL, &e);
 }
 
 static gfst_status case_275(void)
@@ -2308,9 +2290,9 @@ static const struct null_case cases[] = {
     {"gfst_fe_interp_matrix", "ci", 'n', case_133},
     {"gfst_fe_interp_matrix", "V", 'n', case_134},
     {"gfst_fe_interp_matrix", "elem_of", 'a', case_135},
-    {"gfst_ktable_init", "t", 'n', case_136},
-    {"gfst_ktable_init", "k", 'a', case_137},
-    {"gfst_ktable_init", "Q", 'n', case_138},
+    {"gfst_flutter_ktable_init", "t", 'n', case_136},
+    {"gfst_flutter_ktable_init", "k", 'a', case_137},
+    {"gfst_flutter_ktable_init", "Q", 'n', case_138},
     {"gfst_flutter_pk", "M", 'n', case_139},
     {"gfst_flutter_pk", "C", 'n', case_140},
     {"gfst_flutter_pk", "K", 'n', case_141},
@@ -2327,9 +2309,6 @@ static const struct null_case cases[] = {
     {"gfst_flutter_pk_track", "V", 'n', case_152},
     {"gfst_flutter_pk_track", "s", 'n', case_153},
     {"gfst_flutter_pk_track", "followed", 'n', case_154},
-    {"gfst_flutter_pk_track", "steps", 'e', case_155},
-    {"gfst_flutter_pk_track", "nsteps", 'e', case_156},
-    {"gfst_flutter_pk_track", "progress_ctx", 'e', case_157},
     {"gfst_flutter_pk_track", "res", 'n', case_158},
     {"gfst_flutter_ss", "M", 'n', case_159},
     {"gfst_flutter_ss", "C", 'n', case_160},
@@ -2446,7 +2425,7 @@ static const struct null_case cases[] = {
     {"gfst_place_ga", "history", 'a', case_271},
     {"gfst_place_ga", "ngen", 'a', case_272},
     {"gfst_place_ga", "nevals", 'a', case_273},
-    {"gfst_check_kgrid", "k", 'n', case_274},
+    {"gfst_flutter_check_kgrid", "k", 'n', case_274},
     {"gfst_rfa_fit", "k", 'n', case_275},
     {"gfst_rfa_fit", "Q", 'n', case_276},
     {"gfst_rfa_fit", "r", 'n', case_277},

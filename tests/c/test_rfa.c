@@ -120,28 +120,28 @@ static void test_ktable_cubic(void **state)
         Q[0 + 2 * q] = 1 - 2 * x + 0.5 * x * x * x + I * (x * x);
         Q[1 + 2 * q] = -3 * x * x + x * x * x - I * 4 * x;
     }
-    gfst_ktable t;
-    assert_int_equal(gfst_ktable_init(&t, 2, N, k, Q, NULL), GFST_OK);
+    gfst_flutter_ktable t;
+    assert_int_equal(gfst_flutter_ktable_init(&t, 2, N, k, Q, NULL), GFST_OK);
     double xs[4] = {0.01, 0.5, 1.9, 2.3}, re[2], im[2];
     for (int j = 0; j < 4; j++) {
         double x = xs[j];
-        gfst_ktable_eval(&t, x, re, im);
+        gfst_flutter_ktable_eval(&t, x, re, im);
         assert_close(re[0], 1 - 2 * x + 0.5 * x * x * x, 1e-12);
         assert_close(im[0], x * x, 1e-12);
         assert_close(re[1], -3 * x * x + x * x * x, 1e-12);
         assert_close(im[1], -4 * x, 1e-12);
     }
-    gfst_ktable_free(&t);
+    gfst_flutter_ktable_free(&t);
     /* three points: the parabola */
     double k3[3] = {0, 1, 3};
     double complex Q3[3] = {1, 2, 10};   /* y = 1 + x^2 ... at 0,1,3: 1, 2, 10 */
-    assert_int_equal(gfst_ktable_init(&t, 1, 3, k3, Q3, NULL), GFST_OK);
-    gfst_ktable_eval(&t, 2.0, re, im);
+    assert_int_equal(gfst_flutter_ktable_init(&t, 1, 3, k3, Q3, NULL), GFST_OK);
+    gfst_flutter_ktable_eval(&t, 2.0, re, im);
     assert_close(re[0], 5.0, 1e-12);
-    gfst_ktable_free(&t);
+    gfst_flutter_ktable_free(&t);
     double kb[3] = {0, 0.2, 0.1};
     gfst_err e;
-    assert_int_equal(gfst_ktable_init(&t, 1, 3, kb, Q3, &e), GFST_EARG);
+    assert_int_equal(gfst_flutter_ktable_init(&t, 1, 3, kb, Q3, &e), GFST_EARG);
 }
 
 /* Eq. 33: C (sI - A)^-1 B [I; sI; s^2 I] + Dm [I; sI; s^2 I] at s = i k V/b equals
