@@ -42,7 +42,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         gfst_mex_error(fn, "gfst:badValue", "skip must be below the number of samples (%zu)", n);
     double *resid;
     mxArray *r = gfst_mex_new_real(n, 1, &resid);
-    gfst_decay_fit fit;
+    gfst_ident_decay_fit fit;
     gfst_err err;
     gfst_err_clear(&err);
     if (gfst_ident_free_decay((int)n, t, y, skip < 0 ? -1 : (int)skip, &fit, resid, &err))

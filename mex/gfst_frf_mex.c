@@ -46,10 +46,10 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     /* NaN and Inf are rejected by gfst_frf_welch; the records are read in place */
     const double *u = gfst_mex_real_any(fn, prhs[0], "u", GFST_ANY, GFST_ANY);
     const double *y = gfst_mex_real_any(fn, prhs[1], "y", n, GFST_ANY);
-    size_t ni = mxGetN(prhs[0]), no = mxGetN(prhs[1]);
-    if (!u || !y || n > 2147483647u || ni > 4096 || no > 4096)
+    size_t nu = mxGetN(prhs[0]), ny = mxGetN(prhs[1]);
+    if (!u || !y || n > 2147483647u || nu > 4096 || ny > 4096)
         gfst_mex_error(fn, "gfst:badSize", "u and y must be non-empty records of fewer than 2^31 samples");
-    gfst_welch_opts o;
+    gfst_frf_welch_opts o;
     double fs = gfst_mex_scalar(fn, prhs[2], "fs");
     double nfft = gfst_mex_scalar(fn, prhs[3], "nfft"), nov = gfst_mex_scalar(fn, prhs[4], "overlap");
     double win = gfst_mex_scalar(fn, prhs[5], "window");
@@ -61,28 +61,28 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     /* Outputs not asked for are not computed (H2 only as the 4th output when wanted). */
     gfst_frf_out r = {0};
     mxArray *out[8] = {NULL};
-    out[0] = new_complex3_uninit(fn, no, ni, nf, &r.H1);
+    out[0] = new_complex3_uninit(fn, ny, nu, nf, &r.H1);
     if (nlhs > 1) {
         void *p;
-        out[1] = new_uninit(fn, no, nf, 1, mxREAL, &p);
+        out[1] = new_uninit(fn, ny, nf, 1, mxREAL, &p);
         r.coh_mult = p;
     }
     if (nlhs > 2) {
         void *p;
-        out[2] = new_uninit(fn, no, ni, nf, mxREAL, &p);
+        out[2] = new_uninit(fn, ny, nu, nf, mxREAL, &p);
         r.coh_ord = p;
     }
     if (nlhs > 3)
-        out[3] = want_h2 ? new_complex3_uninit(fn, no, ni, nf, &r.H2)
+        out[3] = want_h2 ? new_complex3_uninit(fn, ny, nu, nf, &r.H2)
                          : mxCreateDoubleMatrix(0, 0, mxREAL);
     if (nlhs > 4) {
-        out[4] = new_complex3_uninit(fn, ni, ni, nf, &r.Guu);
-        out[5] = new_complex3_uninit(fn, no, ni, nf, &r.Gyu);
-        out[6] = new_complex3_uninit(fn, no, no, nf, &r.Gyy);
+        out[4] = new_complex3_uninit(fn, nu, nu, nf, &r.Guu);
+        out[5] = new_complex3_uninit(fn, ny, nu, nf, &r.Gyu);
+        out[6] = new_complex3_uninit(fn, ny, ny, nf, &r.Gyy);
     }
     gfst_err err;
     gfst_err_clear(&err);
-    if (gfst_frf_welch((int)n, (int)ni, (int)no, u, y, fs, &o, &r, &err))
+    if (gfst_frf_welch((int)nu, (int)ny, (int)n, u, y, fs, &o, &r, &err))
         gfst_mex_raise(fn, &err);
     if (nlhs > 7)
         out[7] = mxCreateDoubleScalar(gfst_frf_welch_nseg((int)n, &o));

@@ -61,7 +61,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     size_t nc = (size_t)d.ncand;
     if (nmeas < 1 || nexc < 1 || (size_t)nmeas > nc || (size_t)nexc > nc)
         gfst_mex_error(fn, "gfst:badValue", "nmeas and nexc must lie from 1 to the number of candidates (%zu)", nc);
-    gfst_place_ga_opts g = gfst_place_ga_default_opts();
+    gfst_place_ga_opts g;
+    gfst_place_ga_opts_default(&g);
     g.population = opt_int(fn, o, "population");
     g.generations = opt_int(fn, o, "generations");
     g.tournament = opt_int(fn, o, "tournament");

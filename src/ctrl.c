@@ -1316,7 +1316,7 @@ gfst_status gfst_tf_eval(int no, int ni, int order, const double complex *poles,
     for (int k = 0; k < nf; k++)
         s[k] = I * 2.0 * M_PI * f_hz[k];
     /* A borrowed pole-residue view (la.h): same layout, (no*ni) x order residues. */
-    gfst_pr pr = {.nx = order, .ny = no, .nu = ni, .lambda = (double complex *)poles,
+    gfst_la_pr pr = {.nx = order, .ny = no, .nu = ni, .lambda = (double complex *)poles,
                   .res = (double complex *)res, .D = (double *)D, .rcond = 1.0};
     int rc = gfst_la_pr_eval(&pr, nf, s, H, err);
     free(s);

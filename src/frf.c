@@ -16,7 +16,7 @@
 #pragma weak fftw_planner_nthreads
 #pragma weak fftw_plan_with_nthreads
 
-static gfst_status check_opts(int n, const gfst_welch_opts *o, gfst_err *err)
+static gfst_status check_opts(int n, const gfst_frf_welch_opts *o, gfst_err *err)
 {
     if (!o)
         return gfst_fail(err, GFST_EARG, "opts", "options must be given");
@@ -25,7 +25,7 @@ static gfst_status check_opts(int n, const gfst_welch_opts *o, gfst_err *err)
     if (o->noverlap < 0 || o->noverlap >= o->nfft)
         return gfst_fail(err, GFST_EARG, "overlap",
                          "the overlap must be between 0 and nfft - 1 samples, got %d", o->noverlap);
-    if (o->window != GFST_WINDOW_HANN && o->window != GFST_WINDOW_RECT)
+    if (o->window != GFST_FRF_WINDOW_HANN && o->window != GFST_FRF_WINDOW_RECT)
         return gfst_fail(err, GFST_EARG, "window", "unknown window code %d", o->window);
     if (n < o->nfft)
         return gfst_fail(err, GFST_ESIZE, "u",
@@ -33,7 +33,7 @@ static gfst_status check_opts(int n, const gfst_welch_opts *o, gfst_err *err)
     return GFST_OK;
 }
 
-int gfst_frf_welch_nseg(int n, const gfst_welch_opts *o)
+int gfst_frf_welch_nseg(int n, const gfst_frf_welch_opts *o)
 {
     if (!o || o->nfft < 2 || o->noverlap < 0 || o->noverlap >= o->nfft || n < o->nfft)
         return 0;
@@ -45,7 +45,7 @@ int gfst_frf_welch_nseg(int n, const gfst_welch_opts *o)
  * applied.  Each averaged quantity (the real and imaginary part of one cross-spectrum)
  * is a real array over the bins, accumulated over blocks of ACC_BLOCK bins with
  * contiguous, vectorisable loops. */
-enum { ACC_BLOCK = 32, BATCH_BYTES = 4 << 20, FUSED_NI_MAX = 4 };
+enum { ACC_BLOCK = 32, BATCH_BYTES = 4 << 20, FUSED_NU_MAX = 4 };
 
 typedef struct welch_pair {
     int a, b;       /* channels (inputs first, then outputs): X_a conj(X_b) */
@@ -53,7 +53,7 @@ typedef struct welch_pair {
 } welch_pair;
 
 typedef struct welch_acc {
-    int ni, no, nch, nf, nfp, nfft, nseg;
+    int nu, ny, nch, nf, nfp, nfft, nseg;
     double wss, fs;
     int npair, nq;
     welch_pair *pair;
@@ -87,26 +87,26 @@ static void add_pair(welch_acc *w, int *map, int m, int a, int b, int ca, int cb
 /* Pairs: Guu lower triangle, Gyu, Gyy lower triangle (gyy_full) or diagonal. */
 static int acc_layout(welch_acc *w, int gyy_full)
 {
-    const int ni = w->ni, no = w->no;
-    int np = ni * (ni + 1) / 2 + no * ni + (gyy_full ? no * (no + 1) / 2 : no);
+    const int nu = w->nu, ny = w->ny;
+    int np = nu * (nu + 1) / 2 + ny * nu + (gyy_full ? ny * (ny + 1) / 2 : ny);
     w->pair = malloc((size_t)np * sizeof *w->pair);
-    w->uu = malloc(2 * ((size_t)ni * ni + (size_t)no * ni + (size_t)no * no) * sizeof *w->uu);
+    w->uu = malloc(2 * ((size_t)nu * nu + (size_t)ny * nu + (size_t)ny * ny) * sizeof *w->uu);
     if (!w->pair || !w->uu)
         return -1;
-    w->yu = w->uu + 2 * (size_t)ni * ni;
-    w->yy = w->yu + 2 * (size_t)no * ni;
-    for (size_t q = 0; q < 2 * ((size_t)ni * ni + (size_t)no * ni + (size_t)no * no); q++)
+    w->yu = w->uu + 2 * (size_t)nu * nu;
+    w->yy = w->yu + 2 * (size_t)ny * nu;
+    for (size_t q = 0; q < 2 * ((size_t)nu * nu + (size_t)ny * nu + (size_t)ny * ny); q++)
         w->uu[q] = -1;
     w->npair = w->nq = 0;
-    for (int b = 0; b < ni; b++)
-        for (int a = b; a < ni; a++)
-            add_pair(w, w->uu, ni, a, b, a, b);
-    for (int b = 0; b < ni; b++)
-        for (int a = 0; a < no; a++)
-            add_pair(w, w->yu, no, a, b, ni + a, b);
-    for (int b = 0; b < no; b++)
-        for (int a = b; a < (gyy_full ? no : b + 1); a++)
-            add_pair(w, w->yy, no, a, b, ni + a, ni + b);
+    for (int b = 0; b < nu; b++)
+        for (int a = b; a < nu; a++)
+            add_pair(w, w->uu, nu, a, b, a, b);
+    for (int b = 0; b < nu; b++)
+        for (int a = 0; a < ny; a++)
+            add_pair(w, w->yu, ny, a, b, nu + a, b);
+    for (int b = 0; b < ny; b++)
+        for (int a = b; a < (gyy_full ? ny : b + 1); a++)
+            add_pair(w, w->yy, ny, a, b, nu + a, nu + b);
     /* every element is set by the first batch (acc_batch, first = 1) */
     w->acc = malloc((size_t)w->nq * w->nfp * sizeof *w->acc);
     return w->acc ? 0 : -1;
@@ -197,25 +197,25 @@ static double bin_scale(const welch_acc *w, int j)
 }
 
 /* Validate, transform and accumulate (the unscaled sums over the segments). */
-static gfst_status welch_accumulate(int n, int ni, int no, const double *u, const double *y, double fs,
-                                    const gfst_welch_opts *o, int gyy_full, welch_acc *w, gfst_err *err)
+static gfst_status welch_accumulate(int nu, int ny, int n, const double *u, const double *y, double fs,
+                                    const gfst_frf_welch_opts *o, int gyy_full, welch_acc *w, gfst_err *err)
 {
     memset(w, 0, sizeof *w);
     int rc = check_opts(n, o, err);
     if (rc)
         return rc;
-    if (ni < 1 || no < 1)
+    if (nu < 1 || ny < 1)
         return gfst_fail(err, GFST_ESIZE, "u", "at least one input and one output are needed");
     if (!(fs > 0.0) || !isfinite(fs))
         return gfst_fail(err, GFST_EARG, "fs", "fs must be positive and finite");
 
-    if ((size_t)(ni + no) * ((size_t)o->nfft / 2 + ACC_BLOCK) > INT_MAX)
+    if ((size_t)(nu + ny) * ((size_t)o->nfft / 2 + ACC_BLOCK) > INT_MAX)
         return gfst_fail(err, GFST_ESIZE, "nfft", "%d channels of %d-point spectra are too many",
-                         ni + no, o->nfft);
-    const int nfft = o->nfft, nf = nfft / 2 + 1, nch = ni + no;
+                         nu + ny, o->nfft);
+    const int nfft = o->nfft, nf = nfft / 2 + 1, nch = nu + ny;
     const int nseg = gfst_frf_welch_nseg(n, o), hop = nfft - o->noverlap;
-    const int rect = o->window == GFST_WINDOW_RECT;
-    w->ni = ni, w->no = no, w->nch = nch, w->nf = nf, w->nfft = nfft, w->nseg = nseg;
+    const int rect = o->window == GFST_FRF_WINDOW_RECT;
+    w->nu = nu, w->ny = ny, w->nch = nch, w->nf = nf, w->nfft = nfft, w->nseg = nseg;
     w->nfp = (nf + ACC_BLOCK - 1) / ACC_BLOCK * ACC_BLOCK;
     w->fs = fs;
     size_t seg_bytes = (size_t)nch * nf * sizeof(fftw_complex);
@@ -253,7 +253,7 @@ static gfst_status welch_accumulate(int n, int ni, int no, const double *u, cons
         if (!rect)
             for (int s = 0; s < k; s++)
                 for (int c = 0; c < nch; c++) {
-                    const double *src = (c < ni ? u + (size_t)c * n : y + (size_t)(c - ni) * n) +
+                    const double *src = (c < nu ? u + (size_t)c * n : y + (size_t)(c - nu) * n) +
                                         i0 + (size_t)s * hop;
                     double *dst = in + ((size_t)s * nch + c) * nfft;
                     for (int i = 0; i < nfft; i++)
@@ -262,7 +262,7 @@ static gfst_status welch_accumulate(int n, int ni, int no, const double *u, cons
         for (int s = 0; s < k; s++)
             for (int c = 0; c < nch; c++) {
                 /* the records are read in place without a window */
-                double *src = rect ? (double *)((c < ni ? u + (size_t)c * n : y + (size_t)(c - ni) * n) +
+                double *src = rect ? (double *)((c < nu ? u + (size_t)c * n : y + (size_t)(c - nu) * n) +
                                                 i0 + (size_t)s * hop)
                                    : in + ((size_t)s * nch + c) * nfft;
                 fftw_complex *dst = X + ((size_t)s * nch + c) * nf;
@@ -284,10 +284,10 @@ static gfst_status welch_accumulate(int n, int ni, int no, const double *u, cons
     size_t used = (size_t)(nseg - 1) * hop + nfft, tail = (size_t)n - used;
     int bad = !isfinite(tot);
     for (int c = 0; c < nch && !bad; c++)
-        bad = gfst_la_check_finite(tail, (c < ni ? u + (size_t)c * n : y + (size_t)(c - ni) * n) + used,
+        bad = gfst_la_check_finite(tail, (c < nu ? u + (size_t)c * n : y + (size_t)(c - nu) * n) + used,
                                 "", NULL) != GFST_OK;
-    if (bad && ((rc = gfst_la_check_finite((size_t)n * ni, u, "u", err)) ||
-                (rc = gfst_la_check_finite((size_t)n * no, y, "y", err))))
+    if (bad && ((rc = gfst_la_check_finite((size_t)n * nu, u, "u", err)) ||
+                (rc = gfst_la_check_finite((size_t)n * ny, y, "y", err))))
         goto done;
     goto done;
 noplan:
@@ -307,46 +307,46 @@ done:
 static void welch_store(const welch_acc *w, double complex *Guu, double complex *Gyu,
                         double complex *Gyy)
 {
-    const int ni = w->ni, no = w->no;
+    const int nu = w->nu, ny = w->ny;
     const double *A = w->acc;
     const size_t P = w->nfp;
     for (int j = 0; j < w->nf; j++) {
         const double sc = bin_scale(w, j);
         if (Guu) {
-            double complex *g = Guu + (size_t)ni * ni * j;
-            for (int b = 0; b < ni; b++)
-                for (int a = b; a < ni; a++) {
-                    int qr = w->uu[2 * (a + ni * b)], qi = w->uu[2 * (a + ni * b) + 1];
+            double complex *g = Guu + (size_t)nu * nu * j;
+            for (int b = 0; b < nu; b++)
+                for (int a = b; a < nu; a++) {
+                    int qr = w->uu[2 * (a + nu * b)], qi = w->uu[2 * (a + nu * b) + 1];
                     double re = A[qr * P + j] * sc, im = qi < 0 ? 0.0 : A[qi * P + j] * sc;
-                    g[a + ni * b] = CMPLX(re, im);
-                    g[b + ni * a] = CMPLX(re, -im);
+                    g[a + nu * b] = CMPLX(re, im);
+                    g[b + nu * a] = CMPLX(re, -im);
                 }
         }
         if (Gyu) {
-            double complex *g = Gyu + (size_t)no * ni * j;
-            for (int q = 0; q < no * ni; q++)
+            double complex *g = Gyu + (size_t)ny * nu * j;
+            for (int q = 0; q < ny * nu; q++)
                 g[q] = CMPLX(A[w->yu[2 * q] * P + j] * sc, A[w->yu[2 * q + 1] * P + j] * sc);
         }
         if (Gyy) {
-            double complex *g = Gyy + (size_t)no * no * j;
-            for (int b = 0; b < no; b++)
-                for (int a = b; a < no; a++) {
-                    int qr = w->yy[2 * (a + no * b)], qi = w->yy[2 * (a + no * b) + 1];
+            double complex *g = Gyy + (size_t)ny * ny * j;
+            for (int b = 0; b < ny; b++)
+                for (int a = b; a < ny; a++) {
+                    int qr = w->yy[2 * (a + ny * b)], qi = w->yy[2 * (a + ny * b) + 1];
                     double re = A[qr * P + j] * sc, im = qi < 0 ? 0.0 : A[qi * P + j] * sc;
-                    g[a + no * b] = CMPLX(re, im);
-                    g[b + no * a] = CMPLX(re, -im);
+                    g[a + ny * b] = CMPLX(re, im);
+                    g[b + ny * a] = CMPLX(re, -im);
                 }
         }
     }
 }
 
-gfst_status gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
-                                   const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
+gfst_status gfst_frf_welch_spectra(int nu, int ny, int n, const double *u, const double *y, double fs,
+                                   const gfst_frf_welch_opts *o, double complex *Guu, double complex *Gyu,
                                    double complex *Gyy, gfst_err *err)
 {
     GFST_NONNULL(err, u, y, o, Guu, Gyu);
     welch_acc w;
-    int rc = welch_accumulate(n, ni, no, u, y, fs, o, Gyy != NULL, &w, err);
+    int rc = welch_accumulate(nu, ny, n, u, y, fs, o, Gyy != NULL, &w, err);
     if (rc)
         return rc;
     welch_store(&w, Guu, Gyu, Gyy);
@@ -354,7 +354,7 @@ gfst_status gfst_frf_welch_spectra(int n, int ni, int no, const double *u, const
     return GFST_OK;
 }
 
-/* H1 and the coherences from the accumulators (ni <= FUSED_NI_MAX), a block of bins
+/* H1 and the coherences from the accumulators (nu <= FUSED_NU_MAX), a block of bins
  * at a time (frf_kernels.h). */
 static void frf_fused(const welch_acc *w, double complex *H1, double *coh_ord, double *coh_mult,
                       int lev)
@@ -363,8 +363,8 @@ static void frf_fused(const welch_acc *w, double complex *H1, double *coh_ord, d
     double trmax = 0.0;
     for (int j = 0; j < w->nf; j++) {
         double tr = 0.0, sc = bin_scale(w, j);
-        for (int a = 0; a < w->ni; a++)
-            tr += w->acc[w->uu[2 * (a + w->ni * a)] * (size_t)w->nfp + j] * sc;
+        for (int a = 0; a < w->nu; a++)
+            tr += w->acc[w->uu[2 * (a + w->nu * a)] * (size_t)w->nfp + j] * sc;
         trmax = fmax(trmax, tr);
     }
     for (int j0 = 0; j0 < w->nf; j0 += ACC_BLOCK) {
@@ -380,18 +380,18 @@ static void frf_fused(const welch_acc *w, double complex *H1, double *coh_ord, d
     (void)lev;
 }
 
-gfst_status gfst_frf_welch(int n, int ni, int no, const double *u, const double *y, double fs,
-                           const gfst_welch_opts *o, const gfst_frf_out *out, gfst_err *err)
+gfst_status gfst_frf_welch(int nu, int ny, int n, const double *u, const double *y, double fs,
+                           const gfst_frf_welch_opts *o, const gfst_frf_out *out, gfst_err *err)
 {
     GFST_NONNULL(err, u, y, o);
     if (!out)
         return gfst_fail(err, GFST_EARG, "out", "the outputs must be given");
-    if (out->H2 && ni != no)
+    if (out->H2 && nu != ny)
         return gfst_fail(err, GFST_EUNSUP, "estimator",
-                         "H2 needs as many outputs as inputs (%d outputs, %d inputs)", no, ni);
-    const int general = out->H2 || ni > FUSED_NI_MAX;
+                         "H2 needs as many outputs as inputs (%d outputs, %d inputs)", ny, nu);
+    const int general = out->H2 || nu > FUSED_NU_MAX;
     welch_acc w;
-    int rc = welch_accumulate(n, ni, no, u, y, fs, o, general || out->Gyy, &w, err);
+    int rc = welch_accumulate(nu, ny, n, u, y, fs, o, general || out->Gyy, &w, err);
     if (rc)
         return rc;
     if (!general) {
@@ -404,43 +404,43 @@ gfst_status gfst_frf_welch(int n, int ni, int no, const double *u, const double 
     const size_t nf = (size_t)w.nf;
     double complex *Guu = out->Guu, *Gyu = out->Gyu, *Gyy = out->Gyy;
     double complex *own = NULL, *H1 = out->H1;
-    size_t need = (Guu ? 0 : (size_t)ni * ni) + (Gyu ? 0 : (size_t)no * ni) +
-                  (Gyy ? 0 : (size_t)no * no) + (H1 ? 0 : (size_t)no * ni);
+    size_t need = (Guu ? 0 : (size_t)nu * nu) + (Gyu ? 0 : (size_t)ny * nu) +
+                  (Gyy ? 0 : (size_t)ny * ny) + (H1 ? 0 : (size_t)ny * nu);
     if (need && !(own = malloc(need * nf * sizeof *own))) {
         acc_free(&w);
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the spectra");
     }
     double complex *next = own;
     if (!Guu)
-        Guu = next, next += (size_t)ni * ni * nf;
+        Guu = next, next += (size_t)nu * nu * nf;
     if (!Gyu)
-        Gyu = next, next += (size_t)no * ni * nf;
+        Gyu = next, next += (size_t)ny * nu * nf;
     if (!Gyy)
-        Gyy = next, next += (size_t)no * no * nf;
+        Gyy = next, next += (size_t)ny * ny * nf;
     if (!H1)
         H1 = next;
     welch_store(&w, Guu, Gyu, Gyy);
     acc_free(&w);
-    rc = gfst_frf_from_spectra((int)nf, ni, no, Guu, Gyu, Gyy, H1, out->H2, out->coh_ord,
+    rc = gfst_frf_from_spectra(nu, ny, (int)nf, Guu, Gyu, Gyy, H1, out->H2, out->coh_ord,
                                out->coh_mult, err);
     free(own);
     return rc;
 }
 
-gfst_status gfst_frf_from_spectra(int nf, int ni, int no, const double complex *Guu,
+gfst_status gfst_frf_from_spectra(int nu, int ny, int nf, const double complex *Guu,
                                   const double complex *Gyu, const double complex *Gyy,
                                   double complex *H1, double complex *H2, double *coh_ord,
                                   double *coh_mult, gfst_err *err)
 {
     GFST_NONNULL(err, Guu, Gyu, H1);
-    if (nf < 1 || ni < 1 || no < 1)
+    if (nf < 1 || nu < 1 || ny < 1)
         return gfst_fail(err, GFST_ESIZE, "H", "empty spectra");
-    if (H2 && ni != no)
+    if (H2 && nu != ny)
         return gfst_fail(err, GFST_EUNSUP, "estimator",
-                         "H2 needs as many outputs as inputs (%d outputs, %d inputs)", no, ni);
+                         "H2 needs as many outputs as inputs (%d outputs, %d inputs)", ny, nu);
     if ((H2 || coh_ord || coh_mult) && !Gyy)
         return gfst_fail(err, GFST_EARG, "Gyy", "Gyy is needed for H2 and the coherences");
-    const int m = ni > no ? ni : no;
+    const int m = nu > ny ? nu : ny;
     double complex *L = malloc((size_t)m * m * sizeof *L);
     double complex *X = malloc((size_t)m * m * sizeof *X);
     lapack_int *ipiv = malloc((size_t)m * sizeof *ipiv);
@@ -453,60 +453,60 @@ gfst_status gfst_frf_from_spectra(int nf, int ni, int no, const double complex *
     double trmax = 0.0;
     for (int j = 0; j < nf; j++) {
         double tr = 0.0;
-        for (int a = 0; a < ni; a++)
-            tr += creal(Guu[(size_t)ni * ni * j + a + ni * a]);
+        for (int a = 0; a < nu; a++)
+            tr += creal(Guu[(size_t)nu * nu * j + a + nu * a]);
         trmax = fmax(trmax, tr);
     }
     for (int j = 0; j < nf; j++) {
-        const double complex *guu = Guu + (size_t)ni * ni * j, *gyu = Gyu + (size_t)no * ni * j;
-        const double complex *gyy = Gyy ? Gyy + (size_t)no * no * j : NULL;
-        double complex *h1 = H1 + (size_t)no * ni * j;
+        const double complex *guu = Guu + (size_t)nu * nu * j, *gyu = Gyu + (size_t)ny * nu * j;
+        const double complex *gyy = Gyy ? Gyy + (size_t)ny * ny * j : NULL;
+        double complex *h1 = H1 + (size_t)ny * nu * j;
         /* H1^H = Guu^-1 Gyu^H (Guu Hermitian): Cholesky of Guu. */
-        memcpy(L, guu, (size_t)ni * ni * sizeof *L);
-        for (int a = 0; a < ni; a++)
-            for (int b = 0; b < no; b++)
-                X[a + ni * b] = conj(gyu[b + no * a]);
-        int ok = LAPACKE_zpotrf_work(LAPACK_COL_MAJOR, 'L', ni, L, ni) == 0;
+        memcpy(L, guu, (size_t)nu * nu * sizeof *L);
+        for (int a = 0; a < nu; a++)
+            for (int b = 0; b < ny; b++)
+                X[a + nu * b] = conj(gyu[b + ny * a]);
+        int ok = LAPACKE_zpotrf_work(LAPACK_COL_MAJOR, 'L', nu, L, nu) == 0;
         if (ok) {
             /* reject a numerically singular Guu (e.g. a bin without excitation) */
             double dmin = INFINITY, dmax = 0.0;
-            for (int a = 0; a < ni; a++) {
-                double d = creal(L[a + ni * a]);
+            for (int a = 0; a < nu; a++) {
+                double d = creal(L[a + nu * a]);
                 dmin = fmin(dmin, d), dmax = fmax(dmax, d);
             }
             ok = dmax > 0.0 && dmin > 1e-7 * dmax && dmax * dmax > 1e-24 * trmax;
         }
         if (ok)
-            ok = LAPACKE_zpotrs_work(LAPACK_COL_MAJOR, 'L', ni, no, L, ni, X, ni) == 0;
-        for (int a = 0; a < no; a++)
-            for (int b = 0; b < ni; b++)
-                h1[a + no * b] = ok ? conj(X[b + ni * a]) : CMPLX(nan, nan);
+            ok = LAPACKE_zpotrs_work(LAPACK_COL_MAJOR, 'L', nu, ny, L, nu, X, nu) == 0;
+        for (int a = 0; a < ny; a++)
+            for (int b = 0; b < nu; b++)
+                h1[a + ny * b] = ok ? conj(X[b + nu * a]) : CMPLX(nan, nan);
         if (H2) {
             /* H2^H = Gyu^-1 Gyy (Gyy Hermitian). */
-            double complex *h2 = H2 + (size_t)no * ni * j;
-            memcpy(L, gyu, (size_t)ni * ni * sizeof *L);
-            memcpy(X, gyy, (size_t)ni * ni * sizeof *X);
-            int ok2 = LAPACKE_zgesv_work(LAPACK_COL_MAJOR, ni, ni, L, ni, ipiv, X, ni) == 0;
-            for (int a = 0; a < ni && ok2; a++)
+            double complex *h2 = H2 + (size_t)ny * nu * j;
+            memcpy(L, gyu, (size_t)nu * nu * sizeof *L);
+            memcpy(X, gyy, (size_t)nu * nu * sizeof *X);
+            int ok2 = LAPACKE_zgesv_work(LAPACK_COL_MAJOR, nu, nu, L, nu, ipiv, X, nu) == 0;
+            for (int a = 0; a < nu && ok2; a++)
                 ok2 = isfinite(creal(X[a])) && isfinite(cimag(X[a]));
-            for (int a = 0; a < no; a++)
-                for (int b = 0; b < ni; b++)
-                    h2[a + no * b] = ok2 ? conj(X[b + ni * a]) : CMPLX(nan, nan);
+            for (int a = 0; a < ny; a++)
+                for (int b = 0; b < nu; b++)
+                    h2[a + ny * b] = ok2 ? conj(X[b + nu * a]) : CMPLX(nan, nan);
         }
         if (coh_ord)
-            for (int a = 0; a < no; a++)
-                for (int b = 0; b < ni; b++) {
-                    double den = creal(gyy[a + no * a]) * creal(guu[b + ni * b]);
-                    double g = gyu[a + no * b] * conj(gyu[a + no * b]);
-                    coh_ord[(size_t)no * ni * j + a + no * b] = den > 0.0 ? g / den : nan;
+            for (int a = 0; a < ny; a++)
+                for (int b = 0; b < nu; b++) {
+                    double den = creal(gyy[a + ny * a]) * creal(guu[b + nu * b]);
+                    double g = gyu[a + ny * b] * conj(gyu[a + ny * b]);
+                    coh_ord[(size_t)ny * nu * j + a + ny * b] = den > 0.0 ? g / den : nan;
                 }
         if (coh_mult)
-            for (int a = 0; a < no; a++) {
+            for (int a = 0; a < ny; a++) {
                 double complex s = 0.0;
-                for (int b = 0; b < ni; b++)
-                    s += h1[a + no * b] * conj(gyu[a + no * b]);
-                double den = creal(gyy[a + no * a]);
-                coh_mult[(size_t)no * j + a] = (ok && den > 0.0) ? creal(s) / den : nan;
+                for (int b = 0; b < nu; b++)
+                    s += h1[a + ny * b] * conj(gyu[a + ny * b]);
+                double den = creal(gyy[a + ny * a]);
+                coh_mult[(size_t)ny * j + a] = (ok && den > 0.0) ? creal(s) / den : nan;
             }
     }
     free(L), free(X), free(ipiv);

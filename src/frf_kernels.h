@@ -71,14 +71,14 @@ KERN_ATTR static void KERN(acc_batch)(welch_acc *w, const fftw_complex *X, int k
     }
 }
 
-/* H1 and the coherences of the ACC_BLOCK bins from j0 (ni <= FUSED_NI_MAX): Cholesky
+/* H1 and the coherences of the ACC_BLOCK bins from j0 (nu <= FUSED_NU_MAX): Cholesky
  * factor of Guu (lower, as zpotrf 'L') and H1^H = Guu^-1 Gyu^H (as zpotrs), with the
  * singularity test of gfst_frf_from_spectra.  trmax: largest trace of Guu. */
 KERN_ATTR static void KERN(frf_block)(const welch_acc *w, int j0, double trmax,
                                       double complex *H1, double *coh_ord, double *coh_mult)
 {
-    enum { B = ACC_BLOCK, M = FUSED_NI_MAX };
-    const int ni = w->ni, no = w->no, nf = w->nf;
+    enum { B = ACC_BLOCK, M = FUSED_NU_MAX };
+    const int nu = w->nu, ny = w->ny, nf = w->nf;
     const double *A = w->acc;
     const size_t P = w->nfp;
     const double nan = NAN, dens = 1.0 / (w->fs * w->wss * w->nseg);
@@ -90,10 +90,10 @@ KERN_ATTR static void KERN(frf_block)(const welch_acc *w, int j0, double trmax,
         sc[jj] = (j == 0 || (w->nfft % 2 == 0 && j == nf - 1) ? 1.0 : 2.0) * dens;
     }
     /* scaled lower triangle of Guu */
-    for (int b = 0; b < ni; b++)
-        for (int a = b; a < ni; a++) {
-            const double *qr = A + w->uu[2 * (a + ni * b)] * P + j0;
-            int qi = w->uu[2 * (a + ni * b) + 1];
+    for (int b = 0; b < nu; b++)
+        for (int a = b; a < nu; a++) {
+            const double *qr = A + w->uu[2 * (a + nu * b)] * P + j0;
+            int qi = w->uu[2 * (a + nu * b) + 1];
             for (int jj = 0; jj < B; jj++)
                 Lr[a][b][jj] = qr[jj] * sc[jj];
             if (qi < 0)
@@ -105,7 +105,7 @@ KERN_ATTR static void KERN(frf_block)(const welch_acc *w, int j0, double trmax,
         }
     for (int jj = 0; jj < B; jj++)
         ok[jj] = 1.0, dmin[jj] = INFINITY, dmax[jj] = 0.0;
-    for (int k = 0; k < ni; k++) {
+    for (int k = 0; k < nu; k++) {
         double d[B];
         for (int jj = 0; jj < B; jj++)
             d[jj] = Lr[k][k][jj];
@@ -122,7 +122,7 @@ KERN_ATTR static void KERN(frf_block)(const welch_acc *w, int j0, double trmax,
             dmin[jj] = s < dmin[jj] ? s : dmin[jj];
             dmax[jj] = s > dmax[jj] ? s : dmax[jj];
         }
-        for (int i = k + 1; i < ni; i++) {
+        for (int i = k + 1; i < nu; i++) {
             double re[B], im[B];
             for (int jj = 0; jj < B; jj++)
                 re[jj] = Lr[i][k][jj], im[jj] = Li[i][k][jj];
@@ -138,15 +138,15 @@ KERN_ATTR static void KERN(frf_block)(const welch_acc *w, int j0, double trmax,
     for (int jj = 0; jj < B; jj++)
         ok[jj] = (ok[jj] != 0.0 && dmax[jj] > 0.0 && dmin[jj] > 1e-7 * dmax[jj] &&
                   dmax[jj] * dmax[jj] > 1e-24 * trmax) ? 1.0 : 0.0;
-    for (int a = 0; a < no; a++) {
+    for (int a = 0; a < ny; a++) {
         /* g = Gyu(a, :)^H; forward L z = g, back L^H x = z; H1(a, :) = x^H */
-        for (int b = 0; b < ni; b++) {
-            const double *qr = A + w->yu[2 * (a + no * b)] * P + j0;
-            const double *qi = A + w->yu[2 * (a + no * b) + 1] * P + j0;
+        for (int b = 0; b < nu; b++) {
+            const double *qr = A + w->yu[2 * (a + ny * b)] * P + j0;
+            const double *qi = A + w->yu[2 * (a + ny * b) + 1] * P + j0;
             for (int jj = 0; jj < B; jj++)
                 gr[b][jj] = qr[jj] * sc[jj], gi[b][jj] = -(qi[jj] * sc[jj]);
         }
-        for (int k = 0; k < ni; k++) {
+        for (int k = 0; k < nu; k++) {
             double re[B], im[B];
             for (int jj = 0; jj < B; jj++)
                 re[jj] = gr[k][jj], im[jj] = gi[k][jj];
@@ -158,11 +158,11 @@ KERN_ATTR static void KERN(frf_block)(const welch_acc *w, int j0, double trmax,
             for (int jj = 0; jj < B; jj++)
                 zr[k][jj] = re[jj] * rd[k][jj], zi[k][jj] = im[jj] * rd[k][jj];
         }
-        for (int k = ni - 1; k >= 0; k--) {
+        for (int k = nu - 1; k >= 0; k--) {
             double re[B], im[B];
             for (int jj = 0; jj < B; jj++)
                 re[jj] = zr[k][jj], im[jj] = zi[k][jj];
-            for (int p = k + 1; p < ni; p++)  /* - conj(L_pk) x_p */
+            for (int p = k + 1; p < nu; p++)  /* - conj(L_pk) x_p */
                 for (int jj = 0; jj < B; jj++) {
                     re[jj] -= Lr[p][k][jj] * zr[p][jj] + Li[p][k][jj] * zi[p][jj];
                     im[jj] -= Lr[p][k][jj] * zi[p][jj] - Li[p][k][jj] * zr[p][jj];
@@ -170,25 +170,25 @@ KERN_ATTR static void KERN(frf_block)(const welch_acc *w, int j0, double trmax,
             for (int jj = 0; jj < B; jj++)
                 zr[k][jj] = re[jj] * rd[k][jj], zi[k][jj] = im[jj] * rd[k][jj];
         }
-        const double *yy = A + w->yy[2 * (a + no * a)] * P + j0;
+        const double *yy = A + w->yy[2 * (a + ny * a)] * P + j0;
         for (int jj = 0; jj < nb; jj++) {
             const size_t j = (size_t)j0 + jj;
             double s = 0.0, gyy = yy[jj] * sc[jj];
-            for (int b = 0; b < ni; b++) {
+            for (int b = 0; b < nu; b++) {
                 double hr = ok[jj] != 0.0 ? zr[b][jj] : nan;
                 double hi = ok[jj] != 0.0 ? -zi[b][jj] : nan;
                 if (H1)
-                    H1[(size_t)no * ni * j + a + no * b] = CMPLX(hr, hi);
+                    H1[(size_t)ny * nu * j + a + ny * b] = CMPLX(hr, hi);
                 /* Re(H1 conj(Gyu)), Gyu = conj(g) */
                 s += hr * gr[b][jj] - hi * gi[b][jj];
                 if (coh_ord) {
-                    double den = gyy * (A[w->uu[2 * (b + ni * b)] * P + j] * sc[jj]);
+                    double den = gyy * (A[w->uu[2 * (b + nu * b)] * P + j] * sc[jj]);
                     double g2 = gr[b][jj] * gr[b][jj] + gi[b][jj] * gi[b][jj];
-                    coh_ord[(size_t)no * ni * j + a + no * b] = den > 0.0 ? g2 / den : nan;
+                    coh_ord[(size_t)ny * nu * j + a + ny * b] = den > 0.0 ? g2 / den : nan;
                 }
             }
             if (coh_mult)
-                coh_mult[(size_t)no * j + a] = (ok[jj] != 0.0 && gyy > 0.0) ? s / gyy : nan;
+                coh_mult[(size_t)ny * j + a] = (ok[jj] != 0.0 && gyy > 0.0) ? s / gyy : nan;
         }
     }
 }

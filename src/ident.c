@@ -218,7 +218,7 @@ static int levenberg_marquardt(int n0, int n, const double *t, const double *y, 
 
 /* The fit of a centred record scaled to unit peak (see gfst_ident_free_decay). */
 static gfst_status fit_scaled(int n, const double *t, const double *ys, int skip, double dt,
-                              gfst_decay_fit *fit, double *resid, gfst_err *err)
+                              gfst_ident_decay_fit *fit, double *resid, gfst_err *err)
 {
     int rc;
     int n0 = skip > 0 ? skip : 0;
@@ -365,7 +365,7 @@ done:
 }
 
 gfst_status gfst_ident_free_decay(int n, const double *t, const double *y, int skip,
-                                  gfst_decay_fit *fit, double *resid, gfst_err *err)
+                                  gfst_ident_decay_fit *fit, double *resid, gfst_err *err)
 {
     if (!t || !y || !fit)
         return gfst_fail(err, GFST_EARG, "y", "t, y and fit must be given");

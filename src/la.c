@@ -74,7 +74,7 @@ done:
     return rc;
 }
 
-void gfst_la_pr_free(gfst_pr *pr)
+void gfst_la_pr_free(gfst_la_pr *pr)
 {
     if (!pr)
         return;
@@ -86,7 +86,7 @@ void gfst_la_pr_free(gfst_pr *pr)
 
 gfst_status gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
                                const double *C, const double *D, double rcond_min,
-                               gfst_pr *pr, gfst_err *err)
+                               gfst_la_pr *pr, gfst_err *err)
 {
     GFST_NONNULL(err, pr);
     GFST_NONNULL_IF(nx > 0, err, A);
@@ -205,7 +205,7 @@ static inline double complex recip(double complex z)
     return 1.0 / z;
 }
 
-gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
+gfst_status gfst_la_pr_eval(const gfst_la_pr *pr, int nf, const double complex *s,
                             double complex *H, gfst_err *err)
 {
     GFST_NONNULL(err, pr);
@@ -233,9 +233,10 @@ gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const double complex *s,
     return GFST_OK;
 }
 
-gfst_status gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
-                                       const double *C, const double *D, int nf,
-                                       const double complex *s, double complex *H, gfst_err *err)
+/* Required pointers of a frequency response (an empty dimension allows NULL). */
+static gfst_status freqresp_args(int nx, int nu, int ny, const double *A, const double *B, const double *C,
+                                 const double *D, int nf, const double complex *s, double complex *H,
+                                 gfst_err *err)
 {
     GFST_NONNULL_IF(nx > 0, err, A);
     GFST_NONNULL_IF(nx > 0 && nu > 0, err, B);
@@ -243,6 +244,14 @@ gfst_status gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, 
     GFST_NONNULL_IF(nu > 0 && ny > 0, err, D);
     GFST_NONNULL_IF(nf > 0, err, s);
     GFST_NONNULL_IF(nf > 0 && nu > 0 && ny > 0, err, H);
+    return GFST_OK;
+}
+
+/* The direct route, arguments checked. */
+static gfst_status freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
+                                   const double *C, const double *D, int nf,
+                                   const double complex *s, double complex *H, gfst_err *err)
+{
     size_t nxs = (size_t)nx;
     double complex *Z = malloc((nxs * nxs + 1) * sizeof *Z);
     double complex *X = malloc((nxs * nu + 1) * sizeof *X);
@@ -285,17 +294,22 @@ done:
     return rc;
 }
 
+gfst_status gfst_la_ss_freqresp_direct(int nx, int nu, int ny, const double *A, const double *B,
+                                       const double *C, const double *D, int nf,
+                                       const double complex *s, double complex *H, gfst_err *err)
+{
+    gfst_status rc = freqresp_args(nx, nu, ny, A, B, C, D, nf, s, H, err);
+    return rc != GFST_OK ? rc : freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
+}
+
 gfst_status gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const double *B,
                                 const double *C, const double *D, int nf,
                                 const double complex *s, double complex *H, gfst_err *err)
 {
-    GFST_NONNULL_IF(nx > 0, err, A);
-    GFST_NONNULL_IF(nx > 0 && nu > 0, err, B);
-    GFST_NONNULL_IF(nx > 0 && ny > 0, err, C);
-    GFST_NONNULL_IF(nu > 0 && ny > 0, err, D);
-    GFST_NONNULL_IF(nf > 0, err, s);
-    GFST_NONNULL_IF(nf > 0 && nu > 0 && ny > 0, err, H);
-    gfst_pr pr;
+    gfst_status rc0 = freqresp_args(nx, nu, ny, A, B, C, D, nf, s, H, err);
+    if (rc0 != GFST_OK)
+        return rc0;
+    gfst_la_pr pr;
     /* Below ~1e-8 the residues lose more digits than a direct solve would. */
     int rc = gfst_la_pr_from_ss(nx, nu, ny, A, B, C, D, 1e-8, &pr, NULL);
     if (rc == GFST_OK) {
@@ -305,7 +319,7 @@ gfst_status gfst_la_ss_freqresp(int nx, int nu, int ny, const double *A, const d
     }
     if (rc == GFST_ENOMEM)
         return gfst_fail(err, rc, "", "out of memory for a %d-state system", nx);
-    return gfst_la_ss_freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
+    return freqresp_direct(nx, nu, ny, A, B, C, D, nf, s, H, err);
 }
 
 gfst_status gfst_la_expm(int n, const double *A, double *E, gfst_err *err)

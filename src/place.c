@@ -744,20 +744,20 @@ static void nearest(const gfst_place_data *d, int *knn)
     }
 }
 
-gfst_place_ga_opts gfst_place_ga_default_opts(void)
+void gfst_place_ga_opts_default(gfst_place_ga_opts *o)
 {
-    gfst_place_ga_opts o;
-    memset(&o, 0, sizeof o);
-    o.population = 50;
-    o.generations = 100;
-    o.tournament = 3;
-    o.elite = 2;
-    o.stall = 0;
-    o.local = 10;
-    o.crossover = 0.9;
-    o.mutation = -1.0;
-    o.seed = 1;
-    return o;
+    if (!o)
+        return;
+    memset(o, 0, sizeof *o);
+    o->population = 50;
+    o->generations = 100;
+    o->tournament = 3;
+    o->elite = 2;
+    o->stall = 0;
+    o->local = 10;
+    o->crossover = 0.9;
+    o->mutation = -1.0;
+    o->seed = 1;
 }
 
 static gfst_status check_opts(const gfst_place_ga_opts *o, gfst_err *err)

@@ -106,7 +106,7 @@ int main(void)
         if (check(rc, &e))
             break;
         /* the poles are the eigenvalues of A: the pole-residue form computes them */
-        gfst_pr pr;
+        gfst_la_pr pr;
         rc = gfst_la_pr_from_ss(lin.nx, lin.nu, lin.ny, lin.A, lin.B, lin.C, lin.D, 0.0, &pr, &e);
         if (check(rc, &e)) {
             gfst_lin_free(&lin);

@@ -9,7 +9,7 @@ extern "C" {
 #endif
 
 /* A free-decay fit y(t) = amp exp(-sigma tau) cos(wd tau + phase) + offset, tau = t - t[0]. */
-typedef struct gfst_decay_fit {
+typedef struct gfst_ident_decay_fit {
     double f_hz;      /* undamped natural frequency sqrt(sigma^2 + wd^2) / 2 pi */
     double zeta;      /* damping ratio sigma / sqrt(sigma^2 + wd^2) */
     double fd_hz;     /* damped frequency wd / 2 pi */
@@ -19,7 +19,7 @@ typedef struct gfst_decay_fit {
     double snr_db;    /* 10 log10 of fitted-oscillation power over residual power */
     int skip;         /* leading samples left out of the fit (release transient) */
     int iterations;   /* Levenberg-Marquardt iterations */
-} gfst_decay_fit;
+} gfst_ident_decay_fit;
 
 /* Fit one free-decay record: a matrix-pencil estimate (Hua & Sarkar 1990; SVD of the
  * Hankel matrix, model order 3 = one damped mode + offset) refined by Levenberg-Marquardt
@@ -31,7 +31,7 @@ typedef struct gfst_decay_fit {
  * oscillation (or one weaker than the residual: fitted power < 4 x residual power), or
  * one that does not decay to half its amplitude give GFST_EARG on "y". */
 gfst_status gfst_ident_free_decay(int n, const double *t, const double *y, int skip,
-                                  gfst_decay_fit *fit, double *resid, gfst_err *err);
+                                  gfst_ident_decay_fit *fit, double *resid, gfst_err *err);
 
 /* Shaker moving-body parameters from the natural frequencies without (f1) and with (f2)
  * an added mass dm and the damping ratio zeta1 without it:

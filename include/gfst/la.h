@@ -32,26 +32,26 @@ gfst_status gfst_la_sym_eig_gen(int n, const double *K, const double *M, int nev
  * eigen-decomposition A = V diag(lambda) V^-1:
  *   H(s) = D + sum_k R_k / (s - lambda_k),  R_k = (C v_k)(w_k' B).
  * Evaluating at nf frequencies costs one (ny nu x nx) by (nx x nf) product. */
-typedef struct gfst_pr {
+typedef struct gfst_la_pr {
     int nx, ny, nu;
     gfst_complex *lambda;   /* nx poles */
     gfst_complex *res;      /* (ny*nu) x nx residues, row i + ny*j of H */
     double *D;                /* ny x nu */
     double rcond;             /* reciprocal condition of the eigenvector matrix */
-} gfst_pr;
+} gfst_la_pr;
 
 /* Build the pole-residue form.  Fails with GFST_ESINGULAR when the eigenvector
  * matrix is too ill-conditioned (rcond below rcond_min) for a faithful result;
  * callers then fall back to gfst_la_ss_freqresp_direct. */
 gfst_status gfst_la_pr_from_ss(int nx, int nu, int ny, const double *A, const double *B,
                                const double *C, const double *D, double rcond_min,
-                               gfst_pr *pr, gfst_err *err);
+                               gfst_la_pr *pr, gfst_err *err);
 
 /* H(:,:,j) = H(s_j), H is ny x nu x nf complex. */
-gfst_status gfst_la_pr_eval(const gfst_pr *pr, int nf, const gfst_complex *s,
+gfst_status gfst_la_pr_eval(const gfst_la_pr *pr, int nf, const gfst_complex *s,
                             gfst_complex *H, gfst_err *err);
 
-void gfst_la_pr_free(gfst_pr *pr);
+void gfst_la_pr_free(gfst_la_pr *pr);
 
 /* H(s_j) by an LU solve of (s_j I - A) X = B per frequency: O(nx^3) each,
  * exact for any A (no eigen-decomposition). */

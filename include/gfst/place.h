@@ -115,7 +115,7 @@ typedef struct gfst_place_ga_opts {
 /* Defaults: population 50, generations 100, tournament 3, elite 2, no stall stop, local
  * search every 10 generations, crossover 0.9, mutation 1/(nmeas + nexc), seed 1, no
  * constraints, no progress callback. */
-gfst_place_ga_opts gfst_place_ga_default_opts(void);
+void gfst_place_ga_opts_default(gfst_place_ga_opts *o);
 
 /* Run the GA.  Outputs: the best subset meas (nmeas), exc (nexc), sorted, and its J
  * (finite; constraints hold); history ((generations + 1) x 2, may be NULL): best and mean

@@ -32,13 +32,13 @@ static void test_h1_fir(void **state)
         u[k] = gauss(&s);
     for (int k = 0; k < N; k++)
         y[k] = 2.0 * u[k] + (k ? 0.5 * u[k - 1] : 0.0);
-    gfst_welch_opts o = {NFFT, NFFT / 2, GFST_WINDOW_HANN};
+    gfst_frf_welch_opts o = {NFFT, NFFT / 2, GFST_FRF_WINDOW_HANN};
     assert_int_equal(gfst_frf_welch_nseg(N, &o), 2 * N / NFFT - 1);
     double complex Guu[NF], Gyu[NF], Gyy[NF], H1[NF], H2[NF];
     double co[NF], cm[NF];
     gfst_err e;
-    assert_int_equal(gfst_frf_welch_spectra(N, 1, 1, u, y, fs, &o, Guu, Gyu, Gyy, &e), GFST_OK);
-    assert_int_equal(gfst_frf_from_spectra(NF, 1, 1, Guu, Gyu, Gyy, H1, H2, co, cm, &e), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(1, 1, N, u, y, fs, &o, Guu, Gyu, Gyy, &e), GFST_OK);
+    assert_int_equal(gfst_frf_from_spectra(1, 1, NF, Guu, Gyu, Gyy, H1, H2, co, cm, &e), GFST_OK);
     double ms = 0.0, area = 0.0;
     for (int k = 0; k < N; k++)
         ms += u[k] * u[k] / N;
@@ -70,12 +70,12 @@ static void test_mimo_static(void **state)
     for (int k = 0; k < N; k++)
         for (int i = 0; i < 2; i++)
             y[k + N * i] = A[i] * u[k] + A[i + 2] * u[k + N];
-    gfst_welch_opts o = {NFFT, 0, GFST_WINDOW_RECT};
+    gfst_frf_welch_opts o = {NFFT, 0, GFST_FRF_WINDOW_RECT};
     double complex *G = malloc(3 * 4 * NF * sizeof *G), *H1 = malloc(2 * 4 * NF * sizeof *H1);
     double complex *Guu = G, *Gyu = G + 4 * NF, *Gyy = G + 8 * NF, *H2 = H1 + 4 * NF;
     double *co = malloc(4 * NF * sizeof *co), *cm = malloc(2 * NF * sizeof *cm);
-    assert_int_equal(gfst_frf_welch_spectra(N, 2, 2, u, y, 1.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
-    assert_int_equal(gfst_frf_from_spectra(NF, 2, 2, Guu, Gyu, Gyy, H1, H2, co, cm, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(2, 2, N, u, y, 1.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_from_spectra(2, 2, NF, Guu, Gyu, Gyy, H1, H2, co, cm, NULL), GFST_OK);
     for (int j = 1; j < NF; j++)
         for (int q = 0; q < 4; q++) {
             assert_cclose(H1[4 * j + q], A[q], 1e-10);
@@ -86,8 +86,8 @@ static void test_mimo_static(void **state)
     /* output noise: SNR 1 on channel 1 (variance of y1 is 1.25, noise variance 1.25) */
     for (int k = 0; k < N; k++)
         y[k] += sqrt(1.25) * gauss(&s);
-    assert_int_equal(gfst_frf_welch_spectra(N, 2, 2, u, y, 1.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
-    assert_int_equal(gfst_frf_from_spectra(NF, 2, 2, Guu, Gyu, Gyy, H1, H2, co, cm, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(2, 2, N, u, y, 1.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_from_spectra(2, 2, NF, Guu, Gyu, Gyy, H1, H2, co, cm, NULL), GFST_OK);
     double mean_c = 0.0, mean_h1 = 0.0;
     for (int j = 1; j < NF; j++) {
         mean_c += cm[2 * j] / (NF - 1);
@@ -104,19 +104,19 @@ static void test_frf_errors(void **state)
     double u[8] = {0}, y[8] = {0};
     double complex G[16], H[16];
     gfst_err e;
-    gfst_welch_opts o = {16, 0, GFST_WINDOW_HANN};
-    assert_int_equal(gfst_frf_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_ESIZE);
+    gfst_frf_welch_opts o = {16, 0, GFST_FRF_WINDOW_HANN};
+    assert_int_equal(gfst_frf_welch_spectra(1, 1, 8, u, y, 1.0, &o, G, G, G, &e), GFST_ESIZE);
     o.nfft = 4, o.noverlap = 4;
-    assert_int_equal(gfst_frf_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_EARG);
+    assert_int_equal(gfst_frf_welch_spectra(1, 1, 8, u, y, 1.0, &o, G, G, G, &e), GFST_EARG);
     assert_string_equal(e.arg, "overlap");
     o.noverlap = 0;
-    assert_int_equal(gfst_frf_welch_spectra(8, 1, 1, u, y, -1.0, &o, G, G, G, &e), GFST_EARG);
+    assert_int_equal(gfst_frf_welch_spectra(1, 1, 8, u, y, -1.0, &o, G, G, G, &e), GFST_EARG);
     y[3] = NAN;
-    assert_int_equal(gfst_frf_welch_spectra(8, 1, 1, u, y, 1.0, &o, G, G, G, &e), GFST_ENONFINITE);
-    assert_int_equal(gfst_frf_from_spectra(3, 1, 2, G, G, G, H, H, NULL, NULL, &e), GFST_EUNSUP);
+    assert_int_equal(gfst_frf_welch_spectra(1, 1, 8, u, y, 1.0, &o, G, G, G, &e), GFST_ENONFINITE);
+    assert_int_equal(gfst_frf_from_spectra(1, 2, 3, G, G, G, H, H, NULL, NULL, &e), GFST_EUNSUP);
     /* no excitation: NaN, not an error */
     double complex Z[3] = {0}, Hs[3];
-    assert_int_equal(gfst_frf_from_spectra(3, 1, 1, Z, Z, Z, Hs, NULL, NULL, NULL, &e), GFST_OK);
+    assert_int_equal(gfst_frf_from_spectra(1, 1, 3, Z, Z, Z, Hs, NULL, NULL, NULL, &e), GFST_OK);
     assert_true(isnan(creal(Hs[1])));
 }
 

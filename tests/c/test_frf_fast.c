@@ -24,27 +24,27 @@ static double gauss(unsigned long long *s)
 }
 
 /* Plain Welch: segment by segment, channel by channel, bin by bin. */
-static void ref_spectra(int n, int ni, int no, const double *u, const double *y, double fs,
-                        const gfst_welch_opts *o, double complex *Guu, double complex *Gyu,
+static void ref_spectra(int nu, int ny, int n, const double *u, const double *y, double fs,
+                        const gfst_frf_welch_opts *o, double complex *Guu, double complex *Gyu,
                         double complex *Gyy)
 {
-    const int nfft = o->nfft, nf = nfft / 2 + 1, nch = ni + no, hop = nfft - o->noverlap;
+    const int nfft = o->nfft, nf = nfft / 2 + 1, nch = nu + ny, hop = nfft - o->noverlap;
     const int nseg = gfst_frf_welch_nseg(n, o);
     double *in = fftw_malloc(nfft * sizeof *in), wss = 0.0;
     fftw_complex *X = fftw_malloc((size_t)nf * nch * sizeof *X);
     fftw_plan p = fftw_plan_dft_r2c_1d(nfft, in, X, FFTW_ESTIMATE);
-    memset(Guu, 0, (size_t)ni * ni * nf * sizeof *Guu);
-    memset(Gyu, 0, (size_t)no * ni * nf * sizeof *Gyu);
-    memset(Gyy, 0, (size_t)no * no * nf * sizeof *Gyy);
+    memset(Guu, 0, (size_t)nu * nu * nf * sizeof *Guu);
+    memset(Gyu, 0, (size_t)ny * nu * nf * sizeof *Gyu);
+    memset(Gyy, 0, (size_t)ny * ny * nf * sizeof *Gyy);
     for (int i = 0; i < nfft; i++) {
-        double w = o->window == GFST_WINDOW_HANN ? 0.5 - 0.5 * cos(2.0 * M_PI * i / nfft) : 1.0;
+        double w = o->window == GFST_FRF_WINDOW_HANN ? 0.5 - 0.5 * cos(2.0 * M_PI * i / nfft) : 1.0;
         wss += w * w;
     }
     for (int s = 0; s < nseg; s++) {
         for (int c = 0; c < nch; c++) {
-            const double *x = (c < ni ? u + (size_t)c * n : y + (size_t)(c - ni) * n) + (size_t)s * hop;
+            const double *x = (c < nu ? u + (size_t)c * n : y + (size_t)(c - nu) * n) + (size_t)s * hop;
             for (int i = 0; i < nfft; i++)
-                in[i] = (o->window == GFST_WINDOW_HANN ? 0.5 - 0.5 * cos(2.0 * M_PI * i / nfft) : 1.0) * x[i];
+                in[i] = (o->window == GFST_FRF_WINDOW_HANN ? 0.5 - 0.5 * cos(2.0 * M_PI * i / nfft) : 1.0) * x[i];
             fftw_execute_dft_r2c(p, in, X + (size_t)c * nf);
         }
         for (int j = 0; j < nf; j++)
@@ -53,22 +53,22 @@ static void ref_spectra(int n, int ni, int no, const double *u, const double *y,
                     /* fftw_complex is double complex after <complex.h> */
                     double complex xa = X[(size_t)a * nf + j], xb = X[(size_t)b * nf + j];
                     double complex g = xa * conj(xb);
-                    if (a < ni && b < ni)
-                        Guu[(size_t)ni * ni * j + a + ni * b] += g;
-                    else if (a >= ni && b < ni)
-                        Gyu[(size_t)no * ni * j + (a - ni) + no * b] += g;
-                    else if (a >= ni && b >= ni)
-                        Gyy[(size_t)no * no * j + (a - ni) + no * (b - ni)] += g;
+                    if (a < nu && b < nu)
+                        Guu[(size_t)nu * nu * j + a + nu * b] += g;
+                    else if (a >= nu && b < nu)
+                        Gyu[(size_t)ny * nu * j + (a - nu) + ny * b] += g;
+                    else if (a >= nu && b >= nu)
+                        Gyy[(size_t)ny * ny * j + (a - nu) + ny * (b - nu)] += g;
                 }
     }
     for (int j = 0; j < nf; j++) {
         double sc = (j == 0 || (nfft % 2 == 0 && j == nf - 1) ? 1.0 : 2.0) / (fs * wss * nseg);
-        for (int q = 0; q < ni * ni; q++)
-            Guu[(size_t)ni * ni * j + q] *= sc;
-        for (int q = 0; q < no * ni; q++)
-            Gyu[(size_t)no * ni * j + q] *= sc;
-        for (int q = 0; q < no * no; q++)
-            Gyy[(size_t)no * no * j + q] *= sc;
+        for (int q = 0; q < nu * nu; q++)
+            Guu[(size_t)nu * nu * j + q] *= sc;
+        for (int q = 0; q < ny * nu; q++)
+            Gyu[(size_t)ny * nu * j + q] *= sc;
+        for (int q = 0; q < ny * ny; q++)
+            Gyy[(size_t)ny * ny * j + q] *= sc;
     }
     fftw_destroy_plan(p);
     fftw_free(in), fftw_free(X);
@@ -105,20 +105,20 @@ static void assert_match(size_t n, const double *a, const double *b, double tol)
 /* y = mixing of u through first-order filters plus noise; input channel `dup` (if >= 0)
  * copies input 0 (Guu singular at every bin); input `dead` (if >= 0) is periodic with
  * the frame, so that most bins are unexcited under a rectangular window. */
-static void make_records(int n, int ni, int no, int nfft, int dup, double *u, double *y,
+static void make_records(int nu, int ny, int n, int nfft, int dup, double *u, double *y,
                          unsigned long long seed)
 {
     unsigned long long s = seed;
-    for (size_t k = 0; k < (size_t)n * ni; k++)
+    for (size_t k = 0; k < (size_t)n * nu; k++)
         u[k] = gauss(&s);
     if (dup >= 0)
         memcpy(u + (size_t)dup * n, u, (size_t)n * sizeof *u);
     (void)nfft;
-    for (int i = 0; i < no; i++) {
+    for (int i = 0; i < ny; i++) {
         double st = 0.0;
         for (int k = 0; k < n; k++) {
             double v = 0.0;
-            for (int b = 0; b < ni; b++)
+            for (int b = 0; b < nu; b++)
                 v += (1.0 + 0.3 * i - 0.2 * b + 0.1 * i * b) * u[k + (size_t)n * b];
             st = 0.7 * st + v;
             y[k + (size_t)n * i] = st + 0.05 * gauss(&s);
@@ -127,25 +127,24 @@ static void make_records(int n, int ni, int no, int nfft, int dup, double *u, do
 }
 
 /* One case: every output of gfst_frf_welch and gfst_frf_welch_spectra against the reference. */
-static void check_case(int n, int ni, int no, gfst_welch_opts o, int dup, int want_h2)
+static void check_case(int nu, int ny, int n, gfst_frf_welch_opts o, int dup, int want_h2)
 {
     const int nf = o.nfft / 2 + 1;
-    const size_t Nuu = (size_t)ni * ni * nf, Nyu = (size_t)no * ni * nf, Nyy = (size_t)no * no * nf;
-    double *u = malloc((size_t)n * ni * sizeof *u), *y = malloc((size_t)n * no * sizeof *y);
-    make_records(n, ni, no, o.nfft, dup, u, y, 100 + 7 * ni + no);
+    const size_t Nuu = (size_t)nu * nu * nf, Nyu = (size_t)ny * nu * nf, Nyy = (size_t)ny * ny * nf;
+    double *u = malloc((size_t)n * nu * sizeof *u), *y = malloc((size_t)n * ny * sizeof *y);
+    make_records(nu, ny, n, o.nfft, dup, u, y, 100 + 7 * nu + ny);
     double complex *G = malloc(2 * (Nuu + Nyu + Nyy) * sizeof *G);
     double complex *rGuu = G, *rGyu = rGuu + Nuu, *rGyy = rGyu + Nyu;
     double complex *Guu = rGyy + Nyy, *Gyu = Guu + Nuu, *Gyy = Gyu + Nyu;
     double complex *H = malloc(5 * Nyu * sizeof *H);
     double complex *rH1 = H, *rH2 = H + Nyu, *H1 = H + 2 * Nyu, *H2 = H + 3 * Nyu, *H1b = H + 4 * Nyu;
-    double *co = malloc((2 * Nyu + 3 * (size_t)no * nf) * sizeof *co);
-    double *rco = co + Nyu, *cm = rco + Nyu, *rcm = cm + (size_t)no * nf, *cmb = rcm + (size_t)no * nf;
-    ref_spectra(n, ni, no, u, y, 2.0, &o, rGuu, rGyu, rGyy);
-    assert_int_equal(gfst_frf_from_spectra(nf, ni, no, rGuu, rGyu, rGyy, rH1, want_h2 ? rH2 : NULL,
-                                           rco, rcm, NULL), GFST_OK);
+    double *co = malloc((2 * Nyu + 3 * (size_t)ny * nf) * sizeof *co);
+    double *rco = co + Nyu, *cm = rco + Nyu, *rcm = cm + (size_t)ny * nf, *cmb = rcm + (size_t)ny * nf;
+    ref_spectra(nu, ny, n, u, y, 2.0, &o, rGuu, rGyu, rGyy);
+    assert_int_equal(gfst_frf_from_spectra(nu, ny, nf, rGuu, rGyu, rGyy, rH1, want_h2 ? rH2 : NULL, rco, rcm, NULL), GFST_OK);
     /* all outputs */
     gfst_frf_out out = {H1, want_h2 ? H2 : NULL, co, cm, Guu, Gyu, Gyy};
-    assert_int_equal(gfst_frf_welch(n, ni, no, u, y, 2.0, &o, &out, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch(nu, ny, n, u, y, 2.0, &o, &out, NULL), GFST_OK);
     double su = cmaxabs(Nuu, rGuu), sy = cmaxabs(Nyu, rGyu), sh = cmaxabs(Nyu, rH1);
     assert_true(su > 0.0 && (dup >= 0 ? sh == 0.0 : sh > 0.0));  /* dup: all NaN */
     assert_cmatch(Nuu, Guu, rGuu, 1e-12 * su);
@@ -155,18 +154,18 @@ static void check_case(int n, int ni, int no, gfst_welch_opts o, int dup, int wa
     if (want_h2)
         assert_cmatch(Nyu, H2, rH2, 1e-12 * cmaxabs(Nyu, rH2));
     assert_match(Nyu, co, rco, 1e-12);
-    assert_match((size_t)no * nf, cm, rcm, 1e-12);
+    assert_match((size_t)ny * nf, cm, rcm, 1e-12);
     /* only H1 and the multiple coherence (the default Octave call): the same numbers */
     gfst_frf_out o2 = {0};
     o2.H1 = H1b, o2.coh_mult = cmb;
-    assert_int_equal(gfst_frf_welch(n, ni, no, u, y, 2.0, &o, &o2, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch(nu, ny, n, u, y, 2.0, &o, &o2, NULL), GFST_OK);
     assert_cmatch(Nyu, H1b, rH1, 1e-12 * sh);
-    assert_match((size_t)no * nf, cmb, rcm, 1e-12);
+    assert_match((size_t)ny * nf, cmb, rcm, 1e-12);
     /* the spectra alone, with and without Gyy */
-    assert_int_equal(gfst_frf_welch_spectra(n, ni, no, u, y, 2.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(nu, ny, n, u, y, 2.0, &o, Guu, Gyu, Gyy, NULL), GFST_OK);
     assert_cmatch(Nuu, Guu, rGuu, 1e-12 * su);
     assert_cmatch(Nyy, Gyy, rGyy, 1e-12 * cmaxabs(Nyy, rGyy));
-    assert_int_equal(gfst_frf_welch_spectra(n, ni, no, u, y, 2.0, &o, Guu, Gyu, NULL, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch_spectra(nu, ny, n, u, y, 2.0, &o, Guu, Gyu, NULL, NULL), GFST_OK);
     assert_cmatch(Nyu, Gyu, rGyu, 1e-12 * sy);
     free(u), free(y), free(G), free(H), free(co);
 }
@@ -174,23 +173,23 @@ static void check_case(int n, int ni, int no, gfst_welch_opts o, int dup, int wa
 static void test_fast_shapes(void **state)
 {
     (void)state;
-    gfst_welch_opts hann = {256, 128, GFST_WINDOW_HANN}, rect = {200, 0, GFST_WINDOW_RECT};
-    gfst_welch_opts odd = {255, 100, GFST_WINDOW_HANN}, rect_ov = {128, 37, GFST_WINDOW_RECT};
-    check_case(4000, 1, 1, hann, -1, 1);
-    check_case(4000, 3, 3, hann, -1, 1);
-    check_case(4001, 3, 3, rect, -1, 0);
-    check_case(3000, 2, 3, odd, -1, 0);
-    check_case(2500, 4, 2, rect_ov, -1, 0);  /* odd hop: records read at every alignment */
-    check_case(3000, 5, 2, hann, -1, 0);     /* more inputs than the blocked solver takes */
-    check_case(3000, 3, 3, hann, 2, 0);      /* singular Guu at every bin: NaN both ways */
+    gfst_frf_welch_opts hann = {256, 128, GFST_FRF_WINDOW_HANN}, rect = {200, 0, GFST_FRF_WINDOW_RECT};
+    gfst_frf_welch_opts odd = {255, 100, GFST_FRF_WINDOW_HANN}, rect_ov = {128, 37, GFST_FRF_WINDOW_RECT};
+    check_case(1, 1, 4000, hann, -1, 1);
+    check_case(3, 3, 4000, hann, -1, 1);
+    check_case(3, 3, 4001, rect, -1, 0);
+    check_case(2, 3, 3000, odd, -1, 0);
+    check_case(4, 2, 2500, rect_ov, -1, 0);  /* odd hop: records read at every alignment */
+    check_case(5, 2, 3000, hann, -1, 0);     /* more inputs than the blocked solver takes */
+    check_case(3, 3, 3000, hann, 2, 0);      /* singular Guu at every bin: NaN both ways */
 }
 
 /* Segments large enough for several FFT batches (the last one shorter). */
 static void test_fast_batches(void **state)
 {
     (void)state;
-    gfst_welch_opts o = {40000, 7001, GFST_WINDOW_RECT};
-    check_case(40000 + 4 * 32999 + 123, 3, 3, o, -1, 0);
+    gfst_frf_welch_opts o = {40000, 7001, GFST_FRF_WINDOW_RECT};
+    check_case(3, 3, 40000 + 4 * 32999 + 123, o, -1, 0);
 }
 
 /* Unexcited bins: input periodic in the frame leaves only its lines excited (NaN elsewhere). */
@@ -203,14 +202,14 @@ static void test_fast_unexcited(void **state)
         u[k] = cos(2.0 * M_PI * 4 * k / NFFT) + sin(2.0 * M_PI * 9 * k / NFFT);
         y[k] = 3.0 * cos(2.0 * M_PI * 4 * k / NFFT - 0.5) + 2.0 * sin(2.0 * M_PI * 9 * k / NFFT + 0.25);
     }
-    gfst_welch_opts o = {NFFT, 0, GFST_WINDOW_RECT};
+    gfst_frf_welch_opts o = {NFFT, 0, GFST_FRF_WINDOW_RECT};
     double complex H[NF], rG[3 * NF], rH[NF];
     double cm[NF], rcm[NF];
     gfst_frf_out out = {0};
     out.H1 = H, out.coh_mult = cm;
-    assert_int_equal(gfst_frf_welch(N, 1, 1, u, y, 1.0, &o, &out, NULL), GFST_OK);
-    ref_spectra(N, 1, 1, u, y, 1.0, &o, rG, rG + NF, rG + 2 * NF);
-    assert_int_equal(gfst_frf_from_spectra(NF, 1, 1, rG, rG + NF, rG + 2 * NF, rH, NULL, NULL, rcm, NULL), GFST_OK);
+    assert_int_equal(gfst_frf_welch(1, 1, N, u, y, 1.0, &o, &out, NULL), GFST_OK);
+    ref_spectra(1, 1, N, u, y, 1.0, &o, rG, rG + NF, rG + 2 * NF);
+    assert_int_equal(gfst_frf_from_spectra(1, 1, NF, rG, rG + NF, rG + 2 * NF, rH, NULL, NULL, rcm, NULL), GFST_OK);
     assert_cmatch(NF, H, rH, 1e-12);
     assert_match(NF, cm, rcm, 1e-12);
     assert_cclose(H[4], 3.0 * cexp(-0.5 * I), 1e-10);
@@ -230,23 +229,22 @@ static void test_fast_nonfinite(void **state)
     double cm[2 * NF];
     gfst_frf_out out = {0};
     out.H1 = H, out.coh_mult = cm;
-    gfst_welch_opts o = {NFFT, 0, GFST_WINDOW_RECT};  /* 7 segments: samples 896.. unused */
+    gfst_frf_welch_opts o = {NFFT, 0, GFST_FRF_WINDOW_RECT};  /* 7 segments: samples 896.. unused */
     gfst_err e;
     const int where[4] = {10, N + 500, N - 3, 2 * N - 1};
     for (int c = 0; c < 4; c++) {
         double *x = c % 2 ? y : u;
         double keep = x[where[c]];
         x[where[c]] = c < 2 ? NAN : INFINITY;
-        assert_int_equal(gfst_frf_welch(N, 2, 2, u, y, 1.0, &o, &out, &e), GFST_ENONFINITE);
+        assert_int_equal(gfst_frf_welch(2, 2, N, u, y, 1.0, &o, &out, &e), GFST_ENONFINITE);
         assert_string_equal(e.arg, c % 2 ? "y" : "u");
-        assert_int_equal(gfst_frf_welch_spectra(N, 2, 2, u, y, 1.0, &o, (double complex *)H,
-                                            (double complex *)H, NULL, &e), GFST_ENONFINITE);
+        assert_int_equal(gfst_frf_welch_spectra(2, 2, N, u, y, 1.0, &o, (double complex *)H, (double complex *)H, NULL, &e), GFST_ENONFINITE);
         x[where[c]] = keep;
     }
-    assert_int_equal(gfst_frf_welch(N, 2, 2, u, y, 1.0, &o, &out, &e), GFST_OK);
-    assert_int_equal(gfst_frf_welch(N, 2, 2, u, y, 1.0, &o, NULL, &e), GFST_EARG);
+    assert_int_equal(gfst_frf_welch(2, 2, N, u, y, 1.0, &o, &out, &e), GFST_OK);
+    assert_int_equal(gfst_frf_welch(2, 2, N, u, y, 1.0, &o, NULL, &e), GFST_EARG);
     out.H2 = H;
-    assert_int_equal(gfst_frf_welch(N, 2, 1, u, y, 1.0, &o, &out, &e), GFST_EUNSUP);
+    assert_int_equal(gfst_frf_welch(2, 1, N, u, y, 1.0, &o, &out, &e), GFST_EUNSUP);
     free(u), free(y);
 }
 

@@ -38,7 +38,7 @@ static void test_fit_exact(void **state)
     double t[N], y[N], r[N];
     const double m = 0.153, k = 6340.5, c = 2.056; /* paper Table 1, shaker 1 */
     decay(N, 2000.0, m, k, c, 0.5, 0.0, 1, t, y);
-    gfst_decay_fit f;
+    gfst_ident_decay_fit f;
     gfst_err e;
     assert_int_equal(gfst_ident_free_decay(N, t, y, 0, &f, r, &e), GFST_OK);
     assert_close(f.f_hz, sqrt(k / m) / (2.0 * M_PI), 1e-9);
@@ -57,7 +57,7 @@ static void test_fit_noise_transient(void **state)
     /* amplitude about 188, decaying over 0.15 s: noise rms 1 is about 30 dB down */
     decay(N, 2048.0, m, k, c, -1.0, 1.0, 5, t, y);
     y[0] = 500.0, y[1] = -300.0, y[2] = 400.0;
-    gfst_decay_fit f;
+    gfst_ident_decay_fit f;
     assert_int_equal(gfst_ident_free_decay(N, t, y, -1, &f, NULL, NULL), GFST_OK);
     assert_int_equal(f.skip, 3);
     assert_close(f.f_hz / (sqrt(k / m) / (2.0 * M_PI)), 1.0, 1e-3);
@@ -70,7 +70,7 @@ static void test_fit_errors(void **state)
     (void)state;
     enum { N = 1000 };
     double t[N], y[N];
-    gfst_decay_fit f;
+    gfst_ident_decay_fit f;
     gfst_err e;
     for (int i = 0; i < N; i++)
         t[i] = i * 1e-3, y[i] = sin(2.0 * M_PI * 30.0 * t[i] + 0.2);

@@ -107,7 +107,7 @@ static void test_freqresp_defective(void **state)
 {
     (void)state;
     double A[4] = {-1.0, 0.0, 1.0, -1.0}, B[2] = {0.0, 1.0}, C[2] = {1.0, 0.0}, D[1] = {0.5};
-    gfst_pr pr;
+    gfst_la_pr pr;
     gfst_err e;
     assert_int_equal(gfst_la_pr_from_ss(2, 1, 1, A, B, C, D, 1e-8, &pr, &e), GFST_ESINGULAR);
     double complex s[3] = {0.0, 2.0 * I, 10.0 * I}, H[3];

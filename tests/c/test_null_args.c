@@ -1034,13 +1034,13 @@ static gfst_status case_170(void)
 static gfst_status case_171(void)
 {
     gfst_err_clear(&e);
-    return gfst_frf_welch_spectra(1, 1, 1, NULL, (const double *)(void *)dummy, 1, (const gfst_welch_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, &e);
+    return gfst_frf_welch_spectra(1, 1, 1, NULL, (const double *)(void *)dummy, 1, (const gfst_frf_welch_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_172(void)
 {
     gfst_err_clear(&e);
-    return gfst_frf_welch_spectra(1, 1, 1, (const double *)(void *)dummy, NULL, 1, (const gfst_welch_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, &e);
+    return gfst_frf_welch_spectra(1, 1, 1, (const double *)(void *)dummy, NULL, 1, (const gfst_frf_welch_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_173(void)
@@ -1052,19 +1052,19 @@ static gfst_status case_173(void)
 static gfst_status case_174(void)
 {
     gfst_err_clear(&e);
-    return gfst_frf_welch_spectra(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const gfst_welch_opts *)(void *)dummy, NULL, (double complex *)(void *)dummy, (double complex *)(void *)dummy, &e);
+    return gfst_frf_welch_spectra(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const gfst_frf_welch_opts *)(void *)dummy, NULL, (double complex *)(void *)dummy, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_175(void)
 {
     gfst_err_clear(&e);
-    return gfst_frf_welch_spectra(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const gfst_welch_opts *)(void *)dummy, (double complex *)(void *)dummy, NULL, (double complex *)(void *)dummy, &e);
+    return gfst_frf_welch_spectra(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const gfst_frf_welch_opts *)(void *)dummy, (double complex *)(void *)dummy, NULL, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_176(void)
 {
     gfst_err_clear(&e);
-    return gfst_frf_welch_spectra(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const gfst_welch_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, NULL, &e);
+    return gfst_frf_welch_spectra(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const gfst_frf_welch_opts *)(void *)dummy, (double complex *)(void *)dummy, (double complex *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_177(void)
@@ -1094,13 +1094,13 @@ static gfst_status case_180(void)
 static gfst_status case_181(void)
 {
     gfst_err_clear(&e);
-    return gfst_frf_welch(1, 1, 1, NULL, (const double *)(void *)dummy, 1, (const gfst_welch_opts *)(void *)dummy, (const gfst_frf_out *)(void *)dummy, &e);
+    return gfst_frf_welch(1, 1, 1, NULL, (const double *)(void *)dummy, 1, (const gfst_frf_welch_opts *)(void *)dummy, (const gfst_frf_out *)(void *)dummy, &e);
 }
 
 static gfst_status case_182(void)
 {
     gfst_err_clear(&e);
-    return gfst_frf_welch(1, 1, 1, (const double *)(void *)dummy, NULL, 1, (const gfst_welch_opts *)(void *)dummy, (const gfst_frf_out *)(void *)dummy, &e);
+    return gfst_frf_welch(1, 1, 1, (const double *)(void *)dummy, NULL, 1, (const gfst_frf_welch_opts *)(void *)dummy, (const gfst_frf_out *)(void *)dummy, &e);
 }
 
 static gfst_status case_183(void)
@@ -1112,19 +1112,19 @@ static gfst_status case_183(void)
 static gfst_status case_184(void)
 {
     gfst_err_clear(&e);
-    return gfst_frf_welch(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const gfst_welch_opts *)(void *)dummy, NULL, &e);
+    return gfst_frf_welch(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (const gfst_frf_welch_opts *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_185(void)
 {
     gfst_err_clear(&e);
-    return gfst_ident_free_decay(1, NULL, (const double *)(void *)dummy, 1, (gfst_decay_fit *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ident_free_decay(1, NULL, (const double *)(void *)dummy, 1, (gfst_ident_decay_fit *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_186(void)
 {
     gfst_err_clear(&e);
-    return gfst_ident_free_decay(1, (const double *)(void *)dummy, NULL, 1, (gfst_decay_fit *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_ident_free_decay(1, (const double *)(void *)dummy, NULL, 1, (gfst_ident_decay_fit *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_187(void)
@@ -1136,7 +1136,7 @@ static gfst_status case_187(void)
 static gfst_status case_188(void)
 {
     gfst_err_clear(&e);
-    return gfst_ident_free_decay(1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (gfst_decay_fit *)(void *)dummy, NULL, &e);
+    return gfst_ident_free_decay(1, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (gfst_ident_decay_fit *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_189(void)
@@ -1208,25 +1208,25 @@ static gfst_status case_199(void)
 static gfst_status case_200(void)
 {
     gfst_err_clear(&e);
-    return gfst_la_pr_from_ss(1, 1, 1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (gfst_pr *)(void *)dummy, &e);
+    return gfst_la_pr_from_ss(1, 1, 1, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (gfst_la_pr *)(void *)dummy, &e);
 }
 
 static gfst_status case_201(void)
 {
     gfst_err_clear(&e);
-    return gfst_la_pr_from_ss(1, 1, 1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (gfst_pr *)(void *)dummy, &e);
+    return gfst_la_pr_from_ss(1, 1, 1, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, (const double *)(void *)dummy, 1, (gfst_la_pr *)(void *)dummy, &e);
 }
 
 static gfst_status case_202(void)
 {
     gfst_err_clear(&e);
-    return gfst_la_pr_from_ss(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (gfst_pr *)(void *)dummy, &e);
+    return gfst_la_pr_from_ss(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, (const double *)(void *)dummy, 1, (gfst_la_pr *)(void *)dummy, &e);
 }
 
 static gfst_status case_203(void)
 {
     gfst_err_clear(&e);
-    return gfst_la_pr_from_ss(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, 1, (gfst_pr *)(void *)dummy, &e);
+    return gfst_la_pr_from_ss(1, 1, 1, (const double *)(void *)dummy, (const double *)(void *)dummy, (const double *)(void *)dummy, NULL, 1, (gfst_la_pr *)(void *)dummy, &e);
 }
 
 static gfst_status case_204(void)
@@ -1244,13 +1244,13 @@ static gfst_status case_205(void)
 static gfst_status case_206(void)
 {
     gfst_err_clear(&e);
-    return gfst_la_pr_eval((const gfst_pr *)(void *)dummy, 1, NULL, (double complex *)(void *)dummy, &e);
+    return gfst_la_pr_eval((const gfst_la_pr *)(void *)dummy, 1, NULL, (double complex *)(void *)dummy, &e);
 }
 
 static gfst_status case_207(void)
 {
     gfst_err_clear(&e);
-    return gfst_la_pr_eval((const gfst_pr *)(void *)dummy, 1, (const double complex *)(void *)dummy, NULL, &e);
+    return gfst_la_pr_eval((const gfst_la_pr *)(void *)dummy, 1, (const double complex *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_208(void)

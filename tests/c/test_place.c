@@ -284,7 +284,8 @@ static void test_ga_enumeration(void **state)
         } while (next3(b, NC));
     } while (next3(a, NC));
     assert_int_equal(n, 120 * 120);
-    gfst_place_ga_opts o = gfst_place_ga_default_opts();
+    gfst_place_ga_opts o;
+    gfst_place_ga_opts_default(&o);
     o.population = 24;
     o.generations = 50;
     int hits = 0;
@@ -312,7 +313,8 @@ static void test_ga_constraints(void **state)
     (void)state;
     fixture f;
     setup(&f);
-    gfst_place_ga_opts o = gfst_place_ga_default_opts();
+    gfst_place_ga_opts o;
+    gfst_place_ga_opts_default(&o);
     unsigned char allow[NC];
     for (int c = 0; c < NC; c++)
         allow[c] = c != 4;
@@ -390,7 +392,8 @@ static void test_user_objective(void **state)
                 assert_int_equal(gfst_place_objective(&d, 1, 2, m, 1, e, &J, NULL), GFST_OK);
                 best = fmin(best, J);
             }
-    gfst_place_ga_opts o = gfst_place_ga_default_opts();
+    gfst_place_ga_opts o;
+    gfst_place_ga_opts_default(&o);
     o.population = 12;
     o.generations = 20;
     int m[2], e[1], ngen;
@@ -429,7 +432,8 @@ static void test_bad_input(void **state)
     assert_int_equal(gfst_place_objective(&f.d, 1, 3, ok, 3, ok, &J, &e), GFST_EARG);
     assert_string_equal(e.arg, "w_s");
     f.d.w_s = 1;
-    gfst_place_ga_opts o = gfst_place_ga_default_opts();
+    gfst_place_ga_opts o;
+    gfst_place_ga_opts_default(&o);
     int m[NC + 1], x[3];
     assert_int_equal(gfst_place_ga(&f.d, NC + 1, 3, &o, m, x, &J, NULL, NULL, NULL, &e), GFST_ESIZE);
     assert_string_equal(e.arg, "nmeas");
