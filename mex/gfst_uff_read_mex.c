@@ -69,52 +69,28 @@ static mxArray *int_column(const int *v, size_t n)
     return a;
 }
 
-static void set_ids(fields *s, const char id[5][GFST_UFF_TEXT])
+/* The scalar fields of the record table of a dataset type (gfst_uff_fields), from p. */
+static void set_table(fields *s, int type, const void *p)
 {
-    static const char *const names[5] = {"id1", "id2", "id3", "id4", "id5"};
-    for (int k = 0; k < 5; k++)
-        set_str(s, names[k], id[k]);
+    int n;
+    const gfst_uff_field *t = gfst_uff_fields(type, &n);
+    for (int i = 0; i < n; i++) {
+        const void *v = gfst_uff_field_ptr((void *)p, &t[i]);
+        switch (t[i].kind) {
+        case GFST_UFF_FIELD_INT: set_num(s, t[i].name, *(const int *)v); break;
+        case GFST_UFF_FIELD_REAL: set_num(s, t[i].name, *(const double *)v); break;
+        case GFST_UFF_FIELD_SIZE: set_num(s, t[i].name, (double)*(const size_t *)v); break;
+        default: set_str(s, t[i].name, (const char *)v); break;
+        }
+    }
 }
 
 static mxArray *fn_struct(const gfst_uff_fn *f)
 {
-    static const char *const ax[4] = {"abscissa", "ordinate", "orddenom", "z_axis"};
     fields s0, *s = &s0;
     s->n = 0;
     set_num(s, "type", 58);
-    set_num(s, "binary", f->binary);
-    set_num(s, "byte_order", f->byte_order);
-    set_ids(s, f->id);
-    set_num(s, "func_type", f->func_type);
-    set_num(s, "func_id", f->func_id);
-    set_num(s, "ver_num", f->ver_num);
-    set_num(s, "load_case_id", f->load_case_id);
-    set_str(s, "rsp_ent_name", f->rsp_ent_name);
-    set_num(s, "rsp_node", f->rsp_node);
-    set_num(s, "rsp_dir", f->rsp_dir);
-    set_str(s, "ref_ent_name", f->ref_ent_name);
-    set_num(s, "ref_node", f->ref_node);
-    set_num(s, "ref_dir", f->ref_dir);
-    set_num(s, "ord_data_type", f->ord_data_type);
-    set_num(s, "num_pts", (double)f->num_pts);
-    set_num(s, "abscissa_spacing", f->abscissa_spacing);
-    set_num(s, "abscissa_min", f->abscissa_min);
-    set_num(s, "abscissa_inc", f->abscissa_inc);
-    set_num(s, "z_axis_value", f->z_axis_value);
-    for (int a = 0; a < 4; a++) {
-        static const char *const suffix[6] = {"spec_data_type", "len_unit_exp", "force_unit_exp",
-                                              "temp_unit_exp", "axis_lab", "axis_units_lab"};
-        const gfst_uff_axis *x = &f->axis[a];
-        double v[4] = {x->spec_data_type, x->len_unit_exp, x->force_unit_exp, x->temp_unit_exp};
-        for (int k = 0; k < 6; k++) {
-            char name[64];
-            snprintf(name, sizeof name, "%s_%s", ax[a], suffix[k]);
-            if (k < 4)
-                set_num(s, name, v[k]);
-            else
-                set_str(s, name, k == 4 ? x->label : x->units_label);
-        }
-    }
+    set_table(s, 58, f);
     put(s, "x", column(f->x, f->num_pts, 0));
     put(s, "data", column(f->data, f->num_pts, f->ord_data_type >= 5));
     return make(s);
@@ -125,29 +101,18 @@ static mxArray *modal_struct(const gfst_uff_modal *m)
     fields s0, *s = &s0;
     s->n = 0;
     set_num(s, "type", 55);
-    set_ids(s, m->id);
-    set_num(s, "model_type", m->model_type);
-    set_num(s, "analysis_type", m->analysis_type);
-    set_num(s, "data_ch", m->data_ch);
-    set_num(s, "spec_data_type", m->spec_data_type);
-    set_num(s, "data_type", m->data_type);
-    set_num(s, "n_data_per_node", m->ndv);
+    set_table(s, 55, m);
     put(s, "int_values", int_column(m->ints, (size_t)m->nint));
     put(s, "real_values", column(m->reals, (size_t)m->nrl, 0));
-    /* named record 7-8 values of normal modes (2) and complex modes (3) */
-    if ((m->analysis_type == 2 || m->analysis_type == 3) && m->nint >= 2) {
-        set_num(s, "load_case", m->ints[0]);
-        set_num(s, "mode_n", m->ints[1]);
-    }
-    if (m->analysis_type == 2 && m->nrl >= 4) {
-        static const char *const names[4] = {"freq", "modal_m", "modal_damp_vis", "modal_damp_his"};
-        for (int k = 0; k < 4; k++)
-            set_num(s, names[k], m->reals[k]);
-    }
-    if (m->analysis_type == 3 && m->nrl >= 6) {
-        static const char *const names[3] = {"eig", "modal_a", "modal_b"};
-        for (int k = 0; k < 3; k++)
-            put(s, names[k], column(m->reals + 2 * k, 1, 1));
+    /* the named values of records 7 and 8 (normal and complex modes) */
+    int nv, at = m->analysis_type;
+    const gfst_uff_modal_value *t = gfst_uff_modal_values(at, &nv);
+    int has7 = m->nint >= gfst_uff_modal_record_len(at, 7), has8 = m->nrl >= gfst_uff_modal_record_len(at, 8);
+    for (int k = 0; k < nv; k++) {
+        if (t[k].record == 7 && has7)
+            set_num(s, t[k].name, m->ints[t[k].index]);
+        else if (t[k].record == 8 && has8)
+            put(s, t[k].name, column(m->reals + t[k].index, 1, t[k].complex_value));
     }
     put(s, "node_nums", int_column(m->node, m->nnodes));
     /* nnodes x ndv; the C array is node by node */
@@ -196,13 +161,7 @@ static mxArray *units_struct(const gfst_uff_units *u)
     fields s0, *s = &s0;
     s->n = 0;
     set_num(s, "type", 164);
-    set_num(s, "units_code", u->units_code);
-    set_str(s, "units_description", u->units_description);
-    set_num(s, "temp_mode", u->temp_mode);
-    set_num(s, "length", u->length);
-    set_num(s, "force", u->force);
-    set_num(s, "temp", u->temp);
-    set_num(s, "temp_offset", u->temp_offset);
+    set_table(s, 164, u);
     return make(s);
 }
 

@@ -137,26 +137,31 @@ static int any_imag(const mxArray *a)
     return 0;
 }
 
-static int get_ids(conv *c, const mxArray *s, char id[5][GFST_UFF_TEXT])
+/* The fields of the record table of a dataset type (gfst_uff_fields) into p, each from its
+ * struct field or its default; derived ones (their defaults depend on the data) are left
+ * to the caller. */
+static int get_table(conv *c, const mxArray *s, int type, void *p)
 {
-    const char *names[5] = {"id1", "id2", "id3", "id4", "id5"};
-    for (int k = 0; k < 5; k++)
-        if (get_str(c, s, names[k], "NONE", id[k], GFST_UFF_TEXT))
+    int n;
+    const gfst_uff_field *t = gfst_uff_fields(type, &n);
+    for (int i = 0; i < n; i++) {
+        if (t[i].derived)
+            continue;
+        void *v = gfst_uff_field_ptr(p, &t[i]);
+        int bad = t[i].kind == GFST_UFF_FIELD_INT ? get_int(c, s, t[i].name, 0, (int)t[i].dflt, v)
+                  : t[i].kind == GFST_UFF_FIELD_REAL ? get_num(c, s, t[i].name, 0, t[i].dflt, v)
+                  : get_str(c, s, t[i].name, t[i].dflt_text, v, GFST_UFF_TEXT);
+        if (bad)
             return 1;
+    }
     return 0;
 }
 
 static int conv58(conv *c, const mxArray *s, gfst_uff_fn *f)
 {
     double v;
-    if (get_ids(c, s, f->id) || get_int(c, s, "binary", 0, 0, &f->binary) ||
-        get_int(c, s, "byte_order", 0, f->binary ? 1 : 0, &f->byte_order) ||
-        get_int(c, s, "func_type", 0, 0, &f->func_type) || get_int(c, s, "func_id", 0, 0, &f->func_id) ||
-        get_int(c, s, "ver_num", 0, 0, &f->ver_num) || get_int(c, s, "load_case_id", 0, 0, &f->load_case_id) ||
-        get_str(c, s, "rsp_ent_name", "NONE", f->rsp_ent_name, GFST_UFF_TEXT) ||
-        get_int(c, s, "rsp_node", 0, 0, &f->rsp_node) || get_int(c, s, "rsp_dir", 0, 0, &f->rsp_dir) ||
-        get_str(c, s, "ref_ent_name", "NONE", f->ref_ent_name, GFST_UFF_TEXT) ||
-        get_int(c, s, "ref_node", 0, 0, &f->ref_node) || get_int(c, s, "ref_dir", 0, 0, &f->ref_dir))
+    if (get_int(c, s, "binary", 0, 0, &f->binary) ||
+        get_int(c, s, "byte_order", 0, f->binary ? 1 : 0, &f->byte_order) || get_table(c, s, 58, f))
         return 1;
     f->binary = f->binary != 0;
     const mxArray *data, *x;
@@ -195,27 +200,8 @@ static int conv58(conv *c, const mxArray *s, gfst_uff_fn *f)
             dx = (mxGetDoubles(x)[n - 1] - x0) / (double)(n - 1);
     }
     if (get_num(c, s, "abscissa_min", 0, x0, &f->abscissa_min) ||
-        get_num(c, s, "abscissa_inc", 0, dx, &f->abscissa_inc) ||
-        get_num(c, s, "z_axis_value", 0, 0.0, &f->z_axis_value))
+        get_num(c, s, "abscissa_inc", 0, dx, &f->abscissa_inc))
         return 1;
-    const char *ax[4] = {"abscissa", "ordinate", "orddenom", "z_axis"};
-    for (int a = 0; a < 4; a++) {
-        char name[64];
-        gfst_uff_axis *q = &f->axis[a];
-        int *iv[4] = {&q->spec_data_type, &q->len_unit_exp, &q->force_unit_exp, &q->temp_unit_exp};
-        const char *suffix[4] = {"spec_data_type", "len_unit_exp", "force_unit_exp", "temp_unit_exp"};
-        for (int k = 0; k < 4; k++) {
-            snprintf(name, sizeof name, "%s_%s", ax[a], suffix[k]);
-            if (get_int(c, s, name, 0, 0, iv[k]))
-                return 1;
-        }
-        snprintf(name, sizeof name, "%s_axis_lab", ax[a]);
-        if (get_str(c, s, name, "NONE", q->label, GFST_UFF_TEXT))
-            return 1;
-        snprintf(name, sizeof name, "%s_axis_units_lab", ax[a]);
-        if (get_str(c, s, name, "NONE", q->units_label, GFST_UFF_TEXT))
-            return 1;
-    }
     int cplx = vpp == 2;
     f->data = malloc((n ? n : 1) * (size_t)vpp * sizeof(double));
     f->x = malloc((n ? n : 1) * sizeof(double));
@@ -244,10 +230,7 @@ static int conv55(conv *c, const mxArray *s, gfst_uff_modal *m)
     if (mxGetNumberOfElements(nodes) != nn || mxIsComplex(nodes))
         return cfail(c, "gfst:badSize", "node_nums must be real with one number per row of values (%zu)", nn);
     int ndv_def = (int)(nd > 0 ? nd : 1);
-    if (get_ids(c, s, m->id) || get_int(c, s, "model_type", 0, 1, &m->model_type) ||
-        get_int(c, s, "analysis_type", 0, 2, &m->analysis_type) ||
-        get_int(c, s, "data_ch", 0, nd == 6 ? 3 : 2, &m->data_ch) ||
-        get_int(c, s, "spec_data_type", 0, 8, &m->spec_data_type) ||
+    if (get_table(c, s, 55, m) || get_int(c, s, "data_ch", 0, nd == 6 ? 3 : 2, &m->data_ch) ||
         get_int(c, s, "data_type", 0, mxIsComplex(values) ? 5 : 2, &m->data_type) ||
         get_int(c, s, "n_data_per_node", 0, ndv_def, &m->ndv))
         return 1;
@@ -262,12 +245,11 @@ static int conv55(conv *c, const mxArray *s, gfst_uff_modal *m)
     size_t ni = iv ? mxGetNumberOfElements(iv) : 0, nr = rv ? mxGetNumberOfElements(rv) : 0;
     if ((iv && mxIsComplex(iv)) || (rv && mxIsComplex(rv)))
         return cfail(c, "gfst:badType", "int_values and real_values must be real");
-    if ((at == 2 || at == 3) && ni < 2)
-        ni = 2;
-    if (at == 2 && nr < 4)
-        nr = 4;
-    if (at == 3 && nr < 6)
-        nr = 6;
+    size_t len7 = (size_t)gfst_uff_modal_record_len(at, 7), len8 = (size_t)gfst_uff_modal_record_len(at, 8);
+    if (ni < len7)
+        ni = len7;
+    if (nr < len8)
+        nr = len8;
     if (ni > 100000 || nr > 100000)
         return cfail(c, "gfst:badSize", "int_values and real_values are too long");
     m->nint = (int)ni;
@@ -284,26 +266,20 @@ static int conv55(conv *c, const mxArray *s, gfst_uff_modal *m)
     }
     if (rv && nr)
         memcpy(m->reals, mxGetDoubles(rv), mxGetNumberOfElements(rv) * sizeof(double));
-    if (at == 2 || at == 3) {
-        if (get_int(c, s, "load_case", 0, m->ints[0], &m->ints[0]) ||
-            get_int(c, s, "mode_n", 0, m->ints[1], &m->ints[1]))
-            return 1;
-    }
-    if (at == 2) {
-        const char *names[4] = {"freq", "modal_m", "modal_damp_vis", "modal_damp_his"};
-        for (int k = 0; k < 4; k++)
-            if (get_num(c, s, names[k], 0, m->reals[k], &m->reals[k]))
+    int nv;
+    const gfst_uff_modal_value *t = gfst_uff_modal_values(at, &nv);
+    for (int k = 0; k < nv; k++) {
+        const mxArray *a = mxGetField(s, 0, t[k].name);
+        if (t[k].record == 7) {
+            if (get_int(c, s, t[k].name, 0, m->ints[t[k].index], &m->ints[t[k].index]))
                 return 1;
-    }
-    if (at == 3) {
-        const char *names[3] = {"eig", "modal_a", "modal_b"};
-        for (int k = 0; k < 3; k++) {
-            const mxArray *a = mxGetField(s, 0, names[k]);
-            if (!a)
-                continue;
+        } else if (!t[k].complex_value) {
+            if (get_num(c, s, t[k].name, 0, m->reals[t[k].index], &m->reals[t[k].index]))
+                return 1;
+        } else if (a) {
             if (!mxIsDouble(a) || mxGetNumberOfElements(a) != 1)
-                return cfail(c, "gfst:badType", "%s must be a scalar", names[k]);
-            copy_vec(a, &m->reals[2 * k], &m->reals[2 * k + 1], 1);
+                return cfail(c, "gfst:badType", "%s must be a scalar", t[k].name);
+            copy_vec(a, &m->reals[t[k].index], &m->reals[t[k].index + 1], 1);
         }
     }
     size_t per = nd * (m->data_type == 5 ? 2 : 1);
@@ -377,11 +353,7 @@ static int conv_nodes(conv *c, const mxArray *s, gfst_uff_nodes *nd)
 
 static int conv164(conv *c, const mxArray *s, gfst_uff_units *u)
 {
-    return get_int(c, s, "units_code", 0, 1, &u->units_code) ||
-           get_str(c, s, "units_description", "SI", u->units_description, GFST_UFF_TEXT) ||
-           get_int(c, s, "temp_mode", 0, 2, &u->temp_mode) || get_num(c, s, "length", 0, 1.0, &u->length) ||
-           get_num(c, s, "force", 0, 1.0, &u->force) || get_num(c, s, "temp", 0, 1.0, &u->temp) ||
-           get_num(c, s, "temp_offset", 0, 273.15, &u->temp_offset);
+    return get_table(c, s, 164, u);
 }
 
 static int conv_raw(conv *c, const mxArray *s, gfst_uff_raw *r)

@@ -138,6 +138,50 @@ gfst_uff_dataset *gfst_uff_append(gfst_uff_file *f, int type);
 /* Values per abscissa point of dataset 58 for an ordinate data type (1 or 2), 0 if bad. */
 int gfst_uff_values_per_point(int ord_data_type);
 
+/* The record tables: the scalar header fields of datasets 58, 55 and 164 under the names
+ * the front ends give them (octave/gfst_uff_read.m documents them), in record order, so
+ * that every reader and writer of structs names and defaults them alike. */
+typedef enum gfst_uff_field_kind {
+    GFST_UFF_FIELD_INT = 1,    /* an int member */
+    GFST_UFF_FIELD_REAL = 2,   /* a double member */
+    GFST_UFF_FIELD_TEXT = 3,   /* a char[GFST_UFF_TEXT] member */
+    GFST_UFF_FIELD_SIZE = 4    /* a size_t member (a count) */
+} gfst_uff_field_kind;
+
+typedef struct gfst_uff_field {
+    const char *name;
+    int kind;              /* a gfst_uff_field_kind */
+    size_t offset;         /* of the member in gfst_uff_fn (58), gfst_uff_modal (55), gfst_uff_units (164) */
+    int derived;           /* 1: a writer derives its default from the data (the count, the data
+                            * type, ...); 0: a missing field takes dflt / dflt_text */
+    double dflt;
+    const char *dflt_text;
+} gfst_uff_field;
+
+/* The table of dataset type 58, 55 or 164 and its length *n; NULL (*n = 0) for others. */
+const gfst_uff_field *gfst_uff_fields(int type, int *n);
+
+/* Address of a table field in the dataset struct p (a gfst_uff_fn, _modal or _units). */
+void *gfst_uff_field_ptr(void *p, const gfst_uff_field *f);
+
+/* Named values of records 7 (integers) and 8 (reals) of dataset 55 for an analysis type:
+ * 2 normal modes: load_case, mode_n; freq, modal_m, modal_damp_vis, modal_damp_his;
+ * 3 complex modes: load_case, mode_n; eig, modal_a, modal_b (complex: re, im pairs).
+ * A record shorter than gfst_uff_modal_record_len carries none of them (a writer pads it
+ * to that length with zeros). */
+typedef struct gfst_uff_modal_value {
+    const char *name;
+    int record;            /* 7: m->ints, 8: m->reals */
+    int index;             /* 0-based in that record */
+    int complex_value;     /* 1: reals[index] + i reals[index + 1] */
+} gfst_uff_modal_value;
+
+/* The named values of an analysis type and their number *n (NULL, *n = 0, for others). */
+const gfst_uff_modal_value *gfst_uff_modal_values(int analysis_type, int *n);
+
+/* The length record 7 or 8 needs to hold the named values of an analysis type (0: none). */
+int gfst_uff_modal_record_len(int analysis_type, int record);
+
 #ifdef __cplusplus
 }
 #endif

@@ -4,6 +4,7 @@
 #include "testutil.h"
 
 #include <dirent.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -833,6 +834,75 @@ static void test_fuzz_corpus(void **state)
     assert_true(replay_dir("tests/fuzz/regress") > 0);
 }
 
+/* The record tables: every field of 58, 55 and 164 once, inside its struct; a units
+ * dataset set from the table's defaults survives a write and a read field by field, and
+ * the named values of dataset 55 lie in the record lengths that hold them. */
+static void test_record_tables(void **state)
+{
+    (void)state;
+    const int types[3] = {58, 55, 164};
+    const size_t sizes[3] = {sizeof(gfst_uff_fn), sizeof(gfst_uff_modal), sizeof(gfst_uff_units)};
+    for (int t = 0; t < 3; t++) {
+        int n;
+        const gfst_uff_field *f = gfst_uff_fields(types[t], &n);
+        assert_non_null(f);
+        for (int i = 0; i < n; i++) {
+            assert_true(f[i].offset < sizes[t]);
+            for (int j = 0; j < i; j++)
+                assert_true(strcmp(f[i].name, f[j].name) != 0 && f[i].offset != f[j].offset);
+        }
+    }
+    int n;
+    assert_null(gfst_uff_fields(15, &n));
+    assert_int_equal(n, 0);
+    assert_int_equal(gfst_uff_fields(58, &n)[23].offset, offsetof(gfst_uff_fn, axis[0].spec_data_type));
+    assert_string_equal(gfst_uff_fields(58, &n)[n - 1].name, "z_axis_axis_units_lab");
+
+    gfst_uff_file w = {0, NULL}, r;
+    gfst_uff_dataset *d = gfst_uff_append(&w, 164);
+    assert_non_null(d);
+    const gfst_uff_field *f = gfst_uff_fields(164, &n);
+    for (int i = 0; i < n; i++) {
+        void *v = gfst_uff_field_ptr(d->units, &f[i]);
+        if (f[i].kind == GFST_UFF_FIELD_INT)
+            *(int *)v = (int)f[i].dflt + i;
+        else if (f[i].kind == GFST_UFF_FIELD_REAL)
+            *(double *)v = f[i].dflt * (1.0 + 0.125 * i);
+        else
+            snprintf(v, GFST_UFF_TEXT, "%s units", f[i].dflt_text);
+    }
+    char *buf;
+    size_t len;
+    gfst_err e;
+    assert_int_equal(gfst_uff_format(&w, 0, &buf, &len, &e), GFST_OK);
+    assert_int_equal(gfst_uff_parse(buf, len, "mem.uff", 0, &r, &e), GFST_OK);
+    free(buf);
+    assert_int_equal(r.n, 1);
+    assert_non_null(r.ds[0].units);
+    for (int i = 0; i < n; i++) {
+        const void *a = gfst_uff_field_ptr(d->units, &f[i]), *b = gfst_uff_field_ptr(r.ds[0].units, &f[i]);
+        if (f[i].kind == GFST_UFF_FIELD_INT)
+            assert_int_equal(*(const int *)a, *(const int *)b);
+        else if (f[i].kind == GFST_UFF_FIELD_REAL)
+            assert_true(*(const double *)a == *(const double *)b);
+        else
+            assert_string_equal((const char *)a, (const char *)b);
+    }
+    gfst_uff_free(&w);
+    gfst_uff_free(&r);
+
+    for (int at = 2; at <= 3; at++) {
+        const gfst_uff_modal_value *mv = gfst_uff_modal_values(at, &n);
+        assert_int_equal(n, at == 2 ? 6 : 5);
+        for (int i = 0; i < n; i++)
+            assert_true(mv[i].index + mv[i].complex_value < gfst_uff_modal_record_len(at, mv[i].record));
+    }
+    assert_int_equal(gfst_uff_modal_record_len(3, 8), 6);
+    assert_int_equal(gfst_uff_modal_record_len(2, 8), 4);
+    assert_null(gfst_uff_modal_values(1, &n));
+    assert_int_equal(gfst_uff_modal_record_len(1, 7), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -852,6 +922,7 @@ int main(void)
         cmocka_unit_test(test_truncations),
         cmocka_unit_test(test_writer_checks),
         cmocka_unit_test(test_fuzz_corpus),
+        cmocka_unit_test(test_record_tables),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
