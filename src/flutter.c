@@ -490,10 +490,10 @@ static gfst_status check_common(int n, const double *M, const double *C, const d
 /* ---- p-k -------------------------------------------------------------------------- */
 
 typedef struct pkctx {
-    int n;
+    int n, nk, track;
     double rho, b, kfloor;
-    double *MiK, *MiC;        /* M^-1 K, M^-1 C */
-    gfst_flutter_ktable tab;          /* splines of M^-1 Q */
+    double *MiK, *MiC;        /* M^-1 K, M^-1 C: the two halves of MiKC */
+    gfst_flutter_ktable tab;  /* splines of M^-1 Q */
     double *qr, *qi, *qi2;    /* n x n values at k */
     eigws w;
     int *excl;                /* 2n flags for nearest_root */
@@ -503,34 +503,46 @@ typedef struct pkctx {
     double *dqr, *dqi;
     double complex *F, *Fs, *Fk, *zwork;
     lapack_int *zpiv, lzwork;
+    /* setup only: the LU of M, right-hand sides, M^-1 [K C], M^-1 Q at the nk k */
+    double *lu, *rhs, *MiKC;
+    lapack_int *ipiv;
+    double complex *MiQ;
+    gfst_bump mem;            /* the block all the arrays above are placed in */
 } pkctx;
+
+static void pk_layout(pkctx *c, gfst_bump *b)
+{
+    size_t n = (size_t)c->n, nn = n * n, nt = c->track ? nn : 0;
+    c->qr = gfst_bump_take(b, nn, sizeof *c->qr);
+    c->qi = gfst_bump_take(b, nn, sizeof *c->qi);
+    c->qi2 = gfst_bump_take(b, nn, sizeof *c->qi2);
+    c->excl = gfst_bump_take(b, 2 * n, sizeof *c->excl);
+    c->taken = gfst_bump_take(b, n, sizeof *c->taken);
+    c->dqr = gfst_bump_take(b, nt, sizeof *c->dqr);
+    c->dqi = gfst_bump_take(b, nt, sizeof *c->dqi);
+    c->F = gfst_bump_take(b, nt, sizeof *c->F);
+    c->Fs = gfst_bump_take(b, nt, sizeof *c->Fs);
+    c->Fk = gfst_bump_take(b, nt, sizeof *c->Fk);
+    c->zwork = gfst_bump_take(b, c->track ? (size_t)c->lzwork : 0, sizeof *c->zwork);
+    c->zpiv = gfst_bump_take(b, c->track ? n : 0, sizeof *c->zpiv);
+    c->lu = gfst_bump_take(b, nn, sizeof *c->lu);
+    c->rhs = gfst_bump_take(b, 2 * nn, sizeof *c->rhs);
+    c->MiKC = gfst_bump_take(b, 2 * nn, sizeof *c->MiKC);
+    c->ipiv = gfst_bump_take(b, n, sizeof *c->ipiv);
+    c->MiQ = gfst_bump_take(b, nn * (size_t)c->nk, sizeof *c->MiQ);
+}
 
 static void pk_free(pkctx *c)
 {
-    free(c->MiK);
-    free(c->MiC);
-    free(c->qr);
-    free(c->qi);
-    free(c->qi2);
-    free(c->excl);
-    free(c->taken);
-    free(c->dqr);
-    free(c->dqi);
-    free(c->F);
-    free(c->Fs);
-    free(c->Fk);
-    free(c->zwork);
-    free(c->zpiv);
     eigws_free(&c->w);
     gfst_flutter_ktable_free(&c->tab);
+    gfst_bump_close(&c->mem);
 }
 
-/* Checks, M^-1 K, M^-1 C, the splines of M^-1 Q(k) and the in-vacuo roots s0 (n). */
-static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, const double *K,
-                            int nk, const double *k, const double complex *Q, int nv, const double *V,
-                            double rho, double b, int track, double complex *s0, gfst_err *err)
+/* Input checks of the p-k methods. */
+static gfst_status pk_check(int n, const double *M, const double *C, const double *K, int nk, const double *k,
+                            const double complex *Q, int nv, const double *V, double rho, double b, gfst_err *err)
 {
-    memset(c, 0, sizeof *c);
     int rc = check_common(n, M, C, K, nv, V, rho, b, err);
     if (rc != GFST_OK)
         return rc;
@@ -547,85 +559,62 @@ static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, c
         else if (!(cabs(Q[i]) <= 1e100))
             return gfst_fail(err, GFST_ENONFINITE, "Qhh", "Qhh has an entry above 1e100 in magnitude "
                              "(it would overflow): scale the units");
+    return GFST_OK;
+}
+
+/* Checks, M^-1 K, M^-1 C, the splines of M^-1 Q(k) and the in-vacuo roots s0 (n). */
+static gfst_status pk_setup(pkctx *c, int n, const double *M, const double *C, const double *K,
+                            int nk, const double *k, const double complex *Q, int nv, const double *V,
+                            double rho, double b, int track, double complex *s0, gfst_err *err)
+{
+    memset(c, 0, sizeof *c);
+    int rc = pk_check(n, M, C, K, nk, k, Q, nv, V, rho, b, err);
+    if (rc != GFST_OK)
+        return rc;
+    size_t nn = (size_t)n * n;
     c->n = n;
+    c->nk = nk;
+    c->track = track;
     c->rho = rho;
     c->b = b;
     c->kfloor = 1e-4 * k[nk - 1];
     c->maxit = 100;
-    double *lu = malloc(nn * sizeof *lu);
-    lapack_int *ipiv = malloc((size_t)n * sizeof *ipiv);
-    double *rhs = malloc(2 * nn * sizeof *rhs), *X = malloc(2 * nn * sizeof *X);
-    double complex *MiQ = malloc(nn * nk * sizeof *MiQ);
-    c->MiK = malloc(nn * sizeof *c->MiK);
-    c->MiC = malloc(nn * sizeof *c->MiC);
-    c->qr = malloc(nn * sizeof *c->qr);
-    c->qi = malloc(nn * sizeof *c->qi);
-    c->qi2 = malloc(nn * sizeof *c->qi2);
-    c->excl = malloc((size_t)2 * n * sizeof *c->excl);
-    c->taken = malloc((size_t)n * sizeof *c->taken);
-    int wrc = eigws_init(&c->w, 2 * n), trc = 0;
     if (track) {
-        c->dqr = malloc(nn * sizeof *c->dqr);
-        c->dqi = malloc(nn * sizeof *c->dqi);
-        c->F = malloc(nn * sizeof *c->F);
-        c->Fs = malloc(nn * sizeof *c->Fs);
-        c->Fk = malloc(nn * sizeof *c->Fk);
-        c->zpiv = malloc((size_t)n * sizeof *c->zpiv);
         double complex wq = 0.0;
         lapack_int info = LAPACKE_zgetri_work(LAPACK_COL_MAJOR, n, NULL, n, NULL, &wq, -1);
         c->lzwork = info == 0 && creal(wq) >= n ? (lapack_int)creal(wq) : 64 * (lapack_int)n;
-        c->zwork = malloc((size_t)c->lzwork * sizeof *c->zwork);
-        trc = !c->dqr || !c->dqi || !c->F || !c->Fs || !c->Fk || !c->zpiv || !c->zwork;
     }
-    if (!lu || !ipiv || !rhs || !X || !MiQ || !c->MiK || !c->MiC || !c->qr || !c->qi || !c->qi2 ||
-        !c->excl || !c->taken || wrc || trc) {
-        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
-        goto done;
-    }
-    for (size_t i = 0; i < nn * nk; i++)
-        if (!isfinite(creal(Q[i])) || !isfinite(cimag(Q[i]))) {
-            rc = gfst_fail(err, GFST_ENONFINITE, "Qhh", "Qhh has a NaN or Inf value");
-            goto done;
-        }
-    memcpy(rhs, K, nn * sizeof *rhs);
-    memcpy(rhs + nn, C, nn * sizeof *rhs);
-    if (solve_m(n, M, 2 * n, rhs, X, lu, ipiv) != GFST_OK) {
-        rc = gfst_fail(err, GFST_ESINGULAR, "Mhh", "Mhh must be non-singular");
-        goto done;
-    }
-    if (!within_scale(2 * nn, X)) {
-        rc = gfst_fail(err, GFST_ENONFINITE, "Mhh", "Mhh^-1 Khh or Mhh^-1 Chh has an entry above 1e100 "
-                       "(Mhh is tiny against Khh, Chh): scale the units");
-        goto done;
-    }
-    memcpy(c->MiK, X, nn * sizeof *c->MiK);
-    memcpy(c->MiC, X + nn, nn * sizeof *c->MiC);
+    pk_layout(c, &c->mem);
+    if (gfst_bump_open(&c->mem) != 0 || eigws_init(&c->w, 2 * n) != GFST_OK)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory for the p-k solution");
+    pk_layout(c, &c->mem);
+    memcpy(c->rhs, K, nn * sizeof *c->rhs);
+    memcpy(c->rhs + nn, C, nn * sizeof *c->rhs);
+    if (solve_m(n, M, 2 * n, c->rhs, c->MiKC, c->lu, c->ipiv) != GFST_OK)
+        return gfst_fail(err, GFST_ESINGULAR, "Mhh", "Mhh must be non-singular");
+    if (!within_scale(2 * nn, c->MiKC))
+        return gfst_fail(err, GFST_ENONFINITE, "Mhh", "Mhh^-1 Khh or Mhh^-1 Chh has an entry above 1e100 "
+                         "(Mhh is tiny against Khh, Chh): scale the units");
+    c->MiK = c->MiKC;
+    c->MiC = c->MiKC + nn;
     /* M^-1 Q(k_j): real and imaginary parts as 2n right-hand sides (LU reused). */
     for (int q = 0; q < nk; q++) {
         for (size_t i = 0; i < nn; i++) {
-            rhs[i] = creal(Q[i + nn * q]);
-            rhs[nn + i] = cimag(Q[i + nn * q]);
+            c->rhs[i] = creal(Q[i + nn * q]);
+            c->rhs[nn + i] = cimag(Q[i + nn * q]);
         }
-        LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 2 * n, lu, n, ipiv, rhs, n);
-        if (!within_scale(2 * nn, rhs)) {
-            rc = gfst_fail(err, GFST_ENONFINITE, "Qhh", "Mhh^-1 Qhh has an entry above 1e100 (Mhh is tiny "
-                           "against Qhh): scale the units");
-            goto done;
-        }
+        LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 2 * n, c->lu, n, c->ipiv, c->rhs, n);
+        if (!within_scale(2 * nn, c->rhs))
+            return gfst_fail(err, GFST_ENONFINITE, "Qhh", "Mhh^-1 Qhh has an entry above 1e100 (Mhh is tiny "
+                             "against Qhh): scale the units");
         for (size_t i = 0; i < nn; i++)
-            MiQ[i + nn * q] = rhs[i] + I * rhs[nn + i];
+            c->MiQ[i + nn * q] = c->rhs[i] + I * c->rhs[nn + i];
     }
-    if ((rc = gfst_flutter_ktable_init(&c->tab, (int)nn, nk, k, MiQ, err)) != GFST_OK)
-        goto done;
+    if ((rc = gfst_flutter_ktable_init(&c->tab, (int)nn, nk, k, c->MiQ, err)) != GFST_OK)
+        return rc;
     if (vacuum_roots(n, c->MiK, c->MiC, s0) != GFST_OK)
-        rc = gfst_fail(err, GFST_ELAPACK, "Khh", "the in-vacuo eigenvalue problem failed");
-done:
-    free(lu);
-    free(ipiv);
-    free(rhs);
-    free(X);
-    free(MiQ);
-    return rc;
+        return gfst_fail(err, GFST_ELAPACK, "Khh", "the in-vacuo eigenvalue problem failed");
+    return GFST_OK;
 }
 
 static void pk_matrix(pkctx *c, double V, double k)
