@@ -1,5 +1,6 @@
-# C names whose prefix now matches their header (0.1.0); old names stay as deprecated
-# macros in the headers.  Re-apply to code written against the old names:
+# C names whose prefix now matches their header (0.1.0; the deprecated macros are gone).
+# Re-apply to code written against the old names (argument orders that changed are listed
+# in NEWS and must be edited by hand):
 #   sed -i -E -f scripts/rename-c-api.sed FILES
 s/\bgfst_fit_free_decay\b/gfst_ident_free_decay/g
 s/\bgfst_shaker_from_decay\b/gfst_ident_shaker_from_decay/g
@@ -17,3 +18,11 @@ s/\bgfst_aero_mesh_free\b/gfst_dlm_mesh_free/g
 s/\bgfst_dlm_default_opts\b/gfst_dlm_opts_default/g
 s/\bgfst_welch_nseg\b/gfst_frf_welch_nseg/g
 s/\bgfst_welch_spectra\b/gfst_frf_welch_spectra/g
+s/\bgfst_ktable_/gfst_flutter_ktable_/g
+s/\bgfst_ktable\b/gfst_flutter_ktable/g
+s/\bgfst_check_kgrid\b/gfst_flutter_check_kgrid/g
+s/\bgfst_welch_opts\b/gfst_frf_welch_opts/g
+s/\bgfst_window\b/gfst_frf_window/g
+s/\bGFST_WINDOW_/GFST_FRF_WINDOW_/g
+s/\bgfst_decay_fit\b/gfst_ident_decay_fit/g
+s/\bgfst_pr\b/gfst_la_pr/g
