@@ -783,6 +783,119 @@ static gfst_status check_opts(const gfst_place_ga_opts *o, gfst_err *err)
     return GFST_OK;
 }
 
+/* The generations: individuals pop (P x ng, row-wise) with their J, the next ones nxt, NJ. */
+typedef struct ga_pop {
+    int *pop, *nxt;
+    double *PJ, *NJ;
+    rank *rk;
+} ga_pop;
+
+/* The memo table (sized for the evaluations expected, at most 2^20 slots), the neighbour
+ * lists, the best and scratch subsets, and the generations. */
+static gfst_status ga_alloc(ga *s, int P, int G, ga_pop *gp, gfst_err *err)
+{
+    const int ng = s->ng;
+    size_t want = 2 * (size_t)P * ((size_t)G + 1), cap = 1024;
+    while (cap < want && cap < ((size_t)1 << 20))
+        cap <<= 1;
+    s->cap = cap;
+    s->keys = malloc(cap * ng * sizeof *s->keys);
+    s->vals = malloc(cap * sizeof *s->vals);
+    s->used = calloc(cap, 1);
+    s->knn = malloc((size_t)GA_KNN * s->d->ncand * sizeof *s->knn);
+    s->bestg = malloc((size_t)ng * sizeof *s->bestg);
+    s->tmp = malloc(3 * (size_t)(ng + 1) * sizeof *s->tmp);
+    s->trial = malloc((size_t)ng * sizeof *s->trial);
+    gp->pop = malloc((size_t)P * ng * sizeof *gp->pop);
+    gp->nxt = malloc((size_t)P * ng * sizeof *gp->nxt);
+    gp->PJ = malloc((size_t)P * sizeof *gp->PJ);
+    gp->NJ = malloc((size_t)P * sizeof *gp->NJ);
+    gp->rk = malloc((size_t)P * sizeof *gp->rk);
+    if (!s->keys || !s->vals || !s->used || !s->knn || !s->bestg || !s->tmp || !s->trial || !gp->pop || !gp->nxt ||
+        !gp->PJ || !gp->NJ || !gp->rk)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    return GFST_OK;
+}
+
+static void ga_pop_free(ga_pop *gp)
+{
+    free(gp->pop);
+    free(gp->nxt);
+    free(gp->PJ);
+    free(gp->NJ);
+    free(gp->rk);
+}
+
+/* P random feasible individuals and their J. */
+static gfst_status ga_initial(ga *s, int P, ga_pop *gp, gfst_err *err)
+{
+    const int ng = s->ng, nmeas = s->p[0].n;
+    for (int i = 0; i < P; i++)
+        for (int k = 0; k < 2; k++) {
+            int *g = gp->pop + (size_t)ng * i + (k ? nmeas : 0), ok = 0;
+            for (int t = 0; t < 200 && !ok; t++)
+                ok = build_part(s, &s->p[k], NULL, 0, g) == 0;
+            if (!ok)
+                return gfst_fail(err, GFST_EARG, k ? "dmin_exc" : "dmin_meas",
+                                 "no set of %d %s points %s apart was found among the allowed candidates",
+                                 s->p[k].n, k ? "excitation" : "measurement", k ? "dmin_exc" : "dmin_meas");
+        }
+    for (int i = 0; i < P; i++)
+        gp->PJ[i] = fitness(s, gp->pop + (size_t)ng * i);
+    return GFST_OK;
+}
+
+/* Row gen of history ((G + 1) x 2): the best and the mean finite J of the population. */
+static void ga_record(double *history, int gen, int G, const double *PJ, int P)
+{
+    double b = INFINITY, sum = 0.0;
+    int nf = 0;
+    for (int i = 0; i < P; i++)
+        if (isfinite(PJ[i])) {
+            b = fmin(b, PJ[i]);
+            sum += PJ[i];
+            nf++;
+        }
+    history[gen] = nf ? b : INFINITY;
+    history[(size_t)G + 1 + gen] = nf ? sum / nf : NAN;
+}
+
+/* The next generation in gp->nxt, gp->NJ: the elite copied, the others bred by
+ * tournament, crossover and mutation, and (memetic step) the best refined by the local
+ * search every o->local generations. */
+static void ga_breed(ga *s, const gfst_place_ga_opts *o, int gen, ga_pop *gp)
+{
+    const int P = o->population, ng = s->ng, nmeas = s->p[0].n;
+    for (int i = 0; i < P; i++) {
+        gp->rk[i].J = gp->PJ[i];
+        gp->rk[i].i = i;
+    }
+    qsort(gp->rk, (size_t)P, sizeof *gp->rk, rank_cmp);
+    for (int i = 0; i < o->elite; i++) {
+        memcpy(gp->nxt + (size_t)ng * i, gp->pop + (size_t)ng * gp->rk[i].i, (size_t)ng * sizeof *gp->pop);
+        gp->NJ[i] = gp->rk[i].J;
+    }
+    for (int i = o->elite; i < P; i++) {
+        int a = tournament(s, gp->PJ, P, o->tournament), *c = gp->nxt + (size_t)ng * i;
+        const int *ga_ = gp->pop + (size_t)ng * a;
+        if (rng_unif(&s->r) < o->crossover) {
+            const int *gb = gp->pop + (size_t)ng * tournament(s, gp->PJ, P, o->tournament);
+            cross_part(s, &s->p[0], ga_, gb, c);
+            cross_part(s, &s->p[1], ga_ + nmeas, gb + nmeas, c + nmeas);
+        } else {
+            memcpy(c, ga_, (size_t)ng * sizeof *c);
+        }
+        mutate_part(s, &s->p[0], c);
+        mutate_part(s, &s->p[1], c + nmeas);
+        /* a child met before is moved a little: the budget goes to new subsets */
+        for (int t = 0; t < 4 && s->used[memo_slot(s, c)]; t++)
+            mutate_one(s, c);
+        gp->NJ[i] = fitness(s, c);
+    }
+    if (o->local > 0 && o->elite > 0 && (gen + 1) % o->local == 0 && isfinite(gp->NJ[0]))
+        gp->NJ[0] = polish(s, gp->nxt, gp->NJ[0]);
+}
+
 gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const gfst_place_ga_opts *o,
                           int *meas, int *exc, double *J, double *history, int *ngen, long *nevals,
                           gfst_err *err)
@@ -802,9 +915,7 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
     s.ng = nmeas + nexc;
     s.best = INFINITY;
     const int P = o->population, G = o->generations, ng = s.ng;
-    int *pop = NULL, *nxt = NULL;
-    double *PJ = NULL, *NJ = NULL;
-    rank *rk = NULL;
+    ga_pop gp = {0};
     if ((rc = part_setup(d, &s.p[0], nmeas, o->allow_meas, o->nfixed_meas, o->fixed_meas, o->dmin_meas,
                          "nmeas", "fixed_meas", "dmin_meas", err)) ||
         (rc = part_setup(d, &s.p[1], nexc, o->allow_exc, o->nfixed_exc, o->fixed_exc, o->dmin_exc, "nexc",
@@ -813,95 +924,27 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
         goto done;
     s.pm = o->mutation < 0.0 ? 1.0 / ng : o->mutation;
     gfst_rng_seed(s.r.s, o->seed);
-    size_t want = 2 * (size_t)P * ((size_t)G + 1), cap = 1024;
-    while (cap < want && cap < ((size_t)1 << 20))
-        cap <<= 1;
-    s.cap = cap;
-    s.keys = malloc(cap * ng * sizeof *s.keys);
-    s.vals = malloc(cap * sizeof *s.vals);
-    s.used = calloc(cap, 1);
-    s.knn = malloc((size_t)GA_KNN * d->ncand * sizeof *s.knn);
-    s.bestg = malloc((size_t)ng * sizeof *s.bestg);
-    s.tmp = malloc(3 * (size_t)(ng + 1) * sizeof *s.tmp);
-    s.trial = malloc((size_t)ng * sizeof *s.trial);
-    pop = malloc((size_t)P * ng * sizeof *pop);
-    nxt = malloc((size_t)P * ng * sizeof *nxt);
-    PJ = malloc((size_t)P * sizeof *PJ);
-    NJ = malloc((size_t)P * sizeof *NJ);
-    rk = malloc((size_t)P * sizeof *rk);
-    if (!s.keys || !s.vals || !s.used || !s.knn || !s.bestg || !s.tmp || !s.trial || !pop || !nxt || !PJ || !NJ || !rk) {
-        rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    if ((rc = ga_alloc(&s, P, G, &gp, err)) != GFST_OK)
         goto done;
-    }
     nearest(d, s.knn);
-    for (int i = 0; i < P; i++)
-        for (int k = 0; k < 2; k++) {
-            int *g = pop + (size_t)ng * i + (k ? nmeas : 0), ok = 0;
-            for (int t = 0; t < 200 && !ok; t++)
-                ok = build_part(&s, &s.p[k], NULL, 0, g) == 0;
-            if (!ok) {
-                rc = gfst_fail(err, GFST_EARG, k ? "dmin_exc" : "dmin_meas",
-                               "no set of %d %s points %s apart was found among the allowed candidates",
-                               s.p[k].n, k ? "excitation" : "measurement", k ? "dmin_exc" : "dmin_meas");
-                goto done;
-            }
-        }
-    for (int i = 0; i < P; i++)
-        PJ[i] = fitness(&s, pop + (size_t)ng * i);
+    if ((rc = ga_initial(&s, P, &gp, err)) != GFST_OK)
+        goto done;
     int gen = 0, since = 0;
     double last = s.best;
     for (;; gen++) {
-        if (history) {
-            double b = INFINITY, sum = 0.0;
-            int nf = 0;
-            for (int i = 0; i < P; i++)
-                if (isfinite(PJ[i])) {
-                    b = fmin(b, PJ[i]);
-                    sum += PJ[i];
-                    nf++;
-                }
-            history[gen] = nf ? b : INFINITY;
-            history[(size_t)G + 1 + gen] = nf ? sum / nf : NAN;
-        }
+        if (history)
+            ga_record(history, gen, G, gp.PJ, P);
         if (o->progress)
             o->progress(o->progress_ctx, gen, G);
         if (gen == G || (o->stall > 0 && since >= o->stall))
             break;
-        for (int i = 0; i < P; i++) {
-            rk[i].J = PJ[i];
-            rk[i].i = i;
-        }
-        qsort(rk, (size_t)P, sizeof *rk, rank_cmp);
-        for (int i = 0; i < o->elite; i++) {
-            memcpy(nxt + (size_t)ng * i, pop + (size_t)ng * rk[i].i, (size_t)ng * sizeof *pop);
-            NJ[i] = rk[i].J;
-        }
-        for (int i = o->elite; i < P; i++) {
-            int a = tournament(&s, PJ, P, o->tournament), *c = nxt + (size_t)ng * i;
-            const int *ga_ = pop + (size_t)ng * a;
-            if (rng_unif(&s.r) < o->crossover) {
-                const int *gb = pop + (size_t)ng * tournament(&s, PJ, P, o->tournament);
-                cross_part(&s, &s.p[0], ga_, gb, c);
-                cross_part(&s, &s.p[1], ga_ + nmeas, gb + nmeas, c + nmeas);
-            } else {
-                memcpy(c, ga_, (size_t)ng * sizeof *c);
-            }
-            mutate_part(&s, &s.p[0], c);
-            mutate_part(&s, &s.p[1], c + nmeas);
-            /* a child met before is moved a little: the budget goes to new subsets */
-            for (int t = 0; t < 4 && s.used[memo_slot(&s, c)]; t++)
-                mutate_one(&s, c);
-            NJ[i] = fitness(&s, c);
-        }
-        /* memetic step: the local search refines the best individual now and then */
-        if (o->local > 0 && o->elite > 0 && (gen + 1) % o->local == 0 && isfinite(NJ[0]))
-            NJ[0] = polish(&s, nxt, NJ[0]);
-        int *t = pop;
-        pop = nxt;
-        nxt = t;
-        double *tj = PJ;
-        PJ = NJ;
-        NJ = tj;
+        ga_breed(&s, o, gen, &gp);
+        int *t = gp.pop;
+        gp.pop = gp.nxt;
+        gp.nxt = t;
+        double *tj = gp.PJ;
+        gp.PJ = gp.NJ;
+        gp.NJ = tj;
         since = s.best < last ? 0 : since + 1;
         last = s.best;
     }
@@ -929,11 +972,7 @@ gfst_status gfst_place_ga(const gfst_place_data *d, int nmeas, int nexc, const g
     if (nevals)
         *nevals = s.nevals;
 done:
-    free(pop);
-    free(nxt);
-    free(PJ);
-    free(NJ);
-    free(rk);
+    ga_pop_free(&gp);
     ga_free(&s);
     return rc;
 }
