@@ -216,74 +216,67 @@ static int levenberg_marquardt(int n0, int n, const double *t, const double *y, 
     return GFST_OK;
 }
 
-/* The fit of a centred record scaled to unit peak (see gfst_ident_free_decay). */
-static gfst_status fit_scaled(int n, const double *t, const double *ys, int skip, double dt,
-                              gfst_ident_decay_fit *fit, double *resid, gfst_err *err)
+/* Start values of sigma, wd (p[2], p[3]) by the matrix pencil on a window of the record:
+ * the part holding 95 % of the oscillation's energy, doubled, past the guard band of a
+ * possible release transient (skip < 0) or the skip samples given; decimated to about 8
+ * samples per period or more. */
+static gfst_status pencil_start(int n, const double *ys, int skip, double dt, double p[NPAR], gfst_err *err)
 {
-    int rc;
-    int n0 = skip > 0 ? skip : 0;
-    double p[NPAR] = {0};
-    /* Pencil window: the part holding 95 % of the oscillation's energy, doubled; past the
-     * guard band of a possible release transient. */
-    {
-        int p0 = skip < 0 ? (n / 20 < GUARD_MAX ? n / 20 : GUARD_MAX) : n0;
-        int m = n - p0;
-        double mean = 0.0, tot = 0.0, cum = 0.0;
-        for (int i = p0; i < n; i++)
-            mean += ys[i] / m;
-        for (int i = p0; i < n; i++)
-            tot += (ys[i] - mean) * (ys[i] - mean);
-        int i95 = m;
-        for (int i = p0; i < n; i++) {
-            cum += (ys[i] - mean) * (ys[i] - mean);
-            if (cum >= 0.95 * tot) {
-                i95 = i - p0 + 1;
-                break;
-            }
+    int p0 = skip < 0 ? (n / 20 < GUARD_MAX ? n / 20 : GUARD_MAX) : skip;
+    int m = n - p0, rc;
+    double mean = 0.0, tot = 0.0, cum = 0.0;
+    for (int i = p0; i < n; i++)
+        mean += ys[i] / m;
+    for (int i = p0; i < n; i++)
+        tot += (ys[i] - mean) * (ys[i] - mean);
+    int i95 = m;
+    for (int i = p0; i < n; i++) {
+        cum += (ys[i] - mean) * (ys[i] - mean);
+        if (cum >= 0.95 * tot) {
+            i95 = i - p0 + 1;
+            break;
         }
-        int nw = 2 * i95 < 64 ? 64 : 2 * i95;
-        if (nw > m)
-            nw = m;
-        double fpk = 0.0;
-        if ((rc = peak_frequency(nw, ys + p0, dt, &fpk, err)))
-            return rc;
-        /* about 8 or more samples per period after decimation */
-        double per = fpk > 0.0 ? 1.0 / (8.0 * fpk * dt) : nw;
-        int dec = nw / 300, dmax = per < nw ? (int)per : nw;
-        if (dec > dmax)
-            dec = dmax;
-        if (dec < 1)
-            dec = 1;
-        int nd = nw / dec;
-        if (nd > PENCIL_MAX)
-            nd = PENCIL_MAX;
-        double *xd = malloc((size_t)nd * sizeof *xd);
-        if (!xd)
-            return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-        for (int k = 0; k < nd; k++)
-            xd[k] = ys[p0 + (size_t)k * dec] - mean;
-        rc = matrix_pencil(nd, xd, dec * dt, &p[2], &p[3], err);
-        free(xd);
-        if (rc)
-            return rc;
     }
-
-    int iters = 0, total_iters = 0;
-    double *r = malloc((size_t)n * sizeof *r);
-    if (!r)
+    int nw = 2 * i95 < 64 ? 64 : 2 * i95;
+    if (nw > m)
+        nw = m;
+    double fpk = 0.0;
+    if ((rc = peak_frequency(nw, ys + p0, dt, &fpk, err)))
+        return rc;
+    double per = fpk > 0.0 ? 1.0 / (8.0 * fpk * dt) : nw;
+    int dec = nw / 300, dmax = per < nw ? (int)per : nw;
+    if (dec > dmax)
+        dec = dmax;
+    if (dec < 1)
+        dec = 1;
+    int nd = nw / dec;
+    if (nd > PENCIL_MAX)
+        nd = PENCIL_MAX;
+    double *xd = malloc((size_t)nd * sizeof *xd);
+    if (!xd)
         return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
-    /* Release transient (skip < 0): fit without a guard band of leading samples, extrapolate
-     * back over it and drop up to the last sample beyond 6 robust standard deviations; if
-     * that lies past the guard band, move the band on and repeat. */
-    int base = n0, guard = (n - n0) / 20 < GUARD_MAX ? (n - n0) / 20 : GUARD_MAX;
-    for (int pass = 0; skip < 0 && pass < 8; pass++) {
+    for (int k = 0; k < nd; k++)
+        xd[k] = ys[p0 + (size_t)k * dec] - mean;
+    rc = matrix_pencil(nd, xd, dec * dt, &p[2], &p[3], err);
+    free(xd);
+    return rc;
+}
+
+/* Release transient: fit without a guard band of leading samples, extrapolate back over
+ * it and drop up to the last sample beyond 6 robust standard deviations; if that lies past
+ * the guard band, move the band on and repeat.  *n0: the first sample kept; r: n scratch. */
+static gfst_status drop_transient(int n, const double *t, const double *ys, double p[NPAR], double *r, int *n0,
+                                  int *iterations, gfst_err *err)
+{
+    int base = *n0, guard = (n - *n0) / 20 < GUARD_MAX ? (n - *n0) / 20 : GUARD_MAX, rc, iters = 0;
+    for (int pass = 0; pass < 8; pass++) {
         int nfit = base + guard;
         if (n - nfit < MIN_SAMPLES)
             break;
         if ((rc = linear_amplitudes(nfit, n, t, ys, p, err)))
-            goto done;
+            return rc;
         levenberg_marquardt(nfit, n, t, ys, p, &iters);
-        total_iters += iters;
+        *iterations += iters;
         int m = n - nfit;
         for (int i = nfit; i < n; i++)
             r[i - nfit] = fabs(ys[i] - decay_model(p, t[i] - t[0], NULL));
@@ -295,21 +288,20 @@ static gfst_status fit_scaled(int n, const double *t, const double *ys, int skip
                 last = i;
         if (last < 0)
             break;
-        n0 = last + 1;
+        *n0 = last + 1;
         if (last < base + guard)
             break;
-        base = n0;
+        base = *n0;
     }
-    if (n - n0 < MIN_SAMPLES) {
-        rc = gfst_fail(err, GFST_EARG, "y", "the record is too short: fewer than %d samples "
-                       "remain after the release transient", MIN_SAMPLES);
-        goto done;
-    }
-    if ((rc = linear_amplitudes(n0, n, t, ys, p, err)))
-        goto done;
-    levenberg_marquardt(n0, n, t, ys, p, &iters);
-    total_iters += iters;
+    return GFST_OK;
+}
 
+/* The fitted decay p on samples n0..n-1 as a gfst_ident_decay_fit, after the checks that it
+ * is one: an oscillation above the noise, 3 periods or more, sampled finely enough, decaying
+ * below half its amplitude.  resid (may be NULL): ys - fit at every sample. */
+static gfst_status decay_result(int n, const double *t, const double *ys, int n0, double dt, const double p[NPAR],
+                                int iterations, gfst_ident_decay_fit *fit, double *resid, gfst_err *err)
+{
     double ss_fit = 0.0, ss_res = 0.0;
     for (int i = 0; i < n; i++) {
         double mdl = decay_model(p, t[i] - t[0], NULL);
@@ -320,34 +312,26 @@ static gfst_status fit_scaled(int n, const double *t, const double *ys, int skip
             ss_fit += (mdl - p[4]) * (mdl - p[4]);
         }
     }
-    if (!(ss_fit > 4.0 * ss_res)) {
-        rc = gfst_fail(err, GFST_EARG, "y",
-                       "y holds no damped oscillation above the noise (the fit explains %.2g of "
-                       "the power left in the residual; at least 4 is needed)",
-                       ss_res > 0.0 ? ss_fit / ss_res : 0.0);
-        goto done;
-    }
+    if (!(ss_fit > 4.0 * ss_res))
+        return gfst_fail(err, GFST_EARG, "y",
+                         "y holds no damped oscillation above the noise (the fit explains %.2g of "
+                         "the power left in the residual; at least 4 is needed)",
+                         ss_res > 0.0 ? ss_fit / ss_res : 0.0);
     const double T = t[n - 1] - t[n0], sigma = p[2], wd = fabs(p[3]);
     const double wn = hypot(sigma, wd);
-    if (wd * T / (2.0 * M_PI) < 3.0) {
-        rc = gfst_fail(err, GFST_EARG, "y",
-                       "the record is too short: it spans %.2g periods of the %.4g Hz oscillation; "
-                       "a free-decay fit needs at least 3", wd * T / (2.0 * M_PI), wd / (2.0 * M_PI));
-        goto done;
-    }
-    if (2.0 * wd * dt > M_PI / 2.0) {
-        rc = gfst_fail(err, GFST_EARG, "t",
-                       "the record is sampled too coarsely: the %.4g Hz oscillation needs a "
-                       "sample rate above %.4g Hz", wd / (2.0 * M_PI), 4.0 * wd / (2.0 * M_PI));
-        goto done;
-    }
-    if (!(sigma > 0.0) || exp(-sigma * T) > 0.5) {
-        rc = gfst_fail(err, GFST_EARG, "y",
-                       "the record does not decay: its amplitude falls only to %.0f %% over %.3g s; "
-                       "a free-decay record must fall below half its initial amplitude",
-                       100.0 * exp(-sigma * T), T);
-        goto done;
-    }
+    if (wd * T / (2.0 * M_PI) < 3.0)
+        return gfst_fail(err, GFST_EARG, "y",
+                         "the record is too short: it spans %.2g periods of the %.4g Hz oscillation; "
+                         "a free-decay fit needs at least 3", wd * T / (2.0 * M_PI), wd / (2.0 * M_PI));
+    if (2.0 * wd * dt > M_PI / 2.0)
+        return gfst_fail(err, GFST_EARG, "t",
+                         "the record is sampled too coarsely: the %.4g Hz oscillation needs a "
+                         "sample rate above %.4g Hz", wd / (2.0 * M_PI), 4.0 * wd / (2.0 * M_PI));
+    if (!(sigma > 0.0) || exp(-sigma * T) > 0.5)
+        return gfst_fail(err, GFST_EARG, "y",
+                         "the record does not decay: its amplitude falls only to %.0f %% over %.3g s; "
+                         "a free-decay record must fall below half its initial amplitude",
+                         100.0 * exp(-sigma * T), T);
     fit->sigma = sigma;
     fit->f_hz = wn / (2.0 * M_PI);
     fit->fd_hz = wd / (2.0 * M_PI);
@@ -358,7 +342,34 @@ static gfst_status fit_scaled(int n, const double *t, const double *ys, int skip
     fit->rms_resid = sqrt(ss_res / (n - n0));
     fit->snr_db = ss_res > 0.0 ? 10.0 * log10(ss_fit / ss_res) : INFINITY;
     fit->skip = n0;
-    fit->iterations = total_iters;
+    fit->iterations = iterations;
+    return GFST_OK;
+}
+
+/* The fit of a centred record scaled to unit peak (see gfst_ident_free_decay). */
+static gfst_status fit_scaled(int n, const double *t, const double *ys, int skip, double dt,
+                              gfst_ident_decay_fit *fit, double *resid, gfst_err *err)
+{
+    int n0 = skip > 0 ? skip : 0, iters = 0, total_iters = 0;
+    double p[NPAR] = {0};
+    int rc = pencil_start(n, ys, skip, dt, p, err);
+    if (rc)
+        return rc;
+    double *r = malloc((size_t)n * sizeof *r);
+    if (!r)
+        return gfst_fail(err, GFST_ENOMEM, "", "out of memory");
+    if (skip < 0 && (rc = drop_transient(n, t, ys, p, r, &n0, &total_iters, err)))
+        goto done;
+    if (n - n0 < MIN_SAMPLES) {
+        rc = gfst_fail(err, GFST_EARG, "y", "the record is too short: fewer than %d samples "
+                       "remain after the release transient", MIN_SAMPLES);
+        goto done;
+    }
+    if ((rc = linear_amplitudes(n0, n, t, ys, p, err)))
+        goto done;
+    levenberg_marquardt(n0, n, t, ys, p, &iters);
+    total_iters += iters;
+    rc = decay_result(n, t, ys, n0, dt, p, total_iters, fit, resid, err);
 done:
     free(r);
     return rc;
