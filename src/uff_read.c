@@ -516,6 +516,147 @@ static int dvec_push(dvec *d, double x)
     return 1;
 }
 
+/* Record 7, Format(3I10,3E13.5): ordinate data type, number of points, abscissa spacing,
+ * minimum, increment, z axis value. */
+static int record7(reader *r, gfst_uff_fn *f)
+{
+    span l;
+    int st;
+    if ((st = need_line(r, &l, "record 7")))
+        return st;
+    size_t p = 0;
+    span t;
+    long long iv[3];
+    double rv[3] = {0, 0, 0};
+    int k = 0;
+    for (; k < 3; k++)
+        if (!next_token(l, &p, &t) || !parse_int(t, LLONG_MIN, LLONG_MAX, &iv[k]))
+            return fail(r, "record 7: expected data type, number of points and spacing");
+    for (k = 0; k < 3 && next_token(l, &p, &t); k++)
+        if (!parse_real(t, &rv[k]))
+            return fail(r, "record 7: '%.*s' is not a number", show_len(t), t.s);
+    if (k < 2)
+        return fail(r, "record 7: abscissa minimum and increment missing");
+    if (next_token(l, &p, &t))
+        return fail(r, "record 7: more than 6 values");
+    if (gfst_uff_values_per_point((int)iv[0] == iv[0] ? (int)iv[0] : 0) == 0)
+        return fail(r, "record 7: ordinate data type %lld is not 2, 4, 5 or 6", iv[0]);
+    if (iv[1] < 0)
+        return fail(r, "record 7: number of points %lld is negative", iv[1]);
+    if (iv[2] != 0 && iv[2] != 1)
+        return fail(r, "record 7: abscissa spacing %lld is not 0 or 1", iv[2]);
+    f->ord_data_type = (int)iv[0];
+    f->abscissa_spacing = (int)iv[2];
+    f->abscissa_min = rv[0];
+    f->abscissa_inc = rv[1];
+    f->z_axis_value = rv[2];
+    /* I10 allows 10 digits; nothing is allocated from this count (binary data is
+     * checked against its byte count, ASCII data grows with the values read) */
+    if (iv[1] > 9999999999LL || (unsigned long long)iv[1] > SIZE_MAX / 32)
+        return fail(r, "record 7: number of points %lld is too large", iv[1]);
+    f->num_pts = (size_t)iv[1];
+    return GFST_OK;
+}
+
+/* The values of a 58b: n_bytes of IEEE numbers of size bytes each, vpp per point, into
+ * *vals (*nval of them). */
+static int values58_binary(reader *r, gfst_uff_fn *f, const bin_hdr *bh, size_t size, size_t vpp, double **vals,
+                           size_t *nval)
+{
+    f->binary = 1;
+    f->byte_order = bh->byte_order;
+    if (bh->byte_order != 1 && bh->byte_order != 2)
+        return fail(r, "binary header: byte order %d is not 1 or 2", bh->byte_order);
+    if (bh->fp_format != 2)
+        return gfst_fail(r->err, GFST_EUNSUP, "file",
+                         "%s:%ld: dataset 58b: floating-point format %d (only 2, IEEE 754, is supported)",
+                         r->name, r->line, bh->fp_format);
+    size_t left = r->len - r->pos;
+    if ((unsigned long long)bh->n_bytes > left)
+        return fail(r, "binary data: header gives %lld bytes, only %zu are left", bh->n_bytes, left);
+    if (f->num_pts > (size_t)bh->n_bytes / (vpp * size))
+        return fail(r, "binary data: %zu points of %zu bytes need more than the %lld bytes given",
+                    f->num_pts, vpp * size, bh->n_bytes);
+    *nval = f->num_pts * vpp;
+    *vals = malloc((*nval ? *nval : 1) * sizeof **vals);
+    if (!*vals)
+        return fail_nomem(r);
+    const unsigned char *src = (const unsigned char *)r->buf + r->pos;
+    int swap = bh->byte_order != host_order();
+    for (size_t i = 0; i < *nval; i++)
+        decode(src + i * size, (int)size, swap, &(*vals)[i]);
+    /* keep line numbers those of a text editor */
+    for (size_t i = 0; i < (size_t)bh->n_bytes; i++)
+        if (src[i] == '\n')
+            r->line++;
+    r->pos += (size_t)bh->n_bytes;
+    int st = expect_end(r);
+    if (st) {
+        free(*vals);
+        *vals = NULL;
+    }
+    return st;
+}
+
+/* The values of an ASCII 58: they stream across lines until num_pts points are read or the
+ * -1 comes (a short record: an error when strict, else a warning in d and fewer points). */
+static int values58_ascii(reader *r, gfst_uff_dataset *d, size_t vpp, double **vals, size_t *nval)
+{
+    gfst_uff_fn *f = d->fn;
+    span l;
+    int st;
+    dvec dv = {NULL, 0, 0};
+    size_t want = f->num_pts * vpp;
+    int closed = 0;
+    while (dv.n < want) {
+        if (!next_line(r, &l)) {
+            free(dv.v);
+            return fail(r, "file ends after %zu of %zu data values", dv.n, want);
+        }
+        if (is_delim(l)) {
+            closed = 1;
+            break;
+        }
+        size_t p = 0;
+        span t;
+        while (next_token(l, &p, &t)) {
+            double x;
+            if (!parse_real(t, &x)) {
+                free(dv.v);
+                return fail(r, "data: '%.*s' is not a number", show_len(t), t.s);
+            }
+            if (dv.n >= want) {
+                free(dv.v);
+                return fail(r, "data: more values than the %zu points announced", f->num_pts);
+            }
+            if (!dvec_push(&dv, x)) {
+                free(dv.v);
+                return fail_nomem(r);
+            }
+        }
+    }
+    if (closed) {
+        if ((r->flags & GFST_UFF_STRICT) || dv.n % vpp != 0) {
+            free(dv.v);
+            return fail(r, "data: -1 after %zu of %zu data values", dv.n, want);
+        }
+        snprintf(d->warning, sizeof d->warning,
+                 "%s:%ld: dataset 58 (line %ld) has %zu points, not the %zu its header announces; kept %zu",
+                 r->name, r->line, r->start, dv.n / vpp, f->num_pts, dv.n / vpp);
+        f->num_pts = dv.n / vpp;
+    }
+    *nval = dv.n;
+    *vals = dv.v ? dv.v : malloc(sizeof **vals);
+    if (!*vals)
+        return fail_nomem(r);
+    if (!closed && (st = expect_end(r))) {
+        free(*vals);
+        *vals = NULL;
+        return st;
+    }
+    return GFST_OK;
+}
+
 static int read58(reader *r, gfst_uff_dataset *d, int binary, const bin_hdr *bh)
 {
     gfst_uff_fn *f = d->fn;
@@ -525,45 +666,8 @@ static int read58(reader *r, gfst_uff_dataset *d, int binary, const bin_hdr *bh)
         return fail(r, "binary header: %lld ASCII lines, 11 expected", bh->n_ascii);
     if ((st = read_ids(r, f->id)))
         return st;
-    if ((st = need_line(r, &l, "record 6")) || (st = record6(r, l, f)))
+    if ((st = need_line(r, &l, "record 6")) || (st = record6(r, l, f)) || (st = record7(r, f)))
         return st;
-
-    /* record 7: Format(3I10,3E13.5) */
-    if ((st = need_line(r, &l, "record 7")))
-        return st;
-    {
-        size_t p = 0;
-        span t;
-        long long iv[3];
-        double rv[3] = {0, 0, 0};
-        int k = 0;
-        for (; k < 3; k++)
-            if (!next_token(l, &p, &t) || !parse_int(t, LLONG_MIN, LLONG_MAX, &iv[k]))
-                return fail(r, "record 7: expected data type, number of points and spacing");
-        for (k = 0; k < 3 && next_token(l, &p, &t); k++)
-            if (!parse_real(t, &rv[k]))
-                return fail(r, "record 7: '%.*s' is not a number", show_len(t), t.s);
-        if (k < 2)
-            return fail(r, "record 7: abscissa minimum and increment missing");
-        if (next_token(l, &p, &t))
-            return fail(r, "record 7: more than 6 values");
-        if (gfst_uff_values_per_point((int)iv[0] == iv[0] ? (int)iv[0] : 0) == 0)
-            return fail(r, "record 7: ordinate data type %lld is not 2, 4, 5 or 6", iv[0]);
-        if (iv[1] < 0)
-            return fail(r, "record 7: number of points %lld is negative", iv[1]);
-        if (iv[2] != 0 && iv[2] != 1)
-            return fail(r, "record 7: abscissa spacing %lld is not 0 or 1", iv[2]);
-        f->ord_data_type = (int)iv[0];
-        f->abscissa_spacing = (int)iv[2];
-        f->abscissa_min = rv[0];
-        f->abscissa_inc = rv[1];
-        f->z_axis_value = rv[2];
-        /* I10 allows 10 digits; nothing is allocated from this count (binary data is
-         * checked against its byte count, ASCII data grows with the values read) */
-        if (iv[1] > 9999999999LL || (unsigned long long)iv[1] > SIZE_MAX / 32)
-            return fail(r, "record 7: number of points %lld is too large", iv[1]);
-        f->num_pts = (size_t)iv[1];
-    }
     for (int a = 0; a < 4; a++) {
         if ((st = need_line(r, &l, "records 8-11")) || (st = axis_record(r, l, &f->axis[a], 8 + a)))
             return st;
@@ -574,91 +678,10 @@ static int read58(reader *r, gfst_uff_dataset *d, int binary, const bin_hdr *bh)
     size_t vpp = (size_t)(cplx ? 2 : 1) + (f->abscissa_spacing ? 0 : 1);   /* values per point */
     size_t nval = 0;
     double *vals = NULL;
-
-    if (binary) {
-        f->binary = 1;
-        f->byte_order = bh->byte_order;
-        if (bh->byte_order != 1 && bh->byte_order != 2)
-            return fail(r, "binary header: byte order %d is not 1 or 2", bh->byte_order);
-        if (bh->fp_format != 2)
-            return gfst_fail(r->err, GFST_EUNSUP, "file",
-                             "%s:%ld: dataset 58b: floating-point format %d (only 2, IEEE 754, is supported)",
-                             r->name, r->line, bh->fp_format);
-        size_t size = single ? 4 : 8;
-        size_t left = r->len - r->pos;
-        if ((unsigned long long)bh->n_bytes > left)
-            return fail(r, "binary data: header gives %lld bytes, only %zu are left", bh->n_bytes, left);
-        if (f->num_pts > (size_t)bh->n_bytes / (vpp * size))
-            return fail(r, "binary data: %zu points of %zu bytes need more than the %lld bytes given",
-                        f->num_pts, vpp * size, bh->n_bytes);
-        nval = f->num_pts * vpp;
-        vals = malloc((nval ? nval : 1) * sizeof *vals);
-        if (!vals)
-            return fail_nomem(r);
-        const unsigned char *src = (const unsigned char *)r->buf + r->pos;
-        int swap = bh->byte_order != host_order();
-        for (size_t i = 0; i < nval; i++)
-            decode(src + i * size, (int)size, swap, &vals[i]);
-        /* keep line numbers those of a text editor */
-        for (size_t i = 0; i < (size_t)bh->n_bytes; i++)
-            if (src[i] == '\n')
-                r->line++;
-        r->pos += (size_t)bh->n_bytes;
-    } else {
-        /* values stream across lines until num_pts points are read or the -1 comes */
-        dvec dv = {NULL, 0, 0};
-        size_t want = f->num_pts * vpp;
-        int closed = 0;
-        while (dv.n < want) {
-            if (!next_line(r, &l)) {
-                free(dv.v);
-                return fail(r, "file ends after %zu of %zu data values", dv.n, want);
-            }
-            if (is_delim(l)) {
-                closed = 1;
-                break;
-            }
-            size_t p = 0;
-            span t;
-            while (next_token(l, &p, &t)) {
-                double x;
-                if (!parse_real(t, &x)) {
-                    free(dv.v);
-                    return fail(r, "data: '%.*s' is not a number", show_len(t), t.s);
-                }
-                if (dv.n >= want) {
-                    free(dv.v);
-                    return fail(r, "data: more values than the %zu points announced", f->num_pts);
-                }
-                if (!dvec_push(&dv, x)) {
-                    free(dv.v);
-                    return fail_nomem(r);
-                }
-            }
-        }
-        if (closed) {
-            if ((r->flags & GFST_UFF_STRICT) || dv.n % vpp != 0) {
-                free(dv.v);
-                return fail(r, "data: -1 after %zu of %zu data values", dv.n, want);
-            }
-            snprintf(d->warning, sizeof d->warning,
-                     "%s:%ld: dataset 58 (line %ld) has %zu points, not the %zu its header announces; kept %zu",
-                     r->name, r->line, r->start, dv.n / vpp, f->num_pts, dv.n / vpp);
-            f->num_pts = dv.n / vpp;
-        }
-        nval = dv.n;
-        vals = dv.v ? dv.v : malloc(sizeof *vals);
-        if (!vals)
-            return fail_nomem(r);
-        if (!closed && (st = expect_end(r))) {
-            free(vals);
-            return st;
-        }
-    }
-    if (binary && (st = expect_end(r))) {
-        free(vals);
+    st = binary ? values58_binary(r, f, bh, single ? 4 : 8, vpp, &vals, &nval)
+                : values58_ascii(r, d, vpp, &vals, &nval);
+    if (st)
         return st;
-    }
 
     /* split abscissa and ordinates */
     size_t n = f->num_pts, nd = cplx ? 2 * n : n;
