@@ -189,7 +189,7 @@ static int write_ids(wctx *w, const char id[5][GFST_UFF_TEXT])
 {
     int st;
     for (int k = 0; k < 5; k++) {
-        char what[8];
+        char what[16];   /* room for any int: -Wformat-truncation at -O1 */
         snprintf(what, sizeof what, "id%d", k + 1);
         if ((st = check_text(w, id[k], 80, valid_utf8(id[k]), what)))
             return st;
