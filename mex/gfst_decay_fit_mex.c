@@ -20,17 +20,10 @@ static void shaker(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[i] = mxCreateDoubleScalar(v[i]);
 }
 
-void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+/* The free-decay fit of one record. */
+static void free_decay(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_shaker_identify";
-    if (nrhs > 0 && mxIsChar(prhs[0])) {
-        char mode[8];
-        gfst_mex_string(fn, prhs[0], "mode", mode, sizeof mode);
-        if (strcmp(mode, "shaker") != 0)
-            gfst_mex_error(fn, "gfst:badValue", "unknown mode '%s'", mode);
-        shaker(nlhs, plhs, nrhs, prhs);
-        return;
-    }
     gfst_mex_nargs(fn, nrhs, 3, 3, nlhs, 2);
     size_t n = mxGetNumberOfElements(prhs[1]);
     const double *t = gfst_mex_real(fn, prhs[0], "t", GFST_ANY, GFST_ANY);
@@ -58,4 +51,17 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[1] = r;
     else
         mxDestroyArray(r);
+}
+
+void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    if (nrhs > 0 && mxIsChar(prhs[0])) {
+        char mode[8];
+        gfst_mex_string("gfst_shaker_identify", prhs[0], "mode", mode, sizeof mode);
+        if (strcmp(mode, "shaker") != 0)
+            gfst_mex_error("gfst_shaker_identify", "gfst:badValue", "unknown mode '%s'", mode);
+        shaker(nlhs, plhs, nrhs, prhs);
+    } else {
+        free_decay(nlhs, plhs, nrhs, prhs);
+    }
 }
