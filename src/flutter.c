@@ -787,6 +787,7 @@ gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const doubl
     if (rc == GFST_OK) {
         find_flutter(&c, pk_solve, n, nv, V, s, res);
         res->nfail = c.nfail;
+        res->nsteps = nv;
     }
     free(s0);
     free(pred);

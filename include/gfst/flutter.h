@@ -77,7 +77,8 @@ gfst_status gfst_flutter_pk(int n, const double *M, const double *C, const doubl
  * Re s), so past a pair meeting on the real axis the mode follows the real root that
  * shows divergence.  followed[] (n values): 1 = the mode never crossed a branch point.
  * A root with |Im s| <= 1e-9 |s| is taken as real (put on the axis).
- * o may be NULL (the defaults).  res->nsteps: the number of speeds taken. */
+ * o may be NULL (the defaults).  res->nsteps: the number of speeds taken (it may exceed
+ * o->maxsteps; the record holds the first ones). */
 typedef struct gfst_flutter_pk_track_opts {
     int maxsteps;               /* speeds to record in steps (0: none) */
     double *steps;              /* maxsteps values (caller-allocated): the first speeds taken */

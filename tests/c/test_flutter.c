@@ -37,6 +37,7 @@ static void test_coalescence_pk_ss(void **state)
     assert_close(r.Vf, Vexact, 1e-9);
     assert_close(r.ff, fexact, 1e-5);
     assert_int_equal(r.nfail, 0);
+    assert_int_equal(r.nsteps, NV);
     /* below the flutter speed the frequencies are sqrt of eig(K - qinf Q) */
     double q = 0.5 * rho * V[3] * V[3], d = sqrt(2.25 - q * q);
     assert_close(cimag(s[0 + 2 * 3]), sqrt(2.5 - d), 1e-10);
