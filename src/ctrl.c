@@ -852,7 +852,7 @@ gfst_status gfst_ctrl_tf_eval(int nu, int ny, int order, const double complex *p
     for (int k = 0; k < nf; k++)
         s[k] = I * 2.0 * M_PI * f_hz[k];
     /* A borrowed pole-residue view (la.h): same layout, (ny*nu) x order residues. */
-    gfst_pr pr = {.nx = order, .ny = ny, .nu = nu, .lambda = (double complex *)poles,
+    gfst_la_pr pr = {.nx = order, .ny = ny, .nu = nu, .lambda = (double complex *)poles,
                   .res = (double complex *)res, .D = (double *)D, .rcond = 1.0};
     int rc = gfst_la_pr_eval(&pr, nf, s, H, err);
     free(s);

@@ -29,8 +29,7 @@ typedef struct gfst_rfa_opts {
  * tol 1e-10 (then set fields). */
 void gfst_rfa_opts_default(gfst_rfa_opts *o);
 
-/* GFST_OK if the nk reduced frequencies are finite, >= 0 and strictly increasing. */
-gfst_status gfst_check_kgrid(int nk, const double *k, gfst_err *err);
+/* The k grid is checked by gfst_flutter_check_kgrid (gfst/flutter.h). */
 
 /* Number of lag states of the fitted form: nlag (MS) or nr*nlag (Roger). */
 int gfst_rfa_nstates(int method, int nr, int nlag);
