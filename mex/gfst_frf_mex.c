@@ -1,6 +1,6 @@
-/* [H1, coh_mult, coh_ord, H2, Guu, Gyu, Gyy, nseg] =
- *   gfst_frf_mex(u, y, fs, nfft, noverlap, window, want_h2): Welch spectra and FRF estimators.
- * window: 0 Hann, 1 rectangular.  Only the outputs asked for are computed. */
+/* [H1, coh_mult, coh_ord, H2, Guu, Gyu, Gyy, nseg] = gfst_frf_mex(u, y, fs, opts):
+ * Welch spectra and FRF estimators.  opts (read by field name): nfft, noverlap, window
+ * (0 Hann, 1 rectangular), h2 (true: compute H2).  Only the outputs asked for are computed. */
 #include "gfst_mex.h"
 #include "gfst/frf.h"
 
@@ -41,7 +41,7 @@ static mxArray *new_complex3_uninit(const char *fn, size_t d1, size_t d2, size_t
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_frf_estimate";
-    gfst_mex_nargs(fn, nrhs, 7, 7, nlhs, 8);
+    gfst_mex_nargs(fn, nrhs, 4, 4, nlhs, 8);
     size_t n = mxGetM(prhs[0]);
     /* NaN and Inf are rejected by gfst_frf_welch; the records are read in place */
     const double *u = gfst_mex_real_any(fn, prhs[0], "u", GFST_ANY, GFST_ANY);
@@ -51,12 +51,15 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         gfst_mex_error(fn, "gfst:badSize", "u and y must be non-empty records of fewer than 2^31 samples");
     gfst_frf_welch_opts o;
     double fs = gfst_mex_scalar(fn, prhs[2], "fs");
-    double nfft = gfst_mex_scalar(fn, prhs[3], "nfft"), nov = gfst_mex_scalar(fn, prhs[4], "overlap");
-    double win = gfst_mex_scalar(fn, prhs[5], "window");
-    int want_h2 = gfst_mex_scalar(fn, prhs[6], "estimator") != 0.0;
-    if (!(nfft >= 2 && nfft <= (double)n) || !(nov >= 0 && nov < nfft))
+    static const char *const names[] = {"nfft", "noverlap", "window", "h2", NULL};
+    gfst_mex_opts_known(fn, prhs[3], names);
+    long nfft = gfst_mex_opt_int(fn, prhs[3], "nfft", 0, 0, 2147483647L);
+    long nov = gfst_mex_opt_int(fn, prhs[3], "noverlap", 0, 0, 2147483647L);
+    int want_h2 = gfst_mex_opt_bool(fn, prhs[3], "h2", 0);
+    if (!(nfft >= 2 && (size_t)nfft <= n) || !(nov < nfft))
         gfst_mex_error(fn, "gfst:badValue", "nfft must lie in [2, %zu] and the overlap in [0, nfft)", n);
-    o.nfft = (int)nfft, o.noverlap = (int)nov, o.window = (int)win;
+    o.nfft = (int)nfft, o.noverlap = (int)nov;
+    o.window = (int)gfst_mex_opt_int(fn, prhs[3], "window", 0, 0, 1);
     size_t nf = (size_t)o.nfft / 2 + 1;
     /* Outputs not asked for are not computed (H2 only as the 4th output when wanted). */
     gfst_frf_out r = {0};

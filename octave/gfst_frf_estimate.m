@@ -95,7 +95,8 @@ function [H, coh, f, info] = gfst_frf_estimate (u, y, fs, varargin)
   if ~isa (y, 'double')
     y = double (y);
   end
-  args = {u, y, double(fs), o.nfft, noverlap, win, double(want_h2)};
+  args = {u, y, double(fs), struct('nfft', o.nfft, 'noverlap', noverlap, 'window', win, ...
+                                  'h2', logical(want_h2))};
   try
     if nargout > 3
       [H1, coh, cord, H2, Guu, Gyu, Gyy, nseg] = gfst_frf_mex (args{:});
