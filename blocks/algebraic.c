@@ -247,13 +247,17 @@ static gfst_status setup_group(gfst_diagram *d, gfst_alg_group *g, gfst_err *err
     int nb = g->nblk, *blk = d->order + g->first, rc = GFST_OK;
     for (int i = 0; i < nb; i++) {
         gfst_block *b = d->blk[blk[i]];
-        if (!b->type->jacobian || b->period > 0 || b->nd > 0) {
+        /* only a type declared linear (.lti) has a constant feedthrough Jacobian: a
+         * product's Jacobian is exact at one point only, and solving with it would
+         * answer y = 1 - y y wrong.  A nonlinear loop is refused, never answered. */
+        int discrete = b->period > 0 || b->nd > 0;
+        if (!b->type->lti || !b->type->jacobian || discrete) {
             group_names(d, g, names, sizeof names);
             return gfst_block_fail(b, err, GFST_ELOOP, "",
-                                   "algebraic loop through blocks %s: '%s' has %s feedthrough, so "
-                                   "the loop cannot be solved as a linear system (break it with a "
-                                   "delay or a state)", names, b->name,
-                                   b->type->jacobian ? "discrete" : "nonlinear");
+                                   "algebraic loop through blocks %s: '%s' (%s) has %s feedthrough, "
+                                   "so the loop cannot be solved as a linear system (break it with "
+                                   "a delay or a state)", names, b->name, b->type->name,
+                                   discrete ? "discrete" : "nonlinear");
         }
     }
     unsigned char **torn = calloc((size_t)nb + 1, sizeof *torn);

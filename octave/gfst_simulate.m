@@ -42,8 +42,12 @@
 % every evaluation: when every block in the loop has linear feedthrough
 % (gains, sums, state spaces and transfer functions, the SSCS and aerodynamic
 % blocks), the loop is one linear system @code{(I - D) S = F0}, factorised
-% once before the run.  A loop through a nonlinear block (saturation,
-% product) stays an error that names the block.
+% once before the run.  Only block types declared linear (@code{.lti} in C:
+% gains, sums, muxes, continuous state spaces and transfer functions, the SSCS
+% and aerodynamic blocks) may be in a solved loop: a loop through a nonlinear
+% block (saturation, product, a user type not declared linear) or a discrete
+% one stays a @code{gfst:algebraicLoop} error that names the loop's blocks; it
+% is never answered by a linearisation.
 %
 % @var{r}.t is the time grid (column); @var{r}.@var{name} holds the samples
 % of logger @var{name}, one row per sample, taken at
@@ -233,7 +237,14 @@ end
 %! assert (~s.fused);
 
 %!error <fuse must be true, false or 'auto'> gfst_simulate (d, 1, 0.1, 'fuse', 2)
-%!error <'lim' has nonlinear feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', [0.5 0; 0 1]), 'lim', 'saturation'), 'g', 'lim'), 'lim', 'g'), 1, 0.1, 'algebraic', 'solve')
+%!error <'lim' \(saturation\) has nonlinear feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', [0.5 0; 0 1]), 'lim', 'saturation'), 'g', 'lim'), 'lim', 'g'), 1, 0.1, 'algebraic', 'solve')
+%!error <algebraic loop through blocks 'yy', 's': 'yy' \(product\) has nonlinear feedthrough>
+%! % y = 1 - y y (root 0.618): refused, never solved with the product's Jacobian at one point
+%! d = gfst_block (gfst_block (gfst_diagram (), 'one', 'constant'), 's', 'sum', 'signs', '+-');
+%! d = gfst_block (gfst_block (d, 'yy', 'product'), 'y', 'logger');
+%! d = gfst_connect (gfst_connect (gfst_connect (d, 'one', 's.1'), 'yy', 's.2'), 's', 'yy.1');
+%! d = gfst_connect (gfst_connect (d, 's', 'yy.2'), 's', 'y');
+%! gfst_simulate (d, 1, 0.1, 'algebraic', 'solve');
 %!error <gfst_simulate: algebraic must be 'error' or 'solve'> gfst_simulate (d, 1, 0.1, 'algebraic', 'yes')
 %!error <solver must be 'rk4' or 'dp45'> gfst_simulate (d, 1, 0.1, 'solver', 'euler')
 %!error <dt must be positive> gfst_simulate (d, 1, 0)

@@ -530,6 +530,24 @@ static void test_algebraic_loop_solved(void **state)
     OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
     const char *const w[] = {"algebraic loop", "'lim'", "nonlinear", NULL};
     expect_error(d, GFST_ELOOP, w);
+    /* y = 1 - y y (root 0.618...): the product has a Jacobian, but it is not
+     * declared linear, so the loop is refused naming its blocks, never solved
+     * with the Jacobian of one point (which logged 0, 1, 0, 1, ...) */
+    d = gfst_diagram_new();
+    add(d, "one", "constant");
+    add(d, "s", "sum");
+    add(d, "yy", "product");
+    add(d, "y", "logger");
+    OK(gfst_diagram_set_param_str(d, "s", "signs", "+-", NULL));
+    con(d, "one", "s.1");
+    con(d, "yy", "s.2");
+    con(d, "s", "yy.1");
+    con(d, "s", "yy.2");
+    con(d, "s", "y");
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    const char *const wq[] = {"algebraic loop through blocks", "'s'", "'yy'", "'yy' (product) has nonlinear",
+                              NULL};
+    expect_error(d, GFST_ELOOP, wq);
     /* a loop without a unique solution: y = y + r */
     d = gfst_diagram_new();
     add(d, "r", "constant");
