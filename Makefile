@@ -50,7 +50,7 @@ BINDIR     ?= $(PREFIX)/bin
 INCLUDEDIR ?= $(PREFIX)/include
 PCDIR      ?= $(LIBDIR)/pkgconfig
 
-.PHONY: all lib mex tests deps need-deps check check-c check-octave check-asan check-install \
+.PHONY: all lib mex tests deps need-deps check check-c check-octave check-layers check-asan check-install \
         check-pkg check-asan-mex check-badinput demo bench clean dist contents install uninstall examples-c fuzz \
         fuzz-uff fuzz-blocks
 
@@ -67,8 +67,9 @@ $(BUILD)/obj/%.o: %.c $(HDR)
 
 # the DLM's vectorised kernel loops need sqrt without errno (its arguments are >= 0)
 $(BUILD)/obj/src/dlm.o: CFLAGS_GFST += -fno-math-errno
-# the engine's small matrix-vector loops (gfst_matvec) vectorise with the full cost model
-$(BUILD)/obj/blocks/engine.o: CFLAGS_GFST += -ftree-vectorize -fvect-cost-model=dynamic
+# the block kit's small matrix-vector loops (gfst_matvec) and the solver loops vectorise
+# with the full cost model
+$(BUILD)/obj/blocks/block_kit.o $(BUILD)/obj/blocks/engine.o: CFLAGS_GFST += -ftree-vectorize -fvect-cost-model=dynamic
 
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(dir $@)
@@ -130,6 +131,11 @@ check-c: tests
 
 check-octave: lib mex
 	sh scripts/check.sh octave
+
+# blocks/ in three layers (kit, types, engine) with no cycle: scripts/include_graph.sh
+# prints the graph of includes and cross-file references (make check runs it too)
+check-layers: lib
+	sh scripts/check.sh layers
 
 # make install into a temporary prefix, then build and run both examples/c programs
 # through pkg-config: gfst.pc with an rpath (libgfst.so), gfst-static.pc (libgfst.a).

@@ -4,7 +4,6 @@
 
 #include <ctype.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,146 +11,26 @@
 
 /* ---------------------------------------------------------------- helpers */
 
-gfst_status gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const char *param,
-                            const char *fmt, ...)
-{
-    char msg[256];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    char arg[48];
-    if (param && param[0])
-        snprintf(arg, sizeof arg, "%.20s.%.20s", b->name, param);
-    else
-        snprintf(arg, sizeof arg, "%s", b->name);
-    return gfst_fail(err, code, arg, "block '%s' (%s): %s", b->name,
-                     b->type ? b->type->name : "?", msg);
-}
-
-const gfst_param *gfst_block_param(const gfst_block *b, const char *name)
-{
-    for (int i = 0; i < b->nparam; i++)
-        if (strcmp(b->param[i].name, name) == 0)
-            return &b->param[i];
-    return NULL;
-}
-
-gfst_status gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *cols,
-                                 const double **val, gfst_err *err)
-{
-    GFST_NONNULL(err, b, name, rows, cols, val);
-    const gfst_param *p = gfst_block_param(b, name);
-    *rows = 0;
-    *cols = 0;
-    *val = NULL;
-    if (!p)
-        return GFST_OK;
-    if (p->str)
-        return gfst_block_fail(b, err, GFST_EARG, name, "%s must be numeric, not a string", name);
-    *rows = p->rows;
-    *cols = p->cols;
-    *val = p->val;
-    return GFST_OK;
-}
-
-gfst_status gfst_block_param_scalar(const gfst_block *b, const char *name, double def, double *v,
-                                    gfst_err *err)
-{
-    GFST_NONNULL(err, b, name, v);
-    int r, c;
-    const double *x;
-    int rc = gfst_block_param_num(b, name, &r, &c, &x, err);
-    if (rc)
-        return rc;
-    if (!x && r * c == 0 && !gfst_block_param(b, name)) {
-        *v = def;
-        return GFST_OK;
-    }
-    if (r * c != 1)
-        return gfst_block_fail(b, err, GFST_ESIZE, name, "%s must be a scalar (it is %d x %d)",
-                               name, r, c);
-    *v = x[0];
-    return GFST_OK;
-}
-
-#if defined(__GNUC__) && !defined(__clang__)   /* clang 14 emits no clone resolver */
-__attribute__((target_clones("avx2", "default")))
-#endif
-void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
-                 double *restrict y)
-{
-    if (!add)
-        for (int i = 0; i < r; i++)
-            y[i] = 0.0;
-    /* four columns per pass: y is read and written once per four products */
-    int j = 0;
-    for (; j + 4 <= c; j += 4) {
-        const double *a0 = A + (size_t)lda * j, *a1 = a0 + lda, *a2 = a1 + lda, *a3 = a2 + lda;
-        double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
-        for (int i = 0; i < r; i++)
-            y[i] += (a0[i] * x0 + a1[i] * x1) + (a2[i] * x2 + a3[i] * x3);
-    }
-    for (; j < c; j++) {
-        const double *a = A + (size_t)lda * j;
-        double v = x[j];
-        for (int i = 0; i < r; i++)
-            y[i] += a[i] * v;
-    }
-}
-
-void gfst_block_widths(const gfst_block *b, int *nu, int *ny)
-{
-    *nu = REC(b)->nu_tot;
-    *ny = REC(b)->ny_tot;
-}
-
+/* The block's ports (the kit's) and the engine's wiring of its inputs. */
 static void free_ports(gfst_block *b)
 {
-    free(b->in);
-    free(b->out);
-    free(b->feedthrough);
-    free(b->u);
-    free(b->y);
+    gfst_kit_free_ports(b);
     free(REC(b)->src_blk);
     free(REC(b)->src_port);
-    b->in = b->out = NULL;
-    b->feedthrough = NULL;
-    b->u = NULL;
-    b->y = NULL;
     REC(b)->src_blk = REC(b)->src_port = NULL;
-    b->nin = b->nout = 0;
 }
 
-gfst_status gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err)
+/* After configure: one source (block, port) per input, unset (-1). */
+static gfst_status alloc_wiring(gfst_block *b, gfst_err *err)
 {
-    GFST_NONNULL(err, b);
-    free_ports(b);
-    if (nin < 0 || nout < 0)
-        return gfst_block_fail(b, err, GFST_EARG, "", "negative port count");
-    size_t ni = (size_t)nin + 1, no = (size_t)nout + 1;
-    b->in = calloc(ni, sizeof *b->in);
-    b->out = calloc(no, sizeof *b->out);
-    b->feedthrough = calloc(ni, 1);
-    b->u = calloc(ni, sizeof *b->u);
-    b->y = calloc(no, sizeof *b->y);
-    REC(b)->src_blk = calloc(ni, sizeof *REC(b)->src_blk);
-    REC(b)->src_port = calloc(ni, sizeof *REC(b)->src_port);
-    if (!b->in || !b->out || !b->feedthrough || !b->u || !b->y || !REC(b)->src_blk || !REC(b)->src_port) {
-        free_ports(b);
+    free(REC(b)->src_blk);
+    free(REC(b)->src_port);
+    REC(b)->src_blk = malloc(((size_t)b->nin + 1) * sizeof *REC(b)->src_blk);
+    REC(b)->src_port = malloc(((size_t)b->nin + 1) * sizeof *REC(b)->src_port);
+    if (!REC(b)->src_blk || !REC(b)->src_port)
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    }
-    b->nin = nin;
-    b->nout = nout;
-    for (int i = 0; i < nin; i++) {
-        snprintf(b->in[i].name, GFST_NAME_MAX, "in%d", i + 1);
-        b->in[i].width = GFST_INHERIT;
-        REC(b)->src_blk[i] = -1;
-    }
-    for (int j = 0; j < nout; j++) {
-        snprintf(b->out[j].name, GFST_NAME_MAX, "out%d", j + 1);
-        b->out[j].width = GFST_INHERIT;
-    }
+    for (int k = 0; k < b->nin; k++)
+        REC(b)->src_blk[k] = REC(b)->src_port[k] = -1;
     return GFST_OK;
 }
 
@@ -654,6 +533,8 @@ gfst_status gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int li
             return rc;
         if (!b->in && (rc = gfst_block_ports(b, 0, 0, err)))
             return rc;
+        if ((rc = alloc_wiring(b, err)))
+            return rc;
     }
     if ((rc = resolve_links(d, err)) || (rc = resolve_widths(d, err)))
         return rc;
@@ -1071,7 +952,8 @@ gfst_status gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n,
     int i = d ? find_block(d, logger ? logger : "") : -1;
     if (i < 0)
         return gfst_fail(err, GFST_ENOTFOUND, "logger", "no block named '%.40s'", logger ? logger : "");
-    if (!gfst_logger_records(d->blk[i], n, w, decimation, data))
+    const gfst_block *b = d->blk[i];
+    if (!b->type->records || !b->type->records(b, n, w, decimation, data))
         return gfst_fail(err, GFST_EARG, "logger", "block '%s' is not a logger of a run", logger);
     return GFST_OK;
 }

@@ -1,7 +1,10 @@
-/* Engine internals shared by the blocks/ sources (not a public header). */
+/* The engine's internals (layer 3 of blocks/, see block_kit.h), shared by
+ * engine.c, algebraic.c, assemble.c, fuse.c and linearize.c; not a public
+ * header, and never included by a block type.  The engine names no type. */
 #ifndef GFST_BLOCKS_ENGINE_INTERNAL_H
 #define GFST_BLOCKS_ENGINE_INTERNAL_H
 
+#include "block_kit.h"
 #include "gfst/blocks.h"
 
 #define GFST_PORTSPEC_MAX (2 * GFST_NAME_MAX + 8)
@@ -71,26 +74,11 @@ struct gfst_diagram {
     long fuse_cost[2];        /* the cost model's stage: block by block, fused */
 };
 
-/* The built-in types (blocks/lib_*.c), listed in blocks/registry.c. */
-extern const gfst_block_type gfst_type_constant, gfst_type_step, gfst_type_sine, gfst_type_chirp,
-    gfst_type_white_noise, gfst_type_gain, gfst_type_sum, gfst_type_product, gfst_type_mux,
-    gfst_type_demux, gfst_type_saturation, gfst_type_state_space, gfst_type_transfer_function,
-    gfst_type_discrete_state_space, gfst_type_discrete_transfer_function,
-    gfst_type_zero_order_hold, gfst_type_transport_delay, gfst_type_logger, gfst_type_sscs,
-    gfst_type_rfa_aero;
-
-/* y = A x (+ y when add), A r x c column-major (leading dimension lda): loops
- * over four columns at a time (AVX2 clone where the CPU has it), at every size:
- * it runs inside simulation steps, where a (threaded) BLAS call must not. */
-void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
-                 double *restrict y);
-
-int gfst_block_is_logger(const gfst_block *b);
-/* A logger's records (1), or 0 if b is not a logger of a run. */
-int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
-                        const double **data);
-gfst_status gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                                   gfst_err *err);
+/* A logger is any type that keeps records (gfst_block_type.records). */
+static inline int gfst_is_logger(const gfst_block *b)
+{
+    return b->type->records != NULL;
+}
 
 /* Order blocks with algebraic loops as groups (Tarjan's strongly connected
  * components over feedthrough inputs); d->order, d->grp, d->grp_of. */
@@ -101,7 +89,21 @@ gfst_status gfst_alg_setup(gfst_diagram *d, gfst_err *err);
 void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t);
 void gfst_alg_free(gfst_diagram *d);
 
-/* Fused stages (blocks/linearize.c): set up at start when the diagram allows it. */
+/* A signal of d->sig: offset and width. */
+typedef struct gfst_point {
+    int off, w;
+} gfst_point;
+
+/* The block's Jacobian by central differences of outputs and derivatives at
+ * its current x and u (blocks/assemble.c); A, B, C, D as gfst_block_type.jacobian. */
+gfst_status gfst_numeric_jacobian(gfst_block *b, double t, double *A, double *B, double *C,
+                                  double *D, gfst_err *err);
+/* The blocks' Jacobians stacked and closed over the wiring (blocks/assemble.c). */
+gfst_status gfst_lin_assemble(gfst_diagram *d, double t, const unsigned char *use, int np_in,
+                              const gfst_point *pin, double **A, double **B, double **Z,
+                              gfst_err *err);
+
+/* Fused stages (blocks/fuse.c): set up at start when the diagram allows it. */
 gfst_status gfst_fuse_setup(gfst_diagram *d, gfst_err *err);
 void gfst_fuse_stage(gfst_diagram *d, double t, int eval_src, double *dx);
 void gfst_fuse_free(gfst_diagram *d);

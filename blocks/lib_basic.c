@@ -1,8 +1,8 @@
 /* Sources, static maps, memory blocks and the logger (registered in registry.c). */
-#include "engine_internal.h"
+#include "block_kit.h"
+#include "block_types.h"
 #include "rng_internal.h"   /* src/ (lib/ in the Octave package) */
 
-#include <cblas.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -58,18 +58,16 @@ typedef struct source_data {
 static gfst_status source_configure(gfst_block *b, const char *const *names, const double *defs, int np,
                                     gfst_err *err)
 {
-    source_data *s = calloc(1, sizeof *s);
+    source_data *s = gfst_kit_data(b, sizeof *s, err);
     if (!s)
-        return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    b->data = s;
+        return GFST_ENOMEM;
     int rc, w;
     for (int i = 0; i < np; i++)
         if ((rc = get_vparam(b, names[i], defs[i], &s->p[i], err)))
             return rc;
     if ((rc = common_width(b, np, s->p, names, &w, err)) || (rc = gfst_block_ports(b, 0, 1, err)))
         return rc;
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
-    b->out[0].width = w;
+    gfst_kit_port(&b->out[0], "y", w);
     return GFST_OK;
 }
 
@@ -195,10 +193,9 @@ static double gauss(noise_data *n)
 static const char *const noise_params[] = {"variance", "seed", "sample_time", NULL};
 static gfst_status noise_configure(gfst_block *b, gfst_err *err)
 {
-    noise_data *n = calloc(1, sizeof *n);
+    noise_data *n = gfst_kit_data(b, sizeof *n, err);
     if (!n)
-        return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    b->data = n;
+        return GFST_ENOMEM;
     int rc;
     double seed, st;
     if ((rc = get_vparam(b, "variance", 1.0, &n->var, err)) ||
@@ -214,8 +211,7 @@ static gfst_status noise_configure(gfst_block *b, gfst_err *err)
     if (st < 0.0)
         return gfst_block_fail(b, err, GFST_EARG, "sample_time", "sample_time must not be negative");
     n->seed = (uint64_t)seed;
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
-    b->out[0].width = n->var.n > 1 ? n->var.n : 1;
+    gfst_kit_port(&b->out[0], "y", n->var.n > 1 ? n->var.n : 1);
     b->nd = b->out[0].width;
     b->sample_time = st;
     if (st == 0.0)
@@ -260,21 +256,17 @@ typedef struct gain_data {
 static const char *const gain_params[] = {"K", NULL};
 static gfst_status gain_configure(gfst_block *b, gfst_err *err)
 {
-    gain_data *g = calloc(1, sizeof *g);
+    gain_data *g = gfst_kit_data(b, sizeof *g, err);
     if (!g)
-        return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    b->data = g;
+        return GFST_ENOMEM;
     int rc;
     if ((rc = gfst_block_param_num(b, "K", &g->r, &g->c, &g->K, err)) ||
-        (rc = gfst_block_ports(b, 1, 1, err)))
+        (rc = gfst_kit_siso(b, 1, err)))
         return rc;
     if (!gfst_block_param(b, "K"))
         return gfst_block_fail(b, err, GFST_EARG, "K", "the gain K must be given");
     if (g->r * g->c == 0)
         return gfst_block_fail(b, err, GFST_ESIZE, "K", "K must not be empty");
-    b->feedthrough[0] = 1;
-    snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
     if (g->r * g->c > 1) {
         b->in[0].width = g->c;
         b->out[0].width = g->r;
@@ -299,7 +291,8 @@ static gfst_status gain_jacobian(gfst_block *b, double *A, double *B, double *C,
     (void)C;
     (void)err;
     gain_data *g = b->data;
-    int ny = REC(b)->ny_tot, nu = REC(b)->nu_tot;
+    int nu, ny;
+    gfst_block_widths(b, &nu, &ny);
     for (int j = 0; j < nu; j++)
         for (int i = 0; i < ny; i++)
             D[i + (size_t)ny * j] = (g->r * g->c == 1) ? (i == j ? g->K[0] : 0.0) : g->K[i + (size_t)ny * j];
@@ -328,10 +321,9 @@ static gfst_status signed_inputs(gfst_block *b, const char *param, const char *d
     int n = (int)strlen(s);
     if (n < 1 || n > 64)
         return gfst_block_fail(b, err, GFST_EARG, param, "%s must have 1 to 64 characters", param);
-    sum_data *sd = calloc(1, sizeof *sd);
+    sum_data *sd = gfst_kit_data(b, sizeof *sd, err);
     if (!sd)
-        return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    b->data = sd;
+        return GFST_ENOMEM;
     for (int i = 0; i < n; i++) {
         if (s[i] != plus && s[i] != minus)
             return gfst_block_fail(b, err, GFST_EARG, param, "%s may hold only '%c' and '%c' (got '%s')",
@@ -343,7 +335,7 @@ static gfst_status signed_inputs(gfst_block *b, const char *param, const char *d
         return rc;
     for (int i = 0; i < n; i++)
         b->feedthrough[i] = 1;
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
+    gfst_kit_port(&b->out[0], "y", GFST_INHERIT);
     return GFST_OK;
 }
 
@@ -462,7 +454,7 @@ static gfst_status mux_configure(gfst_block *b, gfst_err *err)
         return rc;
     for (int k = 0; k < b->nin; k++)
         b->feedthrough[k] = 1;
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
+    gfst_kit_port(&b->out[0], "y", GFST_INHERIT);
     return GFST_OK;
 }
 static void mux_propagate(gfst_block *b)
@@ -495,7 +487,7 @@ static void concat_outputs(gfst_block *b, double t)
 }
 const gfst_block_type gfst_type_mux = {
     .name = "mux", .params = mux_params, .configure = mux_configure, .propagate = mux_propagate,
-    .outputs = concat_outputs, .jacobian = gfst_identity_jacobian, .lti = 1,
+    .outputs = concat_outputs, .jacobian = gfst_kit_identity_jacobian, .lti = 1,
 };
 
 static const char *const demux_params[] = {"widths", NULL};
@@ -517,14 +509,13 @@ static gfst_status demux_configure(gfst_block *b, gfst_err *err)
         b->out[j].width = (int)w[j];
         tot += (int)w[j];
     }
-    b->in[0].width = tot;
     b->feedthrough[0] = 1;
-    snprintf(b->in[0].name, GFST_NAME_MAX, "u");
+    gfst_kit_port(&b->in[0], "u", tot);
     return GFST_OK;
 }
 const gfst_block_type gfst_type_demux = {
     .name = "demux", .params = demux_params, .configure = demux_configure,
-    .outputs = concat_outputs, .jacobian = gfst_identity_jacobian, .lti = 1,
+    .outputs = concat_outputs, .jacobian = gfst_kit_identity_jacobian, .lti = 1,
 };
 
 /* ---- saturation: clamp to [lower, upper] (no Jacobian: the engine differentiates) */
@@ -534,17 +525,13 @@ typedef struct sat_data {
 static const char *const sat_params[] = {"lower", "upper", NULL};
 static gfst_status sat_configure(gfst_block *b, gfst_err *err)
 {
-    sat_data *s = calloc(1, sizeof *s);
+    sat_data *s = gfst_kit_data(b, sizeof *s, err);
     if (!s)
-        return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    b->data = s;
+        return GFST_ENOMEM;
     int rc;
     if ((rc = get_vparam(b, "lower", -1.0, &s->lo, err)) ||
-        (rc = get_vparam(b, "upper", 1.0, &s->hi, err)) || (rc = gfst_block_ports(b, 1, 1, err)))
+        (rc = get_vparam(b, "upper", 1.0, &s->hi, err)) || (rc = gfst_kit_siso(b, 1, err)))
         return rc;
-    b->feedthrough[0] = 1;
-    snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
     vparam ps[2] = {s->lo, s->hi};
     const char *const names[2] = {"lower", "upper"};
     int w;
@@ -582,18 +569,15 @@ typedef struct delay_data {
 static const char *const delay_params[] = {"delay", "initial", NULL};
 static gfst_status delay_configure(gfst_block *b, gfst_err *err)
 {
-    delay_data *dd = calloc(1, sizeof *dd);
+    delay_data *dd = gfst_kit_data(b, sizeof *dd, err);
     if (!dd)
-        return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    b->data = dd;
+        return GFST_ENOMEM;
     int rc;
     if ((rc = gfst_block_param_scalar(b, "delay", -1.0, &dd->delay, err)) ||
-        (rc = get_vparam(b, "initial", 0.0, &dd->init, err)) || (rc = gfst_block_ports(b, 1, 1, err)))
+        (rc = get_vparam(b, "initial", 0.0, &dd->init, err)) || (rc = gfst_kit_siso(b, 0, err)))
         return rc;
     if (!gfst_block_param(b, "delay") || !(dd->delay >= 0.0))
         return gfst_block_fail(b, err, GFST_EARG, "delay", "delay must be given and not negative");
-    snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
     b->every_step = 1;
     return GFST_OK;
 }
@@ -691,10 +675,9 @@ typedef struct logger_data {
 static const char *const logger_params[] = {"decimation", NULL};
 static gfst_status logger_configure(gfst_block *b, gfst_err *err)
 {
-    logger_data *l = calloc(1, sizeof *l);
+    logger_data *l = gfst_kit_data(b, sizeof *l, err);
     if (!l)
-        return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    b->data = l;
+        return GFST_ENOMEM;
     double dec;
     int rc;
     if ((rc = gfst_block_param_scalar(b, "decimation", 1.0, &dec, err)) ||
@@ -704,7 +687,7 @@ static gfst_status logger_configure(gfst_block *b, gfst_err *err)
         return gfst_block_fail(b, err, GFST_EARG, "decimation", "decimation must be a positive integer");
     l->dec = (int)dec;
     b->period = l->dec;
-    snprintf(b->in[0].name, GFST_NAME_MAX, "u");
+    gfst_kit_port(&b->in[0], "u", GFST_INHERIT);
     return GFST_OK;
 }
 static gfst_status logger_setup(gfst_block *b, gfst_err *err)
@@ -736,16 +719,10 @@ static void logger_terminate(gfst_block *b)
 {
     free(((logger_data *)b->data)->rec);
 }
-const gfst_block_type gfst_type_logger = {
-    .name = "logger", .params = logger_params, .configure = logger_configure,
-    .setup = logger_setup, .init = logger_init, .update = logger_update,
-    .terminate = logger_terminate,
-};
-
-int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
-                        const double **data)
+/* The records of a run (gfst_block_type.records): 0 before one. */
+static int logger_records(const gfst_block *b, long *n, int *w, int *decimation, const double **data)
 {
-    if (b->type != &gfst_type_logger || !b->data || !((logger_data *)b->data)->rec)
+    if (!b->data || !((logger_data *)b->data)->rec)
         return 0;
     const logger_data *l = b->data;
     *n = l->n;
@@ -755,7 +732,8 @@ int gfst_logger_records(const gfst_block *b, long *n, int *w, int *decimation,
     return 1;
 }
 
-int gfst_block_is_logger(const gfst_block *b)
-{
-    return b->type == &gfst_type_logger;
-}
+const gfst_block_type gfst_type_logger = {
+    .name = "logger", .params = logger_params, .configure = logger_configure,
+    .setup = logger_setup, .init = logger_init, .update = logger_update,
+    .terminate = logger_terminate, .records = logger_records,
+};

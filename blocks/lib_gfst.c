@@ -3,7 +3,8 @@
  * (the condensed aerodynamic force of a minimum-state RFA at speed V, Eq. 33,
  * src/rfa.c).  Both are linear with feedthrough, so in the GFST loop they form
  * an algebraic loop that the engine solves (GFST_ALGEBRAIC_SOLVE). */
-#include "engine_internal.h"
+#include "block_kit.h"
+#include "block_types.h"
 
 #include <cblas.h>
 #include <stdio.h>
@@ -12,38 +13,6 @@
 
 #include "gfst/rfa.h"
 #include "gfst/sscs.h"
-
-/* A numeric parameter that must be given, of the size asked (-1: any). */
-static gfst_status need(gfst_block *b, const char *name, int rows, int cols, const double **v, int *r,
-                        int *c, gfst_err *err)
-{
-    int rc = gfst_block_param_num(b, name, r, c, v, err);
-    if (rc)
-        return rc;
-    if (!*v)
-        return gfst_block_fail(b, err, GFST_EARG, name, "%s must be given", name);
-    if ((rows >= 0 && *r != rows) || (cols >= 0 && *c != cols))
-        return gfst_block_fail(b, err, GFST_ESIZE, name, "%s must be %d x %d (it is %d x %d)", name,
-                               rows >= 0 ? rows : *r, cols >= 0 ? cols : *c, *r, *c);
-    return GFST_OK;
-}
-
-/* A vector of n entries (any orientation). */
-static gfst_status need_vec(gfst_block *b, const char *name, int n, const double **v, gfst_err *err)
-{
-    int r, c;
-    int rc = need(b, name, -1, -1, v, &r, &c, err);
-    if (rc == GFST_OK && r * c != n)
-        rc = gfst_block_fail(b, err, GFST_ESIZE, name, "%s must have %d entries (it has %d)", name, n,
-                             r * c);
-    return rc;
-}
-
-static void name_port(gfst_port *p, const char *name, int width)
-{
-    snprintf(p->name, GFST_NAME_MAX, "%s", name);
-    p->width = width;
-}
 
 /* ---- sscs: input u_c (n), outputs f_er (n), z_m, zdot_m, zddot_m (nz each),
  * z_m = Phi_m q.  zdot_m and zddot_m are Phi_m times the q and qdot rows of
@@ -56,17 +25,17 @@ static gfst_status sscs_configure(gfst_block *b, gfst_err *err)
     int nm, n, nz, r, c, rc;
     gfst_sscs sys;
     const double *Phi_m;
-    if ((rc = need(b, "Mq", -1, -1, &sys.Mq, &nm, &c, err)))
+    if ((rc = gfst_kit_need(b, "Mq", -1, -1, &sys.Mq, &nm, &c, err)))
         return rc;
     if (nm != c || nm < 1)
         return gfst_block_fail(b, err, GFST_ESIZE, "Mq", "Mq must be square and not empty");
-    if ((rc = need(b, "Cq", nm, nm, &sys.Cq, &r, &c, err)) ||
-        (rc = need(b, "Kq", nm, nm, &sys.Kq, &r, &c, err)) ||
-        (rc = need(b, "Phi_e", -1, nm, &sys.Phi_e, &n, &c, err)) ||
-        (rc = need(b, "Phi_m", -1, nm, &Phi_m, &nz, &c, err)) ||
-        (rc = need_vec(b, "m", n, &sys.m, err)) || (rc = need_vec(b, "c", n, &sys.c, err)) ||
-        (rc = need_vec(b, "k", n, &sys.k, err)) || (rc = need_vec(b, "gain", n, &sys.gain, err)) ||
-        (rc = need_vec(b, "fa", n, &sys.fa_hz, err)))
+    if ((rc = gfst_kit_need(b, "Cq", nm, nm, &sys.Cq, &r, &c, err)) ||
+        (rc = gfst_kit_need(b, "Kq", nm, nm, &sys.Kq, &r, &c, err)) ||
+        (rc = gfst_kit_need(b, "Phi_e", -1, nm, &sys.Phi_e, &n, &c, err)) ||
+        (rc = gfst_kit_need(b, "Phi_m", -1, nm, &Phi_m, &nz, &c, err)) ||
+        (rc = gfst_kit_need_vec(b, "m", n, &sys.m, err)) || (rc = gfst_kit_need_vec(b, "c", n, &sys.c, err)) ||
+        (rc = gfst_kit_need_vec(b, "k", n, &sys.k, err)) || (rc = gfst_kit_need_vec(b, "gain", n, &sys.gain, err)) ||
+        (rc = gfst_kit_need_vec(b, "fa", n, &sys.fa_hz, err)))
         return rc;
     sys.nm = nm;
     sys.n = n;
@@ -109,11 +78,11 @@ static gfst_status sscs_configure(gfst_block *b, gfst_err *err)
     if ((rc = gfst_block_ports(b, 1, 4, err)))
         return rc;
     b->feedthrough[0] = feed;
-    name_port(&b->in[0], "u_c", n);
-    name_port(&b->out[0], "f_er", n);
-    name_port(&b->out[1], "z_m", nz);
-    name_port(&b->out[2], "zdot_m", nz);
-    name_port(&b->out[3], "zddot_m", nz);
+    gfst_kit_port(&b->in[0], "u_c", n);
+    gfst_kit_port(&b->out[0], "f_er", n);
+    gfst_kit_port(&b->out[1], "z_m", nz);
+    gfst_kit_port(&b->out[2], "zdot_m", nz);
+    gfst_kit_port(&b->out[3], "zddot_m", nz);
     return GFST_OK;
 }
 
@@ -142,16 +111,16 @@ static gfst_status aero_configure(gfst_block *b, gfst_err *err)
     int nr, nc, ns, r, c, rc;
     const double *A0, *A1, *A2, *D, *E, *R;
     double bref, rho, V;
-    if ((rc = need(b, "A0", -1, -1, &A0, &nr, &nc, err)) ||
-        (rc = need(b, "A1", nr, nc, &A1, &r, &c, err)) ||
-        (rc = need(b, "A2", nr, nc, &A2, &r, &c, err)) ||
+    if ((rc = gfst_kit_need(b, "A0", -1, -1, &A0, &nr, &nc, err)) ||
+        (rc = gfst_kit_need(b, "A1", nr, nc, &A1, &r, &c, err)) ||
+        (rc = gfst_kit_need(b, "A2", nr, nc, &A2, &r, &c, err)) ||
         (rc = gfst_block_param_num(b, "D", &r, &ns, &D, err)))
         return rc;
     if (ns > 0 && r != nr)
         return gfst_block_fail(b, err, GFST_ESIZE, "D", "D must have %d rows like A0 (it is %d x %d)",
                                nr, r, ns);
-    if (ns > 0 && ((rc = need(b, "E", ns, nc, &E, &r, &c, err)) ||
-                   (rc = need(b, "R", -1, -1, &R, &r, &c, err))))
+    if (ns > 0 && ((rc = gfst_kit_need(b, "E", ns, nc, &E, &r, &c, err)) ||
+                   (rc = gfst_kit_need(b, "R", -1, -1, &R, &r, &c, err))))
         return rc;
     if (ns == 0)
         E = R = NULL;
@@ -213,13 +182,13 @@ static gfst_status aero_configure(gfst_block *b, gfst_err *err)
         return rc;
     const char *in[] = {"z_m", "zdot_m", "zddot_m"};
     for (int k = 0; k < 3; k++) {
-        name_port(&b->in[k], in[k], nc);
+        gfst_kit_port(&b->in[k], in[k], nc);
         for (size_t i = 0; i < (size_t)nr * nc; i++)
             b->feedthrough[k] |= a->Dm[(size_t)nr * nc * k + i] != 0.0;
         for (size_t i = 0; i < (size_t)ns * nc; i++)
             a->useB[k] |= a->B[(size_t)ns * nc * k + i] != 0.0;
     }
-    name_port(&b->out[0], "f_e", nr);
+    gfst_kit_port(&b->out[0], "f_e", nr);
     b->nx = ns;
     memcpy(a->CD, a->C, (size_t)nr * ns * sizeof *a->CD);
     memcpy(a->CD + (size_t)nr * ns, a->Dm, (size_t)nr * n3 * sizeof *a->CD);

@@ -1,8 +1,8 @@
 /* State-space core and the linear dynamic blocks built on it: continuous and
  * discrete state space, transfer functions (SISO and MIMO), zero-order hold. */
-#include "engine_internal.h"
+#include "block_kit.h"
+#include "block_types.h"
 
-#include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -193,13 +193,11 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
     if (rc)
         return rc;
     if (nu > 0) {
-        snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-        b->in[0].width = nu;
+        gfst_kit_port(&b->in[0], "u", nu);
         b->feedthrough[0] = (unsigned char)feed;
     }
     if (ny > 0) {
-        snprintf(b->out[0].name, GFST_NAME_MAX, "y");
-        b->out[0].width = ny;
+        gfst_kit_port(&b->out[0], "y", ny);
     }
     if (discrete)
         b->nd = nx;
@@ -573,10 +571,8 @@ static gfst_status tf_configure_common(gfst_block *b, int discrete, gfst_err *er
             rc = gfst_block_ss_set(b, ntot, nu, ny, A, B, C, D, (r0 * c0 > 0) ? x0 : NULL, discrete, err);
         if (rc == GFST_OK && b->nin == 0) {
             /* a zero transfer function still has its input */
-            rc = gfst_block_ports(b, 1, 1, err);
+            rc = gfst_kit_siso(b, 0, err);
             if (rc == GFST_OK) {
-                snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-                snprintf(b->out[0].name, GFST_NAME_MAX, "y");
                 b->in[0].width = nu;
                 b->out[0].width = ny;
             }
@@ -627,13 +623,8 @@ const gfst_block_type gfst_type_discrete_transfer_function = {
 
 static gfst_status zoh_configure(gfst_block *b, gfst_err *err)
 {
-    int rc = gfst_block_ports(b, 1, 1, err);
-    if (rc)
-        return rc;
-    b->feedthrough[0] = 1;
-    snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
-    return discrete_sample_time(b, 1, err);
+    gfst_status rc = gfst_kit_siso(b, 1, err);
+    return rc ? rc : discrete_sample_time(b, 1, err);
 }
 
 static void zoh_outputs(gfst_block *b, double t)
@@ -643,27 +634,9 @@ static void zoh_outputs(gfst_block *b, double t)
 }
 
 /* Continuous-time linearisation treats the hold as a unit gain. */
-static gfst_status identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                                     gfst_err *err)
-{
-    (void)A;
-    (void)B;
-    (void)C;
-    (void)err;
-    for (int i = 0; i < REC(b)->ny_tot; i++)
-        D[i + (size_t)REC(b)->ny_tot * i] = 1.0;
-    return GFST_OK;
-}
-
 static const char *const zoh_params[] = {"sample_time", NULL};
 
 const gfst_block_type gfst_type_zero_order_hold = {
     .name = "zero_order_hold", .params = zoh_params, .configure = zoh_configure,
-    .outputs = zoh_outputs, .jacobian = identity_jacobian,
+    .outputs = zoh_outputs, .jacobian = gfst_kit_identity_jacobian,
 };
-
-gfst_status gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                                   gfst_err *err)
-{
-    return identity_jacobian(b, A, B, C, D, err);
-}

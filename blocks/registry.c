@@ -2,7 +2,7 @@
  * the line of help that gfst_diagram's help table shows for it (a test there
  * compares the table with this one, and tests/c/test_blocks_noalloc.c steps
  * every type listed here). */
-#include "engine_internal.h"
+#include "block_types.h"
 
 #include <string.h>
 

@@ -172,7 +172,7 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     names[nlog++] = "t";
     for (int i = 0; i < nb; i++) {
         const gfst_block *b = gfst_diagram_block(d, i);
-        if (strcmp(b->type->name, "logger") == 0) {
+        if (b->type->records) {   /* a logger */
             if (strcmp(b->name, "t") == 0) {
                 gfst_diagram_free(d);
                 gfst_mex_error(fn, "gfst:badValue", "a logger must not be named 't' (the time vector)");

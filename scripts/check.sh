@@ -1,9 +1,10 @@
 #!/bin/sh
 # Run the C unit tests (cmocka, TAP output) and the Octave tests; end with one
 # summary line "N passed, N failed" and a non-zero exit on any failure.
-# Usage: check.sh [c|octave|install|pkg|badinput|all]
+# Usage: check.sh [c|octave|layers|install|pkg|badinput|all]
 #   all: the C and Octave tests under two OpenBLAS core types (GFST_CHECK_CORES), then
 #   the packaging and bad-input checks once.
+#   layers: the layers of blocks/ (scripts/include_graph.sh);
 #   install: make install + a C program built with pkg-config; pkg: the Octave package;
 #   badinput: a fixed sample of the bad-input matrix (BADINPUT_STRIDE, default 15).
 what=${1:-all}
@@ -116,6 +117,10 @@ run_one() {
     tail -20 "$log"
   fi
 }
+if [ "$what" = all ] || [ "$what" = layers ]; then
+  echo "== Layers of blocks/ (scripts/include_graph.sh: no cycle, no edge upwards)"
+  run_one check-layers sh scripts/include_graph.sh "$BUILD"
+fi
 if [ "$what" = all ] || [ "$what" = install ]; then
   echo "== C library install (make install, pkg-config)"
   run_one check-install sh scripts/check-install.sh

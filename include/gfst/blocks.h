@@ -72,7 +72,15 @@ typedef struct gfst_port {
  *            outputs/derivatives numerically.
  * lti:       1 when the block is linear and time-invariant (its jacobian is
  *            exact everywhere and never changes during a run): such blocks may
- *            be stepped together as one state space (gfst_sim_opts.fuse). */
+ *            be stepped together as one state space (gfst_sim_opts.fuse), and
+ *            only such blocks may be in a solved algebraic loop.  Declared
+ *            once here; tests/c/test_blocks_lti.c checks every built-in type
+ *            with it against numeric differences at another point.
+ * records:   optional, for a logger: the records of the current run, n samples
+ *            of width w, sample k at data[k*w .. k*w+w-1], taken every
+ *            decimation base steps; returns 1, or 0 before a run.  A type with
+ *            it is a logger (gfst_diagram_log, the default outputs of
+ *            gfst_diagram_linearize). */
 typedef struct gfst_block_type {
     const char *name;
     const char *const *params;   /* NULL-terminated accepted parameter names */
@@ -86,6 +94,7 @@ typedef struct gfst_block_type {
     void (*terminate)(gfst_block *b);
     gfst_status (*jacobian)(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err);
     unsigned char lti;
+    int (*records)(const gfst_block *b, long *n, int *w, int *decimation, const double **data);
 } gfst_block_type;
 
 /* A block instance.  Types read and write the public fields below. */
