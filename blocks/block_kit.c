@@ -2,6 +2,7 @@
  * errors naming the block, the step's matrix-vector product, configure helpers. */
 #include "block_kit.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -217,4 +218,32 @@ gfst_status gfst_kit_identity_jacobian(gfst_block *b, double *A, double *B, doub
     for (int i = 0; i < ny && i < nu; i++)
         D[i + (size_t)ny * i] = 1.0;
     return GFST_OK;
+}
+
+long gfst_kit_drop_rounding(int rows, int ca, double *A, int lda, int cb, double *B, int ldb)
+{
+    long dropped = 0;
+    for (int i = 0; i < rows; i++) {
+        double big = 0.0;
+        for (int j = 0; j < ca; j++)
+            big = fmax(big, fabs(A[i + (size_t)lda * j]));
+        for (int j = 0; j < cb; j++)
+            big = fmax(big, fabs(B[i + (size_t)ldb * j]));
+        double tol = GFST_KIT_ZERO_REL * big;
+        for (int j = 0; j < ca; j++) {
+            double *v = &A[i + (size_t)lda * j];
+            if (*v != 0.0 && fabs(*v) <= tol) {
+                *v = 0.0;
+                dropped++;
+            }
+        }
+        for (int j = 0; j < cb; j++) {
+            double *v = &B[i + (size_t)ldb * j];
+            if (*v != 0.0 && fabs(*v) <= tol) {
+                *v = 0.0;
+                dropped++;
+            }
+        }
+    }
+    return dropped;
 }

@@ -54,4 +54,15 @@ void gfst_kit_free_ports(gfst_block *b);
 gfst_status gfst_kit_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
                                        gfst_err *err);
 
+/* A coefficient that is zero in exact arithmetic but comes out of a computation
+ * (a D = C B - ..., a closed loop) as rounding: entries of [A B] (rows rows, the
+ * columns of A then those of B) with |v| <= GFST_KIT_ZERO_REL times the largest
+ * |v| of their row are set to exactly 0, before feedthrough, sparsity and loops
+ * are decided on them.  A row's term that small is below the rounding of the
+ * row's product (eps ~ 2.2e-16 times its ~50 terms); relative to the row, not to
+ * the whole matrix, because rows (states, outputs) have their own units.
+ * B may be NULL (cb = 0).  Returns the number of entries set to 0. */
+#define GFST_KIT_ZERO_REL 1e-14
+long gfst_kit_drop_rounding(int rows, int ca, double *A, int lda, int cb, double *B, int ldb);
+
 #endif

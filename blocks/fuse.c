@@ -143,6 +143,7 @@ gfst_status gfst_fuse_setup(gfst_diagram *d, gfst_err *err)
     if (rc)
         goto done;
     int nx = d->nx, ns = 0, K = nx + nw;
+    gfst_kit_drop_rounding(nx, nx, A, nx, nw, B, nx);   /* rounding of structural zeros */
     long nnz = count_nnz(A, (size_t)nx * nx) + count_nnz(B, (size_t)nx * nw);
     long cost_fused = product_cost(nnz, nx, K) + FUSE_CALL_COST;
     d->fuse_cost[0] = cost_blk;

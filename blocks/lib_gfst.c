@@ -180,6 +180,10 @@ static gfst_status aero_configure(gfst_block *b, gfst_err *err)
         return gfst_block_fail(b, err, rc, e.arg, "%s", e.msg);
     if ((rc = gfst_block_ports(b, 3, 1, err)))
         return rc;
+    /* rounding of exact zeros (A2 = 0: no feedthrough from zddot_m) is zero, per
+     * row of [C Dm] and of [A B] */
+    gfst_kit_drop_rounding(nr, ns, a->C, nr, (int)n3, a->Dm, nr);
+    gfst_kit_drop_rounding(ns, ns, a->A, ns, (int)n3, a->B, ns);
     const char *in[] = {"z_m", "zdot_m", "zddot_m"};
     for (int k = 0; k < 3; k++) {
         gfst_kit_port(&b->in[k], in[k], nc);

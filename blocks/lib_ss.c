@@ -123,7 +123,6 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
     s->xn = calloc((size_t)nx + 1, sizeof *s->xn);
     if (!s->M || !s->x0 || !s->z || !s->xn)
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    int feed = 0;
     for (int j = 0; j < K; j++)
         for (int i = 0; i < R; i++) {
             double v = 0.0;
@@ -133,14 +132,19 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
                 v = B ? B[i + (size_t)nx * (j - nx)] : 0.0;
             else if (j < nx)
                 v = C ? C[(i - nx) + (size_t)ny * j] : 0.0;
-            else {
+            else
                 v = D ? D[(i - nx) + (size_t)ny * (j - nx)] : 0.0;
-                feed |= v != 0.0;
-            }
             if (!isfinite(v))
                 return gfst_block_fail(b, err, GFST_ENONFINITE, "", "state-space matrices must be finite");
             s->M[i + (size_t)R * j] = v;
         }
+    /* rounding of exact zeros is zero: feedthrough, sparsity and bands are
+     * decided on the cleaned rows, and the products use them too */
+    gfst_kit_drop_rounding(R, K, s->M, R, 0, NULL, 0);
+    int feed = 0;
+    for (int j = nx; j < K; j++)
+        for (int i = nx; i < R; i++)
+            feed |= s->M[i + (size_t)R * j] != 0.0;
     if (x0)
         memcpy(s->x0, x0, (size_t)nx * sizeof *x0);
     gfst_status rc0;

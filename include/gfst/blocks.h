@@ -150,7 +150,9 @@ gfst_status gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const 
  * matrices depend on parameters (e.g. velocity V) computes them in configure and
  * calls gfst_block_ss_set; its table then uses the gfst_block_ss_* functions. */
 /* Sets the ports (input "u" of width nu, output "y" of width ny), nx (or nd
- * when discrete) and the feedthrough (D != 0).  Matrices are copied. The state
+ * when discrete) and the feedthrough (D != 0).  Matrices are copied; an entry
+ * of at most 1e-14 times the largest of its row of [A B; C D] is rounding of a
+ * zero and is taken as 0 (for the feedthrough, the sparsity and the products). The state
  * and input arrays are cached at init, so types must not move b->u during a run. */
 gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
                               const double *B, const double *C, const double *D,

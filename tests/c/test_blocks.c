@@ -559,6 +559,118 @@ static void test_algebraic_loop_solved(void **state)
     expect_error(d, GFST_ESINGULAR, w2);
 }
 
+/* A zero of exact arithmetic given as rounding (1e-17 against O(1) entries of its
+ * row) is a zero: the same feedthrough, the same sparsity, the same records. */
+static double *perturbed_run(double eps, int which, long *n, gfst_sim_stats *st)
+{
+    gfst_diagram *d = gfst_diagram_new();
+    /* r -> s -> p (D = eps: feedthrough only when it is not rounding) -> g -> s */
+    add(d, "r", "step");
+    add(d, "s", "sum");
+    add(d, "p", "state_space");
+    add(d, "g", "gain");
+    add(d, "y", "logger");
+    double A[9] = {-1, 1, 0, 0, -2, 1, 0, 0, -3}, B[3] = {1, 0, 0}, C[3] = {0, 0, 1};
+    double D = which == 0 ? eps : 0.0;
+    if (which == 1)
+        A[6] = eps;   /* a structural zero of the chain */
+    setp(d, "p", "A", 3, 3, A);
+    setp(d, "p", "B", 3, 1, B);
+    setp(d, "p", "C", 1, 3, C);
+    scal(d, "p", "D", D);
+    scal(d, "g", "K", 0.5);
+    OK(gfst_diagram_set_param_str(d, "s", "signs", "+-", NULL));
+    con(d, "r", "s.1");
+    con(d, "g", "s.2");
+    con(d, "s", "p");
+    con(d, "p", "g");
+    con(d, "p", "y");
+    /* the GFST pair: A2 = eps gives zddot_m no feedthrough */
+    add(d, "sc", "sscs");
+    add(d, "ae", "rfa_aero");
+    add(d, "fs", "sum");
+    add(d, "z", "logger");
+    double Mq[4] = {1, 0, 0, 1}, Cq[4] = {0.4, 0, 0, 0.9}, Kq[4] = {400, 0, 0, 2500};
+    double Pe[2] = {1.0, 0.6}, Pm[2] = {0.8, -0.5};
+    setp(d, "sc", "Mq", 2, 2, Mq);
+    setp(d, "sc", "Cq", 2, 2, Cq);
+    setp(d, "sc", "Kq", 2, 2, Kq);
+    setp(d, "sc", "Phi_e", 1, 2, Pe);
+    setp(d, "sc", "Phi_m", 1, 2, Pm);
+    const char *sp[] = {"m", "c", "k", "gain", "fa"};
+    const double sv[] = {0.2, 2.0, 6000.0, 3.0, 0.5};
+    for (int i = 0; i < 5; i++)
+        scal(d, "sc", sp[i], sv[i]);
+    const char *ap[] = {"A0", "A1", "D", "E", "R", "b", "rho", "V"};
+    const double av[] = {-0.3, -0.1, 0.2, 0.1, -0.3, 0.3, 1.2, 20.0};
+    for (int i = 0; i < 8; i++)
+        scal(d, "ae", ap[i], av[i]);
+    scal(d, "ae", "A2", which == 2 ? eps : 0.0);
+    con(d, "sc.z_m", "ae.z_m");
+    con(d, "sc.zdot_m", "ae.zdot_m");
+    con(d, "sc.zddot_m", "ae.zddot_m");
+    con(d, "ae", "fs.1");
+    con(d, "r", "fs.2");
+    con(d, "fs", "sc");
+    con(d, "sc.z_m", "z");
+    /* the GFST pair's loop through z_m is solved; a D of rounding must add no other */
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    gfst_err e;
+    gfst_err_clear(&e);
+    int rc = run(d, 0.5, 1e-3, GFST_SOLVER_RK4, &e);
+    assert_int_equal(rc, GFST_OK);
+    gfst_diagram_stats(d, st);
+    int w, wz;
+    long nz;
+    const double *y = logged(d, "y", n, &w), *z = logged(d, "z", &nz, &wz);
+    assert_int_equal(nz, *n);
+    double *rec = malloc(2 * (size_t)*n * sizeof *rec);
+    assert_non_null(rec);
+    memcpy(rec, y, (size_t)*n * sizeof *rec);
+    memcpy(rec + *n, z, (size_t)*n * sizeof *rec);
+    gfst_diagram_free(d);
+    return rec;
+}
+
+static void test_rounding_is_zero(void **state)
+{
+    (void)state;
+    long n0, n1;
+    gfst_sim_stats s0, s1;
+    double *r0 = perturbed_run(0.0, 0, &n0, &s0);
+    for (int which = 0; which < 3; which++) {
+        double *r1 = perturbed_run(1e-17, which, &n1, &s1);
+        assert_int_equal(n1, n0);
+        assert_true(memcmp(r0, r1, 2 * (size_t)n0 * sizeof *r0) == 0);   /* bitwise */
+        assert_int_equal(s1.cost_blocks, s0.cost_blocks);   /* the same nonzeros */
+        assert_int_equal(s1.cost_fused, s0.cost_fused);
+        assert_int_equal(s1.fused, s0.fused);
+        free(r1);
+    }
+    double ymax = 0.0;
+    for (long k = 0; k < 2 * n0; k++)
+        ymax = fmax(ymax, fabs(r0[k]));
+    assert_true(ymax > 1e-6);
+    free(r0);
+    /* a small coefficient that is not rounding stays: D = 1e-12 closes the loop */
+    gfst_diagram *d = gfst_diagram_new();
+    add(d, "r", "constant");
+    add(d, "s", "sum");
+    add(d, "p", "state_space");
+    add(d, "g", "gain");
+    scal(d, "p", "A", -1.0);
+    scal(d, "p", "B", 1.0);
+    scal(d, "p", "C", 1.0);
+    scal(d, "p", "D", 1e-12);
+    scal(d, "g", "K", 0.5);
+    con(d, "r", "s.1");
+    con(d, "g", "s.2");
+    con(d, "s", "p");
+    con(d, "p", "g");
+    const char *const w[] = {"algebraic loop", NULL};
+    expect_error(d, GFST_ELOOP, w);
+}
+
 static void test_bad_diagrams(void **state)
 {
     (void)state;
@@ -721,6 +833,7 @@ int main(void)
         cmocka_unit_test(test_white_noise),
         cmocka_unit_test(test_algebraic_loop),
         cmocka_unit_test(test_algebraic_loop_solved),
+        cmocka_unit_test(test_rounding_is_zero),
         cmocka_unit_test(test_bad_diagrams),
         cmocka_unit_test(test_user_state_space_type),
         cmocka_unit_test(test_sampled_data_loop),
