@@ -3,6 +3,7 @@
 #include "engine_internal.h"
 
 #include <ctype.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -612,6 +613,8 @@ void gfst_sim_opts_default(gfst_sim_opts *o)
     o->t0 = 0.0;
     o->maxsteps = 1000000;
     o->fuse = GFST_FUSE_AUTO;
+    o->progress = NULL;
+    o->progress_ctx = NULL;
 }
 
 /* Outputs of every block in execution order; discrete blocks only at hits. */
@@ -904,8 +907,20 @@ gfst_status gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, con
         return gfst_fail(err, GFST_EARG, "dt", "tfinal - t0 (%g) must be a multiple of dt (%g)",
                          tfinal - t0, dt);
     int rc = gfst_diagram_start(d, dt, n, opts, err);
-    for (long k = 0; k < n && rc == GFST_OK; k++)
-        rc = gfst_diagram_step(d, err);
+    gfst_progress_fn progress = opts ? opts->progress : NULL;
+    /* about 100 reports, in chunks of steps; counts past INT_MAX are scaled */
+    long chunk = n > 100 ? (n + 99) / 100 : 1;
+    int total = n > INT_MAX ? INT_MAX : (int)n;
+    for (long k = 0; k < n && rc == GFST_OK;) {
+        long stop = k + chunk < n ? k + chunk : n;
+        for (; k < stop && rc == GFST_OK; k++)
+            rc = gfst_diagram_step(d, err);
+        if (progress && rc == GFST_OK)
+            progress(opts->progress_ctx, n > INT_MAX ? (int)((double)k / (double)n * total) : (int)k,
+                     total);
+    }
+    if (progress && rc == GFST_OK && n == 0)
+        progress(opts->progress_ctx, 0, 0);
     return rc;
 }
 

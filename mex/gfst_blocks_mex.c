@@ -9,6 +9,7 @@
 #include "gfst/blocks.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #define NAMELEN 128
@@ -142,23 +143,24 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
         gfst_mex_error(fn, "gfst:badArgCount", "simulate takes d, tfinal, dt, opts");
     double tfinal = gfst_mex_scalar(fn, prhs[2], "tfinal");
     double dt = gfst_mex_scalar(fn, prhs[3], "dt");
+    static const char *const known[] = {"solver", "rtol", "atol", "hmin", "fuse", "maxsteps",
+                                        "algebraic", "progress", NULL};
+    const mxArray *opts = prhs[4];
+    gfst_mex_opts_known(fn, opts, known);
     gfst_sim_opts o;
     gfst_sim_opts_default(&o);
-    const mxArray *v;
-    if ((v = gfst_mex_field_opt(prhs[4], "solver")))
-        o.solver = (int)gfst_mex_scalar(fn, v, "solver");
-    if ((v = gfst_mex_field_opt(prhs[4], "rtol")))
-        o.rtol = gfst_mex_scalar(fn, v, "rtol");
-    if ((v = gfst_mex_field_opt(prhs[4], "atol")))
-        o.atol = gfst_mex_scalar(fn, v, "atol");
-    if ((v = gfst_mex_field_opt(prhs[4], "hmin")))
-        o.hmin = gfst_mex_scalar(fn, v, "hmin");
-    if ((v = gfst_mex_field_opt(prhs[4], "fuse")))
-        o.fuse = (int)gfst_mex_scalar(fn, v, "fuse");   /* GFST_FUSE_OFF, _ON, _AUTO */
-    if ((v = gfst_mex_field_opt(prhs[4], "maxsteps")))
-    {
-        double m = gfst_mex_scalar(fn, v, "maxsteps");
-        o.maxsteps = m >= 1e18 ? (long)1e18 : (long)m;
+    o.solver = (int)gfst_mex_opt_int(fn, opts, "solver", o.solver, 0, 1);   /* RK4, DP45 */
+    o.rtol = gfst_mex_opt_real(fn, opts, "rtol", o.rtol);
+    o.atol = gfst_mex_opt_real(fn, opts, "atol", o.atol);
+    o.hmin = gfst_mex_opt_real(fn, opts, "hmin", o.hmin);
+    o.fuse = (int)gfst_mex_opt_int(fn, opts, "fuse", o.fuse, 0, 2);   /* GFST_FUSE_OFF, _ON, _AUTO */
+    o.maxsteps = gfst_mex_opt_int(fn, opts, "maxsteps", o.maxsteps, 1, (long)1e18);
+    const mxArray *cb = mxIsStruct(opts) ? gfst_mex_field_opt(opts, "progress") : NULL;
+    if (cb && !mxIsEmpty(cb)) {
+        if (mxGetClassID(cb) != mxFUNCTION_CLASS)
+            gfst_mex_error(fn, "gfst:badType", "option 'progress' must be a function handle");
+        o.progress = gfst_mex_progress;   /* feval(cb, done) between chunks of steps */
+        o.progress_ctx = (void *)(uintptr_t)cb;
     }
     gfst_diagram *d = build(fn, prhs[1]);
     gfst_err e;

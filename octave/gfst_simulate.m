@@ -12,7 +12,10 @@
 % in between.  Options: @code{'rtol'} [1e-6], @code{'atol'} [1e-9],
 % @code{'hmin'}, @code{'maxsteps'} [1e6] (dp45 only: a run that needs more steps,
 % accepted and rejected, stops with @code{gfst:noConvergence}, e.g. a stiff diagram),
-% @code{'algebraic'}: @code{'error'} (default) or @code{'solve'}.
+% @code{'algebraic'}: @code{'error'} (default) or @code{'solve'};
+% @code{'progress'}: true prints one updating line of the steps done, with the
+% time left (default: @code{gfst_options ('progress')}; the C engine reports
+% about 100 times a run, between steps).
 % A state, discrete state or block output that becomes NaN or Inf stops the run
 % with @code{gfst:notFinite} naming the block.
 %
@@ -67,30 +70,33 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
   gfst_mem_check (fn, sprintf ('the time grid (%g steps)', tfinal / dt), 16 * (tfinal / dt + 1));
   % defaults of the C engine (gfst_sim_opts_default) where empty
   o = gfst_opts (fn, struct ('solver', 'rk4', 'rtol', [], 'atol', [], 'hmin', [], 'maxsteps', [], ...
-                             'algebraic', 'error', 'fuse', 'auto'), varargin);
+                             'algebraic', 'error', 'fuse', 'auto', 'progress', []), varargin);
   gfst_check (fn, 'solver', o.solver, 'string');
   if ~any (strcmpi (o.solver, {'rk4', 'dp45'}))
     error ('gfst:badValue', '%s: solver must be ''rk4'' or ''dp45'' (got ''%s'')', fn, o.solver);
   end
-  opts = struct ('solver', double (strcmpi (o.solver, 'dp45')), 'algebraic', gfst_algebraic_opt (fn, o.algebraic));
-  for f = {'rtol', 'atol', 'hmin'}
-    if ~isempty (o.(f{1}))
-      gfst_check (fn, f{1}, o.(f{1}), 'real', 'scalar', 'finite', 'positive');
-      opts.(f{1}) = double (o.(f{1}));
-    end
-  end
   v = o.fuse;
   if ischar (v) && strcmpi (v, 'auto')
-    opts.fuse = 2;   % GFST_FUSE_AUTO
+    fuse = 2;   % GFST_FUSE_AUTO
   elseif isscalar (v) && (islogical (v) || isnumeric (v)) && any (v == [0 1])
-    opts.fuse = double (v);
+    fuse = double (v);
   else
     error ('gfst:badValue', '%s: fuse must be true, false or ''auto''', fn);
   end
-  if ~isempty (o.maxsteps)
-    opts.maxsteps = gfst_check (fn, 'maxsteps', o.maxsteps, 'real', 'scalar', 'finite', 'positive', 'integer');
+  opts = struct ('solver', double (strcmpi (o.solver, 'dp45')), 'algebraic', ...
+                 gfst_algebraic_opt (fn, o.algebraic), 'fuse', fuse);
+  % the numeric options, each positive and finite; maxsteps also an integer
+  for f = {'rtol', {}; 'atol', {}; 'hmin', {}; 'maxsteps', {'integer'}}.'
+    if ~isempty (o.(f{1}))
+      opts.(f{1}) = gfst_check (fn, f{1}, o.(f{1}), 'real', 'scalar', 'finite', 'positive', f{2}{:});
+    end
+  end
+  h = gfst_progress ('start', fn, round (tfinal / dt), o.progress, 'steps');
+  if h.on
+    opts.progress = @(i) gfst_progress ('update', h, i);
   end
   [r, stats] = gfst_blocks_mex ('simulate', d, double (tfinal), double (dt), opts);
+  gfst_progress ('done', h);
 end
 
 %!shared d
@@ -112,14 +118,12 @@ end
 %! assert (r.y, 1 - exp (-r.t / 0.5), 1e-7);
 %! assert (s.steps >= 20);
 
-%!test
-%! % u = k y + r around x' = a x + b u, y = c x + dd u (dd ~= 0): an algebraic
-%! % loop; closed by hand y = (c x + dd r) / q, x' = acl x + b r / q, q = 1 - dd k
-%! a = -2; b = 1.5; c = 0.8; dd = 1.2; k = -0.7; r = 2;
+%!function d = feedback_loop (r, signs, plant, k)
+%! % constant r -> sum (signs) -> state space plant -> gain k -> sum.2; plant -> logger y
 %! d = gfst_diagram ();
 %! d = gfst_block (d, 'r', 'constant', 'value', r);
-%! d = gfst_block (d, 's', 'sum');
-%! d = gfst_block (d, 'p', 'state_space', 'A', a, 'B', b, 'C', c, 'D', dd);
+%! d = gfst_block (d, 's', 'sum', 'signs', signs);
+%! d = gfst_block (d, 'p', 'state_space', plant{:});
 %! d = gfst_block (d, 'g', 'gain', 'K', k);
 %! d = gfst_block (d, 'y', 'logger');
 %! d = gfst_connect (d, 'r', 's.1');
@@ -127,6 +131,13 @@ end
 %! d = gfst_connect (d, 's', 'p');
 %! d = gfst_connect (d, 'p', 'g');
 %! d = gfst_connect (d, 'p', 'y');
+%!endfunction
+
+%!test
+%! % u = k y + r around x' = a x + b u, y = c x + dd u (dd ~= 0): an algebraic
+%! % loop; closed by hand y = (c x + dd r) / q, x' = acl x + b r / q, q = 1 - dd k
+%! a = -2; b = 1.5; c = 0.8; dd = 1.2; k = -0.7; r = 2;
+%! d = feedback_loop (r, '++', {'A', a, 'B', b, 'C', c, 'D', dd}, k);
 %! res = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve');
 %! q = 1 - dd * k;
 %! acl = a + b * k * c / q;
@@ -170,17 +181,7 @@ end
 %! % (n+1)^2 / 3), the sum [1 1] and the gain k, one product each.  Fused: A - k b c'
 %! % is full, with b for the source r: n (n + 1) entries, a third of them dense.
 %! for n = [6 30]
-%!   d = gfst_diagram ();
-%!   d = gfst_block (d, 'r', 'constant', 'value', 1);
-%!   d = gfst_block (d, 's', 'sum', 'signs', '+-');
-%!   d = gfst_block (d, 'p', 'state_space', 'A', -diag (1:n), 'B', ones (n, 1), 'C', ones (1, n) / n);
-%!   d = gfst_block (d, 'g', 'gain', 'K', 0.5);
-%!   d = gfst_block (d, 'y', 'logger');
-%!   d = gfst_connect (d, 'r', 's.1');
-%!   d = gfst_connect (d, 'g', 's.2');
-%!   d = gfst_connect (d, 's', 'p');
-%!   d = gfst_connect (d, 'p', 'g');
-%!   d = gfst_connect (d, 'p', 'y');
+%!   d = feedback_loop (1, '+-', {'A', -diag(1:n), 'B', ones(n, 1), 'C', ones(1, n) / n}, 0.5);
 %!   [ra, sa] = gfst_simulate (d, 0.5, 1e-3);
 %!   [r0, s0] = gfst_simulate (d, 0.5, 1e-3, 'fuse', false);
 %!   [r1, s1] = gfst_simulate (d, 0.5, 1e-3, 'fuse', true);
@@ -236,6 +237,19 @@ end
 %! assert (r.y, exp (-2 * r.t), 1e-11);
 %! assert (~s.fused);
 
+%!test
+%! % 'progress': the line of gfst_progress, ending with all steps done
+%! d = gfst_block (gfst_block (gfst_diagram (), 'u', 'step'), 'y', 'logger');
+%! d = gfst_block (d, 'lag', 'transfer_function', 'num', 1, 'den', [0.5 1]);
+%! d = gfst_connect (gfst_connect (d, 'u', 'lag'), 'lag', 'y');
+%! out = evalc ('r = gfst_simulate (d, 2, 1e-3, ''progress'', true);');
+%! assert (~isempty (strfind (out, 'gfst_simulate: steps 2000/2000 (100%), done in')));
+%! assert (~isempty (regexp (out, 'steps (20|40|60|80|100|120)/2000', 'once')));   % reports on the way
+%! assert (r.y, 1 - exp (-r.t / 0.5), 1e-11);
+%! out = evalc ('gfst_simulate (d, 2, 1e-3, ''progress'', false);');
+%! assert (isempty (out));
+
+%!error <progress must be> gfst_simulate (d, 1, 0.1, 'progress', 'yes')
 %!error <fuse must be true, false or 'auto'> gfst_simulate (d, 1, 0.1, 'fuse', 2)
 %!error <'lim' \(saturation\) has nonlinear feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', [0.5 0; 0 1]), 'lim', 'saturation'), 'g', 'lim'), 'lim', 'g'), 1, 0.1, 'algebraic', 'solve')
 %!error <algebraic loop through blocks 'yy', 's': 'yy' \(product\) has nonlinear feedthrough>

@@ -225,6 +225,11 @@ typedef struct gfst_sim_opts {
      * those of the blocks and their algebraic loops; blocks/linearize.c);
      * GFST_FUSE_ON: whenever the diagram allows it; GFST_FUSE_OFF: never. */
     int fuse;
+    /* gfst_diagram_simulate only (NULL: none): progress(progress_ctx, done, total)
+     * in base steps, at most 101 times a run, between steps (never inside one),
+     * done increasing and done == total at the end. */
+    gfst_progress_fn progress;
+    void *progress_ctx;
 } gfst_sim_opts;
 
 enum { GFST_FUSE_OFF = 0, GFST_FUSE_ON = 1, GFST_FUSE_AUTO = 2 };
@@ -238,7 +243,7 @@ gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gf
 /* One base step: integrate to t + dt, then outputs, logging and discrete
  * updates at the new time.  Allocates nothing. */
 gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err);
-/* start + nsteps = round((tfinal - t0) / dt) steps. */
+/* start + nsteps = round((tfinal - t0) / dt) steps, reporting opts->progress. */
 gfst_status gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, const gfst_sim_opts *opts,
                                   gfst_err *err);
 

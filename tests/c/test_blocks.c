@@ -671,6 +671,58 @@ static void test_rounding_is_zero(void **state)
     expect_error(d, GFST_ELOOP, w);
 }
 
+/* gfst_sim_opts.progress: at most ~100 calls, done increasing, done == total at the end. */
+typedef struct progress_log {
+    int calls, last, total, increasing;
+} progress_log;
+
+static void record_progress(void *ctx, int done, int total)
+{
+    progress_log *p = ctx;
+    if (p->calls > 0 && (done <= p->last || total != p->total))
+        p->increasing = 0;
+    p->calls++;
+    p->last = done;
+    p->total = total;
+}
+
+static void test_simulate_progress(void **state)
+{
+    (void)state;
+    gfst_diagram *d = gfst_diagram_new();
+    add(d, "u", "step");
+    add(d, "lag", "transfer_function");
+    add(d, "y", "logger");
+    double num = 1.0, den[2] = {0.5, 1.0};
+    setp(d, "lag", "num", 1, 1, &num);
+    setp(d, "lag", "den", 1, 2, den);
+    con(d, "u", "lag");
+    con(d, "lag", "y");
+    const long steps[] = {1234, 50, 100000};
+    for (int c = 0; c < 3; c++) {
+        progress_log p = {0, -1, -1, 1};
+        gfst_sim_opts o;
+        gfst_sim_opts_default(&o);
+        assert_null(o.progress);
+        o.progress = record_progress;
+        o.progress_ctx = &p;
+        OK(gfst_diagram_simulate(d, 1e-4 * (double)steps[c], 1e-4, &o, NULL));
+        assert_true(p.increasing);
+        assert_int_equal(p.total, steps[c]);
+        assert_int_equal(p.last, steps[c]);
+        assert_true(p.calls <= 101);
+        if (steps[c] <= 100)
+            assert_int_equal(p.calls, steps[c]);   /* one a step */
+        else
+            assert_true(p.calls >= 90);   /* chunks of ceil(n / 100) steps */
+        long n;
+        int w;
+        const double *y = logged(d, "y", &n, &w);
+        assert_close(y[n - 1], 1.0 - exp(-1e-4 * (double)steps[c] / 0.5), 1e-9);
+    }
+    gfst_diagram_free(d);
+}
+
 static void test_bad_diagrams(void **state)
 {
     (void)state;
@@ -834,6 +886,7 @@ int main(void)
         cmocka_unit_test(test_algebraic_loop),
         cmocka_unit_test(test_algebraic_loop_solved),
         cmocka_unit_test(test_rounding_is_zero),
+        cmocka_unit_test(test_simulate_progress),
         cmocka_unit_test(test_bad_diagrams),
         cmocka_unit_test(test_user_state_space_type),
         cmocka_unit_test(test_sampled_data_loop),
