@@ -428,7 +428,7 @@ static int strip(int n, const double *p, const double **out)
     return n - k;
 }
 
-gfst_status gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
+gfst_status gfst_block_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
                             double *A, double *B, double *C, double *D, gfst_err *err)
 {
     GFST_NONNULL(err, num, den, order, D);
@@ -544,7 +544,7 @@ static gfst_status tf_configure_common(gfst_block *b, int discrete, gfst_err *er
             }
             double dch;
             int n;
-            rc = gfst_tf_realise(L, pn, L, pd, &n, Ac, Bc, Cc, &dch, err);
+            rc = gfst_block_tf_realise(L, pn, L, pd, &n, Ac, Bc, Cc, &dch, err);
             if (rc) {
                 gfst_err tmp = err ? *err : (gfst_err){0};
                 rc = gfst_block_fail(b, err, rc, tmp.arg, "channel %d: %s", c + 1, tmp.msg);

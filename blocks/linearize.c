@@ -29,7 +29,7 @@ static gfst_status signal_point(const gfst_diagram *d, const char *spec, gfst_po
     return e1.code ? e1.code : gfst_fail(err, GFST_ENOTFOUND, "port", "no signal '%.60s'", spec);
 }
 
-void gfst_lin_free(gfst_lin *lin)
+void gfst_diagram_lin_free(gfst_lin *lin)
 {
     if (!lin)
         return;
@@ -131,7 +131,7 @@ gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *
         }
 done:
     if (rc)
-        gfst_lin_free(lin);
+        gfst_diagram_lin_free(lin);
     free(pin);
     free(pout);
     free(Z);

@@ -283,7 +283,7 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     for (int i = 0; i < lin.nx; i++)
         mxSetCell(sb, (size_t)i, mxCreateString(gfst_diagram_block(d, lin.state_block[i])->name));
     mxSetField(r, 0, "state_block", sb);
-    gfst_lin_free(&lin);
+    gfst_diagram_lin_free(&lin);
     gfst_diagram_free(d);
     plhs[0] = r;
 }

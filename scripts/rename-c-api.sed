@@ -17,3 +17,5 @@ s/\bgfst_aero_mesh_free\b/gfst_dlm_mesh_free/g
 s/\bgfst_dlm_default_opts\b/gfst_dlm_opts_default/g
 s/\bgfst_welch_nseg\b/gfst_frf_welch_nseg/g
 s/\bgfst_welch_spectra\b/gfst_frf_welch_spectra/g
+s/\bgfst_tf_realise\b/gfst_block_tf_realise/g
+s/\bgfst_lin_free\b/gfst_diagram_lin_free/g

@@ -109,7 +109,7 @@ int main(void)
         gfst_pr pr;
         rc = gfst_la_pr_from_ss(lin.nx, lin.nu, lin.ny, lin.A, lin.B, lin.C, lin.D, 0.0, &pr, &e);
         if (check(rc, &e)) {
-            gfst_lin_free(&lin);
+            gfst_diagram_lin_free(&lin);
             break;
         }
         double zmin = 1.0;
@@ -118,7 +118,7 @@ int main(void)
                 zmin = fmin(zmin, -creal(pr.lambda[i]) / cabs(pr.lambda[i]));
         gfst_la_pr_free(&pr);
         printf("%8.1f %14.4e %14.4e %22.4f\n", kv, sqrt(s0 / n), sqrt(s1 / n), zmin);
-        gfst_lin_free(&lin);
+        gfst_diagram_lin_free(&lin);
     }
     gfst_diagram_free(d);
     return rc ? 1 : 0;

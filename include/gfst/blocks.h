@@ -170,7 +170,7 @@ gfst_status gfst_block_ss_jacobian(gfst_block *b, double *A, double *B, double *
  * one length is the same array in powers of z).  Leading zeros are dropped; the
  * order n (<= max(nnum, nden) - 1) is returned in *order, and A (n x n), B (n x 1),
  * C (1 x n), D (1 x 1) are written with leading dimension n. */
-gfst_status gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
+gfst_status gfst_block_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
                             double *A, double *B, double *C, double *D, gfst_err *err);
 
 /* The built-in block types, looked up by name (NULL if unknown). */
@@ -279,13 +279,13 @@ gfst_status gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w,
  * for it, so the logs of an earlier run are released: read them first. */
 typedef struct gfst_lin {
     int nx, nu, ny;
-    double *A, *B, *C, *D;   /* column-major, owned (gfst_lin_free) */
+    double *A, *B, *C, *D;   /* column-major, owned (gfst_diagram_lin_free) */
     int *state_block;        /* nx: block index of each state */
 } gfst_lin;
 
 gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
                                    const char *const *outputs, gfst_lin *lin, gfst_err *err);
-void gfst_lin_free(gfst_lin *lin);
+void gfst_diagram_lin_free(gfst_lin *lin);
 
 #ifdef __cplusplus
 }

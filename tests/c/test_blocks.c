@@ -212,7 +212,7 @@ static void test_closed_loop_and_param_change(void **state)
     assert_close(lin.B[0], 4.0, 1e-14);
     assert_close(lin.C[0], 1.0, 1e-14);
     assert_close(lin.D[0], 0.0, 1e-14);
-    gfst_lin_free(&lin);
+    gfst_diagram_lin_free(&lin);
     /* a new gain between runs, no rebuilding: y' = -(1+K) y + K */
     scal(d, "k", "K", 9.0);
     OK(run(d, 1.0, 1e-3, GFST_SOLVER_RK4, NULL));
@@ -280,7 +280,7 @@ static void test_linearize_mimo_loop(void **state)
         assert_close(lin.A[ko + 3 * (po + i)], -BkCp[i], 1e-13);
     }
     assert_close(lin.A[ko + 3 * ko], Ak[0], 1e-13);
-    gfst_lin_free(&lin);
+    gfst_diagram_lin_free(&lin);
     gfst_diagram_free(d);
 }
 
@@ -513,7 +513,7 @@ static void test_algebraic_loop_solved(void **state)
     assert_close(lin.A[0], a + b * k * c / q, 1e-12);
     assert_close(lin.B[0], b / q, 1e-12);
     assert_close(lin.D[0], dd / q, 1e-12);
-    gfst_lin_free(&lin);
+    gfst_diagram_lin_free(&lin);
     gfst_diagram_free(d);
 
     /* a loop through a nonlinear block stays an error naming it */
@@ -866,7 +866,7 @@ static void test_user_state_space_type(void **state)
         gfst_lin lin;
         OK(gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, NULL));
         assert_close(lin.A[1], -(4.0 - V), 1e-14);
-        gfst_lin_free(&lin);
+        gfst_diagram_lin_free(&lin);
     }
     gfst_diagram_free(d);
 }

@@ -98,25 +98,25 @@ static gfst_status case_11(void)
 static gfst_status case_12(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_realise(1, NULL, 1, (const double *)(void *)dummy, (int *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_block_tf_realise(1, NULL, 1, (const double *)(void *)dummy, (int *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_13(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_realise(1, (const double *)(void *)dummy, 1, NULL, (int *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_block_tf_realise(1, (const double *)(void *)dummy, 1, NULL, (int *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_14(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_realise(1, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
+    return gfst_block_tf_realise(1, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, NULL, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, &e);
 }
 
 static gfst_status case_15(void)
 {
     gfst_err_clear(&e);
-    return gfst_tf_realise(1, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (int *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, NULL, &e);
+    return gfst_block_tf_realise(1, (const double *)(void *)dummy, 1, (const double *)(void *)dummy, (int *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, (double *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_16(void)
@@ -2184,10 +2184,10 @@ static const struct null_case cases[] = {
     {"gfst_block_ss_set", "b", 'n', case_9},
     {"gfst_block_ss_init", "b", 'n', case_10},
     {"gfst_block_ss_jacobian", "b", 'n', case_11},
-    {"gfst_tf_realise", "num", 'n', case_12},
-    {"gfst_tf_realise", "den", 'n', case_13},
-    {"gfst_tf_realise", "order", 'n', case_14},
-    {"gfst_tf_realise", "D", 'n', case_15},
+    {"gfst_block_tf_realise", "num", 'n', case_12},
+    {"gfst_block_tf_realise", "den", 'n', case_13},
+    {"gfst_block_tf_realise", "order", 'n', case_14},
+    {"gfst_block_tf_realise", "D", 'n', case_15},
     {"gfst_diagram_add_type", "d", 'e', case_16},
     {"gfst_diagram_add_type", "type", 'n', case_17},
     {"gfst_diagram_add_block", "d", 'n', case_18},

@@ -128,7 +128,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             int st = gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, &e);
             fb_check(st, &e);
             if (st == GFST_OK)
-                gfst_lin_free(&lin);
+                gfst_diagram_lin_free(&lin);
         }
         }
     }
