@@ -221,8 +221,9 @@ dist:
 	@echo "wrote gfst-$(VERSION).tar.gz"
 
 # octave/gfst.m (help gfst) from INDEX
-contents:
+contents: mex
 	$(OCTAVE) --no-gui --norc --no-history --eval "addpath('scripts'); gfst_contents('write');"
+	$(OCTAVE) --no-gui --norc --no-history --eval "addpath('scripts'); gfst_blocks_help('write');"
 
 clean:
 	rm -rf $(BUILD) octave/private/*.mex *.o gfst-*.tar.gz

@@ -11,8 +11,8 @@
 % port names).  Everything runs in C, so the same diagram can be built with
 % the C API (@file{include/gfst/blocks.h}) on a real-time target.
 %
-% Block types and their parameters (defaults in brackets; the table is the
-% registry of the C engine, @file{blocks/registry.c}):
+% Block types and their parameters (defaults in brackets; the table is written
+% from the registry of the C engine, @file{blocks/registry.c}, by @code{make contents}):
 % @table @code
 % @item constant
 % value [1]
@@ -23,8 +23,8 @@
 % @item chirp
 % amplitude [1], f0 [0], f1 [10], t1 (time to reach f1) [1], phase [0]
 % @item white_noise
-% variance [1], seed [0], sample_time [dt]: Gaussian samples held over
-% sample_time, band-limited to 1/(2 sample_time); one generator per block
+% variance [1], seed [0], sample_time [dt]: Gaussian samples held over sample_time,
+% band-limited to 1/(2 sample_time); one generator per block
 % @item gain
 % K: a matrix (y = K u) or a scalar (elementwise)
 % @item sum
@@ -50,12 +50,12 @@
 % @item transport_delay
 % delay (at least dt), initial [0]
 % @item sscs
-% Mq, Cq, Kq, Phi_e (the modal model, shaker rows), m, c, k, gain, fa (the
-% shakers, one each), Phi_m (measurement rows): input u_c, outputs f_er, z_m,
-% zdot_m, zddot_m (@code{gfst_sscs}, Eq. 16-18)
+% Mq, Cq, Kq, Phi_e (the modal model, shaker rows), m, c, k, gain, fa (the shakers,
+% one each), Phi_m (measurement rows): input u_c, outputs f_er, z_m, zdot_m, zddot_m
+% (@code{gfst_sscs}, Eq. 16-18)
 % @item rfa_aero
-% A0, A1, A2, D, E, R (an RFA from @code{gfst_rfa}), b, rho, V: inputs z_m,
-% zdot_m, zddot_m, output f_e (Eq. 33 at q = rho V^2 / 2)
+% A0, A1, A2, D, E, R (an RFA from @code{gfst_rfa}), b, rho, V: inputs z_m, zdot_m,
+% zddot_m, output f_e (Eq. 33 at q = rho V^2 / 2)
 % @item logger
 % decimation [1]: @code{r.<name>} of @code{gfst_simulate}
 % @end table
@@ -103,6 +103,7 @@ end
 
 %!test
 %! % the help table lists exactly the engine's registered types, with their help
+%! % (make contents writes it: scripts/gfst_blocks_help.m)
 %! reg = gfst_diagram ('types');
 %! txt = strtrim (strsplit (get_help_text ('gfst_diagram'), char (10)));
 %! i0 = find (strncmp (txt, '@table', 6), 1);
