@@ -86,7 +86,7 @@ octave/private/%.mex: mex/%.c $(MEX_UTIL) $(MEX_HDR) $(LIB) $(HDR)
 	  -o $@ $< $(MEX_UTIL) $(LIB) $(LDLIBS_GFST) -lgomp
 	@rm -f $(notdir $(basename $<)).o $(notdir $(basename $(MEX_UTIL))).o
 
-$(BUILD)/tests/%: tests/c/%.c $(TEST_UTIL) $(LIB) $(HDR)
+$(BUILD)/tests/%: tests/c/%.c $(TEST_UTIL) $(wildcard tests/c/*.h) $(LIB) $(HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_GFST) -Itests/c -o $@ $< $(TEST_UTIL) $(LIB) -lcmocka $(LDLIBS_GFST)
 

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "gfst/gfst.h"
+#include "blocks_fixture.h"
 
 #define OK(call) assert_int_equal((call), GFST_OK)
 
@@ -590,21 +591,8 @@ static double *perturbed_run(double eps, int which, long *n, gfst_sim_stats *st)
     add(d, "ae", "rfa_aero");
     add(d, "fs", "sum");
     add(d, "z", "logger");
-    double Mq[4] = {1, 0, 0, 1}, Cq[4] = {0.4, 0, 0, 0.9}, Kq[4] = {400, 0, 0, 2500};
-    double Pe[2] = {1.0, 0.6}, Pm[2] = {0.8, -0.5};
-    setp(d, "sc", "Mq", 2, 2, Mq);
-    setp(d, "sc", "Cq", 2, 2, Cq);
-    setp(d, "sc", "Kq", 2, 2, Kq);
-    setp(d, "sc", "Phi_e", 1, 2, Pe);
-    setp(d, "sc", "Phi_m", 1, 2, Pm);
-    const char *sp[] = {"m", "c", "k", "gain", "fa"};
-    const double sv[] = {0.2, 2.0, 6000.0, 3.0, 0.5};
-    for (int i = 0; i < 5; i++)
-        scal(d, "sc", sp[i], sv[i]);
-    const char *ap[] = {"A0", "A1", "D", "E", "R", "b", "rho", "V"};
-    const double av[] = {-0.3, -0.1, 0.2, 0.1, -0.3, 0.3, 1.2, 20.0};
-    for (int i = 0; i < 8; i++)
-        scal(d, "ae", ap[i], av[i]);
+    fixture_sscs(d, "sc");
+    fixture_rfa_aero(d, "ae");
     scal(d, "ae", "A2", which == 2 ? eps : 0.0);
     con(d, "sc.z_m", "ae.z_m");
     con(d, "sc.zdot_m", "ae.zdot_m");

@@ -12,6 +12,7 @@
 
 #include "engine_internal.h"   /* gfst_numeric_jacobian */
 #include "gfst/gfst.h"
+#include "blocks_fixture.h"
 
 #define OK(call) assert_int_equal((call), GFST_OK)
 
@@ -64,30 +65,11 @@ static void p_transfer_function(gfst_diagram *d)
 }
 static void p_sscs(gfst_diagram *d)
 {
-    double Mq[4] = {1, 0, 0, 1}, Cq[4] = {0.4, 0, 0, 0.9}, Kq[4] = {400, 0, 0, 2500};
-    double Pe[2] = {1.0, 0.6}, Pm[2] = {0.8, -0.5};
-    setv(d, "Mq", 2, 2, Mq);
-    setv(d, "Cq", 2, 2, Cq);
-    setv(d, "Kq", 2, 2, Kq);
-    setv(d, "Phi_e", 1, 2, Pe);
-    setv(d, "Phi_m", 1, 2, Pm);
-    scal(d, "m", 0.2);
-    scal(d, "c", 2.0);
-    scal(d, "k", 6000.0);
-    scal(d, "gain", 3.0);
-    scal(d, "fa", 0.5);
+    fixture_sscs(d, "b");
 }
 static void p_rfa_aero(gfst_diagram *d)
 {
-    scal(d, "A0", -0.3);
-    scal(d, "A1", -0.1);
-    scal(d, "A2", -0.01);
-    scal(d, "D", 0.2);
-    scal(d, "E", 0.1);
-    scal(d, "R", -0.3);
-    scal(d, "b", 0.3);
-    scal(d, "rho", 1.2);
-    scal(d, "V", 20.0);
+    fixture_rfa_aero(d, "b");
 }
 static void p_product(gfst_diagram *d)
 {

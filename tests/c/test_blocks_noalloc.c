@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "gfst/gfst.h"
+#include "blocks_fixture.h"
 
 static long n_alloc;
 static int counting;
@@ -54,27 +55,8 @@ static void gfst_pair(gfst_diagram *d)
 {
     OK(gfst_diagram_add_block(d, "sc", "sscs", NULL));
     OK(gfst_diagram_add_block(d, "ae", "rfa_aero", NULL));
-    double Mq[4] = {1, 0, 0, 1}, Cq[4] = {0.4, 0, 0, 0.9}, Kq[4] = {400, 0, 0, 2500};
-    double Pe[2] = {1.0, 0.6}, Pm[2] = {0.8, -0.5};
-    setv(d, "sc", "Mq", 2, 2, Mq);
-    setv(d, "sc", "Cq", 2, 2, Cq);
-    setv(d, "sc", "Kq", 2, 2, Kq);
-    setv(d, "sc", "Phi_e", 1, 2, Pe);
-    setv(d, "sc", "Phi_m", 1, 2, Pm);
-    scal(d, "sc", "m", 0.2);
-    scal(d, "sc", "c", 2.0);
-    scal(d, "sc", "k", 6000.0);
-    scal(d, "sc", "gain", 3.0);
-    scal(d, "sc", "fa", 0.5);
-    scal(d, "ae", "A0", -0.3);
-    scal(d, "ae", "A1", -0.1);
-    scal(d, "ae", "A2", -0.01);
-    scal(d, "ae", "D", 0.2);
-    scal(d, "ae", "E", 0.1);
-    scal(d, "ae", "R", -0.3);
-    scal(d, "ae", "b", 0.3);
-    scal(d, "ae", "rho", 1.2);
-    scal(d, "ae", "V", 20.0);
+    fixture_sscs(d, "sc");
+    fixture_rfa_aero(d, "ae");
     OK(gfst_diagram_connect(d, "sc.z_m", "ae.z_m", NULL));
     OK(gfst_diagram_connect(d, "sc.zdot_m", "ae.zdot_m", NULL));
     OK(gfst_diagram_connect(d, "sc.zddot_m", "ae.zddot_m", NULL));
