@@ -26,15 +26,30 @@ void gfst_fuse_free(gfst_diagram *d)
  * gathers each operand (about three times a streamed dense multiply-add, the
  * threshold lib_ss.c stores a state space sparse at), dense it streams all
  * r c entries.  Every call (a block's outputs and derivatives, an algebraic
- * loop's solve, the fused product) adds FUSE_CALL_COST.  Measured on
- * bench/bench_blocks.m (118 states, fused sparse and block by block within
- * 20 %) and bench/bench_loop.m (33 states, fused dense 1.7 times faster). */
+ * loop's solve, the fused product) adds FUSE_CALL_COST.  The fused [A B] in
+ * compressed rows costs FUSE_GATHER (5/4) per nonzero: its rows gather from z,
+ * all the diagram's states, where a block's rows gather from its own few.
+ * Measured (CPU time of 2 s runs): bench/bench_blocks.m, 118 states, block by
+ * block 608 against fused sparse 649 (506 nonzeros), and 15 % faster; bench_loop.m,
+ * fused dense 250 against 399 (25 states) and 562 against 601 (39 states), 1.7
+ * and 1.4 times faster. */
 #define FUSE_CALL_COST 16
+#define FUSE_GATHER_NUM 5   /* FUSE_GATHER = 5 / 4 */
+#define FUSE_GATHER_DEN 4
 
 static long product_cost(long nnz, long r, long c)
 {
     long dense = (r * c + 2) / 3;
     return nnz < dense ? nnz : dense;
+}
+
+/* The fused [A B] (r x c, nnz nonzeros): sparse (compressed rows) when that is
+ * cheaper; *sparse says which. */
+static long fused_cost(long nnz, long r, long c, int *sparse)
+{
+    long dense = (r * c + 2) / 3, gather = (FUSE_GATHER_NUM * nnz + FUSE_GATHER_DEN - 1) / FUSE_GATHER_DEN;
+    *sparse = gather < dense;
+    return *sparse ? gather : dense;
 }
 
 static long count_nnz(const double *M, size_t n)
@@ -145,12 +160,12 @@ gfst_status gfst_fuse_setup(gfst_diagram *d, gfst_err *err)
     int nx = d->nx, ns = 0, K = nx + nw;
     gfst_kit_drop_rounding(nx, nx, A, nx, nw, B, nx);   /* rounding of structural zeros */
     long nnz = count_nnz(A, (size_t)nx * nx) + count_nnz(B, (size_t)nx * nw);
-    long cost_fused = product_cost(nnz, nx, K) + FUSE_CALL_COST;
+    int sparse;
+    long cost_fused = fused_cost(nnz, nx, K, &sparse) + FUSE_CALL_COST;
     d->fuse_cost[0] = cost_blk;
     d->fuse_cost[1] = cost_fused;
     if (d->opts.fuse == GFST_FUSE_AUTO && cost_fused >= cost_blk)
         goto done;   /* the blocks are cheaper */
-    int sparse = nnz < ((long)nx * K + 2) / 3;
     for (int i = 0; i < nb; i++)
         ns += src[i];
     d->fuse_M = calloc(sparse ? (size_t)K + 1 : (size_t)nx * K + (size_t)K + 1, sizeof *d->fuse_M);

@@ -29,13 +29,13 @@
 % most of it is zero).  Outputs and loggers are still computed block by block
 % at every step.  The result is the same to rounding (about 1e-15 relative).
 % @code{'auto'} fuses when a cost model says it pays: the multiply-adds of one
-% stage, fused (the nonzeros of [A B], or a third of its entries when dense)
-% against block by block (each block's nonzeros of [A B; C D] the same way,
-% its algebraic loops, 16 per call); @var{stats}.cost_blocks and
-% @var{stats}.cost_fused give the two, @var{stats}.fused the decision.  A
-% closed loop that couples every state (a GFST loop) fuses and runs about 1.7
-% times faster; many small sparse blocks (118 states in 21 blocks) cost about
-% the same either way.  @code{true} fuses whenever the diagram allows it,
+% stage, fused (5/4 per nonzero of [A B] in compressed rows, or a third of its
+% entries when dense) against block by block (each block's nonzeros of
+% [A B; C D], or a third of its entries, its algebraic loops, 16 per call);
+% @var{stats}.cost_blocks and @var{stats}.cost_fused give the two,
+% @var{stats}.fused the decision.  A closed loop that couples every state (a
+% GFST loop) fuses and runs 1.4 to 1.7 times faster; many small sparse blocks
+% (118 states in 21 blocks) stay block by block, about 15 % faster there.  @code{true} fuses whenever the diagram allows it,
 % @code{false} never.  Other diagrams (delays, products of states, discrete
 % blocks) are stepped block by block whatever this option says.
 %
@@ -217,7 +217,7 @@ end
 %! [r1, s1] = gfst_simulate (d, 20, 1e-2);
 %! [r0, s0] = gfst_simulate (d, 20, 1e-2, 'fuse', false);
 %! assert (s1.fused && ~s0.fused);
-%! assert (s1.cost_fused, (2 * n - 1) + 1 + 16);
+%! assert (s1.cost_fused, ceil (5 / 4 * 2 * n) + 16);   % 2 n nonzeros, 5/4 each in compressed rows
 %! t = r1.t;
 %! assert (r1.y, 1 - exp (-t) .* sum (t .^ (0:n-1) ./ factorial (0:n-1), 2), 1e-9);
 %! assert (r1.y, r0.y, 1e-14);

@@ -213,9 +213,10 @@ static void test_rt_step_allocates_nothing(void **state)
     }
 }
 
-/* GFST_FUSE_AUTO on six unit lags in series after a step: the fused [A B] is
- * bidiagonal (12 nonzeros + 16 per call against 6 blocks of 2 + 16), so the cost
- * model fuses and keeps it in compressed rows; the steps allocate nothing and the
+/* GFST_FUSE_AUTO on twelve unit lags in series after a step: the fused [A B] is
+ * bidiagonal (24 nonzeros at 5/4 each + 16 per call, against 52 dense and against
+ * 12 blocks of 2 + 16), so the cost model fuses and keeps it in compressed rows;
+ * the steps allocate nothing and the
  * records equal the blocks' to rounding.  A fuse value outside the enum is refused. */
 static void test_fuse_auto_sparse(void **state)
 {
@@ -224,7 +225,7 @@ static void test_fuse_auto_sparse(void **state)
     OK(gfst_diagram_add_block(d, "u", "step", NULL));
     double num = 1.0, den[2] = {1.0, 1.0};
     char prev[16] = "u";
-    for (int i = 1; i <= 6; i++) {
+    for (int i = 1; i <= 12; i++) {
         char nm[16];
         snprintf(nm, sizeof nm, "lag%d", i);
         OK(gfst_diagram_add_block(d, nm, "transfer_function", NULL));
@@ -248,8 +249,8 @@ static void test_fuse_auto_sparse(void **state)
         gfst_diagram_stats(d, &st);
         assert_int_equal(st.fused, pass == 0);
         if (pass == 0) {
-            assert_int_equal(st.cost_fused, 11 + 1 + 16);        /* A bidiagonal, B one entry */
-            assert_int_equal(st.cost_blocks, 6 * (2 + 16));      /* [a b; c d]: min(3, ceil(4/3)) */
+            assert_int_equal(st.cost_fused, 30 + 16);   /* 5/4 (A bidiagonal 23, B one entry) */
+            assert_int_equal(st.cost_blocks, 12 * (2 + 16));   /* [a b; c d]: min(3, ceil(4/3)) */
         }
         n_alloc = 0;
         counting = 1;
@@ -266,9 +267,9 @@ static void test_fuse_auto_sparse(void **state)
         assert_non_null(rec[pass]);
         memcpy(rec[pass], y, (size_t)nrec * sizeof *y);
     }
-    /* y(2) = 1 - exp(-2) sum_{k<6} 2^k / k! (Erlang), to RK4's accuracy at h = 0.01 */
+    /* y(2) = 1 - exp(-2) sum_{k<12} 2^k / k! (Erlang), to RK4's accuracy at h = 0.01 */
     double sum = 0.0, term = 1.0;
-    for (int k = 0; k < 6; k++) {
+    for (int k = 0; k < 12; k++) {
         sum += term;
         term *= 2.0 / (k + 1);
     }
