@@ -62,12 +62,18 @@ static void set_params(const char *fn, gfst_diagram *d, const char *bname, const
     }
 }
 
-static void set_algebraic(const char *fn, gfst_diagram *d, const mxArray *opts)
+/* opts.algebraic (GFST_ALGEBRAIC_ERROR or _SOLVE), read before the diagram is built. */
+static int algebraic_mode(const char *fn, const mxArray *opts)
 {
-    const mxArray *v = opts ? gfst_mex_field_opt(opts, "algebraic") : NULL;
+    return (int)gfst_mex_opt_int(fn, opts, "algebraic", GFST_ALGEBRAIC_ERROR, GFST_ALGEBRAIC_ERROR,
+                                 GFST_ALGEBRAIC_SOLVE);
+}
+
+static void set_algebraic(const char *fn, gfst_diagram *d, int mode)
+{
     gfst_err e;
     gfst_err_clear(&e);
-    if (v && gfst_diagram_set_algebraic(d, (int)gfst_mex_scalar(fn, v, "algebraic"), &e))
+    if (gfst_diagram_set_algebraic(d, mode, &e))
         fail_free(fn, d, &e);
 }
 
@@ -162,10 +168,11 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
         o.progress = gfst_mex_progress;   /* feval(cb, done) between chunks of steps */
         o.progress_ctx = (void *)(uintptr_t)cb;
     }
+    int mode = algebraic_mode(fn, opts);
     gfst_diagram *d = build(fn, prhs[1]);
     gfst_err e;
     gfst_err_clear(&e);
-    set_algebraic(fn, d, prhs[4]);
+    set_algebraic(fn, d, mode);
     if (gfst_diagram_simulate(d, tfinal, dt, &o, &e))
         fail_free(fn, d, &e);
     /* r.t and one field per logger (samples in rows) */
@@ -253,6 +260,10 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     const char *fn = "gfst_linearize";
     if (nrhs != 4 && nrhs != 5)
         gfst_mex_error(fn, "gfst:badArgCount", "linearize takes d, inputs, outputs[, opts]");
+    static const char *const known[] = {"algebraic", NULL};
+    const mxArray *opts = nrhs == 5 ? prhs[4] : NULL;
+    gfst_mex_opts_known(fn, opts, known);
+    int mode = algebraic_mode(fn, opts);
     char **in, **out;
     int nin = names_of(fn, prhs[2], "inputs", &in);
     int nout = names_of(fn, prhs[3], "outputs", &out);
@@ -260,7 +271,7 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_lin lin;
     gfst_err e;
     gfst_err_clear(&e);
-    set_algebraic(fn, d, nrhs == 5 ? prhs[4] : NULL);
+    set_algebraic(fn, d, mode);
     if (gfst_diagram_linearize(d, nin, (const char *const *)in, nout, (const char *const *)out, &lin, &e))
         fail_free(fn, d, &e);
     const char *f[] = {"A", "B", "C", "D", "state_block"};
