@@ -14,6 +14,7 @@
 
 #include <cblas.h>
 #include <lapacke.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,6 +27,10 @@ void gfst_alg_free(gfst_diagram *d)
         free(d->grp[g].sin);
         free(d->grp[g].Kinv);
         free(d->grp[g].G);
+        free(d->grp[g].K);
+        free(d->grp[g].piv);
+        free(d->grp[g].Tout);
+        free(d->grp[g].res);
     }
     free(d->grp);
     free(d->grp_of);
@@ -34,6 +39,7 @@ void gfst_alg_free(gfst_diagram *d)
     d->grp = NULL;
     d->grp_of = NULL;
     d->ngrp = 0;
+    d->alg_fail = 0;
 }
 
 typedef struct tarjan {
@@ -248,17 +254,17 @@ static gfst_status setup_group(gfst_diagram *d, gfst_alg_group *g, gfst_err *err
     for (int i = 0; i < nb; i++) {
         gfst_block *b = d->blk[blk[i]];
         /* only a type declared linear (.lti) has a constant feedthrough Jacobian: a
-         * product's Jacobian is exact at one point only, and solving with it would
-         * answer y = 1 - y y wrong.  A nonlinear loop is refused, never answered. */
-        int discrete = b->period > 0 || b->nd > 0;
-        if (!b->type->lti || !b->type->jacobian || discrete) {
+         * product's is exact at one point only, and the affine pass would answer
+         * y = 1 - y y wrong.  Such a loop is solved by Newton's method instead. */
+        if (b->period > 0 || b->nd > 0) {
             group_names(d, g, names, sizeof names);
             return gfst_block_fail(b, err, GFST_ELOOP, "",
-                                   "algebraic loop through blocks %s: '%s' (%s) has %s feedthrough, "
-                                   "so the loop cannot be solved as a linear system (break it with "
-                                   "a delay or a state)", names, b->name, b->type->name,
-                                   discrete ? "discrete" : "nonlinear");
+                                   "algebraic loop through blocks %s: '%s' (%s) has discrete "
+                                   "feedthrough, so the loop cannot be solved (break it with a "
+                                   "delay or a state)", names, b->name, b->type->name);
         }
+        if (!b->type->lti || !b->type->jacobian)
+            g->newton = 1;
     }
     unsigned char **torn = calloc((size_t)nb + 1, sizeof *torn);
     int *pos = malloc(((size_t)d->nsig + 1) * sizeof *pos);    /* signal -> row of G */
@@ -297,7 +303,14 @@ static gfst_status setup_group(gfst_diagram *d, gfst_alg_group *g, gfst_err *err
     g->Kinv = calloc((size_t)nt * nt + 1, sizeof *g->Kinv);
     g->G = calloc((size_t)ns * nt + 1, sizeof *g->G);
     lapack_int *piv = malloc(((size_t)nt + 1) * sizeof *piv);
-    if (!g->sig || !g->tsig || !g->sin || !g->Kinv || !g->G || !piv) {
+    if (g->newton) {
+        g->K = calloc((size_t)nt * nt + 1, sizeof *g->K);
+        g->piv = calloc((size_t)nt + 1, sizeof *g->piv);
+        g->Tout = calloc((size_t)nt + 1, sizeof *g->Tout);
+        g->res = calloc((size_t)nt + 1, sizeof *g->res);
+    }
+    if (!g->sig || !g->tsig || !g->sin || !g->Kinv || !g->G || !piv ||
+        (g->newton && (!g->K || !g->piv || !g->Tout || !g->res))) {
         free(piv);
         rc = gfst_fail(err, GFST_ENOMEM, "", "out of memory");
         goto done;
@@ -310,6 +323,18 @@ static gfst_status setup_group(gfst_diagram *d, gfst_alg_group *g, gfst_err *err
     }
     /* G along the pass: rows of block b = D_b (d inputs / dT); a torn input is
      * T itself, an internal one the rows of its source (earlier in the pass) */
+    if (g->newton) {   /* only the torn inputs redirected to T; no G */
+        for (int i = 0; i < nb; i++) {
+            gfst_block *b = d->blk[blk[i]];
+            for (int k = 0; k < b->nin; k++)
+                if (torn[i][k]) {
+                    const gfst_block *s = d->blk[REC(b)->src_blk[k]];
+                    b->u[k] = g->sin + tpos[(int)(s->y[REC(b)->src_port[k]] - d->sig)];
+                }
+        }
+        free(piv);
+        goto done;
+    }
     for (int i = 0; i < nb && rc == GFST_OK; i++) {
         gfst_block *b = d->blk[blk[i]];
         int bx = b->nx, bu = REC(b)->nu_tot, by = REC(b)->ny_tot;
@@ -384,8 +409,132 @@ gfst_status gfst_alg_setup(gfst_diagram *d, gfst_err *err)
     return rc;
 }
 
+/* One pass of the group's blocks at the torn values g->sin; T_out into out. */
+static void pass(gfst_diagram *d, const gfst_alg_group *g, double t, double *out)
+{
+    for (int i = 0; i < g->nblk; i++) {
+        gfst_block *b = d->blk[d->order[g->first + i]];
+        if (b->type->outputs)
+            b->type->outputs(b, t);
+    }
+    for (int p = 0; p < g->nt; p++)
+        out[p] = d->sig[g->tsig[p]];
+}
+
+/* Solve K x = r in place (r becomes x), K n x n column-major: Gaussian
+ * elimination with partial pivoting (no LAPACK inside a step).  0, or 1 when K
+ * is singular to working precision. */
+static int lu_solve(int n, double *K, int *piv, double *r)
+{
+    for (int c = 0; c < n; c++) {
+        int p = c;
+        for (int i = c + 1; i < n; i++)
+            if (fabs(K[i + (size_t)n * c]) > fabs(K[p + (size_t)n * c]))
+                p = i;
+        piv[c] = p;
+        if (!(fabs(K[p + (size_t)n * c]) > 0.0))
+            return 1;
+        if (p != c) {
+            for (int j = 0; j < n; j++) {
+                double tmp = K[c + (size_t)n * j];
+                K[c + (size_t)n * j] = K[p + (size_t)n * j];
+                K[p + (size_t)n * j] = tmp;
+            }
+            double tmp = r[c];
+            r[c] = r[p];
+            r[p] = tmp;
+        }
+        double inv = 1.0 / K[c + (size_t)n * c];
+        for (int i = c + 1; i < n; i++) {
+            double l = K[i + (size_t)n * c] * inv;
+            if (l == 0.0)
+                continue;
+            for (int j = c + 1; j < n; j++)
+                K[i + (size_t)n * j] -= l * K[c + (size_t)n * j];
+            r[i] -= l * r[c];
+        }
+    }
+    for (int c = n - 1; c >= 0; c--) {
+        double acc = r[c];
+        for (int j = c + 1; j < n; j++)
+            acc -= K[c + (size_t)n * j] * r[j];
+        r[c] = acc / K[c + (size_t)n * c];
+    }
+    return 0;
+}
+
+/* Newton's method on T = T_out(T), from the last solution: the residual
+ * T_out - T below NEWTON_TOL (1 + max |T|), at most NEWTON_MAXIT iterations, each
+ * one pass plus nt for the differences of I - dT_out/dT.  A failure is kept in
+ * d->alg_fail for gfst_alg_check (a solve inside a step cannot return one). */
+#define NEWTON_TOL 1e-12
+#define NEWTON_MAXIT 50
+static void newton_solve(gfst_diagram *d, gfst_alg_group *g, double t)
+{
+    int nt = g->nt, it = 0, ok = 0;
+    double *T = g->sin, *Tout = g->Tout, *r = g->res, rn = 0.0;
+    for (;; it++) {
+        pass(d, g, t, Tout);
+        double tn = 0.0;
+        rn = 0.0;
+        for (int p = 0; p < nt; p++) {
+            r[p] = Tout[p] - T[p];
+            rn = fmax(rn, fabs(r[p]));
+            tn = fmax(tn, fabs(T[p]));
+        }
+        if (rn <= NEWTON_TOL * (1.0 + tn)) {
+            ok = 1;
+            break;
+        }
+        if (!isfinite(rn) || it == NEWTON_MAXIT)
+            break;
+        /* K = I - dT_out/dT, column c by a forward difference in T_c */
+        for (int c = 0; c < nt; c++) {
+            double Tc = T[c], h = 1e-7 * fmax(1.0, fabs(Tc));
+            T[c] = Tc + h;
+            pass(d, g, t, g->K + (size_t)nt * c);
+            T[c] = Tc;
+            for (int p = 0; p < nt; p++)
+                g->K[p + (size_t)nt * c] = (p == c) - (g->K[p + (size_t)nt * c] - Tout[p]) / h;
+        }
+        if (lu_solve(nt, g->K, g->piv, r)) {
+            pass(d, g, t, Tout);   /* the outputs at T, not at a difference */
+            break;
+        }
+        for (int p = 0; p < nt; p++)
+            T[p] += r[p];
+    }
+    if (!ok && !d->alg_fail) {
+        d->alg_fail = (int)(g - d->grp) + 1;
+        d->alg_fail_t = t;
+        d->alg_fail_res = rn;
+    }
+    d->stats.newton_iterations += it;
+    if (it > d->stats.newton_max)
+        d->stats.newton_max = it;
+}
+
+gfst_status gfst_alg_check(gfst_diagram *d, gfst_err *err)
+{
+    if (!d->alg_fail)
+        return GFST_OK;
+    const gfst_alg_group *g = &d->grp[d->alg_fail - 1];
+    char names[200];
+    group_names(d, g, names, sizeof names);
+    d->alg_fail = 0;
+    return gfst_fail(err, GFST_ENOCONV, d->blk[d->order[g->first]]->name,
+                     "the algebraic loop through blocks %s did not converge at t = %g (Newton's "
+                     "method, %d iterations, residual %g): it may have no solution there, or "
+                     "several; break it with a delay or a state",
+                     names, d->alg_fail_t, NEWTON_MAXIT, d->alg_fail_res);
+}
+
 void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t)
 {
+    if (g->newton) {
+        newton_solve(d, g, t);
+        return;
+    }
     for (int i = 0; i < g->nblk; i++) {
         gfst_block *b = d->blk[d->order[g->first + i]];
         if (b->type->outputs)

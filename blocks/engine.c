@@ -848,8 +848,9 @@ gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gf
     d->stats.cost_fused = d->fuse_cost[1];
     d->k = 0;
     d->h = 0.0;
+    d->alg_fail = 0;
     major_step(d);
-    if ((rc = check_major(d, d->opts.t0, err)) != GFST_OK)
+    if ((rc = gfst_alg_check(d, err)) != GFST_OK || (rc = check_major(d, d->opts.t0, err)) != GFST_OK)
         return rc;
     d->started = 1;
     return GFST_OK;
@@ -879,6 +880,8 @@ gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err)
         else
             rc = dp45_interval(d, t, d->dt, err);
         if (rc == GFST_OK)
+            rc = gfst_alg_check(d, err);
+        if (rc == GFST_OK)
             rc = check_states(d, t + d->dt, err);
         if (rc) {
             d->started = 0;
@@ -887,7 +890,7 @@ gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err)
     }
     d->k++;
     major_step(d);
-    if ((rc = check_major(d, t + d->dt, err)) != GFST_OK)
+    if ((rc = gfst_alg_check(d, err)) != GFST_OK || (rc = check_major(d, t + d->dt, err)) != GFST_OK)
         d->started = 0;
     return rc;
 }

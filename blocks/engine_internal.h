@@ -41,6 +41,12 @@ typedef struct gfst_alg_group {
     double *sin;       /* nt: T, the torn values the blocks read */
     double *Kinv;      /* nt x nt: (I - D_T)^-1 */
     double *G;         /* ns x nt: d(outputs)/dT through the pass */
+    /* a loop through a block not declared linear: Newton's method on T instead
+     * (no G, Kinv), with I - dT_out/dT by forward differences of passes */
+    int newton;
+    double *K;         /* nt x nt, factorised in place */
+    int *piv;          /* nt */
+    double *Tout, *res;   /* nt each */
 } gfst_alg_group;
 
 struct gfst_diagram {
@@ -64,6 +70,8 @@ struct gfst_diagram {
     gfst_alg_group *grp;
     int *grp_of;              /* per block: its group, or -1 */
     double *ws_alg;           /* work vector of the largest group */
+    int alg_fail;             /* 1 + the group whose Newton iteration failed, 0 */
+    double alg_fail_t, alg_fail_res;
     int fused;                /* stages by one state space (gfst_sim_opts.fuse) */
     int fuse_nsrc, fuse_nw;
     int *fuse_src;            /* the source blocks, in execution order */
@@ -87,6 +95,9 @@ gfst_status gfst_alg_order(gfst_diagram *d, gfst_err *err);
  * its blocks, I - D_T inverted); torn inputs redirected to the buffer. */
 gfst_status gfst_alg_setup(gfst_diagram *d, gfst_err *err);
 void gfst_alg_solve(gfst_diagram *d, gfst_alg_group *g, double t);
+/* GFST_ENOCONV naming the loop's blocks when a Newton iteration failed since the
+ * last check (d->alg_fail), else GFST_OK. */
+gfst_status gfst_alg_check(gfst_diagram *d, gfst_err *err);
 void gfst_alg_free(gfst_diagram *d);
 
 /* A signal of d->sig: offset and width. */

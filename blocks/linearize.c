@@ -62,6 +62,8 @@ gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *
     for (int i = 0; i < d->nblk; i++)
         d->blk[i]->hit = d->blk[i]->period > 0;
     gfst_eval_outputs(d, t);
+    if ((rc = gfst_alg_check(d, err)))
+        return rc;
 
     int nx = d->nx, nY = d->nsig;
     /* the chosen points */

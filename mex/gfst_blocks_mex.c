@@ -215,14 +215,17 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     if (nlhs > 1) {
         gfst_sim_stats s;
         gfst_diagram_stats(d, &s);
-        const char *sf[] = {"steps", "rejected", "rhs_evals", "fused", "cost_blocks", "cost_fused"};
-        mxArray *st = mxCreateStructMatrix(1, 1, 6, sf);
+        const char *sf[] = {"steps", "rejected", "rhs_evals", "fused", "cost_blocks", "cost_fused",
+                            "newton_iterations", "newton_max"};
+        mxArray *st = mxCreateStructMatrix(1, 1, 8, sf);
         mxSetField(st, 0, "steps", mxCreateDoubleScalar((double)s.steps));
         mxSetField(st, 0, "rejected", mxCreateDoubleScalar((double)s.rejected));
         mxSetField(st, 0, "rhs_evals", mxCreateDoubleScalar((double)s.rhs_evals));
         mxSetField(st, 0, "fused", mxCreateLogicalScalar(s.fused != 0));
         mxSetField(st, 0, "cost_blocks", mxCreateDoubleScalar((double)s.cost_blocks));
         mxSetField(st, 0, "cost_fused", mxCreateDoubleScalar((double)s.cost_fused));
+        mxSetField(st, 0, "newton_iterations", mxCreateDoubleScalar((double)s.newton_iterations));
+        mxSetField(st, 0, "newton_max", mxCreateDoubleScalar((double)s.newton_max));
         plhs[1] = st;
     }
     mxFree(names);

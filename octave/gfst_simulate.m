@@ -41,21 +41,25 @@
 %
 % An algebraic loop is a cycle through direct-feedthrough ports.  By default
 % it is an error (@code{gfst:algebraicLoop}) naming the ports of the loop.
-% With @code{'algebraic', 'solve'} the loop's signals are solved exactly at
-% every evaluation: when every block in the loop has linear feedthrough
-% (gains, sums, state spaces and transfer functions, the SSCS and aerodynamic
-% blocks), the loop is one linear system @code{(I - D) S = F0}, factorised
-% once before the run.  Only block types declared linear (@code{.lti} in C:
-% gains, sums, muxes, continuous state spaces and transfer functions, the SSCS
-% and aerodynamic blocks) may be in a solved loop: a loop through a nonlinear
-% block (saturation, product, a user type not declared linear) or a discrete
-% one stays a @code{gfst:algebraicLoop} error that names the loop's blocks; it
-% is never answered by a linearisation.
+% With @code{'algebraic', 'solve'} the loop's signals are solved at every
+% evaluation.  When every block in the loop is declared linear (@code{.lti} in
+% C: gains, sums, muxes, continuous state spaces and transfer functions, the
+% SSCS and aerodynamic blocks), exactly: the loop is one linear system
+% @code{(I - D) S = F0}, factorised once before the run.  Through any other
+% block (a saturation, a product, a user type not declared linear) by Newton's
+% method on the loop's torn signals, warm-started from the last solution, to
+% 1e-12 relative in at most 50 iterations (@var{stats}.newton_iterations over
+% the run, @var{stats}.newton_max in one solve); where it does not converge
+% (no solution, e.g. y = -1 - y^2) the run stops with @code{gfst:noConvergence}
+% naming the loop's blocks.  Where a nonlinear loop has several solutions
+% (y = 1 - y^2: 0.618 and -1.618) it follows the one nearest the last.  A loop
+% through a discrete block stays a @code{gfst:algebraicLoop} error.
 %
 % @var{r}.t is the time grid (column); @var{r}.@var{name} holds the samples
 % of logger @var{name}, one row per sample, taken at
 % @code{r.t(1:decimation:end)}.  @var{stats} gives the accepted and rejected
-% steps, the derivative evaluations and whether the stages were fused.
+% steps, the derivative evaluations, whether the stages were fused and the
+% Newton iterations of nonlinear algebraic loops.
 % @seealso{gfst_diagram, gfst_block, gfst_linearize}
 % @end deftypefn
 
@@ -249,16 +253,32 @@ end
 %! out = evalc ('gfst_simulate (d, 2, 1e-3, ''progress'', false);');
 %! assert (isempty (out));
 
-%!error <progress must be> gfst_simulate (d, 1, 0.1, 'progress', 'yes')
-%!error <fuse must be true, false or 'auto'> gfst_simulate (d, 1, 0.1, 'fuse', 2)
-%!error <'lim' \(saturation\) has nonlinear feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', [0.5 0; 0 1]), 'lim', 'saturation'), 'g', 'lim'), 'lim', 'g'), 1, 0.1, 'algebraic', 'solve')
-%!error <algebraic loop through blocks 'yy', 's': 'yy' \(product\) has nonlinear feedthrough>
-%! % y = 1 - y y (root 0.618): refused, never solved with the product's Jacobian at one point
-%! d = gfst_block (gfst_block (gfst_diagram (), 'one', 'constant'), 's', 'sum', 'signs', '+-');
+%!function d = quadratic_loop (c)
+%! % y = c - y y: constant c -> s.1, product yy of s with itself -> s.2 (signs '+-')
+%! d = gfst_block (gfst_block (gfst_diagram (), 'one', 'constant', 'value', c), 's', 'sum', 'signs', '+-');
 %! d = gfst_block (gfst_block (d, 'yy', 'product'), 'y', 'logger');
 %! d = gfst_connect (gfst_connect (gfst_connect (d, 'one', 's.1'), 'yy', 's.2'), 's', 'yy.1');
 %! d = gfst_connect (gfst_connect (d, 's', 'yy.2'), 's', 'y');
-%! gfst_simulate (d, 1, 0.1, 'algebraic', 'solve');
+%!endfunction
+
+%!test
+%! % y = 1 - y y through a product: Newton's method gives the root (sqrt (5) - 1) / 2
+%! % (the affine pass of one point's Jacobian logged 0, 1, 0, 1, ... here)
+%! [r, s] = gfst_simulate (quadratic_loop (1), 1, 0.1, 'algebraic', 'solve');
+%! assert (r.y, (sqrt (5) - 1) / 2 * ones (11, 1), 1e-12);
+%! assert (s.newton_max >= 3 && s.newton_max <= 8);
+%! % and a saturation: y = sat (1 + y / 2) = 1
+%! d = gfst_block (gfst_block (gfst_diagram (), 'r', 'constant'), 's', 'sum');
+%! d = gfst_block (gfst_block (gfst_block (d, 'lim', 'saturation'), 'g', 'gain', 'K', 0.5), 'y', 'logger');
+%! d = gfst_connect (gfst_connect (gfst_connect (d, 'r', 's.1'), 's', 'lim'), 'lim', 'g');
+%! d = gfst_connect (gfst_connect (d, 'g', 's.2'), 'lim', 'y');
+%! r = gfst_simulate (d, 0.2, 0.1, 'algebraic', 'solve');
+%! assert (r.y, [1; 1; 1], 1e-12);
+
+%!error <loop through blocks 's', 'yy' did not converge> gfst_simulate (quadratic_loop (-1), 1, 0.1, 'algebraic', 'solve')
+%!error <'z' \(discrete_state_space\) has discrete feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', 0.5), 'z', 'discrete_state_space', 'D', 1), 'g', 'z'), 'z', 'g'), 1, 0.1, 'algebraic', 'solve')
+%!error <progress must be> gfst_simulate (d, 1, 0.1, 'progress', 'yes')
+%!error <fuse must be true, false or 'auto'> gfst_simulate (d, 1, 0.1, 'fuse', 2)
 %!error <gfst_simulate: algebraic must be 'error' or 'solve'> gfst_simulate (d, 1, 0.1, 'algebraic', 'yes')
 %!error <solver must be 'rk4' or 'dp45'> gfst_simulate (d, 1, 0.1, 'solver', 'euler')
 %!error <dt must be positive> gfst_simulate (d, 1, 0)

@@ -201,9 +201,13 @@ gfst_status gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_er
 gfst_status gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst_err *err);
 
 /* Algebraic loops (cycles through feedthrough ports): an error naming the loop
- * (the default), or solved exactly at every output evaluation when every block
- * in the loop has linear feedthrough (a jacobian function, continuous): one
- * linear system I - D, factorised at start, no allocation in a step. */
+ * (the default), or solved at every output evaluation: exactly when every block
+ * in the loop is declared linear (.lti): one linear system I - D, factorised at
+ * start; otherwise by Newton's method on the torn signals (I - dT_out/dT by
+ * differences, to 1e-12 relative, at most 50 iterations, warm-started from the
+ * last solution; gfst_sim_stats.newton_*), a run stopping with GFST_ENOCONV
+ * naming the loop's blocks where it does not converge.  Discrete blocks cannot
+ * be in a solved loop.  No allocation in a step either way. */
 enum { GFST_ALGEBRAIC_ERROR = 0, GFST_ALGEBRAIC_SOLVE = 1 };
 gfst_status gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err);
 
@@ -256,6 +260,10 @@ typedef struct gfst_sim_stats {
     /* the cost model's estimates of one stage, in multiply-adds (0 when the
      * diagram cannot be fused or fuse is GFST_FUSE_OFF) */
     long cost_blocks, cost_fused;
+    /* algebraic loops through nonlinear blocks (Newton's method): the
+     * iterations of the run, and the most that one solve took */
+    long newton_iterations;
+    int newton_max;
 } gfst_sim_stats;
 void gfst_diagram_stats(const gfst_diagram *d, gfst_sim_stats *s);
 

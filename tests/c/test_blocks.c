@@ -465,6 +465,73 @@ static void test_algebraic_loop(void **state)
     gfst_diagram_free(d);
 }
 
+/* y = c - y y through a product: a root (sqrt(1 + 4 c) - 1) / 2 for c = 1 (0.618...,
+ * the golden ratio's conjugate), none for c = -1 (GFST_ENOCONV naming the blocks);
+ * and y = sat(1 + y / 2) = 1 through a saturation. */
+static gfst_diagram *quadratic_loop(double c)
+{
+    gfst_diagram *d = gfst_diagram_new();
+    add(d, "one", "constant");
+    add(d, "s", "sum");
+    add(d, "yy", "product");
+    add(d, "y", "logger");
+    scal(d, "one", "value", c);
+    OK(gfst_diagram_set_param_str(d, "s", "signs", "+-", NULL));
+    con(d, "one", "s.1");
+    con(d, "yy", "s.2");
+    con(d, "s", "yy.1");
+    con(d, "s", "yy.2");
+    con(d, "s", "y");
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    return d;
+}
+
+static void nonlinear_loops(void)
+{
+    gfst_diagram *d = quadratic_loop(1.0);
+    for (int solver = 0; solver < 2; solver++) {
+        OK(run(d, 0.1, 0.01, solver, NULL));
+        long n;
+        int w;
+        const double *y = logged(d, "y", &n, &w);
+        assert_int_equal(n, 11);
+        for (long k = 0; k < n; k++)
+            assert_close(y[k], (sqrt(5.0) - 1.0) / 2.0, 1e-12);
+        gfst_sim_stats st;
+        gfst_diagram_stats(d, &st);
+        assert_true(st.newton_max >= 3 && st.newton_max <= 8);   /* quadratic from 0 */
+        assert_true(st.newton_iterations >= st.newton_max);
+    }
+    /* linearised about the root: y = 1 - y y + w gives dy/dw = 1 / (1 + 2 y) */
+    gfst_lin lin;
+    const char *in[] = {"one.y"}, *out[] = {"s.y"};
+    OK(gfst_diagram_linearize(d, 1, in, 1, out, &lin, NULL));
+    assert_close(lin.D[0], 1.0 / sqrt(5.0), 1e-9);
+    gfst_diagram_lin_free(&lin);
+    gfst_diagram_free(d);
+    const char *const w[] = {"algebraic loop through blocks", "'yy'", "'s'", "did not converge", NULL};
+    expect_error(quadratic_loop(-1.0), GFST_ENOCONV, w);
+    d = gfst_diagram_new();
+    add(d, "r", "constant");
+    add(d, "s", "sum");
+    add(d, "lim", "saturation");
+    add(d, "g", "gain");
+    add(d, "y", "logger");
+    scal(d, "g", "K", 0.5);
+    con(d, "r", "s.1");
+    con(d, "s", "lim");
+    con(d, "lim", "g");
+    con(d, "g", "s.2");
+    con(d, "lim", "y");
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    OK(run(d, 0.05, 0.01, GFST_SOLVER_RK4, NULL));
+    long n;
+    int wd;
+    const double *y = logged(d, "y", &n, &wd);
+    assert_close(y[n - 1], 1.0, 1e-12);
+    gfst_diagram_free(d);
+}
+
 /* u = k y + r around x' = a x + b u, y = c x + d u, solved as an algebraic loop:
  * y = (c x + d r) / (1 - d k), x' = a_cl x + b r / (1 - d k), a_cl = a + b k c / (1 - d k). */
 static void test_algebraic_loop_solved(void **state)
@@ -517,38 +584,9 @@ static void test_algebraic_loop_solved(void **state)
     gfst_diagram_lin_free(&lin);
     gfst_diagram_free(d);
 
-    /* a loop through a nonlinear block stays an error naming it */
-    d = gfst_diagram_new();
-    add(d, "r", "constant");
-    add(d, "s", "sum");
-    add(d, "lim", "saturation");
-    add(d, "g", "gain");
-    scal(d, "g", "K", 0.5);
-    con(d, "r", "s.1");
-    con(d, "s", "lim");
-    con(d, "lim", "g");
-    con(d, "g", "s.2");
-    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
-    const char *const w[] = {"algebraic loop", "'lim'", "nonlinear", NULL};
-    expect_error(d, GFST_ELOOP, w);
-    /* y = 1 - y y (root 0.618...): the product has a Jacobian, but it is not
-     * declared linear, so the loop is refused naming its blocks, never solved
-     * with the Jacobian of one point (which logged 0, 1, 0, 1, ...) */
-    d = gfst_diagram_new();
-    add(d, "one", "constant");
-    add(d, "s", "sum");
-    add(d, "yy", "product");
-    add(d, "y", "logger");
-    OK(gfst_diagram_set_param_str(d, "s", "signs", "+-", NULL));
-    con(d, "one", "s.1");
-    con(d, "yy", "s.2");
-    con(d, "s", "yy.1");
-    con(d, "s", "yy.2");
-    con(d, "s", "y");
-    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
-    const char *const wq[] = {"algebraic loop through blocks", "'s'", "'yy'", "'yy' (product) has nonlinear",
-                              NULL};
-    expect_error(d, GFST_ELOOP, wq);
+    /* loops through nonlinear blocks: Newton's method, never the affine pass of
+     * one point's Jacobian (which logged 0, 1, 0, 1, ... for y = 1 - y y) */
+    nonlinear_loops();
     /* a loop without a unique solution: y = y + r */
     d = gfst_diagram_new();
     add(d, "r", "constant");

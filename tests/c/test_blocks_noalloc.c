@@ -359,6 +359,45 @@ static void test_solved_loop_allocates_nothing(void **state)
     gfst_diagram_free(d);
 }
 
+/* A loop through a nonlinear block (y = r - y y, r a sine) is solved by Newton's
+ * method at every evaluation without allocating: its differences, factorisation
+ * and vectors are sized at start. */
+static void test_newton_loop_allocates_nothing(void **state)
+{
+    (void)state;
+    gfst_diagram *d = gfst_diagram_new();
+    const char *blocks[][2] = {{"r", "sine"}, {"s", "sum"}, {"yy", "product"}, {"y", "logger"}};
+    for (size_t i = 0; i < sizeof blocks / sizeof blocks[0]; i++)
+        OK(gfst_diagram_add_block(d, blocks[i][0], blocks[i][1], NULL));
+    scal(d, "r", "bias", 2.0);   /* r = 2 + sin(2 pi t) > 0: a root y > 0 */
+    OK(gfst_diagram_set_param_str(d, "s", "signs", "+-", NULL));
+    const char *links[][2] = {{"r", "s.1"}, {"yy", "s.2"}, {"s", "yy.1"}, {"s", "yy.2"}, {"s", "y"}};
+    for (size_t i = 0; i < sizeof links / sizeof links[0]; i++)
+        OK(gfst_diagram_connect(d, links[i][0], links[i][1], NULL));
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    OK(gfst_diagram_start(d, 1e-3, 200, NULL, NULL));
+    n_alloc = 0;
+    counting = 1;
+    int rc = GFST_OK;
+    for (int k = 0; k < 200 && rc == GFST_OK; k++)
+        rc = gfst_diagram_step(d, NULL);
+    counting = 0;
+    OK(rc);
+    assert_int_equal(n_alloc, 0);
+    long n;
+    int w, dec;
+    const double *y;
+    OK(gfst_diagram_log(d, "y", &n, &w, &dec, &y, NULL));
+    for (long k = 0; k < n; k += 20) {
+        double r = 2.0 + sin(2.0 * M_PI * 1e-3 * (double)k);
+        assert_true(fabs(y[k] - (sqrt(1.0 + 4.0 * r) - 1.0) / 2.0) < 1e-11);
+    }
+    gfst_sim_stats st;
+    gfst_diagram_stats(d, &st);
+    assert_true(st.newton_iterations > 200);   /* the input moves: iterations at every step */
+    gfst_diagram_free(d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -367,6 +406,7 @@ int main(void)
         cmocka_unit_test(test_rt_step_allocates_nothing),
         cmocka_unit_test(test_fuse_auto_sparse),
         cmocka_unit_test(test_solved_loop_allocates_nothing),
+        cmocka_unit_test(test_newton_loop_allocates_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
