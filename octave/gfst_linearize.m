@@ -16,9 +16,10 @@
 % with inputs, and transport delays, are refused (replace a delay by a Pade
 % transfer function to linearise).
 %
-% With @code{'algebraic', 'solve'} a diagram with algebraic loops of linear
-% blocks is linearised with the loops solved (as in @code{gfst_simulate}); by
-% default such a loop is a @code{gfst:algebraicLoop} error.
+% With @code{'algebraic', 'solve'} a diagram with algebraic loops is linearised
+% with the loops solved at the initial point (as in @code{gfst_simulate}: loops
+% of linear blocks exactly, others by Newton's method); by default such a loop
+% is a @code{gfst:algebraicLoop} error.
 %
 % @var{lin} has fields @code{A}, @code{B}, @code{C}, @code{D} and
 % @code{state_block} (the block of each state), and @code{inputs}, @code{outputs} (the
@@ -90,6 +91,16 @@ end
 %! assert (lin.C * ((s - lin.A) \ lin.B) + lin.D, (s + 2) / (2 * s + 3), 1e-12);
 %! lo = gfst_linearize (d, 'r.y', 'p.y', 'algebraic', 'solve');
 %! assert (lo.D, 0.5, 1e-12);
+%!test
+%! % y = c - y y through a product, about its root y = (sqrt (5) - 1) / 2 at c = 1:
+%! % dy/dc = 1 / (1 + 2 y) = 1 / sqrt (5)
+%! d = gfst_block (gfst_block (gfst_diagram (), 'one', 'constant'), 's', 'sum', 'signs', '+-');
+%! d = gfst_block (gfst_block (d, 'yy', 'product'), 'y', 'logger');
+%! d = gfst_connect (gfst_connect (gfst_connect (d, 'one', 's.1'), 'yy', 's.2'), 's', 'yy.1');
+%! d = gfst_connect (gfst_connect (d, 's', 'yy.2'), 's', 'y');
+%! lin = gfst_linearize (d, 'one.y', 's.y', 'algebraic', 'solve');
+%! assert (lin.D, 1 / sqrt (5), 1e-9);
+
 %!error <algebraic loop> gfst_linearize (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'k', 'gain', 'K', [0.5 0; 0 1]), 'y', 'logger'), 'k', 'k'), 'k', 'y'))
 %!error <algebraic must be 'error' or 'solve'> gfst_linearize (gfst_diagram (), 'algebraic', 1)
 
