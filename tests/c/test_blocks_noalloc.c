@@ -49,6 +49,23 @@ static void scal(gfst_diagram *d, const char *b, const char *p, double v)
     setv(d, b, p, 1, 1, &v);
 }
 
+/* n steps of a started diagram, which succeed and allocate nothing. */
+static void steps_allocate_nothing(gfst_diagram *d, int n)
+{
+    gfst_err e;
+    gfst_err_clear(&e);
+    n_alloc = 0;
+    counting = 1;
+    int rc = GFST_OK;
+    for (int k = 0; k < n && rc == GFST_OK; k++)
+        rc = gfst_diagram_step(d, &e);
+    counting = 0;
+    if (rc)
+        print_error("%s\n", e.msg);
+    OK(rc);
+    assert_int_equal(n_alloc, 0);
+}
+
 /* A 2-mode structure with one shaker and one measurement point, and a
  * one-lag RFA on it (1 x 1): the blocks 'sc' (sscs) and 'ae' (rfa_aero). */
 static void gfst_pair(gfst_diagram *d)
@@ -140,14 +157,7 @@ static void test_step_allocates_nothing(void **state)
         gfst_err e;
         assert_int_equal(gfst_diagram_step(d, &e), GFST_ESTATE);   /* not started */
         OK(gfst_diagram_start(d, 1e-3, 500, &o, &e));
-        n_alloc = 0;
-        counting = 1;
-        int rc = GFST_OK;
-        for (int k = 0; k < 500 && rc == GFST_OK; k++)
-            rc = gfst_diagram_step(d, &e);
-        counting = 0;
-        OK(rc);
-        assert_int_equal(n_alloc, 0);
+        steps_allocate_nothing(d, 500);
         assert_close(gfst_diagram_time(d), 0.5, 1e-12);
         /* stepping by hand equals one simulate call */
         long n;
@@ -252,14 +262,7 @@ static void test_fuse_auto_sparse(void **state)
             assert_int_equal(st.cost_fused, 30 + 16);   /* 5/4 (A bidiagonal 23, B one entry) */
             assert_int_equal(st.cost_blocks, 12 * (2 + 16));   /* [a b; c d]: min(3, ceil(4/3)) */
         }
-        n_alloc = 0;
-        counting = 1;
-        int rc = GFST_OK;
-        for (int k = 0; k < 200 && rc == GFST_OK; k++)
-            rc = gfst_diagram_step(d, NULL);
-        counting = 0;
-        OK(rc);
-        assert_int_equal(n_alloc, 0);
+        steps_allocate_nothing(d, 200);
         int w, dec;
         const double *y;
         OK(gfst_diagram_log(d, "log", &nrec, &w, &dec, &y, NULL));
@@ -329,14 +332,7 @@ static void test_solved_loop_allocates_nothing(void **state)
             gfst_sim_stats st;
             gfst_diagram_stats(d, &st);
             assert_int_equal(st.fused, fuse);
-            n_alloc = 0;
-            counting = 1;
-            int rc = GFST_OK;
-            for (int k = 0; k < 300 && rc == GFST_OK; k++)
-                rc = gfst_diagram_step(d, NULL);
-            counting = 0;
-            OK(rc);
-            assert_int_equal(n_alloc, 0);
+            steps_allocate_nothing(d, 300);
             int w, dec;
             const double *y;
             OK(gfst_diagram_log(d, "zl", &nrec, &w, &dec, &y, NULL));
@@ -376,14 +372,7 @@ static void test_newton_loop_allocates_nothing(void **state)
         OK(gfst_diagram_connect(d, links[i][0], links[i][1], NULL));
     OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
     OK(gfst_diagram_start(d, 1e-3, 200, NULL, NULL));
-    n_alloc = 0;
-    counting = 1;
-    int rc = GFST_OK;
-    for (int k = 0; k < 200 && rc == GFST_OK; k++)
-        rc = gfst_diagram_step(d, NULL);
-    counting = 0;
-    OK(rc);
-    assert_int_equal(n_alloc, 0);
+    steps_allocate_nothing(d, 200);
     long n;
     int w, dec;
     const double *y;
