@@ -226,7 +226,7 @@ typedef struct gfst_sim_opts {
      * major steps stay block by block.  The same solution to rounding.
      * GFST_FUSE_AUTO (default): fuse when the cost model says it pays (the
      * products per stage of the fused [A B], stored sparse or dense, against
-     * those of the blocks and their algebraic loops; blocks/linearize.c);
+     * those of the blocks and their algebraic loops; blocks/fuse.c);
      * GFST_FUSE_ON: whenever the diagram allows it; GFST_FUSE_OFF: never. */
     int fuse;
     /* gfst_diagram_simulate only (NULL: none): progress(progress_ctx, done, total)
