@@ -8,16 +8,16 @@
  *              gfst_matvec) and the configure helpers below.  Includes only
  *              the gfst/ headers and src/ helpers.
  *   2. types   lib_*.c (the built-in block types, each a gfst_block_type
- *              table), block_types.h (their declarations) and registry.c (the
- *              one list of them, with their help).  Include block_kit.h, never
+ *              table) and registry.c (the one list of them, with their help,
+ *              and the only file that names them).  Include block_kit.h, never
  *              engine_internal.h: a type sees a gfst_block, not the engine.
  *   3. engine  engine_internal.h, engine.c (build, compile, run), algebraic.c
  *              (algebraic loops), assemble.c (Jacobians closed over the
  *              wiring), fuse.c (fused stages), linearize.c.  Name no type:
  *              types come from the registry (gfst_block_type_find) or the
  *              diagram's own list, a logger is any type with a records hook.
- * A new block type is its table in a lib_*.c, its line in registry.c (and
- * block_types.h) and its tests. */
+ * A new block type is its table in a lib_*.c, its lines in registry.c (the
+ * declaration and the entry with its help) and its tests. */
 #ifndef GFST_BLOCKS_BLOCK_KIT_H
 #define GFST_BLOCKS_BLOCK_KIT_H
 

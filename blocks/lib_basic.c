@@ -1,6 +1,5 @@
 /* Sources, static maps, memory blocks and the logger (registered in registry.c). */
 #include "block_kit.h"
-#include "block_types.h"
 #include "rng_internal.h"   /* src/ (lib/ in the Octave package) */
 
 #include <math.h>

@@ -4,7 +4,6 @@
  * src/rfa.c).  Both are linear with feedthrough, so in the GFST loop they form
  * an algebraic loop that the engine solves (GFST_ALGEBRAIC_SOLVE). */
 #include "block_kit.h"
-#include "block_types.h"
 
 #include <cblas.h>
 #include <stdio.h>

@@ -1,7 +1,6 @@
 /* State-space core and the linear dynamic blocks built on it: continuous and
  * discrete state space, transfer functions (SISO and MIMO), zero-order hold. */
 #include "block_kit.h"
-#include "block_types.h"
 
 #include <math.h>
 #include <stdlib.h>

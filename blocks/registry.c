@@ -1,8 +1,18 @@
-/* The built-in block types: the one place a type is registered.  Each entry has
- * the line of help that gfst_diagram's help table shows for it (a test there
- * compares the table with this one, and tests/c/test_blocks_noalloc.c steps
- * every type listed here). */
-#include "block_types.h"
+/* The built-in block types (layer 2 of blocks/, see block_kit.h): the one place a
+ * type is registered.  Each entry has the line of help that gfst_diagram's help
+ * table shows for it (make contents writes that table from this one, and a test
+ * there compares them); tests/c/test_blocks_noalloc.c steps every type listed
+ * here and tests/c/test_blocks_lti.c checks every .lti one. */
+#include "gfst/blocks.h"
+
+/* The types' tables (blocks/lib_*.c): declared here only, since the registry is
+ * the one place that names them. */
+extern const gfst_block_type gfst_type_constant, gfst_type_step, gfst_type_sine, gfst_type_chirp,
+    gfst_type_white_noise, gfst_type_gain, gfst_type_sum, gfst_type_product, gfst_type_mux,
+    gfst_type_demux, gfst_type_saturation, gfst_type_state_space, gfst_type_transfer_function,
+    gfst_type_discrete_state_space, gfst_type_discrete_transfer_function,
+    gfst_type_zero_order_hold, gfst_type_transport_delay, gfst_type_logger, gfst_type_sscs,
+    gfst_type_rfa_aero;
 
 #include <string.h>
 

@@ -4,7 +4,7 @@
 # uses from another file.  A file and its header (block_kit.c, block_kit.h) are one
 # node.  Prints every edge "from -> to  (what)", then checks the layers written at
 # the top of blocks/block_kit.h:
-#   1 kit: block_kit;  2 types: lib_*, block_types, registry;
+#   1 kit: block_kit;  2 types: lib_*, registry;
 #   3 engine: engine, engine_internal, algebraic, assemble, fuse, linearize.
 # Exits 1 on an edge to a higher layer, a file of no layer, or a cycle (printed).
 # Usage: include_graph.sh [BUILD]   (BUILD: the build tree, default build)
@@ -40,7 +40,7 @@ fi
 awk '
 function layer(n) {
   if (n == "block_kit") return 1
-  if (n ~ /^lib_/ || n == "block_types" || n == "registry") return 2
+  if (n ~ /^lib_/ || n == "registry") return 2
   if (n ~ /^engine/ || n == "algebraic" || n == "assemble" || n == "fuse" || n == "linearize") return 3
   return 0
 }
