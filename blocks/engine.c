@@ -3,8 +3,8 @@
 #include "engine_internal.h"
 
 #include <ctype.h>
+#include <limits.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,146 +12,26 @@
 
 /* ---------------------------------------------------------------- helpers */
 
-gfst_status gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const char *param,
-                            const char *fmt, ...)
-{
-    char msg[256];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    char arg[48];
-    if (param && param[0])
-        snprintf(arg, sizeof arg, "%.20s.%.20s", b->name, param);
-    else
-        snprintf(arg, sizeof arg, "%s", b->name);
-    return gfst_fail(err, code, arg, "block '%s' (%s): %s", b->name,
-                     b->type ? b->type->name : "?", msg);
-}
-
-const gfst_param *gfst_block_param(const gfst_block *b, const char *name)
-{
-    for (int i = 0; i < b->nparam; i++)
-        if (strcmp(b->param[i].name, name) == 0)
-            return &b->param[i];
-    return NULL;
-}
-
-gfst_status gfst_block_param_num(const gfst_block *b, const char *name, int *rows, int *cols,
-                                 const double **val, gfst_err *err)
-{
-    GFST_NONNULL(err, b, name, rows, cols, val);
-    const gfst_param *p = gfst_block_param(b, name);
-    *rows = 0;
-    *cols = 0;
-    *val = NULL;
-    if (!p)
-        return GFST_OK;
-    if (p->str)
-        return gfst_block_fail(b, err, GFST_EARG, name, "%s must be numeric, not a string", name);
-    *rows = p->rows;
-    *cols = p->cols;
-    *val = p->val;
-    return GFST_OK;
-}
-
-gfst_status gfst_block_param_scalar(const gfst_block *b, const char *name, double def, double *v,
-                                    gfst_err *err)
-{
-    GFST_NONNULL(err, b, name, v);
-    int r, c;
-    const double *x;
-    int rc = gfst_block_param_num(b, name, &r, &c, &x, err);
-    if (rc)
-        return rc;
-    if (!x && r * c == 0 && !gfst_block_param(b, name)) {
-        *v = def;
-        return GFST_OK;
-    }
-    if (r * c != 1)
-        return gfst_block_fail(b, err, GFST_ESIZE, name, "%s must be a scalar (it is %d x %d)",
-                               name, r, c);
-    *v = x[0];
-    return GFST_OK;
-}
-
-#if defined(__GNUC__) && !defined(__clang__)   /* clang 14 emits no clone resolver */
-__attribute__((target_clones("avx2", "default")))
-#endif
-void gfst_matvec(int r, int c, const double *restrict A, int lda, const double *restrict x, int add,
-                 double *restrict y)
-{
-    if (!add)
-        for (int i = 0; i < r; i++)
-            y[i] = 0.0;
-    /* four columns per pass: y is read and written once per four products */
-    int j = 0;
-    for (; j + 4 <= c; j += 4) {
-        const double *a0 = A + (size_t)lda * j, *a1 = a0 + lda, *a2 = a1 + lda, *a3 = a2 + lda;
-        double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
-        for (int i = 0; i < r; i++)
-            y[i] += (a0[i] * x0 + a1[i] * x1) + (a2[i] * x2 + a3[i] * x3);
-    }
-    for (; j < c; j++) {
-        const double *a = A + (size_t)lda * j;
-        double v = x[j];
-        for (int i = 0; i < r; i++)
-            y[i] += a[i] * v;
-    }
-}
-
-void gfst_block_widths(const gfst_block *b, int *nu, int *ny)
-{
-    *nu = REC(b)->nu_tot;
-    *ny = REC(b)->ny_tot;
-}
-
+/* The block's ports (the kit's) and the engine's wiring of its inputs. */
 static void free_ports(gfst_block *b)
 {
-    free(b->in);
-    free(b->out);
-    free(b->feedthrough);
-    free(b->u);
-    free(b->y);
+    gfst_kit_free_ports(b);
     free(REC(b)->src_blk);
     free(REC(b)->src_port);
-    b->in = b->out = NULL;
-    b->feedthrough = NULL;
-    b->u = NULL;
-    b->y = NULL;
     REC(b)->src_blk = REC(b)->src_port = NULL;
-    b->nin = b->nout = 0;
 }
 
-gfst_status gfst_block_ports(gfst_block *b, int nin, int nout, gfst_err *err)
+/* After configure: one source (block, port) per input, unset (-1). */
+static gfst_status alloc_wiring(gfst_block *b, gfst_err *err)
 {
-    GFST_NONNULL(err, b);
-    free_ports(b);
-    if (nin < 0 || nout < 0)
-        return gfst_block_fail(b, err, GFST_EARG, "", "negative port count");
-    size_t ni = (size_t)nin + 1, no = (size_t)nout + 1;
-    b->in = calloc(ni, sizeof *b->in);
-    b->out = calloc(no, sizeof *b->out);
-    b->feedthrough = calloc(ni, 1);
-    b->u = calloc(ni, sizeof *b->u);
-    b->y = calloc(no, sizeof *b->y);
-    REC(b)->src_blk = calloc(ni, sizeof *REC(b)->src_blk);
-    REC(b)->src_port = calloc(ni, sizeof *REC(b)->src_port);
-    if (!b->in || !b->out || !b->feedthrough || !b->u || !b->y || !REC(b)->src_blk || !REC(b)->src_port) {
-        free_ports(b);
+    free(REC(b)->src_blk);
+    free(REC(b)->src_port);
+    REC(b)->src_blk = malloc(((size_t)b->nin + 1) * sizeof *REC(b)->src_blk);
+    REC(b)->src_port = malloc(((size_t)b->nin + 1) * sizeof *REC(b)->src_port);
+    if (!REC(b)->src_blk || !REC(b)->src_port)
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    }
-    b->nin = nin;
-    b->nout = nout;
-    for (int i = 0; i < nin; i++) {
-        snprintf(b->in[i].name, GFST_NAME_MAX, "in%d", i + 1);
-        b->in[i].width = GFST_INHERIT;
-        REC(b)->src_blk[i] = -1;
-    }
-    for (int j = 0; j < nout; j++) {
-        snprintf(b->out[j].name, GFST_NAME_MAX, "out%d", j + 1);
-        b->out[j].width = GFST_INHERIT;
-    }
+    for (int k = 0; k < b->nin; k++)
+        REC(b)->src_blk[k] = REC(b)->src_port[k] = -1;
     return GFST_OK;
 }
 
@@ -654,6 +534,8 @@ gfst_status gfst_diagram_compile(gfst_diagram *d, double dt, long nsteps, int li
             return rc;
         if (!b->in && (rc = gfst_block_ports(b, 0, 0, err)))
             return rc;
+        if ((rc = alloc_wiring(b, err)))
+            return rc;
     }
     if ((rc = resolve_links(d, err)) || (rc = resolve_widths(d, err)))
         return rc;
@@ -731,6 +613,8 @@ void gfst_sim_opts_default(gfst_sim_opts *o)
     o->t0 = 0.0;
     o->maxsteps = 1000000;
     o->fuse = GFST_FUSE_AUTO;
+    o->progress = NULL;
+    o->progress_ctx = NULL;
 }
 
 /* Outputs of every block in execution order; discrete blocks only at hits. */
@@ -964,8 +848,9 @@ gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gf
     d->stats.cost_fused = d->fuse_cost[1];
     d->k = 0;
     d->h = 0.0;
+    d->alg_fail = 0;
     major_step(d);
-    if ((rc = check_major(d, d->opts.t0, err)) != GFST_OK)
+    if ((rc = gfst_alg_check(d, err)) != GFST_OK || (rc = check_major(d, d->opts.t0, err)) != GFST_OK)
         return rc;
     d->started = 1;
     return GFST_OK;
@@ -995,6 +880,8 @@ gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err)
         else
             rc = dp45_interval(d, t, d->dt, err);
         if (rc == GFST_OK)
+            rc = gfst_alg_check(d, err);
+        if (rc == GFST_OK)
             rc = check_states(d, t + d->dt, err);
         if (rc) {
             d->started = 0;
@@ -1003,7 +890,7 @@ gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err)
     }
     d->k++;
     major_step(d);
-    if ((rc = check_major(d, t + d->dt, err)) != GFST_OK)
+    if ((rc = gfst_alg_check(d, err)) != GFST_OK || (rc = check_major(d, t + d->dt, err)) != GFST_OK)
         d->started = 0;
     return rc;
 }
@@ -1023,8 +910,20 @@ gfst_status gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, con
         return gfst_fail(err, GFST_EARG, "dt", "tfinal - t0 (%g) must be a multiple of dt (%g)",
                          tfinal - t0, dt);
     int rc = gfst_diagram_start(d, dt, n, opts, err);
-    for (long k = 0; k < n && rc == GFST_OK; k++)
-        rc = gfst_diagram_step(d, err);
+    gfst_progress_fn progress = opts ? opts->progress : NULL;
+    /* about 100 reports, in chunks of steps; counts past INT_MAX are scaled */
+    long chunk = n > 100 ? (n + 99) / 100 : 1;
+    int total = n > INT_MAX ? INT_MAX : (int)n;
+    for (long k = 0; k < n && rc == GFST_OK;) {
+        long stop = k + chunk < n ? k + chunk : n;
+        for (; k < stop && rc == GFST_OK; k++)
+            rc = gfst_diagram_step(d, err);
+        if (progress && rc == GFST_OK)
+            progress(opts->progress_ctx, n > INT_MAX ? (int)((double)k / (double)n * total) : (int)k,
+                     total);
+    }
+    if (progress && rc == GFST_OK && n == 0)
+        progress(opts->progress_ctx, 0, 0);
     return rc;
 }
 
@@ -1071,7 +970,8 @@ gfst_status gfst_diagram_log(const gfst_diagram *d, const char *logger, long *n,
     int i = d ? find_block(d, logger ? logger : "") : -1;
     if (i < 0)
         return gfst_fail(err, GFST_ENOTFOUND, "logger", "no block named '%.40s'", logger ? logger : "");
-    if (!gfst_logger_records(d->blk[i], n, w, decimation, data))
+    const gfst_block *b = d->blk[i];
+    if (!b->type->records || !b->type->records(b, n, w, decimation, data))
         return gfst_fail(err, GFST_EARG, "logger", "block '%s' is not a logger of a run", logger);
     return GFST_OK;
 }

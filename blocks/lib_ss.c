@@ -1,8 +1,7 @@
 /* State-space core and the linear dynamic blocks built on it: continuous and
  * discrete state space, transfer functions (SISO and MIMO), zero-order hold. */
-#include "engine_internal.h"
+#include "block_kit.h"
 
-#include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -123,7 +122,6 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
     s->xn = calloc((size_t)nx + 1, sizeof *s->xn);
     if (!s->M || !s->x0 || !s->z || !s->xn)
         return gfst_fail(err, GFST_ENOMEM, b->name, "out of memory");
-    int feed = 0;
     for (int j = 0; j < K; j++)
         for (int i = 0; i < R; i++) {
             double v = 0.0;
@@ -133,14 +131,19 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
                 v = B ? B[i + (size_t)nx * (j - nx)] : 0.0;
             else if (j < nx)
                 v = C ? C[(i - nx) + (size_t)ny * j] : 0.0;
-            else {
+            else
                 v = D ? D[(i - nx) + (size_t)ny * (j - nx)] : 0.0;
-                feed |= v != 0.0;
-            }
             if (!isfinite(v))
                 return gfst_block_fail(b, err, GFST_ENONFINITE, "", "state-space matrices must be finite");
             s->M[i + (size_t)R * j] = v;
         }
+    /* rounding of exact zeros is zero: feedthrough, sparsity and bands are
+     * decided on the cleaned rows, and the products use them too */
+    gfst_kit_drop_rounding(R, K, s->M, R, 0, NULL, 0);
+    int feed = 0;
+    for (int j = nx; j < K; j++)
+        for (int i = nx; i < R; i++)
+            feed |= s->M[i + (size_t)R * j] != 0.0;
     if (x0)
         memcpy(s->x0, x0, (size_t)nx * sizeof *x0);
     gfst_status rc0;
@@ -193,13 +196,11 @@ gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const doubl
     if (rc)
         return rc;
     if (nu > 0) {
-        snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-        b->in[0].width = nu;
+        gfst_kit_port(&b->in[0], "u", nu);
         b->feedthrough[0] = (unsigned char)feed;
     }
     if (ny > 0) {
-        snprintf(b->out[0].name, GFST_NAME_MAX, "y");
-        b->out[0].width = ny;
+        gfst_kit_port(&b->out[0], "y", ny);
     }
     if (discrete)
         b->nd = nx;
@@ -426,7 +427,7 @@ static int strip(int n, const double *p, const double **out)
     return n - k;
 }
 
-gfst_status gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
+gfst_status gfst_block_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
                             double *A, double *B, double *C, double *D, gfst_err *err)
 {
     GFST_NONNULL(err, num, den, order, D);
@@ -542,7 +543,7 @@ static gfst_status tf_configure_common(gfst_block *b, int discrete, gfst_err *er
             }
             double dch;
             int n;
-            rc = gfst_tf_realise(L, pn, L, pd, &n, Ac, Bc, Cc, &dch, err);
+            rc = gfst_block_tf_realise(L, pn, L, pd, &n, Ac, Bc, Cc, &dch, err);
             if (rc) {
                 gfst_err tmp = err ? *err : (gfst_err){0};
                 rc = gfst_block_fail(b, err, rc, tmp.arg, "channel %d: %s", c + 1, tmp.msg);
@@ -573,10 +574,8 @@ static gfst_status tf_configure_common(gfst_block *b, int discrete, gfst_err *er
             rc = gfst_block_ss_set(b, ntot, nu, ny, A, B, C, D, (r0 * c0 > 0) ? x0 : NULL, discrete, err);
         if (rc == GFST_OK && b->nin == 0) {
             /* a zero transfer function still has its input */
-            rc = gfst_block_ports(b, 1, 1, err);
+            rc = gfst_kit_siso(b, 0, err);
             if (rc == GFST_OK) {
-                snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-                snprintf(b->out[0].name, GFST_NAME_MAX, "y");
                 b->in[0].width = nu;
                 b->out[0].width = ny;
             }
@@ -627,13 +626,8 @@ const gfst_block_type gfst_type_discrete_transfer_function = {
 
 static gfst_status zoh_configure(gfst_block *b, gfst_err *err)
 {
-    int rc = gfst_block_ports(b, 1, 1, err);
-    if (rc)
-        return rc;
-    b->feedthrough[0] = 1;
-    snprintf(b->in[0].name, GFST_NAME_MAX, "u");
-    snprintf(b->out[0].name, GFST_NAME_MAX, "y");
-    return discrete_sample_time(b, 1, err);
+    gfst_status rc = gfst_kit_siso(b, 1, err);
+    return rc ? rc : discrete_sample_time(b, 1, err);
 }
 
 static void zoh_outputs(gfst_block *b, double t)
@@ -643,27 +637,9 @@ static void zoh_outputs(gfst_block *b, double t)
 }
 
 /* Continuous-time linearisation treats the hold as a unit gain. */
-static gfst_status identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                                     gfst_err *err)
-{
-    (void)A;
-    (void)B;
-    (void)C;
-    (void)err;
-    for (int i = 0; i < REC(b)->ny_tot; i++)
-        D[i + (size_t)REC(b)->ny_tot * i] = 1.0;
-    return GFST_OK;
-}
-
 static const char *const zoh_params[] = {"sample_time", NULL};
 
 const gfst_block_type gfst_type_zero_order_hold = {
     .name = "zero_order_hold", .params = zoh_params, .configure = zoh_configure,
-    .outputs = zoh_outputs, .jacobian = identity_jacobian,
+    .outputs = zoh_outputs, .jacobian = gfst_kit_identity_jacobian,
 };
-
-gfst_status gfst_identity_jacobian(gfst_block *b, double *A, double *B, double *C, double *D,
-                                   gfst_err *err)
-{
-    return identity_jacobian(b, A, B, C, D, err);
-}

@@ -9,6 +9,7 @@
 #include "gfst/blocks.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #define NAMELEN 128
@@ -61,12 +62,18 @@ static void set_params(const char *fn, gfst_diagram *d, const char *bname, const
     }
 }
 
-static void set_algebraic(const char *fn, gfst_diagram *d, const mxArray *opts)
+/* opts.algebraic (GFST_ALGEBRAIC_ERROR or _SOLVE), read before the diagram is built. */
+static int algebraic_mode(const char *fn, const mxArray *opts)
 {
-    const mxArray *v = opts ? gfst_mex_field_opt(opts, "algebraic") : NULL;
+    return (int)gfst_mex_opt_int(fn, opts, "algebraic", GFST_ALGEBRAIC_ERROR, GFST_ALGEBRAIC_ERROR,
+                                 GFST_ALGEBRAIC_SOLVE);
+}
+
+static void set_algebraic(const char *fn, gfst_diagram *d, int mode)
+{
     gfst_err e;
     gfst_err_clear(&e);
-    if (v && gfst_diagram_set_algebraic(d, (int)gfst_mex_scalar(fn, v, "algebraic"), &e))
+    if (gfst_diagram_set_algebraic(d, mode, &e))
         fail_free(fn, d, &e);
 }
 
@@ -142,28 +149,30 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
         gfst_mex_error(fn, "gfst:badArgCount", "simulate takes d, tfinal, dt, opts");
     double tfinal = gfst_mex_scalar(fn, prhs[2], "tfinal");
     double dt = gfst_mex_scalar(fn, prhs[3], "dt");
+    static const char *const known[] = {"solver", "rtol", "atol", "hmin", "fuse", "maxsteps",
+                                        "algebraic", "progress", NULL};
+    const mxArray *opts = prhs[4];
+    gfst_mex_opts_known(fn, opts, known);
     gfst_sim_opts o;
     gfst_sim_opts_default(&o);
-    const mxArray *v;
-    if ((v = gfst_mex_field_opt(prhs[4], "solver")))
-        o.solver = (int)gfst_mex_scalar(fn, v, "solver");
-    if ((v = gfst_mex_field_opt(prhs[4], "rtol")))
-        o.rtol = gfst_mex_scalar(fn, v, "rtol");
-    if ((v = gfst_mex_field_opt(prhs[4], "atol")))
-        o.atol = gfst_mex_scalar(fn, v, "atol");
-    if ((v = gfst_mex_field_opt(prhs[4], "hmin")))
-        o.hmin = gfst_mex_scalar(fn, v, "hmin");
-    if ((v = gfst_mex_field_opt(prhs[4], "fuse")))
-        o.fuse = (int)gfst_mex_scalar(fn, v, "fuse");   /* GFST_FUSE_OFF, _ON, _AUTO */
-    if ((v = gfst_mex_field_opt(prhs[4], "maxsteps")))
-    {
-        double m = gfst_mex_scalar(fn, v, "maxsteps");
-        o.maxsteps = m >= 1e18 ? (long)1e18 : (long)m;
+    o.solver = (int)gfst_mex_opt_int(fn, opts, "solver", o.solver, 0, 1);   /* RK4, DP45 */
+    o.rtol = gfst_mex_opt_real(fn, opts, "rtol", o.rtol);
+    o.atol = gfst_mex_opt_real(fn, opts, "atol", o.atol);
+    o.hmin = gfst_mex_opt_real(fn, opts, "hmin", o.hmin);
+    o.fuse = (int)gfst_mex_opt_int(fn, opts, "fuse", o.fuse, 0, 2);   /* GFST_FUSE_OFF, _ON, _AUTO */
+    o.maxsteps = gfst_mex_opt_int(fn, opts, "maxsteps", o.maxsteps, 1, (long)1e18);
+    const mxArray *cb = mxIsStruct(opts) ? gfst_mex_field_opt(opts, "progress") : NULL;
+    if (cb && !mxIsEmpty(cb)) {
+        if (mxGetClassID(cb) != mxFUNCTION_CLASS)
+            gfst_mex_error(fn, "gfst:badType", "option 'progress' must be a function handle");
+        o.progress = gfst_mex_progress;   /* feval(cb, done) between chunks of steps */
+        o.progress_ctx = (void *)(uintptr_t)cb;
     }
+    int mode = algebraic_mode(fn, opts);
     gfst_diagram *d = build(fn, prhs[1]);
     gfst_err e;
     gfst_err_clear(&e);
-    set_algebraic(fn, d, prhs[4]);
+    set_algebraic(fn, d, mode);
     if (gfst_diagram_simulate(d, tfinal, dt, &o, &e))
         fail_free(fn, d, &e);
     /* r.t and one field per logger (samples in rows) */
@@ -172,7 +181,7 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     names[nlog++] = "t";
     for (int i = 0; i < nb; i++) {
         const gfst_block *b = gfst_diagram_block(d, i);
-        if (strcmp(b->type->name, "logger") == 0) {
+        if (b->type->records) {   /* a logger */
             if (strcmp(b->name, "t") == 0) {
                 gfst_diagram_free(d);
                 gfst_mex_error(fn, "gfst:badValue", "a logger must not be named 't' (the time vector)");
@@ -206,14 +215,17 @@ static void cmd_simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prh
     if (nlhs > 1) {
         gfst_sim_stats s;
         gfst_diagram_stats(d, &s);
-        const char *sf[] = {"steps", "rejected", "rhs_evals", "fused", "cost_blocks", "cost_fused"};
-        mxArray *st = mxCreateStructMatrix(1, 1, 6, sf);
+        const char *sf[] = {"steps", "rejected", "rhs_evals", "fused", "cost_blocks", "cost_fused",
+                            "newton_iterations", "newton_max"};
+        mxArray *st = mxCreateStructMatrix(1, 1, 8, sf);
         mxSetField(st, 0, "steps", mxCreateDoubleScalar((double)s.steps));
         mxSetField(st, 0, "rejected", mxCreateDoubleScalar((double)s.rejected));
         mxSetField(st, 0, "rhs_evals", mxCreateDoubleScalar((double)s.rhs_evals));
         mxSetField(st, 0, "fused", mxCreateLogicalScalar(s.fused != 0));
         mxSetField(st, 0, "cost_blocks", mxCreateDoubleScalar((double)s.cost_blocks));
         mxSetField(st, 0, "cost_fused", mxCreateDoubleScalar((double)s.cost_fused));
+        mxSetField(st, 0, "newton_iterations", mxCreateDoubleScalar((double)s.newton_iterations));
+        mxSetField(st, 0, "newton_max", mxCreateDoubleScalar((double)s.newton_max));
         plhs[1] = st;
     }
     mxFree(names);
@@ -251,6 +263,10 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     const char *fn = "gfst_linearize";
     if (nrhs != 4 && nrhs != 5)
         gfst_mex_error(fn, "gfst:badArgCount", "linearize takes d, inputs, outputs[, opts]");
+    static const char *const known[] = {"algebraic", NULL};
+    const mxArray *opts = nrhs == 5 ? prhs[4] : NULL;
+    gfst_mex_opts_known(fn, opts, known);
+    int mode = algebraic_mode(fn, opts);
     char **in, **out;
     int nin = names_of(fn, prhs[2], "inputs", &in);
     int nout = names_of(fn, prhs[3], "outputs", &out);
@@ -258,7 +274,7 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_lin lin;
     gfst_err e;
     gfst_err_clear(&e);
-    set_algebraic(fn, d, nrhs == 5 ? prhs[4] : NULL);
+    set_algebraic(fn, d, mode);
     if (gfst_diagram_linearize(d, nin, (const char *const *)in, nout, (const char *const *)out, &lin, &e))
         fail_free(fn, d, &e);
     const char *f[] = {"A", "B", "C", "D", "state_block"};
@@ -281,7 +297,7 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     for (int i = 0; i < lin.nx; i++)
         mxSetCell(sb, (size_t)i, mxCreateString(gfst_diagram_block(d, lin.state_block[i])->name));
     mxSetField(r, 0, "state_block", sb);
-    gfst_lin_free(&lin);
+    gfst_diagram_lin_free(&lin);
     gfst_diagram_free(d);
     plhs[0] = r;
 }

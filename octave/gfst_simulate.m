@@ -12,7 +12,10 @@
 % in between.  Options: @code{'rtol'} [1e-6], @code{'atol'} [1e-9],
 % @code{'hmin'}, @code{'maxsteps'} [1e6] (dp45 only: a run that needs more steps,
 % accepted and rejected, stops with @code{gfst:noConvergence}, e.g. a stiff diagram),
-% @code{'algebraic'}: @code{'error'} (default) or @code{'solve'}.
+% @code{'algebraic'}: @code{'error'} (default) or @code{'solve'};
+% @code{'progress'}: true prints one updating line of the steps done, with the
+% time left (default: @code{gfst_options ('progress')}; the C engine reports
+% about 100 times a run, between steps).
 % A state, discrete state or block output that becomes NaN or Inf stops the run
 % with @code{gfst:notFinite} naming the block.
 %
@@ -26,29 +29,37 @@
 % most of it is zero).  Outputs and loggers are still computed block by block
 % at every step.  The result is the same to rounding (about 1e-15 relative).
 % @code{'auto'} fuses when a cost model says it pays: the multiply-adds of one
-% stage, fused (the nonzeros of [A B], or a third of its entries when dense)
-% against block by block (each block's nonzeros of [A B; C D] the same way,
-% its algebraic loops, 16 per call); @var{stats}.cost_blocks and
-% @var{stats}.cost_fused give the two, @var{stats}.fused the decision.  A
-% closed loop that couples every state (a GFST loop) fuses and runs about 1.7
-% times faster; many small sparse blocks (118 states in 21 blocks) cost about
-% the same either way.  @code{true} fuses whenever the diagram allows it,
+% stage, fused (5/4 per nonzero of [A B] in compressed rows, or a third of its
+% entries when dense) against block by block (each block's nonzeros of
+% [A B; C D], or a third of its entries, its algebraic loops, 16 per call);
+% @var{stats}.cost_blocks and @var{stats}.cost_fused give the two,
+% @var{stats}.fused the decision.  A closed loop that couples every state (a
+% GFST loop) fuses and runs 1.4 to 1.7 times faster; many small sparse blocks
+% (118 states in 21 blocks) stay block by block, about 15 % faster there.  @code{true} fuses whenever the diagram allows it,
 % @code{false} never.  Other diagrams (delays, products of states, discrete
 % blocks) are stepped block by block whatever this option says.
 %
 % An algebraic loop is a cycle through direct-feedthrough ports.  By default
 % it is an error (@code{gfst:algebraicLoop}) naming the ports of the loop.
-% With @code{'algebraic', 'solve'} the loop's signals are solved exactly at
-% every evaluation: when every block in the loop has linear feedthrough
-% (gains, sums, state spaces and transfer functions, the SSCS and aerodynamic
-% blocks), the loop is one linear system @code{(I - D) S = F0}, factorised
-% once before the run.  A loop through a nonlinear block (saturation,
-% product) stays an error that names the block.
+% With @code{'algebraic', 'solve'} the loop's signals are solved at every
+% evaluation.  When every block in the loop is declared linear (@code{.lti} in
+% C: gains, sums, muxes, continuous state spaces and transfer functions, the
+% SSCS and aerodynamic blocks), exactly: the loop is one linear system
+% @code{(I - D) S = F0}, factorised once before the run.  Through any other
+% block (a saturation, a product, a user type not declared linear) by Newton's
+% method on the loop's torn signals, warm-started from the last solution, to
+% 1e-12 relative in at most 50 iterations (@var{stats}.newton_iterations over
+% the run, @var{stats}.newton_max in one solve); where it does not converge
+% (no solution, e.g. y = -1 - y^2) the run stops with @code{gfst:noConvergence}
+% naming the loop's blocks.  Where a nonlinear loop has several solutions
+% (y = 1 - y^2: 0.618 and -1.618) it follows the one nearest the last.  A loop
+% through a discrete block stays a @code{gfst:algebraicLoop} error.
 %
 % @var{r}.t is the time grid (column); @var{r}.@var{name} holds the samples
 % of logger @var{name}, one row per sample, taken at
 % @code{r.t(1:decimation:end)}.  @var{stats} gives the accepted and rejected
-% steps, the derivative evaluations and whether the stages were fused.
+% steps, the derivative evaluations, whether the stages were fused and the
+% Newton iterations of nonlinear algebraic loops.
 % @seealso{gfst_diagram, gfst_block, gfst_linearize}
 % @end deftypefn
 
@@ -63,30 +74,33 @@ function [r, stats] = gfst_simulate (d, tfinal, dt, varargin)
   gfst_mem_check (fn, sprintf ('the time grid (%g steps)', tfinal / dt), 16 * (tfinal / dt + 1));
   % defaults of the C engine (gfst_sim_opts_default) where empty
   o = gfst_opts (fn, struct ('solver', 'rk4', 'rtol', [], 'atol', [], 'hmin', [], 'maxsteps', [], ...
-                             'algebraic', 'error', 'fuse', 'auto'), varargin);
+                             'algebraic', 'error', 'fuse', 'auto', 'progress', []), varargin);
   gfst_check (fn, 'solver', o.solver, 'string');
   if ~any (strcmpi (o.solver, {'rk4', 'dp45'}))
     error ('gfst:badValue', '%s: solver must be ''rk4'' or ''dp45'' (got ''%s'')', fn, o.solver);
   end
-  opts = struct ('solver', double (strcmpi (o.solver, 'dp45')), 'algebraic', gfst_algebraic_opt (fn, o.algebraic));
-  for f = {'rtol', 'atol', 'hmin'}
-    if ~isempty (o.(f{1}))
-      gfst_check (fn, f{1}, o.(f{1}), 'real', 'scalar', 'finite', 'positive');
-      opts.(f{1}) = double (o.(f{1}));
-    end
-  end
   v = o.fuse;
   if ischar (v) && strcmpi (v, 'auto')
-    opts.fuse = 2;   % GFST_FUSE_AUTO
+    fuse = 2;   % GFST_FUSE_AUTO
   elseif isscalar (v) && (islogical (v) || isnumeric (v)) && any (v == [0 1])
-    opts.fuse = double (v);
+    fuse = double (v);
   else
     error ('gfst:badValue', '%s: fuse must be true, false or ''auto''', fn);
   end
-  if ~isempty (o.maxsteps)
-    opts.maxsteps = gfst_check (fn, 'maxsteps', o.maxsteps, 'real', 'scalar', 'finite', 'positive', 'integer');
+  opts = struct ('solver', double (strcmpi (o.solver, 'dp45')), 'algebraic', ...
+                 gfst_algebraic_opt (fn, o.algebraic), 'fuse', fuse);
+  % the numeric options, each positive and finite; maxsteps also an integer
+  for f = {'rtol', {}; 'atol', {}; 'hmin', {}; 'maxsteps', {'integer'}}.'
+    if ~isempty (o.(f{1}))
+      opts.(f{1}) = gfst_check (fn, f{1}, o.(f{1}), 'real', 'scalar', 'finite', 'positive', f{2}{:});
+    end
+  end
+  h = gfst_progress ('start', fn, round (tfinal / dt), o.progress, 'steps');
+  if h.on
+    opts.progress = @(i) gfst_progress ('update', h, i);
   end
   [r, stats] = gfst_blocks_mex ('simulate', d, double (tfinal), double (dt), opts);
+  gfst_progress ('done', h);
 end
 
 %!shared d
@@ -108,14 +122,12 @@ end
 %! assert (r.y, 1 - exp (-r.t / 0.5), 1e-7);
 %! assert (s.steps >= 20);
 
-%!test
-%! % u = k y + r around x' = a x + b u, y = c x + dd u (dd ~= 0): an algebraic
-%! % loop; closed by hand y = (c x + dd r) / q, x' = acl x + b r / q, q = 1 - dd k
-%! a = -2; b = 1.5; c = 0.8; dd = 1.2; k = -0.7; r = 2;
+%!function d = feedback_loop (r, signs, plant, k)
+%! % constant r -> sum (signs) -> state space plant -> gain k -> sum.2; plant -> logger y
 %! d = gfst_diagram ();
 %! d = gfst_block (d, 'r', 'constant', 'value', r);
-%! d = gfst_block (d, 's', 'sum');
-%! d = gfst_block (d, 'p', 'state_space', 'A', a, 'B', b, 'C', c, 'D', dd);
+%! d = gfst_block (d, 's', 'sum', 'signs', signs);
+%! d = gfst_block (d, 'p', 'state_space', plant{:});
 %! d = gfst_block (d, 'g', 'gain', 'K', k);
 %! d = gfst_block (d, 'y', 'logger');
 %! d = gfst_connect (d, 'r', 's.1');
@@ -123,6 +135,13 @@ end
 %! d = gfst_connect (d, 's', 'p');
 %! d = gfst_connect (d, 'p', 'g');
 %! d = gfst_connect (d, 'p', 'y');
+%!endfunction
+
+%!test
+%! % u = k y + r around x' = a x + b u, y = c x + dd u (dd ~= 0): an algebraic
+%! % loop; closed by hand y = (c x + dd r) / q, x' = acl x + b r / q, q = 1 - dd k
+%! a = -2; b = 1.5; c = 0.8; dd = 1.2; k = -0.7; r = 2;
+%! d = feedback_loop (r, '++', {'A', a, 'B', b, 'C', c, 'D', dd}, k);
 %! res = gfst_simulate (d, 1, 1e-3, 'algebraic', 'solve');
 %! q = 1 - dd * k;
 %! acl = a + b * k * c / q;
@@ -166,17 +185,7 @@ end
 %! % (n+1)^2 / 3), the sum [1 1] and the gain k, one product each.  Fused: A - k b c'
 %! % is full, with b for the source r: n (n + 1) entries, a third of them dense.
 %! for n = [6 30]
-%!   d = gfst_diagram ();
-%!   d = gfst_block (d, 'r', 'constant', 'value', 1);
-%!   d = gfst_block (d, 's', 'sum', 'signs', '+-');
-%!   d = gfst_block (d, 'p', 'state_space', 'A', -diag (1:n), 'B', ones (n, 1), 'C', ones (1, n) / n);
-%!   d = gfst_block (d, 'g', 'gain', 'K', 0.5);
-%!   d = gfst_block (d, 'y', 'logger');
-%!   d = gfst_connect (d, 'r', 's.1');
-%!   d = gfst_connect (d, 'g', 's.2');
-%!   d = gfst_connect (d, 's', 'p');
-%!   d = gfst_connect (d, 'p', 'g');
-%!   d = gfst_connect (d, 'p', 'y');
+%!   d = feedback_loop (1, '+-', {'A', -diag(1:n), 'B', ones(n, 1), 'C', ones(1, n) / n}, 0.5);
 %!   [ra, sa] = gfst_simulate (d, 0.5, 1e-3);
 %!   [r0, s0] = gfst_simulate (d, 0.5, 1e-3, 'fuse', false);
 %!   [r1, s1] = gfst_simulate (d, 0.5, 1e-3, 'fuse', true);
@@ -212,7 +221,7 @@ end
 %! [r1, s1] = gfst_simulate (d, 20, 1e-2);
 %! [r0, s0] = gfst_simulate (d, 20, 1e-2, 'fuse', false);
 %! assert (s1.fused && ~s0.fused);
-%! assert (s1.cost_fused, (2 * n - 1) + 1 + 16);
+%! assert (s1.cost_fused, ceil (5 / 4 * 2 * n) + 16);   % 2 n nonzeros, 5/4 each in compressed rows
 %! t = r1.t;
 %! assert (r1.y, 1 - exp (-t) .* sum (t .^ (0:n-1) ./ factorial (0:n-1), 2), 1e-9);
 %! assert (r1.y, r0.y, 1e-14);
@@ -232,8 +241,44 @@ end
 %! assert (r.y, exp (-2 * r.t), 1e-11);
 %! assert (~s.fused);
 
+%!test
+%! % 'progress': the line of gfst_progress, ending with all steps done
+%! d = gfst_block (gfst_block (gfst_diagram (), 'u', 'step'), 'y', 'logger');
+%! d = gfst_block (d, 'lag', 'transfer_function', 'num', 1, 'den', [0.5 1]);
+%! d = gfst_connect (gfst_connect (d, 'u', 'lag'), 'lag', 'y');
+%! out = evalc ('r = gfst_simulate (d, 2, 1e-3, ''progress'', true);');
+%! assert (~isempty (strfind (out, 'gfst_simulate: steps 2000/2000 (100%), done in')));
+%! assert (~isempty (regexp (out, 'steps (20|40|60|80|100|120)/2000', 'once')));   % reports on the way
+%! assert (r.y, 1 - exp (-r.t / 0.5), 1e-11);
+%! out = evalc ('gfst_simulate (d, 2, 1e-3, ''progress'', false);');
+%! assert (isempty (out));
+
+%!function d = quadratic_loop (c)
+%! % y = c - y y: constant c -> s.1, product yy of s with itself -> s.2 (signs '+-')
+%! d = gfst_block (gfst_block (gfst_diagram (), 'one', 'constant', 'value', c), 's', 'sum', 'signs', '+-');
+%! d = gfst_block (gfst_block (d, 'yy', 'product'), 'y', 'logger');
+%! d = gfst_connect (gfst_connect (gfst_connect (d, 'one', 's.1'), 'yy', 's.2'), 's', 'yy.1');
+%! d = gfst_connect (gfst_connect (d, 's', 'yy.2'), 's', 'y');
+%!endfunction
+
+%!test
+%! % y = 1 - y y through a product: Newton's method gives the root (sqrt (5) - 1) / 2
+%! % (the affine pass of one point's Jacobian logged 0, 1, 0, 1, ... here)
+%! [r, s] = gfst_simulate (quadratic_loop (1), 1, 0.1, 'algebraic', 'solve');
+%! assert (r.y, (sqrt (5) - 1) / 2 * ones (11, 1), 1e-12);
+%! assert (s.newton_max >= 3 && s.newton_max <= 8);
+%! % and a saturation: y = sat (1 + y / 2) = 1
+%! d = gfst_block (gfst_block (gfst_diagram (), 'r', 'constant'), 's', 'sum');
+%! d = gfst_block (gfst_block (gfst_block (d, 'lim', 'saturation'), 'g', 'gain', 'K', 0.5), 'y', 'logger');
+%! d = gfst_connect (gfst_connect (gfst_connect (d, 'r', 's.1'), 's', 'lim'), 'lim', 'g');
+%! d = gfst_connect (gfst_connect (d, 'g', 's.2'), 'lim', 'y');
+%! r = gfst_simulate (d, 0.2, 0.1, 'algebraic', 'solve');
+%! assert (r.y, [1; 1; 1], 1e-12);
+
+%!error <loop through blocks 's', 'yy' did not converge> gfst_simulate (quadratic_loop (-1), 1, 0.1, 'algebraic', 'solve')
+%!error <'z' \(discrete_state_space\) has discrete feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', 0.5), 'z', 'discrete_state_space', 'D', 1), 'g', 'z'), 'z', 'g'), 1, 0.1, 'algebraic', 'solve')
+%!error <progress must be> gfst_simulate (d, 1, 0.1, 'progress', 'yes')
 %!error <fuse must be true, false or 'auto'> gfst_simulate (d, 1, 0.1, 'fuse', 2)
-%!error <'lim' has nonlinear feedthrough> gfst_simulate (gfst_connect (gfst_connect (gfst_block (gfst_block (gfst_diagram (), 'g', 'gain', 'K', [0.5 0; 0 1]), 'lim', 'saturation'), 'g', 'lim'), 'lim', 'g'), 1, 0.1, 'algebraic', 'solve')
 %!error <gfst_simulate: algebraic must be 'error' or 'solve'> gfst_simulate (d, 1, 0.1, 'algebraic', 'yes')
 %!error <solver must be 'rk4' or 'dp45'> gfst_simulate (d, 1, 0.1, 'solver', 'euler')
 %!error <dt must be positive> gfst_simulate (d, 1, 0)

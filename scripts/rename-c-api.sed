@@ -35,3 +35,5 @@ s/\bgfst_window\b/gfst_frf_window/g
 s/\bGFST_WINDOW_/GFST_FRF_WINDOW_/g
 s/\bgfst_decay_fit\b/gfst_ident_decay_fit/g
 s/\bgfst_pr\b/gfst_la_pr/g
+s/\bgfst_tf_realise\b/gfst_block_tf_realise/g
+s/\bgfst_lin_free\b/gfst_diagram_lin_free/g

@@ -72,7 +72,15 @@ typedef struct gfst_port {
  *            outputs/derivatives numerically.
  * lti:       1 when the block is linear and time-invariant (its jacobian is
  *            exact everywhere and never changes during a run): such blocks may
- *            be stepped together as one state space (gfst_sim_opts.fuse). */
+ *            be stepped together as one state space (gfst_sim_opts.fuse), and
+ *            only such blocks may be in a solved algebraic loop.  Declared
+ *            once here; tests/c/test_blocks_lti.c checks every built-in type
+ *            with it against numeric differences at another point.
+ * records:   optional, for a logger: the records of the current run, n samples
+ *            of width w, sample k at data[k*w .. k*w+w-1], taken every
+ *            decimation base steps; returns 1, or 0 before a run.  A type with
+ *            it is a logger (gfst_diagram_log, the default outputs of
+ *            gfst_diagram_linearize). */
 typedef struct gfst_block_type {
     const char *name;
     const char *const *params;   /* NULL-terminated accepted parameter names */
@@ -86,6 +94,7 @@ typedef struct gfst_block_type {
     void (*terminate)(gfst_block *b);
     gfst_status (*jacobian)(gfst_block *b, double *A, double *B, double *C, double *D, gfst_err *err);
     unsigned char lti;
+    int (*records)(const gfst_block *b, long *n, int *w, int *decimation, const double **data);
 } gfst_block_type;
 
 /* A block instance.  Types read and write the public fields below. */
@@ -141,7 +150,9 @@ gfst_status gfst_block_fail(const gfst_block *b, gfst_err *err, int code, const 
  * matrices depend on parameters (e.g. velocity V) computes them in configure and
  * calls gfst_block_ss_set; its table then uses the gfst_block_ss_* functions. */
 /* Sets the ports (input "u" of width nu, output "y" of width ny), nx (or nd
- * when discrete) and the feedthrough (D != 0).  Matrices are copied. The state
+ * when discrete) and the feedthrough (D != 0).  Matrices are copied; an entry
+ * of at most 1e-14 times the largest of its row of [A B; C D] is rounding of a
+ * zero and is taken as 0 (for the feedthrough, the sparsity and the products). The state
  * and input arrays are cached at init, so types must not move b->u during a run. */
 gfst_status gfst_block_ss_set(gfst_block *b, int nx, int nu, int ny, const double *A,
                               const double *B, const double *C, const double *D,
@@ -159,7 +170,7 @@ gfst_status gfst_block_ss_jacobian(gfst_block *b, double *A, double *B, double *
  * one length is the same array in powers of z).  Leading zeros are dropped; the
  * order n (<= max(nnum, nden) - 1) is returned in *order, and A (n x n), B (n x 1),
  * C (1 x n), D (1 x 1) are written with leading dimension n. */
-gfst_status gfst_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
+gfst_status gfst_block_tf_realise(int nnum, const double *num, int nden, const double *den, int *order,
                             double *A, double *B, double *C, double *D, gfst_err *err);
 
 /* The built-in block types, looked up by name (NULL if unknown). */
@@ -190,9 +201,13 @@ gfst_status gfst_diagram_check_block(gfst_diagram *d, const char *block, gfst_er
 gfst_status gfst_diagram_connect(gfst_diagram *d, const char *from, const char *to, gfst_err *err);
 
 /* Algebraic loops (cycles through feedthrough ports): an error naming the loop
- * (the default), or solved exactly at every output evaluation when every block
- * in the loop has linear feedthrough (a jacobian function, continuous): one
- * linear system I - D, factorised at start, no allocation in a step. */
+ * (the default), or solved at every output evaluation: exactly when every block
+ * in the loop is declared linear (.lti): one linear system I - D, factorised at
+ * start; otherwise by Newton's method on the torn signals (I - dT_out/dT by
+ * differences, to 1e-12 relative, at most 50 iterations, warm-started from the
+ * last solution; gfst_sim_stats.newton_*), a run stopping with GFST_ENOCONV
+ * naming the loop's blocks where it does not converge.  Discrete blocks cannot
+ * be in a solved loop.  No allocation in a step either way. */
 enum { GFST_ALGEBRAIC_ERROR = 0, GFST_ALGEBRAIC_SOLVE = 1 };
 gfst_status gfst_diagram_set_algebraic(gfst_diagram *d, int mode, gfst_err *err);
 
@@ -211,9 +226,14 @@ typedef struct gfst_sim_opts {
      * major steps stay block by block.  The same solution to rounding.
      * GFST_FUSE_AUTO (default): fuse when the cost model says it pays (the
      * products per stage of the fused [A B], stored sparse or dense, against
-     * those of the blocks and their algebraic loops; blocks/linearize.c);
+     * those of the blocks and their algebraic loops; blocks/fuse.c);
      * GFST_FUSE_ON: whenever the diagram allows it; GFST_FUSE_OFF: never. */
     int fuse;
+    /* gfst_diagram_simulate only (NULL: none): progress(progress_ctx, done, total)
+     * in base steps, at most 101 times a run, between steps (never inside one),
+     * done increasing and done == total at the end. */
+    gfst_progress_fn progress;
+    void *progress_ctx;
 } gfst_sim_opts;
 
 enum { GFST_FUSE_OFF = 0, GFST_FUSE_ON = 1, GFST_FUSE_AUTO = 2 };
@@ -227,7 +247,7 @@ gfst_status gfst_diagram_start(gfst_diagram *d, double dt, long nsteps, const gf
 /* One base step: integrate to t + dt, then outputs, logging and discrete
  * updates at the new time.  Allocates nothing. */
 gfst_status gfst_diagram_step(gfst_diagram *d, gfst_err *err);
-/* start + nsteps = round((tfinal - t0) / dt) steps. */
+/* start + nsteps = round((tfinal - t0) / dt) steps, reporting opts->progress. */
 gfst_status gfst_diagram_simulate(gfst_diagram *d, double tfinal, double dt, const gfst_sim_opts *opts,
                                   gfst_err *err);
 
@@ -240,6 +260,10 @@ typedef struct gfst_sim_stats {
     /* the cost model's estimates of one stage, in multiply-adds (0 when the
      * diagram cannot be fused or fuse is GFST_FUSE_OFF) */
     long cost_blocks, cost_fused;
+    /* algebraic loops through nonlinear blocks (Newton's method): the
+     * iterations of the run, and the most that one solve took */
+    long newton_iterations;
+    int newton_max;
 } gfst_sim_stats;
 void gfst_diagram_stats(const gfst_diagram *d, gfst_sim_stats *s);
 
@@ -263,13 +287,13 @@ gfst_status gfst_diagram_signal(const gfst_diagram *d, const char *port, int *w,
  * for it, so the logs of an earlier run are released: read them first. */
 typedef struct gfst_lin {
     int nx, nu, ny;
-    double *A, *B, *C, *D;   /* column-major, owned (gfst_lin_free) */
+    double *A, *B, *C, *D;   /* column-major, owned (gfst_diagram_lin_free) */
     int *state_block;        /* nx: block index of each state */
 } gfst_lin;
 
 gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
                                    const char *const *outputs, gfst_lin *lin, gfst_err *err);
-void gfst_lin_free(gfst_lin *lin);
+void gfst_diagram_lin_free(gfst_lin *lin);
 
 #ifdef __cplusplus
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "gfst/gfst.h"
+#include "blocks_fixture.h"
 
 #define OK(call) assert_int_equal((call), GFST_OK)
 
@@ -212,7 +213,7 @@ static void test_closed_loop_and_param_change(void **state)
     assert_close(lin.B[0], 4.0, 1e-14);
     assert_close(lin.C[0], 1.0, 1e-14);
     assert_close(lin.D[0], 0.0, 1e-14);
-    gfst_lin_free(&lin);
+    gfst_diagram_lin_free(&lin);
     /* a new gain between runs, no rebuilding: y' = -(1+K) y + K */
     scal(d, "k", "K", 9.0);
     OK(run(d, 1.0, 1e-3, GFST_SOLVER_RK4, NULL));
@@ -280,7 +281,7 @@ static void test_linearize_mimo_loop(void **state)
         assert_close(lin.A[ko + 3 * (po + i)], -BkCp[i], 1e-13);
     }
     assert_close(lin.A[ko + 3 * ko], Ak[0], 1e-13);
-    gfst_lin_free(&lin);
+    gfst_diagram_lin_free(&lin);
     gfst_diagram_free(d);
 }
 
@@ -464,6 +465,73 @@ static void test_algebraic_loop(void **state)
     gfst_diagram_free(d);
 }
 
+/* y = c - y y through a product: a root (sqrt(1 + 4 c) - 1) / 2 for c = 1 (0.618...,
+ * the golden ratio's conjugate), none for c = -1 (GFST_ENOCONV naming the blocks);
+ * and y = sat(1 + y / 2) = 1 through a saturation. */
+static gfst_diagram *quadratic_loop(double c)
+{
+    gfst_diagram *d = gfst_diagram_new();
+    add(d, "one", "constant");
+    add(d, "s", "sum");
+    add(d, "yy", "product");
+    add(d, "y", "logger");
+    scal(d, "one", "value", c);
+    OK(gfst_diagram_set_param_str(d, "s", "signs", "+-", NULL));
+    con(d, "one", "s.1");
+    con(d, "yy", "s.2");
+    con(d, "s", "yy.1");
+    con(d, "s", "yy.2");
+    con(d, "s", "y");
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    return d;
+}
+
+static void nonlinear_loops(void)
+{
+    gfst_diagram *d = quadratic_loop(1.0);
+    for (int solver = 0; solver < 2; solver++) {
+        OK(run(d, 0.1, 0.01, solver, NULL));
+        long n;
+        int w;
+        const double *y = logged(d, "y", &n, &w);
+        assert_int_equal(n, 11);
+        for (long k = 0; k < n; k++)
+            assert_close(y[k], (sqrt(5.0) - 1.0) / 2.0, 1e-12);
+        gfst_sim_stats st;
+        gfst_diagram_stats(d, &st);
+        assert_true(st.newton_max >= 3 && st.newton_max <= 8);   /* quadratic from 0 */
+        assert_true(st.newton_iterations >= st.newton_max);
+    }
+    /* linearised about the root: y = 1 - y y + w gives dy/dw = 1 / (1 + 2 y) */
+    gfst_lin lin;
+    const char *in[] = {"one.y"}, *out[] = {"s.y"};
+    OK(gfst_diagram_linearize(d, 1, in, 1, out, &lin, NULL));
+    assert_close(lin.D[0], 1.0 / sqrt(5.0), 1e-9);
+    gfst_diagram_lin_free(&lin);
+    gfst_diagram_free(d);
+    const char *const w[] = {"algebraic loop through blocks", "'yy'", "'s'", "did not converge", NULL};
+    expect_error(quadratic_loop(-1.0), GFST_ENOCONV, w);
+    d = gfst_diagram_new();
+    add(d, "r", "constant");
+    add(d, "s", "sum");
+    add(d, "lim", "saturation");
+    add(d, "g", "gain");
+    add(d, "y", "logger");
+    scal(d, "g", "K", 0.5);
+    con(d, "r", "s.1");
+    con(d, "s", "lim");
+    con(d, "lim", "g");
+    con(d, "g", "s.2");
+    con(d, "lim", "y");
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    OK(run(d, 0.05, 0.01, GFST_SOLVER_RK4, NULL));
+    long n;
+    int wd;
+    const double *y = logged(d, "y", &n, &wd);
+    assert_close(y[n - 1], 1.0, 1e-12);
+    gfst_diagram_free(d);
+}
+
 /* u = k y + r around x' = a x + b u, y = c x + d u, solved as an algebraic loop:
  * y = (c x + d r) / (1 - d k), x' = a_cl x + b r / (1 - d k), a_cl = a + b k c / (1 - d k). */
 static void test_algebraic_loop_solved(void **state)
@@ -513,23 +581,12 @@ static void test_algebraic_loop_solved(void **state)
     assert_close(lin.A[0], a + b * k * c / q, 1e-12);
     assert_close(lin.B[0], b / q, 1e-12);
     assert_close(lin.D[0], dd / q, 1e-12);
-    gfst_lin_free(&lin);
+    gfst_diagram_lin_free(&lin);
     gfst_diagram_free(d);
 
-    /* a loop through a nonlinear block stays an error naming it */
-    d = gfst_diagram_new();
-    add(d, "r", "constant");
-    add(d, "s", "sum");
-    add(d, "lim", "saturation");
-    add(d, "g", "gain");
-    scal(d, "g", "K", 0.5);
-    con(d, "r", "s.1");
-    con(d, "s", "lim");
-    con(d, "lim", "g");
-    con(d, "g", "s.2");
-    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
-    const char *const w[] = {"algebraic loop", "'lim'", "nonlinear", NULL};
-    expect_error(d, GFST_ELOOP, w);
+    /* loops through nonlinear blocks: Newton's method, never the affine pass of
+     * one point's Jacobian (which logged 0, 1, 0, 1, ... for y = 1 - y y) */
+    nonlinear_loops();
     /* a loop without a unique solution: y = y + r */
     d = gfst_diagram_new();
     add(d, "r", "constant");
@@ -539,6 +596,157 @@ static void test_algebraic_loop_solved(void **state)
     OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
     const char *const w2[] = {"no unique solution", "'s'", NULL};
     expect_error(d, GFST_ESINGULAR, w2);
+}
+
+/* A zero of exact arithmetic given as rounding (1e-17 against O(1) entries of its
+ * row) is a zero: the same feedthrough, the same sparsity, the same records. */
+static double *perturbed_run(double eps, int which, long *n, gfst_sim_stats *st)
+{
+    gfst_diagram *d = gfst_diagram_new();
+    /* r -> s -> p (D = eps: feedthrough only when it is not rounding) -> g -> s */
+    add(d, "r", "step");
+    add(d, "s", "sum");
+    add(d, "p", "state_space");
+    add(d, "g", "gain");
+    add(d, "y", "logger");
+    double A[9] = {-1, 1, 0, 0, -2, 1, 0, 0, -3}, B[3] = {1, 0, 0}, C[3] = {0, 0, 1};
+    double D = which == 0 ? eps : 0.0;
+    if (which == 1)
+        A[6] = eps;   /* a structural zero of the chain */
+    setp(d, "p", "A", 3, 3, A);
+    setp(d, "p", "B", 3, 1, B);
+    setp(d, "p", "C", 1, 3, C);
+    scal(d, "p", "D", D);
+    scal(d, "g", "K", 0.5);
+    OK(gfst_diagram_set_param_str(d, "s", "signs", "+-", NULL));
+    con(d, "r", "s.1");
+    con(d, "g", "s.2");
+    con(d, "s", "p");
+    con(d, "p", "g");
+    con(d, "p", "y");
+    /* the GFST pair: A2 = eps gives zddot_m no feedthrough */
+    add(d, "sc", "sscs");
+    add(d, "ae", "rfa_aero");
+    add(d, "fs", "sum");
+    add(d, "z", "logger");
+    fixture_sscs(d, "sc");
+    fixture_rfa_aero(d, "ae");
+    scal(d, "ae", "A2", which == 2 ? eps : 0.0);
+    con(d, "sc.z_m", "ae.z_m");
+    con(d, "sc.zdot_m", "ae.zdot_m");
+    con(d, "sc.zddot_m", "ae.zddot_m");
+    con(d, "ae", "fs.1");
+    con(d, "r", "fs.2");
+    con(d, "fs", "sc");
+    con(d, "sc.z_m", "z");
+    /* the GFST pair's loop through z_m is solved; a D of rounding must add no other */
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    gfst_err e;
+    gfst_err_clear(&e);
+    int rc = run(d, 0.5, 1e-3, GFST_SOLVER_RK4, &e);
+    assert_int_equal(rc, GFST_OK);
+    gfst_diagram_stats(d, st);
+    int w, wz;
+    long nz;
+    const double *y = logged(d, "y", n, &w), *z = logged(d, "z", &nz, &wz);
+    assert_int_equal(nz, *n);
+    double *rec = malloc(2 * (size_t)*n * sizeof *rec);
+    assert_non_null(rec);
+    memcpy(rec, y, (size_t)*n * sizeof *rec);
+    memcpy(rec + *n, z, (size_t)*n * sizeof *rec);
+    gfst_diagram_free(d);
+    return rec;
+}
+
+static void test_rounding_is_zero(void **state)
+{
+    (void)state;
+    long n0, n1;
+    gfst_sim_stats s0, s1;
+    double *r0 = perturbed_run(0.0, 0, &n0, &s0);
+    for (int which = 0; which < 3; which++) {
+        double *r1 = perturbed_run(1e-17, which, &n1, &s1);
+        assert_int_equal(n1, n0);
+        assert_true(memcmp(r0, r1, 2 * (size_t)n0 * sizeof *r0) == 0);   /* bitwise */
+        assert_int_equal(s1.cost_blocks, s0.cost_blocks);   /* the same nonzeros */
+        assert_int_equal(s1.cost_fused, s0.cost_fused);
+        assert_int_equal(s1.fused, s0.fused);
+        free(r1);
+    }
+    double ymax = 0.0;
+    for (long k = 0; k < 2 * n0; k++)
+        ymax = fmax(ymax, fabs(r0[k]));
+    assert_true(ymax > 1e-6);
+    free(r0);
+    /* a small coefficient that is not rounding stays: D = 1e-12 closes the loop */
+    gfst_diagram *d = gfst_diagram_new();
+    add(d, "r", "constant");
+    add(d, "s", "sum");
+    add(d, "p", "state_space");
+    add(d, "g", "gain");
+    scal(d, "p", "A", -1.0);
+    scal(d, "p", "B", 1.0);
+    scal(d, "p", "C", 1.0);
+    scal(d, "p", "D", 1e-12);
+    scal(d, "g", "K", 0.5);
+    con(d, "r", "s.1");
+    con(d, "g", "s.2");
+    con(d, "s", "p");
+    con(d, "p", "g");
+    const char *const w[] = {"algebraic loop", NULL};
+    expect_error(d, GFST_ELOOP, w);
+}
+
+/* gfst_sim_opts.progress: at most ~100 calls, done increasing, done == total at the end. */
+typedef struct progress_log {
+    int calls, last, total, increasing;
+} progress_log;
+
+static void record_progress(void *ctx, int done, int total)
+{
+    progress_log *p = ctx;
+    if (p->calls > 0 && (done <= p->last || total != p->total))
+        p->increasing = 0;
+    p->calls++;
+    p->last = done;
+    p->total = total;
+}
+
+static void test_simulate_progress(void **state)
+{
+    (void)state;
+    gfst_diagram *d = gfst_diagram_new();
+    add(d, "u", "step");
+    add(d, "lag", "transfer_function");
+    add(d, "y", "logger");
+    double num = 1.0, den[2] = {0.5, 1.0};
+    setp(d, "lag", "num", 1, 1, &num);
+    setp(d, "lag", "den", 1, 2, den);
+    con(d, "u", "lag");
+    con(d, "lag", "y");
+    const long steps[] = {1234, 50, 100000};
+    for (int c = 0; c < 3; c++) {
+        progress_log p = {0, -1, -1, 1};
+        gfst_sim_opts o;
+        gfst_sim_opts_default(&o);
+        assert_null(o.progress);
+        o.progress = record_progress;
+        o.progress_ctx = &p;
+        OK(gfst_diagram_simulate(d, 1e-4 * (double)steps[c], 1e-4, &o, NULL));
+        assert_true(p.increasing);
+        assert_int_equal(p.total, steps[c]);
+        assert_int_equal(p.last, steps[c]);
+        assert_true(p.calls <= 101);
+        if (steps[c] <= 100)
+            assert_int_equal(p.calls, steps[c]);   /* one a step */
+        else
+            assert_true(p.calls >= 90);   /* chunks of ceil(n / 100) steps */
+        long n;
+        int w;
+        const double *y = logged(d, "y", &n, &w);
+        assert_close(y[n - 1], 1.0 - exp(-1e-4 * (double)steps[c] / 0.5), 1e-9);
+    }
+    gfst_diagram_free(d);
 }
 
 static void test_bad_diagrams(void **state)
@@ -684,7 +892,7 @@ static void test_user_state_space_type(void **state)
         gfst_lin lin;
         OK(gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, NULL));
         assert_close(lin.A[1], -(4.0 - V), 1e-14);
-        gfst_lin_free(&lin);
+        gfst_diagram_lin_free(&lin);
     }
     gfst_diagram_free(d);
 }
@@ -703,6 +911,8 @@ int main(void)
         cmocka_unit_test(test_white_noise),
         cmocka_unit_test(test_algebraic_loop),
         cmocka_unit_test(test_algebraic_loop_solved),
+        cmocka_unit_test(test_rounding_is_zero),
+        cmocka_unit_test(test_simulate_progress),
         cmocka_unit_test(test_bad_diagrams),
         cmocka_unit_test(test_user_state_space_type),
         cmocka_unit_test(test_sampled_data_loop),

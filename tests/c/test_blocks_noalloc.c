@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "gfst/gfst.h"
+#include "blocks_fixture.h"
 
 static long n_alloc;
 static int counting;
@@ -48,33 +49,31 @@ static void scal(gfst_diagram *d, const char *b, const char *p, double v)
     setv(d, b, p, 1, 1, &v);
 }
 
+/* n steps of a started diagram, which succeed and allocate nothing. */
+static void steps_allocate_nothing(gfst_diagram *d, int n)
+{
+    gfst_err e;
+    gfst_err_clear(&e);
+    n_alloc = 0;
+    counting = 1;
+    int rc = GFST_OK;
+    for (int k = 0; k < n && rc == GFST_OK; k++)
+        rc = gfst_diagram_step(d, &e);
+    counting = 0;
+    if (rc)
+        print_error("%s\n", e.msg);
+    OK(rc);
+    assert_int_equal(n_alloc, 0);
+}
+
 /* A 2-mode structure with one shaker and one measurement point, and a
  * one-lag RFA on it (1 x 1): the blocks 'sc' (sscs) and 'ae' (rfa_aero). */
 static void gfst_pair(gfst_diagram *d)
 {
     OK(gfst_diagram_add_block(d, "sc", "sscs", NULL));
     OK(gfst_diagram_add_block(d, "ae", "rfa_aero", NULL));
-    double Mq[4] = {1, 0, 0, 1}, Cq[4] = {0.4, 0, 0, 0.9}, Kq[4] = {400, 0, 0, 2500};
-    double Pe[2] = {1.0, 0.6}, Pm[2] = {0.8, -0.5};
-    setv(d, "sc", "Mq", 2, 2, Mq);
-    setv(d, "sc", "Cq", 2, 2, Cq);
-    setv(d, "sc", "Kq", 2, 2, Kq);
-    setv(d, "sc", "Phi_e", 1, 2, Pe);
-    setv(d, "sc", "Phi_m", 1, 2, Pm);
-    scal(d, "sc", "m", 0.2);
-    scal(d, "sc", "c", 2.0);
-    scal(d, "sc", "k", 6000.0);
-    scal(d, "sc", "gain", 3.0);
-    scal(d, "sc", "fa", 0.5);
-    scal(d, "ae", "A0", -0.3);
-    scal(d, "ae", "A1", -0.1);
-    scal(d, "ae", "A2", -0.01);
-    scal(d, "ae", "D", 0.2);
-    scal(d, "ae", "E", 0.1);
-    scal(d, "ae", "R", -0.3);
-    scal(d, "ae", "b", 0.3);
-    scal(d, "ae", "rho", 1.2);
-    scal(d, "ae", "V", 20.0);
+    fixture_sscs(d, "sc");
+    fixture_rfa_aero(d, "ae");
     OK(gfst_diagram_connect(d, "sc.z_m", "ae.z_m", NULL));
     OK(gfst_diagram_connect(d, "sc.zdot_m", "ae.zdot_m", NULL));
     OK(gfst_diagram_connect(d, "sc.zddot_m", "ae.zddot_m", NULL));
@@ -158,14 +157,7 @@ static void test_step_allocates_nothing(void **state)
         gfst_err e;
         assert_int_equal(gfst_diagram_step(d, &e), GFST_ESTATE);   /* not started */
         OK(gfst_diagram_start(d, 1e-3, 500, &o, &e));
-        n_alloc = 0;
-        counting = 1;
-        int rc = GFST_OK;
-        for (int k = 0; k < 500 && rc == GFST_OK; k++)
-            rc = gfst_diagram_step(d, &e);
-        counting = 0;
-        OK(rc);
-        assert_int_equal(n_alloc, 0);
+        steps_allocate_nothing(d, 500);
         assert_close(gfst_diagram_time(d), 0.5, 1e-12);
         /* stepping by hand equals one simulate call */
         long n;
@@ -234,9 +226,10 @@ static void test_rt_step_allocates_nothing(void **state)
     }
 }
 
-/* GFST_FUSE_AUTO on six unit lags in series after a step: the fused [A B] is
- * bidiagonal (12 nonzeros + 16 per call against 6 blocks of 2 + 16), so the cost
- * model fuses and keeps it in compressed rows; the steps allocate nothing and the
+/* GFST_FUSE_AUTO on twelve unit lags in series after a step: the fused [A B] is
+ * bidiagonal (24 nonzeros at 5/4 each + 16 per call, against 52 dense and against
+ * 12 blocks of 2 + 16), so the cost model fuses and keeps it in compressed rows;
+ * the steps allocate nothing and the
  * records equal the blocks' to rounding.  A fuse value outside the enum is refused. */
 static void test_fuse_auto_sparse(void **state)
 {
@@ -245,7 +238,7 @@ static void test_fuse_auto_sparse(void **state)
     OK(gfst_diagram_add_block(d, "u", "step", NULL));
     double num = 1.0, den[2] = {1.0, 1.0};
     char prev[16] = "u";
-    for (int i = 1; i <= 6; i++) {
+    for (int i = 1; i <= 12; i++) {
         char nm[16];
         snprintf(nm, sizeof nm, "lag%d", i);
         OK(gfst_diagram_add_block(d, nm, "transfer_function", NULL));
@@ -269,17 +262,10 @@ static void test_fuse_auto_sparse(void **state)
         gfst_diagram_stats(d, &st);
         assert_int_equal(st.fused, pass == 0);
         if (pass == 0) {
-            assert_int_equal(st.cost_fused, 11 + 1 + 16);        /* A bidiagonal, B one entry */
-            assert_int_equal(st.cost_blocks, 6 * (2 + 16));      /* [a b; c d]: min(3, ceil(4/3)) */
+            assert_int_equal(st.cost_fused, 30 + 16);   /* 5/4 (A bidiagonal 23, B one entry) */
+            assert_int_equal(st.cost_blocks, 12 * (2 + 16));   /* [a b; c d]: min(3, ceil(4/3)) */
         }
-        n_alloc = 0;
-        counting = 1;
-        int rc = GFST_OK;
-        for (int k = 0; k < 200 && rc == GFST_OK; k++)
-            rc = gfst_diagram_step(d, NULL);
-        counting = 0;
-        OK(rc);
-        assert_int_equal(n_alloc, 0);
+        steps_allocate_nothing(d, 200);
         int w, dec;
         const double *y;
         OK(gfst_diagram_log(d, "log", &nrec, &w, &dec, &y, NULL));
@@ -287,9 +273,9 @@ static void test_fuse_auto_sparse(void **state)
         assert_non_null(rec[pass]);
         memcpy(rec[pass], y, (size_t)nrec * sizeof *y);
     }
-    /* y(2) = 1 - exp(-2) sum_{k<6} 2^k / k! (Erlang), to RK4's accuracy at h = 0.01 */
+    /* y(2) = 1 - exp(-2) sum_{k<12} 2^k / k! (Erlang), to RK4's accuracy at h = 0.01 */
     double sum = 0.0, term = 1.0;
-    for (int k = 0; k < 6; k++) {
+    for (int k = 0; k < 12; k++) {
         sum += term;
         term *= 2.0 / (k + 1);
     }
@@ -349,14 +335,7 @@ static void test_solved_loop_allocates_nothing(void **state)
             gfst_sim_stats st;
             gfst_diagram_stats(d, &st);
             assert_int_equal(st.fused, fuse);
-            n_alloc = 0;
-            counting = 1;
-            int rc = GFST_OK;
-            for (int k = 0; k < 300 && rc == GFST_OK; k++)
-                rc = gfst_diagram_step(d, NULL);
-            counting = 0;
-            OK(rc);
-            assert_int_equal(n_alloc, 0);
+            steps_allocate_nothing(d, 300);
             int w, dec;
             const double *y;
             OK(gfst_diagram_log(d, "zl", &nrec, &w, &dec, &y, NULL));
@@ -379,6 +358,38 @@ static void test_solved_loop_allocates_nothing(void **state)
     gfst_diagram_free(d);
 }
 
+/* A loop through a nonlinear block (y = r - y y, r a sine) is solved by Newton's
+ * method at every evaluation without allocating: its differences, factorisation
+ * and vectors are sized at start. */
+static void test_newton_loop_allocates_nothing(void **state)
+{
+    (void)state;
+    gfst_diagram *d = gfst_diagram_new();
+    const char *blocks[][2] = {{"r", "sine"}, {"s", "sum"}, {"yy", "product"}, {"y", "logger"}};
+    for (size_t i = 0; i < sizeof blocks / sizeof blocks[0]; i++)
+        OK(gfst_diagram_add_block(d, blocks[i][0], blocks[i][1], NULL));
+    scal(d, "r", "bias", 2.0);   /* r = 2 + sin(2 pi t) > 0: a root y > 0 */
+    OK(gfst_diagram_set_param_str(d, "s", "signs", "+-", NULL));
+    const char *links[][2] = {{"r", "s.1"}, {"yy", "s.2"}, {"s", "yy.1"}, {"s", "yy.2"}, {"s", "y"}};
+    for (size_t i = 0; i < sizeof links / sizeof links[0]; i++)
+        OK(gfst_diagram_connect(d, links[i][0], links[i][1], NULL));
+    OK(gfst_diagram_set_algebraic(d, GFST_ALGEBRAIC_SOLVE, NULL));
+    OK(gfst_diagram_start(d, 1e-3, 200, NULL, NULL));
+    steps_allocate_nothing(d, 200);
+    long n;
+    int w, dec;
+    const double *y;
+    OK(gfst_diagram_log(d, "y", &n, &w, &dec, &y, NULL));
+    for (long k = 0; k < n; k += 20) {
+        double r = 2.0 + sin(2.0 * M_PI * 1e-3 * (double)k);
+        assert_true(fabs(y[k] - (sqrt(1.0 + 4.0 * r) - 1.0) / 2.0) < 1e-11);
+    }
+    gfst_sim_stats st;
+    gfst_diagram_stats(d, &st);
+    assert_true(st.newton_iterations > 200);   /* the input moves: iterations at every step */
+    gfst_diagram_free(d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -387,6 +398,7 @@ int main(void)
         cmocka_unit_test(test_rt_step_allocates_nothing),
         cmocka_unit_test(test_fuse_auto_sparse),
         cmocka_unit_test(test_solved_loop_allocates_nothing),
+        cmocka_unit_test(test_newton_loop_allocates_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
