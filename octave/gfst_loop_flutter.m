@@ -31,7 +31,8 @@
 % [0.1 m/s for @code{'time'}, 1e-9 Vhi for @code{'eig'}]; Vf interpolates the
 % growth rate linearly in the last bracket and ff the frequency.
 % Options: @code{'burst'}, @code{'pade'}, @code{'tol'}, @code{'maxiter'} [60],
-% @code{'progress'} (a progress line of the trials) [false].
+% @code{'progress'} (a progress line of the trials; default: the session's
+% @code{gfst_options ('progress')}).
 %
 % Divergence (a real root crossing zero, as @code{fl.divergence} of
 % @code{gfst_flutter_pk}) is reported beside flutter in @code{res.divergence}:
@@ -72,7 +73,7 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
   loop = gfst_validate_loop (fn, 'loop', loop);
   gfst_check (fn, 'V', Vb, 'real', 'finite', 'numel', 2, 'positive', 'increasing');
   o = gfst_opts (fn, struct ('method', 'time', 'burst', 0.2, 'pade', 4, 'tol', [], 'maxiter', 60, ...
-                             'progress', false), varargin);
+                             'progress', []), varargin);
   for key = fieldnames (o)'
     key = key{1};
     val = o.(key);
@@ -91,7 +92,9 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
       case 'maxiter'
         o.maxiter = gfst_check (fn, key, val, 'real', 'scalar', 'integer', 'range', [1 1000]);
       case 'progress'
-        gfst_check (fn, key, val, 'logical');
+        if ~isempty (val)
+          gfst_check (fn, key, val, 'logical');
+        end
     end
   end
   time = strcmp (o.method, 'time');
@@ -123,10 +126,14 @@ function res = gfst_loop_flutter (loop, Vb, varargin)
                 't', [], 'z1', [], 'spectrum', struct ('f', [], 'amp', []));
   best = -Inf;
   % one progress line (octave/private/gfst_progress.m when it is there)
+  if isempty (o.progress)
+    o.progress = gfst_options ('progress');
+  end
   say = struct ('on', logical (o.progress), 'h', []);
-  if say.on && exist (fullfile (fileparts (mfilename ('fullpath')), 'private', 'gfst_progress.m'), 'file')
-    say.h = gfst_progress ('start', sprintf ('gfst_loop_flutter (%s), trials', o.method), ...
-                           2 + gfst_bracket_steps (Vb(2) - Vb(1), o.tol, o.maxiter), true);
+  if say.on
+    % the expected trials: both ends of the bracket, then its refinement
+    say.h = gfst_progress ('start', fn, 2 + gfst_bracket_steps (Vb(2) - Vb(1), o.tol, o.maxiter), ...
+                           true, sprintf ('trials (%s)', o.method));
   end
   ctx = struct ('loop', loop, 'd', d, 'P', P, 'o', o, 'say', say, 'time', time, 'iaero', [], ...
                 'rtctrl', eye (numel (loop.sys.m)));
@@ -476,7 +483,9 @@ end
 
 %!test
 %! out = evalc ('r = gfst_loop_flutter (loop, [95 105], ''method'', ''eig'', ''progress'', true);');
-%! assert (~isempty (strfind (out, 'gfst_loop_flutter (eig)')));
+%! assert (~isempty (strfind (out, 'gfst_loop_flutter: trials (eig)')));
+%! out = evalc ('r = gfst_loop_flutter (loop, [95 105], ''method'', ''eig'', ''progress'', false);');
+%! assert (isempty (strfind (out, 'trials')));
 %! assert (r.Vf, re.Vf, 1e-6 * re.Vf);
 
 %!test
