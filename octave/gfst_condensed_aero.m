@@ -61,7 +61,12 @@
 % as modes, and it degrades with the model's error (added masses, a flexible clamp) and with
 % the modes left out.  A spline with @code{'zero_points'} on the clamp when no FE model is
 % trusted: it needs no model, but many points (it converges slowly with the grid; see
-% examples/plate_condensation.m).  Plain @code{'ips'} only to reproduce the paper.
+% examples/plate_condensation.m), and zero slope as well on a clamp.  The points of a
+% spline must reach the leading and trailing edges: beyond the outer points the spline
+% extrapolates, and at the leading edge, where the DLM loads peak, that error does not fall
+% as points are added (on the paper's plate, 10 x 36 points stopping 14-20 % of the chord
+% short of the edges: +3.1 % with zero slope; from edge to edge: -0.3 %).  Plain
+% @code{'ips'} only to reproduce the paper.
 %
 % Example:
 % @example
@@ -261,20 +266,23 @@ end
 %! assert (e1 < 0.7 * e0);
 
 %!test
-%! % with zero points on the root the condensed GAF error falls as the grid is refined
+%! % with zero points on the root, and with zero slope there, the condensed GAF error falls
+%! % as the grid (from the leading to the trailing edge) is refined
 %! Q = gfst_gaf (aero2, 0, [0 0.1 0.3 0.6], 0.375, [], mdl.Phi, 'fe', fe, 'sym', 'symmetric');
 %! pg = @(nu, nv) [0.5 * kron((1:nv)' / nv, ones (nu, 1)) + kron(1 - 0.5 * (1:nv)' / nv, ones (nu, 1)) ...
-%!                 .* repmat((1:nu)' / (nu + 1) * 0.9 + 0.05, nv, 1), 0.5 * kron((1:nv)' / nv, ones (nu, 1))];
+%!                 .* repmat((0:nu-1)' / (nu - 1), nv, 1), 0.5 * kron((1:nv)' / nv, ones (nu, 1))];
 %! root = [linspace(0, 1, 9)', zeros(9, 1)];
 %! e = [];
 %! for g = [2 2 3 2; 3 2 4 3; 4 3 6 4]'
 %!   xe = pg (g(1), g(2)); xm = pg (g(3), g(4));
 %!   pe = Phi_at (xe, 1:4); pm = Phi_at (xm, 1:4);
-%!   Qem = gfst_condensed_aero (aero2, 0, [0 0.1 0.3 0.6], 0.375, xm, xe, 'zero_points', root, 'sym', 'symmetric');
-%!   D = cell2mat (arrayfun (@(j) pe' * Qem(:, :, j) * pm - Q(:, :, j), 1:4, 'UniformOutput', false));
-%!   e(end+1) = norm (D, 'fro') / norm (Q(:));
+%!   for zs = [false true]
+%!     Qem = gfst_condensed_aero (aero2, 0, [0 0.1 0.3 0.6], 0.375, xm, xe, 'zero_points', root, 'zero_slope', zs, 'sym', 'symmetric');
+%!     D = cell2mat (arrayfun (@(j) pe' * Qem(:, :, j) * pm - Q(:, :, j), 1:4, 'UniformOutput', false));
+%!     e(zs+1, end+1-zs) = norm (D, 'fro') / norm (Q(:));
+%!   end
 %! end
-%! assert (e(2) < 0.9 * e(1) && e(3) < 0.9 * e(2));
+%! assert (all (e(:, 2) < 0.9 * e(:, 1)) && all (e(:, 3) < 0.9 * e(:, 2)));
 
 %!error <interp must be> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'q')
 %!error <needs the options fe and mdl> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal')
