@@ -81,13 +81,9 @@ function [Q, res] = gfst_gaf (aero, mach, k, b, xy_struct, Phi_struct, varargin)
     end
     return;
   end
-  if strcmp (opt.spline, 'beam')
-    [Gzc, Gxc] = gfst_spline_beam (xy_struct, aero.control_points);
-    Gzl = gfst_spline_beam (xy_struct, aero.load_points);
-  else
-    [Gzc, Gxc] = gfst_spline_ips (xy_struct, aero.control_points);
-    Gzl = gfst_spline_ips (xy_struct, aero.load_points);
-  end
+  so = struct ('interp', opt.spline, 'zero_points', [], 'zero_slope', false);
+  [Gzc, Gxc] = gfst_cond_spline (fn, so, xy_struct, aero.control_points);
+  Gzl = gfst_cond_spline (fn, so, xy_struct, aero.load_points);
   % Q(:,:,j) = (Gzl Phi)' S D_j^-1 (Gxc + i k/b Gzc) Phi, in C with an LU solve per k
   Q = gfst_dlm_by_k (fn, @(kk) gfst_dlm_forces_mex (aero.panel_data, aero.span_div, aero.chord_div, ...
                     mach, kk, b, opt.sym, opt.scheme, opt.approx, opt.threads, ...

@@ -9,63 +9,8 @@ function [Gm, Gmx, Ge, o] = gfst_cond_interp (fn, o, xy_meas, xy_exc, xy_cp, xy_
   if strcmp (o.interp, 'modal')
     [Gm, Gmx, Ge] = modal (fn, o, xy_meas, xy_exc, xy_cp, xy_lp);
   else
-    [Gm, Gmx] = zspline (fn, o, xy_meas, xy_cp);
-    Ge = zspline (fn, o, xy_exc, xy_lp);
-  end
-end
-
-function [Gz, Gx] = zspline (fn, o, xs, xa)
-% spline through the points and the zero points (columns of the zero points dropped); with
-% zero slope also through the mirror images about the edge, carrying the same value
-  if strcmp (o.interp, 'beam')
-    spl = @gfst_spline_beam;
-  else
-    spl = @gfst_spline_ips;
-  end
-  if isempty (o.zero_points)
-    [Gz, Gx] = spl (xs, xa);   % today's spline, untouched
-    return;
-  end
-  n = size (xs, 1);
-  P = [xs(:, 1:2); o.zero_points];
-  np = size (P, 1);
-  if ~o.zero_slope
-    [Gz, Gx] = spl (P, xa);
-  else
-    [c, nrm] = edge_line (fn, o, P);
-    d = (P - c) * nrm';                         % signed distances from the edge
-    ext = max (max (P) - min (P));
-    img = abs (d) > 1e-9 * ext;                 % points on the edge are their own image
-    Pm = P(img, :) - 2 * d(img) * nrm;
-    [Gf, Gxf] = spl ([P; Pm], xa);
-    Gz = Gf(:, 1:np);
-    Gx = Gxf(:, 1:np);
-    Gz(:, img) = Gz(:, img) + Gf(:, np+1:end);
-    Gx(:, img) = Gx(:, img) + Gxf(:, np+1:end);
-  end
-  Gz = Gz(:, 1:n);
-  Gx = Gx(:, 1:n);
-end
-
-function [c, nrm] = edge_line (fn, o, P)
-% the line of the zero points (the clamped edge) and its unit normal; one zero point (a
-% beam's clamp): the edge normal is the beam's line
-  x0 = o.zero_points;
-  if size (x0, 1) >= 2
-    c = mean (x0, 1);
-    [~, S, V] = svd (x0 - c, 0);
-    s = diag (S);
-    if s(1) == 0 || (numel (s) > 1 && s(2) > 1e-9 * s(1))
-      error ('gfst:badValue', '%s: zero_points must lie on one line (the edge) for zero_slope', fn);
-    end
-    nrm = V(:, 2)';
-  else
-    c = x0;
-    [~, S, V] = svd (P - mean (P, 1), 0);
-    if ~strcmp (o.interp, 'beam') || S(1, 1) == 0
-      error ('gfst:badValue', '%s: zero_points must hold at least 2 points of the edge for zero_slope', fn);
-    end
-    nrm = V(:, 1)';
+    [Gm, Gmx] = gfst_cond_spline (fn, o, xy_meas, xy_cp);
+    Ge = gfst_cond_spline (fn, o, xy_exc, xy_lp);
   end
 end
 
