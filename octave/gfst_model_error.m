@@ -43,11 +43,29 @@
 % false; @code{'nproc'}), serially otherwise, with the same numbers.  Option
 % @code{'samples'}: run only these sample indices (default @code{1:nsamples}).
 %
+% Studies that outgrow one machine: @code{'cluster', conn} runs the samples on several
+% through the parallel package's cluster functions (@code{netcellfun} over the servers of
+% @code{conn = pconnect (hosts)}), again with the same numbers.  Each machine runs
+% @code{pserver} (not as root: the package refuses it) and must see gfst at the same
+% path as the client (a shared file system); the package schedules the samples, and
+% @code{network_set (conn, 'nlocaljobs', n)} sets each server's local processes.  The
+% package's TLS authentication (@code{parallel_generate_srp_data}) is its default; without
+% it (@code{struct ('use_tls', false)} to both) the ports 12501 and 12502 must be closed to
+% the outside.  pconnect needs distinct host names: on one machine the names
+% @code{'localhost'} and @code{'127.0.0.2'} (another loopback address) reach the same
+% pserver as two servers (tests/octave/test_model_error_cluster.m):
+% @example
+% conn = pconnect (@{'node1', 'node2'@});   % pserver () running on node1 and node2
+% res = gfst_model_error (design, pert, 2000, 1, 'cluster', conn);
+% sclose (conn);
+% @end example
+%
 % @var{res}: @code{err} (one per sample, NaN where a system does not flutter in V),
 % @code{Vf}, @code{Vf_plant}, @code{f1_ratio} (the plant's first frequency over the
 % design's), @code{median} and @code{p95} (of |err|, over the finite samples),
 % @code{nominal} (err of the design itself), @code{samples}, @code{seed}, @code{parallel}
-% (whether parcellfun ran), @code{time} (s), @code{raw} (the samples' structs).
+% (whether parcellfun or netcellfun ran), @code{cluster} (the number of connections of
+% @code{'cluster'}, 0 without), @code{time} (s), @code{raw} (the samples' structs).
 % (@code{'nominal', false} skips the design's own run: f1_ratio and nominal are then
 % empty and NaN.)  With two outputs (or @code{'plot', true}) the
 % histogram of err is drawn into a new figure @var{h}.
@@ -67,7 +85,11 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
   if nargin < 4
     gfst_usage ('gfst_model_error');
   end
-  o = gfst_opts (fn, struct ('parallel', 'auto', 'nproc', [], 'samples', [], 'plot', false, 'nominal', true), varargin);
+  o = gfst_opts (fn, struct ('parallel', 'auto', 'nproc', [], 'samples', [], 'plot', false, 'nominal', true, ...
+                             'cluster', []), varargin);
+  if ~isempty (o.cluster) && ~strcmp (class (o.cluster), 'pconnections')
+    error ('gfst:badType', '%s: cluster must be the connections of pconnect (Octave''s parallel package)', fn);
+  end
   nsamples = gfst_check (fn, 'nsamples', nsamples, 'real', 'scalar', 'integer', 'range', [1 1e7]);
   seed = gfst_check (fn, 'seed', seed, 'real', 'scalar', 'integer', 'range', [0 2^32]);
   if isempty (o.samples)
@@ -84,7 +106,18 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
   if o.nominal
     nominal = run_sample (d, struct (), [seed; 0]);
   end
-  if numel (o.samples) == 1 || isequal (o.parallel, false) || (~isempty (o.nproc) && o.nproc < 2)
+  ncl = 0;
+  if ~isempty (o.cluster)
+    % several machines: blocks of samples through netcellfun (the same numbers: sample i
+    % seeds itself with [seed; i]); a few blocks per server keep the transfers of d few
+    ncl = numel (o.cluster);
+    nb = min (numel (o.samples), 4 * ncl);
+    blocks = sample_blocks (o.samples, nb);
+    one = @(j) gfst_model_error (d, pert, nsamples, seed, 'samples', blocks{j}, 'parallel', false, 'nominal', false);
+    q = gfst_mc_cluster (one, nb, o.cluster);
+    r = num2cell ([cellfun(@(x) x.raw, q, 'UniformOutput', false){:}]);
+    par = true;
+  elseif numel (o.samples) == 1 || isequal (o.parallel, false) || (~isempty (o.nproc) && o.nproc < 2)
     r = cell (1, numel (o.samples));
     for j = 1:numel (o.samples)
       r{j} = run_sample (d, pert, [seed; o.samples(j)]);
@@ -99,8 +132,7 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
       np = nproc ();
     end
     nb = min (numel (o.samples), 2 * max (1, np));
-    edges = round (linspace (0, numel (o.samples), nb + 1));
-    blocks = arrayfun (@(b) o.samples(edges(b)+1:edges(b+1)), 1:nb, 'UniformOutput', false);
+    blocks = sample_blocks (o.samples, nb);
     one = @(j, s) gfst_model_error (d, pert, nsamples, seed, 'samples', blocks{j}, 'parallel', false, 'nominal', false);
     [q, par] = gfst_mc_run (one, nb, seed, struct ('parallel', o.parallel, 'nproc', o.nproc));
     r = num2cell ([cellfun(@(x) x.raw, q, 'UniformOutput', false){:}]);
@@ -125,6 +157,7 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
   res.samples = o.samples(:)';
   res.seed = seed;
   res.parallel = par;
+  res.cluster = ncl;
   res.time = toc (t0);
   h = [];
   if nargout > 1 || o.plot
@@ -191,6 +224,12 @@ function r = run_sample (d, pert, s)
   pk0 = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, d.k, Qhh, d.V, d.rho, d.b);
   pk = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, d.k, Qc, d.V, d.rho, d.b);
   r = struct ('err', pk.Vf / pk0.Vf - 1, 'Vf', pk.Vf, 'Vf_plant', pk0.Vf, 'f1', mdl.freq_hz(1));
+end
+
+function blocks = sample_blocks (samples, nb)
+% the samples in nb consecutive blocks
+  edges = round (linspace (0, numel (samples), nb + 1));
+  blocks = arrayfun (@(b) samples(edges(b)+1:edges(b+1)), 1:nb, 'UniformOutput', false);
 end
 
 function v = pick (pert, f, z)
@@ -338,4 +377,5 @@ end
 %!error <samples must lie in> gfst_model_error (design, struct (), 2, 1, 'samples', 3)
 %!error <design.Qem must be> gfst_model_error (setfield (design, 'Qem', 1), struct (), 1, 1)
 %!error <design.rho \(1e\+09 kg/m\^3\) must not exceed> gfst_model_error (setfield (design, 'rho', 1e9), struct (), 1, 1)
+%!error <cluster must be the connections of pconnect> gfst_model_error (design, struct (), 1, 1, 'cluster', 2)
 %!error <design.b \(1e\+09 m\) must not exceed> gfst_model_error (setfield (design, 'b', 1e9), struct (), 1, 1)
