@@ -1,43 +1,116 @@
 % plate_table4_modal.m: Table 4 redone on the paper's configuration, 3 shakers, with the
-% condensation of the modal expansion (gfst_condensed_aero 'modal', modes 1-4) and points
-% placed against spill-over (gfst_place_problem 'spillover'); the loop's structure carries
-% 8 modes.  Rows against the ideal loop of the same plant, as gfst_table4.m (which is not
-% changed): the ideal loop and the model-based controller (gfst_ctrl_model_inverse), for
-% the 3-shaker modal set, the paper's 3 x 6 spline points, and the 4-shaker set; and the
-% model error of the 3-shaker set (gfst_model_error: 0.2 +- 0.02 kg at each shaker
-% unmodelled).  Loop flutter by eigenvalues (gfst_loop_flutter 'eig').
-% Run from examples/: octave-cli --no-history plate_table4_modal.m
+% condensation of the modal expansion (gfst_condensed_aero 'modal', modes 1-4 on the
+% sensor side, 1-3 on the shaker side) and points placed against spill-over
+% (gfst_place_problem 'spillover' over 8 modes); the loop's structure carries 8 modes, twice
+% the kept ones, so spill-over shows.  gfst_table4.m (make demo) is not changed.
+%
+% For each point set (the 3-shaker modal set; the paper's 3 x 6 spline points of
+% paper_plate; the 4-shaker set of paper_plate ('four') with the modal expansion) the rows
+% are, as in gfst_table4.m, the modal-GAF and the condensed p-k flutter, the ideal loop
+% (f_er = f_e), and the controllers fitted to a virtual stepped-sine test of that plant
+% (controller 1 over 10-60 Hz, controller 2 over 10 Hz around the flutter frequency, the
+% inverse fit, the model-based inverse) and no control, each against the ideal loop of the
+% same plant (eigenvalues, gfst_loop_flutter 'eig').  The model-error column: the Monte
+% Carlo (gfst_model_error) of the ideal condensed flutter on plants that differ from the
+% design (0.2 +- 0.02 kg unmodelled at each shaker, normal draws, 200 samples): the median
+% and the 95th percentile of |error|.
+% Run from examples/: octave-cli --no-history plate_table4_modal.m     (a few minutes)
 warning ('off', 'Octave:gnuplot-graphics');
 addpath ('../octave');
-nmeas = 4;
-nmc = 200;
+nmeas = 4;                               % sensors of the 3-shaker set (4 modes: 4 points)
+nmc = 200;                               % Monte Carlo samples
+pert = struct ('mass_exc', [0.2 0.02]);  % the model error of the column
+band1 = [10 60]; orders1 = 5:10; rms1 = 0.01; order2 = 2;   % the controllers of gfst_table4.m
 configs = {'three', 'modal', sprintf('3 shakers x %d sensors, modal', nmeas); ...
-           'ga', 'ips', '3 x 6 spline points (paper_plate)'; ...
+           'ga', 'ips', 'paper''s 3 x 6 spline points'; ...
            'four', 'modal', '4 shakers x 5 sensors, modal'};
-fprintf ('%-36s %10s %10s %10s %12s %12s %12s\n', 'configuration', 'modal p-k', 'cond. p-k', 'err', ...
-         'ideal loop', 'model-based', 'vs ideal');
+names = {'controller 1 (10-60 Hz)', 'controller 2 (flutter +- 5 Hz)', 'inverse fit', 'model-based', 'no control'};
+fields = {'c1', 'c2', 'inv', 'model', ''};
+L = paper_plate_loop ();                 % the virtual test settings of gfst_table4.m
 w = warning ('off', 'gfst:noSignChange');
+T = struct ();
 for c = 1:rows (configs)
   t0 = tic;
   C = table4_modal_config (configs{c, 1}, nmeas, configs{c, 2});
   ri = gfst_loop_flutter (C.ideal, C.Vb, 'method', 'eig');
-  lc = gfst_loop (C.sys, C.meas, C.rfa, gfst_ctrl_model_inverse (C.sys), C.opts{:});
-  rc = gfst_loop_flutter (lc, C.Vb, 'method', 'eig');
-  fprintf ('%-36s %10.1f %10.1f %9.2f%% %12.1f %12.1f %11.2f%%   (%.0f s)\n', configs{c, 3}, C.pk.Vf, C.pkc.Vf, ...
-           100 * (C.pkc.Vf / C.pk.Vf - 1), ri.Vf, rc.Vf, 100 * (rc.Vf / ri.Vf - 1), toc (t0));
-  fprintf ('%36s %10.1f %10.1f %10s %12.1f %12.1f   (f_F, Hz)\n', '', C.pk.ff, C.pkc.ff, '', ri.ff, rc.ff);
-  if c == 1
-    C3 = C;
+  [H, f] = plate_identify_frf (C.sys, L.test);
+  [fit1, q1] = table4_fit_order (f, H, band1, orders1, rms1);
+  ctrl.c1 = gfst_ctrl_decoupling (fit1);
+  band2 = round (ri.ff) + [-5 5];
+  if band2(2) <= max (f)
+    ctrl.c2 = gfst_ctrl_decoupling (gfst_tf_fit (f, H, band2, order2));
+  else   % a loop unstable above the test's band (spill-over): no controller 2 for it
+    ctrl.c2 = [];
   end
+  Hi = zeros (size (H));
+  for j = 1:numel (f)
+    Hi(:, :, j) = inv (H(:, :, j));
+  end
+  ctrl.inv = gfst_ctrl_inverse_fit (f, Hi, band1, q1);
+  ctrl.model = gfst_ctrl_model_inverse (C.sys);
+  rows_c = cell (1, numel (names));
+  for j = 1:numel (names)
+    if isempty (fields{j})
+      lc = gfst_loop (C.sys, C.meas, C.rfa, 'open', C.opts{:});
+    elseif isempty (ctrl.(fields{j}))
+      rows_c{j} = struct ('Vf', NaN, 'ff', NaN);
+      continue;
+    else
+      lc = gfst_loop (C.sys, C.meas, C.rfa, ctrl.(fields{j}), C.opts{:});
+    end
+    rows_c{j} = gfst_loop_flutter (lc, C.Vb, 'method', 'eig');
+  end
+  T(c).C = C; T(c).ideal = ri; T(c).rows = rows_c; T(c).order1 = q1; T(c).band2 = band2;
+  T(c).time = toc (t0);
 end
 warning (w);
-design = struct ('fe', C3.fe, 'xy_meas', C3.xy_meas, 'xy_exc', C3.xy_exc, 'Qem', C3.Qem, 'k', C3.k, ...
-                 'b', C3.P.b, 'aero', C3.aero, 'V', C3.V, 'rho', C3.P.rho_air, 'sym', C3.P.sym, ...
-                 'nmodes', 8, 'zeta', C3.P.zeta);
-[res, h] = gfst_model_error (design, struct ('mass_exc', [0.2 0.02]), nmc, 1);
-fprintf ('\nModel error of the 3-shaker set, 0.2 +- 0.02 kg unmodelled at each shaker (%d samples, %.0f s, parallel %d):\n', ...
-         nmc, res.time, res.parallel);
-fprintf ('  flutter error |V_F,cond / V_F,plant - 1|: median %.2f %%, 95th percentile %.2f %% (design itself %+.2f %%)\n', ...
-         100 * res.median, 100 * res.p95, 100 * res.nominal);
-gfst_save_plot (h, '../out/plate_table4_modal_mc.png', [700 450]);
-close (h);
+% the model-error column: the design as built (its FE, points and condensed forces)
+mc = cell (1, rows (configs));
+for c = [1 3]
+  C = T(c).C;
+  design = struct ('fe', C.fe, 'xy_meas', C.xy_meas, 'xy_exc', C.xy_exc, 'Qem', C.Qem, 'k', C.k, ...
+                   'b', C.P.b, 'aero', C.aero, 'V', C.V, 'rho', C.P.rho_air, 'sym', C.P.sym, ...
+                   'nmodes', 8, 'zeta', C.P.zeta);
+  if c == 1
+    [mc{c}, h] = gfst_model_error (design, pert, nmc, 1);
+    gfst_save_plot (h, '../out/plate_table4_modal_mc.png', [700 450]);
+    close (h);
+  else
+    mc{c} = gfst_model_error (design, pert, nmc, 1);
+  end
+end
+
+fprintf ('Table 4 on the paper''s configuration: structure with 8 modes, condensation of modes 1-4\n');
+fprintf ('(V m/s, f Hz; %% against the ideal loop of the same plant; eigenvalues of the loop)\n\n');
+for c = 1:rows (configs)
+  C = T(c).C; ri = T(c).ideal;
+  fprintf ('%s: shakers %s, sensors %s (%.0f s)\n', configs{c, 3}, mat2str (C.xy_exc, 3), mat2str (C.xy_meas, 3), T(c).time);
+  fprintf ('  %-34s %8.2f %8.2f\n', 'modal GAF, p-k', C.pk.Vf, C.pk.ff);
+  fprintf ('  %-34s %8.2f %8.2f   %+7.3f %% against the modal GAF\n', 'condensed forces, p-k', C.pkc.Vf, C.pkc.ff, ...
+           100 * (C.pkc.Vf / C.pk.Vf - 1));
+  fprintf ('  %-34s %8.2f %8.2f\n', 'ideal loop', ri.Vf, ri.ff);
+  for j = 1:numel (names)
+    r = T(c).rows{j};
+    lab = names{j};
+    if j == 1
+      lab = sprintf ('controller 1 (10-60 Hz, order %d)', T(c).order1);
+    elseif j == 2
+      lab = sprintf ('controller 2 (%d-%d Hz)', T(c).band2);
+    end
+    if isnan (r.Vf) && j == 2
+      fprintf ('  %-34s %8s   (the band lies above the test''s 1-60 Hz)\n', lab, '-');
+      continue;
+    end
+    fprintf ('  %-34s %8.2f %8.2f   %+7.3f %% %+7.3f %%\n', lab, r.Vf, r.ff, 100 * (r.Vf / ri.Vf - 1), ...
+             100 * (r.ff / ri.ff - 1));
+  end
+  if ~isempty (mc{c})
+    fprintf ('  %-34s median %.2f %%, 95th percentile %.2f %% (%d samples, %.0f s; design %+.2f %%)\n', ...
+             'model error (0.2 +- 0.02 kg/shaker)', 100 * mc{c}.median, 100 * mc{c}.p95, nmc, mc{c}.time, ...
+             100 * mc{c}.nominal);
+  end
+  fprintf ('\n');
+end
+ctl = cell2mat (cellfun (@(t) cellfun (@(r) r.Vf, t.rows(1:4)) / t.ideal.Vf - 1, num2cell (T), 'UniformOutput', false)');
+fprintf ('Controller rows against their ideal loops: at most %.3f %% (3 shakers), %.3f %% (3 x 6 splines), %.3f %% (4 shakers)\n', ...
+         100 * max (abs (ctl), [], 2));   % max skips NaN
