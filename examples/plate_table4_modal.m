@@ -1,8 +1,11 @@
 % plate_table4_modal.m: Table 4 redone on the paper's configuration, 3 shakers, with the
-% condensation of the modal expansion (gfst_condensed_aero 'modal', modes 1-4 on the
-% sensor side, 1-3 on the shaker side) and points placed against spill-over
-% (gfst_place_problem 'spillover' over 8 modes); the loop's structure carries 8 modes, twice
-% the kept ones, so spill-over shows.  gfst_table4.m (make demo) is not changed.
+% condensation of the modal expansion (gfst_condensed_aero 'modal') and points placed
+% against spill-over (gfst_place_problem 'spillover'); the loop's structure carries 8
+% modes, twice the kept 1-4, so spill-over shows.  The 3 shakers apply the forces of modes
+% 1-3 (all that 3 points can tell apart); the sensors expand all 8 modes of the structure
+% (8 sensors): with 4 sensors for modes 1-4 the modes 5-8 seen at the sensors alias onto
+% 1-4 and the condensed flutter with 8 modes misses the modal one by 1.0-1.5 % instead of
+% 0.8 % (table4_modal_config).  gfst_table4.m (make demo) is not changed.
 %
 % For each point set (the 3-shaker modal set; the paper's 3 x 6 spline points of
 % paper_plate; the 4-shaker set of paper_plate ('four') with the modal expansion) the rows
@@ -17,7 +20,7 @@
 % Run from examples/: octave-cli --no-history plate_table4_modal.m     (a few minutes)
 warning ('off', 'Octave:gnuplot-graphics');
 addpath ('../octave');
-nmeas = 4;                               % sensors of the 3-shaker set (4 modes: 4 points)
+nmeas = 8;                               % sensors of the 3-shaker set (8 modes: 8 points)
 nmc = 200;                               % Monte Carlo samples
 pert = struct ('mass_exc', [0.2 0.02]);  % the model error of the column
 band1 = [10 60]; orders1 = 5:10; rms1 = 0.01; order2 = 2;   % the controllers of gfst_table4.m
@@ -86,8 +89,8 @@ for c = 1:rows (configs)
   C = T(c).C; ri = T(c).ideal;
   fprintf ('%s: shakers %s, sensors %s (%.0f s)\n', configs{c, 3}, mat2str (C.xy_exc, 3), mat2str (C.xy_meas, 3), T(c).time);
   fprintf ('  %-34s %8.2f %8.2f\n', 'modal GAF, p-k', C.pk.Vf, C.pk.ff);
-  fprintf ('  %-34s %8.2f %8.2f   %+7.3f %% against the modal GAF\n', 'condensed forces, p-k', C.pkc.Vf, C.pkc.ff, ...
-           100 * (C.pkc.Vf / C.pk.Vf - 1));
+  fprintf ('  %-34s %8.2f %8.2f   %+7.3f %% against the modal GAF (with modes 1-4 only: %+.3f %%)\n', ...
+           'condensed forces, p-k', C.pkc.Vf, C.pkc.ff, 100 * (C.pkc.Vf / C.pk.Vf - 1), 100 * (C.pkc4.Vf / C.pk4.Vf - 1));
   fprintf ('  %-34s %8.2f %8.2f\n', 'ideal loop', ri.Vf, ri.ff);
   for j = 1:numel (names)
     r = T(c).rows{j};

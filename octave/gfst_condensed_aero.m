@@ -54,7 +54,13 @@
 % does.  Fewer points than modes warn @code{gfst:underdetermined}, mode shapes that the
 % points do not tell apart (singular value ratio below 1e-8) @code{gfst:illConditioned}:
 % the expansion is then a least-squares fit.  Modes outside the set are not represented
-% (spill-over): check the condensed system against a model with more modes.
+% (spill-over): check the condensed system against a model with more modes.  Sensors are
+% cheap: expand on the sensor side every mode the structure answers with (about twice
+% the modes that flutter needs, with at least as many sensors), or the higher modes seen
+% at the sensors alias onto the kept ones; the shaker side can apply only as many modal
+% forces as there are shakers.  On the paper's plate with 3 shakers (modes 1-3 at the
+% shakers) and an 8-mode structure: 4 sensors for modes 1-4 miss the modal flutter by
+% 1.0-1.5 %, 8 sensors for modes 1-8 by 0.65-0.8 % (examples/plate_table4_modal.m).
 % @end table
 % Which to choose: @code{'modal'} when an FE model is trusted (the usual case after a
 % ground vibration test has updated it): it is exact for the kept modes with as few points

@@ -1,14 +1,17 @@
 function C = table4_modal_config (points, nmeas, interp)
 % C = table4_modal_config (points, nmeas, interp): a GFST loop of the paper's plate for the
 % Table 4 redo on the paper's configuration (plate_table4_modal.m; gfst_table4.m is not
-% changed).  points: 'three' (the paper's 3 shakers placed for the modal interpolation by
-% the spill-over objective, with nmeas sensors), 'ga' (the paper's 3 x 6 spline points of
-% paper_plate) or 'four' (paper_plate ('four')); interp: 'modal' or 'ips'.  The condensed
-% forces keep modes P.modes_kept (1-4); the loop's structure carries twice as many (8),
-% so spill-over shows.  Fields: P, fe (design FE, force-sensor masses at the shakers),
-% mdl (8 modes), aero, k, xy_meas, xy_exc, exc, meas (DOFs), Qem, cond (result struct),
-% pk (modal-GAF p-k, 8 modes), pkc (ideal condensed p-k, 8 modes), rfa, sys (paper's
-% shakers), ideal (ideal loop), opts, Vb.
+% changed).  points: 'three' (the paper's 3 shakers with nmeas sensors, placed for the
+% modal interpolation by the spill-over objective), 'ga' (the paper's 3 x 6 spline points
+% of paper_plate) or 'four' (paper_plate ('four')); interp: 'modal' or 'ips'.  The loop's
+% structure carries 8 modes, twice the P.modes_kept (1-4), so spill-over shows.  The
+% modal condensation of 'three' expands on the sensor side every mode of that structure
+% (modes 1-8, so nmeas >= 8: fewer sensors alias modes 5-8 onto 1-4) and on the shaker
+% side modes 1-3 (3 shakers); that of 'four' modes 1-4 on both sides (5 sensors).  Fields:
+% P, fe (design FE, force-sensor masses at the shakers), mdl (8 modes), aero, k,
+% xy_meas, xy_exc, exc, meas (DOFs), Qem, cond (result struct), pk (modal-GAF p-k, 8
+% modes), pkc (ideal condensed p-k, 8 modes), pkc4 (the same with modes 1-4), rfa, sys
+% (paper's shakers), ideal (ideal loop), opts, Vb, modes, modes_exc.
   P = paper_plate (ifelse_str (strcmp (points, 'four'), 'four', 'ga'));
   k = [0, logspace(-2, log10 (3), 24)]';
   V = 20:2:900;
@@ -16,14 +19,19 @@ function C = table4_modal_config (points, nmeas, interp)
   aero = gfst_aero_mesh (P.panel);
   m = P.modes_kept;
   m2 = 1:2 * numel (m);
+  modes = m;
+  modes_exc = [];
   if strcmp (points, 'three')
+    modes = m2;
+    modes_exc = 1:3;
     [M, K] = gfst_fe_matrices (fe);
     mdl0 = gfst_modal (M, K, numel (m2), P.zeta);
     node = (1:rows (fe.nodes))';
     ix = mod (node - 1, P.nx + 1);
     iy = floor ((node - 1) / (P.nx + 1));
     cand = fe.nodes(mod (ix, 2) == 0 & mod (iy, 2) == 0 & iy > 0, :);
-    prob = gfst_place_problem (fe, mdl0, aero, cand, 'modes', m, 'objective', 'spillover', 'interp', 'modal');
+    prob = gfst_place_problem (fe, mdl0, aero, cand, 'modes', modes, 'modes_exc', modes_exc, ...
+                               'objective', 'spillover', 'interp', 'modal');
     s = gfst_place_points (prob, nmeas, 3, 'population', 60, 'generations', 100, 'seed', 1, ...
                            'min_distance', 0.12, 'exclude', struct ('exc', find (cand(:, 2) <= 0.05)));
     P.xy_exc = s.xy_exc;
@@ -36,7 +44,7 @@ function C = table4_modal_config (points, nmeas, interp)
   mdl = gfst_modal (M, K, numel (m2), P.zeta);
   dlm = {'sym', P.sym};
   if strcmp (interp, 'modal')
-    io = {'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', m};
+    io = {'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', modes, 'modes_exc', modes_exc};
   else
     io = {};
   end
@@ -50,6 +58,8 @@ function C = table4_modal_config (points, nmeas, interp)
     Qc(:, :, j) = Pe' * Qem(:, :, j) * Pm;
   end
   pkc = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, k, Qc, V, P.rho_air, P.b);
+  pk4 = gfst_flutter_pk (mdl.Mq(m, m), mdl.Cq(m, m), mdl.Kq(m, m), k, Qhh(m, m, :), V, P.rho_air, P.b);
+  pkc4 = gfst_flutter_pk (mdl.Mq(m, m), mdl.Cq(m, m), mdl.Kq(m, m), k, Qc(m, m, :), V, P.rho_air, P.b);
   kF = 2 * pi * pkc.ff * P.b / pkc.Vf;
   if isfinite (kF) && kF <= max (k)
     rfa = gfst_rfa (cond, 'ms', 6, 'exact_k0', true, 'exact_at', kF);
@@ -62,5 +72,5 @@ function C = table4_modal_config (points, nmeas, interp)
   ideal = gfst_loop (sys, meas, rfa, 'ideal', opts{:});
   C = struct ('P', P, 'fe', fe, 'mdl', mdl, 'aero', aero, 'k', k, 'V', V, 'xy_meas', P.xy_meas, ...
               'xy_exc', P.xy_exc, 'exc', exc, 'meas', meas, 'Qem', Qem, 'cond', cond, 'pk', pk, ...
-              'pkc', pkc, 'rfa', rfa, 'sys', sys, 'ideal', ideal, 'opts', {opts}, 'Vb', [150 800]);
+              'pkc', pkc, 'pk4', pk4, 'pkc4', pkc4, 'modes', modes, 'modes_exc', modes_exc, 'rfa', rfa, 'sys', sys, 'ideal', ideal, 'opts', {opts}, 'Vb', [150 800]);
 end
