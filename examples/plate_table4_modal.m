@@ -17,7 +17,14 @@
 % Carlo (gfst_model_error) of the ideal condensed flutter on plants that differ from the
 % design (0.2 +- 0.02 kg unmodelled at each shaker, normal draws, 200 samples): the median
 % and the 95th percentile of |error|.
-% Run from examples/: octave-cli --no-history plate_table4_modal.m     (a few minutes)
+% Run from examples/: octave-cli --no-history plate_table4_modal.m     (some minutes)
+%
+% Measured (2026-12-23): 3 shakers x 8 sensors: condensed p-k -0.75 % against the 8-mode
+% modal flutter (-0.91 % with modes 1-4); controller rows within 0.15 % of the ideal loop;
+% model error median 2.8 %, 95th percentile 3.0 %.  3 x 6 splines: the ideal loop
+% unstable at 188 m/s, 289 Hz; controllers 1 and inverse fit +1.5 % (they do not act
+% there).  4 shakers x 5 sensors: +0.84 %; controller rows within 0.14 %; model error
+% median 0.67 %, 95th percentile 0.74 %.
 warning ('off', 'Octave:gnuplot-graphics');
 addpath ('../octave');
 nmeas = 8;                               % sensors of the 3-shaker set (8 modes: 8 points)
@@ -83,11 +90,15 @@ for c = [1 3]
   end
 end
 
-fprintf ('Table 4 on the paper''s configuration: structure with 8 modes, condensation of modes 1-4\n');
+fprintf ('Table 4 on the paper''s configuration: structure with 8 modes; modal condensation of modes 1-8 at\n');
+fprintf ('the sensors and 1-3 at the shakers (3 shakers), of modes 1-4 (4 shakers)\n');
 fprintf ('(V m/s, f Hz; %% against the ideal loop of the same plant; eigenvalues of the loop)\n\n');
 for c = 1:rows (configs)
   C = T(c).C; ri = T(c).ideal;
   fprintf ('%s: shakers %s, sensors %s (%.0f s)\n', configs{c, 3}, mat2str (C.xy_exc, 3), mat2str (C.xy_meas, 3), T(c).time);
+  if c == 2
+    fprintf ('  (the controllers act in 10-60 Hz; this loop goes unstable near 290 Hz, spill-over of the splines)\n');
+  end
   fprintf ('  %-34s %8.2f %8.2f\n', 'modal GAF, p-k', C.pk.Vf, C.pk.ff);
   fprintf ('  %-34s %8.2f %8.2f   %+7.3f %% against the modal GAF (with modes 1-4 only: %+.3f %%)\n', ...
            'condensed forces, p-k', C.pkc.Vf, C.pkc.ff, 100 * (C.pkc.Vf / C.pk.Vf - 1), 100 * (C.pkc4.Vf / C.pk4.Vf - 1));
