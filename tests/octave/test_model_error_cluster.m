@@ -26,9 +26,16 @@ end
 %!     end
 %!     pause (0.1);
 %!   end
-%!   if exist (pidfile, 'file')
+%!   lock = '/tmp/gfst-test-pserver.lock';   % one such test at a time on this machine
+%!   [lock_ok, msg] = mkdir (lock);
+%!   lock_ok = lock_ok && isempty (msg);        % mkdir says 'directory exists' otherwise
+%!   if ~lock_ok || exist (pidfile, 'file')
+%!     if lock_ok
+%!       rmdir (lock);
+%!     end
 %!     fprintf ('test_model_error_cluster: skipped: a pserver runs already (%s)\n', pidfile);
 %!   elseif ~exist (bin, 'file')
+%!     rmdir (lock);
 %!     fprintf ('test_model_error_cluster: skipped: no octave-pserver found\n');
 %!   else
 %!     fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 8, 4), 'edge', 1);
@@ -94,6 +101,7 @@ end
 %!       end
 %!       confirm_recursive_rmdir (false, 'local');
 %!       rmdir (home, 's');
+%!       rmdir (lock);
 %!     end_unwind_protect
 %!   end
 %! end
