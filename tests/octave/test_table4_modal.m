@@ -38,3 +38,42 @@ end
 %! assert (abs (e(1:2)) < 0.01);
 %! assert (abs (e(3)) > max (abs (e(1:2))));
 %! assert (abs (e(1)) < 1e-3);   % measured +0.021 % (the model-based: the high-pass at its corner)
+
+%!test
+%! % the sensor side: 8 sensors expanding all 8 modes of the structure are exact for it
+%! % (Phi_e' Qem Phi_m = Ye' Q(1:3, :), the shaker side alone), and the 8-mode condensed
+%! % flutter is nearer the modal one than with 4 sensors for modes 1-4, whose modes 5-8
+%! % alias onto 1-4 (measured -1.148 % against -1.220 %; the shaker side's truncation to
+%! % modes 1-3 alone costs -0.78 % on this coarse plate)
+%! fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 8, 4), 'edge', 1);
+%! aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 6, 'nchord', 4));
+%! [M, K] = gfst_fe_matrices (fe);
+%! mdl = gfst_modal (M, K, 8, 0.01);
+%! k = [0, logspace(-2, log10 (3), 16)]; b = 0.375; rho = 1.225; V = 50:5:900;
+%! Q = gfst_gaf (aero, 0, k, b, [], mdl.Phi, 'fe', fe, 'sym', 'symmetric');
+%! pk = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, k, Q, V, rho, b);
+%! xe = [0.375 0.25; 0.875 0.375; 0.625 0.5];
+%! xm4 = [0.875 0.125; 0.375 0.25; 0.875 0.25; 0.75 0.5];
+%! xm8 = [xm4; 0.25 0.125; 0.625 0.125; 0.5 0.375; 1 0.5];
+%! ph = @(xy) gfst_fe_interp (fe, mdl.Phi, xy)(1:3:end, :);
+%! pe = ph (xe);
+%! Ye = pinv (pe(:, 1:3)) * pe;
+%! err = [];
+%! for c = {{xm4, 1:4}, {xm8, 1:8}}
+%!   xm = c{1}{1};
+%!   Qem = gfst_condensed_aero (aero, 0, k, b, xm, xe, 'interp', 'modal', 'fe', fe, 'mdl', mdl, ...
+%!                              'modes', c{1}{2}, 'modes_exc', 1:3, 'sym', 'symmetric');
+%!   pm = ph (xm);
+%!   Qc = zeros (8, 8, numel (k));
+%!   for j = 1:numel (k)
+%!     Qc(:, :, j) = pe' * Qem(:, :, j) * pm;
+%!   end
+%!   pkc = gfst_flutter_pk (mdl.Mq, mdl.Cq, mdl.Kq, k, Qc, V, rho, b);
+%!   err(end+1) = pkc.Vf / pk.Vf - 1;
+%! end
+%! Qs = zeros (8, 8, numel (k));
+%! for j = 1:numel (k)
+%!   Qs(:, :, j) = Ye' * Q(1:3, :, j);
+%! end
+%! assert (norm (Qc(:) - Qs(:)) / norm (Qs(:)) < 1e-10);
+%! assert (abs (err(2)) < abs (err(1)) - 5e-4);
