@@ -125,6 +125,19 @@ for c = 1:rows (configs)
   end
   fprintf ('\n');
 end
+% the trade-off of the sensor side: the same 3 shakers with 4 sensors for modes 1-4 only
+C4 = table4_modal_config ('three', 4, 'modal', 1:4);
+design = struct ('fe', C4.fe, 'xy_meas', C4.xy_meas, 'xy_exc', C4.xy_exc, 'Qem', C4.Qem, 'k', C4.k, ...
+                 'b', C4.P.b, 'aero', C4.aero, 'V', C4.V, 'rho', C4.P.rho_air, 'sym', C4.P.sym, ...
+                 'nmodes', 8, 'zeta', C4.P.zeta);
+mc4 = gfst_model_error (design, pert, nmc, 1);
+fprintf ('The sensor side''s trade-off, 3 shakers (modes 1-3):\n');
+fprintf ('  %-28s %-22s %-22s %s\n', '', 'condensed p-k, 8 modes', 'with modes 1-4 only', 'model error: median, 95th percentile');
+fprintf ('  %-28s %+21.3f%% %+21.3f%% %.2f %%, %.2f %%\n', '8 sensors for modes 1-8', 100 * (T(1).C.pkc.Vf / T(1).C.pk.Vf - 1), ...
+         100 * (T(1).C.pkc4.Vf / T(1).C.pk4.Vf - 1), 100 * mc{1}.median, 100 * mc{1}.p95);
+fprintf ('  %-28s %+21.3f%% %+21.3f%% %.2f %%, %.2f %%\n', '4 sensors for modes 1-4', 100 * (C4.pkc.Vf / C4.pk.Vf - 1), ...
+         100 * (C4.pkc4.Vf / C4.pk4.Vf - 1), 100 * mc4.median, 100 * mc4.p95);
+fprintf ('  (exact for the model: the 8-mode expansion; robust to the unmodelled masses: the 4-mode one)\n\n');
 ctl = cell2mat (cellfun (@(t) cellfun (@(r) r.Vf, t.rows(1:4)) / t.ideal.Vf - 1, num2cell (T), 'UniformOutput', false)');
 fprintf ('Controller rows against their ideal loops: at most %.3f %% (3 shakers), %.3f %% (3 x 6 splines), %.3f %% (4 shakers)\n', ...
          100 * max (abs (ctl), [], 2));   % max skips NaN

@@ -60,7 +60,10 @@
 % at the sensors alias onto the kept ones; the shaker side can apply only as many modal
 % forces as there are shakers.  On the paper's plate with 3 shakers (modes 1-3 at the
 % shakers) and an 8-mode structure: 4 sensors for modes 1-4 miss the modal flutter by
-% 1.0-1.5 %, 8 sensors for modes 1-8 by 0.65-0.8 % (examples/plate_table4_modal.m).
+% 1.0-1.5 %, 8 sensors for modes 1-8 by 0.65-0.8 % (examples/plate_table4_modal.m).  The
+% exact inverse of more modes is more sensitive to the model's error: with 0.2 kg
+% unmodelled at each shaker the 8-mode expansion misses by 2.7 % (median), the 4-mode one
+% by 1.3 % (@code{gfst_model_error}).  Update the model before trusting more modes.
 % @end table
 % Which to choose: @code{'modal'} when an FE model is trusted (the usual case after a
 % ground vibration test has updated it): it is exact for the kept modes with as few points

@@ -1,5 +1,5 @@
-function C = table4_modal_config (points, nmeas, interp)
-% C = table4_modal_config (points, nmeas, interp): a GFST loop of the paper's plate for the
+function C = table4_modal_config (points, nmeas, interp, sensor_modes)
+% C = table4_modal_config (points, nmeas, interp, sensor_modes): a GFST loop of the paper's plate for the
 % Table 4 redo on the paper's configuration (plate_table4_modal.m; gfst_table4.m is not
 % changed).  points: 'three' (the paper's 3 shakers with nmeas sensors, placed for the
 % modal interpolation by the spill-over objective), 'ga' (the paper's 3 x 6 spline points
@@ -7,7 +7,8 @@ function C = table4_modal_config (points, nmeas, interp)
 % structure carries 8 modes, twice the P.modes_kept (1-4), so spill-over shows.  The
 % modal condensation of 'three' expands on the sensor side every mode of that structure
 % (modes 1-8, so nmeas >= 8: fewer sensors alias modes 5-8 onto 1-4) and on the shaker
-% side modes 1-3 (3 shakers); that of 'four' modes 1-4 on both sides (5 sensors).  Fields:
+% side modes 1-3 (3 shakers); that of 'four' modes 1-4 on both sides (5 sensors).
+% sensor_modes (optional, 'three' only) replaces the sensor side's modes 1-8.  Fields:
 % P, fe (design FE, force-sensor masses at the shakers), mdl (8 modes), aero, k,
 % xy_meas, xy_exc, exc, meas (DOFs), Qem, cond (result struct), pk (modal-GAF p-k, 8
 % modes), pkc (ideal condensed p-k, 8 modes), pkc4 (the same with modes 1-4), rfa, sys
@@ -23,6 +24,9 @@ function C = table4_modal_config (points, nmeas, interp)
   modes_exc = [];
   if strcmp (points, 'three')
     modes = m2;
+    if nargin > 3
+      modes = sensor_modes;
+    end
     modes_exc = 1:3;
     [M, K] = gfst_fe_matrices (fe);
     mdl0 = gfst_modal (M, K, numel (m2), P.zeta);
