@@ -21,7 +21,9 @@
 %
 % Measured (2026-12-23): 3 shakers x 8 sensors: condensed p-k -0.75 % against the 8-mode
 % modal flutter (-0.91 % with modes 1-4); controller rows within 0.15 % of the ideal loop;
-% model error median 2.8 %, 95th percentile 3.0 %.  3 x 6 splines: the ideal loop
+% model error median 2.8 %, 95th percentile 3.0 % (with 4 sensors for modes 1-4: -1.03 %,
+% and 1.3 %, 1.3 %: the 8-mode expansion is exact for the model but more sensitive to its
+% error).  3 x 6 splines: the ideal loop
 % unstable at 188 m/s, 289 Hz; controllers 1 and inverse fit +1.5 % (they do not act
 % there).  4 shakers x 5 sensors: +0.84 %; controller rows within 0.14 %; model error
 % median 0.67 %, 95th percentile 0.74 %.
