@@ -2,10 +2,13 @@
 % condensation of the modal expansion (gfst_condensed_aero 'modal') and points placed
 % against spill-over (gfst_place_problem 'spillover'); the loop's structure carries 8
 % modes, twice the kept 1-4, so spill-over shows.  The 3 shakers apply the forces of modes
-% 1-3 (all that 3 points can tell apart); the sensors expand all 8 modes of the structure
-% (8 sensors): with 4 sensors for modes 1-4 the modes 5-8 seen at the sensors alias onto
-% 1-4 and the condensed flutter with 8 modes misses the modal one by 1.0-1.5 % instead of
-% 0.8 % (table4_modal_config).  gfst_table4.m (make demo) is not changed.
+% 1-3 (all that 3 points can tell apart), 8 sensors expand modes 1-4 by least squares.
+% The sensor side's trade-off is printed at the end: 8 sensors for modes 1-8 are exact
+% for the 8-mode structure (-0.75 %) but alias mode 9 (507 Hz) through their exact
+% inverse: with 12 or 16 modes in the structure that condensed system goes unstable near
+% 150 m/s, 499 Hz (a study outside this example, p-k with k up to 12), while the
+% least-squares sets stay within 1.0-1.2 % there.  gfst_table4.m (make demo) is not
+% changed.
 %
 % For each point set (the 3-shaker modal set; the paper's 3 x 6 spline points of
 % paper_plate; the 4-shaker set of paper_plate ('four') with the modal expansion) the rows
@@ -19,17 +22,10 @@
 % and the 95th percentile of |error|.
 % Run from examples/: octave-cli --no-history plate_table4_modal.m     (some minutes)
 %
-% Measured (2026-12-23): 3 shakers x 8 sensors: condensed p-k -0.75 % against the 8-mode
-% modal flutter (-0.91 % with modes 1-4); controller rows within 0.15 % of the ideal loop;
-% model error median 2.8 %, 95th percentile 3.0 % (with 4 sensors for modes 1-4: -1.03 %,
-% and 1.3 %, 1.3 %: the 8-mode expansion is exact for the model but more sensitive to its
-% error).  3 x 6 splines: the ideal loop
-% unstable at 188 m/s, 289 Hz; controllers 1 and inverse fit +1.5 % (they do not act
-% there).  4 shakers x 5 sensors: +0.84 %; controller rows within 0.14 %; model error
-% median 0.67 %, 95th percentile 0.74 %.
+% Measured (2026-12-23; to be refreshed by a run): see the closing note of issue 20.
 warning ('off', 'Octave:gnuplot-graphics');
 addpath ('../octave');
-nmeas = 8;                               % sensors of the 3-shaker set (8 modes: 8 points)
+nmeas = 8;                               % sensors of the 3-shaker set (modes 1-4, least squares)
 nmc = 200;                               % Monte Carlo samples
 pert = struct ('mass_exc', [0.2 0.02]);  % the model error of the column
 band1 = [10 60]; orders1 = 5:10; rms1 = 0.01; order2 = 2;   % the controllers of gfst_table4.m
@@ -127,19 +123,22 @@ for c = 1:rows (configs)
   end
   fprintf ('\n');
 end
-% the trade-off of the sensor side: the same 3 shakers with 4 sensors for modes 1-4 only
-C4 = table4_modal_config ('three', 4, 'modal', 1:4);
-design = struct ('fe', C4.fe, 'xy_meas', C4.xy_meas, 'xy_exc', C4.xy_exc, 'Qem', C4.Qem, 'k', C4.k, ...
-                 'b', C4.P.b, 'aero', C4.aero, 'V', C4.V, 'rho', C4.P.rho_air, 'sym', C4.P.sym, ...
-                 'nmodes', 8, 'zeta', C4.P.zeta);
-mc4 = gfst_model_error (design, pert, nmc, 1);
+% the trade-off of the sensor side: the same 3 shakers with other sensor sets
 fprintf ('The sensor side''s trade-off, 3 shakers (modes 1-3):\n');
-fprintf ('  %-28s %-22s %-22s %s\n', '', 'condensed p-k, 8 modes', 'with modes 1-4 only', 'model error: median, 95th percentile');
-fprintf ('  %-28s %+21.3f%% %+21.3f%% %.2f %%, %.2f %%\n', '8 sensors for modes 1-8', 100 * (T(1).C.pkc.Vf / T(1).C.pk.Vf - 1), ...
-         100 * (T(1).C.pkc4.Vf / T(1).C.pk4.Vf - 1), 100 * mc{1}.median, 100 * mc{1}.p95);
-fprintf ('  %-28s %+21.3f%% %+21.3f%% %.2f %%, %.2f %%\n', '4 sensors for modes 1-4', 100 * (C4.pkc.Vf / C4.pk.Vf - 1), ...
-         100 * (C4.pkc4.Vf / C4.pk4.Vf - 1), 100 * mc4.median, 100 * mc4.p95);
-fprintf ('  (exact for the model: the 8-mode expansion; robust to the unmodelled masses: the 4-mode one)\n\n');
+fprintf ('  %-36s %-22s %-22s %s\n', '', 'condensed p-k, 8 modes', 'with modes 1-4 only', 'model error: median, 95th percentile');
+fprintf ('  %-36s %+21.3f%% %+21.3f%% %.2f %%, %.2f %%\n', sprintf ('%d sensors for modes 1-4 (above)', nmeas), ...
+         100 * (T(1).C.pkc.Vf / T(1).C.pk.Vf - 1), 100 * (T(1).C.pkc4.Vf / T(1).C.pk4.Vf - 1), 100 * mc{1}.median, 100 * mc{1}.p95);
+for alt = {{4, 1:4}, {8, 1:8}}
+  Ca = table4_modal_config ('three', alt{1}{1}, 'modal', alt{1}{2});
+  design = struct ('fe', Ca.fe, 'xy_meas', Ca.xy_meas, 'xy_exc', Ca.xy_exc, 'Qem', Ca.Qem, 'k', Ca.k, ...
+                   'b', Ca.P.b, 'aero', Ca.aero, 'V', Ca.V, 'rho', Ca.P.rho_air, 'sym', Ca.P.sym, ...
+                   'nmodes', 8, 'zeta', Ca.P.zeta);
+  mca = gfst_model_error (design, pert, nmc, 1);
+  fprintf ('  %-36s %+21.3f%% %+21.3f%% %.2f %%, %.2f %%\n', sprintf ('%d sensors for modes 1-%d', alt{1}{1}, max (alt{1}{2})), ...
+           100 * (Ca.pkc.Vf / Ca.pk.Vf - 1), 100 * (Ca.pkc4.Vf / Ca.pk4.Vf - 1), 100 * mca.median, 100 * mca.p95);
+end
+fprintf ('  (8 sensors for modes 1-8: exact for this 8-mode structure, but unstable near 150 m/s, 499 Hz with\n');
+fprintf ('   12 or 16 modes (mode 9 aliased), and the most sensitive to the unmodelled masses)\n\n');
 ctl = cell2mat (cellfun (@(t) cellfun (@(r) r.Vf, t.rows(1:4)) / t.ideal.Vf - 1, num2cell (T), 'UniformOutput', false)');
 fprintf ('Controller rows against their ideal loops: at most %.3f %% (3 shakers), %.3f %% (3 x 6 splines), %.3f %% (4 shakers)\n', ...
          100 * max (abs (ctl), [], 2));   % max skips NaN

@@ -54,16 +54,15 @@
 % does.  Fewer points than modes warn @code{gfst:underdetermined}, mode shapes that the
 % points do not tell apart (singular value ratio below 1e-8) @code{gfst:illConditioned}:
 % the expansion is then a least-squares fit.  Modes outside the set are not represented
-% (spill-over): check the condensed system against a model with more modes.  Sensors are
-% cheap: expand on the sensor side every mode the structure answers with (about twice
-% the modes that flutter needs, with at least as many sensors), or the higher modes seen
-% at the sensors alias onto the kept ones; the shaker side can apply only as many modal
-% forces as there are shakers.  On the paper's plate with 3 shakers (modes 1-3 at the
-% shakers) and an 8-mode structure: 4 sensors for modes 1-4 miss the modal flutter by
-% 1.0-1.5 %, 8 sensors for modes 1-8 by 0.65-0.8 % (examples/plate_table4_modal.m).  The
-% exact inverse of more modes is more sensitive to the model's error: with 0.2 kg
-% unmodelled at each shaker the 8-mode expansion misses by 2.7 % (median), the 4-mode one
-% by 1.3 % (@code{gfst_model_error}).  Update the model before trusting more modes.
+% (spill-over): check the condensed system against a model with more modes, about
+% twice those expanded.  The shaker side can apply only as many modal forces as there are
+% shakers; the sensor side is best a least-squares fit (more sensors than modes): an
+% exact inverse of as many modes as sensors is exact for those modes but amplifies the
+% next ones.  On the paper's plate with 3 shakers (modes 1-3 at the shakers): 8 sensors
+% for modes 1-8 miss the 8-mode modal flutter by -0.75 % but go unstable near 150 m/s,
+% 499 Hz with 12 or 16 modes in the structure (mode 9 aliased), while 8 sensors for modes
+% 1-4 stay at -1.0 to -1.2 % with 8 to 16 modes; more modes expanded also make the
+% condensation more sensitive to the model's error (examples/plate_table4_modal.m).
 % @end table
 % Which to choose: @code{'modal'} when an FE model is trusted (the usual case after a
 % ground vibration test has updated it): it is exact for the kept modes with as few points

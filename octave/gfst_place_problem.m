@@ -57,11 +57,9 @@
 % is that mode aliased onto the kept ones (seen at the points as a mix of them, which the
 % condensed forces then apply).  Build @var{mdl} with about twice the kept modes:
 % it ranks points by the flutter error of a structure with those modes, which the
-% 'modes' objective of the kept modes alone does not.  With the modal interpolation and
-% enough sensors, give 'modes' all of mdl's modes (no aliasing on the sensor side left)
-% and 'modes_exc' the first n_exc: on the paper's plate, 3 shakers (modes 1-3) and 8
-% sensors (modes 1-8) flutter within 0.65-0.8 % of the 8-mode modal flutter, 4 sensors
-% for modes 1-4 only within 1.0-1.5 % (examples/plate_table4_modal.m).
+% 'modes' objective of the kept modes alone does not.  With the modal interpolation keep
+% more sensors than 'modes' (least squares): as many sensors as modes is exact for them
+% and amplifies the modes above (gfst_condensed_aero, 'modal').
 % @end table
 % The 'gaf' objective of the modal interpolation or with zero points, and 'spillover',
 % are evaluated in Octave (@code{prob.eval}), the others in C.

@@ -5,10 +5,10 @@ function C = table4_modal_config (points, nmeas, interp, sensor_modes)
 % modal interpolation by the spill-over objective), 'ga' (the paper's 3 x 6 spline points
 % of paper_plate) or 'four' (paper_plate ('four')); interp: 'modal' or 'ips'.  The loop's
 % structure carries 8 modes, twice the P.modes_kept (1-4), so spill-over shows.  The
-% modal condensation of 'three' expands on the sensor side every mode of that structure
-% (modes 1-8, so nmeas >= 8: fewer sensors alias modes 5-8 onto 1-4) and on the shaker
-% side modes 1-3 (3 shakers); that of 'four' modes 1-4 on both sides (5 sensors).
-% sensor_modes (optional, 'three' only) replaces the sensor side's modes 1-8.  Fields:
+% modal condensation of 'three' expands modes 1-4 on the sensor side (least squares from
+% nmeas >= 4 sensors) and modes 1-3 on the shaker side (3 shakers); that of 'four' modes
+% 1-4 on both sides (5 sensors).  sensor_modes (optional, 'three' only) replaces the
+% sensor side's modes 1-4.  Fields:
 % P, fe (design FE, force-sensor masses at the shakers), mdl (8 modes), aero, k,
 % xy_meas, xy_exc, exc, meas (DOFs), Qem, cond (result struct), pk (modal-GAF p-k, 8
 % modes), pkc (ideal condensed p-k, 8 modes), pkc4 (the same with modes 1-4), rfa, sys
@@ -23,7 +23,6 @@ function C = table4_modal_config (points, nmeas, interp, sensor_modes)
   modes = m;
   modes_exc = [];
   if strcmp (points, 'three')
-    modes = m2;
     if nargin > 3
       modes = sensor_modes;
     end

@@ -44,7 +44,8 @@ end
 %! % (Phi_e' Qem Phi_m = Ye' Q(1:3, :), the shaker side alone), and the 8-mode condensed
 %! % flutter is nearer the modal one than with 4 sensors for modes 1-4, whose modes 5-8
 %! % alias onto 1-4 (measured -1.148 % against -1.220 %; the shaker side's truncation to
-%! % modes 1-3 alone costs -0.78 % on this coarse plate)
+%! % modes 1-3 alone costs -0.78 % on this coarse plate).  (A structure with more modes
+%! % than 8 would see them amplified by the exact inverse: see gfst_condensed_aero.)
 %! fe = gfst_fe_clamp (gfst_fe_plate ([0 0; 1 0; 1 0.5; 0.5 0.5], 0.008, 71e9, 0.33, 2700, 8, 4), 'edge', 1);
 %! aero = gfst_aero_mesh (struct ('p1', [0 0 0], 'c1', 1, 'p4', [0.5 0.5 0], 'c4', 0.5, 'nspan', 6, 'nchord', 4));
 %! [M, K] = gfst_fe_matrices (fe);
