@@ -22,7 +22,12 @@
 % and the 95th percentile of |error|.
 % Run from examples/: octave-cli --no-history plate_table4_modal.m     (some minutes)
 %
-% Measured (2026-12-23; to be refreshed by a run): see the closing note of issue 20.
+% Measured (2026-12-23, 80 s): 3 shakers x 8 sensors: condensed p-k -1.01 % against the
+% 8-mode modal flutter (-0.91 % with modes 1-4), controller rows within 0.15 % of the
+% ideal loop, model error median 1.09 %, 95th percentile 1.11 %; 3 x 6 splines: the ideal
+% loop unstable at 188 m/s, 289 Hz, controller 1 and the inverse fit +1.5 % (they do not
+% act there); 4 shakers x 5 sensors: +0.84 %, rows within 0.14 %, model error 0.67 %,
+% 0.74 %.
 warning ('off', 'Octave:gnuplot-graphics');
 addpath ('../octave');
 nmeas = 8;                               % sensors of the 3-shaker set (modes 1-4, least squares)
@@ -88,8 +93,8 @@ for c = [1 3]
   end
 end
 
-fprintf ('Table 4 on the paper''s configuration: structure with 8 modes; modal condensation of modes 1-8 at\n');
-fprintf ('the sensors and 1-3 at the shakers (3 shakers), of modes 1-4 (4 shakers)\n');
+fprintf ('Table 4 on the paper''s configuration: structure with 8 modes; modal condensation of modes 1-4 at\n');
+fprintf ('the sensors (least squares) and 1-3 at the shakers (3 shakers), of modes 1-4 (4 shakers)\n');
 fprintf ('(V m/s, f Hz; %% against the ideal loop of the same plant; eigenvalues of the loop)\n\n');
 for c = 1:rows (configs)
   C = T(c).C; ri = T(c).ideal;
