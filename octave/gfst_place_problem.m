@@ -57,7 +57,9 @@
 % is that mode aliased onto the kept ones (seen at the points as a mix of them, which the
 % condensed forces then apply).  Build @var{mdl} with about twice the kept modes:
 % it ranks points by the flutter error of a structure with those modes, which the
-% 'modes' objective of the kept modes alone does not.
+% 'modes' objective of the kept modes alone does not.  With the modal interpolation keep
+% more sensors than 'modes' (least squares): as many sensors as modes is exact for them
+% and amplifies the modes above (gfst_condensed_aero, 'modal').
 % @end table
 % The 'gaf' objective of the modal interpolation or with zero points, and 'spillover',
 % are evaluated in Octave (@code{prob.eval}), the others in C.
