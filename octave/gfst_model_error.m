@@ -41,7 +41,9 @@
 % on how samples are run: through Octave's parallel package (@code{parcellfun}) when it is
 % installed (Debian octave-parallel; option @code{'parallel'}: 'auto' (default), true,
 % false; @code{'nproc'}), serially otherwise, with the same numbers.  Option
-% @code{'samples'}: run only these sample indices (default @code{1:nsamples}).
+% @code{'samples'}: run only these sample indices (default @code{1:nsamples}).  Option
+% @code{'progress'}: a line of the samples done and the time left (default: the session's
+% @code{gfst_options ('progress')}).
 %
 % Studies that outgrow one machine: @code{'cluster', conn} runs the samples on several
 % through the parallel package's cluster functions (@code{netcellfun} over the servers of
@@ -86,7 +88,7 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
     gfst_usage ('gfst_model_error');
   end
   o = gfst_opts (fn, struct ('parallel', 'auto', 'nproc', [], 'samples', [], 'plot', false, 'nominal', true, ...
-                             'cluster', []), varargin);
+                             'cluster', [], 'progress', []), varargin);
   if ~isempty (o.cluster) && ~strcmp (class (o.cluster), 'pconnections')
     error ('gfst:badType', '%s: cluster must be the connections of pconnect (Octave''s parallel package)', fn);
   end
@@ -113,15 +115,15 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
     ncl = numel (o.cluster);
     nb = min (numel (o.samples), 4 * ncl);
     blocks = sample_blocks (o.samples, nb);
-    one = @(j) gfst_model_error (d, pert, nsamples, seed, 'samples', blocks{j}, 'parallel', false, 'nominal', false);
+    one = @(j) gfst_model_error (d, pert, nsamples, seed, 'samples', blocks{j}, 'parallel', false, ...
+                                 'nominal', false, 'progress', false);
     q = gfst_mc_cluster (one, nb, o.cluster);
-    r = num2cell ([cellfun(@(x) x.raw, q, 'UniformOutput', false){:}]);
+    raws = cellfun (@(x) x.raw, q, 'UniformOutput', false);
+    r = num2cell ([raws{:}]);
     par = true;
   elseif numel (o.samples) == 1 || isequal (o.parallel, false) || (~isempty (o.nproc) && o.nproc < 2)
-    r = cell (1, numel (o.samples));
-    for j = 1:numel (o.samples)
-      r{j} = run_sample (d, pert, [seed; o.samples(j)]);
-    end
+    r = gfst_mc_run (@(j, s) run_sample (d, pert, [seed; o.samples(j)]), numel (o.samples), seed, ...
+                     struct ('parallel', false, 'progress', o.progress, 'label', fn));
     par = false;
   else
     % parcellfun's workers are fresh Octave processes: a job is a call of this public
@@ -133,9 +135,13 @@ function [res, h] = gfst_model_error (design, pert, nsamples, seed, varargin)
     end
     nb = min (numel (o.samples), 2 * max (1, np));
     blocks = sample_blocks (o.samples, nb);
-    one = @(j, s) gfst_model_error (d, pert, nsamples, seed, 'samples', blocks{j}, 'parallel', false, 'nominal', false);
-    [q, par] = gfst_mc_run (one, nb, seed, struct ('parallel', o.parallel, 'nproc', o.nproc));
-    r = num2cell ([cellfun(@(x) x.raw, q, 'UniformOutput', false){:}]);
+    one = @(j, s) gfst_model_error (d, pert, nsamples, seed, 'samples', blocks{j}, 'parallel', false, ...
+                                    'nominal', false, 'progress', false);
+    [q, par] = gfst_mc_run (one, nb, seed, struct ('parallel', o.parallel, 'nproc', o.nproc, ...
+                                                   'progress', o.progress, 'label', fn, ...
+                                                   'weights', cellfun (@numel, blocks)));
+    raws = cellfun (@(x) x.raw, q, 'UniformOutput', false);
+    r = num2cell ([raws{:}]);
   end
   r = [r{:}];
   res.err = [r.err]';
@@ -361,6 +367,12 @@ end
 %! assert (r.Vf_plant(1), pk.Vf, 1e-8 * pk.Vf);
 
 %!test
+%! % progress: the line ends at "samples n/n (100%)" serially and in parallel; off is silent
+%! p = struct ('mass_meas', [0.02 0.005], 'clamp', [5 0.5]);
+%! out = evalc ('r = gfst_model_error (design, p, 3, 2, ''parallel'', false, ''progress'', true);');
+%! assert (~isempty (strfind (out, 'gfst_model_error: samples 3/3 (100%), done in')));
+%! out = evalc ('r = gfst_model_error (design, p, 3, 2, ''parallel'', false, ''progress'', false);');
+%! assert (out, '');
 %! % the same numbers through parcellfun (when the parallel package is installed)
 %! if ~isempty (pkg ('list', 'parallel'))
 %!   p = struct ('mass_meas', [0.02 0.005], 'clamp', [5 0.5]);
@@ -369,6 +381,9 @@ end
 %!   assert (r2.parallel);
 %!   assert (r2.err, r1.err);
 %!   assert (r2.Vf_plant, r1.Vf_plant);
+%!   out = evalc ('r = gfst_model_error (design, p, 3, 2, ''parallel'', true, ''nproc'', 2, ''progress'', true);');
+%!   assert (~isempty (strfind (out, 'gfst_model_error: samples 3/3 (100%), done in')));
+%!   assert (r.err, r1.err);
 %! end
 
 %!error <design has no field 'Qem'> gfst_model_error (rmfield (design, 'Qem'), struct (), 1, 1)
