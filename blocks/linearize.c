@@ -1,4 +1,4 @@
-/* Linearisation of a diagram at its initial point (gfst_diagram_linearize):
+/* Linearisation of a diagram at its initial point (gfst_diagram_linearise):
  * compile, evaluate the outputs once, then the closed loop of assemble.c
  * between the chosen signals. */
 #include "engine_internal.h"
@@ -41,15 +41,15 @@ void gfst_diagram_lin_free(gfst_lin *lin)
     memset(lin, 0, sizeof *lin);
 }
 
-gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
+gfst_status gfst_diagram_linearise(gfst_diagram *d, int nin, const char *const *inputs, int nout,
                                    const char *const *outputs, gfst_lin *lin, gfst_err *err)
 {
     if (!d || !lin)
-        return gfst_fail(err, GFST_EARG, !d ? "d" : "lin", "gfst_diagram_linearize: %s must not be NULL",
+        return gfst_fail(err, GFST_EARG, !d ? "d" : "lin", "gfst_diagram_linearise: %s must not be NULL",
                          !d ? "d" : "lin");
     if ((nin > 0 && !inputs) || (nout > 0 && !outputs))
         return gfst_fail(err, GFST_EARG, nin > 0 && !inputs ? "inputs" : "outputs",
-                         "gfst_diagram_linearize: %s must not be NULL when its count is positive",
+                         "gfst_diagram_linearise: %s must not be NULL when its count is positive",
                          nin > 0 && !inputs ? "inputs" : "outputs");
     memset(lin, 0, sizeof *lin);
     double dt = d->dt > 0.0 ? d->dt : 1.0;

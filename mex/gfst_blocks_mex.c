@@ -1,7 +1,7 @@
 /* Block diagrams: one gateway, a command dispatcher over the C engine.
  *   gfst_blocks_mex('check', type, params[, fn, name]) -> validates one block
  *   r = gfst_blocks_mex('simulate', d, tfinal, dt, opts)
- *   lin = gfst_blocks_mex('linearize', d, inputs, outputs[, opts])
+ *   lin = gfst_blocks_mex('linearise', d, inputs, outputs[, opts])
  * opts.algebraic = 1 solves algebraic loops (GFST_ALGEBRAIC_SOLVE).
  *   c = gfst_blocks_mex('types') -> n x 2 cell {name, help} of the built-in types
  * d is the struct of gfst_diagram: blocks (name, type, params) and links (n x 2 cell). */
@@ -258,11 +258,11 @@ static int names_of(const char *fn, const mxArray *a, const char *what, char ***
     return (int)n;
 }
 
-static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
+static void cmd_linearise(mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_linearize";
     if (nrhs != 4 && nrhs != 5)
-        gfst_mex_error(fn, "gfst:badArgCount", "linearize takes d, inputs, outputs[, opts]");
+        gfst_mex_error(fn, "gfst:badArgCount", "linearise takes d, inputs, outputs[, opts]");
     static const char *const known[] = {"algebraic", NULL};
     const mxArray *opts = nrhs == 5 ? prhs[4] : NULL;
     gfst_mex_opts_known(fn, opts, known);
@@ -275,7 +275,7 @@ static void cmd_linearize(mxArray *plhs[], int nrhs, const mxArray *prhs[])
     gfst_err e;
     gfst_err_clear(&e);
     set_algebraic(fn, d, mode);
-    if (gfst_diagram_linearize(d, nin, (const char *const *)in, nout, (const char *const *)out, &lin, &e))
+    if (gfst_diagram_linearise(d, nin, (const char *const *)in, nout, (const char *const *)out, &lin, &e))
         fail_free(fn, d, &e);
     const char *f[] = {"A", "B", "C", "D", "state_block"};
     mxArray *r = mxCreateStructMatrix(1, 1, 5, f);
@@ -327,8 +327,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         cmd_check(nrhs, prhs);
     else if (strcmp(cmd, "simulate") == 0)
         cmd_simulate(nlhs, plhs, nrhs, prhs);
-    else if (strcmp(cmd, "linearize") == 0)
-        cmd_linearize(plhs, nrhs, prhs);
+    else if (strcmp(cmd, "linearise") == 0)
+        cmd_linearise(plhs, nrhs, prhs);
     else if (strcmp(cmd, "types") == 0)
         cmd_types(plhs);
     else

@@ -42,7 +42,7 @@ function lin = gfst_linearize (d, varargin)
   if isempty (args)
     args = {{}, {}};
   end
-  lin = gfst_blocks_mex ('linearize', d, args{1}, args{2}, opts);
+  lin = gfst_blocks_mex ('linearise', d, args{1}, args{2}, opts);
   if ~isempty (args{1})
     lin.inputs = cellstr (args{1});
     lin.outputs = cellstr (args{2});

@@ -37,3 +37,4 @@ s/\bgfst_decay_fit\b/gfst_ident_decay_fit/g
 s/\bgfst_pr\b/gfst_la_pr/g
 s/\bgfst_tf_realise\b/gfst_block_tf_realise/g
 s/\bgfst_lin_free\b/gfst_diagram_lin_free/g
+s/\bgfst_diagram_linearize\b/gfst_diagram_linearise/g

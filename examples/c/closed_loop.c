@@ -102,7 +102,7 @@ int main(void)
         }
         /* closed-loop poles from the linearisation */
         gfst_lin lin;
-        rc = gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, &e);
+        rc = gfst_diagram_linearise(d, 0, NULL, 0, NULL, &lin, &e);
         if (check(rc, &e))
             break;
         /* the poles are the eigenvalues of A: the pole-residue form computes them */

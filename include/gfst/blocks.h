@@ -80,7 +80,7 @@ typedef struct gfst_port {
  *            of width w, sample k at data[k*w .. k*w+w-1], taken every
  *            decimation base steps; returns 1, or 0 before a run.  A type with
  *            it is a logger (gfst_diagram_log, the default outputs of
- *            gfst_diagram_linearize). */
+ *            gfst_diagram_linearise). */
 typedef struct gfst_block_type {
     const char *name;
     const char *const *params;   /* NULL-terminated accepted parameter names */
@@ -291,7 +291,7 @@ typedef struct gfst_lin {
     int *state_block;        /* nx: block index of each state */
 } gfst_lin;
 
-gfst_status gfst_diagram_linearize(gfst_diagram *d, int nin, const char *const *inputs, int nout,
+gfst_status gfst_diagram_linearise(gfst_diagram *d, int nin, const char *const *inputs, int nout,
                                    const char *const *outputs, gfst_lin *lin, gfst_err *err);
 void gfst_diagram_lin_free(gfst_lin *lin);
 

@@ -206,7 +206,7 @@ static void test_closed_loop_and_param_change(void **state)
     for (long k = 0; k < n; k += 50)
         assert_close(y[k], 0.8 * (1.0 - exp(-5.0 * k * 1e-3)), 1e-10);
     gfst_lin lin;
-    OK(gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, NULL));
+    OK(gfst_diagram_linearise(d, 0, NULL, 0, NULL, &lin, NULL));
     assert_int_equal(lin.nx, 1);
     assert_int_equal(lin.nu, 1);
     assert_close(lin.A[0], -5.0, 1e-14);
@@ -254,7 +254,7 @@ static void test_linearize_mimo_loop(void **state)
     con(d, "plant", "log");
     gfst_lin lin;
     gfst_err e;
-    OK(gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, &e));
+    OK(gfst_diagram_linearise(d, 0, NULL, 0, NULL, &lin, &e));
     assert_int_equal(lin.nx, 3);
     /* hand assembly: plant states first (block order ctl, plant -> ctl state first) */
     int ip = lin.state_block[0] == 3 ? 0 : 1, ik = 1 - ip;
@@ -505,7 +505,7 @@ static void nonlinear_loops(void)
     /* linearised about the root: y = 1 - y y + w gives dy/dw = 1 / (1 + 2 y) */
     gfst_lin lin;
     const char *in[] = {"one.y"}, *out[] = {"s.y"};
-    OK(gfst_diagram_linearize(d, 1, in, 1, out, &lin, NULL));
+    OK(gfst_diagram_linearise(d, 1, in, 1, out, &lin, NULL));
     assert_close(lin.D[0], 1.0 / sqrt(5.0), 1e-9);
     gfst_diagram_lin_free(&lin);
     gfst_diagram_free(d);
@@ -575,7 +575,7 @@ static void test_algebraic_loop_solved(void **state)
     /* linearised with the loop solved: the closed-loop pole a_cl */
     gfst_lin lin;
     const char *in[] = {"r.y"}, *out[] = {"p.y"};
-    OK(gfst_diagram_linearize(d, 1, in, 1, out, &lin, NULL));
+    OK(gfst_diagram_linearise(d, 1, in, 1, out, &lin, NULL));
     double q = 1.0 - dd * k;
     assert_int_equal(lin.nx, 1);
     assert_close(lin.A[0], a + b * k * c / q, 1e-12);
@@ -890,7 +890,7 @@ static void test_user_state_space_type(void **state)
         /* static deflection 1 / (k0 - V) once the transient has decayed */
         assert_close(y[n - 1], 1.0 / (4.0 - V), 1e-4);
         gfst_lin lin;
-        OK(gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, NULL));
+        OK(gfst_diagram_linearise(d, 0, NULL, 0, NULL, &lin, NULL));
         assert_close(lin.A[1], -(4.0 - V), 1e-14);
         gfst_diagram_lin_free(&lin);
     }

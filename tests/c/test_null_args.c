@@ -314,25 +314,25 @@ static gfst_status case_47(void)
 static gfst_status case_48(void)
 {
     gfst_err_clear(&e);
-    return gfst_diagram_linearize(NULL, 1, (const char *const *)(void *)dummy, 1, (const char *const *)(void *)dummy, (gfst_lin *)(void *)dummy, &e);
+    return gfst_diagram_linearise(NULL, 1, (const char *const *)(void *)dummy, 1, (const char *const *)(void *)dummy, (gfst_lin *)(void *)dummy, &e);
 }
 
 static gfst_status case_49(void)
 {
     gfst_err_clear(&e);
-    return gfst_diagram_linearize((gfst_diagram *)(void *)dummy, 1, NULL, 1, (const char *const *)(void *)dummy, (gfst_lin *)(void *)dummy, &e);
+    return gfst_diagram_linearise((gfst_diagram *)(void *)dummy, 1, NULL, 1, (const char *const *)(void *)dummy, (gfst_lin *)(void *)dummy, &e);
 }
 
 static gfst_status case_50(void)
 {
     gfst_err_clear(&e);
-    return gfst_diagram_linearize((gfst_diagram *)(void *)dummy, 1, (const char *const *)(void *)dummy, 1, NULL, (gfst_lin *)(void *)dummy, &e);
+    return gfst_diagram_linearise((gfst_diagram *)(void *)dummy, 1, (const char *const *)(void *)dummy, 1, NULL, (gfst_lin *)(void *)dummy, &e);
 }
 
 static gfst_status case_51(void)
 {
     gfst_err_clear(&e);
-    return gfst_diagram_linearize((gfst_diagram *)(void *)dummy, 1, (const char *const *)(void *)dummy, 1, (const char *const *)(void *)dummy, NULL, &e);
+    return gfst_diagram_linearise((gfst_diagram *)(void *)dummy, 1, (const char *const *)(void *)dummy, 1, (const char *const *)(void *)dummy, NULL, &e);
 }
 
 static gfst_status case_52(void)
@@ -2214,10 +2214,10 @@ static const struct null_case cases[] = {
     {"gfst_diagram_signal", "port", 'n', case_45},
     {"gfst_diagram_signal", "w", 'n', case_46},
     {"gfst_diagram_signal", "val", 'n', case_47},
-    {"gfst_diagram_linearize", "d", 'n', case_48},
-    {"gfst_diagram_linearize", "inputs", 'n', case_49},
-    {"gfst_diagram_linearize", "outputs", 'a', case_50},
-    {"gfst_diagram_linearize", "lin", 'e', case_51},
+    {"gfst_diagram_linearise", "d", 'n', case_48},
+    {"gfst_diagram_linearise", "inputs", 'n', case_49},
+    {"gfst_diagram_linearise", "outputs", 'a', case_50},
+    {"gfst_diagram_linearise", "lin", 'e', case_51},
     {"gfst_ctrl_tf_fit", "f_hz", 'n', case_52},
     {"gfst_ctrl_tf_fit", "H", 'n', case_53},
     {"gfst_ctrl_tf_fit", "W", 'e', case_54},

@@ -125,7 +125,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         default: {
             gfst_lin lin;
             memset(&lin, 0, sizeof lin);
-            int st = gfst_diagram_linearize(d, 0, NULL, 0, NULL, &lin, &e);
+            int st = gfst_diagram_linearise(d, 0, NULL, 0, NULL, &lin, &e);
             fb_check(st, &e);
             if (st == GFST_OK)
                 gfst_diagram_lin_free(&lin);
