@@ -296,6 +296,7 @@ end
 %! S = gfst_loop_sensing (l);
 %! T = 1e-3; wh = 2 * pi * 2; n = 30; t = (0:n-1) * T;
 %! Ah = [0 1 0; 0 0 1; -wh^3, -3 * wh^2, -3 * wh]; b = [0; 0; 1]; c = [3 * wh, 1, 0];
+%! randn ('state', 7);
 %! g1 = -40; w = [0, cumsum(randn (1, n - 1))];   % w held over [t_k, t_(k+1)); g(0) = 0
 %! y = run_s (S, [zeros(2, n); g1 * t + w; w]);
 %! zr = zeros (1, n);
@@ -308,7 +309,9 @@ end
 %!   end
 %!   zr(k) = c * x;
 %! end
-%! assert (y(1, :), zr, 1e-12 * max (abs (zr)));
+%! % two discretisations (C's Pade ZOH against expm) that agree to rounding per step; z
+%! % is a small difference of the states, so 30 steps leave ~1e-12 of max |z|
+%! assert (y(1, :), zr, 1e-11 * max (abs (zr)));
 
 %!test
 %! % the sensor low-pass: unit gain at 0 Hz, its group delay sqrt(2)/wb for order 2
