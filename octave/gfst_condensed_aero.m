@@ -63,6 +63,23 @@
 % 499 Hz with 12 or 16 modes in the structure (mode 9 aliased), while 8 sensors for modes
 % 1-4 stay at -1.0 to -1.2 % with 8 to 16 modes; more modes expanded also make the
 % condensation more sensitive to the model's error (examples/plate_table4_modal.m).
+% @code{'exc_weights', w}: how the shakers fit the generalised forces of more modes
+% (@code{modes_exc}) than there are shakers, by least squares: the forces f_e minimise
+% @code{|| S (Phi_e' f_e - Phi_lp' f_box) ||}, S = diag (s), so
+% @code{G_e = Phi_lp S pinv (Phi_e S)}.  @code{'flexibility'} (the default when
+% modes_exc is longer than the shaker count) scales mode i by (omega_1/omega_i)^2, omega_1
+% the lowest of modes_exc: a generalised-force error on mode i moves the structure by about
+% that error over omega_i^2, so the fit makes the quasi-static response right.
+% @code{'none'} (the default otherwise, where it is the exact expansion) is the plain
+% pinv, whose minimum-norm fit weighs all modes alike and, with more modes than shakers,
+% lets the higher, stiff ones spoil the first (on the paper's plate with 3 shakers and
+% modes_exc 1-8: +16.5 % in flutter; warns @code{gfst:underdetermined}); a vector gives
+% one s per mode of modes_exc.  With as many shakers as modes every weighting is the exact
+% expansion.  On the paper's plate (3 shakers, 8 sensors for modes 1-4 by least squares,
+% examples/plate_table4_modal.m) the flexibility-weighted fit of modes 1-8 takes the ideal
+% condensed flutter from -0.91 % to -0.81 % with 4 structural modes, from -1.01 % to
+% -0.91 % with 8 and from -0.99 % to -0.89 % with 12: it cannot apply more than 3
+% independent forces, but it spreads them over the modes that matter.
 % @end table
 % Which to choose: @code{'modal'} when an FE model is trusted (the usual case after a
 % ground vibration test has updated it): it is exact for the kept modes with as few points
@@ -127,7 +144,7 @@ end
 function [io, rest] = interp_options (fn, args)
 % the interpolation's options out of the name-value pairs; the rest go to gfst_dlm
   io = struct ('interp', '', 'zero_points', [], 'zero_slope', false, 'fe', [], 'mdl', [], ...
-               'modes', [], 'modes_exc', []);
+               'modes', [], 'modes_exc', [], 'exc_weights', []);
   names = fieldnames (io);
   if mod (numel (args), 2) ~= 0
     error ('gfst:badArgCount', '%s: options must come in name, value pairs', fn);
@@ -222,7 +239,7 @@ end
 %!warning <underdetermined|3 measurement points for 4 modes> ...
 %! gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2(1:3, :), xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl);
 %!warning <excitation points for 4 modes> ...
-%! gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2, xe2(1:3, :), 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes_exc', 1:4);
+%! gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2, xe2(1:3, :), 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes_exc', 1:4, 'exc_weights', 'none');
 %!warning <modes \(modes\) at the measurement points are ill-conditioned> ...
 %! % a repeated point cannot tell the modes apart (rank 3 of 4)
 %! gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2([1:3 3], :), xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl);
@@ -291,7 +308,50 @@ end
 %! end
 %! assert (all (e(:, 2) < 0.9 * e(:, 1)) && all (e(:, 3) < 0.9 * e(:, 2)));
 
+%!test
+%! % the flexibility-weighted shaker side (2 shakers, modes 1-4): the box loads' generalised
+%! % forces are fitted in the weighted least-squares sense (the normal equations
+%! % Phi_e S^2 (Phi_e' f_e - Phi_lp' f_box) = 0, S = diag ((omega_1/omega_i)^2), checked
+%! % for random box loads), better than the plain pinv in that norm; it is the default for
+%! % more modes than shakers, and with as many modes as shakers it is the exact expansion
+%! addpath (fullfile (fileparts (which ('gfst_condensed_aero')), 'private'));
+%! o = struct ('interp', 'modal', 'zero_points', [], 'zero_slope', false, 'fe', fe, 'mdl', mdl, ...
+%!             'modes', 1:4, 'modes_exc', 1:4, 'exc_weights', 'flexibility');
+%! xc = aero2.control_points(:, 1:2); xl = aero2.load_points(:, 1:2);
+%! xe = xe2([1 3], :);
+%! [~, ~, Ge] = gfst_cond_interp ('t', o, xm2, xe, xc, xl);
+%! s = diag ((mdl.omega(1) ./ mdl.omega(:)) .^ 2);
+%! pe = Phi_at (xe, 1:4); pl = Phi_at (xl, 1:4);
+%! randn ('state', 1);
+%! fbox = randn (rows (xl), 3);
+%! r = pe' * (Ge' * fbox) - pl' * fbox;
+%! assert (norm (pe * s^2 * r) < 1e-10 * norm (pe * s^2 * pl' * fbox));
+%! o.exc_weights = 'none';
+%! w = warning ('off', 'gfst:underdetermined');
+%! [~, ~, Ge0] = gfst_cond_interp ('t', o, xm2, xe, xc, xl);
+%! warning (w);
+%! r0 = pe' * (Ge0' * fbox) - pl' * fbox;
+%! assert (norm (s * r, 'fro') < norm (s * r0, 'fro'));
+%! o.exc_weights = [];
+%! [~, ~, Gd] = gfst_cond_interp ('t', o, xm2, xe, xc, xl);
+%! assert (Gd, Ge);
+%! o.modes_exc = [1 2]; o.exc_weights = 'flexibility';
+%! [~, ~, Ge2] = gfst_cond_interp ('t', o, xm2, xe, xc, xl);
+%! o.exc_weights = 'none';
+%! [~, ~, Ge1] = gfst_cond_interp ('t', o, xm2, xe, xc, xl);
+%! assert (Ge2, pl(:, 1:2) / pe(:, 1:2), 1e-10 * norm (Ge1));
+%! assert (Ge2, Ge1, 1e-10 * norm (Ge1));
+%! % through gfst_condensed_aero, a weight vector scaled as a whole changes nothing
+%! Qf = gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2, xe, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes_exc', 1:4);
+%! Qv = gfst_condensed_aero (aero2, 0, 0.2, 0.375, xm2, xe, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes_exc', 1:4, ...
+%!                           'exc_weights', 3 * diag (s));
+%! assert (Qv, Qf, 1e-10 * norm (Qf));
+
 %!error <interp must be> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'q')
+%!error <exc_weights must be 'none', 'flexibility' or> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'exc_weights', 'q')
+%!error <exc_weights must have one weight per mode of modes_exc \(4\)> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'exc_weights', [1 2])
+%!error <exc_weights must be positive> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal', 'fe', fe, 'mdl', mdl, 'exc_weights', [1 2 0 1])
+%!error <exc_weights are for interp 'modal'> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'exc_weights', 'none')
 %!error <needs the options fe and mdl> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'interp', 'modal')
 %!error <are for interp 'modal'> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'fe', fe)
 %!error <zero_slope needs zero_points> gfst_condensed_aero (aero2, 0, 0, 1, xm2, xe2, 'zero_slope', true)

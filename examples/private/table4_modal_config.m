@@ -6,8 +6,10 @@ function C = table4_modal_config (points, nmeas, interp, sensor_modes)
 % of paper_plate) or 'four' (paper_plate ('four')); interp: 'modal' or 'ips'.  The loop's
 % structure carries 8 modes, twice the P.modes_kept (1-4), so spill-over shows.  The
 % modal condensation of 'three' expands modes 1-4 on the sensor side (least squares from
-% nmeas >= 4 sensors) and modes 1-3 on the shaker side (3 shakers); that of 'four' modes
-% 1-4 on both sides (5 sensors).  sensor_modes (optional, 'three' only) replaces the
+% nmeas >= 4 sensors); its 3 shakers fit the generalised forces of modes 1-8 by
+% flexibility-weighted least squares (gfst_condensed_aero 'exc_weights', the default for
+% more modes than shakers; the points are placed for the exact fit of modes 1-3); that of
+% 'four' modes 1-4 on both sides (5 sensors).  sensor_modes (optional, 'three' only) replaces the
 % sensor side's modes 1-4.  Fields:
 % P, fe (design FE, force-sensor masses at the shakers), mdl (8 modes), aero, k,
 % xy_meas, xy_exc, exc, meas (DOFs), Qem, cond (result struct), pk (modal-GAF p-k, 8
@@ -26,14 +28,14 @@ function C = table4_modal_config (points, nmeas, interp, sensor_modes)
     if nargin > 3
       modes = sensor_modes;
     end
-    modes_exc = 1:3;
+    modes_exc = m2;                      % flexibility-weighted least squares
     [M, K] = gfst_fe_matrices (fe);
     mdl0 = gfst_modal (M, K, numel (m2), P.zeta);
     node = (1:rows (fe.nodes))';
     ix = mod (node - 1, P.nx + 1);
     iy = floor ((node - 1) / (P.nx + 1));
     cand = fe.nodes(mod (ix, 2) == 0 & mod (iy, 2) == 0 & iy > 0, :);
-    prob = gfst_place_problem (fe, mdl0, aero, cand, 'modes', modes, 'modes_exc', modes_exc, ...
+    prob = gfst_place_problem (fe, mdl0, aero, cand, 'modes', modes, 'modes_exc', 1:3, ...
                                'objective', 'spillover', 'interp', 'modal');
     s = gfst_place_points (prob, nmeas, 3, 'population', 60, 'generations', 100, 'seed', 1, ...
                            'min_distance', 0.12, 'exclude', struct ('exc', find (cand(:, 2) <= 0.05)));
@@ -47,7 +49,8 @@ function C = table4_modal_config (points, nmeas, interp, sensor_modes)
   mdl = gfst_modal (M, K, numel (m2), P.zeta);
   dlm = {'sym', P.sym};
   if strcmp (interp, 'modal')
-    io = {'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', modes, 'modes_exc', modes_exc};
+    io = {'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', modes, 'modes_exc', modes_exc, ...
+          'exc_weights', ifelse_str (isempty (modes_exc), 'none', 'flexibility')};
   else
     io = {};
   end
