@@ -49,8 +49,8 @@ function C = table4_modal_config (points, nmeas, interp, sensor_modes)
   mdl = gfst_modal (M, K, numel (m2), P.zeta);
   dlm = {'sym', P.sym};
   if strcmp (interp, 'modal')
-    io = {'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', modes, 'modes_exc', modes_exc, ...
-          'exc_weights', ifelse_str (isempty (modes_exc), 'none', 'flexibility')};
+    ew = ifelse_str (isempty (modes_exc), 'none', 'flexibility');
+    io = {'interp', 'modal', 'fe', fe, 'mdl', mdl, 'modes', modes, 'modes_exc', modes_exc, 'exc_weights', ew};
   else
     io = {};
   end
