@@ -1,14 +1,15 @@
 % plate_table4_modal.m: Table 4 redone on the paper's configuration, 3 shakers, with the
 % condensation of the modal expansion (gfst_condensed_aero 'modal') and points placed
 % against spill-over (gfst_place_problem 'spillover'); the loop's structure carries 8
-% modes, twice the kept 1-4, so spill-over shows.  The 3 shakers apply the forces of modes
-% 1-3 (all that 3 points can tell apart), 8 sensors expand modes 1-4 by least squares.
-% The sensor side's trade-off is printed at the end: 8 sensors for modes 1-8 are exact
-% for the 8-mode structure (-0.75 %) but alias mode 9 (507 Hz) through their exact
-% inverse: with 12 or 16 modes in the structure that condensed system goes unstable near
-% 150 m/s, 499 Hz (a study outside this example, p-k with k up to 12), while the
-% least-squares sets stay within 1.0-1.2 % there.  gfst_table4.m (make demo) is not
-% changed.
+% modes, twice the kept 1-4, so spill-over shows.  The 3 shakers (3 independent forces)
+% fit the generalised forces of modes 1-8 by least squares weighted by the flexibility
+% (omega_1/omega_i)^2 ('exc_weights'; the exact fit of modes 1-3 alone: -1.01 %), 8
+% sensors expand modes 1-4 by least squares.  The sensor side's trade-off is printed at
+% the end: 8 sensors for modes 1-8 are exact for the 8-mode structure (-0.65 %) but alias
+% mode 9 (507 Hz) through their exact inverse: with 12 or 16 modes in the structure that
+% condensed system goes unstable near 125-150 m/s, 496-499 Hz (a study outside this
+% example, p-k with k up to 12), while the set below stays at -0.89 % (12 modes) and
+% -0.92 % (16 modes).  gfst_table4.m (make demo) is not changed.
 %
 % For each point set (the 3-shaker modal set; the paper's 3 x 6 spline points of
 % paper_plate; the 4-shaker set of paper_plate ('four') with the modal expansion) the rows
@@ -22,9 +23,9 @@
 % and the 95th percentile of |error|.
 % Run from examples/: octave-cli --no-history plate_table4_modal.m     (some minutes)
 %
-% Measured (2026-12-23, 80 s): 3 shakers x 8 sensors: condensed p-k -1.01 % against the
-% 8-mode modal flutter (-0.91 % with modes 1-4), controller rows within 0.15 % of the
-% ideal loop, model error median 1.09 %, 95th percentile 1.11 %; 3 x 6 splines: the ideal
+% Measured (2026-12-23): 3 shakers x 8 sensors: condensed p-k -0.91 % against the
+% 8-mode modal flutter (-0.81 % with modes 1-4), controller rows within 0.15 % of the
+% ideal loop, model error median 0.99 %, 95th percentile 1.01 %; 3 x 6 splines: the ideal
 % loop unstable at 188 m/s, 289 Hz, controller 1 and the inverse fit +1.5 % (they do not
 % act there); 4 shakers x 5 sensors: +0.84 %, rows within 0.14 %, model error 0.67 %,
 % 0.74 %.
@@ -94,7 +95,7 @@ for c = [1 3]
 end
 
 fprintf ('Table 4 on the paper''s configuration: structure with 8 modes; modal condensation of modes 1-4 at\n');
-fprintf ('the sensors (least squares) and 1-3 at the shakers (3 shakers), of modes 1-4 (4 shakers)\n');
+fprintf ('the sensors (least squares) and 1-8 at the 3 shakers (flexibility-weighted least squares), of modes 1-4 (4 shakers)\n');
 fprintf ('(V m/s, f Hz; %% against the ideal loop of the same plant; eigenvalues of the loop)\n\n');
 for c = 1:rows (configs)
   C = T(c).C; ri = T(c).ideal;
@@ -129,7 +130,7 @@ for c = 1:rows (configs)
   fprintf ('\n');
 end
 % the trade-off of the sensor side: the same 3 shakers with other sensor sets
-fprintf ('The sensor side''s trade-off, 3 shakers (modes 1-3):\n');
+fprintf ('The sensor side''s trade-off, 3 shakers (modes 1-8, weighted):\n');
 fprintf ('  %-36s %-22s %-22s %s\n', '', 'condensed p-k, 8 modes', 'with modes 1-4 only', 'model error: median, 95th percentile');
 fprintf ('  %-36s %+21.3f%% %+21.3f%% %.2f %%, %.2f %%\n', sprintf ('%d sensors for modes 1-4 (above)', nmeas), ...
          100 * (T(1).C.pkc.Vf / T(1).C.pk.Vf - 1), 100 * (T(1).C.pkc4.Vf / T(1).C.pk4.Vf - 1), 100 * mc{1}.median, 100 * mc{1}.p95);
