@@ -76,10 +76,12 @@
 % modes_exc 1-8: +16.5 % in flutter; warns @code{gfst:underdetermined}); a vector gives
 % one s per mode of modes_exc.  With as many shakers as modes every weighting is the exact
 % expansion.  On the paper's plate (3 shakers, 8 sensors for modes 1-4 by least squares,
-% examples/plate_table4_modal.m) the flexibility-weighted fit of modes 1-8 takes the ideal
-% condensed flutter from -0.91 % to -0.81 % with 4 structural modes, from -1.01 % to
-% -0.91 % with 8 and from -0.99 % to -0.89 % with 12: it cannot apply more than 3
-% independent forces, but it spreads them over the modes that matter.
+% examples/plate_table4_modal.m) the flexibility-weighted fit of modes 1-8, against the
+% exact fit of modes 1-3, takes the ideal condensed flutter from -0.91 % to -0.81 % with 4
+% structural modes, from -1.01 % to -0.91 % with 8 and from -0.99 % to -0.89 % with 12: a
+% small gain (3 shakers still apply 3 independent forces), but the fit no longer drops the
+% forces of mode 4 and up.  With fewer shakers than kept modes, give modes_exc the kept
+% modes or more and keep the default weights.
 % @end table
 % Which to choose: @code{'modal'} when an FE model is trusted (the usual case after a
 % ground vibration test has updated it): it is exact for the kept modes with as few points
