@@ -1,8 +1,8 @@
 /* [meas, exc, J, history, nevals, ngen] = gfst_place_ga_mex(prob, nmeas, nexc, opts): the
  * genetic algorithm of gfst_place_points.  opts: population, generations, tournament,
  * elite, stall, local, crossover, mutation, seed, dmin_meas, dmin_exc, allow_meas, allow_exc
- * (ncand flags), fixed_meas, fixed_exc (1-based).  cb: a function handle called as cb(g)
- * after each generation g = 0..generations, or []. */
+ * (ncand flags), fixed_meas, fixed_exc (1-based), progress (a function handle called as
+ * progress(g) after each generation g = 0..generations, or [] or absent). */
 #include <math.h>
 
 #include "gfst_mex_place.h"
@@ -53,7 +53,7 @@ static mxArray *index_row(const int *idx, int n)
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     const char *fn = "gfst_place_points";
-    gfst_mex_nargs(fn, nrhs, 4, 5, nlhs, 6);
+    gfst_mex_nargs(fn, nrhs, 4, 4, nlhs, 6);
     gfst_place_data d;
     gfst_mex_place_data(fn, prhs[0], &d);
     int nmeas = (int)gfst_mex_scalar(fn, prhs[1], "nmeas"), nexc = (int)gfst_mex_scalar(fn, prhs[2], "nexc");
@@ -83,11 +83,10 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     g.fixed_exc = opt_index(fn, o, "fixed_exc", nc, &g.nfixed_exc);
     if (g.generations < 0 || g.generations > 1000000)
         gfst_mex_error(fn, "gfst:badValue", "generations must be an integer from 0 to 1e6");
-    if (nrhs > 4 && !mxIsEmpty(prhs[4])) {
-        if (!mxIsClass(prhs[4], "function_handle"))
-            gfst_mex_error(fn, "gfst:badType", "the progress callback must be a function handle");
+    const mxArray *cb = gfst_mex_opt_handle(fn, o, "progress");
+    if (cb) {
         g.progress = gfst_mex_progress;
-        g.progress_ctx = (void *)prhs[4];
+        g.progress_ctx = (void *)cb;
     }
     int *meas = gfst_mex_alloc(fn, (size_t)nmeas * sizeof *meas);
     int *exc = gfst_mex_alloc(fn, (size_t)nexc * sizeof *exc);

@@ -107,16 +107,16 @@ function [sel, info] = gfst_place_points (prob, nmeas, nexc, varargin)
   end
   gfst_check (fn, 'progress', o.progress, 'logical');
   h = gfst_progress ('start', fn, o.generations, o.progress, 'generations');
-  cb = [];
+  c.progress = [];
   if o.progress
-    cb = @(g) gfst_progress ('update', h, g);
+    c.progress = @(g) gfst_progress ('update', h, g);
   end
   if isfield (prob, 'eval')
     f = prob.eval;
     prob.eval = @(im, ie) guarded (f, im, ie);
   end
   try
-    [m, e, J, hist, nev, ngen] = gfst_place_ga_mex (prob, nmeas, nexc, c, cb);
+    [m, e, J, hist, nev, ngen] = gfst_place_ga_mex (prob, nmeas, nexc, c);
     gfst_progress ('done', h);
   catch err
     % the C library names its fields; the user gave min_distance, exclude and fixed
