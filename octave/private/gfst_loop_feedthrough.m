@@ -11,14 +11,8 @@ function F = gfst_loop_feedthrough (loop)
     s = loop.design.sys;
     Pm = full (s.Phi(loop.design.meas, :));
   end
-  n = numel (s.m);
   nq = size (s.Mq, 1);
-  sp = struct ('Mq', s.Mq, 'Cq', s.Cq, 'Kq', s.Kq, 'Phi_e', s.Phi_e, 'm', s.m, 'c', s.c, ...
-               'k', s.k, 'gain', s.gain, 'fa', s.fa);
-  if strcmp (loop.mode, 'ideal')   % the structure alone, f_er = u_c
-    z = zeros (1, n);
-    sp.m = z;  sp.c = z;  sp.k = z;  sp.fa = z;  sp.gain = ones (1, n);
-  end
+  sp = gfst_loop_sscs (s, loop.mode);
   [~, Bp] = gfst_sscs_mex ('ss', sp, Pm);
   F = Pm * Bp(nq + 1:2 * nq, :);
 end

@@ -15,12 +15,7 @@ function P = gfst_loop_parts(loop, N)
   nm = size(s.Mq, 1);
   Pm = loop.Phi_m;
   nz = size(Pm, 1);
-  sp = struct('Mq', s.Mq, 'Cq', s.Cq, 'Kq', s.Kq, 'Phi_e', s.Phi_e, 'm', s.m, 'c', s.c, ...
-              'k', s.k, 'gain', s.gain, 'fa', s.fa);
-  if strcmp(loop.mode, 'ideal')   % the structure alone, f_er = u_c
-    z = zeros(1, n);
-    sp.m = z;  sp.c = z;  sp.k = z;  sp.fa = z;  sp.gain = ones(1, n);
-  end
+  sp = gfst_loop_sscs(s, loop.mode);
   [Ap, Bp, Cs, Ds] = gfst_sscs_mex('ss', sp, Pm);
   Cz = [Cs(n + 1:end, :); Pm * Ap(1:nm, :); Pm * Ap(nm + 1:2 * nm, :)];
   Dz = [Ds(n + 1:end, :); Pm * Bp(1:nm, :); Pm * Bp(nm + 1:2 * nm, :)];
