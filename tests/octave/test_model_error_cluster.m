@@ -5,7 +5,8 @@ function test_model_error_cluster ()
 % '127.0.0.2' (another loopback address) reach the same pserver daemon as two servers,
 % each a server process of its own.  The daemon runs without TLS for the test only (its
 % ports are open for the few seconds of the test) and, as pserver refuses to run as root,
-% as the user nobody when the test runs as root.  Skipped, saying why, without the
+% as the user nobody when the test runs as root (then on a copy of octave/ that nobody can
+% read, as the tree may sit in a private folder).  Skipped, saying why, without the
 % parallel package or when a pserver already runs here.
 end
 
@@ -53,9 +54,16 @@ end
 %!     home = tempname ();
 %!     mkdir (home);
 %!     cmd = sprintf ('''%s'' --octave-binary ''%s'' --no-auth', bin, fullfile (OCTAVE_HOME (), 'bin', 'octave-cli'));
+%!     copy = '';
 %!     if getuid () == 0
 %!       system (sprintf ('chmod 777 %s', home));
 %!       cmd = ['setpriv --reuid=65534 --regid=65534 --clear-groups ' cmd];
+%!       % the servers run as nobody, who may not read this tree (a clone in a mode-700
+%!       % folder): they, and this client, use a readable copy of octave/
+%!       copy = fullfile (home, 'octave');
+%!       copyfile (fileparts (which ('gfst_model_error')), copy);
+%!       system (sprintf ('chmod -R a+rX %s', copy));
+%!       addpath (copy);
 %!     end
 %!     conn = [];
 %!     pid = [];
@@ -98,6 +106,9 @@ end
 %!       end
 %!       if isscalar (pid) && isfinite (pid)
 %!         kill (pid, 15);   % the daemon started above, by its pid
+%!       end
+%!       if ~isempty (copy)
+%!         rmpath (copy);
 %!       end
 %!       confirm_recursive_rmdir (false, 'local');
 %!       rmdir (home, 's');
